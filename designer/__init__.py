@@ -1,0 +1,45 @@
+"""formation-designer: formation-control gains by eigenstructure assignment.
+
+The public API.  Agents are points in the complex plane with ``ẋ = A x + B u``;
+a gain ``F`` gives the closed loop ``M = A + B F`` whose nonzero pattern is the
+communication graph.  See SPEC §1–§11 of the project documentation and
+Motoyama & Cai, "Top-Down Synthesis of Multi-Agent Formation Control".
+"""
+
+from __future__ import annotations
+
+# -- core (assign, graph) ------------------------------------------------------
+from .assign import Assignment, ProjectedColumn, achievable_basis, assign, is_controllable
+from .errors import (
+    DesignError,
+    IllConditionedError,
+    InfeasibleDesignError,
+    InvalidInputError,
+    NotAchievableError,
+    SolverError,
+)
+from .graph import Graph, edge_coefficients, edge_offsets, graph_of, predict_edges
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "__version__",
+    # core
+    "Assignment",
+    "ProjectedColumn",
+    "achievable_basis",
+    "assign",
+    "is_controllable",
+    "Graph",
+    "graph_of",
+    "predict_edges",
+    "edge_coefficients",
+    "edge_offsets",
+    # errors
+    "DesignError",
+    "InvalidInputError",
+    "NotAchievableError",
+    "IllConditionedError",
+    "InfeasibleDesignError",
+    "SolverError",
+]

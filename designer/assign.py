@@ -1,0 +1,398 @@
+"""Exact eigenstructure assignment (Moore 1976; Klein–Moore 1977; SPEC §2).
+
+Given ``A`` (n×n), ``B`` (n×m, ``Ker B = 0``), eigenvalues ``λ_k``, the desired
+eigenvector matrix ``V`` and Jordan block sizes, find ``F`` with
+``(A + B F) V = V J``.  Column by column every assigned pair must satisfy
+``(A − λI) v_j + B w_j = v_{j−1}`` with ``w_j = F v_j``, i.e.
+``B W = V J − A V``.  Since ``Ker B = 0``, ``W`` is unique when it exists:
+``W = B⁺ (V J − A V)`` from one QR of ``B``, and a column is achievable iff
+``B W_j`` reproduces ``(V J − A V)_j`` (Lemma 1 / Lemma 3 in one test, no
+kernel per eigenvalue).  Then ``F = W V⁻¹`` from one LU of ``V``.  O(n³).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import scipy.linalg as sla
+
+from ._checks import as_block_sizes, as_matrix, as_vector, is_diagonal
+from ._linalg import factor_eigenvectors
+from .errors import InvalidInputError, NotAchievableError
+from .graph import DEFAULT_TOL, Graph, graph_of
+from .jordan import chain_mask, jordan_matrix, times_jordan
+
+__all__ = ["Assignment", "ProjectedColumn", "assign", "is_controllable", "achievable_basis"]
+
+
+@dataclass(frozen=True)
+class ProjectedColumn:
+    """A requested eigenvector column replaced by its closest achievable vector."""
+
+    column: int
+    distance: float  # ‖v̂ − v‖ / ‖v‖
+
+
+@dataclass(frozen=True, eq=False)
+class Assignment:
+    """The result of :func:`assign`: a gain and its verification.
+
+    Attributes
+    ----------
+    gain : ndarray, shape (m, n)
+        ``F``; real dtype when ``is_real``.
+    closed_loop : ndarray, shape (n, n)
+        ``M = A + B F`` computed from the returned gain.
+    eigenvalues : ndarray, shape (n,)
+        The assigned eigenvalues (certified by ``residual``).
+    eigenvectors : ndarray, shape (n, n)
+        The assigned eigenvectors, after projection if it was asked.
+    block_sizes : tuple of int
+        Jordan block sizes (all ones for a diagonalizable design).
+    residual : float
+        ``‖M V − V J‖_F / ((‖A‖_F + ‖B‖_F ‖F‖_F) ‖V‖_F)`` on the returned numbers.
+    condition : float
+        1-norm condition number estimate of ``V``.
+    is_real : bool
+        True when ``A``, ``B`` are real and the eigenstructure is
+        self-conjugate; the gain is then a real array.
+    projected : tuple of ProjectedColumn
+        Columns replaced by their Andry–Shapiro–Chung projection (``project=True``).
+    controllable : bool
+        PBH test ``rank [λI − A, B] = n`` at every eigenvalue of ``A``.
+    graph : Graph
+        Communication graph of the closed loop (and the gain's pattern).
+    tolerance : float
+        Relative tolerance used for zeros and achievability.
+    """
+
+    gain: np.ndarray
+    closed_loop: np.ndarray
+    eigenvalues: np.ndarray
+    eigenvectors: np.ndarray
+    block_sizes: tuple[int, ...]
+    residual: float
+    condition: float
+    is_real: bool
+    projected: tuple[ProjectedColumn, ...]
+    controllable: bool
+    graph: Graph
+    tolerance: float
+
+    @property
+    def n(self) -> int:
+        return int(self.closed_loop.shape[0])
+
+    @property
+    def jordan(self) -> np.ndarray:
+        """The Jordan matrix ``J`` of the assigned structure (dense)."""
+        return jordan_matrix(self.eigenvalues, np.asarray(self.block_sizes))
+
+
+def _validate_inputs(
+    A: Any,
+    B: Any,
+    eigenvalues: Any,
+    eigenvectors: Any,
+    block_sizes: Sequence[int] | None,
+    tol: float,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    A_ = as_matrix("A", A)
+    n = A_.shape[0]
+    if A_.shape[1] != n:
+        raise InvalidInputError(f"A must be square (n×n), got shape {A_.shape}.")
+    B_ = as_matrix("B", B, rows=n)
+    if B_.shape[1] > n:
+        raise InvalidInputError(
+            f"B must be n×m with m ≤ n (n = {n}), got shape {B_.shape}; "
+            "more inputs than states leaves Ker B ≠ 0."
+        )
+    V = as_matrix("eigenvectors", eigenvectors)
+    if V.shape != (n, n):
+        raise InvalidInputError(
+            f"eigenvectors must be n×n with one eigenvector per column (n = {n}), "
+            f"got shape {V.shape}."
+        )
+    lam = as_vector("eigenvalues", eigenvalues, length=n).astype(np.complex128)
+    sizes = as_block_sizes(block_sizes, n)
+    if not (np.isfinite(tol) and 0 < tol < 1):
+        raise InvalidInputError(f"tol must be a number in (0, 1), got {tol!r}.")
+    # inside a block all eigenvalues are equal
+    starts = np.repeat(np.concatenate(([0], np.cumsum(sizes)[:-1])), sizes)
+    lead = lam[starts]
+    bad = np.flatnonzero(np.abs(lam - lead) > 1e-12 * np.maximum(1.0, np.abs(lead)))
+    if bad.size:
+        k = int(bad[0])
+        raise InvalidInputError(
+            f"eigenvalue {k} ({lam[k]:.6g}) differs from the first eigenvalue of its Jordan block "
+            f"({lead[k]:.6g}); all eigenvalues inside a block must be equal.",
+            columns=bad.tolist(),
+        )
+    return A_, B_, lam[starts], V, sizes
+
+
+def _self_conjugate_eigenvalues(lam: np.ndarray) -> bool:
+    """True when the multiset of eigenvalues equals its conjugate (O(n log n))."""
+    a = np.sort_complex(lam)
+    b = np.sort_complex(np.conj(lam))
+    return bool(np.allclose(a, b, rtol=1e-12, atol=1e-12 * max(1.0, float(np.abs(lam).max()))))
+
+
+def is_controllable(A: Any, B: Any, *, tol: float = 1e-10) -> bool:
+    """PBH test: ``rank [λI − A, B] = n`` for every eigenvalue ``λ`` of ``A``.
+
+    Full-row-rank ``B`` is controllable without any eigen-solve; otherwise
+    this costs an eigenvalue decomposition of ``A`` and one SVD per distinct
+    eigenvalue, O(n⁴) in the worst case.
+    """
+    A_ = as_matrix("A", A)
+    B_ = as_matrix("B", B, rows=A_.shape[0])
+    n = A_.shape[0]
+    if np.linalg.matrix_rank(B_) == n:
+        return True
+    scale = max(1.0, float(np.abs(A_).max()), float(np.abs(B_).max()))
+    for mu in np.linalg.eigvals(A_):
+        s = sla.svdvals(np.hstack([mu * np.eye(n) - A_, B_]))
+        if s[-1] <= tol * scale * n:
+            return False
+    return True
+
+
+def achievable_basis(A: Any, B: Any, eigenvalue: complex) -> np.ndarray:
+    """Orthonormal basis of ``Im N₁(λ)``: the eigenvectors assignable for ``λ``.
+
+    ``N(λ) = [N₁; N₂]`` spans ``Ker [A − λI, B]``; ``v`` is assignable for ``λ``
+    iff ``v ∈ Im N₁(λ)`` (Moore 1976, Lemma 1).  O((n + m)³).
+    """
+    A_ = as_matrix("A", A)
+    n = A_.shape[0]
+    B_ = as_matrix("B", B, rows=n)
+    N = sla.null_space(np.hstack([A_ - eigenvalue * np.eye(n), B_]))
+    N1 = N[:n, :]
+    if N1.size == 0:
+        return np.zeros((n, 0), dtype=np.complex128)
+    return sla.orth(N1)
+
+
+def _project_column(
+    A: np.ndarray, B: np.ndarray, lam: complex, v: np.ndarray, v_prev: np.ndarray
+) -> np.ndarray:
+    """Closest ``v̂`` with ``(A − λI) v̂ + B w = v_prev`` solvable (Andry–Shapiro–Chung)."""
+    n = A.shape[0]
+    K = np.hstack([A - lam * np.eye(n), B]).astype(np.complex128)
+    # a particular solution of the affine chain condition, then the kernel part
+    if np.any(v_prev):
+        z0 = np.linalg.lstsq(K, v_prev, rcond=None)[0]
+        v_part = z0[:n]
+    else:
+        v_part = np.zeros(n, dtype=np.complex128)
+    N1 = sla.null_space(K)[:n, :]
+    if N1.shape[1] == 0:
+        return v_part
+    p = np.linalg.lstsq(N1, v - v_part, rcond=None)[0]
+    return v_part + N1 @ p
+
+
+def assign(
+    A: Any,
+    B: Any,
+    eigenvalues: Any,
+    eigenvectors: Any,
+    *,
+    block_sizes: Sequence[int] | None = None,
+    project: bool = False,
+    tol: float = DEFAULT_TOL,
+) -> Assignment:
+    """Compute a state-feedback gain ``F`` that assigns a full eigenstructure.
+
+    Finds ``F`` with ``(A + B F) V = V J``, where ``J`` is the Jordan matrix of
+    ``eigenvalues`` and ``block_sizes`` (Moore 1976; Klein & Moore 1977;
+    SPEC §2).  Inside a block the columns are a chain in the standard
+    convention ``(M − λI) v_j = v_{j−1}`` (SPEC §10).
+
+    Parameters
+    ----------
+    A : (n, n) array_like
+        State matrix, real or complex.
+    B : (n, m) array_like
+        Input matrix with ``m ≤ n`` and independent columns (``Ker B = 0``).
+    eigenvalues : (n,) array_like
+        One eigenvalue per column of ``eigenvectors``; repeated inside a block.
+    eigenvectors : (n, n) array_like
+        Desired eigenvectors (and generalized eigenvectors) as columns.
+    block_sizes : sequence of int, optional
+        Jordan block sizes, summing to ``n``; default all ones.  Repeated
+        eigenvalues with independent eigenvectors are blocks of size one.
+    project : bool
+        Replace each non-achievable column by the closest achievable vector
+        (Andry, Shapiro & Chung 1983) instead of raising.
+    tol : float
+        Relative tolerance for achievability and for the zero pattern of the graph.
+
+    Returns
+    -------
+    Assignment
+        The gain, the closed loop and their verification (residual, cond(V), …).
+
+    Raises
+    ------
+    InvalidInputError
+        Wrong shapes, non-finite entries, ``Ker B ≠ 0``, inconsistent blocks.
+    NotAchievableError
+        Some columns are not achievable (``.columns`` names them) and
+        ``project`` is False.
+    IllConditionedError
+        ``V`` is singular or ``cond(V) > 1e12``.
+
+    Notes
+    -----
+    One QR of ``B``, one LU of ``V`` and a few matrix products: O(n³) with no
+    kernel computed per eigenvalue.  Diagonal ``A`` and square diagonal ``B``
+    (every agent with its own input) take a fast path with no QR and no dense
+    product by ``A`` or ``B``.
+
+    Examples
+    --------
+    The paper's square formation (Example 1(i)):
+
+    >>> import numpy as np
+    >>> from designer import assign
+    >>> f = np.array([1, 1j, -1, -1j])
+    >>> V = np.column_stack([f, [1, 1, 0, 0], [0, 1, 1, 0], [0, 0, 1, 0]])
+    >>> result = assign(np.zeros((4, 4)), np.eye(4), [0, -1, -2, -3], V)
+    >>> result.graph.roots
+    (3,)
+    """
+    A_, B_, lam, V, sizes = _validate_inputs(A, B, eigenvalues, eigenvectors, block_sizes, tol)
+    n, m = B_.shape
+    V = V.astype(np.complex128)
+    diag_A = is_diagonal(A_)
+    diag_B = m == n and is_diagonal(B_)
+
+    def a_times(X: np.ndarray) -> np.ndarray:
+        return np.diag(A_)[:, None] * X if diag_A else A_ @ X
+
+    # target of B W: T = V J − A V
+    T = times_jordan(V, lam, sizes) - a_times(V)
+
+    if diag_B:
+        b = np.diag(B_)
+        if np.any(b == 0):
+            zero = np.flatnonzero(b == 0).tolist()
+            raise InvalidInputError(
+                f"B is diagonal with zero entries at {zero}: Ker B ≠ 0 "
+                "(those agents have no input). "
+                "Give every agent a nonzero input gain, or pass only the actuated columns of B.",
+                columns=zero,
+            )
+
+        def solve_b(X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+            return X / b[:, None], np.zeros(X.shape[1])
+    else:
+        Q, R, perm = sla.qr(B_, mode="economic", pivoting=True)
+        rdiag = np.abs(np.diag(R))
+        if rdiag.size == 0 or rdiag[-1] <= max(n, m) * np.finfo(float).eps * rdiag[0]:
+            raise InvalidInputError(
+                "B has dependent columns (Ker B ≠ 0), so the gain would not be unique; "
+                "remove redundant inputs so that B has full column rank."
+            )
+        inv_perm = np.argsort(perm)
+
+        def solve_b(X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+            coeffs = Q.conj().T @ X
+            miss = np.linalg.norm(X - Q @ coeffs, axis=0)
+            W = sla.solve_triangular(R, coeffs, check_finite=False)[inv_perm]
+            return W, miss
+
+    A_norm = float(np.linalg.norm(A_))
+    B_norm = float(np.linalg.norm(B_))
+    mask = chain_mask(sizes)
+
+    def column_scale(j: int) -> float:
+        prev = np.linalg.norm(V[:, j - 1]) if mask[j] else 0.0
+        return float((A_norm + abs(lam[j])) * np.linalg.norm(V[:, j]) + prev) or 1.0
+
+    W, miss = solve_b(T)
+    scales = np.array([column_scale(j) for j in range(n)]) if np.any(miss) else np.ones(n)
+    rel_miss = miss / scales
+    failing = np.flatnonzero(rel_miss > tol)
+    projected: list[ProjectedColumn] = []
+    if failing.size and not project:
+        cols = failing.tolist()
+        shown = ", ".join(f"{c} (miss {rel_miss[c]:.2e})" for c in cols[:10])
+        raise NotAchievableError(
+            f"eigenvector column(s) {shown} are not achievable: (V J − A V) has a component "
+            "outside Im B there (v ∉ Im N₁(λ), Moore's Lemma 1). Choose eigenvectors in the "
+            "achievable subspace (designer.achievable_basis) or pass project=True for the "
+            "closest achievable ones.",
+            columns=cols,
+            residuals=rel_miss[failing].tolist(),
+        )
+    if failing.size:
+        # walk columns in order: a projected column changes the next target of its chain
+        changed = np.zeros(n, dtype=bool)
+        for j in range(int(failing[0]), n):
+            if not (rel_miss[j] > tol or (mask[j] and changed[j - 1])):
+                continue
+            v_prev = V[:, j - 1] if mask[j] else np.zeros(n, dtype=np.complex128)
+            T[:, j] = lam[j] * V[:, j] + v_prev - a_times(V[:, [j]])[:, 0]
+            _, miss_j = solve_b(T[:, [j]])
+            if miss_j[0] / column_scale(j) <= tol:
+                continue
+            v_old = V[:, j].copy()
+            V[:, j] = _project_column(A_, B_, lam[j], v_old, v_prev)
+            T[:, j] = lam[j] * V[:, j] + v_prev - a_times(V[:, [j]])[:, 0]
+            changed[j] = True
+            projected.append(
+                ProjectedColumn(
+                    j,
+                    float(np.linalg.norm(V[:, j] - v_old))
+                    / max(float(np.linalg.norm(v_old)), 1e-300),
+                )
+            )
+        W, _ = solve_b(T)
+
+    (lu, piv), condition = factor_eigenvectors(V)
+    # F = W V⁻¹  ⇔  Vᵀ Fᵀ = Wᵀ
+    F = sla.lu_solve((lu, piv), W.T, trans=1, check_finite=False).T
+
+    real_data = not (np.iscomplexobj(A_) or np.iscomplexobj(B_))
+    is_real = False
+    if real_data and _self_conjugate_eigenvalues(lam):
+        imag = float(np.abs(F.imag).max()) if F.size else 0.0
+        if imag <= np.sqrt(np.finfo(float).eps) * max(1.0, float(np.abs(F).max())):
+            F = np.ascontiguousarray(F.real)
+            is_real = True
+
+    FV = F @ V
+    BFV = np.diag(B_)[:, None] * FV if diag_B else B_ @ FV
+    residual_matrix = BFV - T  # = M V − V J
+    F_norm = float(np.linalg.norm(F))
+    denom = (A_norm + B_norm * F_norm) * float(np.linalg.norm(V))
+    residual = float(np.linalg.norm(residual_matrix) / denom) if denom > 0 else 0.0
+
+    if diag_A and diag_B:
+        M = np.diag(B_)[:, None] * F
+        M[np.diag_indices(n)] += np.diag(A_)
+    else:
+        M = A_ + (np.diag(B_)[:, None] * F if diag_B else B_ @ F)
+
+    controllable = True if (m == n) else is_controllable(A_, B_)
+    graph = graph_of(M, F, tol=tol)
+    return Assignment(
+        gain=F,
+        closed_loop=M,
+        eigenvalues=lam,
+        eigenvectors=V,
+        block_sizes=tuple(int(s) for s in sizes),
+        residual=residual,
+        condition=condition,
+        is_real=is_real,
+        projected=tuple(projected),
+        controllable=controllable,
+        graph=graph,
+        tolerance=float(tol),
+    )

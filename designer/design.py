@@ -1,0 +1,150 @@
+"""Result types shared by the formation layer (Problems 1–3, hierarchical, repair).
+
+A :class:`FormationDesign` is a gain together with what is needed to trust it
+(:class:`Verification`, computed on the returned numbers) and to simulate it
+(the eigenstructure or the structured closed form it came from).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Literal
+
+import numpy as np
+import scipy.sparse as sp
+
+from .graph import Graph
+
+__all__ = ["Agents", "Verification", "FormationDesign", "Problem"]
+
+Problem = Literal["scalable", "rigid", "circular"]
+
+
+@dataclass(frozen=True, eq=False)
+class Agents:
+    """The agents' dynamics ``ẋ = A x + B u``.
+
+    Either diagonal (``a``, ``b`` 1-D: ``ẋᵢ = aᵢ xᵢ + bᵢ uᵢ``, never expanded to
+    dense matrices on structured paths) or full matrices ``A`` (n×n) and
+    ``B`` (n×m).  Exactly one of the two forms is set.
+    """
+
+    a: np.ndarray | None = None
+    b: np.ndarray | None = None
+    A: np.ndarray | None = None
+    B: np.ndarray | None = None
+
+    @property
+    def n(self) -> int:
+        return int(self.a.size if self.a is not None else self.A.shape[0])  # type: ignore[union-attr]
+
+    @property
+    def is_diagonal(self) -> bool:
+        return self.a is not None
+
+    def dense(self) -> tuple[np.ndarray, np.ndarray]:
+        """``(A, B)`` as dense matrices (O(n²) memory: small problems only)."""
+        if self.a is not None and self.b is not None:
+            return np.diag(self.a), np.diag(self.b)
+        assert self.A is not None and self.B is not None
+        return self.A, self.B
+
+
+@dataclass(frozen=True, eq=False)
+class Verification:
+    """What was checked on the returned gain, and how.
+
+    Attributes
+    ----------
+    converges : bool
+        The problem's convergence conditions hold on the actual closed loop
+        (Problem 1: ``M f = 0``, 0 a simple eigenvalue, all others ``Re < 0``).
+    margin : float
+        Convergence rate: ``−max Re λ`` over the eigenvalues other than the
+        formation's (negative or zero when it does not converge).
+    residual : float
+        Relative residual of the assigned structure on the returned numbers
+        (``‖M V − V J‖ / ((‖A‖ + ‖B‖‖F‖)‖V‖)``, or the structured analogue).
+    formation_residual : float
+        ``‖M f‖ / (‖M‖ ‖f‖)`` (and the analogue for Problems 2 and 3).
+    condition : float or None
+        cond(V) when an eigenvector matrix was inverted.
+    is_real : bool
+        The gain is a real array.
+    tolerance : float
+        Relative zero tolerance used.
+    method : str
+        How convergence was checked: ``"structure"`` (triangular in a
+        topological order with a known diagonal, or circulant), ``"residual"``
+        (assigned eigenstructure certified by its residual), ``"eigensolve"``.
+    left_eigenvector : ndarray or None
+        ``w`` with ``wᵀ M = 0`` and ``wᵀ f = 1``: ``x(t) → (wᵀ x(0)) f``.
+    notes : tuple of str
+        Anything a user should know (why it does not converge, …).
+    """
+
+    converges: bool
+    margin: float
+    residual: float
+    formation_residual: float
+    condition: float | None
+    is_real: bool
+    tolerance: float
+    method: str
+    left_eigenvector: np.ndarray | None = None
+    notes: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True, eq=False)
+class FormationDesign:
+    """A formation gain, its closed loop, graph and verification.
+
+    Attributes
+    ----------
+    problem : {"scalable", "rigid", "circular"}
+        Problem 1, 2 or 3 of the paper.
+    topology : str
+        ``star``, ``cycle``, ``line``, ``tree``, ``custom``, ``hierarchical``, ``repaired``, …
+    agents : Agents
+    formation : ndarray
+        The formation vector ``f``.
+    gain : ndarray or scipy.sparse array, shape (m, n)
+    closed_loop : ndarray or scipy.sparse array, shape (n, n)
+    eigenvalues : ndarray
+        The closed loop's eigenvalues (assigned, or by structure).
+    eigenvectors : ndarray or None
+        ``V`` when the design went through a dense eigenstructure.
+    block_sizes : tuple of int
+        Jordan block sizes matching ``eigenvalues`` / ``eigenvectors``.
+    graph : Graph
+    verification : Verification
+    structure : dict
+        Closed-form data of structured designs (``{"kind": "tree", "parent": …,
+        "root": …}``, ``{"kind": "cycle"}``, group layout of hierarchical
+        designs, …), used by the simulator for exact O(n) trajectories.
+    extras : dict
+        Problem-specific data (rigid: ``size`` d and the control law; circular:
+        ``rate`` and ``target_index``).
+    """
+
+    problem: Problem
+    topology: str
+    agents: Agents
+    formation: np.ndarray
+    gain: np.ndarray | sp.sparray
+    closed_loop: np.ndarray | sp.sparray
+    eigenvalues: np.ndarray
+    eigenvectors: np.ndarray | None
+    block_sizes: tuple[int, ...]
+    graph: Graph
+    verification: Verification
+    structure: dict[str, Any] = field(default_factory=dict)
+    extras: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def n(self) -> int:
+        return int(self.closed_loop.shape[0])
+
+    @property
+    def is_sparse(self) -> bool:
+        return sp.issparse(self.gain)

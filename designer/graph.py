@@ -1,0 +1,363 @@
+"""Communication graphs read off a closed loop, and Theorem 2's predictor.
+
+Agent ``j`` talks to agent ``i`` (edge ``j → i``) iff ``M[i, j] ≠ 0``,
+``i ≠ j`` (SPEC §1).  "Zero" is ``|M[i, j]| ≤ tol · max(1, ‖M‖_max)``.
+
+Reachability and roots use ``scipy.sparse.csgraph`` (strongly connected
+components in O(n + |E|)), which keeps million-agent structured designs fast;
+:meth:`Graph.to_networkx` hands the same graph to networkx for anything else.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+from functools import cached_property
+from typing import Any, Literal
+
+import networkx as nx
+import numpy as np
+import scipy.linalg as sla
+import scipy.sparse as sp
+from scipy.sparse.csgraph import connected_components
+
+from ._checks import as_block_sizes, as_matrix, as_vector
+from ._linalg import factor_eigenvectors
+from .errors import InvalidInputError
+from .jordan import chain_mask, times_jordan
+
+__all__ = [
+    "Graph",
+    "GraphKind",
+    "graph_of",
+    "predict_edges",
+    "edge_coefficients",
+    "edge_offsets",
+    "zero_threshold",
+]
+
+GraphKind = Literal["star", "cycle", "line", "tree", "general"]
+
+DEFAULT_TOL = 1e-9
+
+
+def zero_threshold(
+    matrix: np.ndarray | sp.sparray | sp.spmatrix, tol: float = DEFAULT_TOL
+) -> float:
+    """The absolute threshold below which an entry of ``matrix`` counts as zero."""
+    if sp.issparse(matrix):
+        data = np.abs(matrix.data) if matrix.nnz else np.zeros(1)  # type: ignore[union-attr]
+    else:
+        data = np.abs(np.asarray(matrix))
+    scale = float(data.max()) if data.size else 0.0
+    return tol * max(1.0, scale)
+
+
+@dataclass(frozen=True, eq=False)
+class Graph:
+    """A directed communication graph on agents ``0..n-1``.
+
+    Attributes
+    ----------
+    n : int
+        Number of agents.
+    sources, targets : ndarray of int
+        Edge ``k`` is ``sources[k] → targets[k]``: the target uses the source's state.
+    weights : ndarray of complex
+        ``M[target, source]`` for each edge.
+    roots : tuple of int
+        Nodes from which every node is reachable (empty: no spanning tree).
+    kind : {"star", "cycle", "line", "tree", "general"}
+        The exact shape when it is one of the named ones.
+    tolerance : float
+        Relative tolerance used to decide zeros.
+    communication_sources, communication_targets : ndarray of int
+        The gain's own pattern: input ``target`` reads state ``source``
+        (``F[target, source] ≠ 0``, off-diagonal).  Differs from the closed
+        loop's edges when ``A`` is not diagonal (SPEC §1).
+    """
+
+    n: int
+    sources: np.ndarray
+    targets: np.ndarray
+    weights: np.ndarray
+    roots: tuple[int, ...]
+    kind: GraphKind
+    tolerance: float
+    communication_sources: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
+    communication_targets: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
+
+    @cached_property
+    def edges(self) -> list[tuple[int, int]]:
+        """Edges as ``(source, target)`` pairs, sorted by target then source."""
+        return list(zip(self.sources.tolist(), self.targets.tolist(), strict=True))
+
+    @cached_property
+    def communication_edges(self) -> list[tuple[int, int]]:
+        """The gain's pattern as ``(source, target)`` pairs."""
+        return list(
+            zip(
+                self.communication_sources.tolist(),
+                self.communication_targets.tolist(),
+                strict=True,
+            )
+        )
+
+    @property
+    def edge_count(self) -> int:
+        return int(self.sources.size)
+
+    @property
+    def has_spanning_tree(self) -> bool:
+        """True when some node reaches every node (a directed spanning tree exists)."""
+        return len(self.roots) > 0
+
+    @property
+    def rooted_count(self) -> int:
+        """How many roots the graph has (2 for the rigid formation of Problem 2)."""
+        return len(self.roots)
+
+    def is_k_rooted(self, roots: Sequence[int]) -> bool:
+        """True when the set of roots is exactly ``roots`` (SPEC §3, Problem 2)."""
+        return set(self.roots) == {int(r) for r in roots}
+
+    def has_edge(self, source: int, target: int) -> bool:
+        return bool(np.any((self.sources == source) & (self.targets == target)))
+
+    def to_networkx(self) -> nx.DiGraph:
+        """The graph as a :class:`networkx.DiGraph` with a complex ``weight`` per edge."""
+        g = nx.DiGraph()
+        g.add_nodes_from(range(self.n))
+        g.add_weighted_edges_from(
+            zip(self.sources.tolist(), self.targets.tolist(), self.weights.tolist(), strict=True)
+        )
+        return g
+
+
+def _off_diagonal_pattern(
+    matrix: np.ndarray | sp.sparray | sp.spmatrix, tol: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(rows, cols, values) of the off-diagonal entries above the zero threshold."""
+    thr = zero_threshold(matrix, tol)
+    if sp.issparse(matrix):
+        coo = sp.coo_array(matrix)
+        rows, cols, vals = coo.row.astype(np.int64), coo.col.astype(np.int64), coo.data
+        keep = (rows != cols) & (np.abs(vals) > thr)
+        rows, cols, vals = rows[keep], cols[keep], vals[keep]
+        # coo may hold duplicates; sum them the way the matrix means it
+        if rows.size:
+            order = np.lexsort((cols, rows))
+            rows, cols, vals = rows[order], cols[order], vals[order]
+    else:
+        dense = np.asarray(matrix)
+        mask = np.abs(dense) > thr
+        np.fill_diagonal(mask, False)
+        rows, cols = np.nonzero(mask)
+        vals = dense[rows, cols]
+    return rows.astype(np.int64), cols.astype(np.int64), np.asarray(vals, dtype=np.complex128)
+
+
+def _roots(n: int, sources: np.ndarray, targets: np.ndarray) -> tuple[int, ...]:
+    """Nodes that reach every node: the unique source component of the condensation."""
+    if n == 1:
+        return (0,)
+    adjacency = sp.csr_array(
+        (np.ones(sources.size, dtype=np.int8), (sources, targets)), shape=(n, n)
+    )
+    _, labels = connected_components(adjacency, directed=True, connection="strong")
+    crossing = labels[sources] != labels[targets]
+    has_incoming = np.zeros(labels.max() + 1, dtype=bool)
+    has_incoming[labels[targets[crossing]]] = True
+    source_components = np.flatnonzero(~has_incoming)
+    if source_components.size != 1:
+        return ()
+    return tuple(np.flatnonzero(labels == source_components[0]).tolist())
+
+
+def _kind(n: int, sources: np.ndarray, targets: np.ndarray, roots: tuple[int, ...]) -> GraphKind:
+    """Classify the exact shape from degree counts (O(n + |E|))."""
+    e = sources.size
+    if n < 2 or not roots:
+        return "general"
+    out_deg = np.bincount(sources, minlength=n)
+    in_deg = np.bincount(targets, minlength=n)
+    if e == n - 1 and np.all(in_deg[list(roots)] == 0) and len(roots) == 1:
+        # an arborescence: every non-root has exactly one parent
+        root = roots[0]
+        if np.count_nonzero(in_deg == 1) == n - 1 and in_deg[root] == 0:
+            if out_deg[root] == n - 1:
+                return "star"
+            if np.all(out_deg <= 1):
+                return "line"
+            return "tree"
+    if e == n and len(roots) == n and np.all(in_deg == 1) and np.all(out_deg == 1):
+        return "cycle"
+    return "general"
+
+
+def graph_of(
+    closed_loop: Any,
+    gain: Any = None,
+    *,
+    tol: float = DEFAULT_TOL,
+) -> Graph:
+    """Build the communication :class:`Graph` of a closed loop ``M = A + B F``.
+
+    Parameters
+    ----------
+    closed_loop : (n, n) array_like or scipy.sparse array
+        The closed-loop matrix.  Edge ``j → i`` iff ``M[i, j]`` is nonzero.
+    gain : (m, n) array_like or scipy.sparse array, optional
+        The gain ``F``; its off-diagonal pattern is reported as
+        ``communication_edges``.
+    tol : float
+        Relative zero tolerance (SPEC §1).
+
+    Returns
+    -------
+    Graph
+
+    Notes
+    -----
+    O(n + nnz) for sparse input, O(n²) for dense input.
+    """
+    if not sp.issparse(closed_loop):
+        closed_loop = np.asarray(closed_loop)
+    if closed_loop.ndim != 2 or closed_loop.shape[0] != closed_loop.shape[1]:
+        raise InvalidInputError(
+            f"closed_loop must be a square matrix, got shape {closed_loop.shape}."
+        )
+    n = int(closed_loop.shape[0])
+    rows, cols, vals = _off_diagonal_pattern(closed_loop, tol)
+    sources, targets = cols, rows
+    roots = _roots(n, sources, targets)
+    kind = _kind(n, sources, targets, roots)
+    comm_s = comm_t = np.zeros(0, dtype=np.int64)
+    if gain is not None:
+        if not sp.issparse(gain):
+            gain = np.asarray(gain)
+        g_rows, g_cols, _ = _off_diagonal_pattern(gain, tol)
+        comm_s, comm_t = g_cols, g_rows
+    return Graph(
+        n=n,
+        sources=sources,
+        targets=targets,
+        weights=vals,
+        roots=roots,
+        kind=kind,
+        tolerance=float(tol),
+        communication_sources=comm_s,
+        communication_targets=comm_t,
+    )
+
+
+def _check_eigenstructure(
+    eigenvalues: Any, eigenvectors: Any, block_sizes: Sequence[int] | None
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    V = as_matrix("eigenvectors", eigenvectors)
+    n = V.shape[0]
+    if V.shape[1] != n:
+        raise InvalidInputError(
+            f"eigenvectors must be square (n×n, one column each), got {V.shape}."
+        )
+    lam = as_vector("eigenvalues", eigenvalues, length=n).astype(np.complex128)
+    sizes = as_block_sizes(block_sizes, n)
+    return lam, V.astype(np.complex128), sizes
+
+
+def predict_edges(
+    eigenvalues: Any,
+    eigenvectors: Any,
+    block_sizes: Sequence[int] | None = None,
+    tol: float = DEFAULT_TOL,
+) -> Graph:
+    """Predict the communication graph of ``M = V J V⁻¹`` without computing a gain.
+
+    Theorem 2 of the paper: ``M[i, j] = Σ_k λ_k V[i, k] (V⁻¹)[k, j]`` (plus the
+    chain terms for Jordan blocks).  Whatever the agents ``(A, B)`` are, any
+    gain assigning this eigenstructure has this closed loop, so its graph is
+    known before the gain is.
+
+    Raises
+    ------
+    IllConditionedError
+        When ``V`` is singular or ``cond(V) > 1e12``.
+
+    Notes
+    -----
+    One LU of ``V`` and one solve with ``n`` right-hand sides: O(n³).
+    """
+    lam, V, sizes = _check_eigenstructure(eigenvalues, eigenvectors, block_sizes)
+    (lu, piv), _ = factor_eigenvectors(V)
+    VJ = times_jordan(V, lam, sizes)
+    # M = VJ V⁻¹  ⇔  Vᵀ Mᵀ = (VJ)ᵀ
+    M = sla.lu_solve((lu, piv), VJ.T, trans=1, check_finite=False).T
+    return graph_of(M, tol=tol)
+
+
+def _pairs(pairs: Iterable[Sequence[int]], n: int) -> np.ndarray:
+    arr = np.asarray(list(pairs), dtype=np.int64).reshape(-1, 2)
+    if arr.size and (arr.min() < 0 or arr.max() >= n):
+        raise InvalidInputError(f"edge indices must lie in 0..{n - 1}, got {arr.tolist()}.")
+    return arr
+
+
+def _inverse_columns(V: np.ndarray, columns: np.ndarray) -> np.ndarray:
+    """Columns ``columns`` of ``V⁻¹`` (n × len(columns)) with one LU."""
+    (lu, piv), _ = factor_eigenvectors(V)
+    n = V.shape[0]
+    unit = np.zeros((n, columns.size), dtype=np.complex128)
+    unit[columns, np.arange(columns.size)] = 1.0
+    return sla.lu_solve((lu, piv), unit, check_finite=False)
+
+
+def edge_coefficients(eigenvectors: Any, pairs: Iterable[Sequence[int]]) -> np.ndarray:
+    """The vectors ``c_ij`` of Theorem 2 for the requested edges.
+
+    For an edge ``(source j, target i)``, ``c_ij[k] = V[i, k] (V⁻¹)[k, j]``, so
+    that ``M[i, j] = c_ij · λ`` for diagonalizable ``M = V Λ V⁻¹``; the edge is
+    absent iff ``c_ij · λ = 0`` (a linear constraint on the eigenvalues).
+
+    Returns
+    -------
+    ndarray, shape (len(pairs), n), complex
+
+    Notes
+    -----
+    One LU of ``V`` and one solve per distinct source: O(n³ + n² · #sources).
+    """
+    V = as_matrix("eigenvectors", eigenvectors).astype(np.complex128)
+    n = V.shape[0]
+    if V.shape[1] != n:
+        raise InvalidInputError(f"eigenvectors must be square, got shape {V.shape}.")
+    p = _pairs(pairs, n)
+    if p.size == 0:
+        return np.zeros((0, n), dtype=np.complex128)
+    sources, inverse = np.unique(p[:, 0], return_inverse=True)
+    Vinv_cols = _inverse_columns(V, sources)  # (V⁻¹)[:, j] for each distinct source j
+    return V[p[:, 1], :] * Vinv_cols[:, inverse].T
+
+
+def edge_offsets(
+    eigenvectors: Any, pairs: Iterable[Sequence[int]], block_sizes: Sequence[int]
+) -> np.ndarray:
+    """The constant part of ``M[i, j]`` that Jordan chains add (zero without chains).
+
+    With Jordan blocks ``M = V J V⁻¹`` is affine in the eigenvalues:
+    ``M[i, j] = c_ij · λ + d_ij`` with ``d_ij = Σ_k V[i, k-1] (V⁻¹)[k, j]`` over
+    the columns ``k`` that continue a chain.
+    """
+    V = as_matrix("eigenvectors", eigenvectors).astype(np.complex128)
+    n = V.shape[0]
+    sizes = as_block_sizes(block_sizes, n)
+    p = _pairs(pairs, n)
+    if p.size == 0:
+        return np.zeros(0, dtype=np.complex128)
+    ks = np.flatnonzero(chain_mask(sizes))
+    if ks.size == 0:
+        return np.zeros(p.shape[0], dtype=np.complex128)
+    sources, inverse = np.unique(p[:, 0], return_inverse=True)
+    Vinv_cols = _inverse_columns(V, sources)
+    left = V[p[:, 1]][:, ks - 1]  # V[i, k-1]
+    right = Vinv_cols[ks][:, inverse].T  # (V⁻¹)[k, j]
+    return np.sum(left * right, axis=1)
