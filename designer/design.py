@@ -15,7 +15,7 @@ import scipy.sparse as sp
 
 from .graph import Graph
 
-__all__ = ["Agents", "Verification", "FormationDesign", "Problem"]
+__all__ = ["Agents", "Verification", "FormationDesign", "Problem", "RepairResult", "SolverStats"]
 
 Problem = Literal["scalable", "rigid", "circular"]
 
@@ -148,3 +148,53 @@ class FormationDesign:
     @property
     def is_sparse(self) -> bool:
         return sp.issparse(self.gain)
+
+
+@dataclass(frozen=True)
+class SolverStats:
+    """What the convex solver reported (cvxpy + Clarabel)."""
+
+    status: str
+    solve_time: float
+    compile_time: float
+    iterations: int | None
+    objective: float | None = None
+
+
+@dataclass(frozen=True, eq=False)
+class RepairResult:
+    """A gain repaired so that forbidden edges are absent (SPEC §5).
+
+    Attributes
+    ----------
+    method : {"pseudoinverse", "convex"}
+    gain : ndarray
+        The repaired gain; forbidden entries are exact zeros.
+    original_gain : ndarray
+    closed_loop : ndarray
+    eigenvalues : ndarray
+        Eigenvalues of the repaired closed loop (recomputed, small n).
+    graph : Graph
+    verification : Verification
+        ``converges`` says whether Problem 1 still holds; it may not (the
+        paper's method can fail) and that is reported, not raised.
+    change : float
+        Frobenius norm ``‖F̂ − F‖_F``.
+    forbidden : tuple of (source, target)
+    certificate : dict or None
+        Convex repair: ``{"kind": "lyapunov", "P": …}`` or
+        ``{"kind": "gershgorin", "coordinates": V, "radii": …, "centers": …}``.
+    solver : SolverStats or None
+    """
+
+    method: str
+    gain: np.ndarray
+    original_gain: np.ndarray
+    closed_loop: np.ndarray
+    eigenvalues: np.ndarray
+    graph: Graph
+    verification: Verification
+    change: float
+    forbidden: tuple[tuple[int, int], ...]
+    certificate: dict[str, Any] | None = None
+    solver: SolverStats | None = None
