@@ -39,6 +39,8 @@ __all__ = [
 GraphKind = Literal["star", "cycle", "line", "tree", "general"]
 
 DEFAULT_TOL = 1e-9
+#: at most this many source components are listed (a graph with no edges has n of them)
+MAX_LISTED_COMPONENTS = 64
 
 
 def zero_threshold(
@@ -67,6 +69,11 @@ class Graph:
         ``M[target, source]`` for each edge.
     roots : tuple of int
         Nodes from which every node is reachable (empty: no spanning tree).
+    source_components : tuple of tuple of int
+        The strongly connected components that no edge enters from outside
+        (at most 64 listed); together they reach every node.  One component:
+        a spanning tree rooted at any of its members.  Two singletons
+        ``(0,), (1,)``: the 2-rooted topology of Problem 2.
     kind : {"star", "cycle", "line", "tree", "general"}
         The exact shape when it is one of the named ones.
     tolerance : float
@@ -82,6 +89,7 @@ class Graph:
     targets: np.ndarray
     weights: np.ndarray
     roots: tuple[int, ...]
+    source_components: tuple[tuple[int, ...], ...]
     kind: GraphKind
     tolerance: float
     communication_sources: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
@@ -114,12 +122,17 @@ class Graph:
 
     @property
     def rooted_count(self) -> int:
-        """How many roots the graph has (2 for the rigid formation of Problem 2)."""
-        return len(self.roots)
+        """How many source components the graph has: 1 with a spanning tree, 2 for Problem 2."""
+        return len(self.source_components)
 
     def is_k_rooted(self, roots: Sequence[int]) -> bool:
-        """True when the set of roots is exactly ``roots`` (SPEC §3, Problem 2)."""
-        return set(self.roots) == {int(r) for r in roots}
+        """True when each of ``roots`` is a root on its own and together they reach everything.
+
+        That is, the source components are exactly the singletons ``{r}``
+        (SPEC §3: Problem 2 needs a 2-rooted topology with roots 0 and 1).
+        """
+        wanted = {(int(r),) for r in roots}
+        return len(wanted) == len(roots) and set(self.source_components) == wanted
 
     def has_edge(self, source: int, target: int) -> bool:
         return bool(np.any((self.sources == source) & (self.targets == target)))
@@ -157,10 +170,16 @@ def _off_diagonal_pattern(
     return rows.astype(np.int64), cols.astype(np.int64), np.asarray(vals, dtype=np.complex128)
 
 
-def _roots(n: int, sources: np.ndarray, targets: np.ndarray) -> tuple[int, ...]:
-    """Nodes that reach every node: the unique source component of the condensation."""
+def _source_components(
+    n: int, sources: np.ndarray, targets: np.ndarray
+) -> tuple[tuple[int, ...], ...]:
+    """Strongly connected components with no edge entering them from outside.
+
+    Every node is reachable from the union of these; the graph has a directed
+    spanning tree iff there is exactly one, and then its members are the roots.
+    """
     if n == 1:
-        return (0,)
+        return ((0,),)
     adjacency = sp.csr_array(
         (np.ones(sources.size, dtype=np.int8), (sources, targets)), shape=(n, n)
     )
@@ -168,10 +187,13 @@ def _roots(n: int, sources: np.ndarray, targets: np.ndarray) -> tuple[int, ...]:
     crossing = labels[sources] != labels[targets]
     has_incoming = np.zeros(labels.max() + 1, dtype=bool)
     has_incoming[labels[targets[crossing]]] = True
-    source_components = np.flatnonzero(~has_incoming)
-    if source_components.size != 1:
-        return ()
-    return tuple(np.flatnonzero(labels == source_components[0]).tolist())
+    nodes = np.flatnonzero(~has_incoming[labels])  # members of source components
+    node_labels = labels[nodes]
+    order = np.argsort(node_labels, kind="stable")
+    nodes, node_labels = nodes[order], node_labels[order]
+    cuts = np.flatnonzero(np.diff(node_labels)) + 1
+    groups = np.split(nodes, cuts)[:MAX_LISTED_COMPONENTS]
+    return tuple(tuple(g.tolist()) for g in groups)
 
 
 def _kind(n: int, sources: np.ndarray, targets: np.ndarray, roots: tuple[int, ...]) -> GraphKind:
@@ -230,7 +252,8 @@ def graph_of(
     n = int(closed_loop.shape[0])
     rows, cols, vals = _off_diagonal_pattern(closed_loop, tol)
     sources, targets = cols, rows
-    roots = _roots(n, sources, targets)
+    components = _source_components(n, sources, targets)
+    roots = components[0] if len(components) == 1 else ()
     kind = _kind(n, sources, targets, roots)
     comm_s = comm_t = np.zeros(0, dtype=np.int64)
     if gain is not None:
@@ -244,6 +267,7 @@ def graph_of(
         targets=targets,
         weights=vals,
         roots=roots,
+        source_components=components,
         kind=kind,
         tolerance=float(tol),
         communication_sources=comm_s,
