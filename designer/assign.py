@@ -54,6 +54,9 @@ class Assignment:
         Jordan block sizes (all ones for a diagonalizable design).
     residual : float
         ``‖M V − V J‖_F / ((‖A‖_F + ‖B‖_F ‖F‖_F) ‖V‖_F)`` on the returned numbers.
+    residual_method : str
+        ``"exact"`` (dense product, n ≤ 512) or ``"probed (8 random vectors)"``
+        (an unbiased O(n²) estimate of the same norm for larger n).
     condition : float
         1-norm condition number estimate of ``V``.
     is_real : bool
@@ -75,6 +78,7 @@ class Assignment:
     eigenvectors: np.ndarray
     block_sizes: tuple[int, ...]
     residual: float
+    residual_method: str
     condition: float
     is_real: bool
     projected: tuple[ProjectedColumn, ...]
@@ -196,6 +200,48 @@ def _project_column(
     return v_part + N1 @ p
 
 
+#: above this size the residual is estimated from random probes instead of a dense product
+EXACT_RESIDUAL_MAX_N = 512
+RESIDUAL_PROBES = 8
+
+
+def _relative_residual(
+    F: np.ndarray,
+    V: np.ndarray,
+    T: np.ndarray,
+    B: np.ndarray,
+    diag_B: bool,
+    A_norm: float,
+    B_norm: float,
+) -> tuple[float, str]:
+    """``‖M V − V J‖_F / ((‖A‖_F + ‖B‖_F ‖F‖_F) ‖V‖_F)`` on the returned gain.
+
+    ``M V − V J = B (F V) − T`` with ``T = V J − A V``.  Up to
+    ``EXACT_RESIDUAL_MAX_N`` agents the product is formed; above, ``‖·‖_F`` is
+    estimated from ``RESIDUAL_PROBES`` complex Gaussian probes ``x``
+    (``E‖R x‖² = ‖R‖_F²``), O(n²) instead of a second O(n³) product.  With 8
+    probes the estimate is below a tenth of the true value with probability
+    < 1e-15 (a χ² variable with 16 degrees of freedom).
+    """
+    n = V.shape[0]
+
+    def apply_b(X: np.ndarray) -> np.ndarray:
+        return B[:, None] * X if diag_B else B @ X
+
+    if n <= EXACT_RESIDUAL_MAX_N:
+        R = apply_b(F @ V) - T
+        norm, method = float(np.linalg.norm(R)), "exact"
+    else:
+        rng = np.random.default_rng(0x5EED)
+        k = RESIDUAL_PROBES
+        X = (rng.standard_normal((n, k)) + 1j * rng.standard_normal((n, k))) / np.sqrt(2)
+        RX = apply_b(F @ (V @ X)) - T @ X
+        norm = float(np.sqrt(np.sum(np.abs(RX) ** 2) / k))
+        method = f"probed ({k} random vectors)"
+    denom = (A_norm + B_norm * float(np.linalg.norm(F))) * float(np.linalg.norm(V))
+    return (norm / denom if denom > 0 else 0.0), method
+
+
 def assign(
     A: Any,
     B: Any,
@@ -268,7 +314,7 @@ def assign(
     """
     A_, B_, lam, V, sizes = _validate_inputs(A, B, eigenvalues, eigenvectors, block_sizes, tol)
     n, m = B_.shape
-    V = V.astype(np.complex128)
+    V = np.array(V, dtype=np.complex128)  # a private copy: projection edits columns
     diag_A = is_diagonal(A_)
     diag_B = m == n and is_diagonal(B_)
 
@@ -367,12 +413,9 @@ def assign(
             F = np.ascontiguousarray(F.real)
             is_real = True
 
-    FV = F @ V
-    BFV = np.diag(B_)[:, None] * FV if diag_B else B_ @ FV
-    residual_matrix = BFV - T  # = M V − V J
-    F_norm = float(np.linalg.norm(F))
-    denom = (A_norm + B_norm * F_norm) * float(np.linalg.norm(V))
-    residual = float(np.linalg.norm(residual_matrix) / denom) if denom > 0 else 0.0
+    residual, residual_method = _relative_residual(
+        F, V, T, B_ if not diag_B else np.diag(B_), diag_B, A_norm, B_norm
+    )
 
     if diag_A and diag_B:
         M = np.diag(B_)[:, None] * F
@@ -389,6 +432,7 @@ def assign(
         eigenvectors=V,
         block_sizes=tuple(int(s) for s in sizes),
         residual=residual,
+        residual_method=residual_method,
         condition=condition,
         is_real=is_real,
         projected=tuple(projected),

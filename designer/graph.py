@@ -151,19 +151,21 @@ def _off_diagonal_pattern(
     matrix: np.ndarray | sp.sparray | sp.spmatrix, tol: float
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(rows, cols, values) of the off-diagonal entries above the zero threshold."""
-    thr = zero_threshold(matrix, tol)
     if sp.issparse(matrix):
+        thr = zero_threshold(matrix, tol)
         coo = sp.coo_array(matrix)
+        coo.sum_duplicates()
         rows, cols, vals = coo.row.astype(np.int64), coo.col.astype(np.int64), coo.data
         keep = (rows != cols) & (np.abs(vals) > thr)
         rows, cols, vals = rows[keep], cols[keep], vals[keep]
-        # coo may hold duplicates; sum them the way the matrix means it
-        if rows.size:
+        if rows.size:  # row-major order, like the dense branch
             order = np.lexsort((cols, rows))
             rows, cols, vals = rows[order], cols[order], vals[order]
     else:
         dense = np.asarray(matrix)
-        mask = np.abs(dense) > thr
+        magnitude = np.abs(dense)
+        thr = tol * max(1.0, float(magnitude.max()) if magnitude.size else 0.0)
+        mask = magnitude > thr
         np.fill_diagonal(mask, False)
         rows, cols = np.nonzero(mask)
         vals = dense[rows, cols]

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import importlib
+
 import numpy as np
 import pytest
 import scipy.linalg as sla
@@ -373,3 +375,25 @@ def test_singular_and_ill_conditioned_eigenvectors():
         assign(np.zeros((2, 2)), np.eye(2), [0, -1], V)
     assert info.value.condition > 1e12
     assert isinstance(info.value, DesignError) and isinstance(info.value, ValueError)
+
+
+def test_probed_residual_estimates_the_exact_one(monkeypatch):
+    module = importlib.import_module("designer.assign")  # the name `assign` is the function
+
+    rng = np.random.default_rng(11)
+    n = 40
+    V = rng.normal(size=(n, n)) + 1j * rng.normal(size=(n, n))
+    eig = -rng.random(n)
+    A, B = np.diag(rng.normal(size=n)), np.diag(1 + rng.random(n))
+    exact = assign(A, B, eig, V)
+    assert exact.residual_method == "exact"
+    # a wrong gain: the probed estimate must see the error, within a small factor
+    F_bad = exact.gain + 1e-6 * rng.normal(size=(n, n))
+    T = V * eig - A @ V
+    args = (F_bad, V, T, np.diag(B), True, np.linalg.norm(A), np.linalg.norm(B))
+    r_exact, _ = module._relative_residual(*args)
+    monkeypatch.setattr(module, "EXACT_RESIDUAL_MAX_N", 0)
+    r_probed, method = module._relative_residual(*args)
+    assert method.startswith("probed")
+    assert r_exact / 3 < r_probed < 3 * r_exact
+    assert assign(A, B, eig, V).residual < 1e-14
