@@ -1,0 +1,26 @@
+"""The README's Python examples are executed exactly as printed."""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import re
+from pathlib import Path
+
+import pytest
+
+README = Path(__file__).resolve().parents[1] / "README.md"
+BLOCK = re.compile(r"```python\n(.*?)```(?:\s*```text\n(.*?)```)?", re.S)
+
+
+def _blocks():
+    return [(m.group(1), m.group(2)) for m in BLOCK.finditer(README.read_text())]
+
+
+@pytest.mark.parametrize(("code", "expected"), _blocks(), ids=lambda x: (x or "")[:40])
+def test_readme_example_runs_and_prints_what_the_readme_says(code, expected):
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        exec(compile(code, str(README), "exec"), {"__name__": "__readme__"})
+    if expected is not None:
+        assert out.getvalue().strip() == expected.strip()
