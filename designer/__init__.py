@@ -20,6 +20,9 @@ from .errors import (
 )
 from .graph import Graph, edge_coefficients, edge_offsets, graph_of, predict_edges
 
+# -- repair (designer/repair.py) -------------------------------------------------
+from .repair import repair
+
 __version__ = "0.1.0"
 
 __all__ = [
@@ -35,6 +38,8 @@ __all__ = [
     "predict_edges",
     "edge_coefficients",
     "edge_offsets",
+    # repair
+    "repair",
     # errors
     "DesignError",
     "InvalidInputError",

@@ -185,6 +185,9 @@ class RepairResult:
         Convex repair: ``{"kind": "lyapunov", "P": …}`` or
         ``{"kind": "gershgorin", "coordinates": V, "radii": …, "centers": …}``.
     solver : SolverStats or None
+    eigenvectors : ndarray or None
+        Eigenvectors of the repaired closed loop matching ``eigenvalues``
+        (recomputed, small n), when they were computed.
     """
 
     method: str
@@ -198,3 +201,4 @@ class RepairResult:
     forbidden: tuple[tuple[int, int], ...]
     certificate: dict[str, Any] | None = None
     solver: SolverStats | None = None
+    eigenvectors: np.ndarray | None = None

@@ -1,0 +1,493 @@
+"""Repairing a gain so that forbidden edges disappear (paper Section III.B; SPEC §5).
+
+The paper's method ("topology constrained eigenstructure assignment", inspired
+by the constrained feedback of Andry, Shapiro & Chung 1983): the assigned
+eigenstructure satisfies ``F V = ψ`` with ``ψ = B⁻¹ (V J − A V)``, i.e. row by
+row ``Vᵀ F_iᵀ = ψ_iᵀ``.  To force ``F[i, j] = 0`` for every ``j`` in a set
+``S_i``, delete those unknowns and the matching columns of ``Vᵀ`` and solve the
+over-determined system in the least-squares sense,
+``F̂_iᵀ = (V̂ᵀ)† ψ_iᵀ`` (eq. (Fi_hat)).  The other rows are untouched.
+
+The repaired closed loop ``A + B F̂`` generally has a different
+eigenstructure; whether Problem 1 still holds is *checked and reported*
+(never raised): the paper's Example 2 succeeds, other cases fail.  The
+certified alternative (an LMI / SOCP with a certificate) is
+``method="convex"``, in :mod:`designer.optimize`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+from typing import Any
+
+import numpy as np
+import scipy.linalg as sla
+import scipy.sparse as sp
+
+from ._checks import as_block_sizes, as_matrix, as_vector
+from ._linalg import factor_eigenvectors
+from .assign import Assignment
+from .design import Agents, FormationDesign, RepairResult, Verification
+from .errors import IllConditionedError, InvalidInputError
+from .graph import DEFAULT_TOL, graph_of
+from .jordan import times_jordan
+
+__all__ = ["repair", "repair_rows", "problem1_verification"]
+
+METHODS = ("pseudoinverse", "convex")
+
+
+# -- inputs ---------------------------------------------------------------------------------
+
+
+def _agents(A: Any, B: Any) -> Agents:
+    """``(A, B)`` as :class:`Agents`: 1-D ``a``, ``b`` are diagonal agents, 2-D are matrices."""
+    try:
+        from .formations import as_agents
+    except ImportError:  # TODO: remove once designer.formations lands
+        a_ = np.asarray(A)
+        if a_.ndim == 1:
+            a = as_vector("a", A)
+            b = as_vector("b", B, length=a.size)
+            if np.any(b == 0):
+                raise InvalidInputError(
+                    "b has zero entries", agents=np.flatnonzero(b == 0).tolist()
+                ) from None
+            return Agents(a=a, b=b)
+        A_ = as_matrix("A", A)
+        return Agents(A=A_, B=as_matrix("B", B, rows=A_.shape[0]))
+    return as_agents(A, B)
+
+
+def _agents_matrices(agents: Agents) -> tuple[np.ndarray, np.ndarray]:
+    A, B = agents.dense()
+    return np.asarray(A), np.asarray(B)
+
+
+def _dense(x: Any) -> np.ndarray:
+    return np.asarray(x.toarray() if sp.issparse(x) else x)
+
+
+def _forbidden_pairs(forbidden: Any, m: int, n: int) -> tuple[tuple[int, int], ...]:
+    """Validate ``(source, target)`` pairs: ``F[target, source]`` must become zero."""
+    try:
+        items = list(forbidden)
+    except TypeError as err:
+        raise InvalidInputError(
+            "forbidden must be a list of (source, target) pairs, e.g. [(3, 1)] to stop "
+            f"agent 1 from using agent 3's state; got {forbidden!r}."
+        ) from err
+    pairs: list[tuple[int, int]] = []
+    bad_shape: list[Any] = []
+    for item in items:
+        try:
+            src, tgt = item
+            if isinstance(src, bool) or isinstance(tgt, bool) or src != int(src) or tgt != int(tgt):
+                raise ValueError
+            pairs.append((int(src), int(tgt)))
+        except (TypeError, ValueError):
+            bad_shape.append(item)
+    if bad_shape:
+        raise InvalidInputError(
+            f"forbidden edges must be (source, target) pairs of integers, got {bad_shape[:5]!r}.",
+            edges=[repr(b) for b in bad_shape[:20]],
+        )
+    out_of_range = [(s, t) for s, t in pairs if not (0 <= s < n and 0 <= t < m)]
+    if out_of_range:
+        raise InvalidInputError(
+            f"forbidden edge(s) {out_of_range[:10]} out of range: a source must be a state "
+            f"index in 0..{n - 1} and a target an input (gain row) index in 0..{m - 1}.",
+            edges=[list(p) for p in out_of_range],
+        )
+    diagonal = [(s, t) for s, t in pairs if s == t]
+    if diagonal:
+        raise InvalidInputError(
+            f"forbidden edge(s) {diagonal[:10]} are on the diagonal: an agent always uses its "
+            "own state, only edges between two different agents can be forbidden.",
+            edges=[list(p) for p in diagonal],
+        )
+    return tuple(sorted(set(pairs), key=lambda p: (p[1], p[0])))
+
+
+def _eigenstructure_of(
+    design: Any,
+    eigenvalues: Any,
+    eigenvectors: Any,
+    block_sizes: Sequence[int] | None,
+    n: int,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(λ, V, block sizes)``: given explicitly, carried by the design, or recomputed."""
+    is_design = isinstance(design, Assignment | FormationDesign)
+    if eigenvectors is None and is_design and design.eigenvectors is not None:
+        eigenvectors = design.eigenvectors
+        eigenvalues = design.eigenvalues if eigenvalues is None else eigenvalues
+        block_sizes = design.block_sizes if block_sizes is None else block_sizes
+    if eigenvectors is None:
+        if eigenvalues is not None:
+            raise InvalidInputError(
+                "eigenvalues were given without eigenvectors: pass both (the eigenstructure "
+                "V, J that the gain assigns)."
+            )
+        if not is_design:
+            raise InvalidInputError(
+                "a raw gain needs its eigenstructure: pass eigenvalues= and eigenvectors= "
+                "(and block_sizes= for Jordan chains), or pass the Assignment / FormationDesign."
+            )
+        # a structured design carries no V: use its closed loop's own eigenvectors
+        lam, V = np.linalg.eig(_dense(design.closed_loop))
+        try:
+            factor_eigenvectors(V)
+        except IllConditionedError as err:
+            raise IllConditionedError(
+                "the design carries no eigenvector matrix and its closed loop is not "
+                f"(numerically) diagonalizable (cond ≈ {err.condition:.3g}), e.g. the Jordan "
+                "block of a line topology; pass eigenvalues=, eigenvectors= and block_sizes=.",
+                condition=err.condition,
+            ) from err
+        return lam.astype(np.complex128), V.astype(np.complex128), np.ones(n, np.int64)
+    V = as_matrix("eigenvectors", eigenvectors).astype(np.complex128)
+    if V.shape != (n, n):
+        raise InvalidInputError(
+            f"eigenvectors must be n×n with n = {n} (the gain's columns), got shape {V.shape}."
+        )
+    if eigenvalues is None:
+        raise InvalidInputError("eigenvectors were given without eigenvalues: pass both.")
+    lam = as_vector("eigenvalues", eigenvalues, length=n).astype(np.complex128)
+    sizes = as_block_sizes(block_sizes, n)
+    factor_eigenvectors(V)  # ψ and the repair mean nothing for a singular V
+    return lam, V, sizes
+
+
+def _formation_of(design: Any, formation: Any, lam: np.ndarray, V: np.ndarray) -> np.ndarray | None:
+    """The formation ``f``: given, carried by the design, or the eigenvector of λ = 0."""
+    n = V.shape[0]
+    if formation is not None:
+        return as_vector("formation", formation, length=n).astype(np.complex128)
+    if isinstance(design, FormationDesign):
+        return np.asarray(design.formation, dtype=np.complex128)
+    zero = np.flatnonzero(np.abs(lam) <= 1e-12)
+    if zero.size == 1:
+        return V[:, int(zero[0])].copy()
+    return None
+
+
+# -- the paper's least-squares rows ---------------------------------------------------------
+
+
+def repair_rows(
+    gain: np.ndarray,
+    eigenvectors: np.ndarray,
+    psi: np.ndarray,
+    forbidden: Iterable[tuple[int, int]],
+) -> np.ndarray:
+    """The paper's row-wise repair: ``F̂_iᵀ = (V̂ᵀ)† ψ_iᵀ`` with the forbidden unknowns deleted.
+
+    Parameters
+    ----------
+    gain : (m, n) ndarray
+        The original gain ``F`` (rows without forbidden entries are copied).
+    eigenvectors : (n, n) ndarray
+        ``V``, the eigenstructure the gain assigns.
+    psi : (m, n) ndarray
+        ``ψ = B⁻¹ (V J − A V)`` (equal to ``F V`` when ``F`` assigns ``V``).
+    forbidden : iterable of (source, target)
+        ``F[target, source]`` is set to an exact zero.
+
+    Returns
+    -------
+    (m, n) ndarray
+        ``F̂``: complex unless the caller casts it.
+
+    Notes
+    -----
+    One least-squares solve of size ``n × (n − |S_i|)`` per repaired row:
+    O(r n³) for ``r`` repaired rows (paper eq. (Fi_hat), footnote: several
+    constraints per row).
+    """
+    F = np.array(gain, dtype=np.complex128)
+    n = F.shape[1]
+    by_row: dict[int, list[int]] = {}
+    for source, target in forbidden:
+        by_row.setdefault(int(target), []).append(int(source))
+    for row, columns in sorted(by_row.items()):
+        keep = np.setdiff1d(np.arange(n), np.asarray(columns))
+        # Vᵀ F_iᵀ = ψ_iᵀ with the unknowns F[i, S_i] deleted: columns S_i of Vᵀ are rows of V
+        reduced = eigenvectors[keep, :].T
+        solution = np.linalg.lstsq(reduced, psi[row], rcond=None)[0]
+        F[row] = 0.0
+        F[row, keep] = solution
+    return F
+
+
+# -- Problem 1 on a dense closed loop -------------------------------------------------------
+
+
+def problem1_verification(
+    closed_loop: np.ndarray,
+    formation: np.ndarray | None,
+    *,
+    is_real: bool,
+    tol: float = DEFAULT_TOL,
+    notes: Sequence[str] = (),
+) -> tuple[Verification, np.ndarray, np.ndarray]:
+    """Check Problem 1 on a dense closed loop by eigen-solves (small n).
+
+    Problem 1 holds iff ``M f = 0``, 0 is a simple eigenvalue and every other
+    eigenvalue has ``Re < 0`` (Proposition 1).  With ``U = [f/‖f‖, Q]``
+    unitary, ``M f = 0`` makes ``Uᴴ M U`` block upper triangular, so the
+    spectrum is ``{0} ∪ spec(G)`` with ``G = (Uᴴ M U)[1:, 1:]``: the verdict
+    uses the eigenvalues of the deflated ``G``, never a guess of which computed
+    eigenvalue of ``M`` "is" the zero one.
+
+    Returns
+    -------
+    verification : Verification
+        ``method="eigensolve"``; ``residual`` is that of the eigen-decomposition
+        ``‖M V̂ − V̂ Λ̂‖ / (‖M‖ ‖V̂‖)``.
+    eigenvalues : (n,) ndarray
+        Eigenvalues of ``M`` sorted by decreasing real part.
+    eigenvectors : (n, n) ndarray
+        The matching eigenvectors (columns).
+
+    Notes
+    -----
+    Two dense eigen-solves and one SVD: O(n³).
+    """
+    M = np.asarray(closed_loop, dtype=np.complex128)
+    n = M.shape[0]
+    scale = max(1.0, float(np.abs(M).max()) if M.size else 0.0)
+    lam, vecs = np.linalg.eig(M)
+    order = np.lexsort((lam.imag, -lam.real))
+    lam, vecs = lam[order], vecs[:, order]
+    M_norm = float(np.linalg.norm(M))
+    eig_residual = float(
+        np.linalg.norm(M @ vecs - vecs * lam) / max(M_norm * float(np.linalg.norm(vecs)), 1e-300)
+    )
+    with np.errstate(divide="ignore"):
+        condition = float(np.linalg.cond(vecs)) if n else 1.0
+    messages = list(notes)
+    if formation is None:
+        messages.append(
+            "no formation vector was given and no eigenvalue is exactly 0: Problem 1 not checked."
+        )
+        verification = Verification(
+            converges=False,
+            margin=float(-lam.real.max()),
+            residual=eig_residual,
+            formation_residual=float("nan"),
+            condition=condition,
+            is_real=is_real,
+            tolerance=tol,
+            method="eigensolve",
+            notes=tuple(messages),
+        )
+        return verification, lam, vecs
+    f = np.asarray(formation, dtype=np.complex128)
+    f_norm = float(np.linalg.norm(f))
+    formation_residual = float(np.linalg.norm(M @ f) / max(M_norm * f_norm, 1e-300))
+    U = sla.qr(f[:, None] / f_norm)[0]
+    G = (U.conj().T @ M @ U)[1:, 1:]
+    others = np.linalg.eigvals(G) if n > 1 else np.zeros(0, dtype=np.complex128)
+    margin = float(-others.real.max()) if others.size else float("inf")
+    holds_formation = formation_residual <= tol
+    stable = margin > tol * scale
+    converges = bool(holds_formation and stable)
+    left: np.ndarray | None = None
+    if not holds_formation:
+        messages.append(
+            f"‖M f‖/(‖M‖‖f‖) = {formation_residual:.3g} > {tol:.0e}: f is no longer an "
+            "eigenvector for eigenvalue 0, so the agents do not converge to the formation."
+        )
+    if holds_formation and not stable:
+        bad = others[others.real >= -tol * scale]
+        shown = ", ".join(f"{z:.4g}" for z in bad[:5])
+        messages.append(
+            f"besides the formation's 0, eigenvalue(s) {shown} have Re ≥ 0: 0 is not simple "
+            "or some mode does not decay, so Problem 1 fails."
+        )
+    if converges:
+        # wᵀ M = 0, wᵀ f = 1: the left singular vector of the smallest singular value
+        u = sla.svd(M)[0][:, -1]
+        w = np.conj(u)
+        w = w / (w @ f)
+        left = w.real.copy() if is_real and np.allclose(w.imag, 0.0, atol=1e-12) else w
+    verification = Verification(
+        converges=converges,
+        margin=margin,
+        residual=eig_residual,
+        formation_residual=formation_residual,
+        condition=condition,
+        is_real=is_real,
+        tolerance=tol,
+        method="eigensolve",
+        left_eigenvector=left,
+        notes=tuple(messages),
+    )
+    return verification, lam, vecs
+
+
+# -- the public function --------------------------------------------------------------------
+
+
+def repair(
+    A: Any,
+    B: Any,
+    design_or_gain: Any,
+    forbidden: Iterable[Sequence[int]],
+    *,
+    method: str = "pseudoinverse",
+    eigenvalues: Any = None,
+    eigenvectors: Any = None,
+    block_sizes: Sequence[int] | None = None,
+    formation: Any = None,
+    tol: float = DEFAULT_TOL,
+    **options: Any,
+) -> RepairResult:
+    """Remove forbidden edges from a formation gain (paper Section III.B; SPEC §5).
+
+    Parameters
+    ----------
+    A, B : array_like or None
+        The agents: 1-D ``a``, ``b`` (``ẋᵢ = aᵢxᵢ + bᵢuᵢ``) or matrices
+        ``A`` (n×n), ``B`` (n×m).  Both ``None``: take them from a
+        :class:`FormationDesign`.
+    design_or_gain : FormationDesign, Assignment or (m, n) array_like
+        The gain to repair.  A design or an assignment carries the
+        eigenstructure ``V, J`` it assigned; a raw gain needs
+        ``eigenvalues=`` and ``eigenvectors=``.  A structured design without
+        ``V`` (star, tree, …) uses its closed loop's eigenvectors (dense ``eig``).
+    forbidden : iterable of (source, target)
+        Edges ``source → target`` that must disappear: ``F[target, source]``
+        becomes an exact zero.  Any number, several per row.
+    method : {"pseudoinverse", "convex"}
+        ``"pseudoinverse"`` is the paper's least-squares repair;
+        ``"convex"`` the certified repair of :func:`designer.optimize.convex_repair`
+        (``options`` are passed to it).
+    eigenvalues, eigenvectors, block_sizes : optional
+        The assigned eigenstructure, overriding the one the design carries.
+    formation : (n,) array_like, optional
+        ``f`` for the Problem 1 check; default the design's, else the
+        eigenvector of the eigenvalue 0.
+    tol : float
+        Relative tolerance for zeros and for the Problem 1 check.
+
+    Returns
+    -------
+    RepairResult
+        The repaired gain (forbidden entries exact zeros), its closed loop,
+        the recomputed eigenvalues and eigenvectors, the graph, the change
+        ``‖F̂ − F‖_F`` and ``verification.converges`` — whether Problem 1
+        still holds.  When it does not, ``verification.notes`` says why; the
+        paper's method carries no guarantee and this function does not raise
+        for it.
+
+    Raises
+    ------
+    InvalidInputError
+        Unknown ``method``; a forbidden edge out of range or on the diagonal;
+        a raw gain without its eigenstructure; shapes that do not match.
+
+    Notes
+    -----
+    ``ψ = B⁻¹(V J − A V)`` (``B⁺`` for ``m < n``), then one least-squares
+    solve per repaired row and a dense eigen-decomposition of the repaired
+    closed loop: O(n³ + r n³) for ``r`` repaired rows — small and medium
+    ``n`` only.  With a non-diagonal ``A`` the forbidden entries are those of
+    the gain (what agent ``target`` must receive, SPEC §1); physical coupling
+    in ``A`` stays in the closed loop.
+
+    Examples
+    --------
+    The paper's Example 2: consensus of five integrators, entry (2, 4) forbidden
+    (0-based: agent 1 must not use agent 3).
+
+    >>> import numpy as np
+    >>> from designer import assign, repair
+    >>> V = np.array([[1, 0, 0, 0, 0], [1, 1, 0, 0, 1], [1, 0, 1, 1, -1],
+    ...               [1, 0, 0, 1, 0], [1, 0, 1, 0, 1]], float)
+    >>> design = assign(np.zeros((5, 5)), np.eye(5), [0, -1, -2, -3, -4], V)
+    >>> fixed = repair(np.zeros(5), np.ones(5), design, [(3, 1)])
+    >>> np.round(fixed.gain[1], 4).tolist()
+    [1.8571, -1.4286, 0.8571, 0.0, -1.2857]
+    >>> fixed.verification.converges
+    True
+    """
+    if method not in METHODS:
+        raise InvalidInputError(
+            f"unknown repair method {method!r}; use one of {', '.join(METHODS)}.",
+            method=str(method),
+        )
+    if A is None and B is None:
+        if not isinstance(design_or_gain, FormationDesign):
+            raise InvalidInputError(
+                "A and B are needed unless the gain comes as a FormationDesign (which carries "
+                "its agents)."
+            )
+        agents = design_or_gain.agents
+    else:
+        agents = _agents(A, B)
+    if isinstance(design_or_gain, Assignment | FormationDesign):
+        gain = _dense(design_or_gain.gain)
+    else:
+        gain = as_matrix("gain", _dense(design_or_gain))
+    A_, B_ = _agents_matrices(agents)
+    n, m = B_.shape
+    if gain.shape != (m, n):
+        raise InvalidInputError(
+            f"the gain must be m×n = {m}×{n} for these agents, got shape {gain.shape}."
+        )
+    pairs = _forbidden_pairs(forbidden, m, n)
+    lam, V, sizes = _eigenstructure_of(design_or_gain, eigenvalues, eigenvectors, block_sizes, n)
+    f = _formation_of(design_or_gain, formation, lam, V)
+
+    if method == "convex":
+        from .optimize import convex_repair
+
+        agents_or_A, B_arg = (agents, None) if A is None and B is None else (A, B)
+        return convex_repair(agents_or_A, B_arg, gain, f, list(pairs), **options)  # type: ignore[no-any-return]
+    if options:
+        raise InvalidInputError(
+            f"unexpected option(s) {sorted(options)} for method='pseudoinverse' "
+            "(options are for method='convex')."
+        )
+
+    # ψ = B⁻¹ (V J − A V): what F V must equal (paper Section III.B)
+    target = times_jordan(V, lam, sizes) - A_ @ V
+    if agents.is_diagonal:
+        psi = target / np.asarray(agents.b)[:, None]
+    elif m == n:
+        psi = np.linalg.solve(B_, target)
+    else:
+        psi = np.linalg.lstsq(B_, target, rcond=None)[0]
+    F_hat = repair_rows(gain, V, psi, pairs)
+
+    real_data = not (np.iscomplexobj(A_) or np.iscomplexobj(B_) or np.iscomplexobj(gain))
+    is_real = False
+    if real_data:
+        imag = float(np.abs(F_hat.imag).max()) if F_hat.size else 0.0
+        if imag <= np.sqrt(np.finfo(float).eps) * max(1.0, float(np.abs(F_hat).max())):
+            F_hat = np.ascontiguousarray(F_hat.real)
+            is_real = True
+    for source, target in pairs:
+        F_hat[target, source] = 0.0  # exact zeros (already, by construction)
+
+    M_hat = A_ + B_ @ F_hat
+    notes = (
+        f"paper's pseudo-inverse repair of {len(pairs)} entr{'y' if len(pairs) == 1 else 'ies'}",
+    )
+    verification, new_lam, new_vecs = problem1_verification(
+        M_hat, f, is_real=is_real, tol=tol, notes=notes
+    )
+    original = gain.real.copy() if not np.iscomplexobj(gain) else gain.copy()
+    return RepairResult(
+        method="pseudoinverse",
+        gain=F_hat,
+        original_gain=original,
+        closed_loop=M_hat,
+        eigenvalues=new_lam,
+        graph=graph_of(M_hat, F_hat, tol=tol),
+        verification=verification,
+        change=float(np.linalg.norm(F_hat - gain)),
+        forbidden=pairs,
+        eigenvectors=new_vecs,
+    )
