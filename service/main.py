@@ -1,19 +1,70 @@
-"""ASGI application: ``uvicorn service.main:app``."""
+"""ASGI application: ``uvicorn service.main:app`` (built by :func:`create_app`).
+
+The service is thin: each route validates its body (off the event loop),
+translates it to numpy (:mod:`service.wire`), makes one designer call in a
+worker thread and translates the result back.  Domain errors become RFC 9457
+problem+json through one ``DesignError`` handler (:mod:`service.errors`).
+"""
 
 from __future__ import annotations
 
+from collections.abc import AsyncIterator
+from contextlib import asynccontextmanager
+
 from fastapi import FastAPI
+from fastapi.routing import APIRoute
 
 import designer
 
+from .body import BodyDecoder
+from .docs import install_docs
+from .errors import install_handlers
+from .openapi import DESCRIPTION, build_openapi
+from .routes import assign, examples, health, topology
+from .settings import Settings
 
-def create_app() -> FastAPI:
-    app = FastAPI(title="formation-designer", version=designer.__version__)
+__all__ = ["create_app", "app", "operation_id"]
 
-    @app.get("/health", tags=["health"])
-    def health() -> dict[str, str]:
-        return {"status": "ok", "version": designer.__version__}
+TAGS = [
+    {"name": "assign", "description": "Exact eigenstructure assignment (SPEC §2)."},
+    {"name": "topology", "description": "Graphs from eigenstructures (Theorem 2)."},
+    {"name": "examples", "description": "The paper's worked examples as request bodies."},
+    {"name": "health", "description": "Liveness."},
+]
 
+
+def operation_id(route: APIRoute) -> str:
+    """Deterministic operation ids ``<tag>-<function name>`` for generated clients."""
+    # untagged routes (the docs pages) are not in the schema; any stable id will do
+    return f"{route.tags[0]}-{route.name}" if route.tags else route.name
+
+
+def create_app(settings: Settings | None = None) -> FastAPI:
+    """Build the application with ``settings`` (default: from the environment)."""
+    settings = settings or Settings()
+
+    @asynccontextmanager
+    async def lifespan(app: FastAPI) -> AsyncIterator[None]:
+        yield
+        app.state.decoder.close()
+
+    app = FastAPI(
+        title="formation-designer",
+        version=designer.__version__,
+        description=DESCRIPTION,
+        openapi_tags=TAGS,
+        generate_unique_id_function=operation_id,
+        lifespan=lifespan,
+        docs_url=None,
+        redoc_url=None,
+    )
+    app.state.settings = settings
+    app.state.decoder = BodyDecoder(settings)
+    install_handlers(app)
+    for module in (assign, topology, examples, health):
+        app.include_router(module.router)
+    install_docs(app)
+    app.openapi = lambda: build_openapi(app)  # type: ignore[method-assign]
     return app
 
 

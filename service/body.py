@@ -1,0 +1,168 @@
+"""Request bodies read raw, parsed and validated off the event loop.
+
+FastAPI parses JSON bodies inside the event loop; for a large body that
+blocks every other request.  Routes here take their body through
+:func:`json_body` instead: the raw bytes are read with a size limit (413
+before anything is parsed), parsed by :class:`BodyDecoder` in a worker
+thread or, for large bodies, a decoder process (see :mod:`service.decoding`),
+and validated by the pydantic request model in a worker thread.  Errors come
+back exactly as FastAPI's own: 422 with ``{"detail": [...]}``.
+
+The request model is still documented: :func:`request_body_doc` gives the
+``openapi_extra`` that points the operation at the model's schema, and
+:mod:`service.openapi` adds those schemas to the document.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import multiprocessing
+import threading
+from collections.abc import Callable
+from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures.process import BrokenProcessPool
+from typing import Any, TypeVar
+
+import anyio.to_thread
+from fastapi import Depends, Request
+from fastapi.exceptions import RequestValidationError
+from pydantic import BaseModel, ValidationError
+
+from .decoding import JsonBodyError, parse, parse_and_pack
+from .errors import ServiceError
+from .settings import Settings, SettingsDep
+
+__all__ = ["BodyDecoder", "json_body", "request_body_doc", "REQUEST_MODELS", "read_body"]
+
+ModelT = TypeVar("ModelT", bound=BaseModel)
+
+#: every request model used through json_body, for the OpenAPI document
+REQUEST_MODELS: dict[str, type[BaseModel]] = {}
+
+
+class BodyDecoder:
+    """Parses JSON bodies: small ones in a thread, large ones in a decoder process."""
+
+    def __init__(self, settings: Settings) -> None:
+        self._threshold = settings.process_decode_bytes
+        self._workers = settings.decode_workers
+        self._pool: ProcessPoolExecutor | None = None
+        self._lock = threading.Lock()
+
+    def _executor(self) -> ProcessPoolExecutor:
+        with self._lock:
+            if self._pool is None:
+                # spawn: a clean interpreter that imports only numpy and orjson
+                context = multiprocessing.get_context("spawn")
+                self._pool = ProcessPoolExecutor(max_workers=self._workers, mp_context=context)
+            return self._pool
+
+    def close(self) -> None:
+        with self._lock:
+            pool, self._pool = self._pool, None
+        if pool is not None:
+            pool.shutdown(wait=False, cancel_futures=True)
+
+    async def parse(self, raw: bytes) -> Any:
+        if self._threshold and len(raw) > self._threshold:
+            try:
+                future = self._executor().submit(parse_and_pack, raw)
+                status, payload = await asyncio.wrap_future(future)
+            except BrokenProcessPool:
+                self.close()  # a crashed decoder: start a fresh one next time
+            else:
+                if status == "json_error":
+                    message, position = payload
+                    raise JsonBodyError(message, position)
+                return payload
+        return await anyio.to_thread.run_sync(parse, raw)
+
+
+async def read_body(request: Request, limit: int) -> bytes:
+    """The raw body, refused with 413 as soon as it is known to exceed ``limit`` bytes."""
+    declared = request.headers.get("content-length")
+    if declared is not None and declared.isdigit() and int(declared) > limit:
+        raise _too_large(int(declared), limit)
+    chunks: list[bytes] = []
+    total = 0
+    async for chunk in request.stream():
+        total += len(chunk)
+        if total > limit:
+            raise _too_large(total, limit)
+        chunks.append(chunk)
+    return b"".join(chunks)
+
+
+def _too_large(size: int, limit: int) -> ServiceError:
+    return ServiceError(
+        413,
+        "body_too_large",
+        f"the request body has at least {size} bytes, more than the limit of {limit} bytes; "
+        "send large arrays in the binary form (base64) or raise FORMATION_MAX_BODY_BYTES.",
+        size=size,
+        limit=limit,
+    )
+
+
+def _clean_errors(err: ValidationError) -> list[dict[str, Any]]:
+    """pydantic errors as FastAPI reports them (loc starts with "body"), JSON-safe and short."""
+    cleaned = []
+    for item in err.errors(include_url=False, include_input=False):
+        entry: dict[str, Any] = {
+            "type": item["type"],
+            "loc": ["body", *item["loc"]],
+            "msg": item["msg"],
+        }
+        if "ctx" in item:
+            entry["ctx"] = {
+                k: v if isinstance(v, int | float | str) else str(v) for k, v in item["ctx"].items()
+            }
+        cleaned.append(entry)
+    return cleaned
+
+
+def _validate(model: type[ModelT], document: Any, settings: Settings) -> ModelT:
+    try:
+        # the settings reach validators that need limits (e.g. densifying a coo matrix)
+        return model.model_validate(document, context={"settings": settings})
+    except ValidationError as err:
+        raise RequestValidationError(_clean_errors(err)) from None
+
+
+def json_body(model: type[ModelT]) -> Callable[..., Any]:
+    """A dependency giving the validated ``model`` of the request body (off the loop)."""
+    REQUEST_MODELS[model.__name__] = model
+
+    async def dependency(request: Request, settings: SettingsDep) -> ModelT:
+        raw = await read_body(request, settings.max_body_bytes)
+        if not raw:
+            raise RequestValidationError(
+                [{"type": "missing", "loc": ["body"], "msg": "Field required"}]
+            )
+        decoder: BodyDecoder = request.app.state.decoder
+        try:
+            document = await decoder.parse(raw)
+        except JsonBodyError as err:
+            raise RequestValidationError(
+                [
+                    {
+                        "type": "json_invalid",
+                        "loc": ["body", err.position],
+                        "msg": "JSON decode error",
+                        "ctx": {"error": str(err)},
+                    }
+                ]
+            ) from None
+        return await anyio.to_thread.run_sync(_validate, model, document, settings)
+
+    dependency.__name__ = f"{model.__name__}_body"
+    return Depends(dependency)  # type: ignore[no-any-return]
+
+
+def request_body_doc(model: type[BaseModel], examples: dict[str, Any] | None = None) -> dict:
+    """``openapi_extra`` documenting ``model`` as the JSON request body."""
+    REQUEST_MODELS[model.__name__] = model
+    media: dict[str, Any] = {"schema": {"$ref": f"#/components/schemas/{model.__name__}"}}
+    if examples:
+        media["examples"] = examples
+    return {"requestBody": {"required": True, "content": {"application/json": media}}}

@@ -1,0 +1,138 @@
+"""Problem details (RFC 9457) for domain and service errors.
+
+A request that is well-formed but cannot be designed (not achievable,
+ill-conditioned, infeasible, …) is answered 422 with
+``application/problem+json``: ``type``, ``title``, ``status``, ``detail``,
+the designer's stable ``code`` and the offending indices, all taken from
+:meth:`designer.DesignError.to_dict`.  Schema violations keep FastAPI's own
+422 body (``{"detail": [...]}``).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from fastapi import FastAPI, Request
+from fastapi.responses import Response
+from pydantic import BaseModel, ConfigDict, Field
+
+from designer import DesignError
+
+from .wire import WireError, dumps
+
+__all__ = [
+    "ServiceError",
+    "Problem",
+    "problem_response",
+    "install_handlers",
+    "PROBLEM_RESPONSES",
+    "PROBLEM_MEDIA_TYPE",
+    "PROBLEM_CONTENT",
+]
+
+PROBLEM_MEDIA_TYPE = "application/problem+json"
+
+_TITLES = {
+    "design_error": "Design error",
+    "invalid_input": "Invalid input",
+    "not_achievable": "Eigenvectors not achievable",
+    "ill_conditioned": "Ill-conditioned eigenvectors",
+    "infeasible": "Infeasible design",
+    "solver_failed": "Convex solver failed",
+    "limit_exceeded": "Limit exceeded",
+    "body_too_large": "Request body too large",
+    "not_found": "Not found",
+}
+
+
+class ServiceError(Exception):
+    """An error the service itself raises (limits, unknown names), with an HTTP status."""
+
+    def __init__(self, status: int, code: str, detail: str, **details: Any) -> None:
+        super().__init__(detail)
+        self.status = status
+        self.code = code
+        self.detail = detail
+        self.details = details
+
+
+class Problem(BaseModel):
+    """An RFC 9457 problem document, with the designer's machine-readable ``code``."""
+
+    model_config = ConfigDict(extra="allow")
+
+    type: str = Field(
+        description="URI reference naming the problem type: `urn:formation-designer:<code>`."
+    )
+    title: str = Field(description="Short human-readable summary of the problem type.")
+    status: int = Field(description="The HTTP status code.")
+    detail: str = Field(description="What was wrong with this request, and what to do.")
+    code: str = Field(
+        description="Stable machine-readable name: `invalid_input`, `not_achievable`, "
+        "`ill_conditioned`, `infeasible`, `solver_failed`, `limit_exceeded`, "
+        "`body_too_large`, `not_found`."
+    )
+    columns: list[int] | None = Field(
+        None, description="0-based eigenvector columns at fault (not_achievable, invalid_input)."
+    )
+    residuals: list[float] | None = Field(
+        None, description="For each failing column, its relative distance from achievability."
+    )
+    condition: float | None = Field(
+        None, description="Condition number of the eigenvector matrix (ill_conditioned)."
+    )
+    nodes: list[int] | None = Field(None, description="0-based agents at fault, when some are.")
+
+
+def problem_response(status: int, code: str, detail: str, **details: Any) -> Response:
+    body = {
+        "type": f"urn:formation-designer:{code}",
+        "title": _TITLES.get(code, "Error"),
+        "status": status,
+        "detail": detail,
+        "code": code,
+        **details,
+    }
+    return Response(dumps(body), status_code=status, media_type=PROBLEM_MEDIA_TYPE)
+
+
+def _design_error(_: Request, exc: Exception) -> Response:
+    assert isinstance(exc, DesignError)
+    info = exc.to_dict()
+    code = str(info.pop("code"))
+    detail = str(info.pop("detail"))
+    return problem_response(422, code, detail, **info)
+
+
+def _service_error(_: Request, exc: Exception) -> Response:
+    assert isinstance(exc, ServiceError)
+    return problem_response(exc.status, exc.code, exc.detail, **exc.details)
+
+
+def _wire_error(_: Request, exc: Exception) -> Response:
+    # raised outside validation, e.g. while encoding an answer (dense output too large)
+    assert isinstance(exc, WireError)
+    return problem_response(422, exc.code, str(exc))
+
+
+def install_handlers(app: FastAPI) -> None:
+    """One handler per error family; domain errors all go through ``DesignError``."""
+    app.add_exception_handler(DesignError, _design_error)
+    app.add_exception_handler(ServiceError, _service_error)
+    app.add_exception_handler(WireError, _wire_error)
+
+
+PROBLEM_CONTENT = {PROBLEM_MEDIA_TYPE: {"schema": {"$ref": "#/components/schemas/Problem"}}}
+
+#: ``responses=`` for design routes: the problem+json answers they can give
+PROBLEM_RESPONSES: dict[int | str, dict[str, Any]] = {
+    413: {"description": "Request body too large (body_too_large).", "content": PROBLEM_CONTENT},
+    422: {
+        "description": "Schema violation (FastAPI's validation body) or a request that cannot "
+        "be designed (problem+json with a `code`).",
+        "content": {
+            "application/json": {"schema": {"$ref": "#/components/schemas/HTTPValidationError"}},
+            **PROBLEM_CONTENT,
+        },
+    },
+}

@@ -1,0 +1,176 @@
+"""The paper's worked examples as ready-to-send request bodies (SPEC §11).
+
+Each :class:`Example` names the endpoint it is for and a body in the wire
+format; ``GET /v1/examples`` lists them and the OpenAPI document shows them
+on every request model.  Indices are 0-based: the paper's agent 1 is 0.
+Plain Python data only (no numpy), so the bodies are exactly what a client
+would send.
+"""
+
+from __future__ import annotations
+
+import cmath
+from dataclasses import dataclass, field
+from typing import Any
+
+__all__ = ["Example", "EXAMPLES", "examples_for", "first_example"]
+
+
+@dataclass(frozen=True)
+class Example:
+    """A named request body for one endpoint."""
+
+    name: str
+    endpoint: str
+    description: str
+    body: dict[str, Any] = field(default_factory=dict)
+
+
+def _cplx(values: list[complex]) -> dict[str, list[float]]:
+    return {"re": [float(v.real) for v in values], "im": [float(v.imag) for v in values]}
+
+
+def _cmat(rows: list[list[complex]]) -> dict[str, list[list[float]]]:
+    return {
+        "re": [[float(v.real) for v in row] for row in rows],
+        "im": [[float(v.imag) for v in row] for row in rows],
+    }
+
+
+def _columns(*columns: list[complex]) -> list[list[complex]]:
+    """Rows of the matrix whose columns are given (the paper lists eigenvectors as columns)."""
+    return [list(row) for row in zip(*columns, strict=True)]
+
+
+def _eye(n: int) -> list[list[float]]:
+    return [[1.0 if i == j else 0.0 for j in range(n)] for i in range(n)]
+
+
+def _zeros(n: int) -> list[list[float]]:
+    return [[0.0] * n for _ in range(n)]
+
+
+def _diag(values: list[float]) -> list[list[float]]:
+    n = len(values)
+    return [[values[i] if i == j else 0.0 for j in range(n)] for i in range(n)]
+
+
+# w^k = e^{2πjk/5} for the paper's agent k = 1..5
+W5 = [cmath.exp(2j * cmath.pi * k / 5) for k in range(1, 6)]
+
+SQUARE_F = [1, 1j, -1, -1j]
+SQUARE_V = _columns(SQUARE_F, [1, 1, 0, 0], [0, 1, 1, 0], [0, 0, 1, 0])
+COUPLED_A = [[0, 0.5, 0, 0], [0, 0, 0, 0], [-0.5, 0, 0, 0], [0, 0, 2, 0]]
+CONSENSUS_V = _columns([1, 1, 1, 1], [1, 1, 0, 1], [1, 0, 0, 1], [0, 0, 1, -1])
+CONSENSUS_FAST_V = _columns([1, 1, 1, 1], [1, 1, 0, 1], [1, 0, 0, 1], [0, 0, 0.5, -1])
+EXAMPLE2_V = [
+    [1, 0, 0, 0, 0],
+    [1, 1, 0, 0, 1],
+    [1, 0, 1, 1, -1],
+    [1, 0, 0, 1, 0],
+    [1, 0, 1, 0, 1],
+]
+SEC7_A = [1.6, 4.7, 3.0, -0.7, -4.2]
+SEC7_B = [0.2, 1.5, -0.5, -3.3, -3.7]
+PENTAGON_V = _columns(W5, [-1, 1, -2, -2, -2], [0, 0, -1, 0, 0], [0, 0, 1, -1, -2], [0, 0, 0, 0, 1])
+
+EXAMPLES: list[Example] = [
+    Example(
+        "square",
+        "/v1/assign",
+        "Example 1(i): four single integrators, square formation f = (1, j, −1, −j), "
+        "eigenvalues 0, −1, −2, −3; the graph has a spanning tree rooted at agent 3.",
+        {
+            "A": _zeros(4),
+            "B": _eye(4),
+            "eigenvalues": [0.0, -1.0, -2.0, -3.0],
+            "eigenvectors": _cmat(SQUARE_V),
+        },
+    ),
+    Example(
+        "square_coupled",
+        "/v1/assign",
+        "Section IV.A: Example 1(i) with physically coupled agents; the gain cancels the "
+        "coupling and the closed loop equals Example 1(i)'s.",
+        {
+            "A": COUPLED_A,
+            "B": _eye(4),
+            "eigenvalues": [0.0, -1.0, -2.0, -3.0],
+            "eigenvectors": _cmat(SQUARE_V),
+        },
+    ),
+    Example(
+        "consensus",
+        "/v1/assign",
+        "Example 1(ii): consensus f = 1 with eigenvalues 0, −1, −3, −4; a real gain F₂ "
+        "with a strongly connected graph.",
+        {
+            "A": _zeros(4),
+            "B": _eye(4),
+            "eigenvalues": [0.0, -1.0, -3.0, -4.0],
+            "eigenvectors": [[float(v) for v in row] for row in CONSENSUS_V],
+        },
+    ),
+    Example(
+        "consensus_fast",
+        "/v1/assign",
+        "Example 1(ii), faster: λ₂ = −2 and v₄ = (0, 0, 1/2, −1) give F₂' with the same zeros.",
+        {
+            "A": _zeros(4),
+            "B": _eye(4),
+            "eigenvalues": [0.0, -2.0, -3.0, -4.0],
+            "eigenvectors": [[float(v) for v in row] for row in CONSENSUS_FAST_V],
+        },
+    ),
+    Example(
+        "example2",
+        "/v1/assign",
+        "Example 2: five-agent consensus with eigenvalues 0, −1, −2, −3, −4 (before the "
+        "repair of entry (2,4), 0-based (1,3)).",
+        {
+            "A": _zeros(5),
+            "B": _eye(5),
+            "eigenvalues": [0.0, -1.0, -2.0, -3.0, -4.0],
+            "eigenvectors": [[float(v) for v in row] for row in EXAMPLE2_V],
+        },
+    ),
+    Example(
+        "pentagon",
+        "/v1/assign",
+        "Section VII: five heterogeneous agents A = diag(1.6, 4.7, 3.0, −0.7, −4.2), "
+        "B = diag(0.2, 1.5, −0.5, −3.3, −3.7), regular pentagon, eigenvalues 0, −1, −2, −3, −4.",
+        {
+            "A": _diag(SEC7_A),
+            "B": _diag(SEC7_B),
+            "eigenvalues": [0.0, -1.0, -2.0, -3.0, -4.0],
+            "eigenvectors": _cmat(PENTAGON_V),
+        },
+    ),
+    Example(
+        "predict_square",
+        "/v1/topology/predict",
+        "Theorem 2: the graph of Example 1(i) predicted from its eigenstructure alone, "
+        "without computing a gain.",
+        {"eigenvalues": [0.0, -1.0, -2.0, -3.0], "eigenvectors": _cmat(SQUARE_V)},
+    ),
+    Example(
+        "predict_example2",
+        "/v1/topology/predict",
+        "Theorem 2 on Example 2: the edge 3 → 1 (paper's entry (2,4)) is present.",
+        {
+            "eigenvalues": [0.0, -1.0, -2.0, -3.0, -4.0],
+            "eigenvectors": [[float(v) for v in row] for row in EXAMPLE2_V],
+        },
+    ),
+]
+
+
+def examples_for(endpoint: str) -> list[Example]:
+    """The examples whose body is for ``endpoint``."""
+    return [e for e in EXAMPLES if e.endpoint == endpoint]
+
+
+def first_example(endpoint: str) -> dict[str, Any]:
+    """The first example body for ``endpoint`` (for a request model's schema)."""
+    found = examples_for(endpoint)
+    return found[0].body if found else {}

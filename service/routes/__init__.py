@@ -1,0 +1,1 @@
+"""One ``APIRouter`` per resource; each route validates, translates, calls the designer once."""

@@ -1,0 +1,54 @@
+"""``POST /v1/assign``: :func:`designer.assign`."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+from fastapi import APIRouter
+from fastapi.responses import Response
+
+import designer
+
+from ..body import json_body, request_body_doc
+from ..errors import PROBLEM_RESPONSES
+from ..examples import examples_for
+from ..openapi import media_examples
+from ..responses import assignment_body, check_agents, json_response
+from ..schemas.assign import AssignRequest, AssignResponse
+from ..settings import SettingsDep
+
+router = APIRouter(prefix="/v1/assign", tags=["assign"])
+
+AssignBody = Annotated[AssignRequest, json_body(AssignRequest)]
+
+
+@router.post(
+    "",
+    response_model=AssignResponse,
+    responses=PROBLEM_RESPONSES,
+    summary="Exact eigenstructure assignment",
+    openapi_extra=request_body_doc(AssignRequest, media_examples(examples_for("/v1/assign"))),
+)
+async def assign(body: AssignBody, settings: SettingsDep) -> Response:
+    """Find F with (A + B F) V = V J (Moore 1976; Klein–Moore 1977; SPEC §2).
+
+    Non-achievable columns are a 422 `not_achievable` naming them, unless
+    `project` is true; an ill-conditioned V is a 422 `ill_conditioned`.
+    """
+    check_agents(int(body.A.shape[0]), settings, dense=True)
+
+    def build() -> dict:
+        result = designer.assign(
+            body.A,
+            body.B,
+            body.eigenvalues,
+            body.eigenvectors,
+            block_sizes=body.block_sizes,
+            project=body.project,
+            tol=body.tol,
+        )
+        return assignment_body(
+            result, encoding=body.encoding, output=body.output, settings=settings
+        )
+
+    return await json_response(build)

@@ -1,0 +1,377 @@
+"""Wire building blocks shared by every resource: arrays, matrices, graphs, verification.
+
+Input fields use annotated numpy types (``Vector``, ``Matrix``, …) whose
+validator is :mod:`service.wire` — one numpy conversion per field, no Python
+object per element after parsing — while their documented schema is the
+named union of wire forms (``VectorInput``, ``MatrixInput``).  Response
+models are separate classes (``*Out``) describing what the service writes.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Any, Literal
+
+import numpy as np
+import scipy.sparse as sp
+from pydantic import (
+    BaseModel,
+    BeforeValidator,
+    ConfigDict,
+    Discriminator,
+    Field,
+    PlainValidator,
+    RootModel,
+    Tag,
+    ValidationInfo,
+)
+
+from .. import wire
+
+__all__ = [
+    "RequestModel",
+    "ResponseModel",
+    "BinaryArray",
+    "ComplexNumber",
+    "ComplexVector",
+    "ComplexMatrix",
+    "DenseMatrix",
+    "SparseMatrix",
+    "IndexArray",
+    "RealArray",
+    "VectorInput",
+    "RealVectorInput",
+    "MatrixInput",
+    "ScalarInput",
+    "Vector",
+    "RealVector",
+    "Matrix",
+    "SparseOrDenseMatrix",
+    "Scalar",
+    "IntList",
+    "VectorOut",
+    "RealVectorOut",
+    "MatrixOut",
+    "EdgeOut",
+    "CommunicationEdge",
+    "GraphOut",
+    "VerificationOut",
+    "EncodingField",
+    "OutputField",
+    "TolField",
+    "DiagonalAgents",
+    "MatrixAgents",
+    "AgentsInput",
+]
+
+
+class RequestModel(BaseModel):
+    """Base of request models: unknown keys are errors (they are usually typos)."""
+
+    model_config = ConfigDict(extra="forbid", arbitrary_types_allowed=True)
+
+
+class ResponseModel(BaseModel):
+    """Base of response models (documentation and client generation)."""
+
+    model_config = ConfigDict(extra="forbid")
+
+
+# --------------------------------------------------------------------------- wire forms
+
+
+class BinaryArray(BaseModel):
+    """An array in binary form: little-endian, C order, standard padded base64."""
+
+    dtype: Literal["float64", "complex128", "int64"] = Field(
+        description="Element type: float64 (8 bytes), complex128 (16 bytes: re, im) or int64."
+    )
+    shape: list[int] = Field(description="Array shape, e.g. [n] or [rows, cols].")
+    base64: str = Field(description="The raw little-endian bytes in C order, base64-encoded.")
+
+
+class ComplexNumber(BaseModel):
+    """A complex number ``re + j·im``."""
+
+    re: float = Field(description="Real part.")
+    im: float = Field(description="Imaginary part.")
+
+
+class ComplexVector(BaseModel):
+    """A complex vector as two real arrays of equal length."""
+
+    re: list[float] = Field(description="Real parts.")
+    im: list[float] = Field(description="Imaginary parts (same length as re).")
+
+
+class ComplexMatrix(BaseModel):
+    """A complex matrix as two real nested arrays of equal shape (rows of columns)."""
+
+    re: list[list[float]] = Field(description="Real parts, one list per row.")
+    im: list[list[float]] = Field(description="Imaginary parts, same shape as re.")
+
+
+class DenseMatrix(BaseModel):
+    """A dense complex matrix, tagged with ``format: dense``."""
+
+    format: Literal["dense"] = Field(description="Always `dense`.")
+    re: list[list[float]] = Field(description="Real parts, one list per row.")
+    im: list[list[float]] = Field(description="Imaginary parts, same shape as re.")
+
+
+class IndexArray(RootModel[list[int] | BinaryArray]):
+    """Non-negative integers: a JSON list or the int64 binary form."""
+
+
+class RealArray(RootModel[list[float] | BinaryArray]):
+    """Real numbers: a JSON list or the float64 binary form."""
+
+
+class SparseMatrix(BaseModel):
+    """A sparse complex matrix in coordinate form (duplicates are summed on input)."""
+
+    format: Literal["coo"] = Field(description="Always `coo`.")
+    shape: list[int] = Field(description="[rows, cols].")
+    row: IndexArray = Field(description="0-based row of each stored entry.")
+    col: IndexArray = Field(description="0-based column of each stored entry.")
+    re: RealArray = Field(description="Real part of each stored entry.")
+    im: RealArray = Field(description="Imaginary part of each stored entry (optional on input).")
+
+
+class VectorInput(RootModel[ComplexVector | BinaryArray | list[float]]):
+    """A vector: {re, im}, a plain array of real numbers, or the binary form."""
+
+
+class RealVectorInput(RootModel[list[float] | BinaryArray]):
+    """A real vector: a plain array of numbers or the float64 binary form."""
+
+
+class MatrixInput(
+    RootModel[ComplexMatrix | DenseMatrix | SparseMatrix | BinaryArray | list[list[float]]]
+):
+    """A matrix: {re, im}, {format: dense}, {format: coo}, binary, or a plain nested array."""
+
+
+class ScalarInput(RootModel[ComplexNumber | float]):
+    """A number: plain (real) or {re, im}."""
+
+
+# --------------------------------------------------------------------------- validators
+
+
+def _name(info: ValidationInfo) -> str:
+    return info.field_name or "value"
+
+
+def _max_dense(info: ValidationInfo) -> int | None:
+    context = info.context or {}
+    settings = context.get("settings")
+    return getattr(settings, "max_dense_agents", None)
+
+
+def _vector(value: Any, info: ValidationInfo) -> np.ndarray:
+    return wire.decode_array(value, _name(info), ndim=1)
+
+
+def _real_vector(value: Any, info: ValidationInfo) -> np.ndarray:
+    return wire.decode_real(value, _name(info), ndim=1)
+
+
+def _dense_matrix(value: Any, info: ValidationInfo) -> np.ndarray:
+    name = _name(info)
+    matrix = wire.decode_matrix(value, name, sparse=True)
+    if sp.issparse(matrix):
+        limit = _max_dense(info)
+        if limit is not None and max(matrix.shape) > limit:
+            raise wire.WireError(
+                f"{name}: shape {list(matrix.shape)} exceeds the dense limit of {limit} agents."
+            )
+        return matrix.toarray()
+    return matrix
+
+
+def _any_matrix(value: Any, info: ValidationInfo) -> np.ndarray | sp.csr_array:
+    return wire.decode_matrix(value, _name(info), sparse=True)
+
+
+def _scalar(value: Any, info: ValidationInfo) -> complex | float:
+    arr = wire.decode_array(value, _name(info), ndim=0)
+    return complex(arr) if np.iscomplexobj(arr) else float(arr)
+
+
+def _tolist(value: Any) -> Any:
+    return value.tolist() if isinstance(value, np.ndarray) else value
+
+
+#: a real or complex 1-D array (any wire form)
+Vector = Annotated[np.ndarray, PlainValidator(_vector, json_schema_input_type=VectorInput)]
+#: a real 1-D array
+RealVector = Annotated[
+    np.ndarray, PlainValidator(_real_vector, json_schema_input_type=RealVectorInput)
+]
+#: a dense real or complex matrix (coo accepted up to the dense agent limit)
+Matrix = Annotated[np.ndarray, PlainValidator(_dense_matrix, json_schema_input_type=MatrixInput)]
+#: a matrix kept sparse when it is sent as coo
+SparseOrDenseMatrix = Annotated[
+    Any, PlainValidator(_any_matrix, json_schema_input_type=MatrixInput)
+]
+#: a real or complex number
+Scalar = Annotated[Any, PlainValidator(_scalar, json_schema_input_type=ScalarInput)]
+#: a list of integers (long ones may arrive pre-decoded as arrays)
+IntList = Annotated[list[int], BeforeValidator(_tolist)]
+
+EncodingField = Annotated[
+    wire.Encoding,
+    Field(
+        description="`json` (default): arrays as JSON numbers, complex ones as {re, im}. "
+        "`base64`: arrays in the binary form {dtype, shape, base64}."
+    ),
+]
+OutputField = Annotated[
+    wire.Output,
+    Field(
+        description="Matrix form of the answer: `auto` (dense for dense designs, coo for "
+        "structured ones), `dense` (refused above the dense agent limit) or `sparse` (coo)."
+    ),
+]
+TolField = Annotated[
+    float,
+    Field(
+        gt=0,
+        lt=1,
+        description="Relative zero tolerance: |M[i,j]| ≤ tol·max(1, max|M|) counts as no edge.",
+    ),
+]
+
+
+class DiagonalAgents(RequestModel):
+    """Uncoupled agents ``ẋᵢ = aᵢ xᵢ + bᵢ uᵢ`` (A and B diagonal)."""
+
+    model_config = ConfigDict(
+        json_schema_extra={
+            "examples": [{"a": [1.6, 4.7, 3.0, -0.7, -4.2], "b": [0.2, 1.5, -0.5, -3.3, -3.7]}]
+        }
+    )
+
+    a: Vector = Field(description="Diagonal of A: each agent's own drift.")
+    b: Vector = Field(description="Diagonal of B: each agent's input gain (nonzero).")
+
+
+class MatrixAgents(RequestModel):
+    """Agents with general dynamics ``ẋ = A x + B u``."""
+
+    model_config = ConfigDict(
+        json_schema_extra={
+            "examples": [
+                {
+                    "A": [[0, 0.5, 0, 0], [0, 0, 0, 0], [-0.5, 0, 0, 0], [0, 0, 2, 0]],
+                    "B": [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]],
+                }
+            ]
+        }
+    )
+
+    A: Matrix = Field(description="State matrix, n×n (physical coupling between agents).")
+    B: Matrix = Field(description="Input matrix, n×m with m ≤ n and independent columns.")
+
+
+def _agents_tag(value: Any) -> str:
+    if isinstance(value, dict) and ("A" in value or "B" in value):
+        return "matrix"
+    return "diagonal"
+
+
+class AgentsInput(
+    RootModel[
+        Annotated[
+            Annotated[DiagonalAgents, Tag("diagonal")] | Annotated[MatrixAgents, Tag("matrix")],
+            Discriminator(_agents_tag),
+        ]
+    ]
+):
+    """The agents: ``{a, b}`` (diagonal) or ``{A, B}`` (full matrices)."""
+
+    @property
+    def n(self) -> int:
+        agents = self.root
+        if isinstance(agents, DiagonalAgents):
+            return int(agents.a.size)
+        return int(agents.A.shape[0])
+
+
+# --------------------------------------------------------------------------- responses
+
+
+class VectorOut(RootModel[ComplexVector | BinaryArray]):
+    """A complex vector: {re, im} (real or not), or complex128 binary when asked."""
+
+
+class RealVectorOut(RootModel[list[float] | BinaryArray]):
+    """A real vector: a JSON list, or float64 binary when asked."""
+
+
+class MatrixOut(RootModel[DenseMatrix | SparseMatrix | BinaryArray]):
+    """A complex matrix: {format: dense}, {format: coo}, or complex128 binary (dense, base64)."""
+
+
+class EdgeOut(ResponseModel):
+    """Edge ``source → target``: agent ``target`` uses agent ``source``'s state."""
+
+    source: int = Field(description="0-based agent whose state is used (column j of M).")
+    target: int = Field(description="0-based agent that uses it (row i of M).")
+    weight: ComplexNumber = Field(description="The closed-loop entry M[target, source].")
+
+
+class CommunicationEdge(ResponseModel):
+    """Input ``target`` reads state ``source``: ``F[target, source] ≠ 0``."""
+
+    source: int = Field(description="0-based agent whose state is read.")
+    target: int = Field(description="0-based input (agent) that reads it.")
+
+
+class GraphOut(ResponseModel):
+    """The communication graph read off the closed loop (SPEC §1, §4)."""
+
+    n: int = Field(description="Number of agents.")
+    edges: list[EdgeOut] = Field(description="Edges j → i for every M[i, j] ≠ 0, i ≠ j.")
+    roots: list[int] = Field(description="Agents from which every agent is reachable.")
+    has_spanning_tree: bool = Field(description="Some agent reaches every agent.")
+    rooted_count: int = Field(description="Number of roots.")
+    source_components: list[list[int]] = Field(
+        description="Strongly connected components no edge enters (two singletons: 2-rooted)."
+    )
+    kind: Literal["star", "cycle", "line", "tree", "general"] = Field(
+        description="Exact shape when it is a named one."
+    )
+    communication_edges: list[CommunicationEdge] = Field(
+        description="The gain's pattern F[i, j] ≠ 0: what each agent must receive (differs "
+        "from edges when A is not diagonal)."
+    )
+    tolerance: float = Field(description="Relative zero tolerance used.")
+
+
+class VerificationOut(ResponseModel):
+    """What was checked on the returned numbers."""
+
+    residual: float = Field(
+        description="Relative residual ‖M V − V J‖ / ((‖A‖ + ‖B‖‖F‖)‖V‖) on the returned gain."
+    )
+    condition_number: float | None = Field(
+        description="cond(V) of the eigenvector matrix, when one was inverted."
+    )
+    converges: bool | None = Field(
+        description="The problem's convergence conditions hold on the actual closed loop; null "
+        "when the request poses no formation problem (plain /v1/assign)."
+    )
+    margin: float | None = Field(
+        description="Convergence rate −max Re λ over the non-formation eigenvalues; null when "
+        "not applicable."
+    )
+    is_real: bool = Field(description="The gain is real.")
+    tolerance: float = Field(description="Relative tolerance used for zeros and achievability.")
+    formation_residual: float | None = Field(
+        None, description="‖M f‖ / (‖M‖ ‖f‖) (and the analogue for Problems 2, 3)."
+    )
+    method: str | None = Field(
+        None, description="How convergence was checked: structure, residual or eigensolve."
+    )
+    notes: list[str] = Field(default_factory=list, description="Anything worth knowing.")

@@ -1,0 +1,83 @@
+"""Service settings: limits and tuning, read from ``FORMATION_*`` environment variables.
+
+Every field can be set in the environment with the prefix ``FORMATION_`` and
+the field name in upper case, e.g. ``FORMATION_MAX_DENSE_AGENTS=1000`` or
+``FORMATION_MAX_BODY_BYTES=67108864``.  The application is built by
+``service.main.create_app(settings)``; tests pass their own ``Settings`` or
+override the ``get_settings`` dependency.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+from fastapi import Depends, Request
+from pydantic import Field
+from pydantic_settings import BaseSettings, SettingsConfigDict
+
+__all__ = ["Settings", "get_settings", "SettingsDep", "ENV_PREFIX"]
+
+ENV_PREFIX = "FORMATION_"
+
+
+class Settings(BaseSettings):
+    """Limits of the service (environment variables ``FORMATION_<NAME>``)."""
+
+    model_config = SettingsConfigDict(env_prefix=ENV_PREFIX, frozen=True, extra="ignore")
+
+    max_dense_agents: int = Field(
+        2000,
+        ge=1,
+        description="Most agents for work on dense n×n matrices (assign, custom eigenstructures, "
+        "repair, dense output). Env FORMATION_MAX_DENSE_AGENTS.",
+    )
+    max_structured_agents: int = Field(
+        2_000_000,
+        ge=1,
+        description="Most agents for structured O(n) designs (star, cycle, line, tree, "
+        "hierarchical) answered sparse. Env FORMATION_MAX_STRUCTURED_AGENTS.",
+    )
+    max_samples: int = Field(
+        10_000,
+        ge=2,
+        description="Most time samples of a simulated trajectory. Env FORMATION_MAX_SAMPLES.",
+    )
+    max_trajectory_values: int = Field(
+        20_000_000,
+        ge=1,
+        description="Most complex values (samples × agents) in one trajectory. "
+        "Env FORMATION_MAX_TRAJECTORY_VALUES.",
+    )
+    max_body_bytes: int = Field(
+        256 * 2**20,
+        ge=1024,
+        description="Largest request body in bytes; larger bodies get 413 before they are read "
+        "(the default admits a dense JSON request at the dense agent limit). "
+        "Env FORMATION_MAX_BODY_BYTES.",
+    )
+    convex_time_limit: float = Field(
+        30.0,
+        gt=0,
+        description="Time limit in seconds for one convex solve (repair method 'convex', "
+        "eigenvalue choice, topology design). Env FORMATION_CONVEX_TIME_LIMIT.",
+    )
+    process_decode_bytes: int = Field(
+        4 * 2**20,
+        ge=0,
+        description="Bodies larger than this are parsed in a separate decoder process, so that "
+        "JSON parsing (which holds the interpreter lock) never stalls other requests. "
+        "0 parses every body in a worker thread. Env FORMATION_PROCESS_DECODE_BYTES.",
+    )
+    decode_workers: int = Field(
+        1,
+        ge=1,
+        description="Decoder processes for large bodies. Env FORMATION_DECODE_WORKERS.",
+    )
+
+
+def get_settings(request: Request) -> Settings:
+    """The settings the running application was built with (a FastAPI dependency)."""
+    return request.app.state.settings  # type: ignore[no-any-return]
+
+
+SettingsDep = Annotated[Settings, Depends(get_settings)]

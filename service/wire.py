@@ -1,0 +1,484 @@
+"""Wire conventions: JSON values ↔ numpy arrays, sparse matrices and graphs.
+
+This module is the only place where the service turns JSON into numbers and
+back (ARCHITECTURE: "validation and translation only").  The conventions,
+also described in ``docs/service.md`` and in the OpenAPI descriptions:
+
+* A complex array is ``{"re": <nested array>, "im": <nested array>}`` of equal
+  shapes; a purely real input may also be a plain nested array (a scalar a
+  plain number).  Every complex-typed field of a response uses ``{"re", "im"}``.
+* A sparse matrix is ``{"format": "coo", "shape": [rows, cols], "row": [...],
+  "col": [...], "re": [...], "im": [...]}`` (duplicates are summed); a dense
+  one ``{"format": "dense", "re": [[...]], "im": [[...]]}``.
+* The binary form ``{"dtype": "float64" | "complex128" | "int64", "shape":
+  [...], "base64": "..."}`` (little-endian, C order) is decoded with
+  ``numpy.frombuffer`` and accepted anywhere an array is; responses use it
+  when the request says ``"encoding": "base64"``.
+* Agents are 0-based; an edge is ``{"source": j, "target": i, "weight":
+  {"re", "im"}}``: agent ``i`` uses agent ``j``'s state (``M[i, j] ≠ 0``).
+
+Decoders raise :class:`WireError` (a ``ValueError``), which pydantic turns
+into FastAPI's 422 validation body when raised inside a validator.  Encoders
+build plain dicts whose large arrays are pre-serialised
+:class:`orjson.Fragment` pieces, written a block of rows at a time so that no
+single call holds the interpreter lock for long.
+"""
+
+from __future__ import annotations
+
+import base64
+import binascii
+import math
+from collections.abc import Sequence
+from typing import Any, Literal
+
+import numpy as np
+import orjson
+import scipy.sparse as sp
+
+from designer import Graph
+
+__all__ = [
+    "WireError",
+    "Encoding",
+    "Output",
+    "decode_real",
+    "decode_array",
+    "decode_matrix",
+    "decode_index_array",
+    "encode_complex",
+    "encode_real",
+    "encode_index",
+    "encode_matrix",
+    "encode_graph",
+    "encode_binary",
+    "dumps",
+    "BINARY_DTYPES",
+]
+
+Encoding = Literal["json", "base64"]
+Output = Literal["auto", "dense", "sparse"]
+
+#: dtype names of the binary form and their little-endian numpy dtypes
+BINARY_DTYPES: dict[str, np.dtype[Any]] = {
+    "float64": np.dtype("<f8"),
+    "complex128": np.dtype("<c16"),
+    "int64": np.dtype("<i8"),
+}
+
+_B64_CHUNK = 4 * 2**20  # characters per base64 call (a multiple of 4)
+_JSON_BLOCK = 1 << 16  # numbers per orjson call when writing large arrays
+_NUMPY_OPTS = orjson.OPT_SERIALIZE_NUMPY
+
+
+class WireError(ValueError):
+    """A JSON value does not follow the wire conventions (shape, type, encoding).
+
+    ``code`` is the problem code used when the error reaches a response
+    outside validation (``limit_exceeded`` for a refused dense answer).
+    """
+
+    def __init__(self, message: str, code: str = "invalid_input") -> None:
+        super().__init__(message)
+        self.code = code
+
+
+# --------------------------------------------------------------------------- decoding
+
+
+def _describe_kind(kind: str) -> str:
+    return {
+        "U": 'strings (write numbers as JSON numbers, not as text such as "NaN")',
+        "S": "strings",
+        "b": "booleans",
+        "O": "a ragged or mixed array (rows of different lengths, null or objects)",
+    }.get(kind, f"values of numpy kind {kind!r}")
+
+
+def _numeric(value: Any, name: str) -> np.ndarray:
+    """A finite float64 array from a number, a nested list or a pre-decoded array."""
+    if isinstance(value, np.ndarray):
+        arr = value
+    elif isinstance(value, bool):
+        raise WireError(f"{name}: expected a number, got a boolean.")
+    elif isinstance(value, int | float):
+        arr = np.asarray(float(value))
+    elif isinstance(value, list):
+        try:
+            arr = np.asarray(value)
+        except (ValueError, TypeError) as err:
+            raise WireError(
+                f"{name}: not a rectangular array of numbers (rows of different lengths?): {err}"
+            ) from err
+    else:
+        raise WireError(
+            f"{name}: expected a number or a nested array of numbers, got {type(value).__name__}."
+        )
+    if arr.dtype.kind not in "iuf":
+        raise WireError(f"{name}: expected numbers, got {_describe_kind(arr.dtype.kind)}.")
+    arr = arr.astype(np.float64, copy=False)
+    if arr.size and not np.isfinite(arr).all():
+        bad = tuple(int(i) for i in np.argwhere(~np.isfinite(arr))[0])
+        raise WireError(
+            f"{name}: non-finite value at index {list(bad)}; every entry must be finite."
+        )
+    return arr
+
+
+def _b64decode(text: str, name: str) -> bytearray:
+    """Strict base64 decoding, a few MiB at a time (never one long lock-holding call)."""
+    out = bytearray()
+    try:
+        for start in range(0, len(text), _B64_CHUNK):
+            out += binascii.a2b_base64(text[start : start + _B64_CHUNK], strict_mode=True)
+    except (binascii.Error, ValueError) as err:
+        raise WireError(f"{name}: invalid base64 data ({err}).") from err
+    return out
+
+
+def decode_binary(value: dict[str, Any], name: str) -> np.ndarray:
+    """``{"dtype", "shape", "base64"}`` → array (little-endian, C order, writable)."""
+    dtype_name = value.get("dtype")
+    if dtype_name not in BINARY_DTYPES:
+        raise WireError(
+            f"{name}: binary dtype must be one of {sorted(BINARY_DTYPES)}, got {dtype_name!r}."
+        )
+    shape = value.get("shape")
+    if (
+        not isinstance(shape, list | tuple)
+        or len(shape) > 2
+        or not all(isinstance(s, int) and not isinstance(s, bool) and s >= 0 for s in shape)
+    ):
+        raise WireError(
+            f"{name}: binary shape must be a list of at most 2 non-negative integers, "
+            f"got {shape!r}."
+        )
+    text = value.get("base64")
+    if not isinstance(text, str):
+        raise WireError(f"{name}: binary form needs a 'base64' string.")
+    dtype = BINARY_DTYPES[dtype_name]
+    count = math.prod(shape)
+    expected = count * dtype.itemsize
+    # a cheap length check before decoding anything: 4 characters per 3 bytes
+    if len(text) != 4 * ((expected + 2) // 3):
+        raise WireError(
+            f"{name}: shape {list(shape)} of {dtype_name} needs {expected} bytes "
+            f"({4 * ((expected + 2) // 3)} base64 characters), got {len(text)} characters."
+        )
+    buf = _b64decode(text, name)
+    if len(buf) != expected:
+        raise WireError(f"{name}: decoded {len(buf)} bytes, expected {expected}.")
+    arr = np.frombuffer(buf, dtype=dtype).reshape(shape)
+    if dtype.kind in "fc" and arr.size and not np.isfinite(arr).all():
+        bad = tuple(int(i) for i in np.argwhere(~np.isfinite(arr))[0])
+        raise WireError(
+            f"{name}: non-finite value at index {list(bad)}; every entry must be finite."
+        )
+    return arr.astype(dtype.newbyteorder("="), copy=False)
+
+
+def _real_part(value: Any, name: str) -> np.ndarray:
+    if isinstance(value, dict):
+        if "base64" in value:
+            arr = decode_binary(value, name)
+            if arr.dtype.kind == "c":
+                raise WireError(f"{name}: expected real numbers, got complex128 binary data.")
+            return arr.astype(np.float64, copy=False)
+        raise WireError(f"{name}: expected a (nested) array of numbers, got an object.")
+    return _numeric(value, name)
+
+
+def decode_real(value: Any, name: str, *, ndim: int | None = None) -> np.ndarray:
+    """A real finite array (nested list, ndarray or float64/int64 binary form)."""
+    arr = _real_part(value, name)
+    _check_ndim(arr, name, ndim)
+    return arr
+
+
+def _check_ndim(arr: np.ndarray, name: str, ndim: int | None) -> None:
+    if ndim is None:
+        return
+    if arr.ndim != ndim:
+        what = {0: "a number", 1: "a vector (1-D array)", 2: "a matrix (2-D array)"}[ndim]
+        raise WireError(f"{name}: expected {what}, got an array of shape {list(arr.shape)}.")
+    if ndim and arr.size == 0:
+        raise WireError(f"{name}: is empty (shape {list(arr.shape)}); give at least one entry.")
+
+
+def _complex_pair(value: dict[str, Any], name: str) -> np.ndarray:
+    if "re" not in value:
+        raise WireError(f"{name}: a complex array needs 're' (and 'im').")
+    re = _real_part(value["re"], f"{name}.re")
+    im_value = value.get("im")
+    if im_value is None:
+        return re
+    im = _real_part(im_value, f"{name}.im")
+    if re.shape != im.shape:
+        raise WireError(
+            f"{name}: 're' has shape {list(re.shape)} but 'im' has shape {list(im.shape)}; "
+            "they must be equal."
+        )
+    if not im.any():
+        return re
+    return re + 1j * im
+
+
+def decode_array(value: Any, name: str, *, ndim: int | None = None) -> np.ndarray:
+    """A real or complex finite array in any dense wire form.
+
+    Accepts a number or nested list (real), ``{"re", "im"}``, ``{"format":
+    "dense", "re", "im"}``, the binary form, or an already decoded ndarray.
+    An all-zero imaginary part gives a real array.
+    """
+    if isinstance(value, dict):
+        if "base64" in value:
+            arr = decode_binary(value, name)
+            if arr.dtype.kind == "i":
+                arr = arr.astype(np.float64)
+            elif arr.dtype.kind == "c" and not arr.imag.any():
+                arr = np.ascontiguousarray(arr.real)
+        elif value.get("format") == "coo":
+            raise WireError(f"{name}: a sparse (coo) matrix is not accepted here; send it dense.")
+        elif "format" in value and value["format"] != "dense":
+            raise WireError(f"{name}: unknown format {value['format']!r} (use 'dense' or 'coo').")
+        else:
+            arr = _complex_pair(value, name)
+    elif isinstance(value, np.ndarray) and value.dtype.kind == "c":
+        arr = value.astype(np.complex128, copy=False)
+        if arr.size and not np.isfinite(arr).all():
+            raise WireError(f"{name}: non-finite value; every entry must be finite.")
+    else:
+        arr = _numeric(value, name)
+    _check_ndim(arr, name, ndim)
+    return arr
+
+
+def decode_index_array(value: Any, name: str) -> np.ndarray:
+    """A 1-D array of non-negative integers (list, ndarray or int64 binary form)."""
+    if isinstance(value, dict):
+        arr = decode_binary(value, name)
+    else:
+        arr = _numeric(value, name) if not isinstance(value, np.ndarray) else value
+    if arr.dtype.kind == "f":
+        if arr.size and not np.all(arr == np.round(arr)):
+            raise WireError(f"{name}: indices must be integers.")
+        arr = arr.astype(np.int64)
+    elif arr.dtype.kind not in "iu":
+        raise WireError(f"{name}: indices must be integers.")
+    arr = arr.astype(np.int64, copy=False)
+    if arr.ndim != 1:
+        raise WireError(f"{name}: expected a 1-D array of indices, got shape {list(arr.shape)}.")
+    if arr.size and arr.min() < 0:
+        raise WireError(f"{name}: indices must be non-negative, got {int(arr.min())}.")
+    return arr
+
+
+def decode_sparse(value: dict[str, Any], name: str) -> sp.csr_array:
+    """``{"format": "coo", "shape", "row", "col", "re", "im"?}`` → CSR (duplicates summed)."""
+    shape = value.get("shape")
+    if (
+        not isinstance(shape, list | tuple)
+        or len(shape) != 2
+        or not all(isinstance(s, int) and not isinstance(s, bool) and s >= 1 for s in shape)
+    ):
+        raise WireError(f"{name}: coo 'shape' must be two positive integers, got {shape!r}.")
+    for key in ("row", "col", "re"):
+        if key not in value:
+            raise WireError(f"{name}: coo matrix needs '{key}'.")
+    row = decode_index_array(value["row"], f"{name}.row")
+    col = decode_index_array(value["col"], f"{name}.col")
+    re = decode_real(value["re"], f"{name}.re")
+    im = decode_real(value["im"], f"{name}.im") if value.get("im") is not None else None
+    lengths = {row.size, col.size, re.size} | ({im.size} if im is not None else set())
+    if re.ndim != 1 or (im is not None and im.ndim != 1) or len(lengths) != 1:
+        raise WireError(
+            f"{name}: coo 'row', 'col', 're' and 'im' must be 1-D of equal length, got "
+            f"{row.size}, {col.size}, {re.size}" + (f", {im.size}." if im is not None else ".")
+        )
+    if row.size and (row.max() >= shape[0] or col.max() >= shape[1]):
+        raise WireError(
+            f"{name}: coo index out of range for shape {list(shape)} "
+            f"(largest row {int(row.max())}, largest col {int(col.max())})."
+        )
+    data: np.ndarray = re if im is None or not im.any() else re + 1j * im
+    return sp.csr_array((data, (row, col)), shape=(int(shape[0]), int(shape[1])))
+
+
+def decode_matrix(value: Any, name: str, *, sparse: bool = True) -> np.ndarray | sp.csr_array:
+    """A matrix in any wire form; coo gives a CSR array when ``sparse`` is allowed."""
+    if isinstance(value, dict) and value.get("format") == "coo":
+        if not sparse:
+            raise WireError(f"{name}: a sparse (coo) matrix is not accepted here; send it dense.")
+        return decode_sparse(value, name)
+    return decode_array(value, name, ndim=2)
+
+
+# --------------------------------------------------------------------------- encoding
+
+
+def dumps(obj: Any) -> bytes:
+    """Serialise a response body (numpy scalars and arrays allowed)."""
+    return orjson.dumps(obj, option=_NUMPY_OPTS, default=_default)
+
+
+def _default(obj: Any) -> Any:
+    if isinstance(obj, np.generic):
+        return obj.item()
+    if isinstance(obj, tuple | set | frozenset):
+        return list(obj)
+    raise TypeError(f"cannot serialise {type(obj).__name__}")
+
+
+def _json_numbers(arr: np.ndarray) -> orjson.Fragment:
+    """A 1-D or 2-D real/int array as JSON text, a block at a time."""
+    arr = np.ascontiguousarray(arr)
+    if arr.dtype.kind == "f":
+        arr = arr.astype(np.float64, copy=False)
+    if arr.size <= _JSON_BLOCK or arr.ndim == 0:
+        return orjson.Fragment(orjson.dumps(arr, option=_NUMPY_OPTS))
+    if arr.ndim == 1:
+        step = _JSON_BLOCK
+    else:
+        step = max(1, _JSON_BLOCK // max(1, arr.shape[1]))
+    parts = [
+        orjson.dumps(arr[start : start + step], option=_NUMPY_OPTS)[1:-1]
+        for start in range(0, arr.shape[0], step)
+    ]
+    return orjson.Fragment(b"[" + b",".join(parts) + b"]")
+
+
+def encode_binary(arr: np.ndarray, dtype: str) -> dict[str, Any]:
+    """The binary form of ``arr`` as ``dtype`` (little-endian, C order)."""
+    data = np.ascontiguousarray(arr, dtype=BINARY_DTYPES[dtype]).tobytes()
+    step = 3 * (_B64_CHUNK // 4)  # whole 3-byte groups per call
+    text = "".join(
+        base64.b64encode(data[start : start + step]).decode("ascii")
+        for start in range(0, len(data), step)
+    )
+    return {"dtype": dtype, "shape": list(arr.shape), "base64": text}
+
+
+def encode_complex(arr: Any, encoding: Encoding = "json") -> dict[str, Any]:
+    """A complex-typed field: ``{"re", "im"}`` (real or not) or complex128 binary."""
+    a = np.asarray(arr)
+    if encoding == "base64":
+        return encode_binary(a, "complex128")
+    if np.iscomplexobj(a):
+        return {"re": _json_numbers(a.real), "im": _json_numbers(a.imag)}
+    re = a.astype(np.float64, copy=False)
+    return {"re": _json_numbers(re), "im": _json_numbers(np.zeros_like(re))}
+
+
+def encode_real(arr: Any, encoding: Encoding = "json") -> Any:
+    """A real array: a JSON (nested) list, or float64 binary."""
+    a = np.asarray(arr, dtype=np.float64)
+    return encode_binary(a, "float64") if encoding == "base64" else _json_numbers(a)
+
+
+def encode_index(arr: Any, encoding: Encoding = "json") -> Any:
+    """An integer array: a JSON list, or int64 binary."""
+    a = np.asarray(arr, dtype=np.int64)
+    return encode_binary(a, "int64") if encoding == "base64" else _json_numbers(a)
+
+
+def _as_coo(matrix: np.ndarray | sp.sparray | sp.spmatrix) -> sp.coo_array:
+    if sp.issparse(matrix):
+        coo = sp.coo_array(sp.csr_array(matrix))  # canonical: duplicates summed, sorted
+    else:
+        dense = np.asarray(matrix)
+        rows, cols = np.nonzero(dense)
+        coo = sp.coo_array((dense[rows, cols], (rows, cols)), shape=dense.shape)
+    return coo
+
+
+def encode_matrix(
+    matrix: np.ndarray | sp.sparray | sp.spmatrix,
+    *,
+    output: Output = "auto",
+    encoding: Encoding = "json",
+    max_dense: int | None = None,
+) -> dict[str, Any]:
+    """A complex-typed matrix as dense (``format: dense`` or binary) or coo.
+
+    ``output="auto"`` keeps the form the designer returned: dense arrays
+    dense, scipy sparse arrays coo.  Dense output of a sparse matrix larger
+    than ``max_dense`` rows or columns is refused (:class:`WireError`).
+    The coo form lists the exact nonzeros, sorted by row then column, so
+    dense and sparse answers decode to the same matrix.
+    """
+    is_sparse = sp.issparse(matrix)
+    want_sparse = is_sparse if output == "auto" else output == "sparse"
+    if not want_sparse:
+        if is_sparse:
+            rows, cols = matrix.shape
+            if max_dense is not None and max(rows, cols) > max_dense:
+                raise WireError(
+                    f"a dense answer of shape {[rows, cols]} exceeds the dense limit of "
+                    f"{max_dense} agents; ask for output 'sparse'.",
+                    code="limit_exceeded",
+                )
+            dense = matrix.toarray()
+        else:
+            dense = np.asarray(matrix)
+        if encoding == "base64":
+            return encode_binary(dense, "complex128")
+        return {"format": "dense", **encode_complex(dense)}
+    coo = _as_coo(matrix)
+    data = np.asarray(coo.data)
+    re = data.real if np.iscomplexobj(data) else data
+    im = data.imag if np.iscomplexobj(data) else np.zeros_like(re, dtype=np.float64)
+    return {
+        "format": "coo",
+        "shape": [int(coo.shape[0]), int(coo.shape[1])],
+        "row": encode_index(coo.row, encoding),
+        "col": encode_index(coo.col, encoding),
+        "re": encode_real(re, encoding),
+        "im": encode_real(im, encoding),
+    }
+
+
+def _edge_objects(
+    sources: np.ndarray, targets: np.ndarray, weights: np.ndarray | None
+) -> orjson.Fragment:
+    """``[{"source", "target", "weight": {"re", "im"}}, ...]`` written in blocks."""
+    parts: list[bytes] = []
+    step = 20_000
+    for start in range(0, int(sources.size), step):
+        s = sources[start : start + step].tolist()
+        t = targets[start : start + step].tolist()
+        if weights is None:
+            block = [{"source": a, "target": b} for a, b in zip(s, t, strict=True)]
+        else:
+            w = weights[start : start + step]
+            re, im = w.real.tolist(), w.imag.tolist()
+            block = [
+                {"source": a, "target": b, "weight": {"re": x, "im": y}}
+                for a, b, x, y in zip(s, t, re, im, strict=True)
+            ]
+        parts.append(orjson.dumps(block)[1:-1])
+    return orjson.Fragment(b"[" + b",".join(p for p in parts if p) + b"]")
+
+
+def encode_graph(graph: Graph) -> dict[str, Any]:
+    """The communication graph: edges with weights, roots, kind, communication edges."""
+    weights = np.asarray(graph.weights, dtype=np.complex128)
+    return {
+        "n": int(graph.n),
+        "edges": _edge_objects(graph.sources, graph.targets, weights),
+        "roots": [int(r) for r in graph.roots],
+        "has_spanning_tree": bool(graph.has_spanning_tree),
+        "rooted_count": int(graph.rooted_count),
+        "source_components": [
+            [int(i) for i in comp] for comp in getattr(graph, "source_components", ())
+        ],
+        "kind": str(graph.kind),
+        "communication_edges": _edge_objects(
+            graph.communication_sources, graph.communication_targets, None
+        ),
+        "tolerance": float(graph.tolerance),
+    }
+
+
+def pairs_to_array(pairs: Sequence[Any]) -> np.ndarray:
+    """Edge pairs ``(source, target)`` as an ``(k, 2)`` int array."""
+    return np.asarray(pairs, dtype=np.int64).reshape(-1, 2)
