@@ -147,6 +147,27 @@ EXAMPLES: list[Example] = [
         },
     ),
     Example(
+        "repair_example2",
+        "/v1/repair",
+        "Example 2's repair: agent 1 must not use agent 3 (paper's entry (2,4)); the "
+        "pseudo-inverse repair gives F̂₂ = (1.8571, −1.4286, 0.8571, 0, −1.2857) and "
+        "eigenvalues 0, −1.4286, −2, −3, −4.",
+        {
+            "agents": {"a": [0.0] * 5, "b": [1.0] * 5},
+            "gain": [
+                [0.0, 0.0, 0.0, 0.0, 0.0],
+                [2.5, -1.0, 1.5, -1.5, -1.5],
+                [2.0, 0.0, -3.0, 0.0, 1.0],
+                [3.0, 0.0, 0.0, -3.0, 0.0],
+                [3.0, 0.0, 1.0, -1.0, -3.0],
+            ],
+            "eigenvalues": [0.0, -1.0, -2.0, -3.0, -4.0],
+            "eigenvectors": [[float(v) for v in row] for row in EXAMPLE2_V],
+            "forbidden": [{"source": 3, "target": 1}],
+            "method": "pseudoinverse",
+        },
+    ),
+    Example(
         "predict_square",
         "/v1/topology/predict",
         "Theorem 2: the graph of Example 1(i) predicted from its eigenstructure alone, "

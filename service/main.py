@@ -20,7 +20,7 @@ from .body import BodyDecoder
 from .docs import install_docs
 from .errors import install_handlers
 from .openapi import DESCRIPTION, build_openapi
-from .routes import assign, examples, health, topology
+from .routes import assign, examples, health, repair, topology
 from .settings import Settings
 
 __all__ = ["create_app", "app", "operation_id"]
@@ -28,6 +28,7 @@ __all__ = ["create_app", "app", "operation_id"]
 TAGS = [
     {"name": "assign", "description": "Exact eigenstructure assignment (SPEC §2)."},
     {"name": "topology", "description": "Graphs from eigenstructures (Theorem 2)."},
+    {"name": "repair", "description": "Removing forbidden edges from a gain (SPEC §5)."},
     {"name": "examples", "description": "The paper's worked examples as request bodies."},
     {"name": "health", "description": "Liveness."},
 ]
@@ -61,7 +62,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.settings = settings
     app.state.decoder = BodyDecoder(settings)
     install_handlers(app)
-    for module in (assign, topology, examples, health):
+    for module in (assign, topology, repair, examples, health):
         app.include_router(module.router)
     install_docs(app)
     app.openapi = lambda: build_openapi(app)  # type: ignore[method-assign]

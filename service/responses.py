@@ -12,14 +12,25 @@ from collections.abc import Callable
 from typing import Any
 
 import anyio.to_thread
+import numpy as np
+import scipy.sparse as sp
 from fastapi.responses import Response
 
 import designer
+import designer.design
 
 from . import wire
 from .settings import Settings
 
-__all__ = ["json_response", "assignment_body", "graph_body", "check_agents"]
+__all__ = [
+    "json_response",
+    "assignment_body",
+    "graph_body",
+    "check_agents",
+    "verification_body",
+    "repair_body",
+    "agents_arguments",
+]
 
 
 async def json_response(build: Callable[[], Any]) -> Response:
@@ -93,3 +104,102 @@ def assignment_body(
         ],
         "controllable": bool(result.controllable),
     }
+
+
+def _finite_or_none(value: Any) -> float | None:
+    if value is None:
+        return None
+    x = float(value)
+    return x if np.isfinite(x) else None
+
+
+def verification_body(v: designer.design.Verification, encoding: wire.Encoding) -> dict[str, Any]:
+    """A :class:`designer.design.Verification` (infinities and NaN become null)."""
+    return {
+        "residual": float(v.residual),
+        "condition_number": _finite_or_none(v.condition),
+        "converges": bool(v.converges),
+        "margin": _finite_or_none(v.margin),
+        "is_real": bool(v.is_real),
+        "tolerance": float(v.tolerance),
+        "formation_residual": _finite_or_none(v.formation_residual),
+        "method": str(v.method),
+        "notes": [str(note) for note in v.notes],
+        "left_eigenvector": (
+            None
+            if v.left_eigenvector is None
+            else wire.encode_complex(v.left_eigenvector, encoding)
+        ),
+    }
+
+
+def _plain(value: Any, encoding: wire.Encoding) -> Any:
+    """Free-form designer data (certificates): arrays in the wire format, numbers as numbers."""
+    if isinstance(value, np.ndarray):
+        if value.ndim == 2:
+            return wire.encode_matrix(value, output="dense", encoding=encoding)
+        if value.dtype.kind in "iu":
+            return wire.encode_index(value, encoding)
+        return wire.encode_complex(value, encoding)
+    if sp.issparse(value):
+        return wire.encode_matrix(value, output="sparse", encoding=encoding)
+    if isinstance(value, dict):
+        return {str(k): _plain(v, encoding) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_plain(v, encoding) for v in value]
+    if isinstance(value, np.generic):
+        return value.item()
+    if isinstance(value, complex):
+        return {"re": value.real, "im": value.imag}
+    return value
+
+
+def solver_body(stats: Any) -> dict[str, Any] | None:
+    if stats is None:
+        return None
+    return {
+        "status": str(stats.status),
+        "solve_time": float(stats.solve_time),
+        "compile_time": float(stats.compile_time),
+        "iterations": None if stats.iterations is None else int(stats.iterations),
+        "objective": _finite_or_none(stats.objective),
+    }
+
+
+def repair_body(
+    result: designer.design.RepairResult,
+    *,
+    encoding: wire.Encoding,
+    output: wire.Output,
+    settings: Settings,
+) -> dict[str, Any]:
+    """``/v1/repair`` answer from a :class:`designer.design.RepairResult`."""
+    limit = settings.max_dense_agents
+
+    def matrix(m: Any) -> dict[str, Any]:
+        return wire.encode_matrix(m, output=output, encoding=encoding, max_dense=limit)
+
+    return {
+        "method": str(result.method),
+        "gain": matrix(result.gain),
+        "original_gain": matrix(result.original_gain),
+        "closed_loop": matrix(result.closed_loop),
+        "eigenvalues": wire.encode_complex(result.eigenvalues, encoding),
+        "eigenvectors": None
+        if getattr(result, "eigenvectors", None) is None
+        else matrix(result.eigenvectors),
+        "graph": graph_body(result.graph),
+        "verification": verification_body(result.verification, encoding),
+        "change": float(result.change),
+        "forbidden": [{"source": int(s), "target": int(t)} for s, t in result.forbidden],
+        "certificate": None if result.certificate is None else _plain(result.certificate, encoding),
+        "solver": solver_body(result.solver),
+    }
+
+
+def agents_arguments(agents: Any) -> tuple[np.ndarray, np.ndarray]:
+    """``(a, b)`` 1-D for diagonal agents or ``(A, B)`` matrices, as the designer takes them."""
+    inner = agents.root
+    if hasattr(inner, "a"):
+        return inner.a, inner.b
+    return inner.A, inner.B

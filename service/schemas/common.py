@@ -61,6 +61,10 @@ __all__ = [
     "DiagonalAgents",
     "MatrixAgents",
     "AgentsInput",
+    "EdgeRef",
+    "EdgePairOut",
+    "SolverStatsOut",
+    "DesignVerificationOut",
 ]
 
 
@@ -375,3 +379,37 @@ class VerificationOut(ResponseModel):
         None, description="How convergence was checked: structure, residual or eigensolve."
     )
     notes: list[str] = Field(default_factory=list, description="Anything worth knowing.")
+
+
+class EdgeRef(RequestModel):
+    """An edge ``source → target`` named in a request (agent target uses agent source)."""
+
+    source: int = Field(ge=0, description="0-based agent whose state would be used.")
+    target: int = Field(ge=0, description="0-based agent that would use it.")
+
+
+class EdgePairOut(ResponseModel):
+    """An edge ``source → target`` named in a response."""
+
+    source: int = Field(description="0-based agent whose state is used.")
+    target: int = Field(description="0-based agent that uses it.")
+
+
+class SolverStatsOut(ResponseModel):
+    """What the convex solver reported."""
+
+    status: str = Field(description="cvxpy status, e.g. optimal.")
+    solve_time: float = Field(description="Solver time in seconds.")
+    compile_time: float = Field(description="Problem compilation time in seconds.")
+    iterations: int | None = Field(description="Solver iterations, when reported.")
+    objective: float | None = Field(description="Optimal objective value, when there is one.")
+
+
+class DesignVerificationOut(VerificationOut):
+    """Verification of a formation design, with the predicted limit."""
+
+    left_eigenvector: VectorOut | None = Field(
+        None,
+        description="w with wᵀ M = 0 and wᵀ f = 1, so x(t) → (wᵀ x(0)) f; null when "
+        "it was not computed or the design does not converge.",
+    )

@@ -12,25 +12,60 @@ from .helpers import as_binary, as_wire, decode
 
 CASES = {
     # name: (A, B, eigenvalues, V, expected F)
-    "square": (np.zeros((4, 4)), np.eye(4), paper.SQUARE_EIG, paper.SQUARE_V,
-               paper.SQUARE_CLOSED_LOOP),
-    "square_coupled": (paper.COUPLED_A, np.eye(4), paper.SQUARE_EIG, paper.SQUARE_V,
-                       paper.COUPLED_F),
-    "consensus_fast": (np.zeros((4, 4)), np.eye(4), paper.CONSENSUS_FAST_EIG,
-                       paper.CONSENSUS_FAST_V, paper.CONSENSUS_FAST_F),
-    "example2": (np.zeros((5, 5)), np.eye(5), paper.EXAMPLE2_EIG, paper.EXAMPLE2_V,
-                 paper.EXAMPLE2_F),
-    "pentagon": (paper.SEC7_A, paper.SEC7_B, paper.PENTAGON_EIG, paper.PENTAGON_V,
-                 paper.PENTAGON_F),
+    "square": (
+        np.zeros((4, 4)),
+        np.eye(4),
+        paper.SQUARE_EIG,
+        paper.SQUARE_V,
+        paper.SQUARE_CLOSED_LOOP,
+    ),
+    "square_coupled": (
+        paper.COUPLED_A,
+        np.eye(4),
+        paper.SQUARE_EIG,
+        paper.SQUARE_V,
+        paper.COUPLED_F,
+    ),
+    "consensus_fast": (
+        np.zeros((4, 4)),
+        np.eye(4),
+        paper.CONSENSUS_FAST_EIG,
+        paper.CONSENSUS_FAST_V,
+        paper.CONSENSUS_FAST_F,
+    ),
+    "example2": (
+        np.zeros((5, 5)),
+        np.eye(5),
+        paper.EXAMPLE2_EIG,
+        paper.EXAMPLE2_V,
+        paper.EXAMPLE2_F,
+    ),
+    "pentagon": (
+        paper.SEC7_A,
+        paper.SEC7_B,
+        paper.PENTAGON_EIG,
+        paper.PENTAGON_V,
+        paper.PENTAGON_F,
+    ),
     "rigid": (paper.SEC7_A, paper.SEC7_B, paper.RIGID_EIG, paper.RIGID_V, paper.RIGID_F),
-    "encircle": (paper.ENCIRCLE_A, paper.ENCIRCLE_B, paper.ENCIRCLE_EIG, paper.ENCIRCLE_V,
-                 paper.ENCIRCLE_F),
+    "encircle": (
+        paper.ENCIRCLE_A,
+        paper.ENCIRCLE_B,
+        paper.ENCIRCLE_EIG,
+        paper.ENCIRCLE_V,
+        paper.ENCIRCLE_F,
+    ),
 }
 
 
 def _body(A, B, eig, V, **extra):
-    return {"A": as_wire(A), "B": np.asarray(B).tolist(), "eigenvalues": as_wire(eig),
-            "eigenvectors": as_wire(V), **extra}
+    return {
+        "A": as_wire(A),
+        "B": np.asarray(B).tolist(),
+        "eigenvalues": as_wire(eig),
+        "eigenvectors": as_wire(V),
+        **extra,
+    }
 
 
 @pytest.mark.parametrize("name", sorted(CASES))
@@ -84,10 +119,12 @@ def test_real_gain_is_reported_real(client):
 @pytest.mark.parametrize("encoding", ["json", "base64"])
 def test_sparse_and_dense_outputs_decode_to_the_same_matrix(client, encoding):
     A, B, eig, V, _ = CASES["pentagon"]
-    dense = client.post("/v1/assign", json=_body(A, B, eig, V, output="dense",
-                                                  encoding=encoding)).json()
-    sparse = client.post("/v1/assign", json=_body(A, B, eig, V, output="sparse",
-                                                   encoding=encoding)).json()
+    dense = client.post(
+        "/v1/assign", json=_body(A, B, eig, V, output="dense", encoding=encoding)
+    ).json()
+    sparse = client.post(
+        "/v1/assign", json=_body(A, B, eig, V, output="sparse", encoding=encoding)
+    ).json()
     assert sparse["gain"]["format"] == "coo"
     AssignResponse.model_validate(dense)
     AssignResponse.model_validate(sparse)
@@ -108,10 +145,20 @@ def test_binary_and_coo_inputs_give_the_json_answer(client):
     A, B, eig, V, _ = CASES["pentagon"]
     reference = decode(client.post("/v1/assign", json=_body(A, B, eig, V)).json()["gain"])
     rows, cols = np.nonzero(B)
-    coo_B = {"format": "coo", "shape": [5, 5], "row": rows.tolist(), "col": cols.tolist(),
-             "re": B[rows, cols].tolist(), "im": [0.0] * rows.size}
-    body = {"A": as_binary(A, "float64"), "B": coo_B, "eigenvalues": as_binary(eig),
-            "eigenvectors": as_binary(V)}
+    coo_B = {
+        "format": "coo",
+        "shape": [5, 5],
+        "row": rows.tolist(),
+        "col": cols.tolist(),
+        "re": B[rows, cols].tolist(),
+        "im": [0.0] * rows.size,
+    }
+    body = {
+        "A": as_binary(A, "float64"),
+        "B": coo_B,
+        "eigenvalues": as_binary(eig),
+        "eigenvectors": as_binary(V),
+    }
     r = client.post("/v1/assign", json=body)
     assert r.status_code == 200, r.text
     np.testing.assert_array_equal(decode(r.json()["gain"]), reference)
@@ -155,12 +202,27 @@ def test_projection_reports_the_projected_columns(client):
     A = np.array([[-1.0, 0, 0], [1.0, -2.0, 0], [0, 1.0, -3.0]])
     B = np.array([[1.0], [0], [0]])
     V = np.eye(3) + 0.1
-    r = client.post("/v1/assign", json={"A": A.tolist(), "B": B.tolist(),
-                                         "eigenvalues": [-4, -5, -6], "eigenvectors": V.tolist()})
+    r = client.post(
+        "/v1/assign",
+        json={
+            "A": A.tolist(),
+            "B": B.tolist(),
+            "eigenvalues": [-4, -5, -6],
+            "eigenvectors": V.tolist(),
+        },
+    )
     assert r.status_code == 422
     assert r.json()["code"] == "not_achievable"
-    r = client.post("/v1/assign", json={"A": A.tolist(), "B": B.tolist(), "project": True,
-                                         "eigenvalues": [-4, -5, -6], "eigenvectors": V.tolist()})
+    r = client.post(
+        "/v1/assign",
+        json={
+            "A": A.tolist(),
+            "B": B.tolist(),
+            "project": True,
+            "eigenvalues": [-4, -5, -6],
+            "eigenvectors": V.tolist(),
+        },
+    )
     assert r.status_code == 200, r.text
     data = r.json()
     assert {p["column"] for p in data["projected"]} == {0, 1, 2}

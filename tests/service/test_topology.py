@@ -23,8 +23,10 @@ def test_predicted_graph_of_the_square_is_the_assigned_one(client):
     M = paper.SQUARE_CLOSED_LOOP
     assert _edges(graph) == {(j, i) for i in range(4) for j in range(4) if i != j and M[i, j]}
     assert graph["roots"] == [3]
-    weights = {(e["source"], e["target"]): e["weight"]["re"] + 1j * e["weight"]["im"]
-               for e in graph["edges"]}
+    weights = {
+        (e["source"], e["target"]): e["weight"]["re"] + 1j * e["weight"]["im"]
+        for e in graph["edges"]
+    }
     for (j, i), w in weights.items():
         assert abs(w - M[i, j]) < 1e-12
 

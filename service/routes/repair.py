@@ -1,0 +1,59 @@
+"""``POST /v1/repair``: :func:`designer.repair`."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+from fastapi import APIRouter
+from fastapi.responses import Response
+
+import designer
+
+from ..body import json_body, request_body_doc
+from ..errors import PROBLEM_RESPONSES
+from ..examples import examples_for
+from ..openapi import media_examples
+from ..responses import agents_arguments, check_agents, json_response, repair_body
+from ..schemas.repair import RepairRequest, RepairResponse
+from ..settings import SettingsDep
+
+router = APIRouter(prefix="/v1/repair", tags=["repair"])
+
+RepairBody = Annotated[RepairRequest, json_body(RepairRequest)]
+
+
+@router.post(
+    "",
+    response_model=RepairResponse,
+    responses=PROBLEM_RESPONSES,
+    summary="Remove forbidden edges from a gain",
+    openapi_extra=request_body_doc(RepairRequest, media_examples(examples_for("/v1/repair"))),
+)
+async def repair(body: RepairBody, settings: SettingsDep) -> Response:
+    """The paper's pseudo-inverse repair, or a certified convex one (SPEC §5).
+
+    Whether Problem 1 still holds after the repair is reported in
+    `verification.converges` (with notes), not raised: the paper's method
+    carries no guarantee.
+    """
+    check_agents(body.agents.n, settings, dense=True)
+    A, B = agents_arguments(body.agents)
+    options = {"time_limit": settings.convex_time_limit} if body.method == "convex" else {}
+
+    def build() -> dict:
+        result = designer.repair(
+            A,
+            B,
+            body.gain,
+            [(e.source, e.target) for e in body.forbidden],
+            method=body.method,
+            eigenvalues=body.eigenvalues,
+            eigenvectors=body.eigenvectors,
+            block_sizes=body.block_sizes,
+            formation=body.formation,
+            tol=body.tol,
+            **options,
+        )
+        return repair_body(result, encoding=body.encoding, output=body.output, settings=settings)
+
+    return await json_response(build)

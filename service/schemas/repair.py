@@ -1,0 +1,83 @@
+"""``POST /v1/repair``: remove forbidden edges from a gain (paper Section III.B; SPEC §5)."""
+
+from __future__ import annotations
+
+from typing import Any, Literal
+
+from pydantic import ConfigDict, Field
+
+from ..examples import first_example
+from .common import (
+    AgentsInput,
+    DesignVerificationOut,
+    EdgePairOut,
+    EdgeRef,
+    EncodingField,
+    GraphOut,
+    IntList,
+    Matrix,
+    MatrixOut,
+    OutputField,
+    RequestModel,
+    ResponseModel,
+    SolverStatsOut,
+    TolField,
+    Vector,
+    VectorOut,
+)
+
+__all__ = ["RepairRequest", "RepairResponse"]
+
+
+class RepairRequest(RequestModel):
+    """A gain, the eigenstructure it assigned, and the edges that must disappear."""
+
+    model_config = ConfigDict(json_schema_extra={"examples": [first_example("/v1/repair")]})
+
+    agents: AgentsInput = Field(description="The agents the gain was designed for.")
+    gain: Matrix = Field(description="The gain F to repair (m×n).")
+    eigenvalues: Vector = Field(description="The eigenvalues the gain assigned.")
+    eigenvectors: Matrix = Field(description="The eigenvectors the gain assigned (columns).")
+    block_sizes: IntList | None = Field(
+        None, description="Jordan block sizes of the assigned structure (default all 1)."
+    )
+    formation: Vector | None = Field(
+        None,
+        description="Formation f for the Problem 1 check; default the eigenvector of the "
+        "eigenvalue 0.",
+    )
+    forbidden: list[EdgeRef] = Field(
+        min_length=1,
+        description="Edges source → target that must disappear: F[target, source] becomes 0.",
+    )
+    method: Literal["pseudoinverse", "convex"] = Field(
+        "pseudoinverse",
+        description="`pseudoinverse`: the paper's least-squares repair (may fail; reported). "
+        "`convex`: a certified repair by convex optimisation (SPEC §5).",
+    )
+    tol: TolField = 1e-9
+    encoding: EncodingField = "json"
+    output: OutputField = "auto"
+
+
+class RepairResponse(ResponseModel):
+    """The repaired gain and whether Problem 1 still holds."""
+
+    method: str = Field(description="The repair method used.")
+    gain: MatrixOut = Field(description="The repaired gain F̂; forbidden entries are exact zeros.")
+    original_gain: MatrixOut = Field(description="The gain before repair.")
+    closed_loop: MatrixOut = Field(description="A + B F̂.")
+    eigenvalues: VectorOut = Field(description="Eigenvalues of the repaired closed loop.")
+    eigenvectors: MatrixOut | None = Field(
+        description="Eigenvectors of the repaired closed loop (columns), when computed."
+    )
+    graph: GraphOut = Field(description="Communication graph of the repaired closed loop.")
+    verification: DesignVerificationOut = Field(
+        description="Problem 1 re-checked on the repaired closed loop (converges may be false)."
+    )
+    change: float = Field(description="‖F̂ − F‖_F.")
+    forbidden: list[EdgePairOut] = Field(description="The forbidden edges, as applied.")
+    certificate: dict[str, Any] | None = Field(
+        description="Convex repair: the stability certificate (arrays in the wire format)."
+    )
+    solver: SolverStatsOut | None = Field(description="Convex repair: the solver's report.")
