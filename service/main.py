@@ -23,7 +23,7 @@ from .openapi import DESCRIPTION, build_openapi
 from .routes import assign, examples, health, repair, topology
 from .settings import Settings
 
-__all__ = ["create_app", "app", "operation_id"]
+__all__ = ["create_app", "app", "operation_id", "ROUTERS"]
 
 TAGS = [
     {"name": "assign", "description": "Exact eigenstructure assignment (SPEC §2)."},
@@ -32,6 +32,9 @@ TAGS = [
     {"name": "examples", "description": "The paper's worked examples as request bodies."},
     {"name": "health", "description": "Liveness."},
 ]
+
+#: one router per resource, in the order of the document
+ROUTERS = (assign.router, topology.router, repair.router, examples.router, health.router)
 
 
 def operation_id(route: APIRoute) -> str:
@@ -62,8 +65,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.settings = settings
     app.state.decoder = BodyDecoder(settings)
     install_handlers(app)
-    for module in (assign, topology, repair, examples, health):
-        app.include_router(module.router)
+    for router in ROUTERS:
+        app.include_router(router)
     install_docs(app)
     app.openapi = lambda: build_openapi(app)  # type: ignore[method-assign]
     return app

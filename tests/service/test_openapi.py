@@ -33,14 +33,13 @@ def test_export_script_writes_the_same_text(tmp_path):
 
 
 def test_operation_ids_are_tag_dash_name_and_unique():
-    from fastapi.routing import APIRoute
+    from service.main import ROUTERS
 
-    app = create_app(Settings())
-    doc = app.openapi()
+    doc = create_app(Settings()).openapi()
     expected = {
         (route.path, method.lower()): f"{route.tags[0]}-{route.name}"
-        for route in app.routes
-        if isinstance(route, APIRoute) and route.include_in_schema
+        for router in ROUTERS
+        for route in router.routes
         for method in route.methods
     }
     got = {
