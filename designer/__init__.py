@@ -23,6 +23,17 @@ from .graph import Graph, edge_coefficients, edge_offsets, graph_of, predict_edg
 # -- repair (designer/repair.py) -------------------------------------------------
 from .repair import repair
 
+# -- topologies (structured closed forms, SPEC §4) ------------------------------
+from .topologies import (
+    StructuredLoop,
+    cycle,
+    gain_from_closed_loop,
+    line,
+    spanning_tree,
+    star,
+    tree,
+)
+
 __version__ = "0.1.0"
 
 __all__ = [
@@ -38,6 +49,14 @@ __all__ = [
     "predict_edges",
     "edge_coefficients",
     "edge_offsets",
+    # topologies
+    "StructuredLoop",
+    "star",
+    "cycle",
+    "line",
+    "tree",
+    "spanning_tree",
+    "gain_from_closed_loop",
     # repair
     "repair",
     # errors
