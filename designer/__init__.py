@@ -23,6 +23,9 @@ from .graph import Graph, edge_coefficients, edge_offsets, graph_of, predict_edg
 # -- repair (designer/repair.py) -------------------------------------------------
 from .repair import repair
 
+# -- simulate (designer/simulate.py; pictures: `from designer import plot`) -----
+from .simulate import Trajectory, simulate
+
 # -- topologies (structured closed forms, SPEC §4) ------------------------------
 from .topologies import (
     StructuredLoop,
@@ -59,6 +62,9 @@ __all__ = [
     "gain_from_closed_loop",
     # repair
     "repair",
+    # simulate
+    "Trajectory",
+    "simulate",
     # errors
     "DesignError",
     "InvalidInputError",

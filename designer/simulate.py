@@ -1,0 +1,958 @@
+"""Closed-loop trajectories of a design, and how close they end to the target set.
+
+SPEC §9.  The designer knows the eigenstructure it assigned, so a linear
+closed loop has an exact solution and needs no ODE integrator:
+
+- ``"modal"``: ``x(t) = V e^{J t} V⁻¹ x(0)`` with Jordan blocks included, one
+  LU of ``V`` reused for every sample (dense designs with a well-conditioned
+  ``V``);
+- ``"star"``: the closed form of a star out of a root ``r`` (SPEC §4),
+  ``xᵢ(t) = e^{λᵢ t} xᵢ(0) + κᵢ x_r(0) (e^{λᵢ t} − 1)/λᵢ`` with
+  ``κᵢ = M[i, r]`` — for the designed star ``κᵢ = −λᵢ fᵢ/f_r`` and this is
+  the issue's ``e^{λᵢt}(xᵢ(0) − fᵢx_r(0)/f_r) + fᵢx_r(0)/f_r``; O(n) per sample;
+- ``"cycle"``: the designed cycle is ``diag(f) · s(P − I) · diag(f)⁻¹`` with
+  ``P`` the cyclic shift, a circulant in ``y = x / f``: one FFT per sample;
+- ``"expm_multiply"``: ``scipy.sparse.linalg.expm_multiply`` on the time
+  grid, never a dense matrix (sparse and hierarchical designs, trees deeper
+  than a star, or a dense design whose ``V`` is poorly conditioned);
+- ``"ode"``: the rigid formation (Problem 2) is nonlinear;
+  ``scipy.integrate.solve_ivp`` on the vector field of
+  :func:`designer.formations.rigid_vector_field`, complex state packed in
+  real, with the stated ``rtol`` and ``atol``.
+
+Every :class:`Trajectory` reports its distance to the design's target set
+at the final time and the limit predicted from ``x(0)`` (Proposition 1:
+``c = wᵀ x(0)`` with ``w`` the left eigenvector of 0).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import scipy.linalg as sla
+import scipy.sparse as sp
+from scipy.integrate import solve_ivp
+from scipy.sparse.linalg import expm_multiply, splu
+from scipy.special import gammaln
+
+from ._checks import as_vector
+from ._linalg import factor_eigenvectors
+from .assign import Assignment
+from .design import FormationDesign
+from .errors import IllConditionedError, InvalidInputError, SolverError
+
+__all__ = ["Trajectory", "simulate", "METHODS", "MODAL_MAX_CONDITION", "DEFAULT_MAX_SAMPLES"]
+
+#: Values accepted by ``simulate(..., method=...)``.
+METHODS = ("auto", "modal", "star", "cycle", "expm_multiply", "ode")
+
+#: ``method="auto"`` uses the modal solution only up to this cond(V): its
+#: rounding error grows like cond(V)·eps, so 1e6 keeps about 1e-10.
+MODAL_MAX_CONDITION = 1e6
+
+DEFAULT_MAX_SAMPLES = 10_000
+
+#: entries of the closed loop this far below its scale are rounding, not edges
+_ROUNDING = 64 * np.finfo(float).eps
+
+
+@dataclass(frozen=True, eq=False)
+class Trajectory:
+    """A sampled closed-loop trajectory and its convergence metrics.
+
+    Attributes
+    ----------
+    times : ndarray, shape (T,)
+        Sample times (``x(0)`` is the state at time 0, before ``times[0]``
+        when ``times[0] > 0``).
+    states : ndarray, shape (T, n), complex
+        ``states[k] = x(times[k])``: agent ``i``'s position in the complex plane.
+    method : str
+        How the states were computed: ``"modal"``, ``"star"``, ``"cycle"``,
+        ``"expm_multiply"`` or ``"ode"``.
+    problem : str or None
+        ``"scalable"``, ``"rigid"``, ``"circular"`` (Problems 1–3), or None for a
+        bare :class:`~designer.Assignment`.
+    target : str
+        The target set the distance is measured to, in words.
+    target_distance : float
+        Distance of ``x(T)`` (the last sample) to the target set, relative to
+        ``‖x(T)‖``: Problem 1, ``span{f}``; Problem 2, ``{c·1 + d f e^{jθ}}``
+        (best ``c`` and ``θ``); Problem 3, ``span{1, f}`` (the set
+        ``{c·1 + c' f e^{jbT}}``); an assignment, the span of its modes with
+        ``Re λ = 0``.
+    limit : ndarray or None
+        The state at time ``T`` predicted from ``x(0)`` alone (Problem 1:
+        ``(wᵀ x(0)) f``; Problem 3: ``c·1 + c' f e^{jbT}``; Problem 2 with the
+        paper's leaders: ``c·1 + d f e^{jθ}`` from the conserved leader
+        centre and direction), or None when it cannot be predicted.
+    limit_distance : float or None
+        ``‖x(T) − limit‖ / ‖x(T)‖``.
+    initial_state : ndarray, shape (n,)
+        ``x(0)``.
+    formation : ndarray or None
+        The formation vector ``f`` (used by the plots for the outline).
+    metrics : dict
+        Problem-specific numbers, e.g. ``c_fitted``, ``c_predicted``,
+        ``c_error`` (Problem 1); ``leader_distance`` next to
+        ``target_leader_distance`` ``= d|f₁ − f₀|`` (Problem 2); ``rate`` and
+        ``achieved_rate``, ``target_drift`` (Problem 3); the ODE's ``rtol``,
+        ``atol``, ``nfev``.
+    condition : float or None
+        cond(V) when the modal solution factored ``V``.
+    notes : tuple of str
+        Why a method was chosen, what could not be predicted.
+    """
+
+    times: np.ndarray
+    states: np.ndarray
+    method: str
+    problem: str | None
+    target: str
+    target_distance: float
+    limit: np.ndarray | None
+    limit_distance: float | None
+    initial_state: np.ndarray
+    formation: np.ndarray | None = None
+    metrics: dict[str, Any] = field(default_factory=dict)
+    condition: float | None = None
+    notes: tuple[str, ...] = ()
+
+    @property
+    def n(self) -> int:
+        return int(self.states.shape[1])
+
+    @property
+    def final_state(self) -> np.ndarray:
+        """``x(T)``, the last sample."""
+        return self.states[-1]
+
+    def converged(self, tol: float = 1e-6) -> bool:
+        """True when the final state is within ``tol`` (relative) of the target set."""
+        return bool(self.target_distance <= tol)
+
+
+# ---------------------------------------------------------------------------
+# what a design offers the simulator
+
+
+@dataclass
+class _Plan:
+    n: int
+    closed_loop: np.ndarray | sp.sparray
+    problem: str | None
+    formation: np.ndarray | None
+    eigenvectors: np.ndarray | None
+    eigenvalues: np.ndarray | None
+    block_sizes: np.ndarray | None
+    structure: dict[str, Any]
+    extras: dict[str, Any]
+    left_eigenvector: np.ndarray | None
+    tolerance: float
+    design: Any
+    factors: tuple[tuple[np.ndarray, np.ndarray], float] | None = None
+
+    def factor(self) -> tuple[tuple[np.ndarray, np.ndarray], float]:
+        """One LU of ``V`` and its condition estimate, computed once."""
+        if self.factors is None:
+            assert self.eigenvectors is not None
+            self.factors = factor_eigenvectors(self.eigenvectors)
+        return self.factors
+
+
+def _plan(design: Any) -> _Plan:
+    if isinstance(design, FormationDesign):
+        V = None if design.eigenvectors is None else np.asarray(design.eigenvectors, complex)
+        lam = None if design.eigenvalues is None else np.asarray(design.eigenvalues, complex)
+        sizes = np.asarray(design.block_sizes, dtype=np.int64) if design.block_sizes else None
+        if V is not None and (
+            lam is None or V.shape != (design.n, design.n) or lam.size != design.n
+        ):
+            V = None  # an eigenstructure that does not describe the whole loop is not usable
+        if V is not None and (sizes is None or int(sizes.sum()) != design.n):
+            sizes = np.ones(design.n, dtype=np.int64)
+        return _Plan(
+            n=design.n,
+            closed_loop=design.closed_loop,
+            problem=design.problem,
+            formation=np.asarray(design.formation, complex),
+            eigenvectors=V,
+            eigenvalues=lam,
+            block_sizes=sizes,
+            structure=dict(design.structure),
+            extras=dict(design.extras),
+            left_eigenvector=design.verification.left_eigenvector,
+            tolerance=float(design.verification.tolerance),
+            design=design,
+        )
+    if isinstance(design, Assignment):
+        return _Plan(
+            n=design.n,
+            closed_loop=design.closed_loop,
+            problem=None,
+            formation=None,
+            eigenvectors=np.asarray(design.eigenvectors, complex),
+            eigenvalues=np.asarray(design.eigenvalues, complex),
+            block_sizes=np.asarray(design.block_sizes, dtype=np.int64),
+            structure={"kind": "dense"},
+            extras={},
+            left_eigenvector=None,
+            tolerance=float(design.tolerance),
+            design=design,
+        )
+    raise InvalidInputError(
+        f"simulate needs a designer.FormationDesign or a designer.Assignment, got "
+        f"{type(design).__name__}; build one with designer.assign or a formation function."
+    )
+
+
+# ---------------------------------------------------------------------------
+# input checks
+
+
+def _check_times(t: Any, max_samples: int) -> np.ndarray:
+    if isinstance(max_samples, bool) or not isinstance(max_samples, int | np.integer):
+        raise InvalidInputError(f"max_samples must be a positive integer, got {max_samples!r}.")
+    if max_samples < 1:
+        raise InvalidInputError(f"max_samples must be a positive integer, got {max_samples}.")
+    times = as_vector("t", t)
+    if np.iscomplexobj(times):
+        raise InvalidInputError("t must be real sample times, got complex numbers.")
+    if times.size > max_samples:
+        raise InvalidInputError(
+            f"t asks for {times.size} samples, more than max_samples = {max_samples}; "
+            "use a coarser time grid or raise max_samples.",
+            samples=int(times.size),
+            max_samples=int(max_samples),
+        )
+    if times[0] < 0:
+        raise InvalidInputError(
+            f"t must start at a time ≥ 0 (x0 is the state at time 0), got t[0] = {times[0]:g}."
+        )
+    steps = np.diff(times)
+    if np.any(steps <= 0):
+        k = int(np.flatnonzero(steps <= 0)[0])
+        raise InvalidInputError(
+            f"t must be strictly increasing, but t[{k + 1}] = {times[k + 1]:g} follows "
+            f"t[{k}] = {times[k]:g}; sort the sample times and drop duplicates.",
+            index=k + 1,
+        )
+    return times
+
+
+# ---------------------------------------------------------------------------
+# the linear solutions
+
+
+def _jordan_weights(lam: complex, times: np.ndarray, size: int) -> np.ndarray:
+    """``W[k, m] = e^{λ t_k} t_k^m / m!`` for ``m < size`` (the rows of ``e^{J t}``).
+
+    Computed as one exponential of ``λt + m log t − log m!`` so that neither
+    ``t^m`` nor ``m!`` overflows on their own.
+    """
+    m = np.arange(size)
+    W = np.zeros((times.size, size), dtype=np.complex128)
+    positive = times > 0
+    tp = times[positive]
+    W[positive] = np.exp(
+        lam * tp[:, None] + m[None, :] * np.log(tp)[:, None] - gammaln(m + 1.0)[None, :]
+    )
+    W[~positive, 0] = 1.0
+    return W
+
+
+def _modal_states(
+    V: np.ndarray,
+    lam: np.ndarray,
+    sizes: np.ndarray,
+    lu_piv: tuple[np.ndarray, np.ndarray],
+    x0: np.ndarray,
+    times: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray]:
+    """``x(t) = V e^{J t} V⁻¹ x(0)`` for every sample, from one LU of ``V``.
+
+    Returns the states and the modal coordinates ``z(0) = V⁻¹ x(0)``.
+    """
+    z0 = sla.lu_solve(lu_piv, x0, check_finite=False)
+    n = V.shape[0]
+    Z = np.empty((times.size, n), dtype=np.complex128)
+    starts = np.concatenate(([0], np.cumsum(sizes)[:-1])).astype(np.int64)
+    simple = starts[sizes == 1]
+    if simple.size:
+        Z[:, simple] = np.exp(np.outer(times, lam[simple])) * z0[simple]
+    for s, d in zip(starts[sizes > 1].tolist(), sizes[sizes > 1].tolist(), strict=True):
+        # inside a block: z_{s+i}(t) = e^{λt} Σ_m t^m/m! z_{s+i+m}(0)
+        W = _jordan_weights(complex(lam[s]), times, d)
+        H = sla.hankel(z0[s : s + d], np.zeros(d, dtype=np.complex128))  # H[m, i] = z0[s+m+i]
+        Z[:, s : s + d] = W @ H
+    return Z @ V.T, z0
+
+
+def _star_root(M: np.ndarray | sp.sparray) -> int | None:
+    """The root ``r`` when every off-diagonal entry of ``M`` is in column ``r``.
+
+    Entries at rounding level (``64·eps·max(1, ‖M‖_max)``) do not count; the
+    root's own row may keep only its diagonal.  O(nnz).
+    """
+    n = int(M.shape[0])
+    if n < 2:
+        return None
+    if sp.issparse(M):
+        coo = sp.coo_array(M)
+        rows, cols, vals = coo.row, coo.col, np.abs(coo.data)
+    else:
+        A = np.asarray(M)
+        rows, cols = np.nonzero(A)
+        vals = np.abs(A[rows, cols])
+    scale = max(1.0, float(vals.max()) if vals.size else 0.0)
+    big = (vals > _ROUNDING * scale) & (rows != cols)
+    rows, cols = rows[big], cols[big]
+    if rows.size == 0:
+        return None
+    root = int(cols[0])
+    if np.any(cols != root) or np.any(rows == root):
+        return None
+    return root
+
+
+def _phi1(z: np.ndarray) -> np.ndarray:
+    """``(e^z − 1)/z`` with its limit 1 at ``z = 0``, accurate for small ``|z|``."""
+    out = np.ones_like(z, dtype=np.complex128)
+    nz = z != 0
+    out[nz] = np.expm1(z[nz]) / z[nz]
+    return out
+
+
+def _star_states(
+    M: np.ndarray | sp.sparray, root: int, x0: np.ndarray, times: np.ndarray
+) -> np.ndarray:
+    """Exact star trajectories: the root is autonomous, every other agent follows it.
+
+    ``ẋ_r = μ x_r`` and ``ẋᵢ = λᵢ xᵢ + κᵢ x_r`` give
+    ``xᵢ(t) = e^{λᵢt} xᵢ(0) + κᵢ x_r(0) e^{λᵢt} t φ₁((μ − λᵢ)t)`` with
+    ``φ₁(z) = (e^z − 1)/z`` (for the designed star ``μ = 0``).  O(n) per sample.
+    """
+    if sp.issparse(M):
+        csc = sp.csc_array(M)
+        diag = np.asarray(csc.diagonal(), dtype=np.complex128)
+        kappa = np.asarray(csc[:, [root]].toarray()[:, 0], dtype=np.complex128)
+    else:
+        A = np.asarray(M, dtype=np.complex128)
+        diag = np.diag(A).copy()
+        kappa = A[:, root].copy()
+    kappa[root] = 0.0
+    mu = diag[root]
+    lt = np.outer(times, diag)
+    growth = np.exp(lt)
+    dt = np.outer(times, mu - diag)
+    X = growth * x0[None, :] + (kappa * x0[root])[None, :] * growth * times[:, None] * _phi1(dt)
+    X[:, root] = np.exp(mu * times) * x0[root]
+    return X
+
+
+def _cycle_parameters(M: np.ndarray | sp.sparray, f: np.ndarray) -> float | None:
+    """``s`` when ``M = s·diag(f)(P − I)diag(f)⁻¹`` to rounding (SPEC §4 cycle), else None."""
+    n = int(M.shape[0])
+    if n < 2 or np.any(f == 0):
+        return None
+    rows = np.arange(n)
+    nxt = (rows + 1) % n
+    if sp.issparse(M):
+        csr = sp.csr_array(M)
+        diag = np.asarray(csr.diagonal(), dtype=np.complex128)
+        sup = np.asarray(csr[rows, nxt]).astype(np.complex128).ravel()
+        scale = max(1.0, float(np.abs(csr.data).max()) if csr.nnz else 0.0)
+        total = float(np.sum(np.abs(csr.data) ** 2))
+    else:
+        A = np.asarray(M, dtype=np.complex128)
+        diag = np.diag(A).copy()
+        sup = A[rows, nxt]
+        scale = max(1.0, float(np.abs(A).max()))
+        total = float(np.sum(np.abs(A) ** 2))
+    s = -complex(diag[0])
+    if s.imag != 0 or s.real <= 0:
+        return None
+    expected = s.real * f / f[nxt]
+    tol = 1e3 * _ROUNDING * scale
+    if np.abs(diag + s.real).max() > tol or np.abs(sup - expected).max() > tol:
+        return None
+    # nothing else in the matrix
+    rest = total - float(np.sum(np.abs(diag) ** 2)) - float(np.sum(np.abs(sup) ** 2))
+    if rest > (tol * n) ** 2:
+        return None
+    return float(s.real)
+
+
+def _cycle_states(s: float, f: np.ndarray, x0: np.ndarray, times: np.ndarray) -> np.ndarray:
+    """Exact cycle trajectories by FFT: ``ẏᵢ = s(y_{i+1} − yᵢ)`` in ``y = x / f``.
+
+    The shift has Fourier multipliers ``e^{2πjk/n}``, so mode ``k`` evolves by
+    ``exp(s(e^{2πjk/n} − 1)t)``.  O(n log n) per sample.
+    """
+    n = f.size
+    Y0 = np.fft.fft(x0 / f)
+    rate = s * (np.exp(2j * np.pi * np.arange(n) / n) - 1.0)
+    Y = np.exp(np.outer(times, rate)) * Y0[None, :]
+    return np.fft.ifft(Y, axis=1) * f[None, :]
+
+
+def _expm_states(M: np.ndarray | sp.sparray, x0: np.ndarray, times: np.ndarray) -> np.ndarray:
+    """``e^{M t} x(0)`` on the grid by ``expm_multiply`` (Al-Mohy & Higham 2011).
+
+    A uniform grid is one call; otherwise one call per interval, each starting
+    from the previous sample (rounding only: the algorithm works to unit roundoff).
+    """
+    A = sp.csr_array(M, dtype=np.complex128) if sp.issparse(M) else np.asarray(M, complex)
+    steps = np.diff(times)
+    if times.size >= 2 and np.allclose(steps, steps[0], rtol=1e-12, atol=0.0):
+        X = expm_multiply(
+            A, x0, start=float(times[0]), stop=float(times[-1]), num=times.size, endpoint=True
+        )
+        return np.asarray(X, dtype=np.complex128)
+    X = np.empty((times.size, x0.size), dtype=np.complex128)
+    x, previous = x0, 0.0
+    for k, tk in enumerate(times.tolist()):
+        if tk > previous:
+            x = np.asarray(expm_multiply(A * (tk - previous), x), dtype=np.complex128)
+        X[k] = x
+        previous = tk
+    return X
+
+
+# ---------------------------------------------------------------------------
+# the rigid formation (Problem 2)
+
+
+def _rigid_field(design: Any) -> Callable[[np.ndarray], np.ndarray]:
+    try:
+        from .formations import rigid_vector_field  # type: ignore[attr-defined]
+    except ImportError as err:  # pragma: no cover - depends on the formation layer
+        raise SolverError(
+            "simulating a rigid formation needs designer.formations.rigid_vector_field, "
+            f"which could not be imported: {err}"
+        ) from err
+    return rigid_vector_field(design)
+
+
+def _leaders(plan: _Plan) -> tuple[int, int]:
+    leaders = plan.extras.get("leaders", (0, 1))
+    return int(leaders[0]), int(leaders[1])
+
+
+def _ode_states(
+    plan: _Plan, x0: np.ndarray, times: np.ndarray, rtol: float, atol: float, ode_method: str
+) -> tuple[np.ndarray, dict[str, Any]]:
+    n = plan.n
+    vector_field = _rigid_field(plan.design)
+
+    def rhs(_t: float, y: np.ndarray) -> np.ndarray:
+        dx = np.asarray(vector_field(y[:n] + 1j * y[n:]), dtype=np.complex128)
+        return np.concatenate([dx.real, dx.imag])
+
+    y0 = np.concatenate([x0.real, x0.imag])
+    info: dict[str, Any] = {"ode_method": ode_method, "rtol": rtol, "atol": atol}
+    if times[-1] == 0:
+        info["nfev"] = 0
+        return np.tile(x0, (times.size, 1)), info
+    sol = solve_ivp(
+        rhs, (0.0, float(times[-1])), y0, method=ode_method, t_eval=times, rtol=rtol, atol=atol
+    )
+    if not sol.success or sol.y.shape[1] != times.size:
+        raise SolverError(
+            f"solve_ivp ({ode_method}, rtol={rtol:g}, atol={atol:g}) stopped at "
+            f"t = {sol.t[-1] if sol.t.size else 0:g}: {sol.message}; try a shorter horizon, "
+            "looser tolerances or method 'Radau'.",
+            ode_method=ode_method,
+        )
+    info["nfev"] = int(sol.nfev)
+    Y = sol.y.T
+    return Y[:, :n] + 1j * Y[:, n:], info
+
+
+# ---------------------------------------------------------------------------
+# target sets and metrics
+
+
+def _relative(numerator: float, x: np.ndarray) -> float:
+    norm = float(np.linalg.norm(x))
+    if numerator == 0.0:
+        return 0.0
+    return float(numerator / norm) if norm > 0 else float("inf")
+
+
+def _span_distance(x: np.ndarray, basis: np.ndarray) -> float:
+    """``‖x − Π x‖ / ‖x‖`` with ``Π`` the orthogonal projector on the columns of ``basis``."""
+    Q, R = np.linalg.qr(basis)
+    keep = np.abs(np.diag(R)) > 1e-14 * max(1.0, float(np.abs(R).max()))
+    Q = Q[:, keep]
+    residual = x - Q @ (Q.conj().T @ x)
+    return _relative(float(np.linalg.norm(residual)), x)
+
+
+def _marginal_columns(lam: np.ndarray, sizes: np.ndarray, tol: float) -> np.ndarray:
+    """Columns of the Jordan blocks whose eigenvalue has ``Re λ = 0`` (to ``tol``)."""
+    scale = max(1.0, float(np.abs(lam).max()))
+    block_of = np.repeat(np.arange(sizes.size), sizes)
+    starts = np.concatenate(([0], np.cumsum(sizes)[:-1]))
+    marginal_blocks = np.abs(lam[starts].real) <= tol * scale
+    return np.flatnonzero(marginal_blocks[block_of])
+
+
+def _left_eigenvector(plan: _Plan) -> tuple[np.ndarray | None, str]:
+    """``w`` with ``wᵀ M = 0`` and ``wᵀ f = 1`` (Proposition 1), and where it came from."""
+    f = plan.formation
+    assert f is not None
+    if plan.left_eigenvector is not None:
+        return np.asarray(plan.left_eigenvector, complex), "verification"
+    M = plan.closed_loop
+    n = plan.n
+    # bordered system [[Mᵀ, conj f], [fᵀ, 0]] [w; μ] = [0; 1]: nonsingular when 0 is a
+    # simple eigenvalue with eigenvector f, and then μ = 0 (sparse LU: O(n) for trees)
+    Ms = sp.csc_array(M, dtype=np.complex128) if sp.issparse(M) else sp.csc_array(np.asarray(M))
+    fcol = sp.csc_array(np.conj(f).reshape(-1, 1))
+    frow = sp.csc_array(f.reshape(1, -1))
+    K = sp.block_array([[Ms.T, fcol], [frow, None]], format="csc").astype(np.complex128)
+    rhs = np.zeros(n + 1, dtype=np.complex128)
+    rhs[-1] = 1.0
+    try:
+        sol = splu(K).solve(rhs)
+    except RuntimeError:
+        return None, "none"
+    if not np.all(np.isfinite(sol)) or abs(sol[-1]) > 1e-8 * max(1.0, float(np.abs(sol).max())):
+        return None, "none"
+    return sol[:n], "bordered solve"
+
+
+def _scalable_metrics(
+    plan: _Plan, xT: np.ndarray, x0: np.ndarray, notes: list[str]
+) -> tuple[float, np.ndarray | None, dict[str, Any]]:
+    f = plan.formation
+    assert f is not None
+    distance = _span_distance(xT, f[:, None])
+    c_fit = complex(np.vdot(f, xT) / np.vdot(f, f))
+    w, source = _left_eigenvector(plan)
+    metrics: dict[str, Any] = {"c_fitted": c_fit, "left_eigenvector_source": source}
+    limit = None
+    if w is None:
+        notes.append("no left eigenvector of 0 available: the limit c f is not predicted")
+    else:
+        c_pred = complex(w @ x0)
+        limit = c_pred * f
+        metrics.update(c_predicted=c_pred, c_error=abs(c_fit - c_pred))
+    return distance, limit, metrics
+
+
+def _rotation_rate(
+    times: np.ndarray, states: np.ndarray, f: np.ndarray, notes: list[str]
+) -> float | None:
+    """Rate of ``arg c'(t)`` over the last quarter of the samples (``x ≈ c·1 + c'(t) f``)."""
+    tail = max(2, times.size // 4)
+    if times.size < 2:
+        notes.append("one sample only: the achieved rotation rate is not measured")
+        return None
+    basis = np.column_stack([np.ones_like(f), f])
+    coeffs = np.linalg.lstsq(basis, states[-tail:].T, rcond=None)[0][1]
+    if np.any(coeffs == 0):
+        notes.append("the formation component vanished: no rotation rate")
+        return None
+    phase = np.unwrap(np.angle(coeffs))
+    t_tail = times[-tail:]
+    slope = float(np.polyfit(t_tail - t_tail[0], phase, 1)[0])
+    return slope
+
+
+def _circular_metrics(
+    plan: _Plan,
+    times: np.ndarray,
+    states: np.ndarray,
+    x0: np.ndarray,
+    modal: tuple[np.ndarray, np.ndarray] | None,
+    notes: list[str],
+) -> tuple[float, np.ndarray | None, dict[str, Any]]:
+    f = plan.formation
+    assert f is not None
+    xT = states[-1]
+    ones = np.ones_like(f)
+    distance = _span_distance(xT, np.column_stack([ones, f]))
+    rate = plan.extras.get("rate")
+    metrics: dict[str, Any] = {"rate": None if rate is None else float(rate)}
+    achieved = _rotation_rate(times, states, f, notes)
+    metrics["achieved_rate"] = achieved
+    if rate is not None and achieved is not None:
+        metrics["rate_error"] = abs(achieved - float(rate))
+        step = float(np.min(np.diff(times))) if times.size > 1 else 0.0
+        if step * abs(float(rate)) >= np.pi:
+            notes.append("the time grid is too coarse to resolve the rotation (|b|·Δt ≥ π)")
+    target = plan.extras.get("target_index")
+    if target is not None:
+        target = int(target)
+        metrics["target_index"] = target
+        metrics["target_drift"] = float(abs(xT[target] - x0[target]))
+    limit = None
+    if modal is not None:
+        limit = modal[0]
+    else:
+        notes.append("no eigenvector matrix: the limit c·1 + c' f e^{jbt} is not predicted")
+    return distance, limit, metrics
+
+
+def _rigid_metrics(
+    plan: _Plan, xT: np.ndarray, x0: np.ndarray, notes: list[str]
+) -> tuple[float, np.ndarray | None, dict[str, Any]]:
+    f = plan.formation
+    assert f is not None
+    d = float(plan.extras["size"])
+    i0, i1 = _leaders(plan)
+    # distance to {c·1 + d f e^{jθ}}: remove means, best θ aligns d·f with x
+    xc = xT - xT.mean()
+    fc = f - f.mean()
+    inner = np.vdot(fc, xc)
+    rotation = np.exp(1j * np.angle(inner)) if inner != 0 else 1.0
+    residual = xc - d * rotation * fc
+    distance = _relative(float(np.linalg.norm(residual)), xT)
+    center = complex((xT - d * rotation * f).mean())
+    metrics: dict[str, Any] = {
+        "size": d,
+        "leaders": (i0, i1),
+        "leader_distance": float(abs(xT[i1] - xT[i0])),
+        "target_leader_distance": d * float(abs(f[i1] - f[i0])),
+        "rotation": float(np.angle(rotation)),
+        "center": center,
+    }
+    metrics["leader_distance_error"] = abs(
+        metrics["leader_distance"] - metrics["target_leader_distance"]
+    )
+    # prediction: with the leaders' linear rows zero, ẋ₀ + ẋ₁ = 0 and the leader
+    # difference keeps its direction, so c and θ follow from x(0) alone
+    M = plan.closed_loop
+    rows = sp.csr_array(M)[[i0, i1], :].toarray() if sp.issparse(M) else np.asarray(M)[[i0, i1]]
+    scale = max(
+        1.0, float(np.abs(sp.csr_array(M).data).max() if sp.issparse(M) else np.abs(M).max())
+    )
+    limit = None
+    if np.abs(rows).max() <= 1e3 * _ROUNDING * scale and f[i1] != f[i0]:
+        direction = (x0[i1] - x0[i0]) / abs(x0[i1] - x0[i0])
+        e_theta = direction / ((f[i1] - f[i0]) / abs(f[i1] - f[i0]))
+        c = (x0[i0] + x0[i1] - d * (f[i0] + f[i1]) * e_theta) / 2
+        limit = c + d * f * e_theta
+        metrics["rotation_predicted"] = float(np.angle(e_theta))
+        metrics["center_predicted"] = complex(c)
+    else:
+        notes.append("the leaders' linear rows are not zero: the rigid limit is not predicted")
+    return distance, limit, metrics
+
+
+def _assignment_metrics(
+    plan: _Plan,
+    xT: np.ndarray,
+    modal: tuple[np.ndarray, np.ndarray] | None,
+    marginal: np.ndarray,
+) -> tuple[float, np.ndarray | None, dict[str, Any]]:
+    V = plan.eigenvectors
+    assert V is not None
+    metrics: dict[str, Any] = {"marginal_modes": marginal.tolist()}
+    if marginal.size == 0:
+        distance = _relative(float(np.linalg.norm(xT)), xT) if np.any(xT) else 0.0
+    else:
+        distance = _span_distance(xT, V[:, marginal])
+    return distance, (None if modal is None else modal[0]), metrics
+
+
+def _marginal_limit(plan: _Plan, z0: np.ndarray, T: float, marginal: np.ndarray) -> np.ndarray:
+    """The part of ``V e^{JT} z(0)`` carried by the modes with ``Re λ = 0``."""
+    V, lam, sizes = plan.eigenvectors, plan.eigenvalues, plan.block_sizes
+    assert V is not None and lam is not None and sizes is not None
+    limit = np.zeros(plan.n, dtype=np.complex128)
+    if marginal.size == 0:
+        return limit
+    starts = np.concatenate(([0], np.cumsum(sizes)[:-1]))
+    keep = np.zeros(plan.n, dtype=bool)
+    keep[marginal] = True
+    for s, d in zip(starts.tolist(), sizes.tolist(), strict=True):
+        if not keep[s]:
+            continue
+        W = _jordan_weights(complex(lam[s]), np.array([T]), d)[0]
+        H = sla.hankel(z0[s : s + d], np.zeros(d, dtype=np.complex128))
+        limit += V[:, s : s + d] @ (W @ H)
+    return limit
+
+
+def _assignment_formation(plan: _Plan, marginal: np.ndarray) -> np.ndarray | None:
+    """The formation of a bare assignment: its one marginal mode not proportional to 1."""
+    V = plan.eigenvectors
+    assert V is not None
+    cols = [
+        V[:, k]
+        for k in marginal.tolist()
+        if not np.allclose(V[:, k], V[0, k], rtol=1e-12, atol=1e-12 * np.abs(V[:, k]).max())
+    ]
+    return cols[0] if len(cols) == 1 else None
+
+
+# ---------------------------------------------------------------------------
+# the entry point
+
+
+def _choose(
+    plan: _Plan, method: str, notes: list[str]
+) -> tuple[str, int | None, float | None, float | None]:
+    """Pick the solution method; returns (method, star root, cycle scale, cond(V))."""
+    if method not in METHODS:
+        raise InvalidInputError(
+            f"method must be one of {', '.join(METHODS)}, got {method!r}.", method=str(method)
+        )
+    if plan.problem == "rigid":
+        if method not in ("auto", "ode"):
+            raise InvalidInputError(
+                f"a rigid formation (Problem 2) is nonlinear and is integrated with "
+                f"method='ode', not {method!r}.",
+                method=method,
+            )
+        return "ode", None, None, None
+    if method == "ode":
+        raise InvalidInputError(
+            "method='ode' is for the nonlinear rigid formation (Problem 2); this design is "
+            "linear and has an exact solution: use 'auto'.",
+            method=method,
+        )
+    M = plan.closed_loop
+    if method in ("auto", "star"):
+        root = _star_root(M)
+        if root is not None:
+            return "star", root, None, None
+        if method == "star":
+            raise InvalidInputError(
+                "method='star' needs a closed loop whose only off-diagonal entries are in one "
+                "column (a star out of a root); this one is not: use 'auto'.",
+                method=method,
+            )
+    if method in ("auto", "cycle"):
+        s = None
+        if plan.formation is not None and plan.structure.get("kind") in ("cycle", "dense", None):
+            s = _cycle_parameters(M, plan.formation)
+        if s is not None:
+            return "cycle", None, s, None
+        if method == "cycle":
+            raise InvalidInputError(
+                "method='cycle' needs the designed cycle s·diag(f)(P − I)diag(f)⁻¹ "
+                "(SPEC §4) with every f_i ≠ 0; this closed loop is not one: use 'auto'.",
+                method=method,
+            )
+    if method in ("auto", "modal"):
+        if plan.eigenvectors is None:
+            if method == "modal":
+                raise InvalidInputError(
+                    "method='modal' needs the design's eigenvector matrix V, and this design "
+                    "has none (structured or hierarchical): use 'auto' or 'expm_multiply'.",
+                    method=method,
+                )
+        else:
+            if method == "modal":
+                return "modal", None, None, plan.factor()[1]
+            try:
+                cond = plan.factor()[1]
+            except IllConditionedError as err:
+                cond = err.condition
+            if cond <= MODAL_MAX_CONDITION:
+                return "modal", None, None, cond
+            notes.append(
+                f"cond(V) ≈ {cond:.3g} > {MODAL_MAX_CONDITION:.0e}: the modal solution could "
+                "lose that many digits, so expm_multiply ran on the closed loop"
+            )
+    return "expm_multiply", None, None, None
+
+
+def simulate(
+    design: Any,
+    x0: Any,
+    t: Any,
+    *,
+    method: str = "auto",
+    max_samples: int = DEFAULT_MAX_SAMPLES,
+    rtol: float = 1e-10,
+    atol: float | None = None,
+    ode_method: str = "DOP853",
+) -> Trajectory:
+    """Simulate the closed loop of a design from ``x(0)`` on a time grid (SPEC §9).
+
+    Parameters
+    ----------
+    design : FormationDesign or Assignment
+        What to simulate.  A rigid formation (``problem == "rigid"``) is
+        integrated with its nonlinear control law; everything else is linear,
+        ``ẋ = M x``, and solved exactly.
+    x0 : (n,) array_like
+        Initial positions at time 0 (complex: one point of the plane per agent).
+    t : (T,) array_like
+        Strictly increasing sample times, ``t[0] ≥ 0``.
+    method : {"auto", "modal", "star", "cycle", "expm_multiply", "ode"}
+        ``"auto"`` picks, in this order: ``"ode"`` for a rigid formation, the
+        ``"star"`` closed form when the closed loop is a star, the ``"cycle"``
+        closed form for the designed cycle, the ``"modal"`` solution when the
+        design has ``V`` with cond(V) ≤ 1e6, and ``"expm_multiply"`` otherwise.
+        Which one ran is reported in ``Trajectory.method`` (and why in
+        ``notes``).
+    max_samples : int
+        Largest number of samples accepted (default 10 000).
+    rtol, atol : float
+        Tolerances of ``solve_ivp`` (rigid formation only).  ``atol`` defaults
+        to ``1e-12 · max(1, ‖x(0)‖∞, d‖f‖∞)``.
+    ode_method : str
+        ``solve_ivp`` method for the rigid formation (default ``"DOP853"``).
+
+    Returns
+    -------
+    Trajectory
+        The samples, the method that ran, the final distance to the target
+        set, the predicted limit and the problem's metrics.
+
+    Raises
+    ------
+    InvalidInputError
+        ``x0`` of the wrong length or non-finite; ``t`` not 1-D, not finite,
+        not strictly increasing, starting before 0 or with more than
+        ``max_samples`` samples; a rigid formation started with its two
+        leaders at the same point (``x₀(0) = x₁(0)``, the paper's excluded
+        case); a ``method`` that does not apply to the design.
+    IllConditionedError
+        ``method="modal"`` with a singular or very ill-conditioned ``V``.
+    SolverError
+        ``solve_ivp`` did not reach the final time.
+
+    Notes
+    -----
+    Cost for ``T`` samples: modal O(n³) for one LU of ``V`` plus O(T n²) for the
+    samples (O(T d²) more per Jordan block of size ``d``); star O(T n); cycle
+    O(T n log n); expm_multiply O(T · nnz · s) with ``s`` the number of
+    Taylor terms for ``‖M‖ Δt``; the ODE depends on the stiffness of the
+    leaders' distance loop (rate ``≈ 4 d² |f₁ − f₀|²``).  The returned states
+    take ``16 T n`` bytes.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from designer import assign, simulate
+    >>> f = np.array([1, 1j, -1, -1j])
+    >>> V = np.column_stack([f, [1, 1, 0, 0], [0, 1, 1, 0], [0, 0, 1, 0]])
+    >>> design = assign(np.zeros((4, 4)), np.eye(4), [0, -1, -2, -3], V)
+    >>> traj = simulate(design, [1, 2, 3, 4j], np.linspace(0, 20, 201))
+    >>> traj.method, traj.converged()
+    ('modal', True)
+    """
+    plan = _plan(design)
+    n = plan.n
+    x = as_vector("x0", x0)
+    if x.size != n:
+        raise InvalidInputError(
+            f"x0 must have one entry per agent ({n}), got {x.size}.", expected=n, got=int(x.size)
+        )
+    x0_ = x.astype(np.complex128)
+    times = _check_times(t, max_samples)
+    notes: list[str] = []
+    chosen, root, cycle_scale, condition = _choose(plan, method, notes)
+
+    modal_z0: np.ndarray | None = None
+    info: dict[str, Any] = {}
+    if chosen == "ode":
+        i0, i1 = _leaders(plan)
+        if abs(x0_[i1] - x0_[i0]) <= 1e-12 * max(1.0, float(np.abs(x0_).max())):
+            raise InvalidInputError(
+                f"the rigid formation needs its leaders apart at time 0, but x0[{i0}] = "
+                f"x0[{i1}] = {x0_[i0]:.6g} (the paper's excluded case x₁(0) = x₂(0): the "
+                "leaders would never separate); move one of them.",
+                leaders=[i0, i1],
+            )
+        if not (np.isfinite(rtol) and 0 < rtol < 1):
+            raise InvalidInputError(f"rtol must be a number in (0, 1), got {rtol!r}.")
+        scale = max(
+            1.0,
+            float(np.abs(x0_).max()),
+            float(plan.extras.get("size", 1.0)) * float(np.abs(plan.formation).max()),  # type: ignore[arg-type]
+        )
+        atol_ = 1e-12 * scale if atol is None else float(atol)
+        if not (np.isfinite(atol_) and atol_ > 0):
+            raise InvalidInputError(f"atol must be a positive number, got {atol!r}.")
+        states, info = _ode_states(plan, x0_, times, float(rtol), atol_, ode_method)
+    elif chosen == "star":
+        assert root is not None
+        states = _star_states(plan.closed_loop, root, x0_, times)
+        info = {"root": root}
+    elif chosen == "cycle":
+        assert cycle_scale is not None and plan.formation is not None
+        states = _cycle_states(cycle_scale, plan.formation, x0_, times)
+        info = {"cycle_scale": cycle_scale}
+    elif chosen == "modal":
+        assert plan.eigenvectors is not None and plan.eigenvalues is not None
+        assert plan.block_sizes is not None
+        (lu_piv, condition) = plan.factor()
+        states, modal_z0 = _modal_states(
+            plan.eigenvectors, plan.eigenvalues, plan.block_sizes, lu_piv, x0_, times
+        )
+        if condition > MODAL_MAX_CONDITION:
+            notes.append(
+                f"cond(V) ≈ {condition:.3g}: the modal solution may be off by about "
+                f"{condition * np.finfo(float).eps:.1e} (relative)"
+            )
+    else:
+        states = _expm_states(plan.closed_loop, x0_, times)
+
+    xT = states[-1]
+    T = float(times[-1])
+    modal_limit: tuple[np.ndarray, np.ndarray] | None = None
+    marginal = np.zeros(0, dtype=np.int64)
+    if plan.eigenvectors is not None and plan.eigenvalues is not None:
+        assert plan.block_sizes is not None
+        marginal = _marginal_columns(plan.eigenvalues, plan.block_sizes, plan.tolerance)
+        if modal_z0 is None and plan.problem in (None, "circular"):
+            try:
+                lu_piv, condition = plan.factor()
+            except IllConditionedError:
+                notes.append("V is too ill-conditioned to predict the limit from its modes")
+            else:
+                modal_z0 = sla.lu_solve(lu_piv, x0_, check_finite=False)
+        if modal_z0 is not None:
+            modal_limit = (_marginal_limit(plan, modal_z0, T, marginal), modal_z0)
+
+    formation = plan.formation
+    if plan.problem == "scalable":
+        target = "span{f}"
+        distance, limit, metrics = _scalable_metrics(plan, xT, x0_, notes)
+    elif plan.problem == "rigid":
+        target = "{c·1 + d f e^{jθ}}"
+        distance, limit, metrics = _rigid_metrics(plan, xT, x0_, notes)
+    elif plan.problem == "circular":
+        target = "span{1, f} (c·1 + c' f e^{jbT})"
+        distance, limit, metrics = _circular_metrics(plan, times, states, x0_, modal_limit, notes)
+    else:
+        target = "span of the modes with Re λ = 0"
+        distance, limit, metrics = _assignment_metrics(plan, xT, modal_limit, marginal)
+        formation = _assignment_formation(plan, marginal)
+        if marginal.size == 1 and modal_z0 is not None and plan.eigenvectors is not None:
+            # one marginal mode v: x(t) → c v with c its modal coordinate (= wᵀ x(0))
+            v = plan.eigenvectors[:, int(marginal[0])]
+            c_fit = complex(np.vdot(v, xT) / np.vdot(v, v))
+            c_pred = complex(modal_z0[int(marginal[0])])
+            metrics.update(c_fitted=c_fit, c_predicted=c_pred, c_error=abs(c_fit - c_pred))
+    metrics.update(info)
+    metrics["final_time"] = T
+    limit_distance = None
+    if limit is not None:
+        limit_distance = _relative(float(np.linalg.norm(xT - limit)), xT)
+    return Trajectory(
+        times=times,
+        states=states,
+        method=chosen,
+        problem=plan.problem,
+        target=target,
+        target_distance=float(distance),
+        limit=limit,
+        limit_distance=limit_distance,
+        initial_state=x0_,
+        formation=formation,
+        metrics=metrics,
+        condition=condition,
+        notes=tuple(notes),
+    )

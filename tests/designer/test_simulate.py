@@ -1,0 +1,511 @@
+"""designer.simulate: exact trajectories against independent references, the paper's examples.
+
+References are never our own code: 40-digit mpmath ``expm`` (small n, a few
+times) or a tight ``solve_ivp`` (DOP853, rtol 1e-12) on the closed loop
+``M`` itself — not ``scipy.linalg.expm`` alone (SPEC §9).
+"""
+
+from __future__ import annotations
+
+import mpmath
+import numpy as np
+import pytest
+import scipy.sparse as sp
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
+from scipy.integrate import solve_ivp
+
+from designer import (
+    DesignError,
+    IllConditionedError,
+    InvalidInputError,
+    Trajectory,
+    assign,
+    graph_of,
+    simulate,
+)
+from designer.design import Agents, FormationDesign, Verification
+from tests import paper_data as P
+
+X0_PAPER = np.array([1 + 1j, 1 - 0.5j, 1, 1j, -1 + 1j])  # Section VII
+X0_ENCIRCLE = np.array([1 - 0.5j, -2 + 2j, -2 + 1j, -1 + 1j, -1j, 1 + 1j])
+
+# ---------------------------------------------------------------------------
+# independent references
+
+
+def mp_reference(M, x0, times, dps=40):
+    """``e^{M t} x0`` in 40-digit arithmetic (mpmath), for small n and a few times."""
+    M = M.toarray() if sp.issparse(M) else np.asarray(M)
+    with mpmath.workdps(dps):
+        Mm = mpmath.matrix([[mpmath.mpc(complex(v)) for v in row] for row in M])
+        xm = mpmath.matrix([mpmath.mpc(complex(v)) for v in x0])
+        out = []
+        for t in times:
+            y = mpmath.expm(Mm * mpmath.mpf(float(t))) * xm
+            out.append([complex(y[i]) for i in range(len(x0))])
+    return np.array(out)
+
+
+def ode_reference(M, x0, times, rtol=1e-12):
+    """A tight DOP853 solve of ``ẋ = M x`` (complex packed in real)."""
+    M = M.toarray() if sp.issparse(M) else np.asarray(M, complex)
+    n = M.shape[0]
+    R = np.block([[M.real, -M.imag], [M.imag, M.real]])
+    sol = solve_ivp(
+        lambda _t, y: R @ y,
+        (0.0, float(times[-1])),
+        np.r_[x0.real, x0.imag],
+        method="DOP853",
+        t_eval=times,
+        rtol=rtol,
+        atol=1e-14 * max(1.0, float(np.abs(x0).max())),
+    )
+    assert sol.success
+    return (sol.y[:n] + 1j * sol.y[n:]).T
+
+
+def assert_close(states, reference, rtol):
+    scale = max(1.0, float(np.abs(reference).max()))
+    err = float(np.abs(states - reference).max()) / scale
+    assert err <= rtol, f"max error {err:.3e} > {rtol:.0e}"
+
+
+def formation_design(M, f, problem="scalable", *, V=None, eig=None, sizes=None, **kw):
+    """A FormationDesign around a given closed loop (A = 0, B = I unless given)."""
+    n = M.shape[0]
+    graph = graph_of(M)
+    ver = Verification(
+        converges=True,
+        margin=1.0,
+        residual=0.0,
+        formation_residual=0.0,
+        condition=None,
+        is_real=False,
+        tolerance=1e-9,
+        method="structure",
+        left_eigenvector=kw.pop("left_eigenvector", None),
+    )
+    return FormationDesign(
+        problem=problem,
+        topology=kw.pop("topology", "custom"),
+        agents=kw.pop("agents", Agents(a=np.zeros(n), b=np.ones(n))),
+        formation=np.asarray(f, complex),
+        gain=M,
+        closed_loop=M,
+        eigenvalues=np.zeros(n, complex) if eig is None else np.asarray(eig, complex),
+        eigenvectors=V,
+        block_sizes=tuple(sizes) if sizes is not None else (1,) * n,
+        graph=graph,
+        verification=ver,
+        structure=kw.pop("structure", {"kind": "dense"}),
+        extras=kw.pop("extras", {}),
+    )
+
+
+def line_eigenvectors(f):
+    """Eq. (line eig): f, then the anti-triangular −f pattern (one Jordan chain, SPEC §10)."""
+    n = len(f)
+    V = np.zeros((n, n), complex)
+    V[:, 0] = f
+    for k in range(1, n):
+        V[n - k :, k] = -np.asarray(f)[n - k :]
+    return V
+
+
+# ---------------------------------------------------------------------------
+# the modal solution on random designs (Jordan blocks included)
+
+
+@st.composite
+def random_designs(draw):
+    n = draw(st.integers(2, 6))
+    seed = draw(st.integers(0, 2**32 - 1))
+    jordan = draw(st.booleans())
+    heterogeneous = draw(st.booleans())
+    rng = np.random.default_rng(seed)
+    sizes = []
+    left = n
+    while left:
+        s = int(rng.integers(1, left + 1)) if jordan else 1
+        sizes.append(s)
+        left -= s
+    block_eig = -rng.uniform(0.1, 3.0, len(sizes)) + 1j * rng.uniform(-2, 2, len(sizes))
+    if draw(st.booleans()):
+        block_eig[0] = 0.0  # a formation mode
+    eig = np.repeat(block_eig, sizes)
+    V = np.eye(n) + 0.6 * (rng.normal(size=(n, n)) + 1j * rng.normal(size=(n, n)))
+    A = np.diag(rng.normal(size=n)) if heterogeneous else np.zeros((n, n))
+    B = np.diag(rng.uniform(0.5, 2.0, n) * rng.choice([-1, 1], n)) if heterogeneous else np.eye(n)
+    assume(np.linalg.cond(V) < 1e4)
+    design = assign(A, B, eig, V, block_sizes=sizes)
+    x0 = rng.normal(size=n) + 1j * rng.normal(size=n)
+    return design, x0, sizes
+
+
+@settings(max_examples=20)
+@given(random_designs())
+def test_modal_solution_matches_40_digit_expm(case):
+    design, x0, sizes = case
+    times = np.array([0.0, 0.37, 1.5, 4.0])
+    traj = simulate(design, x0, times, method="modal")
+    assert traj.method == "modal"
+    reference = mp_reference(design.closed_loop, x0, times)
+    assert_close(traj.states, reference, 1e-8)
+    np.testing.assert_allclose(traj.states[0], x0, atol=1e-13 * max(1, np.abs(x0).max()))
+    assert traj.condition is not None and traj.condition >= 1
+
+
+@settings(max_examples=15)
+@given(random_designs())
+def test_expm_multiply_and_auto_match_a_tight_ode_solve(case):
+    design, x0, _ = case
+    times = np.linspace(0.0, 3.0, 7)
+    reference = ode_reference(design.closed_loop, x0, times)
+    for method in ("expm_multiply", "auto"):
+        traj = simulate(design, x0, times, method=method)
+        assert_close(traj.states, reference, 1e-8)
+
+
+@pytest.mark.parametrize(("n", "growth"), [(8, 1.0), (12, 1.6), (20, 1.0)], ids=str)
+def test_long_line_jordan_block_matches_mpmath(n, growth):
+    # strongly non-normal: one Jordan block of size n − 1 and edge weights f_i/f_{i−1} of
+    # modulus `growth` (SPEC §4 line), the case where scipy.linalg.expm was seen off by 3 %
+    f = growth ** np.arange(n) * np.exp(2j * np.pi * np.arange(n) / n)
+    design = assign(
+        np.zeros((n, n)),
+        np.eye(n),
+        np.r_[0, -np.ones(n - 1)],
+        line_eigenvectors(f),
+        block_sizes=[1, n - 1],
+    )
+    assert design.graph.kind == "line"
+    x0 = (1 + np.arange(n)) * np.exp(1j * np.arange(n))
+    times = np.array([0.5, 3.0, 12.0])
+    reference = mp_reference(design.closed_loop, x0, times)
+    for method in ("modal", "expm_multiply"):
+        traj = simulate(design, x0, times, method=method)
+        assert_close(traj.states, reference, 1e-8)
+
+
+def test_jordan_weights_do_not_overflow_at_long_times():
+    # e^{−t} t^k / k! at t = 800 overflows if t^k and k! are formed on their own
+    n = 30
+    f = np.exp(2j * np.pi * np.arange(n) / n)
+    design = assign(
+        np.zeros((n, n)),
+        np.eye(n),
+        np.r_[0, -np.ones(n - 1)],
+        line_eigenvectors(f),
+        block_sizes=[1, n - 1],
+    )
+    x0 = np.arange(n) + 1j
+    traj = simulate(design, x0, np.array([800.0]), method="modal")
+    assert np.all(np.isfinite(traj.states))
+    # by then the line has converged to x_0(0)/f_0 · f (root row zero)
+    np.testing.assert_allclose(traj.states[0], x0[0] / f[0] * f, atol=1e-12)
+
+
+# ---------------------------------------------------------------------------
+# structured closed forms
+
+
+def star_design(n, seed, *, root=0):
+    rng = np.random.default_rng(seed)
+    f = rng.normal(size=n) + 1j * rng.normal(size=n)
+    lam = -rng.uniform(0.2, 3.0, n) + 1j * rng.uniform(-1, 1, n)
+    lam[root] = 0
+    M = np.diag(lam).astype(complex)
+    others = np.flatnonzero(np.arange(n) != root)
+    M[others, root] = -lam[others] * f[others] / f[root]
+    return M, f
+
+
+@pytest.mark.parametrize("root", [0, 3])
+def test_star_closed_form_matches_mpmath(root):
+    M, f = star_design(6, 11, root=root)
+    x0 = np.arange(6) * (1 - 1j) + 0.5j
+    times = np.array([0.0, 0.2, 1.3, 6.0])
+    for design in (
+        formation_design(M, f, structure={"kind": "tree"}),
+        formation_design(sp.csr_array(M), f, structure={"kind": "tree"}),
+    ):
+        traj = simulate(design, x0, times)
+        assert traj.method == "star" and traj.metrics["root"] == root
+        assert_close(traj.states, mp_reference(M, x0, times), 1e-12)
+    # the issue's formula: xᵢ(t) = e^{λᵢt}(xᵢ(0) − fᵢx_r(0)/f_r) + fᵢx_r(0)/f_r
+    lam = np.diag(M)
+    c = x0[root] / f[root]
+    by_formula = np.exp(np.outer(times, lam)) * (x0 - f * c) + f * c
+    assert_close(traj.states, by_formula, 1e-13)
+
+
+def test_star_with_a_moving_root_and_equal_eigenvalues():
+    # μ = λᵢ exercises the φ₁ limit of the closed form
+    n = 4
+    M = np.diag([-0.5, -0.5, -1.0, -0.5]).astype(complex)
+    M[1:, 0] = [0.3, -1j, 2.0]
+    x0 = np.array([1.0, 2j, -1, 3])
+    times = np.array([0.5, 2.0, 5.0])
+    traj = simulate(formation_design(M, np.ones(n)), x0, times)
+    assert traj.method == "star"
+    assert_close(traj.states, mp_reference(M, x0, times), 1e-12)
+
+
+def cycle_loop(f, s):
+    n = len(f)
+    M = -s * np.eye(n, dtype=complex)
+    i = np.arange(n)
+    M[i, (i + 1) % n] = s * f / f[(i + 1) % n]
+    return M
+
+
+def test_cycle_closed_form_matches_mpmath():
+    n = 7
+    rng = np.random.default_rng(3)
+    f = rng.normal(size=n) + 1j * rng.normal(size=n)
+    M = cycle_loop(f, 1.7)
+    x0 = rng.normal(size=n) + 1j * rng.normal(size=n)
+    times = np.array([0.0, 0.4, 2.5, 9.0])
+    design = formation_design(sp.csr_array(M), f, structure={"kind": "cycle"}, topology="cycle")
+    traj = simulate(design, x0, times)
+    assert traj.method == "cycle" and traj.metrics["cycle_scale"] == pytest.approx(1.7)
+    assert_close(traj.states, mp_reference(M, x0, times), 1e-12)
+    # the cycle's limit: c = (1/n) Σ xᵢ(0)/fᵢ (w = 1/(n f)), found by the bordered solve
+    assert traj.metrics["left_eigenvector_source"] == "bordered solve"
+    long = simulate(design, x0, np.array([40.0]))
+    c = np.mean(x0 / f)
+    assert abs(long.metrics["c_predicted"] - c) < 1e-12
+    assert long.target_distance < 1e-9 and long.limit_distance < 1e-9
+
+
+def test_a_perturbed_cycle_is_not_taken_for_the_designed_one():
+    n = 5
+    f = np.exp(2j * np.pi * np.arange(n) / n)
+    M = cycle_loop(f, 1.0)
+    M[2, 0] = 1e-3  # one extra edge
+    x0 = np.arange(n) + 0j
+    times = np.array([1.0, 3.0])
+    traj = simulate(formation_design(M, f, structure={"kind": "cycle"}), x0, times)
+    assert traj.method == "expm_multiply"
+    assert_close(traj.states, mp_reference(M, x0, times), 1e-12)
+    with pytest.raises(InvalidInputError, match="method='cycle' needs the designed cycle"):
+        simulate(formation_design(M, f), x0, times, method="cycle")
+
+
+def test_sparse_tree_uses_expm_multiply_and_matches_mpmath():
+    # a depth-3 tree (not a star): only the sparse closed loop is known
+    parent = np.array([-1, 0, 0, 1, 1, 3, 2])
+    n = parent.size
+    rng = np.random.default_rng(5)
+    f = rng.normal(size=n) + 1j * rng.normal(size=n)
+    lam = -rng.uniform(0.5, 2.0, n)
+    lam[0] = 0
+    M = sp.lil_array((n, n), dtype=complex)
+    for i in range(1, n):
+        M[i, i] = lam[i]
+        M[i, parent[i]] = -lam[i] * f[i] / f[parent[i]]
+    M = sp.csr_array(M)
+    design = formation_design(M, f, structure={"kind": "tree", "parent": parent, "root": 0})
+    x0 = rng.normal(size=n) + 1j * rng.normal(size=n)
+    times = np.linspace(0, 5, 11)
+    traj = simulate(design, x0, times)
+    assert traj.method == "expm_multiply"
+    reference = mp_reference(M, x0, times[[1, 4, 10]])
+    assert_close(traj.states[[1, 4, 10]], reference, 1e-12)
+    # a non-uniform grid goes interval by interval and agrees
+    uneven = np.array([0.1, 0.35, 2.0, 5.0])
+    traj2 = simulate(design, x0, uneven)
+    assert_close(traj2.states[[2, 3]], mp_reference(M, x0, [2.0, 5.0]), 1e-12)
+    # the tree's limit x_root(0)/f_root · f, with w = e_root/f_root from the bordered solve
+    assert traj.metrics["c_predicted"] == pytest.approx(x0[0] / f[0], abs=1e-12)
+
+
+def test_auto_falls_back_to_expm_multiply_when_V_is_poorly_conditioned():
+    n = 4
+    rng = np.random.default_rng(8)
+    V = np.eye(n) + 0.5 * (rng.normal(size=(n, n)) + 1j * rng.normal(size=(n, n)))
+    # columns 1 and 2 nearly parallel, cond ≈ 1e7; with equal eigenvalues M stays moderate
+    V[:, 2] = V[:, 1] + 1e-7 * V[:, 2]
+    eig = [0, -1, -1, -3]
+    design = assign(np.zeros((n, n)), np.eye(n), eig, V)
+    x0 = np.array([1, 1j, 2, -1])
+    times = np.array([0.5, 2.0])
+    traj = simulate(design, x0, times)
+    assert traj.method == "expm_multiply"
+    assert any("cond(V)" in note and "expm_multiply" in note for note in traj.notes)
+    assert_close(traj.states, mp_reference(design.closed_loop, x0, times), 1e-8)
+    forced = simulate(design, x0, times, method="modal")
+    assert forced.method == "modal" and forced.condition > 1e6
+    assert any("modal solution may be off" in note for note in forced.notes)
+
+
+# ---------------------------------------------------------------------------
+# the paper's examples (Section VII): convergence at the stated final time
+
+
+def test_pentagon_converges_by_t_20():
+    design = assign(P.SEC7_A, P.SEC7_B, P.PENTAGON_EIG, P.PENTAGON_V)
+    f = P.PENTAGON_V[:, 0]
+    times = np.linspace(0, 20, 201)
+    for d in (
+        design,
+        formation_design(design.closed_loop, f, V=design.eigenvectors, eig=design.eigenvalues),
+    ):
+        traj = simulate(d, X0_PAPER, times)
+        assert traj.method == "modal"
+        # distance of x(20) to span{f} relative to ‖x(20)‖: the slowest mode is e^{−t}
+        assert traj.target_distance < 1e-6
+        assert traj.converged()
+        assert traj.metrics["c_error"] < 1e-6
+        assert traj.limit_distance < 1e-6
+    # independent check of the prediction c = wᵀx(0): w from numpy's left eigenvectors
+    evals, W = np.linalg.eig(design.closed_loop.T)
+    w = W[:, np.argmin(np.abs(evals))]
+    w = w / (w @ f)
+    assert abs(traj.metrics["c_predicted"] - w @ X0_PAPER) < 1e-10
+    assert_close(traj.states[-1], (w @ X0_PAPER) * f, 1e-6)
+    # not yet converged at t = 2 (e^{−2} ≈ 0.14): the metric is not vacuous
+    early = simulate(design, X0_PAPER, np.linspace(0, 2, 21))
+    assert early.target_distance > 1e-3 and not early.converged()
+
+
+def test_encircling_target_stays_put_and_the_agents_turn_at_rate_one():
+    design = assign(P.ENCIRCLE_A, P.ENCIRCLE_B, P.ENCIRCLE_EIG, P.ENCIRCLE_V)
+    f = P.ENCIRCLE_V[:, 1]
+    times = np.linspace(0, 25, 1001)
+    circular = formation_design(
+        design.closed_loop,
+        f,
+        "circular",
+        V=design.eigenvectors,
+        eig=design.eigenvalues,
+        extras={"rate": 1.0, "target_index": 5},
+    )
+    traj = simulate(circular, X0_ENCIRCLE, times)
+    assert traj.method == "modal" and traj.problem == "circular"
+    assert traj.target_distance < 1e-6  # x(25) in span{1, f}
+    assert traj.limit_distance < 1e-6  # c·1 + c' f e^{j·25} predicted from x(0)
+    # the target (agent 5, the root) stays at its initial position 1 + j
+    assert traj.metrics["target_drift"] < 1e-12
+    np.testing.assert_allclose(traj.states[:, 5], 1 + 1j, atol=1e-12)
+    # counter-clockwise at rate b = 1 around the target, at a constant radius
+    assert abs(traj.metrics["achieved_rate"] - 1.0) < 1e-6
+    radius = np.abs(traj.states[-200:, :5] - (1 + 1j))
+    np.testing.assert_allclose(radius, radius[-1, 0], rtol=1e-6)
+    # the bare assignment reports the same trajectory, target set span of {1, f}
+    bare = simulate(design, X0_ENCIRCLE, times)
+    assert bare.problem is None and bare.metrics["marginal_modes"] == [0, 1]
+    assert bare.target_distance < 1e-6
+    np.testing.assert_allclose(bare.formation, f)
+    assert_close(bare.states, traj.states, 1e-13)
+
+
+def test_assignment_without_formation_reports_its_marginal_modes():
+    design = assign(np.zeros((4, 4)), np.eye(4), P.SQUARE_EIG, P.SQUARE_V)
+    traj = simulate(design, [1, 2, 3, 4j], np.linspace(0, 20, 201))
+    assert traj.target == "span of the modes with Re λ = 0"
+    assert traj.metrics["marginal_modes"] == [0]
+    assert traj.converged() and traj.metrics["c_error"] < 1e-6
+    np.testing.assert_allclose(traj.formation, P.SQUARE_F)
+
+
+# ---------------------------------------------------------------------------
+# input checks: each error and its message
+
+
+@pytest.fixture(scope="module")
+def pentagon():
+    return assign(P.SEC7_A, P.SEC7_B, P.PENTAGON_EIG, P.PENTAGON_V)
+
+
+def test_x0_of_the_wrong_length(pentagon):
+    with pytest.raises(InvalidInputError, match=r"x0 must have one entry per agent \(5\), got 4"):
+        simulate(pentagon, np.ones(4), [0, 1])
+
+
+def test_x0_not_finite(pentagon):
+    with pytest.raises(InvalidInputError, match="x0 contains a non-finite value"):
+        simulate(pentagon, [1, np.nan, 0, 0, 0], [0, 1])
+
+
+@pytest.mark.parametrize(
+    ("t", "message"),
+    [
+        ([0, 2, 1], r"t must be strictly increasing, but t\[2\] = 1 follows t\[1\] = 2"),
+        ([0, 1, 1], r"strictly increasing"),
+        ([-1, 0, 1], r"t must start at a time ≥ 0"),
+        ([0, np.inf], r"t contains a non-finite value"),
+        ([[0, 1]], r"t must be a 1-D vector"),
+        ([0, 1j], r"t must be real sample times"),
+        ([], r"t is empty"),
+    ],
+    ids=["decreasing", "repeated", "negative", "infinite", "2-D", "complex", "empty"],
+)
+def test_bad_time_grid(pentagon, t, message):
+    with pytest.raises(InvalidInputError, match=message):
+        simulate(pentagon, X0_PAPER, t)
+
+
+def test_too_many_samples(pentagon):
+    with pytest.raises(InvalidInputError, match=r"10001 samples, more than max_samples = 10000"):
+        simulate(pentagon, X0_PAPER, np.linspace(0, 1, 10_001))
+    with pytest.raises(InvalidInputError, match="more than max_samples = 5") as err:
+        simulate(pentagon, X0_PAPER, np.arange(6.0), max_samples=5)
+    assert err.value.details == {"samples": 6, "max_samples": 5}
+    assert len(simulate(pentagon, X0_PAPER, np.arange(6.0), max_samples=6).times) == 6
+    with pytest.raises(InvalidInputError, match="max_samples must be a positive integer"):
+        simulate(pentagon, X0_PAPER, [0, 1], max_samples=0)
+
+
+@pytest.mark.parametrize(
+    ("method", "message"),
+    [
+        ("rk45", "method must be one of auto, modal, star, cycle, expm_multiply, ode"),
+        ("ode", "method='ode' is for the nonlinear rigid formation"),
+        ("star", "method='star' needs a closed loop whose only off-diagonal entries"),
+        ("cycle", "method='cycle' needs the designed cycle"),
+    ],
+)
+def test_methods_that_do_not_apply(pentagon, method, message):
+    with pytest.raises(InvalidInputError, match=message):
+        simulate(pentagon, X0_PAPER, [0, 1], method=method)
+
+
+def test_modal_needs_eigenvectors():
+    M, f = star_design(4, 2)
+    M[2, 1] = 0.5  # no longer a star; a sparse design without V
+    design = formation_design(sp.csr_array(M), f, structure={"kind": "tree"})
+    with pytest.raises(InvalidInputError, match="method='modal' needs the design's eigenvector"):
+        simulate(design, np.ones(4), [0, 1], method="modal")
+
+
+def test_modal_with_a_singular_eigenvector_matrix_is_an_error():
+    M, f = star_design(3, 4)
+    V = np.ones((3, 3), complex)
+    design = formation_design(M, f, V=V, eig=[0, -1, -2])
+    with pytest.raises(IllConditionedError, match="singular or ill-conditioned"):
+        simulate(design, np.ones(3), [0, 1], method="modal")
+
+
+def test_not_a_design():
+    with pytest.raises(InvalidInputError, match="simulate needs a designer.FormationDesign"):
+        simulate(np.eye(3), np.ones(3), [0, 1])
+
+
+def test_errors_are_value_errors_with_codes(pentagon):
+    with pytest.raises(ValueError) as err:
+        simulate(pentagon, np.ones(3), [0, 1])
+    assert isinstance(err.value, DesignError)
+    assert err.value.to_dict()["code"] == "invalid_input"
+
+
+def test_trajectory_type(pentagon):
+    traj = simulate(pentagon, X0_PAPER, np.array([0.5, 1.0]))
+    assert isinstance(traj, Trajectory)
+    assert traj.states.shape == (2, 5) and traj.states.dtype == np.complex128
+    assert traj.n == 5
+    np.testing.assert_array_equal(traj.initial_state, X0_PAPER)
+    np.testing.assert_array_equal(traj.final_state, traj.states[-1])
+    # x(0.5) is not x(0): the first sample is at t = 0.5, not at 0
+    assert np.abs(traj.states[0] - X0_PAPER).max() > 1e-3
