@@ -20,6 +20,9 @@ from .errors import (
 )
 from .graph import Graph, edge_coefficients, edge_offsets, graph_of, predict_edges
 
+# -- hierarchical (designer/hierarchical.py) -------------------------------------
+from .hierarchical import hierarchical
+
 # -- repair (designer/repair.py) -------------------------------------------------
 from .repair import repair
 
@@ -60,6 +63,8 @@ __all__ = [
     "tree",
     "spanning_tree",
     "gain_from_closed_loop",
+    # hierarchical
+    "hierarchical",
     # repair
     "repair",
     # simulate

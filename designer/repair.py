@@ -50,8 +50,10 @@ def _agents(A: Any, B: Any) -> Agents:
             a = as_vector("a", A)
             b = as_vector("b", B, length=a.size)
             if np.any(b == 0):
+                zero = np.flatnonzero(b == 0).tolist()
                 raise InvalidInputError(
-                    "b has zero entries", agents=np.flatnonzero(b == 0).tolist()
+                    f"b is zero at agent(s) {zero[:20]}: those agents have no input.",
+                    agents=zero,
                 ) from None
             return Agents(a=a, b=b)
         A_ = as_matrix("A", A)
@@ -437,14 +439,34 @@ def repair(
             f"the gain must be m×n = {m}×{n} for these agents, got shape {gain.shape}."
         )
     pairs = _forbidden_pairs(forbidden, m, n)
-    lam, V, sizes = _eigenstructure_of(design_or_gain, eigenvalues, eigenvectors, block_sizes, n)
-    f = _formation_of(design_or_gain, formation, lam, V)
 
     if method == "convex":
         from .optimize import convex_repair
 
+        # the nominal eigenstructure when one is known (Gershgorin coordinates), else
+        # convex_repair's own default (the nominal closed loop's eigenvectors)
+        carried = isinstance(design_or_gain, Assignment | FormationDesign) and (
+            design_or_gain.eigenvectors is not None
+        )
+        if eigenvectors is not None or carried:
+            lam_c, V_c, _ = _eigenstructure_of(
+                design_or_gain, eigenvalues, eigenvectors, block_sizes, n
+            )
+            options.setdefault("eigenvalues", lam_c)
+            options.setdefault("eigenvectors", V_c)
+            f_c = _formation_of(design_or_gain, formation, lam_c, V_c)
+        else:
+            f_c = (
+                _formation_of(design_or_gain, formation, np.zeros(0), np.zeros((n, 0)))
+                if formation is not None or isinstance(design_or_gain, FormationDesign)
+                else None
+            )
+        options.setdefault("tol", tol)
         agents_or_A, B_arg = (agents, None) if A is None and B is None else (A, B)
-        return convex_repair(agents_or_A, B_arg, gain, f, list(pairs), **options)  # type: ignore[no-any-return]
+        return convex_repair(agents_or_A, B_arg, gain, f_c, list(pairs), **options)  # type: ignore[no-any-return]
+
+    lam, V, sizes = _eigenstructure_of(design_or_gain, eigenvalues, eigenvectors, block_sizes, n)
+    f = _formation_of(design_or_gain, formation, lam, V)
     if options:
         raise InvalidInputError(
             f"unexpected option(s) {sorted(options)} for method='pseudoinverse' "

@@ -265,7 +265,10 @@ def test_convex_method_dispatches_to_optimize(monkeypatch):
     np.testing.assert_allclose(gain, EXAMPLE2_F, atol=1e-12)
     np.testing.assert_allclose(formation, ONES5)
     assert forbidden == [(3, 1)]
-    assert options == {"decay": 0.5}
+    # the nominal eigenstructure the design carries is handed on (Gershgorin coordinates)
+    np.testing.assert_allclose(options.pop("eigenvectors"), EXAMPLE2_V)
+    np.testing.assert_allclose(options.pop("eigenvalues"), EXAMPLE2_EIG)
+    assert options == {"decay": 0.5, "tol": 1e-9}
 
 
 # -- every input error ----------------------------------------------------------------------
