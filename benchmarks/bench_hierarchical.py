@@ -22,7 +22,6 @@ on a shared machine: other jobs were running, so expect noise.
 from __future__ import annotations
 
 import json
-import resource
 import statistics
 import subprocess
 import sys
@@ -64,20 +63,31 @@ def star_eigenstructure(f: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return lam, V
 
 
+def _status_mib(field: str) -> float:
+    """A memory line of /proc/self/status in MiB (VmHWM: this process's peak RSS)."""
+    for line in Path("/proc/self/status").read_text().splitlines():
+        if line.startswith(field + ":"):
+            return int(line.split()[1]) / 1024  # kB
+    return float("nan")
+
+
 def memory_child(n: int) -> None:
-    """Run in a subprocess: one structured design of n agents, print peak memory as JSON."""
+    """Run in a subprocess: one structured design of n agents, print peak memory as JSON.
+
+    ``VmHWM`` (unlike ``ru_maxrss``, which survives ``exec`` and so starts at
+    the parent's size) is the peak resident set of this process alone.
+    """
     a, b, f = problem(n)
-    before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    before = _status_mib("VmRSS")
     tracemalloc.start()
     design = hierarchical(a, b, f)
     _, traced_peak = tracemalloc.get_traced_memory()
     tracemalloc.stop()
-    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss  # KiB on Linux
     print(
         json.dumps(
             {
-                "rss_peak_mib": peak / 1024,
-                "rss_before_mib": before / 1024,
+                "rss_peak_mib": _status_mib("VmHWM"),
+                "rss_before_mib": before,
                 "traced_peak_mib": traced_peak / 2**20,
                 "converges": bool(design.verification.converges),
             }
@@ -161,6 +171,7 @@ def large_rows() -> tuple[list[list[object]], float]:
                 t,
                 min(samples),
                 mem["rss_peak_mib"],
+                mem["rss_before_mib"],
                 mem["traced_peak_mib"],
                 int(design.closed_loop.nnz),
                 "✓" if v.converges and mem["converges"] else "✗",
@@ -210,6 +221,7 @@ def main() -> None:
             "(d) median (s)",
             "(d) best (s)",
             "peak RSS (MiB)",
+            "RSS before (MiB)",
             "peak traced (MiB)",
             "nnz(M)",
             "verified",
@@ -220,8 +232,10 @@ def main() -> None:
     )
     body += (
         f"\n\nt(10⁶) / t(10⁵) = {ratio:.1f} (linear growth would be 10; target ≤ 12). "
-        "Peak RSS is the whole child process (interpreter, numpy/scipy, the inputs and the "
-        'design); "peak traced" is what tracemalloc saw allocated during the call.'
+        "Memory is measured in a fresh child process: peak RSS (`VmHWM`) covers everything "
+        "(interpreter, numpy/scipy, the inputs and the design), RSS before is that process "
+        "after imports and inputs, and peak traced is what tracemalloc saw allocated during "
+        "the design call."
     )
     report("hierarchical", "Hierarchical synthesis (SPEC §8) next to the paper's Table", body)
 

@@ -50,7 +50,7 @@ LEADER_TOPOLOGIES = ("star", "line", "tree", "cycle", "dense", "custom")
 MAX_DENSE_BLOCK = 4000
 #: |f_i| at or below this fraction of max |f| counts as zero
 ZERO_FORMATION = 1e-12
-#: above this many agents the gain residual ‖A + BF − M‖ is estimated by random probes
+#: above this many agents the gain residual ‖A + BF − M‖ is estimated by a random probe
 EXACT_RESIDUAL_LIMIT = 100_000
 
 EigenstructureSpec = Callable[[np.ndarray], Sequence[Any]]
@@ -504,11 +504,10 @@ def structural_verification(
             diff = sp.diags_array(agents.b) @ F + sp.diags_array(agents.a) - M
             miss = float(sparse_norm(diff))
         else:
-            # E‖R x‖² = ‖R‖_F² for x with independent ±1 entries: two probes, O(nnz)
-            rng = np.random.default_rng(0)
-            probes = np.where(rng.random((n, 2)) < 0.5, -1.0, 1.0)
-            R_x = agents.b[:, None] * (F @ probes) + agents.a[:, None] * probes - M @ probes
-            miss = float(np.linalg.norm(R_x) / np.sqrt(2))
+            # E‖R x‖² = ‖R‖_F² for x with independent ±1 entries: one probe, O(nnz)
+            probe = np.where(np.random.default_rng(0).random(n) < 0.5, -1.0, 1.0)
+            R_x = agents.b * (F @ probe) + agents.a * probe - M @ probe
+            miss = float(np.linalg.norm(R_x))
         residual = miss / denom if denom > 0 else 0.0
 
     # -- the spectrum block by block; SCCs ignore self-loops, so M's own pattern will do
@@ -826,7 +825,15 @@ def hierarchical(
     gain = topologies.gain_from_closed_loop(agents, closed_loop)
 
     eigenvalues = np.concatenate([np.asarray(lam0, complex), follower_lam])
-    overlap = bool(np.isin(follower_lam, np.asarray(lam0, complex)).any())
+    # distinct follower values: one per structured level, few for dense ones (no O(n log n) sort)
+    follower_values = (
+        np.array([-local_margin_], dtype=np.complex128)
+        if isinstance(local_choice, str) and local_choice in ("star", "line", "tree")
+        else np.unique(follower_lam)
+    )
+    overlap = bool(follower_lam.size) and bool(
+        np.isin(follower_values, np.asarray(lam0, complex)).any()
+    )
     block_sizes: tuple[int, ...] = () if overlap else (*blocks0, *follower_blocks)
     notes: list[str] = ["leader level designed for zero drift (0, B₀) — SPEC §8, Erratum 1"]
     if overlap:

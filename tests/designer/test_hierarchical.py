@@ -9,7 +9,7 @@ import scipy.sparse as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from designer import InvalidInputError, assign, hierarchical, topologies
+from designer import IllConditionedError, InvalidInputError, assign, hierarchical, topologies
 from designer.hierarchical import balanced_groups, structural_verification
 
 GROUPS_3x4 = [[0, 1, 2, 3], [4, 5, 6, 7], [8, 9, 10, 11]]
@@ -439,3 +439,24 @@ def test_custom_local_design_must_make_the_leader_the_root():
 def test_zero_formation_is_refused():
     with pytest.raises(InvalidInputError, match="f is the zero vector"):
         hierarchical(A12, B12, np.zeros(12))
+
+
+def test_assign_errors_inside_a_level_name_the_level():
+    def singular(g):
+        V = np.ones((g.size, g.size), dtype=complex)
+        V[:, 0] = g
+        return np.r_[0, -np.ones(g.size - 1)], V
+
+    with pytest.raises(IllConditionedError, match="^group 0: the eigenvector matrix is singular"):
+        hierarchical(A12, B12, F12, groups=GROUPS_3x4, local=singular)
+    with pytest.raises(IllConditionedError, match="^leader level: the eigenvector matrix"):
+        hierarchical(A12, B12, F12, groups=GROUPS_3x4, leaders=singular)
+
+
+def test_balanced_groups_input_errors():
+    with pytest.raises(InvalidInputError, match="give group_count or group_size, not both"):
+        balanced_groups(10, group_count=2, group_size=5)
+    with pytest.raises(InvalidInputError, match="group_size must be a positive integer"):
+        balanced_groups(10, group_size=2.5)
+    assert [g.size for g in balanced_groups(10, group_count=3)] == [4, 3, 3]
+    assert [g.size for g in balanced_groups(3, group_count=10)] == [1, 1, 1]
