@@ -1,0 +1,391 @@
+"""Typed results of the clients: the service's answers with numpy arrays in them.
+
+Every result keeps the decoded JSON document in ``raw`` (arrays decoded), so
+fields added to the service later are reachable before the client names them.
+Matrices are :class:`numpy.ndarray` (dense answers) or
+:class:`scipy.sparse.csr_array` (``coo`` answers of structured designs);
+complex arrays whose imaginary part is exactly zero come back real.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any, TypeAlias
+
+import numpy as np
+import scipy.sparse as sp
+
+from ._wire import decode_array, decode_matrix, decode_tree
+
+__all__ = [
+    "Matrix",
+    "Edge",
+    "Graph",
+    "Verification",
+    "Assignment",
+    "Prediction",
+    "Repair",
+    "FormationDesign",
+    "Trajectory",
+    "EigenvalueChoice",
+    "TopologyDesign",
+    "SolverStats",
+    "Example",
+    "Health",
+]
+
+#: a decoded matrix: dense, or sparse for structured designs
+Matrix: TypeAlias = np.ndarray | sp.csr_array
+
+
+def _opt_array(value: Any) -> np.ndarray | None:
+    return None if value is None else decode_array(value)
+
+
+def _opt_matrix(value: Any) -> Matrix | None:
+    return None if value is None else decode_matrix(value)
+
+
+def _opt_float(value: Any) -> float | None:
+    return None if value is None else float(value)
+
+
+@dataclass(frozen=True)
+class Edge:
+    """Edge ``source → target``: agent ``target`` uses ``source``'s state, M[target, source]."""
+
+    source: int
+    target: int
+    weight: complex
+
+
+@dataclass(frozen=True)
+class Graph:
+    """The communication graph read off the closed loop (SPEC §1, §4); agents 0-based."""
+
+    n: int
+    edges: tuple[Edge, ...]
+    roots: tuple[int, ...]
+    has_spanning_tree: bool
+    rooted_count: int
+    source_components: tuple[tuple[int, ...], ...]
+    kind: str
+    communication_edges: tuple[tuple[int, int], ...]
+    tolerance: float
+
+    @property
+    def pairs(self) -> list[tuple[int, int]]:
+        """The edges as ``(source, target)`` pairs, in the server's order."""
+        return [(e.source, e.target) for e in self.edges]
+
+    @property
+    def weights(self) -> np.ndarray:
+        """``M[target, source]`` of each edge, in the order of :attr:`edges`."""
+        return np.array([e.weight for e in self.edges], dtype=complex)
+
+    def has_edge(self, source: int, target: int) -> bool:
+        return any(e.source == source and e.target == target for e in self.edges)
+
+    @classmethod
+    def from_wire(cls, data: Mapping[str, Any]) -> Graph:
+        edges = tuple(
+            Edge(int(e["source"]), int(e["target"]), _complex(e.get("weight", 0.0)))
+            for e in data.get("edges", ())
+        )
+        comm = tuple(
+            (int(e["source"]), int(e["target"])) for e in data.get("communication_edges", ())
+        )
+        return cls(
+            n=int(data["n"]),
+            edges=edges,
+            roots=tuple(int(r) for r in data.get("roots", ())),
+            has_spanning_tree=bool(data.get("has_spanning_tree", False)),
+            rooted_count=int(data.get("rooted_count", len(data.get("roots", ())))),
+            source_components=tuple(
+                tuple(int(i) for i in c) for c in data.get("source_components", ())
+            ),
+            kind=str(data.get("kind", "general")),
+            communication_edges=comm,
+            tolerance=float(data.get("tolerance", 0.0)),
+        )
+
+
+def _complex(value: Any) -> complex:
+    if isinstance(value, Mapping):
+        return complex(float(value.get("re", 0.0)), float(value.get("im", 0.0)))
+    return complex(value)
+
+
+@dataclass(frozen=True)
+class Verification:
+    """What the server checked on the returned numbers."""
+
+    residual: float
+    condition_number: float | None
+    converges: bool | None
+    margin: float | None
+    is_real: bool
+    tolerance: float
+    formation_residual: float | None = None
+    method: str | None = None
+    notes: tuple[str, ...] = ()
+    left_eigenvector: np.ndarray | None = None
+
+    @classmethod
+    def from_wire(cls, data: Mapping[str, Any]) -> Verification:
+        return cls(
+            residual=float(data["residual"]),
+            condition_number=_opt_float(data.get("condition_number")),
+            converges=None if data.get("converges") is None else bool(data["converges"]),
+            margin=_opt_float(data.get("margin")),
+            is_real=bool(data.get("is_real", False)),
+            tolerance=float(data.get("tolerance", 0.0)),
+            formation_residual=_opt_float(data.get("formation_residual")),
+            method=data.get("method"),
+            notes=tuple(str(n) for n in data.get("notes", ())),
+            left_eigenvector=_opt_array(data.get("left_eigenvector")),
+        )
+
+
+@dataclass(frozen=True)
+class SolverStats:
+    """What the convex solver reported."""
+
+    status: str
+    solve_time: float
+    compile_time: float
+    iterations: int | None
+    objective: float | None
+
+    @classmethod
+    def from_wire(cls, data: Mapping[str, Any] | None) -> SolverStats | None:
+        if data is None:
+            return None
+        return cls(
+            status=str(data["status"]),
+            solve_time=float(data.get("solve_time", 0.0)),
+            compile_time=float(data.get("compile_time", 0.0)),
+            iterations=None if data.get("iterations") is None else int(data["iterations"]),
+            objective=_opt_float(data.get("objective")),
+        )
+
+
+@dataclass(frozen=True, eq=False)
+class Assignment:
+    """``POST /v1/assign``: the gain F with (A + B F) V = V J, verified."""
+
+    gain: Matrix
+    closed_loop: Matrix
+    eigenvalues: np.ndarray
+    eigenvectors: Matrix
+    block_sizes: tuple[int, ...]
+    graph: Graph
+    verification: Verification
+    projected: tuple[tuple[int, float], ...]
+    controllable: bool
+    raw: dict[str, Any] = field(repr=False, default_factory=dict)
+
+    @classmethod
+    def from_wire(cls, data: Mapping[str, Any]) -> Assignment:
+        return cls(
+            gain=decode_matrix(data["gain"]),
+            closed_loop=decode_matrix(data["closed_loop"]),
+            eigenvalues=decode_array(data["eigenvalues"]),
+            eigenvectors=decode_matrix(data["eigenvectors"]),
+            block_sizes=tuple(int(s) for s in data.get("block_sizes", ())),
+            graph=Graph.from_wire(data["graph"]),
+            verification=Verification.from_wire(data["verification"]),
+            projected=tuple(
+                (int(p["column"]), float(p["distance"])) for p in data.get("projected", ())
+            ),
+            controllable=bool(data.get("controllable", True)),
+            raw=decode_tree(dict(data)),
+        )
+
+
+@dataclass(frozen=True, eq=False)
+class Prediction:
+    """``POST /v1/topology/predict``: the graph of M = V J V⁻¹ (Theorem 2), without a gain."""
+
+    graph: Graph
+    raw: dict[str, Any] = field(repr=False, default_factory=dict)
+
+    @classmethod
+    def from_wire(cls, data: Mapping[str, Any]) -> Prediction:
+        return cls(graph=Graph.from_wire(data["graph"]), raw=decode_tree(dict(data)))
+
+
+@dataclass(frozen=True, eq=False)
+class Repair:
+    """``POST /v1/repair``: the repaired gain and whether Problem 1 still holds."""
+
+    method: str
+    gain: Matrix
+    original_gain: Matrix
+    closed_loop: Matrix
+    eigenvalues: np.ndarray
+    eigenvectors: Matrix | None
+    graph: Graph
+    verification: Verification
+    change: float
+    forbidden: tuple[tuple[int, int], ...]
+    certificate: dict[str, Any] | None
+    solver: SolverStats | None
+    raw: dict[str, Any] = field(repr=False, default_factory=dict)
+
+    @classmethod
+    def from_wire(cls, data: Mapping[str, Any]) -> Repair:
+        certificate = data.get("certificate")
+        return cls(
+            method=str(data["method"]),
+            gain=decode_matrix(data["gain"]),
+            original_gain=decode_matrix(data["original_gain"]),
+            closed_loop=decode_matrix(data["closed_loop"]),
+            eigenvalues=decode_array(data["eigenvalues"]),
+            eigenvectors=_opt_matrix(data.get("eigenvectors")),
+            graph=Graph.from_wire(data["graph"]),
+            verification=Verification.from_wire(data["verification"]),
+            change=float(data["change"]),
+            forbidden=tuple(
+                (int(e["source"]), int(e["target"])) for e in data.get("forbidden", ())
+            ),
+            certificate=None if certificate is None else decode_tree(certificate),
+            solver=SolverStats.from_wire(data.get("solver")),
+            raw=decode_tree(dict(data)),
+        )
+
+
+@dataclass(frozen=True, eq=False)
+class Trajectory:
+    """A simulated trajectory: ``states[k]`` is x(``times[k]``), one complex point per agent."""
+
+    times: np.ndarray
+    states: np.ndarray
+    method: str | None
+    target_distance: float | None
+    limit: np.ndarray | None
+    limit_distance: float | None
+    initial_state: np.ndarray | None
+    metrics: dict[str, Any]
+    raw: dict[str, Any] = field(repr=False, default_factory=dict)
+
+    @classmethod
+    def from_wire(cls, data: Mapping[str, Any]) -> Trajectory:
+        states = decode_array(data["states"])
+        return cls(
+            times=decode_array(data["times"]),
+            states=states.astype(complex) if not np.iscomplexobj(states) else states,
+            method=data.get("method"),
+            target_distance=_opt_float(data.get("target_distance")),
+            limit=_opt_array(data.get("limit")),
+            limit_distance=_opt_float(data.get("limit_distance")),
+            initial_state=_opt_array(data.get("initial_state")),
+            metrics=decode_tree(dict(data.get("metrics") or {})),
+            raw=decode_tree(dict(data)),
+        )
+
+
+@dataclass(frozen=True, eq=False)
+class FormationDesign:
+    """A formation design (Problems 1–3, hierarchical): gain, closed loop, graph, verification.
+
+    Structured and hierarchical designs come back sparse
+    (:class:`scipy.sparse.csr_array`); ``trajectory`` is set when the request
+    asked for a simulation, ``render`` holds SVG pictures when it asked for them.
+    """
+
+    gain: Matrix
+    closed_loop: Matrix
+    eigenvalues: np.ndarray
+    graph: Graph
+    verification: Verification
+    formation: np.ndarray | None = None
+    eigenvectors: Matrix | None = None
+    problem: str | None = None
+    topology: str | None = None
+    trajectory: Trajectory | None = None
+    render: dict[str, Any] | None = None
+    raw: dict[str, Any] = field(repr=False, default_factory=dict)
+
+    @classmethod
+    def from_wire(cls, data: Mapping[str, Any]) -> FormationDesign:
+        traj = data.get("trajectory")
+        render = data.get("render")
+        return cls(
+            gain=decode_matrix(data["gain"]),
+            closed_loop=decode_matrix(data["closed_loop"]),
+            eigenvalues=decode_array(data["eigenvalues"]),
+            graph=Graph.from_wire(data["graph"]),
+            verification=Verification.from_wire(data["verification"]),
+            formation=_opt_array(data.get("formation")),
+            eigenvectors=_opt_matrix(data.get("eigenvectors")),
+            problem=data.get("problem"),
+            topology=data.get("topology"),
+            trajectory=None if traj is None else Trajectory.from_wire(traj),
+            render=None if render is None else dict(render),
+            raw=decode_tree(dict(data)),
+        )
+
+
+@dataclass(frozen=True, eq=False)
+class EigenvalueChoice:
+    """``POST /v1/topology/eigenvalues``: eigenvalues meeting the requested zeros (SPEC §6)."""
+
+    eigenvalues: np.ndarray
+    gain: Matrix | None
+    closed_loop: Matrix | None
+    graph: Graph | None
+    verification: Verification | None
+    solver: SolverStats | None
+    raw: dict[str, Any] = field(repr=False, default_factory=dict)
+
+    @classmethod
+    def from_wire(cls, data: Mapping[str, Any]) -> EigenvalueChoice:
+        graph = data.get("graph")
+        verification = data.get("verification")
+        return cls(
+            eigenvalues=decode_array(data["eigenvalues"]),
+            gain=_opt_matrix(data.get("gain")),
+            closed_loop=_opt_matrix(data.get("closed_loop")),
+            graph=None if graph is None else Graph.from_wire(graph),
+            verification=None if verification is None else Verification.from_wire(verification),
+            solver=SolverStats.from_wire(data.get("solver")),
+            raw=decode_tree(dict(data)),
+        )
+
+
+@dataclass(frozen=True, eq=False)
+class TopologyDesign(FormationDesign):
+    """``POST /v1/topology/design``: a design inside an allowed edge set (SPEC §6)."""
+
+
+@dataclass(frozen=True)
+class Example:
+    """A paper example: a ready-to-send request body for ``endpoint``."""
+
+    name: str
+    description: str
+    endpoint: str
+    body: dict[str, Any]
+
+    @classmethod
+    def from_wire(cls, data: Mapping[str, Any]) -> Example:
+        return cls(
+            name=str(data["name"]),
+            description=str(data["description"]),
+            endpoint=str(data["endpoint"]),
+            body=dict(data["body"]),
+        )
+
+
+@dataclass(frozen=True)
+class Health:
+    """``GET /health``."""
+
+    status: str
+    version: str
+
+    @classmethod
+    def from_wire(cls, data: Mapping[str, Any]) -> Health:
+        return cls(status=str(data["status"]), version=str(data["version"]))
