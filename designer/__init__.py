@@ -18,6 +18,25 @@ from .errors import (
     NotAchievableError,
     SolverError,
 )
+
+# -- formations (Problems 1–3) and general agents (Section IV) -----------------
+from .formations import (
+    TOPOLOGIES,
+    RigidControl,
+    as_agents,
+    circular_motion,
+    formation,
+    rigid_formation,
+    rigid_vector_field,
+)
+from .general_agents import (
+    ConditionCheck,
+    ConditionsReport,
+    achievable_formations,
+    check_conditions,
+)
+
+# -- core (graph) ----------------------------------------------------------------
 from .graph import Graph, edge_coefficients, edge_offsets, graph_of, predict_edges
 
 # -- hierarchical (designer/hierarchical.py) -------------------------------------
@@ -63,6 +82,18 @@ __all__ = [
     "tree",
     "spanning_tree",
     "gain_from_closed_loop",
+    # formations and general agents
+    "TOPOLOGIES",
+    "as_agents",
+    "formation",
+    "rigid_formation",
+    "circular_motion",
+    "rigid_vector_field",
+    "RigidControl",
+    "check_conditions",
+    "achievable_formations",
+    "ConditionCheck",
+    "ConditionsReport",
     # hierarchical
     "hierarchical",
     # repair
