@@ -5,8 +5,12 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 HOST ?= 127.0.0.1
 PORT ?= 8000
+# clients (issue 7): node packages of the TypeScript client, when npm exists
+TS_DIR := clients/generated/typescript
+NPM := $(shell command -v npm 2>/dev/null)
+TS_DEPS := $(if $(NPM),$(TS_DIR)/node_modules/.installed)
 
-.PHONY: serve test lint bench openapi clean
+.PHONY: serve test lint bench openapi clean clients
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -21,7 +25,7 @@ lint: $(STAMP)
 	$(BIN)/ruff check .
 	$(BIN)/mypy
 
-test: $(STAMP) lint
+test: $(STAMP) lint $(TS_DEPS)
 	$(BIN)/python -m pytest
 
 bench: $(STAMP)
@@ -29,6 +33,17 @@ bench: $(STAMP)
 
 openapi: $(STAMP)
 	$(BIN)/python -m service.export_openapi openapi/openapi.json
+
+# -- clients (issue 7): the generated Python and TypeScript clients ---------------
+# The TypeScript generator and type checker come from the committed lockfile
+# (`npm ci`, no network beyond the npm registry); without npm the TypeScript
+# tests skip and say so.
+$(TS_DIR)/node_modules/.installed: $(TS_DIR)/package.json $(TS_DIR)/package-lock.json
+	cd $(TS_DIR) && npm ci --no-audit --no-fund --loglevel=error
+	touch $@
+
+clients: $(STAMP) $(TS_DEPS)
+	$(BIN)/python clients/generate.py $(if $(NPM),,--python-only)
 
 clean:
 	rm -rf $(VENV) .pytest_cache .mypy_cache .ruff_cache

@@ -1,0 +1,222 @@
+from http import HTTPStatus
+from typing import Any, cast
+from urllib.parse import quote
+
+import httpx
+
+from ...client import AuthenticatedClient, Client
+from ...types import Response, UNSET
+from ... import errors
+
+from ...models.http_validation_error import HTTPValidationError
+from ...models.problem import Problem
+from ...models.repair_request import RepairRequest
+from ...models.repair_response import RepairResponse
+from typing import cast
+
+
+
+def _get_kwargs(
+    *,
+    body: RepairRequest,
+
+) -> dict[str, Any]:
+    headers: dict[str, Any] = {}
+
+
+    
+
+    
+
+    _kwargs: dict[str, Any] = {
+        "method": "post",
+        "url": "/v1/repair",
+    }
+
+    _kwargs["json"] = body.to_dict()
+
+    headers["Content-Type"] = "application/json"
+
+    _kwargs["headers"] = headers
+    return _kwargs
+
+
+
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> HTTPValidationError | Problem | RepairResponse | None:
+    if response.status_code == 200:
+        response_200 = RepairResponse.from_dict(response.json())
+
+
+
+        return response_200
+
+    if response.status_code == 413:
+        response_413 = Problem.from_dict(response.json())
+
+
+
+        return response_413
+
+    if response.status_code == 422:
+        response_422 = HTTPValidationError.from_dict(response.json())
+
+
+
+        return response_422
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[HTTPValidationError | Problem | RepairResponse]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    *,
+    client: AuthenticatedClient | Client,
+    body: RepairRequest,
+
+) -> Response[HTTPValidationError | Problem | RepairResponse]:
+    """ Remove forbidden edges from a gain
+
+     The paper's pseudo-inverse repair, or a certified convex one (SPEC §5).
+
+    Whether Problem 1 still holds after the repair is reported in
+    `verification.converges` (with notes), not raised: the paper's method
+    carries no guarantee.
+
+    Args:
+        body (RepairRequest): A gain, the eigenstructure it assigned, and the edges that must
+            disappear.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[HTTPValidationError | Problem | RepairResponse]
+     """
+
+
+    kwargs = _get_kwargs(
+        body=body,
+
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+def sync(
+    *,
+    client: AuthenticatedClient | Client,
+    body: RepairRequest,
+
+) -> HTTPValidationError | Problem | RepairResponse | None:
+    """ Remove forbidden edges from a gain
+
+     The paper's pseudo-inverse repair, or a certified convex one (SPEC §5).
+
+    Whether Problem 1 still holds after the repair is reported in
+    `verification.converges` (with notes), not raised: the paper's method
+    carries no guarantee.
+
+    Args:
+        body (RepairRequest): A gain, the eigenstructure it assigned, and the edges that must
+            disappear.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        HTTPValidationError | Problem | RepairResponse
+     """
+
+
+    return sync_detailed(
+        client=client,
+body=body,
+
+    ).parsed
+
+async def asyncio_detailed(
+    *,
+    client: AuthenticatedClient | Client,
+    body: RepairRequest,
+
+) -> Response[HTTPValidationError | Problem | RepairResponse]:
+    """ Remove forbidden edges from a gain
+
+     The paper's pseudo-inverse repair, or a certified convex one (SPEC §5).
+
+    Whether Problem 1 still holds after the repair is reported in
+    `verification.converges` (with notes), not raised: the paper's method
+    carries no guarantee.
+
+    Args:
+        body (RepairRequest): A gain, the eigenstructure it assigned, and the edges that must
+            disappear.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[HTTPValidationError | Problem | RepairResponse]
+     """
+
+
+    kwargs = _get_kwargs(
+        body=body,
+
+    )
+
+    response = await client.get_async_httpx_client().request(
+        **kwargs
+    )
+
+    return _build_response(client=client, response=response)
+
+async def asyncio(
+    *,
+    client: AuthenticatedClient | Client,
+    body: RepairRequest,
+
+) -> HTTPValidationError | Problem | RepairResponse | None:
+    """ Remove forbidden edges from a gain
+
+     The paper's pseudo-inverse repair, or a certified convex one (SPEC §5).
+
+    Whether Problem 1 still holds after the repair is reported in
+    `verification.converges` (with notes), not raised: the paper's method
+    carries no guarantee.
+
+    Args:
+        body (RepairRequest): A gain, the eigenstructure it assigned, and the edges that must
+            disappear.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        HTTPValidationError | Problem | RepairResponse
+     """
+
+
+    return (await asyncio_detailed(
+        client=client,
+body=body,
+
+    )).parsed

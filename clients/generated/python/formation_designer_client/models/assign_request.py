@@ -1,0 +1,453 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
+
+from attrs import define as _attrs_define
+from attrs import field as _attrs_field
+
+from ..types import UNSET, Unset
+
+from ..models.assign_request_encoding import AssignRequestEncoding
+from ..models.assign_request_output import AssignRequestOutput
+from ..types import UNSET, Unset
+from typing import cast
+
+if TYPE_CHECKING:
+  from ..models.binary_array import BinaryArray
+  from ..models.complex_matrix import ComplexMatrix
+  from ..models.complex_vector import ComplexVector
+  from ..models.dense_matrix import DenseMatrix
+  from ..models.sparse_matrix import SparseMatrix
+
+
+
+
+
+T = TypeVar("T", bound="AssignRequest")
+
+
+
+@_attrs_define
+class AssignRequest:
+    """ Find F with (A + B F) V = V J for the given eigenvalues, eigenvectors and Jordan blocks.
+
+        Attributes:
+            a (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix): A matrix: {re, im}, {format:
+                dense}, {format: coo}, binary, or a plain nested array.
+            b (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix): A matrix: {re, im}, {format:
+                dense}, {format: coo}, binary, or a plain nested array.
+            eigenvalues (BinaryArray | ComplexVector | list[float]): A vector: {re, im}, a plain array of real numbers, or
+                the binary form.
+            eigenvectors (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix): A matrix: {re, im},
+                {format: dense}, {format: coo}, binary, or a plain nested array.
+            block_sizes (list[int] | None | Unset): Jordan block sizes summing to n (default all 1); inside a block the
+                columns form a chain (M − λI) v_j = v_{j−1}.
+            encoding (AssignRequestEncoding | Unset): `json` (default): arrays as JSON numbers, complex ones as {re, im}.
+                `base64`: arrays in the binary form {dtype, shape, base64}. Default: AssignRequestEncoding.JSON.
+            output (AssignRequestOutput | Unset): Matrix form of the answer: `auto` (dense for dense designs, coo for
+                structured ones), `dense` (refused above the dense agent limit) or `sparse` (coo). Default:
+                AssignRequestOutput.AUTO.
+            project (bool | Unset): Replace non-achievable columns by the closest achievable vectors (Andry–Shapiro–Chung)
+                instead of failing with not_achievable. Default: False.
+            tol (float | Unset): Relative zero tolerance: |M[i,j]| ≤ tol·max(1, max|M|) counts as no edge. Default: 1e-09.
+     """
+
+    a: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix
+    b: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix
+    eigenvalues: BinaryArray | ComplexVector | list[float]
+    eigenvectors: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix
+    block_sizes: list[int] | None | Unset = UNSET
+    encoding: AssignRequestEncoding | Unset = AssignRequestEncoding.JSON
+    output: AssignRequestOutput | Unset = AssignRequestOutput.AUTO
+    project: bool | Unset = False
+    tol: float | Unset = 1e-09
+
+
+
+
+
+    def to_dict(self) -> dict[str, Any]:
+        from ..models.binary_array import BinaryArray # noqa: PLC0415
+        from ..models.complex_matrix import ComplexMatrix # noqa: PLC0415
+        from ..models.complex_vector import ComplexVector # noqa: PLC0415
+        from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
+        from ..models.sparse_matrix import SparseMatrix # noqa: PLC0415
+        a: dict[str, Any] | list[list[float]]
+        if isinstance(self.a, ComplexMatrix):
+            a = self.a.to_dict()
+        elif isinstance(self.a, DenseMatrix):
+            a = self.a.to_dict()
+        elif isinstance(self.a, SparseMatrix):
+            a = self.a.to_dict()
+        elif isinstance(self.a, BinaryArray):
+            a = self.a.to_dict()
+        else:
+            a = []
+            for componentsschemas_matrix_input_type_4_item_data in self.a:
+                componentsschemas_matrix_input_type_4_item = componentsschemas_matrix_input_type_4_item_data
+
+
+                a.append(componentsschemas_matrix_input_type_4_item)
+
+
+
+
+        b: dict[str, Any] | list[list[float]]
+        if isinstance(self.b, ComplexMatrix):
+            b = self.b.to_dict()
+        elif isinstance(self.b, DenseMatrix):
+            b = self.b.to_dict()
+        elif isinstance(self.b, SparseMatrix):
+            b = self.b.to_dict()
+        elif isinstance(self.b, BinaryArray):
+            b = self.b.to_dict()
+        else:
+            b = []
+            for componentsschemas_matrix_input_type_4_item_data in self.b:
+                componentsschemas_matrix_input_type_4_item = componentsschemas_matrix_input_type_4_item_data
+
+
+                b.append(componentsschemas_matrix_input_type_4_item)
+
+
+
+
+        eigenvalues: dict[str, Any] | list[float]
+        if isinstance(self.eigenvalues, ComplexVector):
+            eigenvalues = self.eigenvalues.to_dict()
+        elif isinstance(self.eigenvalues, BinaryArray):
+            eigenvalues = self.eigenvalues.to_dict()
+        else:
+            eigenvalues = self.eigenvalues
+
+
+
+
+        eigenvectors: dict[str, Any] | list[list[float]]
+        if isinstance(self.eigenvectors, ComplexMatrix):
+            eigenvectors = self.eigenvectors.to_dict()
+        elif isinstance(self.eigenvectors, DenseMatrix):
+            eigenvectors = self.eigenvectors.to_dict()
+        elif isinstance(self.eigenvectors, SparseMatrix):
+            eigenvectors = self.eigenvectors.to_dict()
+        elif isinstance(self.eigenvectors, BinaryArray):
+            eigenvectors = self.eigenvectors.to_dict()
+        else:
+            eigenvectors = []
+            for componentsschemas_matrix_input_type_4_item_data in self.eigenvectors:
+                componentsschemas_matrix_input_type_4_item = componentsschemas_matrix_input_type_4_item_data
+
+
+                eigenvectors.append(componentsschemas_matrix_input_type_4_item)
+
+
+
+
+        block_sizes: list[int] | None | Unset
+        if isinstance(self.block_sizes, Unset):
+            block_sizes = UNSET
+        elif isinstance(self.block_sizes, list):
+            block_sizes = self.block_sizes
+
+
+        else:
+            block_sizes = self.block_sizes
+
+        encoding: str | Unset = UNSET
+        if not isinstance(self.encoding, Unset):
+            encoding = self.encoding.value
+
+
+        output: str | Unset = UNSET
+        if not isinstance(self.output, Unset):
+            output = self.output.value
+
+
+        project = self.project
+
+        tol = self.tol
+
+
+        field_dict: dict[str, Any] = {}
+
+        field_dict.update({
+            "A": a,
+            "B": b,
+            "eigenvalues": eigenvalues,
+            "eigenvectors": eigenvectors,
+        })
+        if block_sizes is not UNSET:
+            field_dict["block_sizes"] = block_sizes
+        if encoding is not UNSET:
+            field_dict["encoding"] = encoding
+        if output is not UNSET:
+            field_dict["output"] = output
+        if project is not UNSET:
+            field_dict["project"] = project
+        if tol is not UNSET:
+            field_dict["tol"] = tol
+
+        return field_dict
+
+
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.binary_array import BinaryArray # noqa: PLC0415
+        from ..models.complex_matrix import ComplexMatrix # noqa: PLC0415
+        from ..models.complex_vector import ComplexVector # noqa: PLC0415
+        from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
+        from ..models.sparse_matrix import SparseMatrix # noqa: PLC0415
+        d = dict(src_dict)
+        def _parse_a(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_matrix_input_type_0 = ComplexMatrix.from_dict(data)
+
+
+
+                return componentsschemas_matrix_input_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_matrix_input_type_1 = DenseMatrix.from_dict(data)
+
+
+
+                return componentsschemas_matrix_input_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_matrix_input_type_2 = SparseMatrix.from_dict(data)
+
+
+
+                return componentsschemas_matrix_input_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_matrix_input_type_3 = BinaryArray.from_dict(data)
+
+
+
+                return componentsschemas_matrix_input_type_3
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, list):
+                raise TypeError()
+            componentsschemas_matrix_input_type_4 = []
+            _componentsschemas_matrix_input_type_4 = data
+            for componentsschemas_matrix_input_type_4_item_data in (_componentsschemas_matrix_input_type_4):
+                componentsschemas_matrix_input_type_4_item = cast(list[float], componentsschemas_matrix_input_type_4_item_data)
+
+                componentsschemas_matrix_input_type_4.append(componentsschemas_matrix_input_type_4_item)
+
+            return componentsschemas_matrix_input_type_4
+
+        a = _parse_a(d.pop("A"))
+
+
+        def _parse_b(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_matrix_input_type_0 = ComplexMatrix.from_dict(data)
+
+
+
+                return componentsschemas_matrix_input_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_matrix_input_type_1 = DenseMatrix.from_dict(data)
+
+
+
+                return componentsschemas_matrix_input_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_matrix_input_type_2 = SparseMatrix.from_dict(data)
+
+
+
+                return componentsschemas_matrix_input_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_matrix_input_type_3 = BinaryArray.from_dict(data)
+
+
+
+                return componentsschemas_matrix_input_type_3
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, list):
+                raise TypeError()
+            componentsschemas_matrix_input_type_4 = []
+            _componentsschemas_matrix_input_type_4 = data
+            for componentsschemas_matrix_input_type_4_item_data in (_componentsschemas_matrix_input_type_4):
+                componentsschemas_matrix_input_type_4_item = cast(list[float], componentsschemas_matrix_input_type_4_item_data)
+
+                componentsschemas_matrix_input_type_4.append(componentsschemas_matrix_input_type_4_item)
+
+            return componentsschemas_matrix_input_type_4
+
+        b = _parse_b(d.pop("B"))
+
+
+        def _parse_eigenvalues(data: object) -> BinaryArray | ComplexVector | list[float]:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_vector_input_type_0 = ComplexVector.from_dict(data)
+
+
+
+                return componentsschemas_vector_input_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_vector_input_type_1 = BinaryArray.from_dict(data)
+
+
+
+                return componentsschemas_vector_input_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, list):
+                raise TypeError()
+            componentsschemas_vector_input_type_2 = cast(list[float], data)
+
+            return componentsschemas_vector_input_type_2
+
+        eigenvalues = _parse_eigenvalues(d.pop("eigenvalues"))
+
+
+        def _parse_eigenvectors(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_matrix_input_type_0 = ComplexMatrix.from_dict(data)
+
+
+
+                return componentsschemas_matrix_input_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_matrix_input_type_1 = DenseMatrix.from_dict(data)
+
+
+
+                return componentsschemas_matrix_input_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_matrix_input_type_2 = SparseMatrix.from_dict(data)
+
+
+
+                return componentsschemas_matrix_input_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_matrix_input_type_3 = BinaryArray.from_dict(data)
+
+
+
+                return componentsschemas_matrix_input_type_3
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, list):
+                raise TypeError()
+            componentsschemas_matrix_input_type_4 = []
+            _componentsschemas_matrix_input_type_4 = data
+            for componentsschemas_matrix_input_type_4_item_data in (_componentsschemas_matrix_input_type_4):
+                componentsschemas_matrix_input_type_4_item = cast(list[float], componentsschemas_matrix_input_type_4_item_data)
+
+                componentsschemas_matrix_input_type_4.append(componentsschemas_matrix_input_type_4_item)
+
+            return componentsschemas_matrix_input_type_4
+
+        eigenvectors = _parse_eigenvectors(d.pop("eigenvectors"))
+
+
+        def _parse_block_sizes(data: object) -> list[int] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                block_sizes_type_0 = cast(list[int], data)
+
+                return block_sizes_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[int] | None | Unset, data)
+
+        block_sizes = _parse_block_sizes(d.pop("block_sizes", UNSET))
+
+
+        _encoding = d.pop("encoding", UNSET)
+        encoding: AssignRequestEncoding | Unset
+        if isinstance(_encoding,  Unset):
+            encoding = UNSET
+        else:
+            encoding = AssignRequestEncoding(_encoding)
+
+
+
+
+        _output = d.pop("output", UNSET)
+        output: AssignRequestOutput | Unset
+        if isinstance(_output,  Unset):
+            output = UNSET
+        else:
+            output = AssignRequestOutput(_output)
+
+
+
+
+        project = d.pop("project", UNSET)
+
+        tol = d.pop("tol", UNSET)
+
+        assign_request = cls(
+            a=a,
+            b=b,
+            eigenvalues=eigenvalues,
+            eigenvectors=eigenvectors,
+            block_sizes=block_sizes,
+            encoding=encoding,
+            output=output,
+            project=project,
+            tol=tol,
+        )
+
+        return assign_request
+

@@ -1,0 +1,232 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
+
+from attrs import define as _attrs_define
+from attrs import field as _attrs_field
+
+from ..types import UNSET, Unset
+
+from ..types import UNSET, Unset
+from typing import cast
+
+if TYPE_CHECKING:
+  from ..models.binary_array import BinaryArray
+  from ..models.complex_vector import ComplexVector
+
+
+
+
+
+T = TypeVar("T", bound="DesignVerificationOut")
+
+
+
+@_attrs_define
+class DesignVerificationOut:
+    """ Verification of a formation design, with the predicted limit.
+
+        Attributes:
+            condition_number (float | None): cond(V) of the eigenvector matrix, when one was inverted.
+            converges (bool | None): The problem's convergence conditions hold on the actual closed loop; null when the
+                request poses no formation problem (plain /v1/assign).
+            is_real (bool): The gain is real.
+            margin (float | None): Convergence rate −max Re λ over the non-formation eigenvalues; null when not applicable.
+            residual (float): Relative residual ‖M V − V J‖ / ((‖A‖ + ‖B‖‖F‖)‖V‖) on the returned gain.
+            tolerance (float): Relative tolerance used for zeros and achievability.
+            formation_residual (float | None | Unset): ‖M f‖ / (‖M‖ ‖f‖) (and the analogue for Problems 2, 3).
+            left_eigenvector (BinaryArray | ComplexVector | None | Unset): w with wᵀ M = 0 and wᵀ f = 1, so x(t) → (wᵀ x(0))
+                f; null when it was not computed or the design does not converge.
+            method (None | str | Unset): How convergence was checked: structure, residual or eigensolve.
+            notes (list[str] | Unset): Anything worth knowing.
+     """
+
+    condition_number: float | None
+    converges: bool | None
+    is_real: bool
+    margin: float | None
+    residual: float
+    tolerance: float
+    formation_residual: float | None | Unset = UNSET
+    left_eigenvector: BinaryArray | ComplexVector | None | Unset = UNSET
+    method: None | str | Unset = UNSET
+    notes: list[str] | Unset = UNSET
+
+
+
+
+
+    def to_dict(self) -> dict[str, Any]:
+        from ..models.binary_array import BinaryArray # noqa: PLC0415
+        from ..models.complex_vector import ComplexVector # noqa: PLC0415
+        condition_number: float | None
+        condition_number = self.condition_number
+
+        converges: bool | None
+        converges = self.converges
+
+        is_real = self.is_real
+
+        margin: float | None
+        margin = self.margin
+
+        residual = self.residual
+
+        tolerance = self.tolerance
+
+        formation_residual: float | None | Unset
+        if isinstance(self.formation_residual, Unset):
+            formation_residual = UNSET
+        else:
+            formation_residual = self.formation_residual
+
+        left_eigenvector: dict[str, Any] | None | Unset
+        if isinstance(self.left_eigenvector, Unset):
+            left_eigenvector = UNSET
+        elif isinstance(self.left_eigenvector, ComplexVector):
+            left_eigenvector = self.left_eigenvector.to_dict()
+        elif isinstance(self.left_eigenvector, BinaryArray):
+            left_eigenvector = self.left_eigenvector.to_dict()
+        else:
+            left_eigenvector = self.left_eigenvector
+
+        method: None | str | Unset
+        if isinstance(self.method, Unset):
+            method = UNSET
+        else:
+            method = self.method
+
+        notes: list[str] | Unset = UNSET
+        if not isinstance(self.notes, Unset):
+            notes = self.notes
+
+
+
+
+        field_dict: dict[str, Any] = {}
+
+        field_dict.update({
+            "condition_number": condition_number,
+            "converges": converges,
+            "is_real": is_real,
+            "margin": margin,
+            "residual": residual,
+            "tolerance": tolerance,
+        })
+        if formation_residual is not UNSET:
+            field_dict["formation_residual"] = formation_residual
+        if left_eigenvector is not UNSET:
+            field_dict["left_eigenvector"] = left_eigenvector
+        if method is not UNSET:
+            field_dict["method"] = method
+        if notes is not UNSET:
+            field_dict["notes"] = notes
+
+        return field_dict
+
+
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.binary_array import BinaryArray # noqa: PLC0415
+        from ..models.complex_vector import ComplexVector # noqa: PLC0415
+        d = dict(src_dict)
+        def _parse_condition_number(data: object) -> float | None:
+            if data is None:
+                return data
+            return cast(float | None, data)
+
+        condition_number = _parse_condition_number(d.pop("condition_number"))
+
+
+        def _parse_converges(data: object) -> bool | None:
+            if data is None:
+                return data
+            return cast(bool | None, data)
+
+        converges = _parse_converges(d.pop("converges"))
+
+
+        is_real = d.pop("is_real")
+
+        def _parse_margin(data: object) -> float | None:
+            if data is None:
+                return data
+            return cast(float | None, data)
+
+        margin = _parse_margin(d.pop("margin"))
+
+
+        residual = d.pop("residual")
+
+        tolerance = d.pop("tolerance")
+
+        def _parse_formation_residual(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        formation_residual = _parse_formation_residual(d.pop("formation_residual", UNSET))
+
+
+        def _parse_left_eigenvector(data: object) -> BinaryArray | ComplexVector | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_vector_out_type_0 = ComplexVector.from_dict(data)
+
+
+
+                return componentsschemas_vector_out_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_vector_out_type_1 = BinaryArray.from_dict(data)
+
+
+
+                return componentsschemas_vector_out_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(BinaryArray | ComplexVector | None | Unset, data)
+
+        left_eigenvector = _parse_left_eigenvector(d.pop("left_eigenvector", UNSET))
+
+
+        def _parse_method(data: object) -> None | str | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(None | str | Unset, data)
+
+        method = _parse_method(d.pop("method", UNSET))
+
+
+        notes = cast(list[str], d.pop("notes", UNSET))
+
+
+        design_verification_out = cls(
+            condition_number=condition_number,
+            converges=converges,
+            is_real=is_real,
+            margin=margin,
+            residual=residual,
+            tolerance=tolerance,
+            formation_residual=formation_residual,
+            left_eigenvector=left_eigenvector,
+            method=method,
+            notes=notes,
+        )
+
+        return design_verification_out
+

@@ -1,0 +1,67 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
+
+from attrs import define as _attrs_define
+from attrs import field as _attrs_field
+
+from ..types import UNSET, Unset
+
+
+
+
+
+
+
+T = TypeVar("T", bound="EdgeRef")
+
+
+
+@_attrs_define
+class EdgeRef:
+    """ An edge ``source → target`` named in a request (agent target uses agent source).
+
+        Attributes:
+            source (int): 0-based agent whose state would be used.
+            target (int): 0-based agent that would use it.
+     """
+
+    source: int
+    target: int
+
+
+
+
+
+    def to_dict(self) -> dict[str, Any]:
+        source = self.source
+
+        target = self.target
+
+
+        field_dict: dict[str, Any] = {}
+
+        field_dict.update({
+            "source": source,
+            "target": target,
+        })
+
+        return field_dict
+
+
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        d = dict(src_dict)
+        source = d.pop("source")
+
+        target = d.pop("target")
+
+        edge_ref = cls(
+            source=source,
+            target=target,
+        )
+
+        return edge_ref
+

@@ -1,0 +1,505 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
+
+from attrs import define as _attrs_define
+from attrs import field as _attrs_field
+
+from ..types import UNSET, Unset
+
+from ..models.repair_request_encoding import RepairRequestEncoding
+from ..models.repair_request_method import RepairRequestMethod
+from ..models.repair_request_output import RepairRequestOutput
+from ..types import UNSET, Unset
+from typing import cast
+
+if TYPE_CHECKING:
+  from ..models.binary_array import BinaryArray
+  from ..models.complex_matrix import ComplexMatrix
+  from ..models.complex_vector import ComplexVector
+  from ..models.dense_matrix import DenseMatrix
+  from ..models.diagonal_agents import DiagonalAgents
+  from ..models.edge_ref import EdgeRef
+  from ..models.matrix_agents import MatrixAgents
+  from ..models.sparse_matrix import SparseMatrix
+
+
+
+
+
+T = TypeVar("T", bound="RepairRequest")
+
+
+
+@_attrs_define
+class RepairRequest:
+    """ A gain, the eigenstructure it assigned, and the edges that must disappear.
+
+        Attributes:
+            agents (DiagonalAgents | MatrixAgents): The agents: ``{a, b}`` (diagonal) or ``{A, B}`` (full matrices).
+            eigenvalues (BinaryArray | ComplexVector | list[float]): A vector: {re, im}, a plain array of real numbers, or
+                the binary form.
+            eigenvectors (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix): A matrix: {re, im},
+                {format: dense}, {format: coo}, binary, or a plain nested array.
+            forbidden (list[EdgeRef]): Edges source → target that must disappear: F[target, source] becomes 0.
+            gain (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix): A matrix: {re, im},
+                {format: dense}, {format: coo}, binary, or a plain nested array.
+            block_sizes (list[int] | None | Unset): Jordan block sizes of the assigned structure (default all 1).
+            encoding (RepairRequestEncoding | Unset): `json` (default): arrays as JSON numbers, complex ones as {re, im}.
+                `base64`: arrays in the binary form {dtype, shape, base64}. Default: RepairRequestEncoding.JSON.
+            formation (BinaryArray | ComplexVector | list[float] | None | Unset): Formation f for the Problem 1 check;
+                default the eigenvector of the eigenvalue 0.
+            method (RepairRequestMethod | Unset): `pseudoinverse`: the paper's least-squares repair (may fail; reported).
+                `convex`: a certified repair by convex optimisation (SPEC §5). Default: RepairRequestMethod.PSEUDOINVERSE.
+            output (RepairRequestOutput | Unset): Matrix form of the answer: `auto` (dense for dense designs, coo for
+                structured ones), `dense` (refused above the dense agent limit) or `sparse` (coo). Default:
+                RepairRequestOutput.AUTO.
+            tol (float | Unset): Relative zero tolerance: |M[i,j]| ≤ tol·max(1, max|M|) counts as no edge. Default: 1e-09.
+     """
+
+    agents: DiagonalAgents | MatrixAgents
+    eigenvalues: BinaryArray | ComplexVector | list[float]
+    eigenvectors: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix
+    forbidden: list[EdgeRef]
+    gain: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix
+    block_sizes: list[int] | None | Unset = UNSET
+    encoding: RepairRequestEncoding | Unset = RepairRequestEncoding.JSON
+    formation: BinaryArray | ComplexVector | list[float] | None | Unset = UNSET
+    method: RepairRequestMethod | Unset = RepairRequestMethod.PSEUDOINVERSE
+    output: RepairRequestOutput | Unset = RepairRequestOutput.AUTO
+    tol: float | Unset = 1e-09
+
+
+
+
+
+    def to_dict(self) -> dict[str, Any]:
+        from ..models.binary_array import BinaryArray # noqa: PLC0415
+        from ..models.complex_matrix import ComplexMatrix # noqa: PLC0415
+        from ..models.complex_vector import ComplexVector # noqa: PLC0415
+        from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
+        from ..models.diagonal_agents import DiagonalAgents # noqa: PLC0415
+        from ..models.edge_ref import EdgeRef # noqa: PLC0415
+        from ..models.matrix_agents import MatrixAgents # noqa: PLC0415
+        from ..models.sparse_matrix import SparseMatrix # noqa: PLC0415
+        agents: dict[str, Any]
+        if isinstance(self.agents, DiagonalAgents):
+            agents = self.agents.to_dict()
+        else:
+            agents = self.agents.to_dict()
+
+
+        eigenvalues: dict[str, Any] | list[float]
+        if isinstance(self.eigenvalues, ComplexVector):
+            eigenvalues = self.eigenvalues.to_dict()
+        elif isinstance(self.eigenvalues, BinaryArray):
+            eigenvalues = self.eigenvalues.to_dict()
+        else:
+            eigenvalues = self.eigenvalues
+
+
+
+
+        eigenvectors: dict[str, Any] | list[list[float]]
+        if isinstance(self.eigenvectors, ComplexMatrix):
+            eigenvectors = self.eigenvectors.to_dict()
+        elif isinstance(self.eigenvectors, DenseMatrix):
+            eigenvectors = self.eigenvectors.to_dict()
+        elif isinstance(self.eigenvectors, SparseMatrix):
+            eigenvectors = self.eigenvectors.to_dict()
+        elif isinstance(self.eigenvectors, BinaryArray):
+            eigenvectors = self.eigenvectors.to_dict()
+        else:
+            eigenvectors = []
+            for componentsschemas_matrix_input_type_4_item_data in self.eigenvectors:
+                componentsschemas_matrix_input_type_4_item = componentsschemas_matrix_input_type_4_item_data
+
+
+                eigenvectors.append(componentsschemas_matrix_input_type_4_item)
+
+
+
+
+        forbidden = []
+        for forbidden_item_data in self.forbidden:
+            forbidden_item = forbidden_item_data.to_dict()
+            forbidden.append(forbidden_item)
+
+
+
+        gain: dict[str, Any] | list[list[float]]
+        if isinstance(self.gain, ComplexMatrix):
+            gain = self.gain.to_dict()
+        elif isinstance(self.gain, DenseMatrix):
+            gain = self.gain.to_dict()
+        elif isinstance(self.gain, SparseMatrix):
+            gain = self.gain.to_dict()
+        elif isinstance(self.gain, BinaryArray):
+            gain = self.gain.to_dict()
+        else:
+            gain = []
+            for componentsschemas_matrix_input_type_4_item_data in self.gain:
+                componentsschemas_matrix_input_type_4_item = componentsschemas_matrix_input_type_4_item_data
+
+
+                gain.append(componentsschemas_matrix_input_type_4_item)
+
+
+
+
+        block_sizes: list[int] | None | Unset
+        if isinstance(self.block_sizes, Unset):
+            block_sizes = UNSET
+        elif isinstance(self.block_sizes, list):
+            block_sizes = self.block_sizes
+
+
+        else:
+            block_sizes = self.block_sizes
+
+        encoding: str | Unset = UNSET
+        if not isinstance(self.encoding, Unset):
+            encoding = self.encoding.value
+
+
+        formation: dict[str, Any] | list[float] | None | Unset
+        if isinstance(self.formation, Unset):
+            formation = UNSET
+        elif isinstance(self.formation, ComplexVector):
+            formation = self.formation.to_dict()
+        elif isinstance(self.formation, BinaryArray):
+            formation = self.formation.to_dict()
+        elif isinstance(self.formation, list):
+            formation = self.formation
+
+
+        else:
+            formation = self.formation
+
+        method: str | Unset = UNSET
+        if not isinstance(self.method, Unset):
+            method = self.method.value
+
+
+        output: str | Unset = UNSET
+        if not isinstance(self.output, Unset):
+            output = self.output.value
+
+
+        tol = self.tol
+
+
+        field_dict: dict[str, Any] = {}
+
+        field_dict.update({
+            "agents": agents,
+            "eigenvalues": eigenvalues,
+            "eigenvectors": eigenvectors,
+            "forbidden": forbidden,
+            "gain": gain,
+        })
+        if block_sizes is not UNSET:
+            field_dict["block_sizes"] = block_sizes
+        if encoding is not UNSET:
+            field_dict["encoding"] = encoding
+        if formation is not UNSET:
+            field_dict["formation"] = formation
+        if method is not UNSET:
+            field_dict["method"] = method
+        if output is not UNSET:
+            field_dict["output"] = output
+        if tol is not UNSET:
+            field_dict["tol"] = tol
+
+        return field_dict
+
+
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.binary_array import BinaryArray # noqa: PLC0415
+        from ..models.complex_matrix import ComplexMatrix # noqa: PLC0415
+        from ..models.complex_vector import ComplexVector # noqa: PLC0415
+        from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
+        from ..models.diagonal_agents import DiagonalAgents # noqa: PLC0415
+        from ..models.edge_ref import EdgeRef # noqa: PLC0415
+        from ..models.matrix_agents import MatrixAgents # noqa: PLC0415
+        from ..models.sparse_matrix import SparseMatrix # noqa: PLC0415
+        d = dict(src_dict)
+        def _parse_agents(data: object) -> DiagonalAgents | MatrixAgents:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_agents_input_type_0 = DiagonalAgents.from_dict(data)
+
+
+
+                return componentsschemas_agents_input_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            componentsschemas_agents_input_type_1 = MatrixAgents.from_dict(data)
+
+
+
+            return componentsschemas_agents_input_type_1
+
+        agents = _parse_agents(d.pop("agents"))
+
+
+        def _parse_eigenvalues(data: object) -> BinaryArray | ComplexVector | list[float]:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_vector_input_type_0 = ComplexVector.from_dict(data)
+
+
+
+                return componentsschemas_vector_input_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_vector_input_type_1 = BinaryArray.from_dict(data)
+
+
+
+                return componentsschemas_vector_input_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, list):
+                raise TypeError()
+            componentsschemas_vector_input_type_2 = cast(list[float], data)
+
+            return componentsschemas_vector_input_type_2
+
+        eigenvalues = _parse_eigenvalues(d.pop("eigenvalues"))
+
+
+        def _parse_eigenvectors(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_matrix_input_type_0 = ComplexMatrix.from_dict(data)
+
+
+
+                return componentsschemas_matrix_input_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_matrix_input_type_1 = DenseMatrix.from_dict(data)
+
+
+
+                return componentsschemas_matrix_input_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_matrix_input_type_2 = SparseMatrix.from_dict(data)
+
+
+
+                return componentsschemas_matrix_input_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_matrix_input_type_3 = BinaryArray.from_dict(data)
+
+
+
+                return componentsschemas_matrix_input_type_3
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, list):
+                raise TypeError()
+            componentsschemas_matrix_input_type_4 = []
+            _componentsschemas_matrix_input_type_4 = data
+            for componentsschemas_matrix_input_type_4_item_data in (_componentsschemas_matrix_input_type_4):
+                componentsschemas_matrix_input_type_4_item = cast(list[float], componentsschemas_matrix_input_type_4_item_data)
+
+                componentsschemas_matrix_input_type_4.append(componentsschemas_matrix_input_type_4_item)
+
+            return componentsschemas_matrix_input_type_4
+
+        eigenvectors = _parse_eigenvectors(d.pop("eigenvectors"))
+
+
+        forbidden = []
+        _forbidden = d.pop("forbidden")
+        for forbidden_item_data in (_forbidden):
+            forbidden_item = EdgeRef.from_dict(forbidden_item_data)
+
+
+
+            forbidden.append(forbidden_item)
+
+
+        def _parse_gain(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_matrix_input_type_0 = ComplexMatrix.from_dict(data)
+
+
+
+                return componentsschemas_matrix_input_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_matrix_input_type_1 = DenseMatrix.from_dict(data)
+
+
+
+                return componentsschemas_matrix_input_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_matrix_input_type_2 = SparseMatrix.from_dict(data)
+
+
+
+                return componentsschemas_matrix_input_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_matrix_input_type_3 = BinaryArray.from_dict(data)
+
+
+
+                return componentsschemas_matrix_input_type_3
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, list):
+                raise TypeError()
+            componentsschemas_matrix_input_type_4 = []
+            _componentsschemas_matrix_input_type_4 = data
+            for componentsschemas_matrix_input_type_4_item_data in (_componentsschemas_matrix_input_type_4):
+                componentsschemas_matrix_input_type_4_item = cast(list[float], componentsschemas_matrix_input_type_4_item_data)
+
+                componentsschemas_matrix_input_type_4.append(componentsschemas_matrix_input_type_4_item)
+
+            return componentsschemas_matrix_input_type_4
+
+        gain = _parse_gain(d.pop("gain"))
+
+
+        def _parse_block_sizes(data: object) -> list[int] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                block_sizes_type_0 = cast(list[int], data)
+
+                return block_sizes_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[int] | None | Unset, data)
+
+        block_sizes = _parse_block_sizes(d.pop("block_sizes", UNSET))
+
+
+        _encoding = d.pop("encoding", UNSET)
+        encoding: RepairRequestEncoding | Unset
+        if isinstance(_encoding,  Unset):
+            encoding = UNSET
+        else:
+            encoding = RepairRequestEncoding(_encoding)
+
+
+
+
+        def _parse_formation(data: object) -> BinaryArray | ComplexVector | list[float] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_vector_input_type_0 = ComplexVector.from_dict(data)
+
+
+
+                return componentsschemas_vector_input_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_vector_input_type_1 = BinaryArray.from_dict(data)
+
+
+
+                return componentsschemas_vector_input_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                componentsschemas_vector_input_type_2 = cast(list[float], data)
+
+                return componentsschemas_vector_input_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(BinaryArray | ComplexVector | list[float] | None | Unset, data)
+
+        formation = _parse_formation(d.pop("formation", UNSET))
+
+
+        _method = d.pop("method", UNSET)
+        method: RepairRequestMethod | Unset
+        if isinstance(_method,  Unset):
+            method = UNSET
+        else:
+            method = RepairRequestMethod(_method)
+
+
+
+
+        _output = d.pop("output", UNSET)
+        output: RepairRequestOutput | Unset
+        if isinstance(_output,  Unset):
+            output = UNSET
+        else:
+            output = RepairRequestOutput(_output)
+
+
+
+
+        tol = d.pop("tol", UNSET)
+
+        repair_request = cls(
+            agents=agents,
+            eigenvalues=eigenvalues,
+            eigenvectors=eigenvectors,
+            forbidden=forbidden,
+            gain=gain,
+            block_sizes=block_sizes,
+            encoding=encoding,
+            formation=formation,
+            method=method,
+            output=output,
+            tol=tol,
+        )
+
+        return repair_request
+
