@@ -15,12 +15,10 @@ The request model is still documented: :func:`request_body_doc` gives the
 
 from __future__ import annotations
 
-import asyncio
 import multiprocessing
+import queue
 import threading
 from collections.abc import Callable
-from concurrent.futures import ProcessPoolExecutor
-from concurrent.futures.process import BrokenProcessPool
 from typing import Any, TypeVar
 
 import anyio.to_thread
@@ -28,7 +26,7 @@ from fastapi import Depends, Request
 from fastapi.exceptions import RequestValidationError
 from pydantic import BaseModel, ValidationError
 
-from .decoding import JsonBodyError, parse, parse_and_pack
+from .decoding import JsonBodyError, parse, serve
 from .errors import ServiceError
 from .settings import Settings, SettingsDep
 
@@ -40,37 +38,98 @@ ModelT = TypeVar("ModelT", bound=BaseModel)
 REQUEST_MODELS: dict[str, type[BaseModel]] = {}
 
 
+class _DecoderProcess:
+    """One spawned decoder process and its pipe (daemonic: it dies with the service)."""
+
+    def __init__(self) -> None:
+        # spawn: a clean interpreter that imports only numpy and orjson
+        context = multiprocessing.get_context("spawn")
+        self._conn, child = context.Pipe(duplex=True)
+        self._process = context.Process(
+            target=serve, args=(child,), name="formation-decoder", daemon=True
+        )
+        self._process.start()
+        child.close()
+
+    def call(self, raw: bytes) -> tuple[str, Any]:
+        # raw bytes go as they are (no pickling); the answer holds compact arrays
+        self._conn.send_bytes(raw)
+        return self._conn.recv()  # type: ignore[no-any-return]
+
+    def close(self) -> None:
+        try:
+            self._conn.close()
+        finally:
+            self._process.terminate()
+            self._process.join(timeout=5)
+
+
 class BodyDecoder:
-    """Parses JSON bodies: small ones in a thread, large ones in a decoder process."""
+    """Parses JSON bodies: small ones in a thread, large ones in decoder processes.
+
+    Decoder processes are started on the first large body and reused; at
+    most ``Settings.decode_workers`` exist.  A decoder that fails is
+    discarded and that body is parsed in a thread instead.
+    """
 
     def __init__(self, settings: Settings) -> None:
         self._threshold = settings.process_decode_bytes
         self._workers = settings.decode_workers
-        self._pool: ProcessPoolExecutor | None = None
+        self._idle: queue.SimpleQueue[_DecoderProcess] = queue.SimpleQueue()
+        self._all: set[_DecoderProcess] = set()
         self._lock = threading.Lock()
+        self._closed = False
 
-    def _executor(self) -> ProcessPoolExecutor:
+    def _acquire(self) -> _DecoderProcess | None:
+        try:
+            return self._idle.get_nowait()
+        except queue.Empty:
+            pass
         with self._lock:
-            if self._pool is None:
-                # spawn: a clean interpreter that imports only numpy and orjson
-                context = multiprocessing.get_context("spawn")
-                self._pool = ProcessPoolExecutor(max_workers=self._workers, mp_context=context)
-            return self._pool
+            if self._closed:
+                return None
+            if len(self._all) < self._workers:
+                worker = _DecoderProcess()
+                self._all.add(worker)
+                return worker
+        return self._idle.get()  # all busy: wait in this worker thread
+
+    def _discard(self, worker: _DecoderProcess) -> None:
+        with self._lock:
+            self._all.discard(worker)
+        worker.close()
+
+    def _in_process(self, raw: bytes) -> tuple[str, Any] | None:
+        """Runs in a worker thread; ``None`` when no decoder process could do it."""
+        worker = self._acquire()
+        if worker is None:
+            return None
+        try:
+            result = worker.call(raw)
+        except (EOFError, OSError):
+            self._discard(worker)
+            return None
+        with self._lock:
+            alive = not self._closed and worker in self._all
+        if alive:
+            self._idle.put(worker)
+        else:
+            worker.close()
+        return result
 
     def close(self) -> None:
+        """Stop every decoder process (lifespan shutdown)."""
         with self._lock:
-            pool, self._pool = self._pool, None
-        if pool is not None:
-            pool.shutdown(wait=False, cancel_futures=True)
+            self._closed = True
+            workers, self._all = list(self._all), set()
+        for worker in workers:
+            worker.close()
 
     async def parse(self, raw: bytes) -> Any:
         if self._threshold and len(raw) > self._threshold:
-            try:
-                future = self._executor().submit(parse_and_pack, raw)
-                status, payload = await asyncio.wrap_future(future)
-            except BrokenProcessPool:
-                self.close()  # a crashed decoder: start a fresh one next time
-            else:
+            result = await anyio.to_thread.run_sync(self._in_process, raw)
+            if result is not None:
+                status, payload = result
                 if status == "json_error":
                     message, position = payload
                     raise JsonBodyError(message, position)

@@ -22,7 +22,7 @@ from typing import Any
 import numpy as np
 import orjson
 
-__all__ = ["parse", "parse_and_pack", "JsonBodyError"]
+__all__ = ["parse", "parse_and_pack", "serve", "JsonBodyError"]
 
 #: lists at least this long are tried as one numpy array in the decoder process
 _PACK_MIN_LEN = 64
@@ -105,3 +105,20 @@ def parse_and_pack(raw: bytes) -> tuple[str, Any]:
     except orjson.JSONDecodeError as err:
         return "json_error", (str(err.msg), int(err.pos))
     return "ok", _pack(document)
+
+
+def serve(conn: Any) -> None:
+    """Decoder-process main loop: raw body in, :func:`parse_and_pack` result out.
+
+    Returns when the service closes its end of the pipe (or dies), so a
+    decoder process never outlives the service.
+    """
+    while True:
+        try:
+            raw = conn.recv_bytes()
+        except (EOFError, OSError):
+            return
+        try:
+            conn.send(parse_and_pack(raw))
+        except (BrokenPipeError, OSError):
+            return

@@ -8,13 +8,13 @@ a worker thread and wraps the bytes in a response.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from typing import Any
 
 import anyio.to_thread
 import numpy as np
 import scipy.sparse as sp
-from fastapi.responses import Response
+from fastapi.responses import Response, StreamingResponse
 
 import designer
 import designer.design
@@ -33,14 +33,43 @@ __all__ = [
 ]
 
 
+#: answers larger than this are streamed piece by piece instead of joined
+_STREAM_BYTES = 1 << 20
+
+
 async def json_response(build: Callable[[], Any]) -> Response:
     """Run ``build`` (designer call + encoding) in a worker thread; answer its JSON."""
 
-    def work() -> bytes:
-        return wire.dumps(build())
+    def work() -> list[bytes]:
+        return wire.to_chunks(build())
 
-    content = await anyio.to_thread.run_sync(work)
-    return Response(content, media_type="application/json")
+    chunks = await anyio.to_thread.run_sync(work)
+    size = sum(len(c) for c in chunks)
+    if size <= _STREAM_BYTES:
+        return Response(b"".join(chunks), media_type="application/json")
+    return StreamingResponse(
+        _coalesce(chunks), media_type="application/json", headers={"content-length": str(size)}
+    )
+
+
+def _coalesce(chunks: list[bytes], target: int = 1 << 18) -> Iterator[bytes]:
+    """Merge runs of small pieces (dict keys, commas) into writes of about ``target`` bytes."""
+    pending: list[bytes] = []
+    pending_size = 0
+    for chunk in chunks:
+        if len(chunk) >= target:
+            if pending:
+                yield b"".join(pending)
+                pending, pending_size = [], 0
+            yield chunk
+            continue
+        pending.append(chunk)
+        pending_size += len(chunk)
+        if pending_size >= target:
+            yield b"".join(pending)
+            pending, pending_size = [], 0
+    if pending:
+        yield b"".join(pending)
 
 
 def check_agents(n: int, settings: Settings, *, dense: bool) -> None:

@@ -19,9 +19,10 @@ also described in ``docs/service.md`` and in the OpenAPI descriptions:
 
 Decoders raise :class:`WireError` (a ``ValueError``), which pydantic turns
 into FastAPI's 422 validation body when raised inside a validator.  Encoders
-build plain dicts whose large arrays are pre-serialised
-:class:`orjson.Fragment` pieces, written a block of rows at a time so that no
-single call holds the interpreter lock for long.
+build plain dicts whose large arrays are pre-serialised :class:`Raw` /
+:class:`RawParts` pieces, written a block of rows at a time, and
+:func:`to_chunks` turns a body into a list of byte pieces: no single call
+holds the interpreter lock for long, and no answer is copied whole.
 """
 
 from __future__ import annotations
@@ -53,6 +54,9 @@ __all__ = [
     "encode_graph",
     "encode_binary",
     "dumps",
+    "to_chunks",
+    "Raw",
+    "RawParts",
     "BINARY_DTYPES",
 ]
 
@@ -316,46 +320,89 @@ def decode_matrix(value: Any, name: str, *, sparse: bool = True) -> np.ndarray |
 # --------------------------------------------------------------------------- encoding
 
 
+class Raw(bytes):
+    """Pre-serialised JSON text, written into a response as it is."""
+
+
+class RawParts(list[bytes]):
+    """Pre-serialised JSON text in several pieces (never joined into one large copy)."""
+
+
+def to_chunks(obj: Any) -> list[bytes]:
+    """Serialise a response body into a list of byte pieces (no giant single copy).
+
+    :class:`Raw` leaves (large arrays, edge lists, base64 strings) are passed
+    through; everything else is small and goes through ``orjson``.
+    """
+    out: list[bytes] = []
+
+    def walk(value: Any) -> None:
+        if isinstance(value, Raw):
+            out.append(value)
+        elif isinstance(value, RawParts):
+            out.extend(value)
+        elif isinstance(value, dict):
+            out.append(b"{")
+            for i, (key, item) in enumerate(value.items()):
+                out.append((b"," if i else b"") + orjson.dumps(str(key)) + b":")
+                walk(item)
+            out.append(b"}")
+        elif isinstance(value, list | tuple):
+            out.append(b"[")
+            for i, item in enumerate(value):
+                if i:
+                    out.append(b",")
+                walk(item)
+            out.append(b"]")
+        else:
+            out.append(orjson.dumps(value, option=_NUMPY_OPTS, default=_default))
+
+    walk(obj)
+    return out
+
+
 def dumps(obj: Any) -> bytes:
-    """Serialise a response body (numpy scalars and arrays allowed)."""
-    return orjson.dumps(obj, option=_NUMPY_OPTS, default=_default)
+    """Serialise a response body (numpy scalars, arrays and :class:`Raw` pieces allowed)."""
+    return b"".join(to_chunks(obj))
 
 
 def _default(obj: Any) -> Any:
     if isinstance(obj, np.generic):
         return obj.item()
-    if isinstance(obj, tuple | set | frozenset):
-        return list(obj)
+    if isinstance(obj, set | frozenset):
+        return sorted(obj)
     raise TypeError(f"cannot serialise {type(obj).__name__}")
 
 
-def _json_numbers(arr: np.ndarray) -> orjson.Fragment:
+def _json_numbers(arr: np.ndarray) -> Raw | RawParts:
     """A 1-D or 2-D real/int array as JSON text, a block at a time."""
     arr = np.ascontiguousarray(arr)
     if arr.dtype.kind == "f":
         arr = arr.astype(np.float64, copy=False)
     if arr.size <= _JSON_BLOCK or arr.ndim == 0:
-        return orjson.Fragment(orjson.dumps(arr, option=_NUMPY_OPTS))
+        return Raw(orjson.dumps(arr, option=_NUMPY_OPTS))
     if arr.ndim == 1:
         step = _JSON_BLOCK
     else:
         step = max(1, _JSON_BLOCK // max(1, arr.shape[1]))
-    parts = [
-        orjson.dumps(arr[start : start + step], option=_NUMPY_OPTS)[1:-1]
-        for start in range(0, arr.shape[0], step)
-    ]
-    return orjson.Fragment(b"[" + b",".join(parts) + b"]")
+    parts = RawParts([b"["])
+    for start in range(0, arr.shape[0], step):
+        if start:
+            parts.append(b",")
+        parts.append(orjson.dumps(arr[start : start + step], option=_NUMPY_OPTS)[1:-1])
+    parts.append(b"]")
+    return parts
 
 
 def encode_binary(arr: np.ndarray, dtype: str) -> dict[str, Any]:
     """The binary form of ``arr`` as ``dtype`` (little-endian, C order)."""
     data = np.ascontiguousarray(arr, dtype=BINARY_DTYPES[dtype]).tobytes()
     step = 3 * (_B64_CHUNK // 4)  # whole 3-byte groups per call
-    text = "".join(
-        base64.b64encode(data[start : start + step]).decode("ascii")
-        for start in range(0, len(data), step)
-    )
-    return {"dtype": dtype, "shape": list(arr.shape), "base64": text}
+    pieces = [b'"']
+    pieces += [base64.b64encode(data[start : start + step]) for start in range(0, len(data), step)]
+    pieces.append(b'"')
+    # base64 text needs no JSON escaping: written as it is
+    return {"dtype": dtype, "shape": list(arr.shape), "base64": Raw(b"".join(pieces))}
 
 
 def encode_complex(arr: Any, encoding: Encoding = "json") -> dict[str, Any]:
@@ -437,26 +484,47 @@ def encode_matrix(
     }
 
 
+_EDGE_BLOCK = 50_000
+
+
+def _numbers(arr: np.ndarray) -> list[bytes]:
+    """Each number of a 1-D array as its JSON text (one orjson call, one split)."""
+    text = orjson.dumps(np.ascontiguousarray(arr), option=_NUMPY_OPTS)[1:-1]
+    return text.split(b",") if text else []
+
+
 def _edge_objects(
     sources: np.ndarray, targets: np.ndarray, weights: np.ndarray | None
-) -> orjson.Fragment:
-    """``[{"source", "target", "weight": {"re", "im"}}, ...]`` written in blocks."""
-    parts: list[bytes] = []
-    step = 20_000
-    for start in range(0, int(sources.size), step):
-        s = sources[start : start + step].tolist()
-        t = targets[start : start + step].tolist()
-        if weights is None:
-            block = [{"source": a, "target": b} for a, b in zip(s, t, strict=True)]
-        else:
-            w = weights[start : start + step]
-            re, im = w.real.tolist(), w.imag.tolist()
-            block = [
-                {"source": a, "target": b, "weight": {"re": x, "im": y}}
-                for a, b, x, y in zip(s, t, re, im, strict=True)
-            ]
-        parts.append(orjson.dumps(block)[1:-1])
-    return orjson.Fragment(b"[" + b",".join(p for p in parts if p) + b"]")
+) -> Raw | RawParts:
+    """``[{"source", "target", "weight": {"re", "im"}}, ...]`` without a Python dict per edge.
+
+    The numbers are written by orjson a block at a time and interleaved with
+    the fixed text by slice assignment, so that millions of edges cost about
+    a second and no single call holds the interpreter lock for long.
+    """
+    count = int(sources.size)
+    if count == 0:
+        return Raw(b"[]")
+    if weights is None:
+        fixed = [b'{"source":', b',"target":', b"},"]
+        columns = [sources, targets]
+    else:
+        fixed = [b'{"source":', b',"target":', b',"weight":{"re":', b',"im":', b"}},"]
+        columns = [sources, targets, weights.real, weights.imag]
+    width = 2 * len(columns) + 1
+    blocks = RawParts([b"["])
+    for start in range(0, count, _EDGE_BLOCK):
+        stop = min(count, start + _EDGE_BLOCK)
+        size = stop - start
+        pieces: list[bytes] = [b""] * (width * size)
+        for k, text in enumerate(fixed):
+            pieces[2 * k :: width] = [text] * size
+        for k, column in enumerate(columns):
+            pieces[2 * k + 1 :: width] = _numbers(column[start:stop])
+        blocks.append(b"".join(pieces))
+    blocks[-1] = blocks[-1][:-1]  # no comma after the last edge
+    blocks.append(b"]")
+    return blocks
 
 
 def encode_graph(graph: Graph) -> dict[str, Any]:

@@ -1,0 +1,69 @@
+"""Bodies parsed in a decoder process give exactly what the thread path gives."""
+
+from __future__ import annotations
+
+import anyio
+import numpy as np
+import pytest
+
+from service.body import BodyDecoder
+from service.decoding import JsonBodyError, parse_and_pack
+from service.examples import EXAMPLES
+from service.settings import Settings
+
+from .helpers import as_binary, decode
+
+SQUARE = next(e for e in EXAMPLES if e.name == "square").body
+
+
+def test_pack_turns_long_lists_and_binary_into_arrays():
+    values = list(range(100))
+    status, doc = parse_and_pack(
+        b'{"x": %s, "short": [1, 2], "y": %s, "ragged": %s}'
+        % (
+            str(values).encode(),
+            str(as_binary(np.arange(3.0), "float64")).replace("'", '"').encode(),
+            str([[1, 2]] * 40 + [[1]] * 40).encode(),
+        )
+    )
+    assert status == "ok"
+    assert isinstance(doc["x"], np.ndarray) and doc["x"].tolist() == values
+    assert doc["short"] == [1, 2]
+    assert isinstance(doc["y"], np.ndarray) and doc["y"].tolist() == [0.0, 1.0, 2.0]
+    assert isinstance(doc["ragged"], list)  # left for the validators to reject
+    assert parse_and_pack(b'{"x": [1,') == ("json_error", ("unexpected end of data", 9))
+
+
+def test_decoder_process_parses_and_stops():
+    decoder = BodyDecoder(Settings(process_decode_bytes=10))
+
+    async def run():
+        doc = await decoder.parse(b'{"a": [' + b"1.5," * 99 + b"2.5]}")
+        with pytest.raises(JsonBodyError) as info:
+            await decoder.parse(b'{"a": [1, 2, 3, 4, 5, 6]]}')
+        return doc, info.value.position
+
+    try:
+        doc, position = anyio.run(run)
+        assert doc["a"].shape == (100,) and doc["a"][-1] == 2.5
+        assert position == 24
+        workers = list(decoder._all)
+        assert len(workers) == 1 and workers[0]._process.is_alive()
+    finally:
+        decoder.close()
+    assert not workers[0]._process.is_alive()
+
+
+def test_endpoint_answers_the_same_through_the_decoder_process(client, make_client):
+    via_process = make_client(process_decode_bytes=100)
+    reference = client.post("/v1/assign", json=SQUARE).json()
+    r = via_process.post("/v1/assign", json=SQUARE)
+    assert r.status_code == 200, r.text
+    np.testing.assert_array_equal(decode(r.json()["gain"]), decode(reference["gain"]))
+    bad = via_process.post(
+        "/v1/assign", content=b'{"A": ' + b"[0," * 60, headers={"content-type": "application/json"}
+    )
+    assert bad.status_code == 422 and bad.json()["detail"][0]["type"] == "json_invalid"
+    ragged = dict(SQUARE, A=[[0.0] * 4] * 3 + [[0.0] * 3] * 70)
+    r = via_process.post("/v1/assign", json=ragged)
+    assert r.status_code == 422 and "rectangular" in r.text

@@ -1,0 +1,137 @@
+"""The real server: uvicorn on a free loopback port, spoken to over a real socket.
+
+Also the responsiveness requirement of issue 6: on one worker, ``/health``
+answers within 0.5 s while an n = 1500 dense request (about 100 MB of JSON
+text) is being parsed and solved — parsing happens in a decoder process and
+the numerics in a worker thread, so the event loop is never held.
+"""
+
+from __future__ import annotations
+
+import base64
+import os
+import socket
+import subprocess
+import sys
+import threading
+import time
+from collections.abc import Iterator
+from pathlib import Path
+
+import httpx
+import numpy as np
+import orjson
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+
+pytestmark = [pytest.mark.live, pytest.mark.slow]
+
+
+@pytest.fixture(scope="module")
+def server() -> Iterator[str]:
+    sock = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+    sock.bind(("127.0.0.1", 0))  # the kernel picks a free port; uvicorn serves this socket
+    sock.listen(64)
+    port = sock.getsockname()[1]
+    env = {k: v for k, v in os.environ.items() if not k.startswith("FORMATION_")}
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "uvicorn",
+            "service.main:app",
+            "--fd",
+            str(sock.fileno()),
+            "--log-level",
+            "warning",
+        ],
+        cwd=ROOT,
+        env=env,
+        pass_fds=[sock.fileno()],
+    )
+    base = f"http://127.0.0.1:{port}"
+    try:
+        deadline = time.monotonic() + 60
+        while True:
+            try:
+                if httpx.get(f"{base}/health", timeout=2).status_code == 200:
+                    break
+            except httpx.TransportError:
+                pass
+            assert proc.poll() is None, "uvicorn exited during start-up"
+            assert time.monotonic() < deadline, "uvicorn did not come up"
+            time.sleep(0.1)
+        yield base
+    finally:
+        proc.terminate()
+        try:
+            proc.wait(timeout=15)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
+        sock.close()
+
+
+def test_real_server_answers_over_a_socket(server):
+    with httpx.Client(base_url=server, timeout=30) as c:
+        health = c.get("/health").json()
+        assert health["status"] == "ok" and health["version"]
+        example = c.get("/v1/examples/square").json()
+        r = c.post(example["endpoint"], json=example["body"])
+        assert r.status_code == 200
+        assert r.json()["graph"]["roots"] == [3]
+        bad = c.post("/v1/assign", content=b"{", headers={"content-type": "application/json"})
+        assert bad.status_code == 422
+        assert c.get("/docs").status_code == 200
+        assert c.get("/openapi.json").json()["info"]["title"] == "formation-designer"
+
+
+def _decode(value):
+    dtype = {"float64": "<f8", "complex128": "<c16"}[value["dtype"]]
+    return np.frombuffer(base64.b64decode(value["base64"]), dtype=dtype).reshape(value["shape"])
+
+
+def test_health_stays_responsive_during_a_large_dense_request(server):
+    n = 1500
+    rng = np.random.default_rng(7)
+    a = rng.uniform(-1, 1, n)
+    V = rng.standard_normal((n, n)) + 1j * rng.standard_normal((n, n))
+    lam = -1.0 - np.arange(n) / n
+    body = orjson.dumps(
+        {
+            "A": np.diag(a).tolist(),
+            "B": np.eye(n).tolist(),
+            "eigenvalues": lam.tolist(),
+            "eigenvectors": {"re": V.real.tolist(), "im": V.imag.tolist()},
+            "encoding": "base64",  # keeps this client's own decoding light
+        }
+    )
+    assert len(body) > 50e6  # JSON text: the slow case for a parser
+    result: dict[str, object] = {}
+
+    def post() -> None:
+        with httpx.Client(base_url=server, timeout=300) as c:
+            r = c.post("/v1/assign", content=body, headers={"content-type": "application/json"})
+            result["status"] = r.status_code
+            result["content"] = r.content
+
+    worker = threading.Thread(target=post)
+    latencies = []
+    with httpx.Client(base_url=server, timeout=10) as c:
+        c.get("/health")  # connection up before the large request starts
+        worker.start()
+        while worker.is_alive():
+            start = time.perf_counter()
+            assert c.get("/health").status_code == 200
+            latencies.append(time.perf_counter() - start)
+            time.sleep(0.05)
+    worker.join()
+    assert result["status"] == 200, result["content"][:500]
+    assert len(latencies) >= 10, "the large request finished too fast to observe anything"
+    assert max(latencies) < 0.5, f"/health took {max(latencies):.3f} s"
+    data = orjson.loads(result["content"])
+    F = _decode(data["gain"])
+    # the answer is right: (A + F) V = V Λ, checked here
+    residual = np.linalg.norm((np.diag(a) + F) @ V - V * lam) / np.linalg.norm(V)
+    assert residual < 1e-8
