@@ -42,6 +42,9 @@ from .graph import Graph, edge_coefficients, edge_offsets, graph_of, predict_edg
 # -- hierarchical (designer/hierarchical.py) -------------------------------------
 from .hierarchical import hierarchical
 
+# -- optimize (designer/optimize.py: cvxpy + Clarabel, SPEC §5, §6) ------------
+from .optimize import EigenvalueChoice, choose_eigenvalues, convex_repair, design_topology
+
 # -- repair (designer/repair.py) -------------------------------------------------
 from .repair import repair
 
@@ -96,6 +99,11 @@ __all__ = [
     "ConditionsReport",
     # hierarchical
     "hierarchical",
+    # optimize
+    "EigenvalueChoice",
+    "choose_eigenvalues",
+    "convex_repair",
+    "design_topology",
     # repair
     "repair",
     # simulate

@@ -1412,7 +1412,7 @@ def convex_repair(
     >>> nominal = assign(np.zeros((5, 5)), np.eye(5), [0, -1, -2, -3, -4], V)
     >>> fixed = convex_repair(np.zeros(5), np.ones(5), nominal.gain, np.ones(5), [(3, 1)],
     ...                       certificate="lyapunov")
-    >>> round(fixed.change, 2), fixed.gain[1, 3], fixed.verification.converges
+    >>> round(fixed.change, 2), float(fixed.gain[1, 3]), fixed.verification.converges
     (1.68, 0.0, True)
     """
     tol = _tolerance(tol)
