@@ -1,0 +1,694 @@
+"""``formation-designer``: serve the API, list the paper's examples, design and plot locally.
+
+Commands (``formation-designer COMMAND --help`` shows each one's options and examples):
+
+* ``serve`` — run the REST service with uvicorn (what ``make serve`` runs);
+* ``examples [NAME]`` — list the paper's worked examples, or print one as JSON;
+* ``design FILE.json`` — run a request body through the service in-process (no
+  server needed; ``--url`` sends it to a running one) and print a summary, or
+  write the answer as JSON;
+* ``plot FILE.json -o out.svg|png`` — the same, then draw the communication
+  graph and, when the answer has one, the trajectory.
+
+``FILE.json`` is either an example as ``examples NAME`` prints it (``{"name",
+"endpoint", "body", …}``) or a bare request body, whose endpoint is given with
+``--endpoint`` (or recognised from its fields).  Long work shows a progress
+line on a terminal (stderr) and nothing when stderr is piped.
+"""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import json
+import os
+import sys
+import threading
+import time
+from collections.abc import Callable, Mapping, Sequence
+from pathlib import Path
+from typing import IO, Any
+
+import numpy as np
+import orjson
+import scipy.sparse as sp
+
+from . import __version__
+from . import types as t
+from ._client import DEFAULT_BASE_URL, AsyncDesignerClient, DesignerClient
+from ._endpoints import Call, parse_for
+from .errors import APIStatusError, FormationClientError, RequestValidationError
+
+__all__ = ["main", "build_parser", "ENDPOINT_NAMES", "CommandError"]
+
+#: short names accepted by ``--endpoint``
+ENDPOINT_NAMES = {
+    "assign": "/v1/assign",
+    "formation": "/v1/formations",
+    "rigid": "/v1/formations/rigid",
+    "circular": "/v1/formations/circular",
+    "hierarchical": "/v1/hierarchical",
+    "predict": "/v1/topology/predict",
+    "eigenvalues": "/v1/topology/eigenvalues",
+    "topology": "/v1/topology/design",
+    "repair": "/v1/repair",
+    "simulate": "/v1/simulate",
+}
+
+_FORMATIONS = ("/v1/formations", "/v1/formations/rigid", "/v1/formations/circular")
+
+
+class CommandError(Exception):
+    """A command-line mistake: printed as ``formation-designer: error: …``, exit status 2."""
+
+
+# --------------------------------------------------------------------------- progress
+
+
+class Progress:
+    """A one-line progress display on a terminal: stage k/N, a spinner and the elapsed time.
+
+    Writes nothing unless ``stream`` is a terminal (``isatty()``), so output
+    piped to a file or another program stays clean.
+    """
+
+    FRAMES = "⠋⠙⠹⠸⠼⠴⠦⠧⠇⠏"
+
+    def __init__(
+        self,
+        stages: Sequence[str],
+        stream: IO[str] | None = None,
+        *,
+        enabled: bool = True,
+        interval: float = 0.1,
+    ) -> None:
+        self.stages = list(stages)
+        self.stream = stream if stream is not None else sys.stderr
+        isatty = getattr(self.stream, "isatty", None)
+        self.active = enabled and callable(isatty) and bool(isatty())
+        self.interval = interval
+        self._stage = 0
+        self._start = time.monotonic()
+        self._stop = threading.Event()
+        self._thread: threading.Thread | None = None
+        self._lock = threading.Lock()
+
+    def __enter__(self) -> Progress:
+        if self.active:
+            self._thread = threading.Thread(target=self._run, daemon=True)
+            self._thread.start()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        if self._thread is not None:
+            self._stop.set()
+            self._thread.join()
+            with self._lock:
+                self.stream.write("\r\033[K")
+                self.stream.flush()
+
+    def stage(self, index: int) -> None:
+        """Move to stage ``index`` (0-based)."""
+        self._stage = index
+        self._draw()
+
+    def _line(self, frame: int) -> str:
+        done = self._stage
+        width = 20
+        filled = width * done // max(1, len(self.stages))
+        bar = "█" * filled + "░" * (width - filled)
+        name = self.stages[min(done, len(self.stages) - 1)]
+        elapsed = time.monotonic() - self._start
+        spin = self.FRAMES[frame % len(self.FRAMES)]
+        return f"\r{spin} [{bar}] {done + 1}/{len(self.stages)} {name}  {elapsed:5.1f} s"
+
+    def _draw(self, frame: int = 0) -> None:
+        if not self.active:
+            return
+        with self._lock:
+            self.stream.write(self._line(frame) + "\033[K")
+            self.stream.flush()
+
+    def _run(self) -> None:
+        frame = 0
+        while not self._stop.wait(self.interval):
+            frame += 1
+            self._draw(frame)
+
+
+# --------------------------------------------------------------------------- requests
+
+
+def _read_json(path: str) -> Any:
+    try:
+        raw = sys.stdin.buffer.read() if path == "-" else Path(path).read_bytes()
+    except OSError as err:
+        raise CommandError(f"cannot read {path}: {err.strerror or err}") from err
+    try:
+        return orjson.loads(raw)
+    except orjson.JSONDecodeError as err:
+        raise CommandError(f"{path} is not valid JSON: {err}") from err
+
+
+def _endpoint_path(name: str) -> str:
+    if name.startswith("/"):
+        return name
+    if name in ENDPOINT_NAMES:
+        return ENDPOINT_NAMES[name]
+    names = ", ".join(ENDPOINT_NAMES)
+    raise CommandError(
+        f"unknown endpoint {name!r}; use a path such as /v1/assign or one of: {names}."
+    )
+
+
+def infer_endpoint(body: Mapping[str, Any]) -> str | None:
+    """The endpoint a bare request body is for, when its fields say so unambiguously."""
+    keys = set(body)
+    if "forbidden" in keys and "gain" in keys:
+        return "/v1/repair"
+    if {"A", "B", "eigenvalues", "eigenvectors"} <= keys:
+        return "/v1/assign"
+    if (
+        keys <= {"eigenvalues", "eigenvectors", "block_sizes", "tol"}
+        and {"eigenvalues", "eigenvectors"} <= keys
+    ):
+        return "/v1/topology/predict"
+    if "groups" in keys or "group_size" in keys:
+        return "/v1/hierarchical"
+    if "agents" in keys and "formation" in keys:
+        if "size" in keys:
+            return "/v1/formations/rigid"
+        if "rate" in keys:
+            return "/v1/formations/circular"
+        if not keys & {"allowed_edges", "forbidden_edges", "zeros", "x0"}:
+            return "/v1/formations"
+    return None
+
+
+def load_request(path: str, endpoint: str | None) -> tuple[str, dict[str, Any]]:
+    """``(endpoint, body)`` from an example file or a bare body (``--endpoint`` wins)."""
+    document = _read_json(path)
+    if not isinstance(document, dict):
+        raise CommandError(f"{path}: expected a JSON object (a request body or an example).")
+    found: str | None
+    if "body" in document and "endpoint" in document and isinstance(document["body"], dict):
+        body, found = document["body"], str(document["endpoint"])
+    else:
+        body, found = document, infer_endpoint(document)
+    chosen = _endpoint_path(endpoint) if endpoint else found
+    if chosen is None:
+        raise CommandError(
+            f"{path}: cannot tell which endpoint this body is for; give --endpoint (one of "
+            f"{', '.join(ENDPOINT_NAMES)}) or use an example file (formation-designer "
+            "examples NAME > FILE.json)."
+        )
+    return chosen, body
+
+
+def _local_app() -> Any:
+    # imported here: `formation-designer examples` and the client never need the service
+    from service.main import create_app
+    from service.settings import Settings
+
+    # one user, one request: parse bodies in a thread (no decoder process)
+    overrides: dict[str, Any] = {"process_decode_bytes": 0}  # the rest from FORMATION_*
+    return create_app(Settings(**overrides))
+
+
+def run_request(
+    endpoint: str, body: Mapping[str, Any], *, url: str | None, progress: Progress
+) -> tuple[Any, dict[str, Any]]:
+    """Send ``body`` to ``endpoint`` (in-process unless ``url``): ``(typed result, raw JSON)``."""
+    if url is not None:
+        with DesignerClient(url) as client:
+            progress.stage(1)
+            raw = client._send(_raw_call(endpoint, body))
+    else:
+        raw = asyncio.run(_raw_post_local(endpoint, body, progress))
+    progress.stage(2)
+    return parse_for(endpoint)(raw), raw
+
+
+def _raw_call(endpoint: str, body: Mapping[str, Any]) -> Call[Any]:
+    """POST ``body`` as it is, answered with the undecoded JSON document."""
+    return Call("POST", endpoint, dict(body), lambda data: data)
+
+
+async def _raw_post_local(endpoint: str, body: Mapping[str, Any], progress: Progress) -> Any:
+    import httpx
+
+    app = _local_app()
+    progress.stage(1)
+    async with app.router.lifespan_context(app):
+        transport = httpx.ASGITransport(app=app)
+        async with httpx.AsyncClient(
+            transport=transport, base_url="http://local", timeout=None
+        ) as http:
+            client = AsyncDesignerClient(http_client=http, max_retries=0)
+            return await client._send(_raw_call(endpoint, body))
+
+
+# --------------------------------------------------------------------------- summaries
+
+
+def _fmt_complex(z: complex) -> str:
+    z = complex(z)
+    if abs(z.imag) < 5e-5:
+        return f"{z.real:.4f}"
+    sign = "+" if z.imag >= 0 else "-"
+    return f"{z.real:.4f}{sign}{abs(z.imag):.4f}j"
+
+
+def _fmt_values(values: np.ndarray, limit: int = 8) -> str:
+    values = np.asarray(values).ravel()
+    shown = ", ".join(_fmt_complex(v) for v in values[:limit])
+    more = f", … ({values.size} in all)" if values.size > limit else ""
+    return f"[{shown}{more}]"
+
+
+def _fmt_matrix(name: str, m: Any) -> str:
+    if m is None:
+        return f"{name}: —"
+    if sp.issparse(m):
+        return f"{name}: {m.shape[0]}×{m.shape[1]} sparse, {m.nnz} nonzeros"
+    m = np.asarray(m)
+    kind = "complex" if np.iscomplexobj(m) else "real"
+    return f"{name}: {m.shape[0]}×{m.shape[1]} dense {kind}"
+
+
+def _graph_lines(g: t.Graph, limit: int = 12) -> list[str]:
+    pairs = g.pairs
+    shown = ", ".join(f"{s}→{t_}" for s, t_ in pairs[:limit])
+    more = f", … ({len(pairs)} in all)" if len(pairs) > limit else ""
+    roots = list(g.roots[:10]) + (["…"] if len(g.roots) > 10 else [])
+    return [
+        f"graph: {g.n} agents, {len(pairs)} edges, kind {g.kind}, roots {roots}, "
+        f"spanning tree {'yes' if g.has_spanning_tree else 'no'}",
+        f"edges (source→target): {shown}{more}" if pairs else "edges: none",
+    ]
+
+
+def _verification_lines(v: t.Verification | None) -> list[str]:
+    if v is None:
+        return []
+    parts = [f"residual {v.residual:.1e}"]
+    if v.condition_number is not None:
+        parts.append(f"cond(V) {v.condition_number:.3g}")
+    if v.converges is not None:
+        parts.append(f"converges {'yes' if v.converges else 'NO'}")
+    if v.margin is not None:
+        parts.append(f"margin {v.margin:.4g}")
+    parts.append("real gain" if v.is_real else "complex gain")
+    lines = ["verification: " + ", ".join(parts)]
+    lines += [f"note: {n}" for n in v.notes]
+    return lines
+
+
+def summarize(endpoint: str, result: Any) -> str:
+    """A few lines saying what came back."""
+    lines = [f"{endpoint}"]
+    if isinstance(result, t.Prediction):
+        lines += _graph_lines(result.graph)
+    elif isinstance(result, t.Trajectory):
+        lines += _trajectory_lines(result)
+    elif hasattr(result, "gain"):
+        lines.append(_fmt_matrix("gain", result.gain))
+        if getattr(result, "eigenvalues", None) is not None:
+            lines.append(f"eigenvalues: {_fmt_values(result.eigenvalues)}")
+        if getattr(result, "graph", None) is not None:
+            lines += _graph_lines(result.graph)
+        lines += _verification_lines(getattr(result, "verification", None))
+        if isinstance(result, t.Repair):
+            lines.append(f"change ‖F̂ − F‖ = {result.change:.4f}")
+        trajectory = getattr(result, "trajectory", None)
+        if trajectory is not None:
+            lines += _trajectory_lines(trajectory)
+    else:
+        lines.append(json.dumps(_jsonable(result), indent=2)[:2000])
+    return "\n".join(lines)
+
+
+def _trajectory_lines(tr: t.Trajectory) -> list[str]:
+    line = f"trajectory: {tr.times.size} samples to t = {float(tr.times[-1]):g}"
+    if tr.method:
+        line += f" ({tr.method})"
+    if tr.target_distance is not None:
+        line += f", final distance to the target set {tr.target_distance:.2e}"
+    return [line]
+
+
+def _jsonable(value: Any) -> Any:
+    if isinstance(value, np.ndarray):
+        if np.iscomplexobj(value):
+            return {"re": value.real.tolist(), "im": value.imag.tolist()}
+        return value.tolist()
+    if sp.issparse(value):
+        return _jsonable(value.toarray())
+    if isinstance(value, complex):
+        return {"re": value.real, "im": value.imag}
+    if isinstance(value, dict):
+        return {k: _jsonable(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_jsonable(v) for v in value]
+    return value
+
+
+# --------------------------------------------------------------------------- plots
+
+
+def _formation_guess(endpoint: str, body: Mapping[str, Any], result: Any) -> np.ndarray | None:
+    """Where to draw the agents: the formation f of the answer or of the request."""
+    from ._wire import decode_array, decode_matrix
+
+    f = getattr(result, "formation", None)
+    if f is not None:
+        return np.asarray(f, complex)
+    if "formation" in body:
+        return np.asarray(decode_array(body["formation"]), complex)
+    if "eigenvectors" in body and "eigenvalues" in body:
+        lam = np.asarray(decode_array(body["eigenvalues"]), complex).ravel()
+        decoded: Any = decode_matrix(body["eigenvectors"])
+        V = decoded.toarray() if sp.issparse(decoded) else np.asarray(decoded)
+        zero = np.flatnonzero(np.abs(lam) <= 1e-12)
+        if zero.size >= 1:
+            return np.asarray(V[:, zero[0]], complex)
+    return None
+
+
+def draw(
+    endpoint: str, body: Mapping[str, Any], result: Any, out: Path, *, title: str | None = None
+) -> Path:
+    """Draw the graph (and the trajectory, when there is one) of a result into ``out``."""
+    import designer
+    from designer import plot as dplot
+
+    graph = getattr(result, "graph", None)
+    closed_loop = getattr(result, "closed_loop", None)
+    if graph is None:
+        raise CommandError(f"{endpoint} answers have no graph to draw.")
+    tolerance = graph.tolerance or 1e-9
+    if closed_loop is not None:
+        dgraph = designer.graph_of(closed_loop, tol=tolerance)
+    else:
+        # a prediction: the graph's own edges are the closed loop's pattern
+        M = sp.coo_array(
+            (
+                graph.weights if graph.edges else np.zeros(0),
+                ([e.target for e in graph.edges], [e.source for e in graph.edges]),
+            ),
+            shape=(graph.n, graph.n),
+        )
+        dgraph = designer.graph_of(sp.csr_array(M), tol=tolerance)
+    positions = _formation_guess(endpoint, body, result)
+    if positions is not None and positions.shape != (graph.n,):
+        positions = None
+    trajectory = getattr(result, "trajectory", None)
+    if isinstance(result, t.Trajectory):
+        trajectory = result
+    if trajectory is not None:
+        fig, axes = dplot.subplots(1, 2, figsize=(11.0, 4.8))
+        traj = designer.Trajectory(
+            times=trajectory.times,
+            states=trajectory.states,
+            method=trajectory.method or "service",
+            problem=getattr(result, "problem", None),
+            target="",
+            target_distance=float(trajectory.target_distance or 0.0),
+            limit=trajectory.limit,
+            limit_distance=trajectory.limit_distance,
+            initial_state=(
+                trajectory.initial_state
+                if trajectory.initial_state is not None
+                else trajectory.states[0]
+            ),
+            formation=positions,
+        )
+        dplot.trajectories(traj, ax=axes[0, 0], title="trajectories")
+        dplot.topology(
+            dgraph, positions, ax=axes[0, 1], title="communication graph", weights=graph.n <= 6
+        )
+    else:
+        fig, axes = dplot.subplots(1, 1, figsize=(5.0, 5.0))
+        dplot.topology(
+            dgraph, positions, ax=axes[0, 0], title="communication graph", weights=graph.n <= 6
+        )
+    if title:
+        fig.suptitle(title)
+    return Path(dplot.save(fig, out))
+
+
+# --------------------------------------------------------------------------- commands
+
+
+def _cmd_serve(args: argparse.Namespace) -> int:
+    import uvicorn
+
+    uvicorn.run(
+        "service.main:app",
+        host=args.host,
+        port=args.port,
+        workers=args.workers,
+        log_level=args.log_level,
+    )
+    return 0
+
+
+def _local_examples() -> list[t.Example]:
+    from service.examples import EXAMPLES
+
+    return [t.Example(e.name, e.description, e.endpoint, e.body) for e in EXAMPLES]
+
+
+def _cmd_examples(args: argparse.Namespace, out: IO[str]) -> int:
+    if args.url:
+        with DesignerClient(args.url) as client:
+            examples = client.examples()
+    else:
+        examples = _local_examples()
+    if args.name is None:
+        width = max(len(e.name) for e in examples)
+        for e in examples:
+            out.write(f"{e.name:<{width}}  {e.endpoint:<22}  {e.description}\n")
+        return 0
+    found = [e for e in examples if e.name == args.name]
+    if not found:
+        names = ", ".join(e.name for e in examples)
+        raise CommandError(f"no example named {args.name!r}; the examples are: {names}.")
+    e = found[0]
+    document: Any = (
+        e.body
+        if args.body
+        else {"name": e.name, "description": e.description, "endpoint": e.endpoint, "body": e.body}
+    )
+    out.write(json.dumps(document, indent=2, ensure_ascii=False) + "\n")
+    return 0
+
+
+def _write_json(raw: Any, target: str, out: IO[str]) -> None:
+    text = orjson.dumps(raw, option=orjson.OPT_INDENT_2).decode()
+    if target == "-":
+        out.write(text + "\n")
+    else:
+        Path(target).write_text(text + "\n")
+
+
+def _cmd_design(args: argparse.Namespace, out: IO[str], err: IO[str]) -> int:
+    endpoint, body = load_request(args.file, args.endpoint)
+    stages = ["read request", "design", "decode answer", "write"]
+    with Progress(stages, err, enabled=not args.no_progress) as progress:
+        result, raw = run_request(endpoint, body, url=args.url, progress=progress)
+        progress.stage(3)
+        if args.json is not None:
+            _write_json(raw, args.json, out)
+    if args.json != "-":
+        out.write(summarize(endpoint, result) + "\n")
+        if args.json is not None:
+            out.write(f"answer written to {args.json}\n")
+    return 0
+
+
+def _cmd_plot(args: argparse.Namespace, out: IO[str], err: IO[str]) -> int:
+    suffix = Path(args.output).suffix.lower().lstrip(".")
+    if suffix not in ("svg", "png", "pdf"):
+        raise CommandError(f"-o {args.output}: the picture must end in .svg, .png or .pdf.")
+    endpoint, body = load_request(args.file, args.endpoint)
+    stages = ["read request", "design", "decode answer", "draw"]
+    with Progress(stages, err, enabled=not args.no_progress) as progress:
+        result, _ = run_request(endpoint, body, url=args.url, progress=progress)
+        progress.stage(3)
+        path = draw(endpoint, body, result, Path(args.output), title=args.title)
+    out.write(f"{summarize(endpoint, result)}\npicture written to {path}\n")
+    return 0
+
+
+# --------------------------------------------------------------------------- parser
+
+_EPILOG_MAIN = """\
+examples:
+  formation-designer serve --port 8000
+  formation-designer examples
+  formation-designer examples square > square.json
+  formation-designer design square.json
+  formation-designer plot square.json -o square.svg
+"""
+
+_EPILOG_SERVE = """\
+examples:
+  formation-designer serve                      # http://127.0.0.1:8000, docs at /docs
+  formation-designer serve --host 0.0.0.0 --port 9000 --workers 2
+  FORMATION_MAX_DENSE_AGENTS=1000 formation-designer serve   # limits from FORMATION_*
+"""
+
+_EPILOG_EXAMPLES = """\
+examples:
+  formation-designer examples                   # name, endpoint and description of each
+  formation-designer examples square            # one example as JSON (endpoint and body)
+  formation-designer examples square --body     # only the request body
+  formation-designer examples --url http://127.0.0.1:8000   # ask a running server
+"""
+
+_EPILOG_DESIGN = """\
+FILE.json is an example as `formation-designer examples NAME` prints it, or a bare
+request body (then --endpoint, unless its fields make the endpoint plain).
+
+examples:
+  formation-designer examples pentagon > pentagon.json
+  formation-designer design pentagon.json                 # summary on stdout
+  formation-designer design pentagon.json --json out.json # and the full answer
+  formation-designer design body.json --endpoint repair
+  formation-designer design pentagon.json --url http://127.0.0.1:8000
+  formation-designer examples square --body | formation-designer design - --endpoint assign
+"""
+
+_EPILOG_PLOT = """\
+Draws the communication graph (arrows source → target, agents at the formation's
+positions) and, when the answer has a trajectory, the agents' paths.
+
+examples:
+  formation-designer examples square > square.json
+  formation-designer plot square.json -o square.svg
+  formation-designer plot square.json -o square.png --title "Example 1(i)"
+"""
+
+
+def _common(p: argparse.ArgumentParser) -> None:
+    p.add_argument("file", metavar="FILE.json", help="request body or example (- for stdin)")
+    p.add_argument(
+        "--endpoint", "-e", help="endpoint path or short name: " + ", ".join(ENDPOINT_NAMES)
+    )
+    p.add_argument("--url", help=f"send to a running server instead (e.g. {DEFAULT_BASE_URL})")
+    p.add_argument("--no-progress", action="store_true", help="no progress line on a terminal")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser (every command with ``--help`` and examples)."""
+    fmt = argparse.RawDescriptionHelpFormatter
+    parser = argparse.ArgumentParser(
+        prog="formation-designer",
+        description="Formation-control gains by eigenstructure assignment (Motoyama & Cai): "
+        "serve the REST API, or design and plot locally.",
+        epilog=_EPILOG_MAIN,
+        formatter_class=fmt,
+    )
+    parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    sub.required = True
+
+    serve = sub.add_parser(
+        "serve",
+        help="run the REST service (uvicorn)",
+        epilog=_EPILOG_SERVE,
+        formatter_class=fmt,
+        description="Run the REST service with uvicorn.",
+    )
+    serve.add_argument("--host", default=os.environ.get("HOST", "127.0.0.1"))
+    serve.add_argument("--port", type=int, default=int(os.environ.get("PORT", "8000")))
+    serve.add_argument("--workers", type=int, default=1)
+    serve.add_argument(
+        "--log-level", default="info", choices=["critical", "error", "warning", "info", "debug"]
+    )
+
+    examples = sub.add_parser(
+        "examples",
+        help="list the paper's examples or print one",
+        epilog=_EPILOG_EXAMPLES,
+        formatter_class=fmt,
+        description="The paper's worked examples as request bodies.",
+    )
+    examples.add_argument("name", nargs="?", help="print this example as JSON")
+    examples.add_argument("--body", action="store_true", help="print only the request body")
+    examples.add_argument("--url", help="ask a running server instead of the local list")
+
+    design = sub.add_parser(
+        "design",
+        help="run a request body locally and summarize",
+        epilog=_EPILOG_DESIGN,
+        formatter_class=fmt,
+        description="Run a request body through the service in-process "
+        "(no server needed) and print what came back.",
+    )
+    _common(design)
+    design.add_argument(
+        "--json",
+        metavar="OUT.json",
+        help="also write the full answer as JSON (- for stdout, then no summary)",
+    )
+
+    plot = sub.add_parser(
+        "plot",
+        help="design locally and draw the graph and trajectory",
+        epilog=_EPILOG_PLOT,
+        formatter_class=fmt,
+        description="Run a request body locally and draw the result.",
+    )
+    _common(plot)
+    plot.add_argument(
+        "-o",
+        "--output",
+        required=True,
+        metavar="OUT.svg|png",
+        help="picture file (.svg, .png or .pdf)",
+    )
+    plot.add_argument("--title", help="figure title")
+    return parser
+
+
+def main(
+    argv: Sequence[str] | None = None,
+    *,
+    stdout: IO[str] | None = None,
+    stderr: IO[str] | None = None,
+) -> int:
+    """Run the command line; returns the exit status (0 ok, 1 refused by the service, 2 usage)."""
+    out = stdout if stdout is not None else sys.stdout
+    err = stderr if stderr is not None else sys.stderr
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    commands: dict[str, Callable[[], int]] = {
+        "serve": lambda: _cmd_serve(args),
+        "examples": lambda: _cmd_examples(args, out),
+        "design": lambda: _cmd_design(args, out, err),
+        "plot": lambda: _cmd_plot(args, out, err),
+    }
+    try:
+        return commands[args.command]()
+    except CommandError as e:
+        err.write(f"formation-designer: error: {e}\n")
+        return 2
+    except RequestValidationError as e:
+        err.write("formation-designer: the request does not match the schema:\n")
+        for item in e.errors:
+            loc = ".".join(str(p) for p in item.get("loc", []))
+            err.write(f"  {loc}: {item.get('msg', '')}\n")
+        return 1
+    except APIStatusError as e:
+        name = type(e).__name__
+        err.write(f"formation-designer: {name} ({e.code or e.status_code}): {e.detail}\n")
+        return 1
+    except FormationClientError as e:
+        err.write(f"formation-designer: {type(e).__name__}: {e}\n")
+        return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
