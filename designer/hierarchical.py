@@ -38,6 +38,7 @@ from ._checks import as_vector
 from .assign import assign
 from .design import Agents, FormationDesign, Verification
 from .errors import DesignError, InvalidInputError
+from .formations import as_agents
 from .graph import DEFAULT_TOL, graph_of
 
 __all__ = ["hierarchical", "balanced_groups", "structural_verification"]
@@ -223,8 +224,6 @@ def _lead_with_nonzero(groups: list[np.ndarray], f: np.ndarray) -> list[np.ndarr
 
 def _diagonal_agents(a: Any, b: Any) -> Agents:
     """Decoupled first-order agents (1-D ``a``, ``b``, or diagonal matrices)."""
-    from .repair import _agents as as_agents
-
     agents = as_agents(a, b)
     if agents.is_diagonal:
         return agents

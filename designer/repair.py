@@ -29,6 +29,7 @@ from ._linalg import factor_eigenvectors
 from .assign import Assignment
 from .design import Agents, FormationDesign, RepairResult, Verification
 from .errors import IllConditionedError, InvalidInputError
+from .formations import as_agents
 from .graph import DEFAULT_TOL, graph_of
 from .jordan import times_jordan
 
@@ -38,27 +39,6 @@ METHODS = ("pseudoinverse", "convex")
 
 
 # -- inputs ---------------------------------------------------------------------------------
-
-
-def _agents(A: Any, B: Any) -> Agents:
-    """``(A, B)`` as :class:`Agents`: 1-D ``a``, ``b`` are diagonal agents, 2-D are matrices."""
-    try:
-        from .formations import as_agents
-    except ImportError:  # TODO: remove once designer.formations lands
-        a_ = np.asarray(A)
-        if a_.ndim == 1:
-            a = as_vector("a", A)
-            b = as_vector("b", B, length=a.size)
-            if np.any(b == 0):
-                zero = np.flatnonzero(b == 0).tolist()
-                raise InvalidInputError(
-                    f"b is zero at agent(s) {zero[:20]}: those agents have no input.",
-                    agents=zero,
-                ) from None
-            return Agents(a=a, b=b)
-        A_ = as_matrix("A", A)
-        return Agents(A=A_, B=as_matrix("B", B, rows=A_.shape[0]))
-    return as_agents(A, B)
 
 
 def _agents_matrices(agents: Agents) -> tuple[np.ndarray, np.ndarray]:
@@ -427,7 +407,7 @@ def repair(
             )
         agents = design_or_gain.agents
     else:
-        agents = _agents(A, B)
+        agents = as_agents(A, B)
     if isinstance(design_or_gain, Assignment | FormationDesign):
         gain = _dense(design_or_gain.gain)
     else:

@@ -345,3 +345,41 @@ def test_singular_eigenvectors_are_refused():
     V[:, 4] = V[:, 3]
     with pytest.raises(IllConditionedError, match="singular or ill-conditioned"):
         repair(ZEROS5, ONES5, EXAMPLE2_F, [(3, 1)], eigenvalues=EXAMPLE2_EIG, eigenvectors=V)
+
+
+# -- structured designs and the real convex method -----------------------------------------
+
+
+def test_structured_design_is_repaired_with_its_closed_loop_eigenvectors():
+    from designer import formation
+
+    a, b = np.diag(SEC7_A), np.diag(SEC7_B)
+    f = np.array([1.0, 2.0, -1.0, 0.5, 3.0])
+    design = formation(a, b, f, topology="star", eigenvalues=[0, -1, -2, -3, -4])
+    assert design.eigenvectors is None and design.graph.kind == "star"
+    # agent 2 may not listen to the root: its row is re-solved with the root column deleted
+    result = repair(None, None, design, [(0, 2)])
+    assert result.gain[2, 0] == 0
+    assert not result.graph.has_edge(0, 2)
+    np.testing.assert_allclose(result.closed_loop, SEC7_A + SEC7_B @ result.gain, atol=1e-12)
+    assert result.verification.converges == _problem1_holds(result.closed_loop, f)
+    # agent 2 had nobody else to listen to: f is lost, and that is reported
+    assert not result.verification.converges
+
+
+def test_line_design_without_its_chain_is_refused_with_advice():
+    from designer import formation
+
+    design = formation(np.zeros(4), np.ones(4), [1.0, 2.0, 3.0, 4.0], topology="line")
+    with pytest.raises(IllConditionedError, match="pass eigenvalues=, eigenvectors= and block_s"):
+        repair(None, None, design, [(1, 2)])
+
+
+def test_convex_method_through_the_switch_on_example2():
+    # SPEC §5: the certified Lyapunov repair changes the gain by 1.68 (paper's method: 1.82)
+    result = repair(ZEROS5, ONES5, _example2(), [(3, 1)], method="convex", certificate="lyapunov")
+    assert result.method == "convex"
+    assert result.gain[1, 3] == 0
+    assert round(result.change, 2) == 1.68
+    assert result.verification.converges
+    assert _problem1_holds(result.closed_loop, ONES5)
