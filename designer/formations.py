@@ -43,9 +43,14 @@ from ._linalg import factor_eigenvectors
 from .assign import assign
 from .design import Agents, FormationDesign, Problem, Verification
 from .errors import InvalidInputError
-from .graph import DEFAULT_TOL, graph_of, zero_threshold
+from .graph import DEFAULT_TOL, Graph, graph_of, zero_threshold
 from .jordan import times_jordan
-from .topologies import ZERO_FORMATION, StructuredLoop, gain_from_closed_loop
+from .topologies import (
+    ZERO_FORMATION,
+    StructuredLoop,
+    gain_from_closed_loop,
+    scaled_plus_diagonal,
+)
 
 __all__ = [
     "as_agents",
@@ -173,7 +178,7 @@ def _realize(
             real = True
     if agents.is_diagonal:
         assert agents.a is not None and agents.b is not None
-        M = sp.csr_array(sp.diags_array(agents.b) @ F + sp.diags_array(agents.a))
+        M = scaled_plus_diagonal(F, agents.b, agents.a)
     else:
         assert agents.A is not None and agents.B is not None
         M = agents.A + agents.B @ F
@@ -183,9 +188,10 @@ def _realize(
 def _entries(M: sp.csr_array | np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(rows, cols, values) of the stored / nonzero entries of ``M``."""
     if sp.issparse(M):
-        coo = sp.coo_array(M)
-        coo.sum_duplicates()
-        return coo.row.astype(np.int64), coo.col.astype(np.int64), coo.data
+        csr = sp.csr_array(M)
+        csr.sum_duplicates()
+        rows = np.repeat(np.arange(csr.shape[0], dtype=np.int64), np.diff(csr.indptr))
+        return rows, csr.indices.astype(np.int64), csr.data
     rows, cols = np.nonzero(M)
     return rows.astype(np.int64), cols.astype(np.int64), M[rows, cols]
 
@@ -734,18 +740,30 @@ def _two_leader_loop(
     n = f.size
     l0, l1 = leaders
     f0, f1 = f[l0], f[l1]
-    followers = np.setdiff1d(np.arange(n), [l0, l1])
+    is_follower = np.ones(n, dtype=bool)
+    is_follower[[l0, l1]] = False
+    followers = np.flatnonzero(is_follower)
     fi = f[followers]
     beta = ((mu - lam) * fi + lam * f0) / (f1 - f0)
     alpha = -lam - beta
     # leaders: K = [[1, f0], [1, f1]] diag(0, μ) [[1, f0], [1, f1]]⁻¹
     K = (mu / (f1 - f0)) * np.array([[-f0, f0], [-f1, f1]], dtype=np.complex128)
-    rows = np.concatenate([[l0, l0, l1, l1], followers, followers, followers])
-    cols = np.concatenate(
-        [[l0, l1, l0, l1], followers, np.full(followers.size, l0), np.full(followers.size, l1)]
+    # three entries per follower row (itself and the two leaders), two per leader row;
+    # padded to three columns per row, sorted within rows, then the pads dropped
+    cols = np.full((n, 3), n, dtype=np.int64)
+    vals = np.zeros((n, 3), dtype=np.complex128)
+    cols[followers] = np.column_stack(
+        [followers, np.full_like(followers, l0), np.full_like(followers, l1)]
     )
-    vals = np.concatenate([K.ravel(), lam, alpha, beta])
-    M = sp.csr_array((vals, (rows, cols)), shape=(n, n), dtype=np.complex128)
+    vals[followers] = np.column_stack([lam, alpha, beta])
+    cols[[l0, l1], :2] = [[l0, l1], [l0, l1]]
+    vals[[l0, l1], :2] = K
+    within = np.argsort(cols, axis=1, kind="stable")
+    cols = np.take_along_axis(cols, within, axis=1)
+    vals = np.take_along_axis(vals, within, axis=1)
+    keep = cols < n
+    indptr = np.concatenate(([0], np.cumsum(keep.sum(axis=1))))
+    M = sp.csr_array((vals[keep], cols[keep], indptr), shape=(n, n))
     M.eliminate_zeros()
     return M, followers
 
@@ -767,6 +785,7 @@ def _two_leader_eigenvectors(
 def _verify_two_leaders(
     M: sp.csr_array | np.ndarray,
     M0: sp.csr_array,
+    graph: Graph,
     f: np.ndarray,
     leaders: tuple[int, int],
     mu: complex,
@@ -791,9 +810,12 @@ def _verify_two_leaders(
     off_pattern = big & ~allowed
     tiny = ~big & ~allowed & (vals != 0)
     dense_K = np.zeros((2, 2), dtype=np.complex128)
-    for (r, c), v in zip(zip(rows.tolist(), cols.tolist(), strict=True), vals, strict=True):
-        if is_leader[r] and is_leader[c]:
-            dense_K[[l0, l1].index(r), [l0, l1].index(c)] += v
+    in_block = np.flatnonzero(is_leader[rows] & is_leader[cols])
+    np.add.at(
+        dense_K,
+        ((rows[in_block] == l1).astype(int), (cols[in_block] == l1).astype(int)),
+        vals[in_block],
+    )
     tr, det = dense_K[0, 0] + dense_K[1, 1], np.linalg.det(dense_K)
     disc = np.sqrt(tr * tr - 4 * det)
     eig_K = np.array([(tr + disc) / 2, (tr - disc) / 2])
@@ -819,7 +841,6 @@ def _verify_two_leaders(
         float(np.linalg.norm(_times(M, f) - mu * f)), norm_M * float(np.linalg.norm(f))
     )
     formation_residual = max(res_ones, res_f)
-    graph = graph_of(M, tol=tol)
     structure_ok = not off_pattern.any() and match <= thr
     if off_pattern.any():
         notes.append("a follower listens to another follower, or a leader to a follower")
@@ -1015,7 +1036,8 @@ def rigid_formation(
     leaders = (0, 1)
     M0, followers = _two_leader_loop(f_vec, leaders, 0.0, lam)
     F, M, real = _realize(agents, M0)
-    verification, _ = _verify_two_leaders(M, M0, f_vec, leaders, 0.0, tol, real, "rigid")
+    graph = graph_of(M, F, tol=tol)
+    verification, _ = _verify_two_leaders(M, M0, graph, f_vec, leaders, 0.0, tol, real, "rigid")
     control = RigidControl(
         gain=F, closed_loop=M, agents=agents, formation=f_vec, size=size, leaders=leaders
     )
@@ -1030,7 +1052,7 @@ def rigid_formation(
         eigenvalues=eigen,
         eigenvectors=_two_leader_eigenvectors(f_vec, leaders, followers),
         block_sizes=(1,) * n,
-        graph=graph_of(M, F, tol=tol),
+        graph=graph,
         verification=verification,
         structure={"kind": "leaders", "leaders": leaders, "followers": followers},
         extras={
@@ -1176,7 +1198,10 @@ def circular_motion(
     lam = _follower_eigenvalues(eigenvalues, N, mu, "circular motion")
     M0, followers = _two_leader_loop(f_vec, leaders, mu, lam)
     F, M, real = _realize(agents, M0)
-    verification, left = _verify_two_leaders(M, M0, f_vec, leaders, mu, tol, real, "circular")
+    graph = graph_of(M, F, tol=tol)
+    verification, left = _verify_two_leaders(
+        M, M0, graph, f_vec, leaders, mu, tol, real, "circular"
+    )
     eigen = np.concatenate([[0.0, mu], lam]).astype(np.complex128)
     return FormationDesign(
         problem="circular",
@@ -1188,7 +1213,7 @@ def circular_motion(
         eigenvalues=eigen,
         eigenvectors=_two_leader_eigenvectors(f_vec, leaders, followers),
         block_sizes=(1,) * N,
-        graph=graph_of(M, F, tol=tol),
+        graph=graph,
         verification=verification,
         structure={"kind": "leaders", "leaders": leaders, "followers": followers},
         extras={

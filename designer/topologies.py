@@ -316,11 +316,11 @@ def _forest_heights(fparent: np.ndarray, nodes: np.ndarray) -> np.ndarray:
     n = fparent.size
     height = np.zeros(n, dtype=np.int64)
     depth = _forest_depth(fparent)[nodes]
-    by_depth = nodes[np.argsort(-depth, kind="stable")]
+    deepest_first = np.argsort(-depth, kind="stable")
+    by_depth = nodes[deepest_first]
     levels = int(depth.max()) + 1 if depth.size else 0
     if levels <= _MAX_LEVEL_PASSES:
-        ordered_depth = depth[np.argsort(-depth, kind="stable")]
-        cuts = np.flatnonzero(np.diff(ordered_depth)) + 1
+        cuts = np.flatnonzero(np.diff(depth[deepest_first])) + 1
         for level in np.split(by_depth, cuts):
             ups = fparent[level]
             keep = ups >= 0
@@ -409,8 +409,7 @@ def _jordan_blocks(
     few repeated values; a plain O(n) loop for many repeated values.
     """
     n = lam.size
-    uniq, inverse, counts = np.unique(lam, return_inverse=True, return_counts=True)
-    inverse = inverse.reshape(-1)
+    uniq, inverse, counts = _classes(lam, parent)
     if counts.max() == 1:
         return lam.copy(), (1,) * n
     # edges that are really present (weights[i] = M[i, p(i)] = −λ_i f_i / f_p may vanish)
@@ -435,20 +434,46 @@ def _jordan_blocks(
             sanc[members] = _first_marked_ancestor(eparent, marked)[members]
     else:
         sanc = _same_value_ancestors_dfs(eparent, order, inverse, repeated)
+    # sanc links same-valued nodes only: one height pass serves every value
+    members = np.flatnonzero(repeated)
+    heights = _forest_heights(sanc, members)
     first_seen = np.full(uniq.size, n, dtype=np.int64)
     np.minimum.at(first_seen, inverse[order], np.arange(n))
-    block_values: list[complex] = []
-    block_sizes: list[int] = []
-    for c in np.argsort(first_seen, kind="stable").tolist():
-        if counts[c] == 1:
-            block_values.append(complex(uniq[c]))
-            block_sizes.append(1)
-            continue
-        members = np.flatnonzero(inverse == c)
-        sizes = _partition(_forest_heights(sanc, members))
-        block_values.extend([complex(uniq[c])] * len(sizes))
-        block_sizes.extend(sizes)
-    return np.asarray(block_values, dtype=np.complex128), tuple(block_sizes)
+    ordered = np.argsort(first_seen, kind="stable")
+    by_class = np.argsort(inverse[members], kind="stable")
+    cls_sorted = inverse[members][by_class]
+    cuts = np.flatnonzero(np.diff(cls_sorted)) + 1
+    parts: dict[int, np.ndarray] = {}
+    for chunk in np.split(by_class, cuts):
+        c = int(inverse[members[chunk[0]]])
+        parts[c] = np.asarray(_partition(heights[chunk]), dtype=np.int64)
+    nblocks = np.ones(uniq.size, dtype=np.int64)
+    for c, sizes_c in parts.items():
+        nblocks[c] = sizes_c.size
+    block_values = np.repeat(uniq[ordered], nblocks[ordered])
+    sizes = np.ones(block_values.size, dtype=np.int64)
+    start = np.empty(uniq.size, dtype=np.int64)
+    start[ordered] = np.concatenate(([0], np.cumsum(nblocks[ordered])[:-1]))
+    for c, sizes_c in parts.items():
+        sizes[start[c] : start[c] + sizes_c.size] = sizes_c
+    return block_values.astype(np.complex128), tuple(sizes.tolist())
+
+
+def _classes(lam: np.ndarray, parent: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``np.unique(lam, return_inverse, return_counts)``, without a sort in the common case.
+
+    The default eigenvalues (the root's 0, ``−margin`` elsewhere) give two classes.
+    """
+    nonroot = parent >= 0
+    if nonroot.any():
+        mu = lam[np.argmax(nonroot)]
+        root_value = lam[~nonroot]
+        if mu != 0 and np.all(root_value == 0) and np.all(lam[nonroot] == mu):
+            inverse = nonroot.astype(np.int64)
+            counts = np.array([int((~nonroot).sum()), int(nonroot.sum())], dtype=np.int64)
+            return np.array([0.0, mu], dtype=np.complex128), inverse, counts
+    uniq, inverse, counts = np.unique(lam, return_inverse=True, return_counts=True)
+    return uniq, inverse.reshape(-1), counts
 
 
 # ---------------------------------------------------------------------------
@@ -839,6 +864,48 @@ def spanning_tree(
 # the gain
 
 
+def _with_diagonal(M: Any) -> sp.csr_array:
+    """A canonical CSR copy of ``M`` with every diagonal entry stored (zeros inserted)."""
+    out = sp.csr_array(M, copy=True)
+    out.sum_duplicates()
+    n = out.shape[0]
+    counts = np.diff(out.indptr)
+    rows = np.repeat(np.arange(n, dtype=np.int64), counts)
+    have = np.zeros(n, dtype=bool)
+    have[rows[out.indices == rows]] = True
+    missing = np.flatnonzero(~have)
+    if missing.size == 0:
+        return out
+    keys = rows * n + out.indices.astype(np.int64)  # sorted: canonical CSR
+    pos = np.searchsorted(keys, missing * n + missing)
+    indices = np.insert(out.indices.astype(np.int64), pos, missing)
+    data = np.insert(out.data, pos, 0)
+    added = np.zeros(n + 1, dtype=np.int64)
+    added[missing + 1] = 1
+    indptr = out.indptr.astype(np.int64) + np.cumsum(added)
+    return sp.csr_array((data, indices, indptr), shape=out.shape)
+
+
+def scaled_plus_diagonal(
+    M: Any, scale: np.ndarray, add: np.ndarray, *, dtype: Any = None
+) -> sp.csr_array:
+    """``diag(scale) · M + diag(add)`` for a sparse ``M`` in O(n + nnz), no sparse product.
+
+    Used for ``F = B⁻¹ (M − A)`` and ``M = A + B F`` with diagonal agents.
+    """
+    out = _with_diagonal(M)
+    if dtype is not None:
+        out = out.astype(dtype)
+    elif out.dtype != np.result_type(out.dtype, scale.dtype, add.dtype):
+        out = out.astype(np.result_type(out.dtype, scale.dtype, add.dtype))
+    n = out.shape[0]
+    rows = np.repeat(np.arange(n, dtype=np.int64), np.diff(out.indptr))
+    out.data *= scale[rows]
+    diag = out.indices == rows
+    out.data[diag] += add[rows[diag]]
+    return out
+
+
 def gain_from_closed_loop(agents: Agents, closed_loop: Any) -> sp.csr_array | np.ndarray:
     """The gain ``F = B⁻¹ (M − A)`` that realises a closed loop ``M``.
 
@@ -881,8 +948,9 @@ def gain_from_closed_loop(agents: Agents, closed_loop: Any) -> sp.csr_array | np
                 "(or use full A, B with topology='custom').",
                 nodes=zero.tolist(),
             )
-        M = sp.csr_array(closed_loop, dtype=np.result_type(closed_loop.dtype, a.dtype, b.dtype))
-        F = sp.csr_array(sp.diags_array(1.0 / b) @ (M - sp.diags_array(a)))
+        dtype = np.result_type(closed_loop.dtype, a.dtype, b.dtype)
+        # F = diag(1/b) (M − diag(a)), row scaling on the stored entries
+        F = scaled_plus_diagonal(closed_loop, 1.0 / b, -a / b, dtype=dtype)
         F.eliminate_zeros()
         return F
     assert agents.A is not None and agents.B is not None

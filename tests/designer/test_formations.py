@@ -539,3 +539,21 @@ def test_custom_not_achievable_names_the_columns():
             eigenvectors=P.PENTAGON_V,
         )
     assert 0 in info.value.columns
+
+
+def test_roots_and_trees_through_formation():
+    from designer import spanning_tree
+
+    design = formation(A7, B7, P.W5, topology="line", root=2)
+    assert design.structure["root"] == 2 and design.graph.kind == "line"
+    assert design.graph.roots == (2,)
+    design = formation(A7, B7, P.W5, topology="star", root=4)
+    assert design.graph.roots == (4,) and design.graph.kind == "star"
+    parent, root = spanning_tree(5, [(3, 0), (0, 1), (0, 2), (2, 4), (1, 4)], root=3)
+    design = formation(
+        A7, B7, P.W5, topology="tree", parent=parent, root=root, eigenvalues=-np.arange(1.0, 5)
+    )
+    assert design.verification.converges and design.graph.roots == (3,)
+    assert set(design.graph.edges) <= {(3, 0), (0, 1), (0, 2), (2, 4), (1, 4)}
+    M = _dense_loop(design)
+    assert _matched(np.linalg.eigvals(M), design.eigenvalues) < 1e-6
