@@ -14,6 +14,7 @@ The command line ``formation-designer`` lives in :mod:`formation_client.cli`.
 from __future__ import annotations
 
 from ._client import DEFAULT_BASE_URL, DEFAULT_TIMEOUT, AsyncDesignerClient, DesignerClient
+from ._local import InProcessTransport, local_app
 from ._wire import DEFAULT_BINARY_THRESHOLD
 from .errors import (
     APIConnectionError,
@@ -66,6 +67,8 @@ __all__ = [
     "DEFAULT_BASE_URL",
     "DEFAULT_TIMEOUT",
     "DEFAULT_BINARY_THRESHOLD",
+    "InProcessTransport",
+    "local_app",
     # results
     "Assignment",
     "Edge",

@@ -24,6 +24,7 @@ import orjson
 
 from . import _endpoints as ep
 from . import types as t
+from ._local import InProcessTransport, local_app
 from ._wire import DEFAULT_BINARY_THRESHOLD
 from .errors import (
     APIConnectionError,
@@ -200,6 +201,22 @@ class DesignerClient(_Base):
         )
         self._owns_client = http_client is None
         self._http = http_client if http_client is not None else httpx.Client(timeout=self.timeout)
+
+    @classmethod
+    def local(cls, app: Any = None, **options: Any) -> DesignerClient:
+        """A client of the service running in this process (no server, no socket).
+
+        ``app`` defaults to the formation-designer service
+        (:func:`~formation_client._local.local_app`); ``options`` are the
+        constructor's (``binary_threshold``, …).  Closing the client shuts the
+        in-process service down.
+        """
+        http = httpx.Client(
+            transport=InProcessTransport(app), base_url="http://local", timeout=None
+        )
+        client = cls(http_client=http, max_retries=0, **options)
+        client._owns_client = True  # close the transport (and the app's lifespan) with it
+        return client
 
     # -- plumbing -------------------------------------------------------------
 
@@ -396,13 +413,37 @@ class AsyncDesignerClient(_Base):
         self._http = (
             http_client if http_client is not None else httpx.AsyncClient(timeout=self.timeout)
         )
+        self._app: Any = None
+        self._lifespan: Any = None
+
+    @classmethod
+    def local(cls, app: Any = None, **options: Any) -> AsyncDesignerClient:
+        """A client of the service running on this event loop (use ``async with``).
+
+        ``async with`` enters the application's lifespan and leaves it on exit.
+        """
+        app = app if app is not None else local_app()
+        http = httpx.AsyncClient(
+            transport=httpx.ASGITransport(app=app), base_url="http://local", timeout=None
+        )
+        client = cls(http_client=http, max_retries=0, **options)
+        client._owns_client = True
+        client._app = app
+        return client
 
     async def aclose(self) -> None:
         """Close the underlying HTTP client (when this client created it)."""
+        if self._lifespan is not None:
+            lifespan, self._lifespan = self._lifespan, None
+            await lifespan.__aexit__(None, None, None)
         if self._owns_client:
             await self._http.aclose()
 
     async def __aenter__(self) -> AsyncDesignerClient:
+        router = getattr(self._app, "router", None)
+        if router is not None and self._lifespan is None:
+            self._lifespan = router.lifespan_context(self._app)
+            await self._lifespan.__aenter__()
         return self
 
     async def __aexit__(self, *exc: object) -> None:

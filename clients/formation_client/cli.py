@@ -19,7 +19,6 @@ line on a terminal (stderr) and nothing when stderr is piped.
 from __future__ import annotations
 
 import argparse
-import asyncio
 import json
 import os
 import sys
@@ -35,7 +34,7 @@ import scipy.sparse as sp
 
 from . import __version__
 from . import types as t
-from ._client import DEFAULT_BASE_URL, AsyncDesignerClient, DesignerClient
+from ._client import DEFAULT_BASE_URL, DesignerClient
 from ._endpoints import Call, parse_for
 from .errors import APIStatusError, FormationClientError, RequestValidationError
 
@@ -205,26 +204,13 @@ def load_request(path: str, endpoint: str | None) -> tuple[str, dict[str, Any]]:
     return chosen, body
 
 
-def _local_app() -> Any:
-    # imported here: `formation-designer examples` and the client never need the service
-    from service.main import create_app
-    from service.settings import Settings
-
-    # one user, one request: parse bodies in a thread (no decoder process)
-    overrides: dict[str, Any] = {"process_decode_bytes": 0}  # the rest from FORMATION_*
-    return create_app(Settings(**overrides))
-
-
 def run_request(
     endpoint: str, body: Mapping[str, Any], *, url: str | None, progress: Progress
 ) -> tuple[Any, dict[str, Any]]:
     """Send ``body`` to ``endpoint`` (in-process unless ``url``): ``(typed result, raw JSON)``."""
-    if url is not None:
-        with DesignerClient(url) as client:
-            progress.stage(1)
-            raw = client._send(_raw_call(endpoint, body))
-    else:
-        raw = asyncio.run(_raw_post_local(endpoint, body, progress))
+    with DesignerClient(url) if url is not None else DesignerClient.local() as client:
+        progress.stage(1)
+        raw = client._send(_raw_call(endpoint, body))
     progress.stage(2)
     return parse_for(endpoint)(raw), raw
 
@@ -232,20 +218,6 @@ def run_request(
 def _raw_call(endpoint: str, body: Mapping[str, Any]) -> Call[Any]:
     """POST ``body`` as it is, answered with the undecoded JSON document."""
     return Call("POST", endpoint, dict(body), lambda data: data)
-
-
-async def _raw_post_local(endpoint: str, body: Mapping[str, Any], progress: Progress) -> Any:
-    import httpx
-
-    app = _local_app()
-    progress.stage(1)
-    async with app.router.lifespan_context(app):
-        transport = httpx.ASGITransport(app=app)
-        async with httpx.AsyncClient(
-            transport=transport, base_url="http://local", timeout=None
-        ) as http:
-            client = AsyncDesignerClient(http_client=http, max_retries=0)
-            return await client._send(_raw_call(endpoint, body))
 
 
 # --------------------------------------------------------------------------- summaries

@@ -543,3 +543,33 @@ def test_against_a_real_uvicorn_over_a_socket(live_server):
             return await client.run_example("square")
 
     assert_printed(asyncio.run(main()).gain, paper.SQUARE_CLOSED_LOOP)
+
+
+# --------------------------------------------------------------------------- in-process
+
+
+def test_local_clients_run_the_service_in_this_process():
+    with fc.DesignerClient.local() as client:
+        result = client.assign(paper.SEC7_A, paper.SEC7_B, paper.PENTAGON_EIG, paper.PENTAGON_V)
+        assert_printed(result.gain, paper.PENTAGON_F)
+        transport = client._http._transport
+        assert isinstance(transport, fc.InProcessTransport)
+    assert transport._portal_cm is None  # closing the client shut the service down
+
+    async def main():
+        async with fc.AsyncDesignerClient.local() as client:
+            return await client.run_example("consensus_fast")
+
+    assert_printed(asyncio.run(main()).gain, paper.CONSENSUS_FAST_F)
+
+
+def test_in_process_transport_serves_a_plain_httpx_client():
+    with httpx.Client(transport=fc.InProcessTransport(), base_url="http://local") as http:
+        assert http.get("/health").json()["status"] == "ok"
+        answer = http.post(
+            "/v1/topology/predict",
+            json={"eigenvalues": [0.0, -1.0], "eigenvectors": [[1.0, 0.0], [1.0, 1.0]]},
+        )
+        assert answer.status_code == 200
+        # M = V diag(0, −1) V⁻¹ = [[0, 0], [1, −1]]: agent 1 uses agent 0
+        assert [(e["source"], e["target"]) for e in answer.json()["graph"]["edges"]] == [(0, 1)]
