@@ -337,7 +337,7 @@ def _affine(setup: _EigenSetup, zero_idx: Sequence[int], fixed: Mapping[int, com
     if L.shape[1] == 0:
         ok = np.linalg.norm(rhs) <= 1e-10 * max(1.0, float(np.abs(l0).max()))
         return (L, l0) if ok else None
-    U, s, Vt = np.linalg.svd(R, full_matrices=True)
+    U, s, Vt = np.linalg.svd(R, full_matrices=R.shape[0] < R.shape[1])
     thr = 1e-10 * max(1.0, float(s[0]) if s.size else 0.0)
     r = int(np.count_nonzero(s > thr))
     coeffs = U[:, :r].T @ rhs
@@ -1028,7 +1028,7 @@ def _polish_sparsity(
     # restrict the family λ = Lc y + lc to the new zeros (exactly, by elimination)
     R = np.concatenate([K_all[small].real, K_all[small].imag])
     rhs = -np.concatenate([k_all[small].real, k_all[small].imag])
-    U, s, Vt = np.linalg.svd(R, full_matrices=True)
+    U, s, Vt = np.linalg.svd(R, full_matrices=R.shape[0] < R.shape[1])
     thr = 1e-10 * max(1.0, float(s[0]) if s.size else 0.0)
     r = int(np.count_nonzero(s > thr))
     y0 = Vt[:r].T @ ((U[:, :r].T @ rhs) / s[:r]) if r else np.zeros(Lc.shape[1])
