@@ -701,10 +701,14 @@ def hierarchical(
 
     Notes
     -----
-    With structured groups and leaders: O(n) time and memory — one closed-form
-    tree for all groups, one for the leaders, ``F = B⁻¹(M − A)`` sparse, and a
-    strongly-connected-components pass for the verification.  Dense designs add
-    ``O(Σ n_k³ + l³)`` (the paper's bound).
+    With structured groups and leaders: O(n) time and memory — the star
+    closed form written for all groups at once (line and tree groups: one
+    :func:`designer.topologies.tree` call, whose Jordan analysis loops over the
+    agents in Python), one closed form for the leaders, ``F = B⁻¹(M − A)``
+    sparse, and a strongly-connected-components pass for the verification.
+    Dense designs add ``O(Σ n_k³ + l³)`` (the paper's bound).  A million agents
+    in star groups: about 1.5–3 s and 0.6 GiB peak on two shared cores
+    (``benchmarks/bench_hierarchical.py``).
 
     Examples
     --------
