@@ -163,7 +163,7 @@ def _too_large(size: int, limit: int) -> ServiceError:
     )
 
 
-def _clean_errors(err: ValidationError) -> list[dict[str, Any]]:
+def clean_errors(err: ValidationError) -> list[dict[str, Any]]:
     """pydantic errors as FastAPI reports them (loc starts with "body"), JSON-safe and short."""
     cleaned = []
     for item in err.errors(include_url=False, include_input=False):
@@ -185,7 +185,7 @@ def _validate(model: type[ModelT], document: Any, settings: Settings) -> ModelT:
         # the settings reach validators that need limits (e.g. densifying a coo matrix)
         return model.model_validate(document, context={"settings": settings})
     except ValidationError as err:
-        raise RequestValidationError(_clean_errors(err)) from None
+        raise RequestValidationError(clean_errors(err)) from None
 
 
 def json_body(model: type[ModelT]) -> Callable[..., Any]:

@@ -74,6 +74,11 @@ SEC7_A = [1.6, 4.7, 3.0, -0.7, -4.2]
 SEC7_B = [0.2, 1.5, -0.5, -3.3, -3.7]
 PENTAGON_V = _columns(W5, [-1, 1, -2, -2, -2], [0, 0, -1, 0, 0], [0, 0, 1, -1, -2], [0, 0, 0, 0, 1])
 
+PAPER_X0 = [1 + 1j, 1 - 0.5j, 1, 1j, -1 + 1j]  # Section VII's initial positions
+ENCIRCLE_X0 = [1 - 0.5j, -2 + 2j, -2 + 1j, -1 + 1j, -1j, 1 + 1j]
+SEC7_AGENTS = {"a": SEC7_A, "b": SEC7_B}
+DECAGON = [cmath.exp(2j * cmath.pi * k / 10) for k in range(10)]
+
 EXAMPLES: list[Example] = [
     Example(
         "square",
@@ -147,6 +152,67 @@ EXAMPLES: list[Example] = [
         },
     ),
     Example(
+        "pentagon_formation",
+        "/v1/formations",
+        "Section VII: the scalable pentagon as Problem 1 with the paper's eigenstructure "
+        "(topology custom), simulated from the paper's x(0).",
+        {
+            "agents": SEC7_AGENTS,
+            "formation": _cplx(W5),
+            "topology": "custom",
+            "eigenvalues": [0.0, -1.0, -2.0, -3.0, -4.0],
+            "eigenvectors": _cmat(PENTAGON_V),
+            "simulate": {"x0": _cplx(PAPER_X0), "t_final": 10.0, "samples": 101},
+        },
+    ),
+    Example(
+        "pentagon_star",
+        "/v1/formations",
+        "Section III.A: a star topology rooted at agent 0 for the pentagon on the Section VII "
+        "agents: O(n), answered sparse.",
+        {"agents": SEC7_AGENTS, "formation": _cplx(W5), "topology": "star", "margin": 1.0},
+    ),
+    Example(
+        "rigid_pentagon",
+        "/v1/formations/rigid",
+        "Section VII: the rigid pentagon of size d = 5 (eigenvalues 0, 0, −1, −2, −3; "
+        "2-rooted at agents 0 and 1), simulated with the leaders' nonlinear law.",
+        {
+            "agents": SEC7_AGENTS,
+            "formation": _cplx(W5),
+            "size": 5.0,
+            "eigenvalues": [0.0, 0.0, -1.0, -2.0, -3.0],
+            "simulate": {"x0": _cplx(PAPER_X0), "t_final": 20.0, "samples": 201},
+        },
+    ),
+    Example(
+        "target_encircling",
+        "/v1/formations/circular",
+        "Section VII: five agents circle a static target (appended as agent 5) at rate 1 "
+        "(eigenvalues 0, j, −1, −2, −3, −4).",
+        {
+            "agents": SEC7_AGENTS,
+            "formation": _cplx(W5),
+            "rate": 1.0,
+            "target": True,
+            "eigenvalues": {"re": [0.0, 0.0, -1.0, -2.0, -3.0, -4.0], "im": [0.0, 1.0, 0, 0, 0, 0]},
+            "simulate": {"x0": _cplx(ENCIRCLE_X0), "t_final": 20.0, "samples": 201},
+        },
+    ),
+    Example(
+        "hierarchical_decagon",
+        "/v1/hierarchical",
+        "Section V: ten heterogeneous agents (the Section VII agents twice) in two groups led "
+        "by agents 0 and 5, local stars and a star between the leaders (Erratum 1 fixed).",
+        {
+            "agents": {"a": SEC7_A * 2, "b": SEC7_B * 2},
+            "formation": _cplx(DECAGON),
+            "groups": [[0, 1, 2, 3, 4], [5, 6, 7, 8, 9]],
+            "local": "star",
+            "leaders": "star",
+        },
+    ),
+    Example(
         "repair_example2",
         "/v1/repair",
         "Example 2's repair: agent 1 must not use agent 3 (paper's entry (2,4)); the "
@@ -165,6 +231,51 @@ EXAMPLES: list[Example] = [
             "eigenvectors": [[float(v) for v in row] for row in EXAMPLE2_V],
             "forbidden": [{"source": 3, "target": 1}],
             "method": "pseudoinverse",
+        },
+    ),
+    Example(
+        "eigenvalues_example2",
+        "/v1/topology/eigenvalues",
+        "SPEC §6 on Example 2's eigenvectors: asking for no edge 3 → 1 (paper's entry (2,4)) "
+        "forces λ₁ = λ₄; the smallest gain with rate 1.",
+        {
+            "agents": {"a": [0.0] * 5, "b": [1.0] * 5},
+            "eigenvectors": [[float(v) for v in row] for row in EXAMPLE2_V],
+            "zero_edges": [{"source": 3, "target": 1}],
+            "objective": "gain",
+            "margin": 1.0,
+        },
+    ),
+    Example(
+        "design_consensus",
+        "/v1/topology/design",
+        "Consensus of Example 2's five integrators without the edge 3 → 1, designed from the "
+        "allowed graph and certified (Gershgorin) at rate 0.5.",
+        {
+            "agents": {"a": [0.0] * 5, "b": [1.0] * 5},
+            "formation": [1.0] * 5,
+            "forbidden_edges": [{"source": 3, "target": 1}],
+            "alpha": 0.5,
+        },
+    ),
+    Example(
+        "simulate_pentagon",
+        "/v1/simulate",
+        "The Section VII pentagon (Fig. 2) simulated from the paper's x(0).",
+        {
+            "design": {
+                "endpoint": "/v1/formations",
+                "body": {
+                    "agents": SEC7_AGENTS,
+                    "formation": _cplx(W5),
+                    "topology": "custom",
+                    "eigenvalues": [0.0, -1.0, -2.0, -3.0, -4.0],
+                    "eigenvectors": _cmat(PENTAGON_V),
+                },
+            },
+            "x0": _cplx(PAPER_X0),
+            "t_final": 10.0,
+            "samples": 101,
         },
     ),
     Example(

@@ -20,21 +20,37 @@ from .body import BodyDecoder
 from .docs import install_docs
 from .errors import install_handlers
 from .openapi import DESCRIPTION, build_openapi
-from .routes import assign, examples, health, repair, topology
+from .routes import assign, examples, formations, health, hierarchical, repair, simulate, topology
 from .settings import Settings
 
 __all__ = ["create_app", "app", "operation_id", "ROUTERS"]
 
 TAGS = [
     {"name": "assign", "description": "Exact eigenstructure assignment (SPEC §2)."},
-    {"name": "topology", "description": "Graphs from eigenstructures (Theorem 2)."},
+    {"name": "formations", "description": "Problems 1–3: scalable, rigid, circular (SPEC §3)."},
+    {"name": "hierarchical", "description": "Hierarchical synthesis (Section V, SPEC §8)."},
+    {
+        "name": "topology",
+        "description": "Graphs from eigenstructures (Theorem 2), eigenvalue choice and topology "
+        "design by convex optimisation (SPEC §4, §6).",
+    },
     {"name": "repair", "description": "Removing forbidden edges from a gain (SPEC §5)."},
+    {"name": "simulate", "description": "Closed-loop trajectories (SPEC §9)."},
     {"name": "examples", "description": "The paper's worked examples as request bodies."},
     {"name": "health", "description": "Liveness."},
 ]
 
 #: one router per resource, in the order of the document
-ROUTERS = (assign.router, topology.router, repair.router, examples.router, health.router)
+ROUTERS = (
+    assign.router,
+    formations.router,
+    hierarchical.router,
+    topology.router,
+    repair.router,
+    simulate.router,
+    examples.router,
+    health.router,
+)
 
 
 def operation_id(route: APIRoute) -> str:

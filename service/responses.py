@@ -232,3 +232,146 @@ def agents_arguments(agents: Any) -> tuple[np.ndarray, np.ndarray]:
     if hasattr(inner, "a"):
         return inner.a, inner.b
     return inner.A, inner.B
+
+
+def _drop_unencodable(value: Any) -> bool:
+    return (
+        callable(value)
+        or not isinstance(
+            value,
+            np.ndarray
+            | np.generic
+            | dict
+            | list
+            | tuple
+            | str
+            | int
+            | float
+            | complex
+            | bool
+            | type(None),
+        )
+        and not sp.issparse(value)
+    )
+
+
+def free_form(data: dict[str, Any], encoding: wire.Encoding) -> dict[str, Any]:
+    """Designer ``structure``/``extras`` dicts: arrays in the wire format, objects dropped."""
+    return {
+        str(k): _plain(v, encoding)
+        for k, v in data.items()
+        if not _drop_unencodable(v) and not (isinstance(v, list | tuple) and _has_objects(v))
+    }
+
+
+def _has_objects(items: Any) -> bool:
+    return any(_drop_unencodable(v) for v in items)
+
+
+def design_body(
+    design: Any, *, encoding: wire.Encoding, output: wire.Output, settings: Settings
+) -> dict[str, Any]:
+    """A :class:`designer.design.FormationDesign` as the common design answer."""
+    limit = settings.max_dense_agents
+
+    def matrix(m: Any) -> dict[str, Any]:
+        return wire.encode_matrix(m, output=output, encoding=encoding, max_dense=limit)
+
+    return {
+        "problem": str(design.problem),
+        "topology": str(design.topology),
+        "gain": matrix(design.gain),
+        "closed_loop": matrix(design.closed_loop),
+        "eigenvalues": wire.encode_complex(design.eigenvalues, encoding),
+        "eigenvectors": None if design.eigenvectors is None else matrix(design.eigenvectors),
+        "block_sizes": [int(s) for s in design.block_sizes],
+        "formation": wire.encode_complex(design.formation, encoding),
+        "graph": graph_body(design.graph),
+        "verification": verification_body(design.verification, encoding),
+        "structure": free_form(design.structure, encoding),
+        "extras": free_form(design.extras, encoding),
+    }
+
+
+def choice_body(
+    choice: Any, *, encoding: wire.Encoding, output: wire.Output, settings: Settings
+) -> dict[str, Any]:
+    """``/v1/topology/eigenvalues`` answer from a :class:`designer.EigenvalueChoice`."""
+    limit = settings.max_dense_agents
+
+    def matrix(m: Any) -> dict[str, Any]:
+        return wire.encode_matrix(m, output=output, encoding=encoding, max_dense=limit)
+
+    return {
+        "eigenvalues": wire.encode_complex(choice.eigenvalues, encoding),
+        "gain": matrix(choice.gain),
+        "closed_loop": matrix(choice.closed_loop),
+        "graph": graph_body(choice.graph),
+        "verification": verification_body(choice.verification, encoding),
+        "objective": str(choice.objective),
+        "objective_value": _finite_or_none(choice.objective_value),
+        "zero_edges": [{"source": int(s), "target": int(t)} for s, t in choice.zero_edges],
+        "solver": solver_body(choice.solver),
+    }
+
+
+def trajectory_body(traj: Any, encoding: wire.Encoding) -> dict[str, Any]:
+    """A :class:`designer.Trajectory` (states always dense: samples × agents)."""
+    return {
+        "times": wire.encode_real(traj.times, encoding),
+        "states": wire.encode_matrix(traj.states, output="dense", encoding=encoding),
+        "method": str(traj.method),
+        "problem": None if traj.problem is None else str(traj.problem),
+        "target": str(traj.target),
+        "target_distance": _finite_or_none(traj.target_distance),
+        "limit": None if traj.limit is None else wire.encode_complex(traj.limit, encoding),
+        "limit_distance": _finite_or_none(traj.limit_distance),
+        "metrics": free_form(traj.metrics, "json"),
+        "condition": _finite_or_none(traj.condition),
+        "notes": [str(n) for n in traj.notes],
+    }
+
+
+def svg_body(design: Any, traj: Any, settings: Settings) -> dict[str, Any]:
+    """``render: svg``: the graph (and the trajectory) drawn by :mod:`designer.plot`."""
+    from io import StringIO
+
+    from designer import plot
+
+    from .errors import ServiceError
+
+    n = int(design.closed_loop.shape[0])
+    if n > settings.max_render_agents:
+        raise ServiceError(
+            422,
+            "limit_exceeded",
+            f"{n} agents are too many to draw (limit {settings.max_render_agents}, "
+            "FORMATION_MAX_RENDER_AGENTS); leave out render.",
+            agents=n,
+            limit=settings.max_render_agents,
+        )
+
+    def svg(figure: Any) -> str:
+        out = StringIO()
+        # no creation date: the same design gives the same picture
+        figure.savefig(out, format="svg", metadata={"Date": None})
+        return out.getvalue()
+
+    return {
+        "graph": svg(plot.topology(design)),
+        "trajectory": None if traj is None else svg(plot.trajectories(traj)),
+    }
+
+
+def with_extras(answer: dict[str, Any], design: Any, body: Any, settings: Settings) -> dict:
+    """Add ``trajectory`` (``simulate``) and ``svg`` (``render``) to a design answer."""
+    from .calls import run_simulation
+
+    traj = None
+    options = getattr(body, "simulate", None)
+    if options is not None:
+        traj = run_simulation(design, options, settings)
+        answer["trajectory"] = trajectory_body(traj, body.encoding)
+    if getattr(body, "render", None) == "svg":
+        answer["svg"] = svg_body(design, traj, settings)
+    return answer

@@ -43,10 +43,15 @@ class Settings(BaseSettings):
         description="Most time samples of a simulated trajectory. Env FORMATION_MAX_SAMPLES.",
     )
     max_trajectory_values: int = Field(
-        20_000_000,
+        5_000_000,
         ge=1,
         description="Most complex values (samples × agents) in one trajectory. "
         "Env FORMATION_MAX_TRAJECTORY_VALUES.",
+    )
+    max_render_agents: int = Field(
+        300,
+        ge=1,
+        description="Most agents drawn by `render: svg`. Env FORMATION_MAX_RENDER_AGENTS.",
     )
     max_body_bytes: int = Field(
         256 * 2**20,

@@ -7,13 +7,12 @@ from typing import Annotated
 from fastapi import APIRouter
 from fastapi.responses import Response
 
-import designer
-
 from ..body import json_body, request_body_doc
+from ..calls import assign_design
 from ..errors import PROBLEM_RESPONSES
 from ..examples import examples_for
 from ..openapi import media_examples
-from ..responses import assignment_body, check_agents, json_response
+from ..responses import assignment_body, json_response, with_extras
 from ..schemas.assign import AssignRequest, AssignResponse
 from ..settings import SettingsDep
 
@@ -35,20 +34,12 @@ async def assign(body: AssignBody, settings: SettingsDep) -> Response:
     Non-achievable columns are a 422 `not_achievable` naming them, unless
     `project` is true; an ill-conditioned V is a 422 `ill_conditioned`.
     """
-    check_agents(int(body.A.shape[0]), settings, dense=True)
 
     def build() -> dict:
-        result = designer.assign(
-            body.A,
-            body.B,
-            body.eigenvalues,
-            body.eigenvectors,
-            block_sizes=body.block_sizes,
-            project=body.project,
-            tol=body.tol,
-        )
-        return assignment_body(
+        result = assign_design(body, settings)
+        answer = assignment_body(
             result, encoding=body.encoding, output=body.output, settings=settings
         )
+        return with_extras(answer, result, body, settings)
 
     return await json_response(build)

@@ -10,16 +10,33 @@ from fastapi.responses import Response
 import designer
 
 from ..body import json_body, request_body_doc
+from ..calls import eigenvalue_choice, topology_design
 from ..errors import PROBLEM_RESPONSES
 from ..examples import examples_for
 from ..openapi import media_examples
-from ..responses import check_agents, graph_body, json_response
-from ..schemas.topology import PredictRequest, PredictResponse
+from ..responses import (
+    check_agents,
+    choice_body,
+    design_body,
+    graph_body,
+    json_response,
+    with_extras,
+)
+from ..schemas.formations import DesignResponse
+from ..schemas.topology import (
+    EigenvaluesRequest,
+    EigenvaluesResponse,
+    PredictRequest,
+    PredictResponse,
+    TopologyDesignRequest,
+)
 from ..settings import SettingsDep
 
 router = APIRouter(prefix="/v1/topology", tags=["topology"])
 
 PredictBody = Annotated[PredictRequest, json_body(PredictRequest)]
+EigenvaluesBody = Annotated[EigenvaluesRequest, json_body(EigenvaluesRequest)]
+TopologyDesignBody = Annotated[TopologyDesignRequest, json_body(TopologyDesignRequest)]
 
 
 @router.post(
@@ -40,5 +57,50 @@ async def predict(body: PredictBody, settings: SettingsDep) -> Response:
             body.eigenvalues, body.eigenvectors, body.block_sizes, tol=body.tol
         )
         return {"graph": graph_body(graph)}
+
+    return await json_response(build)
+
+
+@router.post(
+    "/eigenvalues",
+    response_model=EigenvaluesResponse,
+    responses=PROBLEM_RESPONSES,
+    summary="Choose eigenvalues for requested zeros (convex)",
+    openapi_extra=request_body_doc(
+        EigenvaluesRequest, media_examples(examples_for("/v1/topology/eigenvalues"))
+    ),
+)
+async def choose_eigenvalues(body: EigenvaluesBody, settings: SettingsDep) -> Response:
+    """With V fixed, zeros of M are linear in λ: an LP/SOCP (cvxpy + Clarabel, SPEC §6).
+
+    Infeasible requests are a 422 `infeasible` naming the conflicting constraints.
+    """
+
+    def build() -> dict:
+        choice = eigenvalue_choice(body, settings)
+        return choice_body(choice, encoding=body.encoding, output=body.output, settings=settings)
+
+    return await json_response(build)
+
+
+@router.post(
+    "/design",
+    response_model=DesignResponse,
+    responses=PROBLEM_RESPONSES,
+    summary="Design a certified gain inside an allowed edge set",
+    openapi_extra=request_body_doc(
+        TopologyDesignRequest, media_examples(examples_for("/v1/topology/design"))
+    ),
+)
+async def design_topology(body: TopologyDesignBody, settings: SettingsDep) -> Response:
+    """A spanning tree of the allowed graph, improved by a certified convex model (SPEC §6).
+
+    No spanning tree in the allowed graph is a 422 `infeasible`.
+    """
+
+    def build() -> dict:
+        design = topology_design(body, settings)
+        answer = design_body(design, encoding=body.encoding, output=body.output, settings=settings)
+        return with_extras(answer, design, body, settings)
 
     return await json_response(build)

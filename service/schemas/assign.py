@@ -12,9 +12,13 @@ from .common import (
     Matrix,
     MatrixOut,
     OutputField,
+    RenderField,
     RequestModel,
     ResponseModel,
+    SimulateField,
+    SvgOut,
     TolField,
+    TrajectoryOut,
     Vector,
     VectorOut,
     VerificationOut,
@@ -47,6 +51,8 @@ class AssignRequest(RequestModel):
     tol: TolField = 1e-9
     encoding: EncodingField = "json"
     output: OutputField = "auto"
+    simulate: SimulateField = None
+    render: RenderField = None
 
 
 class ProjectedColumnOut(ResponseModel):
@@ -72,3 +78,7 @@ class AssignResponse(ResponseModel):
         description="Columns replaced by projection (empty unless project was true)."
     )
     controllable: bool = Field(description="(A, B) passes the PBH controllability test.")
+    trajectory: TrajectoryOut | None = Field(
+        None, description="The simulated trajectory, when `simulate` was given."
+    )
+    svg: SvgOut | None = Field(None, description="Pictures, when `render` was `svg`.")

@@ -65,6 +65,11 @@ __all__ = [
     "EdgePairOut",
     "SolverStatsOut",
     "DesignVerificationOut",
+    "SimulateOptions",
+    "TrajectoryOut",
+    "SvgOut",
+    "RenderField",
+    "SimulateField",
 ]
 
 
@@ -413,3 +418,72 @@ class DesignVerificationOut(VerificationOut):
         description="w with wᵀ M = 0 and wᵀ f = 1, so x(t) → (wᵀ x(0)) f; null when "
         "it was not computed or the design does not converge.",
     )
+
+
+class SimulateOptions(RequestModel):
+    """Simulate the design from ``x0`` on the grid ``linspace(0, t_final, samples)``."""
+
+    model_config = ConfigDict(
+        json_schema_extra={
+            "examples": [
+                {
+                    "x0": {"re": [1, 1, 1, 0, -1], "im": [1, -0.5, 0, 1, 1]},
+                    "t_final": 10.0,
+                    "samples": 201,
+                }
+            ]
+        }
+    )
+
+    x0: Vector = Field(description="Initial positions, one complex number per agent.")
+    t_final: float = Field(gt=0, description="Final time (the grid starts at 0).")
+    samples: int = Field(201, ge=2, description="Number of sample times, end points included.")
+    method: Literal["auto", "modal", "star", "cycle", "expm_multiply", "ode"] = Field(
+        "auto",
+        description="How to compute the states: `auto` picks the exact closed form or modal "
+        "solution, expm_multiply for sparse loops, an ODE solver for the rigid formation.",
+    )
+
+
+class TrajectoryOut(ResponseModel):
+    """A sampled closed-loop trajectory and how close it ends to the target set (SPEC §9)."""
+
+    times: RealVectorOut = Field(description="Sample times.")
+    states: MatrixOut = Field(description="states[k][i] = x_i(times[k]) (samples × agents).")
+    method: str = Field(description="How the states were computed.")
+    problem: str | None = Field(description="scalable, rigid, circular, or null (assign).")
+    target: str = Field(description="The target set, in words.")
+    target_distance: float | None = Field(
+        description="Distance of the final state to the target set, relative to its norm."
+    )
+    limit: VectorOut | None = Field(
+        description="The final state predicted from x0 alone, when it can be predicted."
+    )
+    limit_distance: float | None = Field(
+        description="‖x(T) − limit‖ / ‖x(T)‖, when there is a limit."
+    )
+    metrics: dict[str, Any] = Field(description="Problem-specific final-time numbers.")
+    condition: float | None = Field(description="cond(V) when the modal solution factored V.")
+    notes: list[str] = Field(description="Why a method was chosen, what could not be predicted.")
+
+
+class SvgOut(ResponseModel):
+    """SVG pictures of the design (``render: svg``)."""
+
+    graph: str = Field(description="The communication graph, agents at the formation's points.")
+    trajectory: str | None = Field(
+        description="The agents' paths in the plane, when the request also simulated."
+    )
+
+
+RenderField = Annotated[
+    Literal["svg"] | None,
+    Field(
+        description="`svg` adds `svg.graph` (and `svg.trajectory` with `simulate`) to the "
+        "answer: pictures drawn by designer.plot."
+    ),
+]
+SimulateField = Annotated[
+    SimulateOptions | None,
+    Field(description="Also simulate the design and return `trajectory`."),
+]

@@ -2,12 +2,41 @@
 
 from __future__ import annotations
 
+from typing import Literal
+
 from pydantic import ConfigDict, Field
 
 from ..examples import first_example
-from .common import GraphOut, IntList, Matrix, RequestModel, ResponseModel, TolField, Vector
+from .common import (
+    AgentsInput,
+    DesignVerificationOut,
+    EdgePairOut,
+    EdgeRef,
+    EncodingField,
+    GraphOut,
+    IntList,
+    Matrix,
+    MatrixOut,
+    OutputField,
+    RenderField,
+    RequestModel,
+    ResponseModel,
+    Scalar,
+    SimulateField,
+    SolverStatsOut,
+    TolField,
+    Vector,
+    VectorOut,
+)
 
-__all__ = ["PredictRequest", "PredictResponse"]
+__all__ = [
+    "PredictRequest",
+    "PredictResponse",
+    "FixedEigenvalue",
+    "EigenvaluesRequest",
+    "EigenvaluesResponse",
+    "TopologyDesignRequest",
+]
 
 
 class PredictRequest(RequestModel):
@@ -29,3 +58,97 @@ class PredictResponse(ResponseModel):
     """The graph every gain assigning this eigenstructure has, whatever the agents."""
 
     graph: GraphOut = Field(description="The predicted communication graph.")
+
+
+class FixedEigenvalue(RequestModel):
+    """An eigenvalue kept as given by :func:`choose_eigenvalues`."""
+
+    column: int = Field(ge=0, description="0-based eigenvector column.")
+    value: Scalar = Field(description="Its eigenvalue (a number or {re, im}).")
+
+
+class EigenvaluesRequest(RequestModel):
+    """Choose eigenvalues for fixed eigenvectors by convex optimisation (SPEC §6)."""
+
+    model_config = ConfigDict(
+        json_schema_extra={"examples": [first_example("/v1/topology/eigenvalues")]}
+    )
+
+    agents: AgentsInput = Field(description="The agents' dynamics.")
+    eigenvectors: Matrix = Field(description="V (n×n); column formation_index is f.")
+    zero_edges: list[EdgeRef] = Field(
+        default_factory=list, description="Edges that must be absent: M[target, source] = 0."
+    )
+    objective: Literal["margin", "gain", "sparsity"] = Field(
+        "margin",
+        description="margin: fastest convergence with ‖F‖ ≤ max_gain; gain: smallest ‖F‖ "
+        "with rate ≥ margin; sparsity: fewest edges (reweighted ℓ1).",
+    )
+    margin: float | None = Field(None, gt=0, description="Required convergence rate.")
+    max_gain: float | None = Field(
+        None, gt=0, description="Bound on ‖F‖ (required for objective margin)."
+    )
+    gain_norm: Literal["fro", "max"] = Field("fro", description="Norm of the gain bound.")
+    real_gain: bool | None = Field(
+        None, description="Ask for a real gain (default: whenever the data allow it)."
+    )
+    formation_index: int = Field(0, ge=0, description="Which column of V is f.")
+    fixed: list[FixedEigenvalue] = Field(
+        default_factory=list, description="Eigenvalues to keep as given."
+    )
+    separation: float | None = Field(
+        None, gt=0, description="Force distinct eigenvalues this far apart (real parts)."
+    )
+    rounds: int = Field(3, ge=1, le=20, description="Reweighting rounds for sparsity.")
+    tol: TolField = 1e-9
+    encoding: EncodingField = "json"
+    output: OutputField = "auto"
+
+
+class EigenvaluesResponse(ResponseModel):
+    """The chosen eigenvalues, the gain they give, and the solver's report."""
+
+    eigenvalues: VectorOut = Field(description="One eigenvalue per column of V (f's is 0).")
+    gain: MatrixOut = Field(description="F, recomputed by exact assignment.")
+    closed_loop: MatrixOut = Field(description="M = A + B F.")
+    graph: GraphOut = Field(description="The closed loop's graph; requested zeros are absent.")
+    verification: DesignVerificationOut = Field(description="Problem 1 checked on M.")
+    objective: str = Field(description="The objective optimised.")
+    objective_value: float | None = Field(
+        description="Recomputed on the returned numbers: the margin, ‖F‖ or the edge count."
+    )
+    zero_edges: list[EdgePairOut] = Field(description="The requested zeros.")
+    solver: SolverStatsOut = Field(description="The final solve's report.")
+
+
+class TopologyDesignRequest(RequestModel):
+    """Design a certified formation gain inside an allowed edge set (SPEC §6)."""
+
+    model_config = ConfigDict(
+        json_schema_extra={"examples": [first_example("/v1/topology/design")]}
+    )
+
+    agents: AgentsInput = Field(description="The agents (B square and invertible).")
+    formation: Vector = Field(description="The formation f.")
+    allowed_edges: list[EdgeRef] | None = Field(
+        None, description="Edges the design may use (default: every pair)."
+    )
+    forbidden_edges: list[EdgeRef] | None = Field(
+        None, description="Edges removed from the allowed set."
+    )
+    alpha: float = Field(0.5, gt=0, description="Decay rate to certify.")
+    objective: Literal["gain", "margin"] = Field(
+        "gain", description="gain: smallest ‖F‖ at rate alpha; margin: fastest with max_gain."
+    )
+    certificate: Literal["gershgorin", "lyapunov"] = Field(
+        "gershgorin",
+        description="gershgorin: second-order cones (fast, scales); lyapunov: an LMI (tighter).",
+    )
+    max_gain: float | None = Field(None, gt=0, description="objective margin: bound on ‖F‖_F.")
+    root: int | None = Field(None, ge=0, description="Preferred root of the start tree.")
+    rounds: int = Field(1, ge=1, le=10, description="Certificate re-centring rounds.")
+    tol: TolField = 1e-9
+    encoding: EncodingField = "json"
+    output: OutputField = "auto"
+    simulate: SimulateField = None
+    render: RenderField = None

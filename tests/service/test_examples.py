@@ -5,6 +5,30 @@ from __future__ import annotations
 import pytest
 
 from service.examples import EXAMPLES
+from service.schemas.assign import AssignResponse
+from service.schemas.formations import DesignResponse
+from service.schemas.repair import RepairResponse
+from service.schemas.simulate import SimulateResponse
+from service.schemas.topology import EigenvaluesResponse, PredictResponse
+
+RESPONSES = {
+    "/v1/assign": AssignResponse,
+    "/v1/formations": DesignResponse,
+    "/v1/formations/rigid": DesignResponse,
+    "/v1/formations/circular": DesignResponse,
+    "/v1/hierarchical": DesignResponse,
+    "/v1/topology/predict": PredictResponse,
+    "/v1/topology/eigenvalues": EigenvaluesResponse,
+    "/v1/topology/design": DesignResponse,
+    "/v1/repair": RepairResponse,
+    "/v1/simulate": SimulateResponse,
+}
+
+
+def test_every_post_endpoint_has_an_example(client):
+    posts = {p for p, item in client.get("/openapi.json").json()["paths"].items() if "post" in item}
+    assert posts == set(RESPONSES)
+    assert {e.endpoint for e in EXAMPLES} == posts
 
 
 def test_list_has_every_example(client):
@@ -20,7 +44,9 @@ def test_example_posts_back_successfully(client, name):
     example = client.get(f"/v1/examples/{name}").json()
     r = client.post(example["endpoint"], json=example["body"])
     assert r.status_code == 200, r.text
-    assert "graph" in r.json()
+    RESPONSES[example["endpoint"]].model_validate(r.json())
+    if "simulate" in example["body"] or example["endpoint"] == "/v1/simulate":
+        assert r.json()["trajectory"]["target_distance"] is not None
 
 
 def test_unknown_example_is_a_404_problem(client):

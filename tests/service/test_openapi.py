@@ -116,6 +116,10 @@ def test_request_and_response_models_are_separate():
         "code",
         "format",
         "dtype",
+        "target",
+        "objective",
+        "topology",
+        "graph",
     }
     assert {s.split(".")[1] for s in strings} <= allowed, strings
 

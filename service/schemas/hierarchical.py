@@ -1,0 +1,54 @@
+"""``POST /v1/hierarchical``: hierarchical synthesis (Section V, with Erratum 1 fixed)."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import ConfigDict, Field
+
+from ..examples import first_example
+from .common import (
+    DiagonalAgents,
+    EncodingField,
+    IntList,
+    OutputField,
+    RenderField,
+    RequestModel,
+    SimulateField,
+    TolField,
+    Vector,
+)
+
+__all__ = ["HierarchicalRequest"]
+
+
+class HierarchicalRequest(RequestModel):
+    """Groups with leaders: each group converges to its local shape, leaders to theirs."""
+
+    model_config = ConfigDict(json_schema_extra={"examples": [first_example("/v1/hierarchical")]})
+
+    agents: DiagonalAgents = Field(description="Decoupled agents {a, b} (every b nonzero).")
+    formation: Vector = Field(description="The formation f; nonzero on every leader.")
+    groups: list[IntList] | None = Field(
+        None,
+        description="The partition into groups (0-based); each group's first member is its "
+        "leader. Default: about √n balanced consecutive groups.",
+    )
+    group_size: int | None = Field(
+        None, ge=1, description="Instead of groups: consecutive groups of at most this size."
+    )
+    local: Literal["star", "line", "tree", "dense"] = Field(
+        "star", description="Each group's topology, rooted at its leader."
+    )
+    leaders: Literal["star", "line", "tree", "cycle", "dense"] = Field(
+        "star", description="The leader level's topology (designed for zero drift, Erratum 1)."
+    )
+    margin: float = Field(1.0, gt=0, description="Convergence rate of the leader level.")
+    local_margin: float | None = Field(
+        None, gt=0, description="Groups' rate; default twice margin."
+    )
+    tol: TolField = 1e-9
+    encoding: EncodingField = "json"
+    output: OutputField = "auto"
+    simulate: SimulateField = None
+    render: RenderField = None
