@@ -43,6 +43,7 @@ from ._linalg import factor_eigenvectors
 from .assign import Assignment
 from .design import FormationDesign
 from .errors import IllConditionedError, InvalidInputError, SolverError
+from .topologies import StructuredLoop
 
 __all__ = ["Trajectory", "simulate", "METHODS", "MODAL_MAX_CONDITION", "DEFAULT_MAX_SAMPLES"]
 
@@ -57,6 +58,15 @@ DEFAULT_MAX_SAMPLES = 10_000
 
 #: entries of the closed loop this far below its scale are rounding, not edges
 _ROUNDING = 64 * np.finfo(float).eps
+
+#: samples are processed in blocks of about this many complex numbers, so that the
+#: temporaries of the closed forms stay a small fraction of the returned states
+_CHUNK = 1 << 21
+
+
+def _chunks(samples: int, n: int) -> list[slice]:
+    rows = max(1, _CHUNK // max(n, 1))
+    return [slice(k, min(k + rows, samples)) for k in range(0, samples, rows)]
 
 
 @dataclass(frozen=True, eq=False)
@@ -203,8 +213,23 @@ def _plan(design: Any) -> _Plan:
             tolerance=float(design.tolerance),
             design=design,
         )
+    if isinstance(design, StructuredLoop):
+        return _Plan(
+            n=design.n,
+            closed_loop=design.closed_loop,
+            problem="scalable",
+            formation=np.asarray(design.formation, complex),
+            eigenvectors=None,
+            eigenvalues=None,
+            block_sizes=None,
+            structure={"kind": design.kind, "parent": design.parent, "root": design.root},
+            extras={},
+            left_eigenvector=design.left_eigenvector(),
+            tolerance=1e-9,
+            design=design,
+        )
     raise InvalidInputError(
-        f"simulate needs a designer.FormationDesign or a designer.Assignment, got "
+        f"simulate needs a designer.FormationDesign, Assignment or StructuredLoop, got "
         f"{type(design).__name__}; build one with designer.assign or a formation function."
     )
 
@@ -345,43 +370,45 @@ def _star_states(
         kappa = A[:, root].copy()
     kappa[root] = 0.0
     mu = diag[root]
-    lt = np.outer(times, diag)
-    growth = np.exp(lt)
-    dt = np.outer(times, mu - diag)
-    X = growth * x0[None, :] + (kappa * x0[root])[None, :] * growth * times[:, None] * _phi1(dt)
-    X[:, root] = np.exp(mu * times) * x0[root]
+    forced = kappa * x0[root]
+    X = np.empty((times.size, x0.size), dtype=np.complex128)
+    for rows in _chunks(times.size, x0.size):
+        tk = times[rows]
+        growth = np.exp(np.outer(tk, diag))
+        growth *= x0[None, :] + forced[None, :] * tk[:, None] * _phi1(np.outer(tk, mu - diag))
+        growth[:, root] = np.exp(mu * tk) * x0[root]
+        X[rows] = growth
     return X
 
 
 def _cycle_parameters(M: np.ndarray | sp.sparray, f: np.ndarray) -> float | None:
-    """``s`` when ``M = s·diag(f)(P − I)diag(f)⁻¹`` to rounding (SPEC §4 cycle), else None."""
+    """``s`` when ``M = s·diag(f)(P − I)diag(f)⁻¹`` to rounding (SPEC §4 cycle), else None.
+
+    O(nnz): every stored entry is either on the diagonal (``−s``), at
+    ``(i, i+1 mod n)`` (``s fᵢ/f_{i+1}``) or at rounding level.
+    """
     n = int(M.shape[0])
     if n < 2 or np.any(f == 0):
         return None
-    rows = np.arange(n)
-    nxt = (rows + 1) % n
-    if sp.issparse(M):
-        csr = sp.csr_array(M)
-        diag = np.asarray(csr.diagonal(), dtype=np.complex128)
-        sup = np.asarray(csr[rows, nxt]).astype(np.complex128).ravel()
-        scale = max(1.0, float(np.abs(csr.data).max()) if csr.nnz else 0.0)
-        total = float(np.sum(np.abs(csr.data) ** 2))
-    else:
-        A = np.asarray(M, dtype=np.complex128)
-        diag = np.diag(A).copy()
-        sup = A[rows, nxt]
-        scale = max(1.0, float(np.abs(A).max()))
-        total = float(np.sum(np.abs(A) ** 2))
-    s = -complex(diag[0])
-    if s.imag != 0 or s.real <= 0:
-        return None
-    expected = s.real * f / f[nxt]
+    coo = sp.coo_array(M) if sp.issparse(M) else sp.coo_array(np.asarray(M))
+    rows, cols = coo.row.astype(np.int64), coo.col.astype(np.int64)
+    vals = np.asarray(coo.data, dtype=np.complex128)
+    scale = max(1.0, float(np.abs(vals).max()) if vals.size else 0.0)
     tol = 1e3 * _ROUNDING * scale
-    if np.abs(diag + s.real).max() > tol or np.abs(sup - expected).max() > tol:
+    on_diag = rows == cols
+    on_next = cols == (rows + 1) % n
+    diag = np.zeros(n, dtype=np.complex128)
+    diag[rows[on_diag]] = vals[on_diag]
+    s = -complex(diag[0])
+    if abs(s.imag) > tol or s.real <= 0:
         return None
-    # nothing else in the matrix
-    rest = total - float(np.sum(np.abs(diag) ** 2)) - float(np.sum(np.abs(sup) ** 2))
-    if rest > (tol * n) ** 2:
+    sup = np.zeros(n, dtype=np.complex128)
+    sup[rows[on_next]] = vals[on_next]
+    nxt = (np.arange(n) + 1) % n
+    if np.abs(diag + s.real).max() > tol or np.abs(sup - s.real * f / f[nxt]).max() > tol:
+        return None
+    others = ~(on_diag | on_next)
+    if np.any(np.abs(vals[others]) > tol):
         return None
     return float(s.real)
 
@@ -395,8 +422,12 @@ def _cycle_states(s: float, f: np.ndarray, x0: np.ndarray, times: np.ndarray) ->
     n = f.size
     Y0 = np.fft.fft(x0 / f)
     rate = s * (np.exp(2j * np.pi * np.arange(n) / n) - 1.0)
-    Y = np.exp(np.outer(times, rate)) * Y0[None, :]
-    return np.fft.ifft(Y, axis=1) * f[None, :]
+    X = np.empty((times.size, n), dtype=np.complex128)
+    for rows in _chunks(times.size, n):
+        Y = np.exp(np.outer(times[rows], rate))
+        Y *= Y0[None, :]
+        X[rows] = np.fft.ifft(Y, axis=1) * f[None, :]
+    return X
 
 
 def _expm_states(M: np.ndarray | sp.sparray, x0: np.ndarray, times: np.ndarray) -> np.ndarray:
@@ -442,13 +473,30 @@ def _leaders(plan: _Plan) -> tuple[int, int]:
     return int(leaders[0]), int(leaders[1])
 
 
+class _BudgetExceeded(Exception):
+    pass
+
+
+_ODE_METHODS = ("LSODA", "DOP853", "RK45", "RK23", "Radau", "BDF")
+
+
 def _ode_states(
-    plan: _Plan, x0: np.ndarray, times: np.ndarray, rtol: float, atol: float, ode_method: str
+    plan: _Plan,
+    x0: np.ndarray,
+    times: np.ndarray,
+    rtol: float,
+    atol: float,
+    ode_method: str,
+    max_evaluations: int,
 ) -> tuple[np.ndarray, dict[str, Any]]:
     n = plan.n
     vector_field = _rigid_field(plan.design)
+    calls = [0]
 
     def rhs(_t: float, y: np.ndarray) -> np.ndarray:
+        calls[0] += 1
+        if calls[0] > max_evaluations:
+            raise _BudgetExceeded
         dx = np.asarray(vector_field(y[:n] + 1j * y[n:]), dtype=np.complex128)
         return np.concatenate([dx.real, dx.imag])
 
@@ -457,18 +505,44 @@ def _ode_states(
     if times[-1] == 0:
         info["nfev"] = 0
         return np.tile(x0, (times.size, 1)), info
-    sol = solve_ivp(
-        rhs, (0.0, float(times[-1])), y0, method=ode_method, t_eval=times, rtol=rtol, atol=atol
-    )
-    if not sol.success or sol.y.shape[1] != times.size:
+    try:
+        with np.errstate(over="ignore", invalid="ignore"):
+            # a blow-up shows as a failed solve (reported below), not as a numpy warning
+            sol = solve_ivp(
+                rhs,
+                (0.0, float(times[-1])),
+                y0,
+                method=ode_method,
+                t_eval=times,
+                rtol=rtol,
+                atol=atol,
+            )
+    except _BudgetExceeded:
+        raise SolverError(
+            f"solve_ivp ({ode_method}, rtol={rtol:g}, atol={atol:g}) needed more than "
+            f"{max_evaluations} evaluations of the vector field before t = {times[-1]:g}; "
+            "the leaders' loop is very stiff for this x0 and d — try a stiff ode_method "
+            "('LSODA', 'Radau', 'BDF'), a shorter horizon, or raise ode_max_evaluations.",
+            ode_method=ode_method,
+            evaluations=max_evaluations,
+        ) from None
+    solved_t = np.asarray(sol.t, dtype=float)
+    solved_y = np.asarray(sol.y, dtype=float)
+    if (
+        not sol.success
+        or solved_y.ndim != 2
+        or solved_y.shape[1] != times.size
+        or not np.all(np.isfinite(solved_y))
+    ):
+        reached = float(solved_t[-1]) if solved_t.size else 0.0
         raise SolverError(
             f"solve_ivp ({ode_method}, rtol={rtol:g}, atol={atol:g}) stopped at "
-            f"t = {sol.t[-1] if sol.t.size else 0:g}: {sol.message}; try a shorter horizon, "
-            "looser tolerances or method 'Radau'.",
+            f"t = {reached:g}: {sol.message}; try a shorter horizon, "
+            "looser tolerances or ode_method='Radau'.",
             ode_method=ode_method,
         )
     info["nfev"] = int(sol.nfev)
-    Y = sol.y.T
+    Y = solved_y.T
     return Y[:, :n] + 1j * Y[:, n:], info
 
 
@@ -592,10 +666,18 @@ def _circular_metrics(
         metrics["target_index"] = target
         metrics["target_drift"] = float(abs(xT[target] - x0[target]))
     limit = None
-    if modal is not None:
+    left = plan.extras.get("left_eigenvectors")
+    if left is not None and np.shape(left) == (2, plan.n) and rate is not None:
+        # rows w₀, w₁ with x(t) → (w₀ᵀx(0))·1 + (w₁ᵀx(0)) f e^{jbt} (Proposition 6)
+        c, c_prime = np.asarray(left, dtype=np.complex128) @ x0
+        limit = c * ones + c_prime * f * np.exp(1j * float(rate) * float(times[-1]))
+        metrics.update(center_predicted=complex(c), scale_predicted=complex(c_prime))
+        metrics["left_eigenvector_source"] = "extras"
+    elif modal is not None:
         limit = modal[0]
+        metrics["left_eigenvector_source"] = "modes of V"
     else:
-        notes.append("no eigenvector matrix: the limit c·1 + c' f e^{jbt} is not predicted")
+        notes.append("no left eigenvectors: the limit c·1 + c' f e^{jbt} is not predicted")
     return distance, limit, metrics
 
 
@@ -774,16 +856,19 @@ def simulate(
     max_samples: int = DEFAULT_MAX_SAMPLES,
     rtol: float = 1e-10,
     atol: float | None = None,
-    ode_method: str = "DOP853",
+    ode_method: str = "LSODA",
+    ode_max_evaluations: int = 200_000,
 ) -> Trajectory:
     """Simulate the closed loop of a design from ``x(0)`` on a time grid (SPEC §9).
 
     Parameters
     ----------
-    design : FormationDesign or Assignment
+    design : FormationDesign, Assignment or StructuredLoop
         What to simulate.  A rigid formation (``problem == "rigid"``) is
         integrated with its nonlinear control law; everything else is linear,
-        ``ẋ = M x``, and solved exactly.
+        ``ẋ = M x``, and solved exactly.  A bare
+        :class:`~designer.topologies.StructuredLoop` (star, cycle, line, tree)
+        is simulated as Problem 1 with its own formation.
     x0 : (n,) array_like
         Initial positions at time 0 (complex: one point of the plane per agent).
     t : (T,) array_like
@@ -799,9 +884,15 @@ def simulate(
         Largest number of samples accepted (default 10 000).
     rtol, atol : float
         Tolerances of ``solve_ivp`` (rigid formation only).  ``atol`` defaults
-        to ``1e-12 · max(1, ‖x(0)‖∞, d‖f‖∞)``.
+        to ``1e-12 · max(1, d‖f‖∞)``, the scale of the final formation.
     ode_method : str
-        ``solve_ivp`` method for the rigid formation (default ``"DOP853"``).
+        ``solve_ivp`` method for the rigid formation.  The default ``"LSODA"``
+        switches to a stiff method once the leaders' distance loop (rate
+        ``≈ 4 d²|f₁ − f₀|²``) dominates: about 1 500 evaluations for the paper's
+        d = 15 over t ∈ [0, 20], where ``"DOP853"`` needs some 50 000.
+    ode_max_evaluations : int
+        Budget of vector-field evaluations; beyond it the solve stops with a
+        :class:`~designer.SolverError` instead of running on.
 
     Returns
     -------
@@ -867,15 +958,27 @@ def simulate(
             )
         if not (np.isfinite(rtol) and 0 < rtol < 1):
             raise InvalidInputError(f"rtol must be a number in (0, 1), got {rtol!r}.")
-        scale = max(
-            1.0,
-            float(np.abs(x0_).max()),
-            float(plan.extras.get("size", 1.0)) * float(np.abs(plan.formation).max()),  # type: ignore[arg-type]
-        )
+        assert plan.formation is not None
+        # the final formation's size sets the scale the leaders' distance is resolved on
+        scale = max(1.0, float(plan.extras.get("size", 1.0)) * float(np.abs(plan.formation).max()))
         atol_ = 1e-12 * scale if atol is None else float(atol)
         if not (np.isfinite(atol_) and atol_ > 0):
             raise InvalidInputError(f"atol must be a positive number, got {atol!r}.")
-        states, info = _ode_states(plan, x0_, times, float(rtol), atol_, ode_method)
+        if ode_method not in _ODE_METHODS:
+            raise InvalidInputError(
+                f"ode_method must be one of {', '.join(_ODE_METHODS)}, got {ode_method!r}."
+            )
+        if (
+            isinstance(ode_max_evaluations, bool)
+            or not isinstance(ode_max_evaluations, int | np.integer)
+            or ode_max_evaluations < 1
+        ):
+            raise InvalidInputError(
+                f"ode_max_evaluations must be a positive integer, got {ode_max_evaluations!r}."
+            )
+        states, info = _ode_states(
+            plan, x0_, times, float(rtol), atol_, ode_method, int(ode_max_evaluations)
+        )
     elif chosen == "star":
         assert root is not None
         states = _star_states(plan.closed_loop, root, x0_, times)

@@ -19,12 +19,14 @@ from designer import (
     DesignError,
     IllConditionedError,
     InvalidInputError,
+    SolverError,
     Trajectory,
     assign,
     graph_of,
     simulate,
 )
 from designer.design import Agents, FormationDesign, Verification
+from designer.formations import circular_motion, formation, rigid_formation
 from tests import paper_data as P
 
 X0_PAPER = np.array([1 + 1j, 1 - 0.5j, 1, 1j, -1 + 1j])  # Section VII
@@ -344,14 +346,18 @@ def test_auto_falls_back_to_expm_multiply_when_V_is_poorly_conditioned():
 # the paper's examples (Section VII): convergence at the stated final time
 
 
+A7, B7 = np.diag(P.SEC7_A), np.diag(P.SEC7_B)
+
+
 def test_pentagon_converges_by_t_20():
     design = assign(P.SEC7_A, P.SEC7_B, P.PENTAGON_EIG, P.PENTAGON_V)
     f = P.PENTAGON_V[:, 0]
     times = np.linspace(0, 20, 201)
-    for d in (
-        design,
-        formation_design(design.closed_loop, f, V=design.eigenvectors, eig=design.eigenvalues),
-    ):
+    problem1 = formation(
+        A7, B7, f, topology="custom", eigenvalues=P.PENTAGON_EIG, eigenvectors=P.PENTAGON_V
+    )
+    np.testing.assert_allclose(problem1.closed_loop, design.closed_loop, atol=1e-12)
+    for d in (design, problem1):
         traj = simulate(d, X0_PAPER, times)
         assert traj.method == "modal"
         # distance of x(20) to span{f} relative to ‖x(20)‖: the slowest mode is e^{−t}
@@ -359,6 +365,7 @@ def test_pentagon_converges_by_t_20():
         assert traj.converged()
         assert traj.metrics["c_error"] < 1e-6
         assert traj.limit_distance < 1e-6
+    assert traj.problem == "scalable" and traj.metrics["left_eigenvector_source"] == "verification"
     # independent check of the prediction c = wᵀx(0): w from numpy's left eigenvectors
     evals, W = np.linalg.eig(design.closed_loop.T)
     w = W[:, np.argmin(np.abs(evals))]
@@ -371,34 +378,127 @@ def test_pentagon_converges_by_t_20():
 
 
 def test_encircling_target_stays_put_and_the_agents_turn_at_rate_one():
-    design = assign(P.ENCIRCLE_A, P.ENCIRCLE_B, P.ENCIRCLE_EIG, P.ENCIRCLE_V)
+    paper = assign(P.ENCIRCLE_A, P.ENCIRCLE_B, P.ENCIRCLE_EIG, P.ENCIRCLE_V)
+    design = circular_motion(A7, B7, P.W5, 1.0, target=True, eigenvalues=P.ENCIRCLE_EIG)
+    # the formation layer's two-leader design is the paper's eigenstructure
+    M = design.closed_loop.toarray() if sp.issparse(design.closed_loop) else design.closed_loop
+    np.testing.assert_allclose(M, paper.closed_loop, atol=1e-12)
     f = P.ENCIRCLE_V[:, 1]
     times = np.linspace(0, 25, 1001)
-    circular = formation_design(
-        design.closed_loop,
-        f,
-        "circular",
-        V=design.eigenvectors,
-        eig=design.eigenvalues,
-        extras={"rate": 1.0, "target_index": 5},
-    )
-    traj = simulate(circular, X0_ENCIRCLE, times)
+    traj = simulate(design, X0_ENCIRCLE, times)
     assert traj.method == "modal" and traj.problem == "circular"
     assert traj.target_distance < 1e-6  # x(25) in span{1, f}
     assert traj.limit_distance < 1e-6  # c·1 + c' f e^{j·25} predicted from x(0)
+    assert traj.metrics["center_predicted"] == pytest.approx(1 + 1j, abs=1e-12)
     # the target (agent 5, the root) stays at its initial position 1 + j
+    assert traj.metrics["target_index"] == 5
     assert traj.metrics["target_drift"] < 1e-12
     np.testing.assert_allclose(traj.states[:, 5], 1 + 1j, atol=1e-12)
     # counter-clockwise at rate b = 1 around the target, at a constant radius
     assert abs(traj.metrics["achieved_rate"] - 1.0) < 1e-6
     radius = np.abs(traj.states[-200:, :5] - (1 + 1j))
     np.testing.assert_allclose(radius, radius[-1, 0], rtol=1e-6)
-    # the bare assignment reports the same trajectory, target set span of {1, f}
-    bare = simulate(design, X0_ENCIRCLE, times)
+    turn = np.angle((traj.states[-1, 0] - (1 + 1j)) / (traj.states[-26, 0] - (1 + 1j)))
+    assert turn == pytest.approx(times[-1] - times[-26], rel=1e-6)  # +1 rad per unit time
+    # the bare assignment gives the same trajectory, target set the span of {1, f}
+    bare = simulate(paper, X0_ENCIRCLE, times)
     assert bare.problem is None and bare.metrics["marginal_modes"] == [0, 1]
     assert bare.target_distance < 1e-6
     np.testing.assert_allclose(bare.formation, f)
-    assert_close(bare.states, traj.states, 1e-13)
+    assert_close(bare.states, traj.states, 1e-12)
+    # the same design without its eigenvectors (a large one): expm_multiply, same answer
+    sparse_only = formation_design(
+        sp.csr_array(M),
+        design.formation,
+        "circular",
+        extras=dict(design.extras),
+        structure=dict(design.structure),
+    )
+    again = simulate(sparse_only, X0_ENCIRCLE, times[::40])
+    assert again.method == "expm_multiply" and again.metrics["left_eigenvector_source"] == "extras"
+    assert_close(again.states, traj.states[::40], 1e-10)
+
+
+def leader_gap_exactly(x0, D, times):
+    """The leaders' difference e = x₁ − x₀ obeys ė = −2e(|e|² − D²): |e|² is logistic."""
+    e0 = x0[1] - x0[0]
+    rho0 = abs(e0) ** 2
+    rho = D**2 * rho0 / (rho0 + (D**2 - rho0) * np.exp(-4 * D**2 * times))
+    return e0 / abs(e0) * np.sqrt(rho)
+
+
+@pytest.mark.parametrize("d", [5, 10, 15])
+def test_rigid_pentagon_reaches_size_d(d):
+    paper = assign(P.SEC7_A, P.SEC7_B, P.RIGID_EIG, P.RIGID_V)
+    design = rigid_formation(A7, B7, P.W5, d, eigenvalues=P.RIGID_EIG)
+    M = design.closed_loop.toarray() if sp.issparse(design.closed_loop) else design.closed_loop
+    np.testing.assert_allclose(M, paper.closed_loop, atol=1e-12)  # the paper's linear part
+    times = np.linspace(0, 20, 401)
+    traj = simulate(design, X0_PAPER, times)
+    assert traj.method == "ode" and traj.problem == "rigid"
+    assert traj.metrics["ode_method"] == "LSODA" and traj.metrics["rtol"] == 1e-10
+    D = d * abs(P.W5[1] - P.W5[0])
+    assert traj.metrics["target_leader_distance"] == pytest.approx(D, rel=1e-14)
+    # at t = 20 the leaders are d|f₁ − f₀| apart and x is in {c·1 + d f e^{jθ}}
+    assert traj.metrics["leader_distance_error"] < 1e-6
+    assert traj.target_distance < 1e-6 and traj.converged()
+    # the limit predicted from x(0) (conserved leader centre and direction) is reached
+    assert traj.limit_distance < 1e-6
+    # the leaders follow their exact solution all along; their centre never moves
+    gap = traj.states[:, 1] - traj.states[:, 0]
+    np.testing.assert_allclose(gap, leader_gap_exactly(X0_PAPER, D, times), rtol=1e-7, atol=1e-7)
+    centre = traj.states[:, 0] + traj.states[:, 1]
+    np.testing.assert_allclose(centre, X0_PAPER[0] + X0_PAPER[1], atol=1e-8)
+    # the followers are the paper's pentagon of size d around the leaders
+    rot = traj.metrics["rotation"]
+    shape = traj.states[-1] - traj.metrics["center"]
+    assert_close(shape, d * P.W5 * np.exp(1j * rot), 1e-6)
+
+
+def test_rigid_ode_methods_agree():
+    design = rigid_formation(A7, B7, P.W5, 5, eigenvalues=P.RIGID_EIG)
+    times = np.linspace(0, 8, 81)
+    stiff = simulate(design, X0_PAPER, times)
+    explicit = simulate(design, X0_PAPER, times, ode_method="DOP853", rtol=1e-12)
+    assert explicit.metrics["ode_method"] == "DOP853"
+    assert_close(stiff.states, explicit.states, 1e-7)
+
+
+def test_rigid_started_with_the_leaders_together_is_refused():
+    design = rigid_formation(A7, B7, P.W5, 5)
+    x0 = X0_PAPER.copy()
+    x0[1] = x0[0]
+    with pytest.raises(InvalidInputError, match=r"x0\[0\] = x0\[1\] = .*excluded case") as err:
+        simulate(design, x0, [0, 1])
+    assert err.value.details == {"leaders": [0, 1]}
+
+
+@pytest.mark.parametrize(
+    ("kw", "message"),
+    [
+        ({"method": "modal"}, "a rigid formation \\(Problem 2\\) is nonlinear"),
+        ({"ode_method": "euler"}, "ode_method must be one of LSODA, DOP853"),
+        ({"ode_max_evaluations": 0}, "ode_max_evaluations must be a positive integer"),
+        ({"rtol": 0.0}, "rtol must be a number in \\(0, 1\\)"),
+        ({"atol": -1.0}, "atol must be a positive number"),
+    ],
+    ids=["method", "ode_method", "budget", "rtol", "atol"],
+)
+def test_rigid_options_checked(kw, message):
+    design = rigid_formation(A7, B7, P.W5, 5)
+    with pytest.raises(InvalidInputError, match=message):
+        simulate(design, X0_PAPER, [0, 1], **kw)
+
+
+def test_rigid_solver_budget_is_a_solver_error():
+    # leaders 1e40 apart: the distance loop's rate is ~1e80, far too stiff for the budget
+    design = rigid_formation(A7, B7, P.W5, 5)
+    x0 = np.array([0, 1e40, 0, 0, 0], complex)
+    with pytest.raises(SolverError, match="needed more than 500 evaluations") as err:
+        simulate(design, x0, [0, 1], ode_max_evaluations=500)
+    assert err.value.code == "solver_failed"
+    with pytest.raises(SolverError, match="stopped at t = 0: Required step size"):
+        simulate(design, np.array([0, 1e60, 0, 0, 0], complex), [0, 1], ode_method="DOP853")
 
 
 def test_assignment_without_formation_reports_its_marginal_modes():
@@ -489,7 +589,10 @@ def test_modal_with_a_singular_eigenvector_matrix_is_an_error():
 
 
 def test_not_a_design():
-    with pytest.raises(InvalidInputError, match="simulate needs a designer.FormationDesign"):
+    with pytest.raises(
+        InvalidInputError,
+        match="simulate needs a designer.FormationDesign, Assignment or StructuredLoop",
+    ):
         simulate(np.eye(3), np.ones(3), [0, 1])
 
 
