@@ -347,6 +347,12 @@ def _formation_guess(endpoint: str, body: Mapping[str, Any], result: Any) -> np.
     return None
 
 
+def _trajectory_of(result: Any) -> t.Trajectory | None:
+    if isinstance(result, t.Trajectory):
+        return result
+    return getattr(result, "trajectory", None)
+
+
 def draw(
     endpoint: str, body: Mapping[str, Any], result: Any, out: Path, *, title: str | None = None
 ) -> Path:
@@ -374,9 +380,7 @@ def draw(
     positions = _formation_guess(endpoint, body, result)
     if positions is not None and positions.shape != (graph.n,):
         positions = None
-    trajectory = getattr(result, "trajectory", None)
-    if isinstance(result, t.Trajectory):
-        trajectory = result
+    trajectory = _trajectory_of(result)
     if trajectory is not None:
         fig, axes = dplot.subplots(1, 2, figsize=(11.0, 4.8))
         traj = designer.Trajectory(
@@ -489,7 +493,8 @@ def _cmd_plot(args: argparse.Namespace, out: IO[str], err: IO[str]) -> int:
         result, _ = run_request(endpoint, body, url=args.url, progress=progress)
         progress.stage(3)
         path = draw(endpoint, body, result, Path(args.output), title=args.title)
-    out.write(f"{summarize(endpoint, result)}\npicture written to {path}\n")
+    drawn = "graph and trajectory" if _trajectory_of(result) is not None else "graph"
+    out.write(f"picture written to {path} ({drawn})\n")
     return 0
 
 
