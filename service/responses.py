@@ -8,6 +8,7 @@ a worker thread and wraps the bytes in a response.
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable, Iterator
 from typing import Any
 
@@ -164,6 +165,14 @@ def verification_body(v: designer.design.Verification, encoding: wire.Encoding) 
 
 def _plain(value: Any, encoding: wire.Encoding) -> Any:
     """Free-form designer data (certificates): arrays in the wire format, numbers as numbers."""
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        return {
+            f.name: _plain(getattr(value, f.name), encoding)
+            for f in dataclasses.fields(value)
+            if not _drop_unencodable(getattr(value, f.name))
+        }
+    if isinstance(value, float) and not np.isfinite(value):
+        return None
     if isinstance(value, np.ndarray):
         if value.ndim == 2:
             return wire.encode_matrix(value, output="dense", encoding=encoding)
@@ -234,25 +243,16 @@ def agents_arguments(agents: Any) -> tuple[np.ndarray, np.ndarray]:
     return inner.A, inner.B
 
 
+_ENCODABLE = (np.ndarray, np.generic, dict, list, tuple, str, int, float, complex, bool)
+
+
 def _drop_unencodable(value: Any) -> bool:
-    return (
-        callable(value)
-        or not isinstance(
-            value,
-            np.ndarray
-            | np.generic
-            | dict
-            | list
-            | tuple
-            | str
-            | int
-            | float
-            | complex
-            | bool
-            | type(None),
-        )
-        and not sp.issparse(value)
-    )
+    """Objects with no JSON meaning (control-law callables, …) are left out of free-form data."""
+    if value is None or sp.issparse(value):
+        return False
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        return False
+    return callable(value) or not isinstance(value, _ENCODABLE)
 
 
 def free_form(data: dict[str, Any], encoding: wire.Encoding) -> dict[str, Any]:
@@ -336,6 +336,8 @@ def svg_body(design: Any, traj: Any, settings: Settings) -> dict[str, Any]:
     """``render: svg``: the graph (and the trajectory) drawn by :mod:`designer.plot`."""
     from io import StringIO
 
+    import matplotlib
+
     from designer import plot
 
     from .errors import ServiceError
@@ -353,8 +355,9 @@ def svg_body(design: Any, traj: Any, settings: Settings) -> dict[str, Any]:
 
     def svg(figure: Any) -> str:
         out = StringIO()
-        # no creation date: the same design gives the same picture
-        figure.savefig(out, format="svg", metadata={"Date": None})
+        # no creation date and a fixed id salt: the same design gives the same picture
+        with matplotlib.rc_context({"svg.hashsalt": "formation-designer"}):
+            figure.savefig(out, format="svg", metadata={"Date": None})
         return out.getvalue()
 
     return {
