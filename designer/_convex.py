@@ -26,9 +26,9 @@ import cvxpy as cp
 import numpy as np
 import scipy.sparse as sp
 
-from ._checks import as_matrix, as_vector
-from .design import Agents, SolverStats
+from .design import SolverStats
 from .errors import InfeasibleDesignError, InvalidInputError, SolverError
+from .formations import as_agents
 
 __all__ = [
     "Infeasible",
@@ -116,33 +116,6 @@ def check_time_limit(time_limit: float) -> float:
     if not value > 0:
         raise InvalidInputError(f"time_limit must be a positive number of seconds, got {value}.")
     return value
-
-
-def as_agents(a_or_A: Any, b_or_B: Any) -> Agents:
-    """``(a, b)`` 1-D (diagonal agents) or ``(A, B)`` matrices, or an :class:`Agents` as is."""
-    if isinstance(a_or_A, Agents):
-        return a_or_A
-    try:
-        from .formations import as_agents as _formations_as_agents
-    except ImportError:  # designer.formations not available: validate here
-        pass
-    else:
-        return _formations_as_agents(a_or_A, b_or_B)
-    first = np.asarray(a_or_A)
-    if first.ndim == 1:
-        a = as_vector("a", a_or_A)
-        b = as_vector("b", b_or_B, length=a.size)
-        if np.any(b == 0):
-            raise InvalidInputError(
-                "b has zero entries: those agents have no input; give every agent a nonzero "
-                "input gain.",
-                agents=np.flatnonzero(b == 0).tolist(),
-            )
-        return Agents(a=a, b=b)
-    A = as_matrix("A", a_or_A)
-    if A.shape[0] != A.shape[1]:
-        raise InvalidInputError(f"A must be square (n×n), got shape {A.shape}.")
-    return Agents(A=A, B=as_matrix("B", b_or_B, rows=A.shape[0]))
 
 
 def as_pairs(name: str, pairs: Any, n: int) -> tuple[tuple[int, int], ...]:

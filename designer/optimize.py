@@ -300,6 +300,7 @@ class _EigenSetup:
     coef: np.ndarray  # c_ij rows of every requested zero (E × n)
     zeros: tuple[tuple[int, int], ...]
     real_gain: bool
+    partner: np.ndarray | None  # conjugate partner of each column (real gains only)
     gram: np.ndarray  # ‖F‖² = λᴴ gram λ − 2 Re(hᴴ λ) + a0_norm2
     h: np.ndarray
     a0_norm2: float
@@ -321,11 +322,8 @@ def _affine(setup: _EigenSetup, zero_idx: Sequence[int], fixed: Mapping[int, com
         cols = np.flatnonzero(L[k] != 0)
         L[:, cols] = 0.0
         l0[k] = value
-        if setup.real_gain:
-            partner = np.flatnonzero(np.abs(setup.V - np.conj(setup.V[:, [k]])).sum(axis=0) == 0)
-            for other in partner:
-                if other != k:
-                    l0[other] = np.conj(value)
+        if setup.partner is not None and setup.partner[k] != k:
+            l0[setup.partner[k]] = np.conj(value)
     keep = np.flatnonzero(np.any(L != 0, axis=0))
     L = L[:, keep]
     C = setup.coef[list(zero_idx)]
@@ -522,6 +520,7 @@ def _setup_eigen(
         coef=coef,
         zeros=zeros,
         real_gain=real_gain,
+        partner=partner if real_gain else None,
         gram=gram,
         h=h,
         a0_norm2=float(np.linalg.norm(a0) ** 2),
@@ -679,7 +678,7 @@ def choose_eigenvalues(
         raise InvalidInputError(f"rounds must be a positive integer, got {rounds!r}.")
 
     setup = _setup_eigen(A, B, V, zeros, f_index, real_gain, fixed, tol)
-    partner = _conjugate_partners(V) if setup.real_gain else None
+    partner = setup.partner
     others = np.delete(np.arange(n), f_index)
 
     def constraints_for(
@@ -1771,7 +1770,12 @@ def design_topology(
     -----
     The tree is O(n + |E|); the model has one unknown per allowed entry and is
     built as in :func:`convex_repair` (O(n² p)).  Gershgorin scales to
-    n ≈ 100 with sparse allowed sets; the Lyapunov LMI to n ≈ 40 (real ``f``).
+    n ≈ 100 with sparse allowed sets (the tree's eigenvectors are supported on
+    subtrees, so the certificate map stays sparse); the Lyapunov LMI to n ≈ 40
+    (real ``f``).  Re-centring rounds rebuild the model (see
+    :func:`convex_repair`).  The allowed edges constrain the gain's pattern —
+    what the agents exchange; with a coupled ``A`` the closed loop also shows
+    the physical coupling (SPEC §1).
 
     Examples
     --------
