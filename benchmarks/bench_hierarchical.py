@@ -22,6 +22,7 @@ on a shared machine: other jobs were running, so expect noise.
 from __future__ import annotations
 
 import json
+import os
 import statistics
 import subprocess
 import sys
@@ -184,6 +185,7 @@ def large_rows() -> tuple[list[list[object]], float]:
 
 
 def main() -> None:
+    load_before = os.getloadavg()[0]
     central, notes = centralized_rows()
     body = table(
         [
@@ -236,6 +238,12 @@ def main() -> None:
         "(interpreter, numpy/scipy, the inputs and the design), RSS before is that process "
         "after imports and inputs, and peak traced is what tracemalloc saw allocated during "
         "the design call."
+    )
+    body += (
+        f"\n\nShared machine: 1-minute load average {load_before:.1f} at the start and "
+        f"{os.getloadavg()[0]:.1f} at the end of this run on {os.cpu_count()} cores (other "
+        "engineers' test suites were running), so absolute times are inflated and noisy; "
+        "the ratios are measured in the same run."
     )
     report("hierarchical", "Hierarchical synthesis (SPEC §8) next to the paper's Table", body)
 

@@ -483,21 +483,23 @@ def structural_verification(
     O(n + nnz) plus ``Σ |S|³`` over the non-trivial blocks that are not
     cycles (the leader level of a dense hierarchical design, for instance).
     """
-    M = sp.csr_array(closed_loop, dtype=np.complex128)
+    M = sp.csr_array(closed_loop, dtype=np.complex128, copy=True)
+    M.sum_duplicates()
     M.eliminate_zeros()
     n = M.shape[0]
     f = np.asarray(formation, dtype=np.complex128)
     messages = list(notes)
     data_abs = np.abs(M.data)
     scale = max(1.0, float(data_abs.max()) if data_abs.size else 0.0)
-    M_norm = float(np.sqrt(np.sum(data_abs**2)))
+    M_norm = float(np.sqrt(data_abs @ data_abs))  # canonical CSR: no duplicates
     f_norm = float(np.linalg.norm(f))
     formation_residual = float(np.linalg.norm(M @ f) / max(M_norm * f_norm, 1e-300))
     residual = 0.0
     if agents is not None and gain is not None and agents.is_diagonal:
         assert agents.a is not None and agents.b is not None
         F = sp.csr_array(gain)
-        F_norm = float(sparse_norm(F)) if F.nnz else 0.0
+        F.sum_duplicates()
+        F_norm = float(np.linalg.norm(F.data))
         denom = float(np.linalg.norm(agents.a)) + float(np.linalg.norm(agents.b)) * F_norm
         if n <= EXACT_RESIDUAL_LIMIT:
             diff = sp.diags_array(agents.b) @ F + sp.diags_array(agents.a) - M
