@@ -901,6 +901,12 @@ def choose_eigenvalues(
             "or relax the requirements.",
             status=last.status,
         )
+    statuses = sorted({s.status for s in solves if inaccurate(s)})
+    if statuses:
+        notes.append(
+            f"Clarabel stopped with status {', '.join(statuses)}: the requirements hold on the "
+            "returned numbers, the objective may not be optimal"
+        )
     verification = Verification(
         converges=verification.converges,
         margin=verification.margin,

@@ -284,6 +284,24 @@ def test_inaccurate_or_time_limited_answers_are_rechecked():
     assert err.value.details["status"] in ("user_limit", "solver_error", "optimal_inaccurate")
 
 
+def test_an_inaccurate_answer_that_passes_the_recheck_is_labelled(monkeypatch):
+    import dataclasses
+
+    import designer.optimize as optimize
+
+    real_solve = optimize.solve
+
+    def inaccurate_solve(problem, **kwargs):
+        stats = real_solve(problem, **kwargs)
+        return dataclasses.replace(stats, status="optimal_inaccurate")
+
+    monkeypatch.setattr(optimize, "solve", inaccurate_solve)
+    out = choose_eigenvalues(Z5, O5, EXAMPLE2_V, zero_edges=[(3, 1)], objective="gain")
+    assert out.solver.status == "optimal_inaccurate"
+    assert any("objective may not be optimal" in note for note in out.verification.notes)
+    assert abs(out.closed_loop[1, 3]) <= 1e-12 and _spectrum_margin(out.gain, O5) >= 1 - 1e-6
+
+
 def test_zero_violation_after_recomputation_is_reported(monkeypatch):
     import designer.optimize as optimize
 
@@ -334,6 +352,11 @@ def test_choose_eigenvalues_shape_and_conditioning_errors():
     with pytest.raises(IllConditionedError):
         choose_eigenvalues(Z5, O5, np.ones((5, 5)), objective="gain")
     pair = np.array([[1, 0, 0], [1, 1j, -1j], [1, 1, 1]])  # columns 1 and 2 are conjugate
+    kept = choose_eigenvalues(
+        np.zeros(3), np.ones(3), pair, objective="gain", margin=0.5, fixed={1: -1 + 1j}
+    )
+    np.testing.assert_array_equal(kept.eigenvalues, [0, -1 + 1j, -1 - 1j])
+    assert kept.verification.is_real and kept.gain.dtype == np.float64
     with pytest.raises(InvalidInputError, match="conjugate columns and must be conjugate"):
         choose_eigenvalues(
             np.zeros(3), np.ones(3), pair, objective="gain", fixed={1: -1 + 1j, 2: -2 - 1j}
@@ -471,13 +494,21 @@ def test_coordinates_that_do_not_fit_the_gain_certify_nothing():
 
 def test_lyapunov_recentres_when_the_nominal_P_is_too_narrow():
     design = _example2()
-    r = convex_repair(
-        Z5, O5, design.gain, O5, [(0, 1), (2, 1), (3, 1)], certificate="lyapunov", alpha=0.9
-    )
-    _independent_repair_checks(
-        r, np.zeros((5, 5)), np.eye(5), design.gain, O5, [(0, 1), (2, 1), (3, 1)], 0.9
-    )
-    assert r.certificate["recentred"] >= 0
+    forbidden = [(0, 1), (0, 2)]
+    # with the nominal P only, the LMI is infeasible…
+    with pytest.raises(InfeasibleDesignError, match="no lyapunov-certified repair"):
+        convex_repair(
+            Z5, O5, design.gain, O5, forbidden, certificate="lyapunov", alpha=0.9, max_recentre=0
+        )
+    # …a re-centred P certifies a repair
+    r = convex_repair(Z5, O5, design.gain, O5, forbidden, certificate="lyapunov", alpha=0.9)
+    assert r.certificate["recentred"] >= 1
+    _independent_repair_checks(r, np.zeros((5, 5)), np.eye(5), design.gain, O5, forbidden, 0.9)
+    P = r.certificate["P"]
+    Q = r.certificate["basis"]
+    G = Q.T @ r.closed_loop @ Q
+    lmi = G.T @ P + P @ G + 2 * 0.9 * P
+    assert np.linalg.eigvalsh(0.5 * (lmi + lmi.T)).max() <= 1e-6 * np.abs(P).max()
 
 
 @settings(max_examples=5)
