@@ -51,3 +51,21 @@ def test_a_diagonal_forbidden_edge_is_a_problem(client):
     assert r.json()["code"] == "invalid_input"
     assert "diagonal" in r.json()["detail"]
     assert r.json()["edges"] == [[2, 2]]
+
+
+def test_certified_convex_repair_of_example2(client):
+    r = client.post("/v1/repair", json={**_example2(), "method": "convex"})
+    assert r.status_code == 200, r.text
+    data = r.json()
+    RepairResponse.model_validate(data)
+    F, M = decode(data["gain"]), decode(data["closed_loop"])
+    assert F[1, 3] == 0 and (3, 1) not in {
+        (e["source"], e["target"]) for e in data["graph"]["edges"]
+    }
+    assert np.abs(M @ np.ones(5)).max() < 1e-9  # M f = 0
+    others = np.sort(np.linalg.eigvals(M).real)[:-1]
+    assert others.max() < 0
+    assert data["verification"]["converges"] is True
+    assert data["certificate"] is not None and data["solver"]["status"] == "optimal"
+    # SPEC §5: the certified change is below the paper's method's 1.82
+    assert data["change"] < 1.82

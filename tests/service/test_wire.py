@@ -1,0 +1,117 @@
+"""service.wire: every decoding error says what was wrong; encodings round-trip exactly."""
+
+from __future__ import annotations
+
+import numpy as np
+import orjson
+import pytest
+import scipy.sparse as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from hypothesis.extra import numpy as hnp
+
+from service import wire
+
+from .helpers import as_binary, decode
+
+ERRORS = [
+    ("scalar-bool", lambda: wire.decode_array(True, "x"), "got a boolean"),
+    ("object-for-number", lambda: wire.decode_real({"a": 1}, "x"), "got an object"),
+    ("wrong-type", lambda: wire.decode_array("1.5", "x"), "got str"),
+    ("complex-binary-as-real", lambda: wire.decode_real(as_binary([1j]), "x"), "complex128"),
+    ("missing-re", lambda: wire.decode_array({"im": [1]}, "x"), "needs 're'"),
+    (
+        "binary-without-text",
+        lambda: wire.decode_array({"dtype": "float64", "shape": [1], "base64": 5}, "x"),
+        "'base64' string",
+    ),
+    (
+        "binary-shape-3d",
+        lambda: wire.decode_array({"dtype": "float64", "shape": [1, 1, 1], "base64": ""}, "x"),
+        "at most 2",
+    ),
+    ("coo-here", lambda: wire.decode_array({"format": "coo"}, "x"), "not accepted here"),
+    (
+        "unknown-format",
+        lambda: wire.decode_array({"format": "csc", "re": [1]}, "x"),
+        "unknown format",
+    ),
+    ("non-integer-index", lambda: wire.decode_index_array([0.5], "x"), "must be integers"),
+    ("negative-index", lambda: wire.decode_index_array([-1], "x"), "non-negative"),
+    ("index-matrix", lambda: wire.decode_index_array([[1]], "x"), "1-D array of indices"),
+    ("coo-bad-shape", lambda: wire.decode_sparse({"shape": [0, 2]}, "x"), "two positive"),
+    ("coo-missing-row", lambda: wire.decode_sparse({"shape": [2, 2]}, "x"), "needs 'row'"),
+    ("not-a-vector", lambda: wire.decode_array([[1, 2]], "x", ndim=1), "vector"),
+    ("not-a-number", lambda: wire.decode_array([1, 2], "x", ndim=0), "a number"),
+    (
+        "dense-too-large",
+        lambda: wire.encode_matrix(sp.eye_array(3, format="csr"), output="dense", max_dense=2),
+        "dense limit",
+    ),
+]
+
+
+@pytest.mark.parametrize(("call", "words"), [e[1:] for e in ERRORS], ids=[e[0] for e in ERRORS])
+def test_wire_errors_say_what_was_wrong(call, words):
+    with pytest.raises(wire.WireError, match=words):
+        call()
+
+
+def test_sparse_input_sums_duplicates_and_keeps_im_optional():
+    m = wire.decode_matrix(
+        {"format": "coo", "shape": [2, 3], "row": [0, 0, 1], "col": [2, 2, 0], "re": [1, 2, 5]},
+        "m",
+    )
+    np.testing.assert_array_equal(m.toarray(), [[0, 0, 3], [5, 0, 0]])
+    assert not np.iscomplexobj(m.toarray())
+
+
+def test_zero_imaginary_part_gives_a_real_array():
+    arr = wire.decode_array({"re": [1.0, 2.0], "im": [0, 0]}, "x")
+    assert arr.dtype == np.float64
+
+
+def _roundtrip(document):
+    return orjson.loads(wire.dumps(document))
+
+
+matrices = hnp.arrays(
+    np.complex128,
+    st.tuples(st.integers(1, 6), st.integers(1, 6)),
+    elements=st.complex_numbers(max_magnitude=1e6, allow_nan=False, allow_infinity=False),
+)
+
+
+@settings(max_examples=40)
+@given(matrices, st.sampled_from(["json", "base64"]), st.sampled_from(["dense", "sparse"]))
+def test_matrix_encodings_round_trip_exactly(M, encoding, output):
+    back = decode(_roundtrip(wire.encode_matrix(M, output=output, encoding=encoding)))
+    np.testing.assert_array_equal(back, M)
+    again = wire.decode_matrix(
+        _roundtrip(wire.encode_matrix(M, output=output, encoding=encoding)), "m"
+    )
+    np.testing.assert_array_equal(again.toarray() if sp.issparse(again) else again, M)
+
+
+def test_large_arrays_are_written_in_blocks_and_read_back():
+    rng = np.random.default_rng(3)
+    big = rng.standard_normal((300, 400)) + 1j * rng.standard_normal((300, 400))
+    encoded = wire.encode_complex(big)
+    assert isinstance(encoded["re"], wire.RawParts)  # pieces, never one huge copy
+    np.testing.assert_array_equal(decode(_roundtrip(encoded)), big)
+
+
+def test_edge_objects_match_a_plain_encoding():
+    sources = np.arange(120_000) % 7
+    targets = np.arange(120_000) % 11
+    weights = sources * 0.5 + 1j * targets
+    raw = b"".join(wire.to_chunks({"e": wire._edge_objects(sources, targets, weights)}))
+    plain = [
+        {"source": int(s), "target": int(t), "weight": {"re": float(w.real), "im": float(w.imag)}}
+        for s, t, w in zip(sources, targets, weights, strict=True)
+    ]
+    assert orjson.loads(raw) == {"e": plain}
+    assert (
+        orjson.loads(b"".join(wire.to_chunks(wire._edge_objects(sources[:0], targets[:0], None))))
+        == []
+    )
