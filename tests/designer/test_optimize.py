@@ -268,6 +268,48 @@ def test_single_input_fixes_eigenvalues_by_achievability():
         choose_eigenvalues(A, B, np.array([[1.0, 0.0], [0.0, 1.0]]), objective="gain")
 
 
+def test_inputs_without_a_unique_gain_are_refused():
+    V2 = np.array([[1.0, 0.0], [1.0, 1.0]])
+    with pytest.raises(InvalidInputError, match="B is diagonal with zero entries"):
+        choose_eigenvalues(np.zeros((2, 2)), np.diag([1.0, 0.0]), V2, objective="gain")
+    with pytest.raises(InvalidInputError, match="B has dependent columns"):
+        choose_eigenvalues(np.zeros((2, 2)), np.ones((2, 2)), V2, objective="gain")
+    # m < n: a fixed value that contradicts the only achievable eigenvalue of a column
+    A = np.array([[0.0, 1.0], [0.0, 0.0]])
+    B = np.array([[0.0], [1.0]])
+    with pytest.raises(InvalidInputError, match="only achievable with eigenvalue -2"):
+        choose_eigenvalues(
+            A, B, np.array([[1.0, 1.0], [0.0, -2.0]]), objective="gain", fixed={1: -3.0}
+        )
+
+
+def test_solver_failures_carry_the_status(monkeypatch):
+    import cvxpy as cp
+
+    from designer import _convex
+
+    def broken(self, *args, **kwargs):
+        raise cp.error.SolverError("numerical trouble")
+
+    monkeypatch.setattr(cp.Problem, "solve", broken)
+    with pytest.raises(SolverError, match="Clarabel failed on the eigenvalue choice model") as err:
+        choose_eigenvalues(Z5, O5, EXAMPLE2_V, objective="gain")
+    assert err.value.details["status"] == "solver_error"
+    monkeypatch.undo()
+
+    class Stopped:  # a status that is neither a solution nor infeasibility
+        status = "solver_error"
+        value = None
+        solver_stats = None
+        compilation_time = 0.0
+
+        def solve(self, **kwargs):
+            assert kwargs["solver"] == cp.CLARABEL and kwargs["time_limit"] == 5.0
+
+    with pytest.raises(SolverError, match="stopped without a solution of the test model"):
+        _convex.solve(Stopped(), time_limit=5.0, context="test")  # type: ignore[arg-type]
+
+
 def test_max_entry_bound_and_gain_norm():
     out = choose_eigenvalues(Z5, O5, EXAMPLE2_V, objective="margin", max_gain=2.0, gain_norm="max")
     assert np.abs(out.gain).max() <= 2.0 * (1 + 1e-6)
