@@ -389,6 +389,9 @@ class VerificationOut(ResponseModel):
 class EdgeRef(RequestModel):
     """An edge ``source → target`` named in a request (agent target uses agent source)."""
 
+    # the paper's Example 2: agent 2 must not use agent 4 (0-based: 3 → 1)
+    model_config = ConfigDict(json_schema_extra={"examples": [{"source": 3, "target": 1}]})
+
     source: int = Field(ge=0, description="0-based agent whose state would be used.")
     target: int = Field(ge=0, description="0-based agent that would use it.")
 

@@ -32,6 +32,10 @@ DESIGN_ENDPOINTS = (
 class DesignRequestRef(RequestModel):
     """A design request, as it would be posted to its endpoint."""
 
+    model_config = ConfigDict(
+        json_schema_extra={"examples": [first_example("/v1/simulate").get("design", {})]}
+    )
+
     endpoint: Literal[
         "/v1/assign",
         "/v1/formations",

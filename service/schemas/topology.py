@@ -63,6 +63,8 @@ class PredictResponse(ResponseModel):
 class FixedEigenvalue(RequestModel):
     """An eigenvalue kept as given by :func:`choose_eigenvalues`."""
 
+    model_config = ConfigDict(json_schema_extra={"examples": [{"column": 2, "value": -2.0}]})
+
     column: int = Field(ge=0, description="0-based eigenvector column.")
     value: Scalar = Field(description="Its eigenvalue (a number or {re, im}).")
 

@@ -66,6 +66,47 @@ def test_every_post_has_a_request_model_with_paper_examples():
             assert example["summary"] and example["value"]
 
 
+def test_every_request_object_has_an_example():
+    """Every object schema reachable from a request body carries an example."""
+    doc = _document()
+    schemas = doc["components"]["schemas"]
+    wire_forms = {
+        "BinaryArray",
+        "ComplexNumber",
+        "ComplexVector",
+        "ComplexMatrix",
+        "DenseMatrix",
+        "SparseMatrix",
+    }  # documented by the conventions, not examples
+    seen: set[str] = set()
+
+    def visit(node):
+        if isinstance(node, dict):
+            ref = node.get("$ref")
+            if ref:
+                name = ref.rsplit("/", 1)[1]
+                if name not in seen:
+                    seen.add(name)
+                    visit(schemas[name])
+            for value in node.values():
+                visit(value)
+        elif isinstance(node, list):
+            for value in node:
+                visit(value)
+
+    for item in doc["paths"].values():
+        if "post" in item:
+            visit(item["post"]["requestBody"])
+    missing = [
+        name
+        for name in sorted(seen)
+        if schemas[name].get("type") == "object"
+        and name not in wire_forms
+        and not schemas[name].get("examples")
+    ]
+    assert not missing, missing
+
+
 def test_every_field_has_a_description():
     schemas = _document()["components"]["schemas"]
     missing = [
