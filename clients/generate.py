@@ -127,11 +127,15 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--check", action="store_true", help="only report stale copies")
     parser.add_argument("--python-only", action="store_true", help="skip TypeScript")
+    parser.add_argument(
+        "--document", type=Path, default=DOCUMENT, help="OpenAPI document (openapi/openapi.json)"
+    )
     args = parser.parse_args(argv)
+    document = args.document.resolve()
     stale: list[str] = []
     with tempfile.TemporaryDirectory() as tmp:
-        py = generate_python(Path(tmp) / PY_PACKAGE)
-        ts = None if args.python_only else generate_typescript(Path(tmp) / TS_OUTPUT)
+        py = generate_python(Path(tmp) / PY_PACKAGE, document)
+        ts = None if args.python_only else generate_typescript(Path(tmp) / TS_OUTPUT, document)
         if args.check:
             stale += [f"python/{PY_PACKAGE}/{p}" for p in differences(PY_DIR / PY_PACKAGE, py)]
             if ts is not None:

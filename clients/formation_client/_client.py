@@ -270,6 +270,8 @@ class DesignerClient(_Base):
         tol: float | None = None,
         output: Output | None = None,
         encoding: Encoding | None = None,
+        simulate: Mapping[str, Any] | None = None,
+        render: Literal["svg"] | None = None,
     ) -> t.Assignment:
         """``POST /v1/assign``: F with (A + B F) V = V J (SPEC §2).
 
@@ -277,8 +279,9 @@ class DesignerClient(_Base):
         columns) are array-likes, complex allowed (``B`` may be scipy.sparse).
         ``block_sizes`` groups columns into Jordan chains; ``project`` replaces
         non-achievable columns by the closest achievable ones instead of raising
-        :class:`~formation_client.NotAchievableError`.  ``None`` leaves the
-        server's default.
+        :class:`~formation_client.NotAchievableError`.  ``simulate``
+        (``{"x0", "t_final", "samples"}``) adds a trajectory, ``render="svg"``
+        pictures.  ``None`` leaves the server's default.
         """
         return self._send(
             ep.assign(
@@ -292,6 +295,8 @@ class DesignerClient(_Base):
                 tol=tol,
                 output=output,
                 encoding=encoding,
+                simulate=simulate,
+                render=render,
             )
         )
 
@@ -350,6 +355,278 @@ class DesignerClient(_Base):
                 tol=tol,
                 output=output,
                 encoding=encoding,
+            )
+        )
+
+    def formation(
+        self,
+        agents: Any,
+        formation: Any,
+        *,
+        topology: Literal["star", "cycle", "line", "tree", "custom"] | None = None,
+        eigenvalues: Any = None,
+        eigenvectors: Any = None,
+        block_sizes: Sequence[int] | None = None,
+        margin: float | None = None,
+        parent: Sequence[int] | None = None,
+        root: int | None = None,
+        tol: float | None = None,
+        output: Output | None = None,
+        encoding: Encoding | None = None,
+        simulate: Mapping[str, Any] | None = None,
+        render: Literal["svg"] | None = None,
+    ) -> t.FormationDesign:
+        """``POST /v1/formations``: Problem 1, the agents converge to c·f (Proposition 1).
+
+        ``topology`` ``star`` (default), ``cycle``, ``line`` or ``tree`` (with
+        ``parent``) are O(n) closed forms answered sparse (SPEC §4); ``custom``
+        assigns the given ``eigenvalues`` / ``eigenvectors`` exactly.
+        """
+        return self._send(
+            ep.formation(
+                self._opts,
+                agents=agents,
+                formation=formation,
+                topology=topology,
+                eigenvalues=eigenvalues,
+                eigenvectors=eigenvectors,
+                block_sizes=block_sizes,
+                margin=margin,
+                parent=parent,
+                root=root,
+                tol=tol,
+                output=output,
+                encoding=encoding,
+                simulate=simulate,
+                render=render,
+            )
+        )
+
+    def rigid_formation(
+        self,
+        agents: Any,
+        formation: Any,
+        size: float,
+        *,
+        eigenvalues: Any = None,
+        tol: float | None = None,
+        output: Output | None = None,
+        encoding: Encoding | None = None,
+        simulate: Mapping[str, Any] | None = None,
+        render: Literal["svg"] | None = None,
+    ) -> t.FormationDesign:
+        """``POST /v1/formations/rigid``: Problem 2, a rigid formation of size d (``size``).
+
+        Agents 0 and 1 lead; the inter-leader distance converges to
+        ``size·|f₁ − f₀|`` (``extras`` reports it; the nonlinear leader law runs in
+        simulations).
+        """
+        return self._send(
+            ep.rigid_formation(
+                self._opts,
+                agents=agents,
+                formation=formation,
+                size=size,
+                eigenvalues=eigenvalues,
+                tol=tol,
+                output=output,
+                encoding=encoding,
+                simulate=simulate,
+                render=render,
+            )
+        )
+
+    def circular_motion(
+        self,
+        agents: Any,
+        formation: Any,
+        rate: float,
+        *,
+        target: bool | None = None,
+        eigenvalues: Any = None,
+        tol: float | None = None,
+        output: Output | None = None,
+        encoding: Encoding | None = None,
+        simulate: Mapping[str, Any] | None = None,
+        render: Literal["svg"] | None = None,
+    ) -> t.FormationDesign:
+        """``POST /v1/formations/circular``: Problem 3, circle at angular ``rate`` b (b > 0: ccw).
+
+        ``target=True`` appends a static target as agent n and makes it the root
+        (target encircling, Section VII).
+        """
+        return self._send(
+            ep.circular_motion(
+                self._opts,
+                agents=agents,
+                formation=formation,
+                rate=rate,
+                target=target,
+                eigenvalues=eigenvalues,
+                tol=tol,
+                output=output,
+                encoding=encoding,
+                simulate=simulate,
+                render=render,
+            )
+        )
+
+    def hierarchical(
+        self,
+        agents: Any,
+        formation: Any,
+        *,
+        groups: Sequence[Sequence[int]] | None = None,
+        group_size: int | None = None,
+        local: Literal["star", "line", "tree", "dense"] | None = None,
+        leaders: Literal["star", "line", "tree", "cycle", "dense"] | None = None,
+        margin: float | None = None,
+        local_margin: float | None = None,
+        tol: float | None = None,
+        output: Output | None = None,
+        encoding: Encoding | None = None,
+        simulate: Mapping[str, Any] | None = None,
+        render: Literal["svg"] | None = None,
+    ) -> t.FormationDesign:
+        """``POST /v1/hierarchical``: hierarchical synthesis (Section V, Erratum 1 fixed).
+
+        ``agents`` are diagonal ``(a, b)``; ``groups`` (each led by its first member)
+        or ``group_size`` partition them.  The answer is sparse, O(n).
+        """
+        return self._send(
+            ep.hierarchical(
+                self._opts,
+                agents=agents,
+                formation=formation,
+                groups=groups,
+                group_size=group_size,
+                local=local,
+                leaders=leaders,
+                margin=margin,
+                local_margin=local_margin,
+                tol=tol,
+                output=output,
+                encoding=encoding,
+                simulate=simulate,
+                render=render,
+            )
+        )
+
+    def choose_eigenvalues(
+        self,
+        agents: Any,
+        eigenvectors: Any,
+        *,
+        zero_edges: Iterable[Any] = (),
+        objective: Literal["margin", "gain", "sparsity"] | None = None,
+        margin: float | None = None,
+        max_gain: float | None = None,
+        gain_norm: Literal["fro", "max"] | None = None,
+        real_gain: bool | None = None,
+        formation_index: int | None = None,
+        fixed: Mapping[int, Any] | Iterable[tuple[int, Any]] | None = None,
+        separation: float | None = None,
+        rounds: int | None = None,
+        tol: float | None = None,
+        output: Output | None = None,
+        encoding: Encoding | None = None,
+    ) -> t.EigenvalueChoice:
+        """``POST /v1/topology/eigenvalues``: eigenvalues for fixed eigenvectors (SPEC §6).
+
+        ``zero_edges`` are ``(source, target)`` entries of M that must vanish;
+        infeasible requests raise :class:`~formation_client.InfeasibleDesignError`.
+        """
+        return self._send(
+            ep.choose_eigenvalues(
+                self._opts,
+                agents=agents,
+                eigenvectors=eigenvectors,
+                zero_edges=zero_edges,
+                objective=objective,
+                margin=margin,
+                max_gain=max_gain,
+                gain_norm=gain_norm,
+                real_gain=real_gain,
+                formation_index=formation_index,
+                fixed=fixed,
+                separation=separation,
+                rounds=rounds,
+                tol=tol,
+                output=output,
+                encoding=encoding,
+            )
+        )
+
+    def design_topology(
+        self,
+        agents: Any,
+        formation: Any,
+        *,
+        allowed_edges: Iterable[Any] | None = None,
+        forbidden_edges: Iterable[Any] | None = None,
+        alpha: float | None = None,
+        objective: Literal["gain", "margin"] | None = None,
+        certificate: Literal["gershgorin", "lyapunov"] | None = None,
+        max_gain: float | None = None,
+        root: int | None = None,
+        rounds: int | None = None,
+        tol: float | None = None,
+        output: Output | None = None,
+        encoding: Encoding | None = None,
+        simulate: Mapping[str, Any] | None = None,
+        render: Literal["svg"] | None = None,
+    ) -> t.TopologyDesign:
+        """``POST /v1/topology/design``: a Problem 1 design inside ``allowed_edges``
+        (or avoiding ``forbidden_edges``), certified by convex optimisation (SPEC §6).
+        """
+        return self._send(
+            ep.design_topology(
+                self._opts,
+                agents=agents,
+                formation=formation,
+                allowed_edges=allowed_edges,
+                forbidden_edges=forbidden_edges,
+                alpha=alpha,
+                objective=objective,
+                certificate=certificate,
+                max_gain=max_gain,
+                root=root,
+                rounds=rounds,
+                tol=tol,
+                output=output,
+                encoding=encoding,
+                simulate=simulate,
+                render=render,
+            )
+        )
+
+    def simulate(
+        self,
+        design: Any,
+        x0: Any,
+        t_final: float,
+        *,
+        samples: int | None = None,
+        method: str | None = None,
+        encoding: Encoding | None = None,
+        render: Literal["svg"] | None = None,
+    ) -> t.Simulation:
+        """``POST /v1/simulate``: simulate the design made by ``design`` from ``x0`` to ``t_final``.
+
+        ``design`` is the request that makes it: ``(endpoint, body)``,
+        ``{"endpoint", "body"}`` or an :class:`~formation_client.Example`.  The
+        service recomputes the design and solves the closed loop exactly (SPEC §9).
+        """
+        return self._send(
+            ep.simulate(
+                self._opts,
+                design=design,
+                x0=x0,
+                t_final=t_final,
+                samples=samples,
+                method=method,
+                encoding=encoding,
+                render=render,
             )
         )
 
@@ -486,6 +763,8 @@ class AsyncDesignerClient(_Base):
         tol: float | None = None,
         output: Output | None = None,
         encoding: Encoding | None = None,
+        simulate: Mapping[str, Any] | None = None,
+        render: Literal["svg"] | None = None,
     ) -> t.Assignment:
         """See :meth:`DesignerClient.assign`."""
         return await self._send(
@@ -500,6 +779,8 @@ class AsyncDesignerClient(_Base):
                 tol=tol,
                 output=output,
                 encoding=encoding,
+                simulate=simulate,
+                render=render,
             )
         )
 
@@ -552,6 +833,249 @@ class AsyncDesignerClient(_Base):
                 tol=tol,
                 output=output,
                 encoding=encoding,
+            )
+        )
+
+    async def formation(
+        self,
+        agents: Any,
+        formation: Any,
+        *,
+        topology: Literal["star", "cycle", "line", "tree", "custom"] | None = None,
+        eigenvalues: Any = None,
+        eigenvectors: Any = None,
+        block_sizes: Sequence[int] | None = None,
+        margin: float | None = None,
+        parent: Sequence[int] | None = None,
+        root: int | None = None,
+        tol: float | None = None,
+        output: Output | None = None,
+        encoding: Encoding | None = None,
+        simulate: Mapping[str, Any] | None = None,
+        render: Literal["svg"] | None = None,
+    ) -> t.FormationDesign:
+        """See :meth:`DesignerClient.formation`."""
+        return await self._send(
+            ep.formation(
+                self._opts,
+                agents=agents,
+                formation=formation,
+                topology=topology,
+                eigenvalues=eigenvalues,
+                eigenvectors=eigenvectors,
+                block_sizes=block_sizes,
+                margin=margin,
+                parent=parent,
+                root=root,
+                tol=tol,
+                output=output,
+                encoding=encoding,
+                simulate=simulate,
+                render=render,
+            )
+        )
+
+    async def rigid_formation(
+        self,
+        agents: Any,
+        formation: Any,
+        size: float,
+        *,
+        eigenvalues: Any = None,
+        tol: float | None = None,
+        output: Output | None = None,
+        encoding: Encoding | None = None,
+        simulate: Mapping[str, Any] | None = None,
+        render: Literal["svg"] | None = None,
+    ) -> t.FormationDesign:
+        """See :meth:`DesignerClient.rigid_formation`."""
+        return await self._send(
+            ep.rigid_formation(
+                self._opts,
+                agents=agents,
+                formation=formation,
+                size=size,
+                eigenvalues=eigenvalues,
+                tol=tol,
+                output=output,
+                encoding=encoding,
+                simulate=simulate,
+                render=render,
+            )
+        )
+
+    async def circular_motion(
+        self,
+        agents: Any,
+        formation: Any,
+        rate: float,
+        *,
+        target: bool | None = None,
+        eigenvalues: Any = None,
+        tol: float | None = None,
+        output: Output | None = None,
+        encoding: Encoding | None = None,
+        simulate: Mapping[str, Any] | None = None,
+        render: Literal["svg"] | None = None,
+    ) -> t.FormationDesign:
+        """See :meth:`DesignerClient.circular_motion`."""
+        return await self._send(
+            ep.circular_motion(
+                self._opts,
+                agents=agents,
+                formation=formation,
+                rate=rate,
+                target=target,
+                eigenvalues=eigenvalues,
+                tol=tol,
+                output=output,
+                encoding=encoding,
+                simulate=simulate,
+                render=render,
+            )
+        )
+
+    async def hierarchical(
+        self,
+        agents: Any,
+        formation: Any,
+        *,
+        groups: Sequence[Sequence[int]] | None = None,
+        group_size: int | None = None,
+        local: Literal["star", "line", "tree", "dense"] | None = None,
+        leaders: Literal["star", "line", "tree", "cycle", "dense"] | None = None,
+        margin: float | None = None,
+        local_margin: float | None = None,
+        tol: float | None = None,
+        output: Output | None = None,
+        encoding: Encoding | None = None,
+        simulate: Mapping[str, Any] | None = None,
+        render: Literal["svg"] | None = None,
+    ) -> t.FormationDesign:
+        """See :meth:`DesignerClient.hierarchical`."""
+        return await self._send(
+            ep.hierarchical(
+                self._opts,
+                agents=agents,
+                formation=formation,
+                groups=groups,
+                group_size=group_size,
+                local=local,
+                leaders=leaders,
+                margin=margin,
+                local_margin=local_margin,
+                tol=tol,
+                output=output,
+                encoding=encoding,
+                simulate=simulate,
+                render=render,
+            )
+        )
+
+    async def choose_eigenvalues(
+        self,
+        agents: Any,
+        eigenvectors: Any,
+        *,
+        zero_edges: Iterable[Any] = (),
+        objective: Literal["margin", "gain", "sparsity"] | None = None,
+        margin: float | None = None,
+        max_gain: float | None = None,
+        gain_norm: Literal["fro", "max"] | None = None,
+        real_gain: bool | None = None,
+        formation_index: int | None = None,
+        fixed: Mapping[int, Any] | Iterable[tuple[int, Any]] | None = None,
+        separation: float | None = None,
+        rounds: int | None = None,
+        tol: float | None = None,
+        output: Output | None = None,
+        encoding: Encoding | None = None,
+    ) -> t.EigenvalueChoice:
+        """See :meth:`DesignerClient.choose_eigenvalues`."""
+        return await self._send(
+            ep.choose_eigenvalues(
+                self._opts,
+                agents=agents,
+                eigenvectors=eigenvectors,
+                zero_edges=zero_edges,
+                objective=objective,
+                margin=margin,
+                max_gain=max_gain,
+                gain_norm=gain_norm,
+                real_gain=real_gain,
+                formation_index=formation_index,
+                fixed=fixed,
+                separation=separation,
+                rounds=rounds,
+                tol=tol,
+                output=output,
+                encoding=encoding,
+            )
+        )
+
+    async def design_topology(
+        self,
+        agents: Any,
+        formation: Any,
+        *,
+        allowed_edges: Iterable[Any] | None = None,
+        forbidden_edges: Iterable[Any] | None = None,
+        alpha: float | None = None,
+        objective: Literal["gain", "margin"] | None = None,
+        certificate: Literal["gershgorin", "lyapunov"] | None = None,
+        max_gain: float | None = None,
+        root: int | None = None,
+        rounds: int | None = None,
+        tol: float | None = None,
+        output: Output | None = None,
+        encoding: Encoding | None = None,
+        simulate: Mapping[str, Any] | None = None,
+        render: Literal["svg"] | None = None,
+    ) -> t.TopologyDesign:
+        """See :meth:`DesignerClient.design_topology`."""
+        return await self._send(
+            ep.design_topology(
+                self._opts,
+                agents=agents,
+                formation=formation,
+                allowed_edges=allowed_edges,
+                forbidden_edges=forbidden_edges,
+                alpha=alpha,
+                objective=objective,
+                certificate=certificate,
+                max_gain=max_gain,
+                root=root,
+                rounds=rounds,
+                tol=tol,
+                output=output,
+                encoding=encoding,
+                simulate=simulate,
+                render=render,
+            )
+        )
+
+    async def simulate(
+        self,
+        design: Any,
+        x0: Any,
+        t_final: float,
+        *,
+        samples: int | None = None,
+        method: str | None = None,
+        encoding: Encoding | None = None,
+        render: Literal["svg"] | None = None,
+    ) -> t.Simulation:
+        """See :meth:`DesignerClient.simulate`."""
+        return await self._send(
+            ep.simulate(
+                self._opts,
+                design=design,
+                x0=x0,
+                t_final=t_final,
+                samples=samples,
+                method=method,
+                encoding=encoding,
+                render=render,
             )
         )
 

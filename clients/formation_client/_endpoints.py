@@ -175,7 +175,7 @@ _PARSERS: dict[str, Callable[[Any], Any]] = {
     "/v1/hierarchical": t.FormationDesign.from_wire,
     "/v1/topology/eigenvalues": t.EigenvalueChoice.from_wire,
     "/v1/topology/design": t.TopologyDesign.from_wire,
-    "/v1/simulate": t.Trajectory.from_wire,
+    "/v1/simulate": t.Simulation.from_wire,
 }
 
 
@@ -194,6 +194,8 @@ def assign(
     tol: float | None,
     output: Output | None,
     encoding: Encoding | None,
+    simulate: Mapping[str, Any] | None = None,
+    render: Literal["svg"] | None = None,
 ) -> Call[t.Assignment]:
     thr = opts.binary_threshold
     body: dict[str, Any] = {
@@ -206,7 +208,10 @@ def assign(
     _put(body, "project", project)
     _put(body, "tol", tol)
     _put(body, "output", output)
-    _put(body, "encoding", _encoding(encoding, 3 * _size(eigenvectors), opts))
+    n = int(np.shape(eigenvectors)[0])
+    _put(body, "encoding", _encoding(encoding, 3 * n * n + _samples_numbers(simulate, n), opts))
+    _put(body, "simulate", _simulate_body(simulate, opts))
+    _put(body, "render", render)
     return Call("POST", "/v1/assign", body, t.Assignment.from_wire)
 
 
@@ -260,6 +265,352 @@ def repair(
     return Call("POST", "/v1/repair", body, t.Repair.from_wire)
 
 
+def _simulate_body(simulate: Mapping[str, Any] | None, opts: Options) -> Any:
+    """``{"x0", "t_final", "samples"?, "method"?}`` with ``x0`` in the wire format."""
+    if simulate is None:
+        return None
+    unknown = set(simulate) - {"x0", "t_final", "samples", "method"}
+    if unknown or not {"x0", "t_final"} <= set(simulate):
+        raise ValueError(
+            "simulate: give {'x0': positions, 't_final': T} and optionally 'samples' and "
+            f"'method', got keys {sorted(simulate)}."
+        )
+    return value_body(
+        {**simulate, "x0": np.asarray(simulate["x0"], dtype=complex)}, "simulate", opts
+    )
+
+
+def _samples_numbers(simulate: Mapping[str, Any] | None, n: int) -> int:
+    if simulate is None:
+        return 0
+    return 2 * n * int(simulate.get("samples", 201))
+
+
+def _design_options(
+    body: dict[str, Any],
+    opts: Options,
+    *,
+    n: int,
+    dense: bool,
+    tol: float | None,
+    output: Output | None,
+    encoding: Encoding | None,
+    simulate: Mapping[str, Any] | None,
+    render: Literal["svg"] | None,
+) -> dict[str, Any]:
+    """The options every design endpoint shares (tol, output, encoding, simulate, render)."""
+    _put(body, "tol", tol)
+    _put(body, "output", output)
+    numbers = (3 * n * n if dense else 12 * n) + _samples_numbers(simulate, n)
+    _put(body, "encoding", _encoding(encoding, numbers, opts))
+    _put(body, "simulate", _simulate_body(simulate, opts))
+    _put(body, "render", render)
+    return body
+
+
+def _vector(value: Any, name: str, opts: Options) -> Any:
+    return None if value is None else encode_array(value, name, threshold=opts.binary_threshold)
+
+
+def formation(
+    opts: Options,
+    *,
+    agents: Any,
+    formation: Any,
+    topology: Literal["star", "cycle", "line", "tree", "custom"] | None,
+    eigenvalues: Any,
+    eigenvectors: Any,
+    block_sizes: Sequence[int] | None,
+    margin: float | None,
+    parent: Sequence[int] | None,
+    root: int | None,
+    tol: float | None,
+    output: Output | None,
+    encoding: Encoding | None,
+    simulate: Mapping[str, Any] | None,
+    render: Literal["svg"] | None,
+) -> Call[t.FormationDesign]:
+    body: dict[str, Any] = {
+        "agents": agents_body(agents, opts),
+        "formation": encode_array(formation, "formation", threshold=opts.binary_threshold),
+    }
+    _put(body, "topology", topology)
+    _put(body, "eigenvalues", _vector(eigenvalues, "eigenvalues", opts))
+    _put(
+        body,
+        "eigenvectors",
+        None
+        if eigenvectors is None
+        else encode_matrix(eigenvectors, "eigenvectors", threshold=opts.binary_threshold),
+    )
+    _put(body, "block_sizes", None if block_sizes is None else encode_ints(block_sizes))
+    _put(body, "margin", margin)
+    _put(body, "parent", None if parent is None else encode_ints(parent, "parent"))
+    _put(body, "root", root)
+    n = int(np.size(formation))
+    _design_options(
+        body,
+        opts,
+        n=n,
+        dense=topology == "custom",
+        tol=tol,
+        output=output,
+        encoding=encoding,
+        simulate=simulate,
+        render=render,
+    )
+    return Call("POST", "/v1/formations", body, t.FormationDesign.from_wire)
+
+
+def rigid_formation(
+    opts: Options,
+    *,
+    agents: Any,
+    formation: Any,
+    size: float,
+    eigenvalues: Any,
+    tol: float | None,
+    output: Output | None,
+    encoding: Encoding | None,
+    simulate: Mapping[str, Any] | None,
+    render: Literal["svg"] | None,
+) -> Call[t.FormationDesign]:
+    body: dict[str, Any] = {
+        "agents": agents_body(agents, opts),
+        "formation": encode_array(formation, "formation", threshold=opts.binary_threshold),
+        "size": float(size),
+    }
+    _put(body, "eigenvalues", _vector(eigenvalues, "eigenvalues", opts))
+    _design_options(
+        body,
+        opts,
+        n=int(np.size(formation)),
+        dense=False,
+        tol=tol,
+        output=output,
+        encoding=encoding,
+        simulate=simulate,
+        render=render,
+    )
+    return Call("POST", "/v1/formations/rigid", body, t.FormationDesign.from_wire)
+
+
+def circular_motion(
+    opts: Options,
+    *,
+    agents: Any,
+    formation: Any,
+    rate: float,
+    target: bool | None,
+    eigenvalues: Any,
+    tol: float | None,
+    output: Output | None,
+    encoding: Encoding | None,
+    simulate: Mapping[str, Any] | None,
+    render: Literal["svg"] | None,
+) -> Call[t.FormationDesign]:
+    body: dict[str, Any] = {
+        "agents": agents_body(agents, opts),
+        "formation": encode_array(formation, "formation", threshold=opts.binary_threshold),
+        "rate": float(rate),
+    }
+    _put(body, "target", target)
+    _put(body, "eigenvalues", _vector(eigenvalues, "eigenvalues", opts))
+    _design_options(
+        body,
+        opts,
+        n=int(np.size(formation)) + 1,
+        dense=False,
+        tol=tol,
+        output=output,
+        encoding=encoding,
+        simulate=simulate,
+        render=render,
+    )
+    return Call("POST", "/v1/formations/circular", body, t.FormationDesign.from_wire)
+
+
+def hierarchical(
+    opts: Options,
+    *,
+    agents: Any,
+    formation: Any,
+    groups: Sequence[Sequence[int]] | None,
+    group_size: int | None,
+    local: Literal["star", "line", "tree", "dense"] | None,
+    leaders: Literal["star", "line", "tree", "cycle", "dense"] | None,
+    margin: float | None,
+    local_margin: float | None,
+    tol: float | None,
+    output: Output | None,
+    encoding: Encoding | None,
+    simulate: Mapping[str, Any] | None,
+    render: Literal["svg"] | None,
+) -> Call[t.FormationDesign]:
+    agents_wire = agents_body(agents, opts)
+    if set(agents_wire) != {"a", "b"}:
+        raise ValueError("hierarchical: agents must be diagonal, (a, b) or {'a': ..., 'b': ...}.")
+    body: dict[str, Any] = {
+        "agents": agents_wire,
+        "formation": encode_array(formation, "formation", threshold=opts.binary_threshold),
+    }
+    _put(body, "groups", None if groups is None else [encode_ints(g, "groups") for g in groups])
+    _put(body, "group_size", group_size)
+    _put(body, "local", local)
+    _put(body, "leaders", leaders)
+    _put(body, "margin", margin)
+    _put(body, "local_margin", local_margin)
+    _design_options(
+        body,
+        opts,
+        n=int(np.size(formation)),
+        dense=False,
+        tol=tol,
+        output=output,
+        encoding=encoding,
+        simulate=simulate,
+        render=render,
+    )
+    return Call("POST", "/v1/hierarchical", body, t.FormationDesign.from_wire)
+
+
+def choose_eigenvalues(
+    opts: Options,
+    *,
+    agents: Any,
+    eigenvectors: Any,
+    zero_edges: Iterable[Any],
+    objective: Literal["margin", "gain", "sparsity"] | None,
+    margin: float | None,
+    max_gain: float | None,
+    gain_norm: Literal["fro", "max"] | None,
+    real_gain: bool | None,
+    formation_index: int | None,
+    fixed: Mapping[int, Any] | Iterable[tuple[int, Any]] | None,
+    separation: float | None,
+    rounds: int | None,
+    tol: float | None,
+    output: Output | None,
+    encoding: Encoding | None,
+) -> Call[t.EigenvalueChoice]:
+    body: dict[str, Any] = {
+        "agents": agents_body(agents, opts),
+        "eigenvectors": encode_matrix(
+            eigenvectors, "eigenvectors", threshold=opts.binary_threshold
+        ),
+        "zero_edges": edges_body(zero_edges, "zero_edges"),
+    }
+    _put(body, "objective", objective)
+    _put(body, "margin", margin)
+    _put(body, "max_gain", max_gain)
+    _put(body, "gain_norm", gain_norm)
+    _put(body, "real_gain", real_gain)
+    _put(body, "formation_index", formation_index)
+    if fixed is not None:
+        items = fixed.items() if isinstance(fixed, Mapping) else fixed
+        body["fixed"] = [
+            {"column": int(c), "value": encode_scalar(v, f"fixed[{c}]")} for c, v in items
+        ]
+    _put(body, "separation", separation)
+    _put(body, "rounds", rounds)
+    _put(body, "tol", tol)
+    _put(body, "output", output)
+    _put(body, "encoding", _encoding(encoding, 3 * _size(eigenvectors), opts))
+    return Call("POST", "/v1/topology/eigenvalues", body, t.EigenvalueChoice.from_wire)
+
+
+def design_topology(
+    opts: Options,
+    *,
+    agents: Any,
+    formation: Any,
+    allowed_edges: Iterable[Any] | None,
+    forbidden_edges: Iterable[Any] | None,
+    alpha: float | None,
+    objective: Literal["gain", "margin"] | None,
+    certificate: Literal["gershgorin", "lyapunov"] | None,
+    max_gain: float | None,
+    root: int | None,
+    rounds: int | None,
+    tol: float | None,
+    output: Output | None,
+    encoding: Encoding | None,
+    simulate: Mapping[str, Any] | None,
+    render: Literal["svg"] | None,
+) -> Call[t.TopologyDesign]:
+    body: dict[str, Any] = {
+        "agents": agents_body(agents, opts),
+        "formation": encode_array(formation, "formation", threshold=opts.binary_threshold),
+    }
+    _put(
+        body,
+        "allowed_edges",
+        None if allowed_edges is None else edges_body(allowed_edges, "allowed_edges"),
+    )
+    _put(
+        body,
+        "forbidden_edges",
+        None if forbidden_edges is None else edges_body(forbidden_edges, "forbidden_edges"),
+    )
+    _put(body, "alpha", alpha)
+    _put(body, "objective", objective)
+    _put(body, "certificate", certificate)
+    _put(body, "max_gain", max_gain)
+    _put(body, "root", root)
+    _put(body, "rounds", rounds)
+    _design_options(
+        body,
+        opts,
+        n=int(np.size(formation)),
+        dense=True,
+        tol=tol,
+        output=output,
+        encoding=encoding,
+        simulate=simulate,
+        render=render,
+    )
+    return Call("POST", "/v1/topology/design", body, t.TopologyDesign.from_wire)
+
+
+def design_reference(design: Any) -> dict[str, Any]:
+    """``{"endpoint", "body"}`` from an :class:`~formation_client.Example`, a pair or a mapping."""
+    if isinstance(design, t.Example):
+        return {"endpoint": design.endpoint, "body": dict(design.body)}
+    if isinstance(design, Mapping) and set(design) >= {"endpoint", "body"}:
+        return {"endpoint": str(design["endpoint"]), "body": dict(design["body"])}
+    if isinstance(design, tuple) and len(design) == 2:
+        return {"endpoint": str(design[0]), "body": dict(design[1])}
+    raise ValueError(
+        "design: give the request that makes it, as (endpoint, body), "
+        "{'endpoint': ..., 'body': ...} or an Example."
+    )
+
+
+def simulate(
+    opts: Options,
+    *,
+    design: Any,
+    x0: Any,
+    t_final: float,
+    samples: int | None,
+    method: str | None,
+    encoding: Encoding | None,
+    render: Literal["svg"] | None,
+) -> Call[t.Simulation]:
+    ref = design_reference(design)
+    body: dict[str, Any] = {
+        "design": {"endpoint": ref["endpoint"], "body": value_body(ref["body"], "design", opts)},
+        "x0": encode_array(np.asarray(x0, dtype=complex), "x0", threshold=opts.binary_threshold),
+        "t_final": float(t_final),
+    }
+    _put(body, "samples", samples)
+    _put(body, "method", method)
+    n = int(np.size(x0))
+    _put(body, "encoding", _encoding(encoding, 2 * n * int(samples or 201), opts))
+    _put(body, "render", render)
+    return Call("POST", "/v1/simulate", body, t.Simulation.from_wire)
+
+
 def examples(opts: Options) -> Call[list[t.Example]]:
     def parse(data: Any) -> list[t.Example]:
         return [t.Example.from_wire(e) for e in data["examples"]]
@@ -285,6 +636,13 @@ def post(opts: Options, *, endpoint: str, body: Mapping[str, Any]) -> Call[Any]:
 
 ENDPOINTS = {
     "assign": assign,
+    "formation": formation,
+    "rigid_formation": rigid_formation,
+    "circular_motion": circular_motion,
+    "hierarchical": hierarchical,
+    "choose_eigenvalues": choose_eigenvalues,
+    "design_topology": design_topology,
+    "simulate": simulate,
     "predict_edges": predict_edges,
     "repair": repair,
     "examples": examples,

@@ -178,8 +178,11 @@ def _maybe_real(arr: np.ndarray) -> np.ndarray:
 def decode_array(value: Any) -> np.ndarray:
     """Any dense wire array (plain list, ``{re, im}``, ``format: dense``, binary) → ndarray.
 
-    Complex data whose imaginary part is exactly zero is returned real.
+    Complex data whose imaginary part is exactly zero is returned real; an
+    array that is already decoded is returned as it is.
     """
+    if isinstance(value, np.ndarray):
+        return value
     if isinstance(value, Mapping):
         if "base64" in value:
             return _maybe_real(_from_binary(value))
@@ -203,6 +206,8 @@ def _plain(value: Any) -> Any:
 
 def decode_matrix(value: Any) -> np.ndarray | sp.csr_array:
     """A wire matrix → dense ndarray, or ``scipy.sparse.csr_array`` for ``coo``."""
+    if sp.issparse(value):
+        return sp.csr_array(value)
     if isinstance(value, Mapping) and value.get("format") == "coo":
         rows, cols = (int(s) for s in value["shape"])
         row = np.asarray(_plain(value["row"]), dtype=np.int64)

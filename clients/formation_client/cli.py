@@ -353,60 +353,97 @@ def _trajectory_of(result: Any) -> t.Trajectory | None:
     return getattr(result, "trajectory", None)
 
 
+#: endpoints whose designs /v1/simulate can simulate
+SIMULATED = (
+    "/v1/assign",
+    "/v1/formations",
+    "/v1/formations/rigid",
+    "/v1/formations/circular",
+    "/v1/hierarchical",
+    "/v1/topology/design",
+)
+#: more agents than this are drawn as a graph only (paths would be a blur)
+MAX_DRAWN_PATHS = 200
+
+
+def default_initial_state(n: int, seed: int) -> np.ndarray:
+    """Reproducible initial positions: n points uniform in the square [−2, 2]²."""
+    rng = np.random.default_rng(seed)
+    return rng.uniform(-2, 2, n) + 1j * rng.uniform(-2, 2, n)
+
+
+def default_horizon(result: Any) -> float:
+    """Six time constants of the slowest decaying mode (at most 100)."""
+    lam = np.asarray(getattr(result, "eigenvalues", np.zeros(0)), complex).ravel()
+    rates = -lam.real[lam.real < -1e-9]
+    slowest = float(rates.min()) if rates.size else 1.0
+    return float(min(100.0, 6.0 / slowest))
+
+
+def _drawn_graph(graph: t.Graph, closed_loop: Any) -> Any:
+    import designer
+
+    tolerance = graph.tolerance or 1e-9
+    if closed_loop is not None:
+        return designer.graph_of(closed_loop, tol=tolerance)
+    # a prediction: the graph's own edges are the closed loop's pattern
+    M = sp.coo_array(
+        (
+            graph.weights if graph.edges else np.zeros(0),
+            ([e.target for e in graph.edges], [e.source for e in graph.edges]),
+        ),
+        shape=(graph.n, graph.n),
+    )
+    return designer.graph_of(sp.csr_array(M), tol=tolerance)
+
+
 def draw(
-    endpoint: str, body: Mapping[str, Any], result: Any, out: Path, *, title: str | None = None
+    endpoint: str,
+    body: Mapping[str, Any],
+    result: Any,
+    out: Path,
+    *,
+    trajectory: t.Trajectory | None = None,
+    title: str | None = None,
 ) -> Path:
-    """Draw the graph (and the trajectory, when there is one) of a result into ``out``."""
+    """Draw the graph and/or the trajectory of a result into ``out`` (svg, png or pdf)."""
     import designer
     from designer import plot as dplot
 
     graph = getattr(result, "graph", None)
-    closed_loop = getattr(result, "closed_loop", None)
-    if graph is None:
-        raise CommandError(f"{endpoint} answers have no graph to draw.")
-    tolerance = graph.tolerance or 1e-9
-    if closed_loop is not None:
-        dgraph = designer.graph_of(closed_loop, tol=tolerance)
-    else:
-        # a prediction: the graph's own edges are the closed loop's pattern
-        M = sp.coo_array(
-            (
-                graph.weights if graph.edges else np.zeros(0),
-                ([e.target for e in graph.edges], [e.source for e in graph.edges]),
-            ),
-            shape=(graph.n, graph.n),
-        )
-        dgraph = designer.graph_of(sp.csr_array(M), tol=tolerance)
-    positions = _formation_guess(endpoint, body, result)
-    if positions is not None and positions.shape != (graph.n,):
+    trajectory = trajectory if trajectory is not None else _trajectory_of(result)
+    if graph is None and trajectory is None:
+        raise CommandError(f"{endpoint} answers have neither a graph nor a trajectory to draw.")
+    design_body = body.get("design", {}).get("body", body) if endpoint == "/v1/simulate" else body
+    positions = _formation_guess(endpoint, design_body, result)
+    n = graph.n if graph is not None else int(trajectory.states.shape[1])  # type: ignore[union-attr]
+    if positions is not None and positions.shape != (n,):
         positions = None
-    trajectory = _trajectory_of(result)
+    panels = (graph is not None) + (trajectory is not None)
+    fig, axes = dplot.subplots(1, panels, figsize=(5.5 * panels, 4.8))
+    column = 0
     if trajectory is not None:
-        fig, axes = dplot.subplots(1, 2, figsize=(11.0, 4.8))
         traj = designer.Trajectory(
             times=trajectory.times,
             states=trajectory.states,
             method=trajectory.method or "service",
-            problem=getattr(result, "problem", None),
-            target="",
+            problem=trajectory.problem,
+            target=trajectory.target or "",
             target_distance=float(trajectory.target_distance or 0.0),
             limit=trajectory.limit,
             limit_distance=trajectory.limit_distance,
-            initial_state=(
-                trajectory.initial_state
-                if trajectory.initial_state is not None
-                else trajectory.states[0]
-            ),
+            initial_state=trajectory.states[0],
             formation=positions,
         )
-        dplot.trajectories(traj, ax=axes[0, 0], title="trajectories")
+        dplot.trajectories(traj, ax=axes[0, column], title="trajectories", legend=n <= 10)
+        column += 1
+    if graph is not None:
         dplot.topology(
-            dgraph, positions, ax=axes[0, 1], title="communication graph", weights=graph.n <= 6
-        )
-    else:
-        fig, axes = dplot.subplots(1, 1, figsize=(5.0, 5.0))
-        dplot.topology(
-            dgraph, positions, ax=axes[0, 0], title="communication graph", weights=graph.n <= 6
+            _drawn_graph(graph, getattr(result, "closed_loop", None)),
+            positions,
+            ax=axes[0, column],
+            title="communication graph",
+            weights=graph.n <= 6,
         )
     if title:
         fig.suptitle(title)
@@ -483,18 +520,53 @@ def _cmd_design(args: argparse.Namespace, out: IO[str], err: IO[str]) -> int:
     return 0
 
 
+def _simulation_body(
+    endpoint: str, body: Mapping[str, Any], result: Any, args: argparse.Namespace
+) -> dict[str, Any]:
+    """A /v1/simulate request for the design ``body`` made, from default or given options."""
+    design = {k: v for k, v in body.items() if k not in ("simulate", "render", "encoding")}
+    n = result.graph.n
+    x0 = default_initial_state(n, args.seed)
+    return {
+        "design": {"endpoint": endpoint, "body": design},
+        "x0": {"re": x0.real.tolist(), "im": x0.imag.tolist()},
+        "t_final": args.t_final if args.t_final is not None else default_horizon(result),
+        "samples": args.samples,
+    }
+
+
 def _cmd_plot(args: argparse.Namespace, out: IO[str], err: IO[str]) -> int:
     suffix = Path(args.output).suffix.lower().lstrip(".")
     if suffix not in ("svg", "png", "pdf"):
         raise CommandError(f"-o {args.output}: the picture must end in .svg, .png or .pdf.")
     endpoint, body = load_request(args.file, args.endpoint)
-    stages = ["read request", "design", "decode answer", "draw"]
+    stages = ["read request", "design", "decode answer", "simulate", "draw"]
     with Progress(stages, err, enabled=not args.no_progress) as progress:
         result, _ = run_request(endpoint, body, url=args.url, progress=progress)
-        progress.stage(3)
-        path = draw(endpoint, body, result, Path(args.output), title=args.title)
-    drawn = "graph and trajectory" if _trajectory_of(result) is not None else "graph"
-    out.write(f"picture written to {path} ({drawn})\n")
+        trajectory = _trajectory_of(result)
+        graph = getattr(result, "graph", None)
+        if (
+            trajectory is None
+            and args.simulate
+            and endpoint in SIMULATED
+            and graph is not None
+            and graph.n <= MAX_DRAWN_PATHS
+        ):
+            progress.stage(3)
+            simulation, _ = run_request(
+                "/v1/simulate",
+                _simulation_body(endpoint, body, result, args),
+                url=args.url,
+                progress=progress,
+            )
+            trajectory = simulation.trajectory
+        progress.stage(4)
+        path = draw(
+            endpoint, body, result, Path(args.output), trajectory=trajectory, title=args.title
+        )
+    drawn = ["trajectory"] if trajectory is not None else []
+    drawn += ["graph"] if graph is not None else []
+    out.write(f"picture written to {path} ({' and '.join(drawn)})\n")
     return 0
 
 
@@ -538,13 +610,17 @@ examples:
 """
 
 _EPILOG_PLOT = """\
-Draws the communication graph (arrows source → target, agents at the formation's
-positions) and, when the answer has a trajectory, the agents' paths.
+Draws the agents' paths from reproducible random initial positions (through
+/v1/simulate, or the trajectory the body asked for with "simulate") and the
+communication graph (arrows source → target, agents at the formation's points).
 
 examples:
   formation-designer examples square > square.json
   formation-designer plot square.json -o square.svg
   formation-designer plot square.json -o square.png --title "Example 1(i)"
+  formation-designer examples hierarchical_decagon > h.json
+  formation-designer plot h.json -o h.svg --t-final 8 --seed 3
+  formation-designer plot h.json -o h-graph.svg --no-simulate
 """
 
 
@@ -627,6 +703,22 @@ def build_parser() -> argparse.ArgumentParser:
         help="picture file (.svg, .png or .pdf)",
     )
     plot.add_argument("--title", help="figure title")
+    plot.add_argument(
+        "--no-simulate",
+        dest="simulate",
+        action="store_false",
+        help="draw the graph only (by default designs are also simulated, through "
+        f"/v1/simulate, when they have at most {MAX_DRAWN_PATHS} agents)",
+    )
+    plot.add_argument(
+        "--t-final",
+        type=float,
+        help="simulated time (default: six time constants of the slowest mode, at most 100)",
+    )
+    plot.add_argument("--samples", type=int, default=301, help="time samples (default 301)")
+    plot.add_argument(
+        "--seed", type=int, default=0, help="seed of the random initial positions (default 0)"
+    )
     return parser
 
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Any, TypeAlias
+from typing import Any, Self, TypeAlias
 
 import numpy as np
 import scipy.sparse as sp
@@ -30,6 +30,7 @@ __all__ = [
     "Trajectory",
     "EigenvalueChoice",
     "TopologyDesign",
+    "Simulation",
     "SolverStats",
     "Example",
     "Health",
@@ -184,6 +185,8 @@ class Assignment:
     verification: Verification
     projected: tuple[tuple[int, float], ...]
     controllable: bool
+    trajectory: Trajectory | None = None
+    svg: dict[str, str | None] | None = None
     raw: dict[str, Any] = field(repr=False, default_factory=dict)
 
     @classmethod
@@ -200,6 +203,8 @@ class Assignment:
                 (int(p["column"]), float(p["distance"])) for p in data.get("projected", ())
             ),
             controllable=bool(data.get("controllable", True)),
+            trajectory=_opt_trajectory(data.get("trajectory")),
+            svg=_opt_svg(data.get("svg")),
             raw=decode_tree(dict(data)),
         )
 
@@ -258,16 +263,24 @@ class Repair:
 
 @dataclass(frozen=True, eq=False)
 class Trajectory:
-    """A simulated trajectory: ``states[k]`` is x(``times[k]``), one complex point per agent."""
+    """A simulated trajectory: ``states[k]`` is x(``times[k]``), one complex point per agent.
+
+    ``times[0] = 0``, so ``states[0]`` is the initial state.  ``target_distance``
+    is the final distance to the problem's target set (relative), ``limit`` the
+    final state predicted from x(0) alone (SPEC §9).
+    """
 
     times: np.ndarray
     states: np.ndarray
     method: str | None
+    problem: str | None
+    target: str | None
     target_distance: float | None
     limit: np.ndarray | None
     limit_distance: float | None
-    initial_state: np.ndarray | None
     metrics: dict[str, Any]
+    condition: float | None = None
+    notes: tuple[str, ...] = ()
     raw: dict[str, Any] = field(repr=False, default_factory=dict)
 
     @classmethod
@@ -277,53 +290,69 @@ class Trajectory:
             times=decode_array(data["times"]),
             states=states.astype(complex) if not np.iscomplexobj(states) else states,
             method=data.get("method"),
+            problem=data.get("problem"),
+            target=data.get("target"),
             target_distance=_opt_float(data.get("target_distance")),
             limit=_opt_array(data.get("limit")),
             limit_distance=_opt_float(data.get("limit_distance")),
-            initial_state=_opt_array(data.get("initial_state")),
             metrics=decode_tree(dict(data.get("metrics") or {})),
+            condition=_opt_float(data.get("condition")),
+            notes=tuple(str(n) for n in data.get("notes") or ()),
             raw=decode_tree(dict(data)),
         )
 
 
+def _opt_trajectory(value: Any) -> Trajectory | None:
+    return None if value is None else Trajectory.from_wire(value)
+
+
+def _opt_svg(value: Any) -> dict[str, str | None] | None:
+    return None if value is None else {str(k): v for k, v in dict(value).items()}
+
+
 @dataclass(frozen=True, eq=False)
 class FormationDesign:
-    """A formation design (Problems 1–3, hierarchical): gain, closed loop, graph, verification.
+    """A formation design (Problems 1–3, hierarchical, topology design), verified.
 
     Structured and hierarchical designs come back sparse
     (:class:`scipy.sparse.csr_array`); ``trajectory`` is set when the request
-    asked for a simulation, ``render`` holds SVG pictures when it asked for them.
+    asked to ``simulate``, ``svg`` (``{"graph", "trajectory"}``) when it asked
+    to ``render``.
     """
 
+    problem: str
+    topology: str
     gain: Matrix
     closed_loop: Matrix
     eigenvalues: np.ndarray
+    eigenvectors: Matrix | None
+    block_sizes: tuple[int, ...]
+    formation: np.ndarray
     graph: Graph
     verification: Verification
-    formation: np.ndarray | None = None
-    eigenvectors: Matrix | None = None
-    problem: str | None = None
-    topology: str | None = None
+    structure: dict[str, Any]
+    extras: dict[str, Any]
     trajectory: Trajectory | None = None
-    render: dict[str, Any] | None = None
+    svg: dict[str, str | None] | None = None
     raw: dict[str, Any] = field(repr=False, default_factory=dict)
 
     @classmethod
-    def from_wire(cls, data: Mapping[str, Any]) -> FormationDesign:
-        traj = data.get("trajectory")
-        render = data.get("render")
+    def from_wire(cls, data: Mapping[str, Any]) -> Self:
         return cls(
+            problem=str(data["problem"]),
+            topology=str(data["topology"]),
             gain=decode_matrix(data["gain"]),
             closed_loop=decode_matrix(data["closed_loop"]),
             eigenvalues=decode_array(data["eigenvalues"]),
+            eigenvectors=_opt_matrix(data.get("eigenvectors")),
+            block_sizes=tuple(int(s) for s in data.get("block_sizes") or ()),
+            formation=decode_array(data["formation"]),
             graph=Graph.from_wire(data["graph"]),
             verification=Verification.from_wire(data["verification"]),
-            formation=_opt_array(data.get("formation")),
-            eigenvectors=_opt_matrix(data.get("eigenvectors")),
-            problem=data.get("problem"),
-            topology=data.get("topology"),
-            trajectory=None if traj is None else Trajectory.from_wire(traj),
-            render=None if render is None else dict(render),
+            structure=decode_tree(dict(data.get("structure") or {})),
+            extras=decode_tree(dict(data.get("extras") or {})),
+            trajectory=_opt_trajectory(data.get("trajectory")),
+            svg=_opt_svg(data.get("svg")),
             raw=decode_tree(dict(data)),
         )
 
@@ -333,23 +362,29 @@ class EigenvalueChoice:
     """``POST /v1/topology/eigenvalues``: eigenvalues meeting the requested zeros (SPEC §6)."""
 
     eigenvalues: np.ndarray
-    gain: Matrix | None
-    closed_loop: Matrix | None
-    graph: Graph | None
-    verification: Verification | None
+    gain: Matrix
+    closed_loop: Matrix
+    graph: Graph
+    verification: Verification
+    objective: str
+    objective_value: float | None
+    zero_edges: tuple[tuple[int, int], ...]
     solver: SolverStats | None
     raw: dict[str, Any] = field(repr=False, default_factory=dict)
 
     @classmethod
     def from_wire(cls, data: Mapping[str, Any]) -> EigenvalueChoice:
-        graph = data.get("graph")
-        verification = data.get("verification")
         return cls(
             eigenvalues=decode_array(data["eigenvalues"]),
-            gain=_opt_matrix(data.get("gain")),
-            closed_loop=_opt_matrix(data.get("closed_loop")),
-            graph=None if graph is None else Graph.from_wire(graph),
-            verification=None if verification is None else Verification.from_wire(verification),
+            gain=decode_matrix(data["gain"]),
+            closed_loop=decode_matrix(data["closed_loop"]),
+            graph=Graph.from_wire(data["graph"]),
+            verification=Verification.from_wire(data["verification"]),
+            objective=str(data.get("objective", "")),
+            objective_value=_opt_float(data.get("objective_value")),
+            zero_edges=tuple(
+                (int(e["source"]), int(e["target"])) for e in data.get("zero_edges") or ()
+            ),
             solver=SolverStats.from_wire(data.get("solver")),
             raw=decode_tree(dict(data)),
         )
@@ -357,7 +392,24 @@ class EigenvalueChoice:
 
 @dataclass(frozen=True, eq=False)
 class TopologyDesign(FormationDesign):
-    """``POST /v1/topology/design``: a design inside an allowed edge set (SPEC §6)."""
+    """``POST /v1/topology/design``: a Problem 1 design inside an allowed edge set (SPEC §6)."""
+
+
+@dataclass(frozen=True, eq=False)
+class Simulation:
+    """``POST /v1/simulate``: the trajectory, and its pictures when ``render`` was asked."""
+
+    trajectory: Trajectory
+    svg: dict[str, str | None] | None = None
+    raw: dict[str, Any] = field(repr=False, default_factory=dict)
+
+    @classmethod
+    def from_wire(cls, data: Mapping[str, Any]) -> Simulation:
+        return cls(
+            trajectory=Trajectory.from_wire(data["trajectory"]),
+            svg=_opt_svg(data.get("svg")),
+            raw=decode_tree(dict(data)),
+        )
 
 
 @dataclass(frozen=True)

@@ -25,6 +25,7 @@ PRINTED = 5e-5  # the paper prints four decimals
 
 def assert_printed(actual, printed) -> None:
     """Equal to the paper's numbers as printed: real and imaginary parts to four decimals."""
+    actual = actual.toarray() if sp.issparse(actual) else actual
     actual, printed = np.asarray(actual, complex), np.asarray(printed, complex)
     np.testing.assert_allclose(actual.real, printed.real, atol=PRINTED, rtol=0)
     np.testing.assert_allclose(actual.imag, printed.imag, atol=PRINTED, rtol=0)
@@ -163,17 +164,38 @@ def test_repair_reproduces_example_2(client):
     np.testing.assert_allclose(again.gain, result.gain, atol=1e-12)
 
 
+RESULT_TYPES = {
+    "/v1/assign": fc.Assignment,
+    "/v1/formations": fc.FormationDesign,
+    "/v1/formations/rigid": fc.FormationDesign,
+    "/v1/formations/circular": fc.FormationDesign,
+    "/v1/hierarchical": fc.FormationDesign,
+    "/v1/topology/predict": fc.Prediction,
+    "/v1/topology/eigenvalues": fc.EigenvalueChoice,
+    "/v1/topology/design": fc.TopologyDesign,
+    "/v1/repair": fc.Repair,
+    "/v1/simulate": fc.Simulation,
+}
+
+
 def test_every_example_posts_back_to_its_endpoint(client):
     examples = client.examples()
-    assert {e.name for e in examples} >= {"square", "pentagon", "repair_example2"}
+    assert {e.endpoint for e in examples} == set(RESULT_TYPES)
     for example in examples:
         result = client.run_example(example)
-        n = len(example.body["eigenvalues"])  # every paper example names its eigenvalues
-        assert result.graph.n == n
-        if hasattr(result, "gain"):
-            assert result.verification.residual < 1e-9
-    square = client.example("square")
-    assert square.endpoint == "/v1/assign"
+        assert isinstance(result, RESULT_TYPES[example.endpoint]), example.name
+        if hasattr(result, "closed_loop"):
+            M = _dense(result.closed_loop)
+            assert set(result.graph.pairs) == _pattern(M, result.graph.tolerance), example.name
+            assert result.verification.residual < 1e-8, example.name
+        if isinstance(result, fc.FormationDesign):
+            assert result.verification.converges is True, example.name
+        if isinstance(result, fc.Simulation):
+            x0 = example.body["x0"]
+            assert result.trajectory.times[0] == 0
+            np.testing.assert_allclose(
+                result.trajectory.states[0], np.asarray(x0["re"]) + 1j * np.asarray(x0["im"])
+            )
     F = client.run_example("square").gain
     assert_printed(F, paper.SQUARE_CLOSED_LOOP)
 
@@ -573,3 +595,160 @@ def test_in_process_transport_serves_a_plain_httpx_client():
         assert answer.status_code == 200
         # M = V diag(0, −1) V⁻¹ = [[0, 0], [1, −1]]: agent 1 uses agent 0
         assert [(e["source"], e["target"]) for e in answer.json()["graph"]["edges"]] == [(0, 1)]
+
+
+# --------------------------------------------------------------------------- formations
+
+SEC7 = (np.diag(paper.SEC7_A).copy(), np.diag(paper.SEC7_B).copy())  # diagonal agents (a, b)
+
+
+def _check_problem1(result, f) -> None:
+    """M f = 0, 0 simple, every other eigenvalue Re < 0 — recomputed with numpy (small n)."""
+    M = _dense(result.closed_loop)
+    assert np.linalg.norm(M @ f) <= 1e-10 * np.linalg.norm(M) * np.linalg.norm(f)
+    lam = np.linalg.eigvals(M)
+    lam = lam[np.argsort(np.abs(lam))]
+    assert abs(lam[0]) < 1e-8 and np.all(lam[1:].real < -1e-6)
+    assert result.verification.converges is True
+
+
+def test_formation_custom_reproduces_the_pentagon(client):
+    result = client.formation(
+        SEC7,
+        paper.W5,
+        topology="custom",
+        eigenvalues=paper.PENTAGON_EIG,
+        eigenvectors=paper.PENTAGON_V,
+    )
+    assert isinstance(result, fc.FormationDesign) and result.problem == "scalable"
+    assert_printed(result.gain, paper.PENTAGON_F)
+    _check_problem1(result, paper.W5)
+    np.testing.assert_allclose(result.formation, paper.W5)
+
+
+def test_formation_star_is_sparse_and_converges(client):
+    result = client.formation(SEC7, paper.W5, margin=2.0)
+    assert isinstance(result.gain, sp.csr_array) and result.topology == "star"
+    assert result.graph.kind == "star" and result.graph.roots == (0,)
+    A, B = np.diag(SEC7[0]), np.diag(SEC7[1])
+    np.testing.assert_allclose(
+        result.closed_loop.toarray(), A + B @ result.gain.toarray(), atol=1e-12
+    )
+    _check_problem1(result, paper.W5)
+    lam = np.sort(np.linalg.eigvals(result.closed_loop.toarray()).real)
+    np.testing.assert_allclose(lam, [-2, -2, -2, -2, 0], atol=1e-9)
+    assert result.verification.margin == pytest.approx(2.0)
+
+
+def test_rigid_formation_reproduces_section_vii(client):
+    result = client.rigid_formation(SEC7, paper.W5, 5.0, eigenvalues=paper.RIGID_EIG)
+    assert result.problem == "rigid"
+    assert_printed(result.gain, paper.RIGID_F)
+    M = _dense(result.closed_loop)
+    # two zero eigenvalues with eigenvectors 1 and f (eq. (2rooted)); the others stable
+    assert np.linalg.norm(M @ np.ones(5)) < 1e-10 and np.linalg.norm(M @ paper.W5) < 1e-10
+    assert result.graph.source_components == ((0,), (1,))  # 2-rooted: leaders 0 and 1
+
+
+def test_circular_motion_reproduces_target_encircling(client):
+    result = client.circular_motion(
+        SEC7, paper.W5, 1.0, target=True, eigenvalues=paper.ENCIRCLE_EIG
+    )
+    assert result.problem == "circular" and result.graph.n == 6
+    assert_printed(result.gain, paper.ENCIRCLE_F)
+    M = _dense(result.closed_loop)
+    f = np.append(paper.W5, 0)
+    np.testing.assert_allclose(M @ f, 1j * f, atol=1e-10)  # eigenvalue j·b with eigenvector f
+    assert np.linalg.norm(M @ np.ones(6)) < 1e-10
+    assert result.graph.roots == (5,)  # the target is the root
+
+
+def test_hierarchical_decagon_converges(client):
+    body = client.example("hierarchical_decagon").body
+    f = np.asarray(body["formation"]["re"]) + 1j * np.asarray(body["formation"]["im"])
+    a, b = np.asarray(body["agents"]["a"]), np.asarray(body["agents"]["b"])
+    result = client.hierarchical(
+        (a, b), f, groups=[[0, 1, 2, 3, 4], [5, 6, 7, 8, 9]], local="star", leaders="star"
+    )
+    assert isinstance(result.gain, sp.csr_array) and result.topology == "hierarchical"
+    _check_problem1(result, f)
+    assert result.graph.roots == (0,)
+    with pytest.raises(ValueError, match=r"hierarchical: agents must be diagonal"):
+        client.hierarchical({"A": np.eye(2), "B": np.eye(2)}, [1, 2])
+
+
+def test_choose_eigenvalues_meets_the_requested_zero(client):
+    V = paper.EXAMPLE2_V
+    result = client.choose_eigenvalues(
+        (np.zeros(5), np.ones(5)), V, zero_edges=[(3, 1)], objective="gain", margin=1.0
+    )
+    assert isinstance(result, fc.EigenvalueChoice) and result.zero_edges == ((3, 1),)
+    lam = result.eigenvalues
+    # SPEC §6: c_(1,3) = (0, −0.5, 0, 0, 0.5), so the zero forces λ₁ = λ₄
+    assert lam[0] == pytest.approx(0, abs=1e-9) and lam[1] == pytest.approx(lam[4], abs=1e-6)
+    assert np.all(np.asarray(lam[1:]).real <= -1.0 + 1e-6)
+    M = V @ np.diag(lam) @ np.linalg.inv(V)  # A = 0, B = I: F = M, recomputed here
+    np.testing.assert_allclose(_dense(result.gain), M, atol=1e-8)
+    assert abs(M[1, 3]) < 1e-8 and not result.graph.has_edge(3, 1)
+
+
+def test_design_topology_avoids_the_forbidden_edge(client):
+    result = client.design_topology(
+        (np.zeros(5), np.ones(5)), np.ones(5), forbidden_edges=[(3, 1)], alpha=0.5
+    )
+    assert isinstance(result, fc.TopologyDesign)
+    M = _dense(result.closed_loop)
+    assert abs(M[1, 3]) <= 1e-9 * max(1.0, np.abs(M).max())
+    _check_problem1(result, np.ones(5))
+    assert np.linalg.eigvals(M).real.max() < 1e-8
+    assert np.sort(np.linalg.eigvals(M).real)[-2] <= -0.5 + 1e-6  # the certified decay rate
+
+
+def test_simulate_matches_an_independent_integration(client):
+    from scipy.integrate import solve_ivp
+
+    design = (
+        "/v1/formations",
+        {
+            "agents": {"a": SEC7[0].tolist(), "b": SEC7[1].tolist()},
+            "formation": {"re": paper.W5.real.tolist(), "im": paper.W5.imag.tolist()},
+            "topology": "custom",
+            "eigenvalues": paper.PENTAGON_EIG.tolist(),
+            "eigenvectors": {
+                "re": paper.PENTAGON_V.real.tolist(),
+                "im": paper.PENTAGON_V.imag.tolist(),
+            },
+        },
+    )
+    x0 = np.array([1 + 1j, 1 - 0.5j, 1, 1j, -1 + 1j])
+    sim = client.simulate(design, x0, 6.0, samples=61)
+    assert isinstance(sim, fc.Simulation)
+    tr = sim.trajectory
+    assert tr.states.shape == (61, 5) and tr.times[-1] == pytest.approx(6.0)
+    M = _dense(client.post(*design).closed_loop)
+    ref = solve_ivp(
+        lambda _t, y: M @ y,
+        (0, 6),
+        x0.astype(complex),
+        method="DOP853",
+        t_eval=tr.times,
+        rtol=1e-12,
+        atol=1e-12,
+    )
+    np.testing.assert_allclose(tr.states, ref.y.T, atol=1e-8)
+    # Problem 1: x(t) → (wᵀ x0) f, and the final state is close to span{f}
+    assert tr.target_distance < 1e-2 and tr.problem == "scalable"
+    with pytest.raises(ValueError, match=r"design: give the request that makes it"):
+        client.simulate("nothing", x0, 1.0)
+
+
+def test_design_methods_simulate_and_render_on_request(client):
+    x0 = [1 + 1j, 1 - 0.5j, 1, 1j, -1 + 1j]
+    result = client.formation(
+        SEC7, paper.W5, simulate={"x0": x0, "t_final": 8.0, "samples": 41}, render="svg"
+    )
+    assert result.trajectory is not None and result.trajectory.states.shape == (41, 5)
+    np.testing.assert_allclose(result.trajectory.states[0], x0)
+    assert "<svg" in result.svg["graph"] and "<svg" in result.svg["trajectory"]
+    with pytest.raises(ValueError, match=r"simulate: give \{'x0': positions, 't_final': T\}"):
+        client.formation(SEC7, paper.W5, simulate={"x0": x0})

@@ -87,6 +87,86 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/v1/formations": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Problem 1: scalable formation
+         * @description x(t) → c f for every x(0): 0 simple with eigenvector f, the rest stable.
+         */
+        post: operations["formations-scalable"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/formations/circular": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Problem 3: circular motion (target encircling)
+         * @description x → c·1 + c' f e^{jbt}: eigenvalue j·rate with eigenvector f.
+         */
+        post: operations["formations-circular"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/formations/rigid": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Problem 2: rigid formation of size d
+         * @description x → c·1 + d f e^{jθ}: two leaders keep distance d|f₁ − f₀| (nonlinear law).
+         */
+        post: operations["formations-rigid"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/hierarchical": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Hierarchical synthesis (Section V)
+         * @description Groups converge to their local shapes, leaders to theirs; O(n) and sparse.
+         */
+        post: operations["hierarchical-hierarchical"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/v1/repair": {
         parameters: {
             query?: never;
@@ -105,6 +185,70 @@ export interface paths {
          *     carries no guarantee.
          */
         post: operations["repair-repair"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/simulate": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Simulate a design
+         * @description Exact trajectories for linear designs, an ODE for the rigid formation (SPEC §9).
+         */
+        post: operations["simulate-simulate"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/topology/design": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Design a certified gain inside an allowed edge set
+         * @description A spanning tree of the allowed graph, improved by a certified convex model (SPEC §6).
+         *
+         *     No spanning tree in the allowed graph is a 422 `infeasible`.
+         */
+        post: operations["topology-design_topology"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/topology/eigenvalues": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Choose eigenvalues for requested zeros (convex)
+         * @description With V fixed, zeros of M are linear in λ: an LP/SOCP (cvxpy + Clarabel, SPEC §6).
+         *
+         *     Infeasible requests are a 422 `infeasible` naming the conflicting constraints.
+         */
+        post: operations["topology-choose_eigenvalues"];
         delete?: never;
         options?: never;
         head?: never;
@@ -306,6 +450,17 @@ export interface components {
              */
             project?: boolean;
             /**
+             * Render
+             * @description `svg` adds `svg.graph` (and `svg.trajectory` with `simulate`) to the answer: pictures drawn by designer.plot.
+             * @default null
+             */
+            render?: "svg" | null;
+            /**
+             * @description Also simulate the design and return `trajectory`.
+             * @default null
+             */
+            simulate?: components["schemas"]["SimulateOptions"] | null;
+            /**
              * Tol
              * @description Relative zero tolerance: |M[i,j]| ≤ tol·max(1, max|M|) counts as no edge.
              * @default 1e-9
@@ -342,6 +497,10 @@ export interface components {
              * @description Columns replaced by projection (empty unless project was true).
              */
             projected: components["schemas"]["ProjectedColumnOut"][];
+            /** @description Pictures, when `render` was `svg`. */
+            svg?: components["schemas"]["SvgOut"] | null;
+            /** @description The simulated trajectory, when `simulate` was given. */
+            trajectory?: components["schemas"]["TrajectoryOut"] | null;
             /** @description Checks made on the returned numbers. */
             verification: components["schemas"]["VerificationOut"];
         };
@@ -366,6 +525,143 @@ export interface components {
              * @description Array shape, e.g. [n] or [rows, cols].
              */
             shape: number[];
+        };
+        /**
+         * CircularRequest
+         * @description Problem 3: circle around a common centre at rate b, keeping the formation.
+         * @example {
+         *       "agents": {
+         *         "a": [
+         *           1.6,
+         *           4.7,
+         *           3,
+         *           -0.7,
+         *           -4.2
+         *         ],
+         *         "b": [
+         *           0.2,
+         *           1.5,
+         *           -0.5,
+         *           -3.3,
+         *           -3.7
+         *         ]
+         *       },
+         *       "eigenvalues": {
+         *         "im": [
+         *           0,
+         *           1,
+         *           0,
+         *           0,
+         *           0,
+         *           0
+         *         ],
+         *         "re": [
+         *           0,
+         *           0,
+         *           -1,
+         *           -2,
+         *           -3,
+         *           -4
+         *         ]
+         *       },
+         *       "formation": {
+         *         "im": [
+         *           0.9510565162951535,
+         *           0.5877852522924732,
+         *           -0.587785252292473,
+         *           -0.9510565162951536,
+         *           -2.4492935982947064e-16
+         *         ],
+         *         "re": [
+         *           0.30901699437494745,
+         *           -0.8090169943749473,
+         *           -0.8090169943749476,
+         *           0.30901699437494723,
+         *           1
+         *         ]
+         *       },
+         *       "rate": 1,
+         *       "simulate": {
+         *         "samples": 201,
+         *         "t_final": 20,
+         *         "x0": {
+         *           "im": [
+         *             -0.5,
+         *             2,
+         *             1,
+         *             1,
+         *             -1,
+         *             1
+         *           ],
+         *           "re": [
+         *             1,
+         *             -2,
+         *             -2,
+         *             -1,
+         *             0,
+         *             1
+         *           ]
+         *         }
+         *       },
+         *       "target": true
+         *     }
+         */
+        CircularRequest: {
+            /** @description The agents (B square and invertible). */
+            agents: components["schemas"]["AgentsInput"];
+            /**
+             * Eigenvalues
+             * @description The followers' eigenvalues, or all of them starting 0, j·rate. Default −1.
+             * @default null
+             */
+            eigenvalues?: components["schemas"]["VectorInput"] | null;
+            /**
+             * Encoding
+             * @description `json` (default): arrays as JSON numbers, complex ones as {re, im}. `base64`: arrays in the binary form {dtype, shape, base64}.
+             * @default json
+             * @enum {string}
+             */
+            encoding?: "json" | "base64";
+            /**
+             * Formation
+             * @description The formation f (relative to the target when there is one).
+             */
+            formation: components["schemas"]["VectorInput"];
+            /**
+             * Output
+             * @description Matrix form of the answer: `auto` (dense for dense designs, coo for structured ones), `dense` (refused above the dense agent limit) or `sparse` (coo).
+             * @default auto
+             * @enum {string}
+             */
+            output?: "auto" | "dense" | "sparse";
+            /**
+             * Rate
+             * @description Angular rate b ≠ 0: counter-clockwise for b > 0.
+             */
+            rate: number;
+            /**
+             * Render
+             * @description `svg` adds `svg.graph` (and `svg.trajectory` with `simulate`) to the answer: pictures drawn by designer.plot.
+             * @default null
+             */
+            render?: "svg" | null;
+            /**
+             * @description Also simulate the design and return `trajectory`.
+             * @default null
+             */
+            simulate?: components["schemas"]["SimulateOptions"] | null;
+            /**
+             * Target
+             * @description Encircle a static target: it is appended as agent n (a = 0, b = 1, f = 0) and made the root; its position is the last entry of simulate.x0.
+             * @default false
+             */
+            target?: boolean;
+            /**
+             * Tol
+             * @description Relative zero tolerance: |M[i,j]| ≤ tol·max(1, max|M|) counts as no edge.
+             * @default 1e-9
+             */
+            tol?: number;
         };
         /**
          * CommunicationEdge
@@ -452,6 +748,200 @@ export interface components {
              * @description Real parts, one list per row.
              */
             re: number[][];
+        };
+        /**
+         * DesignRequestRef
+         * @description A design request, as it would be posted to its endpoint.
+         * @example {
+         *       "body": {
+         *         "agents": {
+         *           "a": [
+         *             1.6,
+         *             4.7,
+         *             3,
+         *             -0.7,
+         *             -4.2
+         *           ],
+         *           "b": [
+         *             0.2,
+         *             1.5,
+         *             -0.5,
+         *             -3.3,
+         *             -3.7
+         *           ]
+         *         },
+         *         "eigenvalues": [
+         *           0,
+         *           -1,
+         *           -2,
+         *           -3,
+         *           -4
+         *         ],
+         *         "eigenvectors": {
+         *           "im": [
+         *             [
+         *               0.9510565162951535,
+         *               0,
+         *               0,
+         *               0,
+         *               0
+         *             ],
+         *             [
+         *               0.5877852522924732,
+         *               0,
+         *               0,
+         *               0,
+         *               0
+         *             ],
+         *             [
+         *               -0.587785252292473,
+         *               0,
+         *               0,
+         *               0,
+         *               0
+         *             ],
+         *             [
+         *               -0.9510565162951536,
+         *               0,
+         *               0,
+         *               0,
+         *               0
+         *             ],
+         *             [
+         *               -2.4492935982947064e-16,
+         *               0,
+         *               0,
+         *               0,
+         *               0
+         *             ]
+         *           ],
+         *           "re": [
+         *             [
+         *               0.30901699437494745,
+         *               -1,
+         *               0,
+         *               0,
+         *               0
+         *             ],
+         *             [
+         *               -0.8090169943749473,
+         *               1,
+         *               0,
+         *               0,
+         *               0
+         *             ],
+         *             [
+         *               -0.8090169943749476,
+         *               -2,
+         *               -1,
+         *               1,
+         *               0
+         *             ],
+         *             [
+         *               0.30901699437494723,
+         *               -2,
+         *               0,
+         *               -1,
+         *               0
+         *             ],
+         *             [
+         *               1,
+         *               -2,
+         *               0,
+         *               -2,
+         *               1
+         *             ]
+         *           ]
+         *         },
+         *         "formation": {
+         *           "im": [
+         *             0.9510565162951535,
+         *             0.5877852522924732,
+         *             -0.587785252292473,
+         *             -0.9510565162951536,
+         *             -2.4492935982947064e-16
+         *           ],
+         *           "re": [
+         *             0.30901699437494745,
+         *             -0.8090169943749473,
+         *             -0.8090169943749476,
+         *             0.30901699437494723,
+         *             1
+         *           ]
+         *         },
+         *         "topology": "custom"
+         *       },
+         *       "endpoint": "/v1/formations"
+         *     }
+         */
+        DesignRequestRef: {
+            /**
+             * Body
+             * @description Its request body (validated by that endpoint's schema; its own simulate and render are ignored).
+             */
+            body: {
+                [key: string]: unknown;
+            };
+            /**
+             * Endpoint
+             * @description The design endpoint the body is for.
+             * @enum {string}
+             */
+            endpoint: "/v1/assign" | "/v1/formations" | "/v1/formations/rigid" | "/v1/formations/circular" | "/v1/hierarchical" | "/v1/topology/design";
+        };
+        /**
+         * DesignResponse
+         * @description A formation design: the gain, its closed loop, graph and verification.
+         */
+        DesignResponse: {
+            /**
+             * Block Sizes
+             * @description Jordan block sizes matching the eigenvalues.
+             */
+            block_sizes: number[];
+            /** @description M = A + B F, from the returned gain. */
+            closed_loop: components["schemas"]["MatrixOut"];
+            /** @description The closed loop's eigenvalues. */
+            eigenvalues: components["schemas"]["VectorOut"];
+            /** @description V, when the design went through a dense eigenstructure. */
+            eigenvectors: components["schemas"]["MatrixOut"] | null;
+            /**
+             * Extras
+             * @description Problem-specific data: rigid size, leaders, leader distance; circular rate, target index; convex solver reports.
+             */
+            extras: {
+                [key: string]: unknown;
+            };
+            /** @description The formation f (with the target, if any). */
+            formation: components["schemas"]["VectorOut"];
+            /** @description The gain F (m×n); sparse for structured designs. */
+            gain: components["schemas"]["MatrixOut"];
+            /** @description Communication graph of the closed loop. */
+            graph: components["schemas"]["GraphOut"];
+            /**
+             * Problem
+             * @description Problem 1, 2 or 3 of the paper.
+             * @enum {string}
+             */
+            problem: "scalable" | "rigid" | "circular";
+            /**
+             * Structure
+             * @description Closed-form data of structured designs (kind, parent, root, groups, …).
+             */
+            structure: {
+                [key: string]: unknown;
+            };
+            /** @description Pictures, when `render` was `svg`. */
+            svg?: components["schemas"]["SvgOut"] | null;
+            /**
+             * Topology
+             * @description star, cycle, line, tree, custom, hierarchical, …
+             */
+            topology: string;
+            /** @description The simulated trajectory, when `simulate` was given. */
+            trajectory?: components["schemas"]["TrajectoryOut"] | null;
+            /** @description Convergence checked on the returned numbers. */
+            verification: components["schemas"]["DesignVerificationOut"];
         };
         /**
          * DesignVerificationOut
@@ -575,6 +1065,10 @@ export interface components {
         /**
          * EdgeRef
          * @description An edge ``source → target`` named in a request (agent target uses agent source).
+         * @example {
+         *       "source": 3,
+         *       "target": 1
+         *     }
          */
         EdgeRef: {
             /**
@@ -587,6 +1081,195 @@ export interface components {
              * @description 0-based agent that would use it.
              */
             target: number;
+        };
+        /**
+         * EigenvaluesRequest
+         * @description Choose eigenvalues for fixed eigenvectors by convex optimisation (SPEC §6).
+         * @example {
+         *       "agents": {
+         *         "a": [
+         *           0,
+         *           0,
+         *           0,
+         *           0,
+         *           0
+         *         ],
+         *         "b": [
+         *           1,
+         *           1,
+         *           1,
+         *           1,
+         *           1
+         *         ]
+         *       },
+         *       "eigenvectors": [
+         *         [
+         *           1,
+         *           0,
+         *           0,
+         *           0,
+         *           0
+         *         ],
+         *         [
+         *           1,
+         *           1,
+         *           0,
+         *           0,
+         *           1
+         *         ],
+         *         [
+         *           1,
+         *           0,
+         *           1,
+         *           1,
+         *           -1
+         *         ],
+         *         [
+         *           1,
+         *           0,
+         *           0,
+         *           1,
+         *           0
+         *         ],
+         *         [
+         *           1,
+         *           0,
+         *           1,
+         *           0,
+         *           1
+         *         ]
+         *       ],
+         *       "margin": 1,
+         *       "objective": "gain",
+         *       "zero_edges": [
+         *         {
+         *           "source": 3,
+         *           "target": 1
+         *         }
+         *       ]
+         *     }
+         */
+        EigenvaluesRequest: {
+            /** @description The agents' dynamics. */
+            agents: components["schemas"]["AgentsInput"];
+            /**
+             * Eigenvectors
+             * @description V (n×n); column formation_index is f.
+             */
+            eigenvectors: components["schemas"]["MatrixInput"];
+            /**
+             * Encoding
+             * @description `json` (default): arrays as JSON numbers, complex ones as {re, im}. `base64`: arrays in the binary form {dtype, shape, base64}.
+             * @default json
+             * @enum {string}
+             */
+            encoding?: "json" | "base64";
+            /**
+             * Fixed
+             * @description Eigenvalues to keep as given.
+             */
+            fixed?: components["schemas"]["FixedEigenvalue"][];
+            /**
+             * Formation Index
+             * @description Which column of V is f.
+             * @default 0
+             */
+            formation_index?: number;
+            /**
+             * Gain Norm
+             * @description Norm of the gain bound.
+             * @default fro
+             * @enum {string}
+             */
+            gain_norm?: "fro" | "max";
+            /**
+             * Margin
+             * @description Required convergence rate.
+             * @default null
+             */
+            margin?: number | null;
+            /**
+             * Max Gain
+             * @description Bound on ‖F‖ (required for objective margin).
+             * @default null
+             */
+            max_gain?: number | null;
+            /**
+             * Objective
+             * @description margin: fastest convergence with ‖F‖ ≤ max_gain; gain: smallest ‖F‖ with rate ≥ margin; sparsity: fewest edges (reweighted ℓ1).
+             * @default margin
+             * @enum {string}
+             */
+            objective?: "margin" | "gain" | "sparsity";
+            /**
+             * Output
+             * @description Matrix form of the answer: `auto` (dense for dense designs, coo for structured ones), `dense` (refused above the dense agent limit) or `sparse` (coo).
+             * @default auto
+             * @enum {string}
+             */
+            output?: "auto" | "dense" | "sparse";
+            /**
+             * Real Gain
+             * @description Ask for a real gain (default: whenever the data allow it).
+             * @default null
+             */
+            real_gain?: boolean | null;
+            /**
+             * Rounds
+             * @description Reweighting rounds for sparsity.
+             * @default 3
+             */
+            rounds?: number;
+            /**
+             * Separation
+             * @description Force distinct eigenvalues this far apart (real parts).
+             * @default null
+             */
+            separation?: number | null;
+            /**
+             * Tol
+             * @description Relative zero tolerance: |M[i,j]| ≤ tol·max(1, max|M|) counts as no edge.
+             * @default 1e-9
+             */
+            tol?: number;
+            /**
+             * Zero Edges
+             * @description Edges that must be absent: M[target, source] = 0.
+             */
+            zero_edges?: components["schemas"]["EdgeRef"][];
+        };
+        /**
+         * EigenvaluesResponse
+         * @description The chosen eigenvalues, the gain they give, and the solver's report.
+         */
+        EigenvaluesResponse: {
+            /** @description M = A + B F. */
+            closed_loop: components["schemas"]["MatrixOut"];
+            /** @description One eigenvalue per column of V (f's is 0). */
+            eigenvalues: components["schemas"]["VectorOut"];
+            /** @description F, recomputed by exact assignment. */
+            gain: components["schemas"]["MatrixOut"];
+            /** @description The closed loop's graph; requested zeros are absent. */
+            graph: components["schemas"]["GraphOut"];
+            /**
+             * Objective
+             * @description The objective optimised.
+             */
+            objective: string;
+            /**
+             * Objective Value
+             * @description Recomputed on the returned numbers: the margin, ‖F‖ or the edge count.
+             */
+            objective_value: number | null;
+            /** @description The final solve's report. */
+            solver: components["schemas"]["SolverStatsOut"];
+            /** @description Problem 1 checked on M. */
+            verification: components["schemas"]["DesignVerificationOut"];
+            /**
+             * Zero Edges
+             * @description The requested zeros.
+             */
+            zero_edges: components["schemas"]["EdgePairOut"][];
         };
         /**
          * ExampleList
@@ -626,6 +1309,251 @@ export interface components {
              * @description Short name, used in /v1/examples/{name}.
              */
             name: string;
+        };
+        /**
+         * FixedEigenvalue
+         * @description An eigenvalue kept as given by :func:`choose_eigenvalues`.
+         * @example {
+         *       "column": 2,
+         *       "value": -2
+         *     }
+         */
+        FixedEigenvalue: {
+            /**
+             * Column
+             * @description 0-based eigenvector column.
+             */
+            column: number;
+            /**
+             * Value
+             * @description Its eigenvalue (a number or {re, im}).
+             */
+            value: components["schemas"]["ScalarInput"];
+        };
+        /**
+         * FormationRequest
+         * @description Problem 1: drive the agents to c·f for any initial state (Proposition 1).
+         * @example {
+         *       "agents": {
+         *         "a": [
+         *           1.6,
+         *           4.7,
+         *           3,
+         *           -0.7,
+         *           -4.2
+         *         ],
+         *         "b": [
+         *           0.2,
+         *           1.5,
+         *           -0.5,
+         *           -3.3,
+         *           -3.7
+         *         ]
+         *       },
+         *       "eigenvalues": [
+         *         0,
+         *         -1,
+         *         -2,
+         *         -3,
+         *         -4
+         *       ],
+         *       "eigenvectors": {
+         *         "im": [
+         *           [
+         *             0.9510565162951535,
+         *             0,
+         *             0,
+         *             0,
+         *             0
+         *           ],
+         *           [
+         *             0.5877852522924732,
+         *             0,
+         *             0,
+         *             0,
+         *             0
+         *           ],
+         *           [
+         *             -0.587785252292473,
+         *             0,
+         *             0,
+         *             0,
+         *             0
+         *           ],
+         *           [
+         *             -0.9510565162951536,
+         *             0,
+         *             0,
+         *             0,
+         *             0
+         *           ],
+         *           [
+         *             -2.4492935982947064e-16,
+         *             0,
+         *             0,
+         *             0,
+         *             0
+         *           ]
+         *         ],
+         *         "re": [
+         *           [
+         *             0.30901699437494745,
+         *             -1,
+         *             0,
+         *             0,
+         *             0
+         *           ],
+         *           [
+         *             -0.8090169943749473,
+         *             1,
+         *             0,
+         *             0,
+         *             0
+         *           ],
+         *           [
+         *             -0.8090169943749476,
+         *             -2,
+         *             -1,
+         *             1,
+         *             0
+         *           ],
+         *           [
+         *             0.30901699437494723,
+         *             -2,
+         *             0,
+         *             -1,
+         *             0
+         *           ],
+         *           [
+         *             1,
+         *             -2,
+         *             0,
+         *             -2,
+         *             1
+         *           ]
+         *         ]
+         *       },
+         *       "formation": {
+         *         "im": [
+         *           0.9510565162951535,
+         *           0.5877852522924732,
+         *           -0.587785252292473,
+         *           -0.9510565162951536,
+         *           -2.4492935982947064e-16
+         *         ],
+         *         "re": [
+         *           0.30901699437494745,
+         *           -0.8090169943749473,
+         *           -0.8090169943749476,
+         *           0.30901699437494723,
+         *           1
+         *         ]
+         *       },
+         *       "simulate": {
+         *         "samples": 101,
+         *         "t_final": 10,
+         *         "x0": {
+         *           "im": [
+         *             1,
+         *             -0.5,
+         *             0,
+         *             1,
+         *             1
+         *           ],
+         *           "re": [
+         *             1,
+         *             1,
+         *             1,
+         *             0,
+         *             -1
+         *           ]
+         *         }
+         *       },
+         *       "topology": "custom"
+         *     }
+         */
+        FormationRequest: {
+            /** @description The agents' dynamics. */
+            agents: components["schemas"]["AgentsInput"];
+            /**
+             * Block Sizes
+             * @description custom only: Jordan block sizes.
+             * @default null
+             */
+            block_sizes?: number[] | null;
+            /**
+             * Eigenvalues
+             * @description star/tree: per agent (0 at the root) or for the n − 1 others; custom: one per eigenvector column. Default −margin.
+             * @default null
+             */
+            eigenvalues?: components["schemas"]["VectorInput"] | null;
+            /**
+             * Eigenvectors
+             * @description custom only: n×n eigenvectors as columns, f the column of 0.
+             * @default null
+             */
+            eigenvectors?: components["schemas"]["MatrixInput"] | null;
+            /**
+             * Encoding
+             * @description `json` (default): arrays as JSON numbers, complex ones as {re, im}. `base64`: arrays in the binary form {dtype, shape, base64}.
+             * @default json
+             * @enum {string}
+             */
+            encoding?: "json" | "base64";
+            /**
+             * Formation
+             * @description The formation f: one point of the plane per agent.
+             */
+            formation: components["schemas"]["VectorInput"];
+            /**
+             * Margin
+             * @description Convergence rate of the structured designs.
+             * @default 1
+             */
+            margin?: number;
+            /**
+             * Output
+             * @description Matrix form of the answer: `auto` (dense for dense designs, coo for structured ones), `dense` (refused above the dense agent limit) or `sparse` (coo).
+             * @default auto
+             * @enum {string}
+             */
+            output?: "auto" | "dense" | "sparse";
+            /**
+             * Parent
+             * @description tree only: parent[i] is the agent i listens to, −1 at the root.
+             * @default null
+             */
+            parent?: number[] | null;
+            /**
+             * Render
+             * @description `svg` adds `svg.graph` (and `svg.trajectory` with `simulate`) to the answer: pictures drawn by designer.plot.
+             * @default null
+             */
+            render?: "svg" | null;
+            /**
+             * Root
+             * @description star/line/tree: the root agent.
+             * @default null
+             */
+            root?: number | null;
+            /**
+             * @description Also simulate the design and return `trajectory`.
+             * @default null
+             */
+            simulate?: components["schemas"]["SimulateOptions"] | null;
+            /**
+             * Tol
+             * @description Relative zero tolerance: |M[i,j]| ≤ tol·max(1, max|M|) counts as no edge.
+             * @default 1e-9
+             */
+            tol?: number;
+            /**
+             * Topology
+             * @description star, cycle, line, tree: O(n) closed forms answered sparse (SPEC §4); custom: the given eigenstructure, through exact assignment (O(n³)).
+             * @default star
+             * @enum {string}
+             */
+            topology?: "star" | "cycle" | "line" | "tree" | "custom";
         };
         /**
          * GraphOut
@@ -699,6 +1627,160 @@ export interface components {
              * @description Version of formation-designer.
              */
             version: string;
+        };
+        /**
+         * HierarchicalRequest
+         * @description Groups with leaders: each group converges to its local shape, leaders to theirs.
+         * @example {
+         *       "agents": {
+         *         "a": [
+         *           1.6,
+         *           4.7,
+         *           3,
+         *           -0.7,
+         *           -4.2,
+         *           1.6,
+         *           4.7,
+         *           3,
+         *           -0.7,
+         *           -4.2
+         *         ],
+         *         "b": [
+         *           0.2,
+         *           1.5,
+         *           -0.5,
+         *           -3.3,
+         *           -3.7,
+         *           0.2,
+         *           1.5,
+         *           -0.5,
+         *           -3.3,
+         *           -3.7
+         *         ]
+         *       },
+         *       "formation": {
+         *         "im": [
+         *           0,
+         *           0.5877852522924731,
+         *           0.9510565162951535,
+         *           0.9510565162951536,
+         *           0.5877852522924732,
+         *           1.2246467991473532e-16,
+         *           -0.587785252292473,
+         *           -0.9510565162951535,
+         *           -0.9510565162951536,
+         *           -0.5877852522924734
+         *         ],
+         *         "re": [
+         *           1,
+         *           0.8090169943749475,
+         *           0.30901699437494745,
+         *           -0.30901699437494734,
+         *           -0.8090169943749473,
+         *           -1,
+         *           -0.8090169943749476,
+         *           -0.30901699437494756,
+         *           0.30901699437494723,
+         *           0.8090169943749473
+         *         ]
+         *       },
+         *       "groups": [
+         *         [
+         *           0,
+         *           1,
+         *           2,
+         *           3,
+         *           4
+         *         ],
+         *         [
+         *           5,
+         *           6,
+         *           7,
+         *           8,
+         *           9
+         *         ]
+         *       ],
+         *       "leaders": "star",
+         *       "local": "star"
+         *     }
+         */
+        HierarchicalRequest: {
+            /** @description Decoupled agents {a, b} (every b nonzero). */
+            agents: components["schemas"]["DiagonalAgents"];
+            /**
+             * Encoding
+             * @description `json` (default): arrays as JSON numbers, complex ones as {re, im}. `base64`: arrays in the binary form {dtype, shape, base64}.
+             * @default json
+             * @enum {string}
+             */
+            encoding?: "json" | "base64";
+            /**
+             * Formation
+             * @description The formation f; nonzero on every leader.
+             */
+            formation: components["schemas"]["VectorInput"];
+            /**
+             * Group Size
+             * @description Instead of groups: consecutive groups of at most this size.
+             * @default null
+             */
+            group_size?: number | null;
+            /**
+             * Groups
+             * @description The partition into groups (0-based); each group's first member is its leader. Default: about √n balanced consecutive groups.
+             * @default null
+             */
+            groups?: number[][] | null;
+            /**
+             * Leaders
+             * @description The leader level's topology (designed for zero drift, Erratum 1).
+             * @default star
+             * @enum {string}
+             */
+            leaders?: "star" | "line" | "tree" | "cycle" | "dense";
+            /**
+             * Local
+             * @description Each group's topology, rooted at its leader.
+             * @default star
+             * @enum {string}
+             */
+            local?: "star" | "line" | "tree" | "dense";
+            /**
+             * Local Margin
+             * @description Groups' rate; default twice margin.
+             * @default null
+             */
+            local_margin?: number | null;
+            /**
+             * Margin
+             * @description Convergence rate of the leader level.
+             * @default 1
+             */
+            margin?: number;
+            /**
+             * Output
+             * @description Matrix form of the answer: `auto` (dense for dense designs, coo for structured ones), `dense` (refused above the dense agent limit) or `sparse` (coo).
+             * @default auto
+             * @enum {string}
+             */
+            output?: "auto" | "dense" | "sparse";
+            /**
+             * Render
+             * @description `svg` adds `svg.graph` (and `svg.trajectory` with `simulate`) to the answer: pictures drawn by designer.plot.
+             * @default null
+             */
+            render?: "svg" | null;
+            /**
+             * @description Also simulate the design and return `trajectory`.
+             * @default null
+             */
+            simulate?: components["schemas"]["SimulateOptions"] | null;
+            /**
+             * Tol
+             * @description Relative zero tolerance: |M[i,j]| ≤ tol·max(1, max|M|) counts as no edge.
+             * @default 1e-9
+             */
+            tol?: number;
         };
         /**
          * IndexArray
@@ -962,6 +2044,11 @@ export interface components {
          */
         RealArray: number[] | components["schemas"]["BinaryArray"];
         /**
+         * RealVectorOut
+         * @description A real vector: a JSON list, or float64 binary when asked.
+         */
+        RealVectorOut: number[] | components["schemas"]["BinaryArray"];
+        /**
          * RepairRequest
          * @description A gain, the eigenstructure it assigned, and the edges that must disappear.
          * @example {
@@ -1179,6 +2266,377 @@ export interface components {
             verification: components["schemas"]["DesignVerificationOut"];
         };
         /**
+         * RigidRequest
+         * @description Problem 2: a rigid formation of size d, free in translation and rotation.
+         * @example {
+         *       "agents": {
+         *         "a": [
+         *           1.6,
+         *           4.7,
+         *           3,
+         *           -0.7,
+         *           -4.2
+         *         ],
+         *         "b": [
+         *           0.2,
+         *           1.5,
+         *           -0.5,
+         *           -3.3,
+         *           -3.7
+         *         ]
+         *       },
+         *       "eigenvalues": [
+         *         0,
+         *         0,
+         *         -1,
+         *         -2,
+         *         -3
+         *       ],
+         *       "formation": {
+         *         "im": [
+         *           0.9510565162951535,
+         *           0.5877852522924732,
+         *           -0.587785252292473,
+         *           -0.9510565162951536,
+         *           -2.4492935982947064e-16
+         *         ],
+         *         "re": [
+         *           0.30901699437494745,
+         *           -0.8090169943749473,
+         *           -0.8090169943749476,
+         *           0.30901699437494723,
+         *           1
+         *         ]
+         *       },
+         *       "simulate": {
+         *         "samples": 201,
+         *         "t_final": 20,
+         *         "x0": {
+         *           "im": [
+         *             1,
+         *             -0.5,
+         *             0,
+         *             1,
+         *             1
+         *           ],
+         *           "re": [
+         *             1,
+         *             1,
+         *             1,
+         *             0,
+         *             -1
+         *           ]
+         *         }
+         *       },
+         *       "size": 5
+         *     }
+         */
+        RigidRequest: {
+            /** @description The agents (B square and invertible). */
+            agents: components["schemas"]["AgentsInput"];
+            /**
+             * Eigenvalues
+             * @description The n − 2 followers' eigenvalues (or all n starting 0, 0). Default −1.
+             * @default null
+             */
+            eigenvalues?: components["schemas"]["VectorInput"] | null;
+            /**
+             * Encoding
+             * @description `json` (default): arrays as JSON numbers, complex ones as {re, im}. `base64`: arrays in the binary form {dtype, shape, base64}.
+             * @default json
+             * @enum {string}
+             */
+            encoding?: "json" | "base64";
+            /**
+             * Formation
+             * @description The formation f (n ≥ 2, f₀ ≠ f₁).
+             */
+            formation: components["schemas"]["VectorInput"];
+            /**
+             * Output
+             * @description Matrix form of the answer: `auto` (dense for dense designs, coo for structured ones), `dense` (refused above the dense agent limit) or `sparse` (coo).
+             * @default auto
+             * @enum {string}
+             */
+            output?: "auto" | "dense" | "sparse";
+            /**
+             * Render
+             * @description `svg` adds `svg.graph` (and `svg.trajectory` with `simulate`) to the answer: pictures drawn by designer.plot.
+             * @default null
+             */
+            render?: "svg" | null;
+            /**
+             * @description Also simulate the design and return `trajectory`.
+             * @default null
+             */
+            simulate?: components["schemas"]["SimulateOptions"] | null;
+            /**
+             * Size
+             * @description The size d: leaders end at distance d|f₁ − f₀|.
+             */
+            size: number;
+            /**
+             * Tol
+             * @description Relative zero tolerance: |M[i,j]| ≤ tol·max(1, max|M|) counts as no edge.
+             * @default 1e-9
+             */
+            tol?: number;
+        };
+        /**
+         * ScalarInput
+         * @description A number: plain (real) or {re, im}.
+         */
+        ScalarInput: components["schemas"]["ComplexNumber"] | number;
+        /**
+         * SimulateOptions
+         * @description Simulate the design from ``x0`` on the grid ``linspace(0, t_final, samples)``.
+         * @example {
+         *       "samples": 201,
+         *       "t_final": 10,
+         *       "x0": {
+         *         "im": [
+         *           1,
+         *           -0.5,
+         *           0,
+         *           1,
+         *           1
+         *         ],
+         *         "re": [
+         *           1,
+         *           1,
+         *           1,
+         *           0,
+         *           -1
+         *         ]
+         *       }
+         *     }
+         */
+        SimulateOptions: {
+            /**
+             * Method
+             * @description How to compute the states: `auto` picks the exact closed form or modal solution, expm_multiply for sparse loops, an ODE solver for the rigid formation.
+             * @default auto
+             * @enum {string}
+             */
+            method?: "auto" | "modal" | "star" | "cycle" | "expm_multiply" | "ode";
+            /**
+             * Samples
+             * @description Number of sample times, end points included.
+             * @default 201
+             */
+            samples?: number;
+            /**
+             * T Final
+             * @description Final time (the grid starts at 0).
+             */
+            t_final: number;
+            /**
+             * X0
+             * @description Initial positions, one complex number per agent.
+             */
+            x0: components["schemas"]["VectorInput"];
+        };
+        /**
+         * SimulateRequest
+         * @description A design (given by the request that makes it), an initial state and a time grid.
+         *
+         *     Simulation uses what the designer knows about the design — its
+         *     eigenstructure or closed form — so the design is recomputed from its
+         *     request rather than taken as a bare gain (a design is cheap next to a
+         *     trustworthy trajectory of a non-normal closed loop).
+         * @example {
+         *       "design": {
+         *         "body": {
+         *           "agents": {
+         *             "a": [
+         *               1.6,
+         *               4.7,
+         *               3,
+         *               -0.7,
+         *               -4.2
+         *             ],
+         *             "b": [
+         *               0.2,
+         *               1.5,
+         *               -0.5,
+         *               -3.3,
+         *               -3.7
+         *             ]
+         *           },
+         *           "eigenvalues": [
+         *             0,
+         *             -1,
+         *             -2,
+         *             -3,
+         *             -4
+         *           ],
+         *           "eigenvectors": {
+         *             "im": [
+         *               [
+         *                 0.9510565162951535,
+         *                 0,
+         *                 0,
+         *                 0,
+         *                 0
+         *               ],
+         *               [
+         *                 0.5877852522924732,
+         *                 0,
+         *                 0,
+         *                 0,
+         *                 0
+         *               ],
+         *               [
+         *                 -0.587785252292473,
+         *                 0,
+         *                 0,
+         *                 0,
+         *                 0
+         *               ],
+         *               [
+         *                 -0.9510565162951536,
+         *                 0,
+         *                 0,
+         *                 0,
+         *                 0
+         *               ],
+         *               [
+         *                 -2.4492935982947064e-16,
+         *                 0,
+         *                 0,
+         *                 0,
+         *                 0
+         *               ]
+         *             ],
+         *             "re": [
+         *               [
+         *                 0.30901699437494745,
+         *                 -1,
+         *                 0,
+         *                 0,
+         *                 0
+         *               ],
+         *               [
+         *                 -0.8090169943749473,
+         *                 1,
+         *                 0,
+         *                 0,
+         *                 0
+         *               ],
+         *               [
+         *                 -0.8090169943749476,
+         *                 -2,
+         *                 -1,
+         *                 1,
+         *                 0
+         *               ],
+         *               [
+         *                 0.30901699437494723,
+         *                 -2,
+         *                 0,
+         *                 -1,
+         *                 0
+         *               ],
+         *               [
+         *                 1,
+         *                 -2,
+         *                 0,
+         *                 -2,
+         *                 1
+         *               ]
+         *             ]
+         *           },
+         *           "formation": {
+         *             "im": [
+         *               0.9510565162951535,
+         *               0.5877852522924732,
+         *               -0.587785252292473,
+         *               -0.9510565162951536,
+         *               -2.4492935982947064e-16
+         *             ],
+         *             "re": [
+         *               0.30901699437494745,
+         *               -0.8090169943749473,
+         *               -0.8090169943749476,
+         *               0.30901699437494723,
+         *               1
+         *             ]
+         *           },
+         *           "topology": "custom"
+         *         },
+         *         "endpoint": "/v1/formations"
+         *       },
+         *       "samples": 101,
+         *       "t_final": 10,
+         *       "x0": {
+         *         "im": [
+         *           1,
+         *           -0.5,
+         *           0,
+         *           1,
+         *           1
+         *         ],
+         *         "re": [
+         *           1,
+         *           1,
+         *           1,
+         *           0,
+         *           -1
+         *         ]
+         *       }
+         *     }
+         */
+        SimulateRequest: {
+            /** @description The request that makes the design. */
+            design: components["schemas"]["DesignRequestRef"];
+            /**
+             * Encoding
+             * @description `json` (default): arrays as JSON numbers, complex ones as {re, im}. `base64`: arrays in the binary form {dtype, shape, base64}.
+             * @default json
+             * @enum {string}
+             */
+            encoding?: "json" | "base64";
+            /**
+             * Method
+             * @description How to compute the states: `auto` picks the exact closed form or modal solution, expm_multiply for sparse loops, an ODE solver for the rigid formation.
+             * @default auto
+             * @enum {string}
+             */
+            method?: "auto" | "modal" | "star" | "cycle" | "expm_multiply" | "ode";
+            /**
+             * Render
+             * @description `svg` adds `svg.graph` (and `svg.trajectory` with `simulate`) to the answer: pictures drawn by designer.plot.
+             * @default null
+             */
+            render?: "svg" | null;
+            /**
+             * Samples
+             * @description Number of sample times, end points included.
+             * @default 201
+             */
+            samples?: number;
+            /**
+             * T Final
+             * @description Final time (the grid starts at 0).
+             */
+            t_final: number;
+            /**
+             * X0
+             * @description Initial positions, one complex number per agent.
+             */
+            x0: components["schemas"]["VectorInput"];
+        };
+        /**
+         * SimulateResponse
+         * @description The trajectory (and, with render, its picture).
+         */
+        SimulateResponse: {
+            /** @description Pictures, when `render` was `svg`. */
+            svg?: components["schemas"]["SvgOut"] | null;
+            /** @description The simulated trajectory. */
+            trajectory: components["schemas"]["TrajectoryOut"];
+        };
+        /**
          * SolverStatsOut
          * @description What the convex solver reported.
          */
@@ -1233,6 +2691,202 @@ export interface components {
              * @description [rows, cols].
              */
             shape: number[];
+        };
+        /**
+         * SvgOut
+         * @description SVG pictures of the design (``render: svg``).
+         */
+        SvgOut: {
+            /**
+             * Graph
+             * @description The communication graph, agents at the formation's points.
+             */
+            graph: string;
+            /**
+             * Trajectory
+             * @description The agents' paths in the plane, when the request also simulated.
+             */
+            trajectory: string | null;
+        };
+        /**
+         * TopologyDesignRequest
+         * @description Design a certified formation gain inside an allowed edge set (SPEC §6).
+         * @example {
+         *       "agents": {
+         *         "a": [
+         *           0,
+         *           0,
+         *           0,
+         *           0,
+         *           0
+         *         ],
+         *         "b": [
+         *           1,
+         *           1,
+         *           1,
+         *           1,
+         *           1
+         *         ]
+         *       },
+         *       "alpha": 0.5,
+         *       "forbidden_edges": [
+         *         {
+         *           "source": 3,
+         *           "target": 1
+         *         }
+         *       ],
+         *       "formation": [
+         *         1,
+         *         1,
+         *         1,
+         *         1,
+         *         1
+         *       ]
+         *     }
+         */
+        TopologyDesignRequest: {
+            /** @description The agents (B square and invertible). */
+            agents: components["schemas"]["AgentsInput"];
+            /**
+             * Allowed Edges
+             * @description Edges the design may use (default: every pair).
+             * @default null
+             */
+            allowed_edges?: components["schemas"]["EdgeRef"][] | null;
+            /**
+             * Alpha
+             * @description Decay rate to certify.
+             * @default 0.5
+             */
+            alpha?: number;
+            /**
+             * Certificate
+             * @description gershgorin: second-order cones (fast, scales); lyapunov: an LMI (tighter).
+             * @default gershgorin
+             * @enum {string}
+             */
+            certificate?: "gershgorin" | "lyapunov";
+            /**
+             * Encoding
+             * @description `json` (default): arrays as JSON numbers, complex ones as {re, im}. `base64`: arrays in the binary form {dtype, shape, base64}.
+             * @default json
+             * @enum {string}
+             */
+            encoding?: "json" | "base64";
+            /**
+             * Forbidden Edges
+             * @description Edges removed from the allowed set.
+             * @default null
+             */
+            forbidden_edges?: components["schemas"]["EdgeRef"][] | null;
+            /**
+             * Formation
+             * @description The formation f.
+             */
+            formation: components["schemas"]["VectorInput"];
+            /**
+             * Max Gain
+             * @description objective margin: bound on ‖F‖_F.
+             * @default null
+             */
+            max_gain?: number | null;
+            /**
+             * Objective
+             * @description gain: smallest ‖F‖ at rate alpha; margin: fastest with max_gain.
+             * @default gain
+             * @enum {string}
+             */
+            objective?: "gain" | "margin";
+            /**
+             * Output
+             * @description Matrix form of the answer: `auto` (dense for dense designs, coo for structured ones), `dense` (refused above the dense agent limit) or `sparse` (coo).
+             * @default auto
+             * @enum {string}
+             */
+            output?: "auto" | "dense" | "sparse";
+            /**
+             * Render
+             * @description `svg` adds `svg.graph` (and `svg.trajectory` with `simulate`) to the answer: pictures drawn by designer.plot.
+             * @default null
+             */
+            render?: "svg" | null;
+            /**
+             * Root
+             * @description Preferred root of the start tree.
+             * @default null
+             */
+            root?: number | null;
+            /**
+             * Rounds
+             * @description Certificate re-centring rounds.
+             * @default 1
+             */
+            rounds?: number;
+            /**
+             * @description Also simulate the design and return `trajectory`.
+             * @default null
+             */
+            simulate?: components["schemas"]["SimulateOptions"] | null;
+            /**
+             * Tol
+             * @description Relative zero tolerance: |M[i,j]| ≤ tol·max(1, max|M|) counts as no edge.
+             * @default 1e-9
+             */
+            tol?: number;
+        };
+        /**
+         * TrajectoryOut
+         * @description A sampled closed-loop trajectory and how close it ends to the target set (SPEC §9).
+         */
+        TrajectoryOut: {
+            /**
+             * Condition
+             * @description cond(V) when the modal solution factored V.
+             */
+            condition: number | null;
+            /** @description The final state predicted from x0 alone, when it can be predicted. */
+            limit: components["schemas"]["VectorOut"] | null;
+            /**
+             * Limit Distance
+             * @description ‖x(T) − limit‖ / ‖x(T)‖, when there is a limit.
+             */
+            limit_distance: number | null;
+            /**
+             * Method
+             * @description How the states were computed.
+             */
+            method: string;
+            /**
+             * Metrics
+             * @description Problem-specific final-time numbers.
+             */
+            metrics: {
+                [key: string]: unknown;
+            };
+            /**
+             * Notes
+             * @description Why a method was chosen, what could not be predicted.
+             */
+            notes: string[];
+            /**
+             * Problem
+             * @description scalable, rigid, circular, or null (assign).
+             */
+            problem: string | null;
+            /** @description states[k][i] = x_i(times[k]) (samples × agents). */
+            states: components["schemas"]["MatrixOut"];
+            /**
+             * Target
+             * @description The target set, in words.
+             */
+            target: string;
+            /**
+             * Target Distance
+             * @description Distance of the final state to the target set, relative to its norm.
+             */
+            target_distance: number | null;
+            /** @description Sample times. */
+            times: components["schemas"]["RealVectorOut"];
         };
         /** ValidationError */
         ValidationError: {
@@ -1440,6 +3094,178 @@ export interface operations {
             };
         };
     };
+    "formations-scalable": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["FormationRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["DesignResponse"];
+                };
+            };
+            /** @description Request body too large (body_too_large). */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Schema violation (FastAPI's validation body) or a request that cannot be designed (problem+json with a `code`). */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    "formations-circular": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["CircularRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["DesignResponse"];
+                };
+            };
+            /** @description Request body too large (body_too_large). */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Schema violation (FastAPI's validation body) or a request that cannot be designed (problem+json with a `code`). */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    "formations-rigid": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["RigidRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["DesignResponse"];
+                };
+            };
+            /** @description Request body too large (body_too_large). */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Schema violation (FastAPI's validation body) or a request that cannot be designed (problem+json with a `code`). */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    "hierarchical-hierarchical": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["HierarchicalRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["DesignResponse"];
+                };
+            };
+            /** @description Request body too large (body_too_large). */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Schema violation (FastAPI's validation body) or a request that cannot be designed (problem+json with a `code`). */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
     "repair-repair": {
         parameters: {
             query?: never;
@@ -1460,6 +3286,135 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["RepairResponse"];
+                };
+            };
+            /** @description Request body too large (body_too_large). */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Schema violation (FastAPI's validation body) or a request that cannot be designed (problem+json with a `code`). */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    "simulate-simulate": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["SimulateRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["SimulateResponse"];
+                };
+            };
+            /** @description Request body too large (body_too_large). */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Schema violation (FastAPI's validation body) or a request that cannot be designed (problem+json with a `code`). */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    "topology-design_topology": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["TopologyDesignRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["DesignResponse"];
+                };
+            };
+            /** @description Request body too large (body_too_large). */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Schema violation (FastAPI's validation body) or a request that cannot be designed (problem+json with a `code`). */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    "topology-choose_eigenvalues": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["EigenvaluesRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["EigenvaluesResponse"];
                 };
             };
             /** @description Request body too large (body_too_large). */

@@ -6,22 +6,48 @@ from .assign_request_output import AssignRequestOutput
 from .assign_response import AssignResponse
 from .binary_array import BinaryArray
 from .binary_array_dtype import BinaryArrayDtype
+from .circular_request import CircularRequest
+from .circular_request_encoding import CircularRequestEncoding
+from .circular_request_output import CircularRequestOutput
 from .communication_edge import CommunicationEdge
 from .complex_matrix import ComplexMatrix
 from .complex_number import ComplexNumber
 from .complex_vector import ComplexVector
 from .dense_matrix import DenseMatrix
+from .design_request_ref import DesignRequestRef
+from .design_request_ref_body import DesignRequestRefBody
+from .design_request_ref_endpoint import DesignRequestRefEndpoint
+from .design_response import DesignResponse
+from .design_response_extras import DesignResponseExtras
+from .design_response_problem import DesignResponseProblem
+from .design_response_structure import DesignResponseStructure
 from .design_verification_out import DesignVerificationOut
 from .diagonal_agents import DiagonalAgents
 from .edge_out import EdgeOut
 from .edge_pair_out import EdgePairOut
 from .edge_ref import EdgeRef
+from .eigenvalues_request import EigenvaluesRequest
+from .eigenvalues_request_encoding import EigenvaluesRequestEncoding
+from .eigenvalues_request_gain_norm import EigenvaluesRequestGainNorm
+from .eigenvalues_request_objective import EigenvaluesRequestObjective
+from .eigenvalues_request_output import EigenvaluesRequestOutput
+from .eigenvalues_response import EigenvaluesResponse
 from .example_list import ExampleList
 from .example_out import ExampleOut
 from .example_out_body import ExampleOutBody
+from .fixed_eigenvalue import FixedEigenvalue
+from .formation_request import FormationRequest
+from .formation_request_encoding import FormationRequestEncoding
+from .formation_request_output import FormationRequestOutput
+from .formation_request_topology import FormationRequestTopology
 from .graph_out import GraphOut
 from .graph_out_kind import GraphOutKind
 from .health_out import HealthOut
+from .hierarchical_request import HierarchicalRequest
+from .hierarchical_request_encoding import HierarchicalRequestEncoding
+from .hierarchical_request_leaders import HierarchicalRequestLeaders
+from .hierarchical_request_local import HierarchicalRequestLocal
+from .hierarchical_request_output import HierarchicalRequestOutput
 from .http_validation_error import HTTPValidationError
 from .matrix_agents import MatrixAgents
 from .predict_request import PredictRequest
@@ -34,8 +60,25 @@ from .repair_request_method import RepairRequestMethod
 from .repair_request_output import RepairRequestOutput
 from .repair_response import RepairResponse
 from .repair_response_certificate_type_0 import RepairResponseCertificateType0
+from .rigid_request import RigidRequest
+from .rigid_request_encoding import RigidRequestEncoding
+from .rigid_request_output import RigidRequestOutput
+from .simulate_options import SimulateOptions
+from .simulate_options_method import SimulateOptionsMethod
+from .simulate_request import SimulateRequest
+from .simulate_request_encoding import SimulateRequestEncoding
+from .simulate_request_method import SimulateRequestMethod
+from .simulate_response import SimulateResponse
 from .solver_stats_out import SolverStatsOut
 from .sparse_matrix import SparseMatrix
+from .svg_out import SvgOut
+from .topology_design_request import TopologyDesignRequest
+from .topology_design_request_certificate import TopologyDesignRequestCertificate
+from .topology_design_request_encoding import TopologyDesignRequestEncoding
+from .topology_design_request_objective import TopologyDesignRequestObjective
+from .topology_design_request_output import TopologyDesignRequestOutput
+from .trajectory_out import TrajectoryOut
+from .trajectory_out_metrics import TrajectoryOutMetrics
 from .validation_error import ValidationError
 from .validation_error_context import ValidationErrorContext
 from .verification_out import VerificationOut
@@ -47,22 +90,48 @@ __all__ = (
     "AssignResponse",
     "BinaryArray",
     "BinaryArrayDtype",
+    "CircularRequest",
+    "CircularRequestEncoding",
+    "CircularRequestOutput",
     "CommunicationEdge",
     "ComplexMatrix",
     "ComplexNumber",
     "ComplexVector",
     "DenseMatrix",
+    "DesignRequestRef",
+    "DesignRequestRefBody",
+    "DesignRequestRefEndpoint",
+    "DesignResponse",
+    "DesignResponseExtras",
+    "DesignResponseProblem",
+    "DesignResponseStructure",
     "DesignVerificationOut",
     "DiagonalAgents",
     "EdgeOut",
     "EdgePairOut",
     "EdgeRef",
+    "EigenvaluesRequest",
+    "EigenvaluesRequestEncoding",
+    "EigenvaluesRequestGainNorm",
+    "EigenvaluesRequestObjective",
+    "EigenvaluesRequestOutput",
+    "EigenvaluesResponse",
     "ExampleList",
     "ExampleOut",
     "ExampleOutBody",
+    "FixedEigenvalue",
+    "FormationRequest",
+    "FormationRequestEncoding",
+    "FormationRequestOutput",
+    "FormationRequestTopology",
     "GraphOut",
     "GraphOutKind",
     "HealthOut",
+    "HierarchicalRequest",
+    "HierarchicalRequestEncoding",
+    "HierarchicalRequestLeaders",
+    "HierarchicalRequestLocal",
+    "HierarchicalRequestOutput",
     "HTTPValidationError",
     "MatrixAgents",
     "PredictRequest",
@@ -75,8 +144,25 @@ __all__ = (
     "RepairRequestOutput",
     "RepairResponse",
     "RepairResponseCertificateType0",
+    "RigidRequest",
+    "RigidRequestEncoding",
+    "RigidRequestOutput",
+    "SimulateOptions",
+    "SimulateOptionsMethod",
+    "SimulateRequest",
+    "SimulateRequestEncoding",
+    "SimulateRequestMethod",
+    "SimulateResponse",
     "SolverStatsOut",
     "SparseMatrix",
+    "SvgOut",
+    "TopologyDesignRequest",
+    "TopologyDesignRequestCertificate",
+    "TopologyDesignRequestEncoding",
+    "TopologyDesignRequestObjective",
+    "TopologyDesignRequestOutput",
+    "TrajectoryOut",
+    "TrajectoryOutMetrics",
     "ValidationError",
     "ValidationErrorContext",
     "VerificationOut",

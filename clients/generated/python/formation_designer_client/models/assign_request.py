@@ -12,12 +12,14 @@ from ..models.assign_request_encoding import AssignRequestEncoding
 from ..models.assign_request_output import AssignRequestOutput
 from ..types import UNSET, Unset
 from typing import cast
+from typing import Literal, cast
 
 if TYPE_CHECKING:
   from ..models.binary_array import BinaryArray
   from ..models.complex_matrix import ComplexMatrix
   from ..models.complex_vector import ComplexVector
   from ..models.dense_matrix import DenseMatrix
+  from ..models.simulate_options import SimulateOptions
   from ..models.sparse_matrix import SparseMatrix
 
 
@@ -50,6 +52,9 @@ class AssignRequest:
                 AssignRequestOutput.AUTO.
             project (bool | Unset): Replace non-achievable columns by the closest achievable vectors (Andry–Shapiro–Chung)
                 instead of failing with not_achievable. Default: False.
+            render (Literal['svg'] | None | Unset): `svg` adds `svg.graph` (and `svg.trajectory` with `simulate`) to the
+                answer: pictures drawn by designer.plot.
+            simulate (None | SimulateOptions | Unset): Also simulate the design and return `trajectory`.
             tol (float | Unset): Relative zero tolerance: |M[i,j]| ≤ tol·max(1, max|M|) counts as no edge. Default: 1e-09.
      """
 
@@ -61,6 +66,8 @@ class AssignRequest:
     encoding: AssignRequestEncoding | Unset = AssignRequestEncoding.JSON
     output: AssignRequestOutput | Unset = AssignRequestOutput.AUTO
     project: bool | Unset = False
+    render: Literal['svg'] | None | Unset = UNSET
+    simulate: None | SimulateOptions | Unset = UNSET
     tol: float | Unset = 1e-09
 
 
@@ -72,6 +79,7 @@ class AssignRequest:
         from ..models.complex_matrix import ComplexMatrix # noqa: PLC0415
         from ..models.complex_vector import ComplexVector # noqa: PLC0415
         from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
+        from ..models.simulate_options import SimulateOptions # noqa: PLC0415
         from ..models.sparse_matrix import SparseMatrix # noqa: PLC0415
         a: dict[str, Any] | list[list[float]]
         if isinstance(self.a, ComplexMatrix):
@@ -166,6 +174,20 @@ class AssignRequest:
 
         project = self.project
 
+        render: Literal['svg'] | None | Unset
+        if isinstance(self.render, Unset):
+            render = UNSET
+        else:
+            render = self.render
+
+        simulate: dict[str, Any] | None | Unset
+        if isinstance(self.simulate, Unset):
+            simulate = UNSET
+        elif isinstance(self.simulate, SimulateOptions):
+            simulate = self.simulate.to_dict()
+        else:
+            simulate = self.simulate
+
         tol = self.tol
 
 
@@ -185,6 +207,10 @@ class AssignRequest:
             field_dict["output"] = output
         if project is not UNSET:
             field_dict["project"] = project
+        if render is not UNSET:
+            field_dict["render"] = render
+        if simulate is not UNSET:
+            field_dict["simulate"] = simulate
         if tol is not UNSET:
             field_dict["tol"] = tol
 
@@ -198,6 +224,7 @@ class AssignRequest:
         from ..models.complex_matrix import ComplexMatrix # noqa: PLC0415
         from ..models.complex_vector import ComplexVector # noqa: PLC0415
         from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
+        from ..models.simulate_options import SimulateOptions # noqa: PLC0415
         from ..models.sparse_matrix import SparseMatrix # noqa: PLC0415
         d = dict(src_dict)
         def _parse_a(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix:
@@ -435,6 +462,40 @@ class AssignRequest:
 
         project = d.pop("project", UNSET)
 
+        def _parse_render(data: object) -> Literal['svg'] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            render_type_0 = cast(Literal['svg'] , data)
+            if render_type_0 != 'svg':
+                raise ValueError(f"render_type_0 must match const 'svg', got '{render_type_0}'")
+            return render_type_0
+            return cast(Literal['svg'] | None | Unset, data)
+
+        render = _parse_render(d.pop("render", UNSET))
+
+
+        def _parse_simulate(data: object) -> None | SimulateOptions | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                simulate_type_0 = SimulateOptions.from_dict(data)
+
+
+
+                return simulate_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | SimulateOptions | Unset, data)
+
+        simulate = _parse_simulate(d.pop("simulate", UNSET))
+
+
         tol = d.pop("tol", UNSET)
 
         assign_request = cls(
@@ -446,6 +507,8 @@ class AssignRequest:
             encoding=encoding,
             output=output,
             project=project,
+            render=render,
+            simulate=simulate,
             tol=tol,
         )
 

@@ -8,6 +8,7 @@ from attrs import field as _attrs_field
 
 from ..types import UNSET, Unset
 
+from ..types import UNSET, Unset
 from typing import cast
 
 if TYPE_CHECKING:
@@ -17,6 +18,8 @@ if TYPE_CHECKING:
   from ..models.graph_out import GraphOut
   from ..models.projected_column_out import ProjectedColumnOut
   from ..models.sparse_matrix import SparseMatrix
+  from ..models.svg_out import SvgOut
+  from ..models.trajectory_out import TrajectoryOut
   from ..models.verification_out import VerificationOut
 
 
@@ -45,6 +48,8 @@ class AssignResponse:
             graph (GraphOut): The communication graph read off the closed loop (SPEC §1, §4).
             projected (list[ProjectedColumnOut]): Columns replaced by projection (empty unless project was true).
             verification (VerificationOut): What was checked on the returned numbers.
+            svg (None | SvgOut | Unset): Pictures, when `render` was `svg`.
+            trajectory (None | TrajectoryOut | Unset): The simulated trajectory, when `simulate` was given.
      """
 
     block_sizes: list[int]
@@ -56,6 +61,8 @@ class AssignResponse:
     graph: GraphOut
     projected: list[ProjectedColumnOut]
     verification: VerificationOut
+    svg: None | SvgOut | Unset = UNSET
+    trajectory: None | TrajectoryOut | Unset = UNSET
 
 
 
@@ -68,6 +75,8 @@ class AssignResponse:
         from ..models.graph_out import GraphOut # noqa: PLC0415
         from ..models.projected_column_out import ProjectedColumnOut # noqa: PLC0415
         from ..models.sparse_matrix import SparseMatrix # noqa: PLC0415
+        from ..models.svg_out import SvgOut # noqa: PLC0415
+        from ..models.trajectory_out import TrajectoryOut # noqa: PLC0415
         from ..models.verification_out import VerificationOut # noqa: PLC0415
         block_sizes = self.block_sizes
 
@@ -120,6 +129,22 @@ class AssignResponse:
 
         verification = self.verification.to_dict()
 
+        svg: dict[str, Any] | None | Unset
+        if isinstance(self.svg, Unset):
+            svg = UNSET
+        elif isinstance(self.svg, SvgOut):
+            svg = self.svg.to_dict()
+        else:
+            svg = self.svg
+
+        trajectory: dict[str, Any] | None | Unset
+        if isinstance(self.trajectory, Unset):
+            trajectory = UNSET
+        elif isinstance(self.trajectory, TrajectoryOut):
+            trajectory = self.trajectory.to_dict()
+        else:
+            trajectory = self.trajectory
+
 
         field_dict: dict[str, Any] = {}
 
@@ -134,6 +159,10 @@ class AssignResponse:
             "projected": projected,
             "verification": verification,
         })
+        if svg is not UNSET:
+            field_dict["svg"] = svg
+        if trajectory is not UNSET:
+            field_dict["trajectory"] = trajectory
 
         return field_dict
 
@@ -147,6 +176,8 @@ class AssignResponse:
         from ..models.graph_out import GraphOut # noqa: PLC0415
         from ..models.projected_column_out import ProjectedColumnOut # noqa: PLC0415
         from ..models.sparse_matrix import SparseMatrix # noqa: PLC0415
+        from ..models.svg_out import SvgOut # noqa: PLC0415
+        from ..models.trajectory_out import TrajectoryOut # noqa: PLC0415
         from ..models.verification_out import VerificationOut # noqa: PLC0415
         d = dict(src_dict)
         block_sizes = cast(list[int], d.pop("block_sizes"))
@@ -292,6 +323,46 @@ class AssignResponse:
 
 
 
+        def _parse_svg(data: object) -> None | SvgOut | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                svg_type_0 = SvgOut.from_dict(data)
+
+
+
+                return svg_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | SvgOut | Unset, data)
+
+        svg = _parse_svg(d.pop("svg", UNSET))
+
+
+        def _parse_trajectory(data: object) -> None | TrajectoryOut | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                trajectory_type_0 = TrajectoryOut.from_dict(data)
+
+
+
+                return trajectory_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | TrajectoryOut | Unset, data)
+
+        trajectory = _parse_trajectory(d.pop("trajectory", UNSET))
+
+
         assign_response = cls(
             block_sizes=block_sizes,
             closed_loop=closed_loop,
@@ -302,6 +373,8 @@ class AssignResponse:
             graph=graph,
             projected=projected,
             verification=verification,
+            svg=svg,
+            trajectory=trajectory,
         )
 
         return assign_response

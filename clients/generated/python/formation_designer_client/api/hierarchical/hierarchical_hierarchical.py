@@ -1,0 +1,206 @@
+from http import HTTPStatus
+from typing import Any, cast
+from urllib.parse import quote
+
+import httpx
+
+from ...client import AuthenticatedClient, Client
+from ...types import Response, UNSET
+from ... import errors
+
+from ...models.design_response import DesignResponse
+from ...models.hierarchical_request import HierarchicalRequest
+from ...models.http_validation_error import HTTPValidationError
+from ...models.problem import Problem
+from typing import cast
+
+
+
+def _get_kwargs(
+    *,
+    body: HierarchicalRequest,
+
+) -> dict[str, Any]:
+    headers: dict[str, Any] = {}
+
+
+    
+
+    
+
+    _kwargs: dict[str, Any] = {
+        "method": "post",
+        "url": "/v1/hierarchical",
+    }
+
+    _kwargs["json"] = body.to_dict()
+
+    headers["Content-Type"] = "application/json"
+
+    _kwargs["headers"] = headers
+    return _kwargs
+
+
+
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> DesignResponse | HTTPValidationError | Problem | None:
+    if response.status_code == 200:
+        response_200 = DesignResponse.from_dict(response.json())
+
+
+
+        return response_200
+
+    if response.status_code == 413:
+        response_413 = Problem.from_dict(response.json())
+
+
+
+        return response_413
+
+    if response.status_code == 422:
+        response_422 = HTTPValidationError.from_dict(response.json())
+
+
+
+        return response_422
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[DesignResponse | HTTPValidationError | Problem]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    *,
+    client: AuthenticatedClient | Client,
+    body: HierarchicalRequest,
+
+) -> Response[DesignResponse | HTTPValidationError | Problem]:
+    """ Hierarchical synthesis (Section V)
+
+     Groups converge to their local shapes, leaders to theirs; O(n) and sparse.
+
+    Args:
+        body (HierarchicalRequest): Groups with leaders: each group converges to its local shape,
+            leaders to theirs.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[DesignResponse | HTTPValidationError | Problem]
+     """
+
+
+    kwargs = _get_kwargs(
+        body=body,
+
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+def sync(
+    *,
+    client: AuthenticatedClient | Client,
+    body: HierarchicalRequest,
+
+) -> DesignResponse | HTTPValidationError | Problem | None:
+    """ Hierarchical synthesis (Section V)
+
+     Groups converge to their local shapes, leaders to theirs; O(n) and sparse.
+
+    Args:
+        body (HierarchicalRequest): Groups with leaders: each group converges to its local shape,
+            leaders to theirs.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        DesignResponse | HTTPValidationError | Problem
+     """
+
+
+    return sync_detailed(
+        client=client,
+body=body,
+
+    ).parsed
+
+async def asyncio_detailed(
+    *,
+    client: AuthenticatedClient | Client,
+    body: HierarchicalRequest,
+
+) -> Response[DesignResponse | HTTPValidationError | Problem]:
+    """ Hierarchical synthesis (Section V)
+
+     Groups converge to their local shapes, leaders to theirs; O(n) and sparse.
+
+    Args:
+        body (HierarchicalRequest): Groups with leaders: each group converges to its local shape,
+            leaders to theirs.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[DesignResponse | HTTPValidationError | Problem]
+     """
+
+
+    kwargs = _get_kwargs(
+        body=body,
+
+    )
+
+    response = await client.get_async_httpx_client().request(
+        **kwargs
+    )
+
+    return _build_response(client=client, response=response)
+
+async def asyncio(
+    *,
+    client: AuthenticatedClient | Client,
+    body: HierarchicalRequest,
+
+) -> DesignResponse | HTTPValidationError | Problem | None:
+    """ Hierarchical synthesis (Section V)
+
+     Groups converge to their local shapes, leaders to theirs; O(n) and sparse.
+
+    Args:
+        body (HierarchicalRequest): Groups with leaders: each group converges to its local shape,
+            leaders to theirs.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        DesignResponse | HTTPValidationError | Problem
+     """
+
+
+    return (await asyncio_detailed(
+        client=client,
+body=body,
+
+    )).parsed

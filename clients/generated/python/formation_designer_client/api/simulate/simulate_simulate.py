@@ -1,0 +1,226 @@
+from http import HTTPStatus
+from typing import Any, cast
+from urllib.parse import quote
+
+import httpx
+
+from ...client import AuthenticatedClient, Client
+from ...types import Response, UNSET
+from ... import errors
+
+from ...models.http_validation_error import HTTPValidationError
+from ...models.problem import Problem
+from ...models.simulate_request import SimulateRequest
+from ...models.simulate_response import SimulateResponse
+from typing import cast
+
+
+
+def _get_kwargs(
+    *,
+    body: SimulateRequest,
+
+) -> dict[str, Any]:
+    headers: dict[str, Any] = {}
+
+
+    
+
+    
+
+    _kwargs: dict[str, Any] = {
+        "method": "post",
+        "url": "/v1/simulate",
+    }
+
+    _kwargs["json"] = body.to_dict()
+
+    headers["Content-Type"] = "application/json"
+
+    _kwargs["headers"] = headers
+    return _kwargs
+
+
+
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> HTTPValidationError | Problem | SimulateResponse | None:
+    if response.status_code == 200:
+        response_200 = SimulateResponse.from_dict(response.json())
+
+
+
+        return response_200
+
+    if response.status_code == 413:
+        response_413 = Problem.from_dict(response.json())
+
+
+
+        return response_413
+
+    if response.status_code == 422:
+        response_422 = HTTPValidationError.from_dict(response.json())
+
+
+
+        return response_422
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[HTTPValidationError | Problem | SimulateResponse]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    *,
+    client: AuthenticatedClient | Client,
+    body: SimulateRequest,
+
+) -> Response[HTTPValidationError | Problem | SimulateResponse]:
+    """ Simulate a design
+
+     Exact trajectories for linear designs, an ODE for the rigid formation (SPEC §9).
+
+    Args:
+        body (SimulateRequest): A design (given by the request that makes it), an initial state
+            and a time grid.
+
+            Simulation uses what the designer knows about the design — its
+            eigenstructure or closed form — so the design is recomputed from its
+            request rather than taken as a bare gain (a design is cheap next to a
+            trustworthy trajectory of a non-normal closed loop).
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[HTTPValidationError | Problem | SimulateResponse]
+     """
+
+
+    kwargs = _get_kwargs(
+        body=body,
+
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+def sync(
+    *,
+    client: AuthenticatedClient | Client,
+    body: SimulateRequest,
+
+) -> HTTPValidationError | Problem | SimulateResponse | None:
+    """ Simulate a design
+
+     Exact trajectories for linear designs, an ODE for the rigid formation (SPEC §9).
+
+    Args:
+        body (SimulateRequest): A design (given by the request that makes it), an initial state
+            and a time grid.
+
+            Simulation uses what the designer knows about the design — its
+            eigenstructure or closed form — so the design is recomputed from its
+            request rather than taken as a bare gain (a design is cheap next to a
+            trustworthy trajectory of a non-normal closed loop).
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        HTTPValidationError | Problem | SimulateResponse
+     """
+
+
+    return sync_detailed(
+        client=client,
+body=body,
+
+    ).parsed
+
+async def asyncio_detailed(
+    *,
+    client: AuthenticatedClient | Client,
+    body: SimulateRequest,
+
+) -> Response[HTTPValidationError | Problem | SimulateResponse]:
+    """ Simulate a design
+
+     Exact trajectories for linear designs, an ODE for the rigid formation (SPEC §9).
+
+    Args:
+        body (SimulateRequest): A design (given by the request that makes it), an initial state
+            and a time grid.
+
+            Simulation uses what the designer knows about the design — its
+            eigenstructure or closed form — so the design is recomputed from its
+            request rather than taken as a bare gain (a design is cheap next to a
+            trustworthy trajectory of a non-normal closed loop).
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[HTTPValidationError | Problem | SimulateResponse]
+     """
+
+
+    kwargs = _get_kwargs(
+        body=body,
+
+    )
+
+    response = await client.get_async_httpx_client().request(
+        **kwargs
+    )
+
+    return _build_response(client=client, response=response)
+
+async def asyncio(
+    *,
+    client: AuthenticatedClient | Client,
+    body: SimulateRequest,
+
+) -> HTTPValidationError | Problem | SimulateResponse | None:
+    """ Simulate a design
+
+     Exact trajectories for linear designs, an ODE for the rigid formation (SPEC §9).
+
+    Args:
+        body (SimulateRequest): A design (given by the request that makes it), an initial state
+            and a time grid.
+
+            Simulation uses what the designer knows about the design — its
+            eigenstructure or closed form — so the design is recomputed from its
+            request rather than taken as a bare gain (a design is cheap next to a
+            trustworthy trajectory of a non-normal closed loop).
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        HTTPValidationError | Problem | SimulateResponse
+     """
+
+
+    return (await asyncio_detailed(
+        client=client,
+body=body,
+
+    )).parsed

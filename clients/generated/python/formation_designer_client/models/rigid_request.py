@@ -1,0 +1,328 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
+
+from attrs import define as _attrs_define
+from attrs import field as _attrs_field
+
+from ..types import UNSET, Unset
+
+from ..models.rigid_request_encoding import RigidRequestEncoding
+from ..models.rigid_request_output import RigidRequestOutput
+from ..types import UNSET, Unset
+from typing import cast
+from typing import Literal, cast
+
+if TYPE_CHECKING:
+  from ..models.binary_array import BinaryArray
+  from ..models.complex_vector import ComplexVector
+  from ..models.diagonal_agents import DiagonalAgents
+  from ..models.matrix_agents import MatrixAgents
+  from ..models.simulate_options import SimulateOptions
+
+
+
+
+
+T = TypeVar("T", bound="RigidRequest")
+
+
+
+@_attrs_define
+class RigidRequest:
+    """ Problem 2: a rigid formation of size d, free in translation and rotation.
+
+        Attributes:
+            agents (DiagonalAgents | MatrixAgents): The agents: ``{a, b}`` (diagonal) or ``{A, B}`` (full matrices).
+            formation (BinaryArray | ComplexVector | list[float]): A vector: {re, im}, a plain array of real numbers, or the
+                binary form.
+            size (float): The size d: leaders end at distance d|f₁ − f₀|.
+            eigenvalues (BinaryArray | ComplexVector | list[float] | None | Unset): The n − 2 followers' eigenvalues (or all
+                n starting 0, 0). Default −1.
+            encoding (RigidRequestEncoding | Unset): `json` (default): arrays as JSON numbers, complex ones as {re, im}.
+                `base64`: arrays in the binary form {dtype, shape, base64}. Default: RigidRequestEncoding.JSON.
+            output (RigidRequestOutput | Unset): Matrix form of the answer: `auto` (dense for dense designs, coo for
+                structured ones), `dense` (refused above the dense agent limit) or `sparse` (coo). Default:
+                RigidRequestOutput.AUTO.
+            render (Literal['svg'] | None | Unset): `svg` adds `svg.graph` (and `svg.trajectory` with `simulate`) to the
+                answer: pictures drawn by designer.plot.
+            simulate (None | SimulateOptions | Unset): Also simulate the design and return `trajectory`.
+            tol (float | Unset): Relative zero tolerance: |M[i,j]| ≤ tol·max(1, max|M|) counts as no edge. Default: 1e-09.
+     """
+
+    agents: DiagonalAgents | MatrixAgents
+    formation: BinaryArray | ComplexVector | list[float]
+    size: float
+    eigenvalues: BinaryArray | ComplexVector | list[float] | None | Unset = UNSET
+    encoding: RigidRequestEncoding | Unset = RigidRequestEncoding.JSON
+    output: RigidRequestOutput | Unset = RigidRequestOutput.AUTO
+    render: Literal['svg'] | None | Unset = UNSET
+    simulate: None | SimulateOptions | Unset = UNSET
+    tol: float | Unset = 1e-09
+
+
+
+
+
+    def to_dict(self) -> dict[str, Any]:
+        from ..models.binary_array import BinaryArray # noqa: PLC0415
+        from ..models.complex_vector import ComplexVector # noqa: PLC0415
+        from ..models.diagonal_agents import DiagonalAgents # noqa: PLC0415
+        from ..models.matrix_agents import MatrixAgents # noqa: PLC0415
+        from ..models.simulate_options import SimulateOptions # noqa: PLC0415
+        agents: dict[str, Any]
+        if isinstance(self.agents, DiagonalAgents):
+            agents = self.agents.to_dict()
+        else:
+            agents = self.agents.to_dict()
+
+
+        formation: dict[str, Any] | list[float]
+        if isinstance(self.formation, ComplexVector):
+            formation = self.formation.to_dict()
+        elif isinstance(self.formation, BinaryArray):
+            formation = self.formation.to_dict()
+        else:
+            formation = self.formation
+
+
+
+
+        size = self.size
+
+        eigenvalues: dict[str, Any] | list[float] | None | Unset
+        if isinstance(self.eigenvalues, Unset):
+            eigenvalues = UNSET
+        elif isinstance(self.eigenvalues, ComplexVector):
+            eigenvalues = self.eigenvalues.to_dict()
+        elif isinstance(self.eigenvalues, BinaryArray):
+            eigenvalues = self.eigenvalues.to_dict()
+        elif isinstance(self.eigenvalues, list):
+            eigenvalues = self.eigenvalues
+
+
+        else:
+            eigenvalues = self.eigenvalues
+
+        encoding: str | Unset = UNSET
+        if not isinstance(self.encoding, Unset):
+            encoding = self.encoding.value
+
+
+        output: str | Unset = UNSET
+        if not isinstance(self.output, Unset):
+            output = self.output.value
+
+
+        render: Literal['svg'] | None | Unset
+        if isinstance(self.render, Unset):
+            render = UNSET
+        else:
+            render = self.render
+
+        simulate: dict[str, Any] | None | Unset
+        if isinstance(self.simulate, Unset):
+            simulate = UNSET
+        elif isinstance(self.simulate, SimulateOptions):
+            simulate = self.simulate.to_dict()
+        else:
+            simulate = self.simulate
+
+        tol = self.tol
+
+
+        field_dict: dict[str, Any] = {}
+
+        field_dict.update({
+            "agents": agents,
+            "formation": formation,
+            "size": size,
+        })
+        if eigenvalues is not UNSET:
+            field_dict["eigenvalues"] = eigenvalues
+        if encoding is not UNSET:
+            field_dict["encoding"] = encoding
+        if output is not UNSET:
+            field_dict["output"] = output
+        if render is not UNSET:
+            field_dict["render"] = render
+        if simulate is not UNSET:
+            field_dict["simulate"] = simulate
+        if tol is not UNSET:
+            field_dict["tol"] = tol
+
+        return field_dict
+
+
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.binary_array import BinaryArray # noqa: PLC0415
+        from ..models.complex_vector import ComplexVector # noqa: PLC0415
+        from ..models.diagonal_agents import DiagonalAgents # noqa: PLC0415
+        from ..models.matrix_agents import MatrixAgents # noqa: PLC0415
+        from ..models.simulate_options import SimulateOptions # noqa: PLC0415
+        d = dict(src_dict)
+        def _parse_agents(data: object) -> DiagonalAgents | MatrixAgents:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_agents_input_type_0 = DiagonalAgents.from_dict(data)
+
+
+
+                return componentsschemas_agents_input_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            componentsschemas_agents_input_type_1 = MatrixAgents.from_dict(data)
+
+
+
+            return componentsschemas_agents_input_type_1
+
+        agents = _parse_agents(d.pop("agents"))
+
+
+        def _parse_formation(data: object) -> BinaryArray | ComplexVector | list[float]:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_vector_input_type_0 = ComplexVector.from_dict(data)
+
+
+
+                return componentsschemas_vector_input_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_vector_input_type_1 = BinaryArray.from_dict(data)
+
+
+
+                return componentsschemas_vector_input_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, list):
+                raise TypeError()
+            componentsschemas_vector_input_type_2 = cast(list[float], data)
+
+            return componentsschemas_vector_input_type_2
+
+        formation = _parse_formation(d.pop("formation"))
+
+
+        size = d.pop("size")
+
+        def _parse_eigenvalues(data: object) -> BinaryArray | ComplexVector | list[float] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_vector_input_type_0 = ComplexVector.from_dict(data)
+
+
+
+                return componentsschemas_vector_input_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_vector_input_type_1 = BinaryArray.from_dict(data)
+
+
+
+                return componentsschemas_vector_input_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                componentsschemas_vector_input_type_2 = cast(list[float], data)
+
+                return componentsschemas_vector_input_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(BinaryArray | ComplexVector | list[float] | None | Unset, data)
+
+        eigenvalues = _parse_eigenvalues(d.pop("eigenvalues", UNSET))
+
+
+        _encoding = d.pop("encoding", UNSET)
+        encoding: RigidRequestEncoding | Unset
+        if isinstance(_encoding,  Unset):
+            encoding = UNSET
+        else:
+            encoding = RigidRequestEncoding(_encoding)
+
+
+
+
+        _output = d.pop("output", UNSET)
+        output: RigidRequestOutput | Unset
+        if isinstance(_output,  Unset):
+            output = UNSET
+        else:
+            output = RigidRequestOutput(_output)
+
+
+
+
+        def _parse_render(data: object) -> Literal['svg'] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            render_type_0 = cast(Literal['svg'] , data)
+            if render_type_0 != 'svg':
+                raise ValueError(f"render_type_0 must match const 'svg', got '{render_type_0}'")
+            return render_type_0
+            return cast(Literal['svg'] | None | Unset, data)
+
+        render = _parse_render(d.pop("render", UNSET))
+
+
+        def _parse_simulate(data: object) -> None | SimulateOptions | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                simulate_type_0 = SimulateOptions.from_dict(data)
+
+
+
+                return simulate_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | SimulateOptions | Unset, data)
+
+        simulate = _parse_simulate(d.pop("simulate", UNSET))
+
+
+        tol = d.pop("tol", UNSET)
+
+        rigid_request = cls(
+            agents=agents,
+            formation=formation,
+            size=size,
+            eigenvalues=eigenvalues,
+            encoding=encoding,
+            output=output,
+            render=render,
+            simulate=simulate,
+            tol=tol,
+        )
+
+        return rigid_request
+

@@ -1,0 +1,146 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
+
+from attrs import define as _attrs_define
+from attrs import field as _attrs_field
+
+from ..types import UNSET, Unset
+
+from ..models.simulate_options_method import SimulateOptionsMethod
+from ..types import UNSET, Unset
+from typing import cast
+
+if TYPE_CHECKING:
+  from ..models.binary_array import BinaryArray
+  from ..models.complex_vector import ComplexVector
+
+
+
+
+
+T = TypeVar("T", bound="SimulateOptions")
+
+
+
+@_attrs_define
+class SimulateOptions:
+    """ Simulate the design from ``x0`` on the grid ``linspace(0, t_final, samples)``.
+
+        Attributes:
+            t_final (float): Final time (the grid starts at 0).
+            x0 (BinaryArray | ComplexVector | list[float]): A vector: {re, im}, a plain array of real numbers, or the binary
+                form.
+            method (SimulateOptionsMethod | Unset): How to compute the states: `auto` picks the exact closed form or modal
+                solution, expm_multiply for sparse loops, an ODE solver for the rigid formation. Default:
+                SimulateOptionsMethod.AUTO.
+            samples (int | Unset): Number of sample times, end points included. Default: 201.
+     """
+
+    t_final: float
+    x0: BinaryArray | ComplexVector | list[float]
+    method: SimulateOptionsMethod | Unset = SimulateOptionsMethod.AUTO
+    samples: int | Unset = 201
+
+
+
+
+
+    def to_dict(self) -> dict[str, Any]:
+        from ..models.binary_array import BinaryArray # noqa: PLC0415
+        from ..models.complex_vector import ComplexVector # noqa: PLC0415
+        t_final = self.t_final
+
+        x0: dict[str, Any] | list[float]
+        if isinstance(self.x0, ComplexVector):
+            x0 = self.x0.to_dict()
+        elif isinstance(self.x0, BinaryArray):
+            x0 = self.x0.to_dict()
+        else:
+            x0 = self.x0
+
+
+
+
+        method: str | Unset = UNSET
+        if not isinstance(self.method, Unset):
+            method = self.method.value
+
+
+        samples = self.samples
+
+
+        field_dict: dict[str, Any] = {}
+
+        field_dict.update({
+            "t_final": t_final,
+            "x0": x0,
+        })
+        if method is not UNSET:
+            field_dict["method"] = method
+        if samples is not UNSET:
+            field_dict["samples"] = samples
+
+        return field_dict
+
+
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.binary_array import BinaryArray # noqa: PLC0415
+        from ..models.complex_vector import ComplexVector # noqa: PLC0415
+        d = dict(src_dict)
+        t_final = d.pop("t_final")
+
+        def _parse_x0(data: object) -> BinaryArray | ComplexVector | list[float]:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_vector_input_type_0 = ComplexVector.from_dict(data)
+
+
+
+                return componentsschemas_vector_input_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_vector_input_type_1 = BinaryArray.from_dict(data)
+
+
+
+                return componentsschemas_vector_input_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, list):
+                raise TypeError()
+            componentsschemas_vector_input_type_2 = cast(list[float], data)
+
+            return componentsschemas_vector_input_type_2
+
+        x0 = _parse_x0(d.pop("x0"))
+
+
+        _method = d.pop("method", UNSET)
+        method: SimulateOptionsMethod | Unset
+        if isinstance(_method,  Unset):
+            method = UNSET
+        else:
+            method = SimulateOptionsMethod(_method)
+
+
+
+
+        samples = d.pop("samples", UNSET)
+
+        simulate_options = cls(
+            t_final=t_final,
+            x0=x0,
+            method=method,
+            samples=samples,
+        )
+
+        return simulate_options
+

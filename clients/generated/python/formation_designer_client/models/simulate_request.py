@@ -1,0 +1,214 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
+
+from attrs import define as _attrs_define
+from attrs import field as _attrs_field
+
+from ..types import UNSET, Unset
+
+from ..models.simulate_request_encoding import SimulateRequestEncoding
+from ..models.simulate_request_method import SimulateRequestMethod
+from ..types import UNSET, Unset
+from typing import cast
+from typing import Literal, cast
+
+if TYPE_CHECKING:
+  from ..models.binary_array import BinaryArray
+  from ..models.complex_vector import ComplexVector
+  from ..models.design_request_ref import DesignRequestRef
+
+
+
+
+
+T = TypeVar("T", bound="SimulateRequest")
+
+
+
+@_attrs_define
+class SimulateRequest:
+    """ A design (given by the request that makes it), an initial state and a time grid.
+
+    Simulation uses what the designer knows about the design — its
+    eigenstructure or closed form — so the design is recomputed from its
+    request rather than taken as a bare gain (a design is cheap next to a
+    trustworthy trajectory of a non-normal closed loop).
+
+        Attributes:
+            design (DesignRequestRef): A design request, as it would be posted to its endpoint.
+            t_final (float): Final time (the grid starts at 0).
+            x0 (BinaryArray | ComplexVector | list[float]): A vector: {re, im}, a plain array of real numbers, or the binary
+                form.
+            encoding (SimulateRequestEncoding | Unset): `json` (default): arrays as JSON numbers, complex ones as {re, im}.
+                `base64`: arrays in the binary form {dtype, shape, base64}. Default: SimulateRequestEncoding.JSON.
+            method (SimulateRequestMethod | Unset): How to compute the states: `auto` picks the exact closed form or modal
+                solution, expm_multiply for sparse loops, an ODE solver for the rigid formation. Default:
+                SimulateRequestMethod.AUTO.
+            render (Literal['svg'] | None | Unset): `svg` adds `svg.graph` (and `svg.trajectory` with `simulate`) to the
+                answer: pictures drawn by designer.plot.
+            samples (int | Unset): Number of sample times, end points included. Default: 201.
+     """
+
+    design: DesignRequestRef
+    t_final: float
+    x0: BinaryArray | ComplexVector | list[float]
+    encoding: SimulateRequestEncoding | Unset = SimulateRequestEncoding.JSON
+    method: SimulateRequestMethod | Unset = SimulateRequestMethod.AUTO
+    render: Literal['svg'] | None | Unset = UNSET
+    samples: int | Unset = 201
+
+
+
+
+
+    def to_dict(self) -> dict[str, Any]:
+        from ..models.binary_array import BinaryArray # noqa: PLC0415
+        from ..models.complex_vector import ComplexVector # noqa: PLC0415
+        from ..models.design_request_ref import DesignRequestRef # noqa: PLC0415
+        design = self.design.to_dict()
+
+        t_final = self.t_final
+
+        x0: dict[str, Any] | list[float]
+        if isinstance(self.x0, ComplexVector):
+            x0 = self.x0.to_dict()
+        elif isinstance(self.x0, BinaryArray):
+            x0 = self.x0.to_dict()
+        else:
+            x0 = self.x0
+
+
+
+
+        encoding: str | Unset = UNSET
+        if not isinstance(self.encoding, Unset):
+            encoding = self.encoding.value
+
+
+        method: str | Unset = UNSET
+        if not isinstance(self.method, Unset):
+            method = self.method.value
+
+
+        render: Literal['svg'] | None | Unset
+        if isinstance(self.render, Unset):
+            render = UNSET
+        else:
+            render = self.render
+
+        samples = self.samples
+
+
+        field_dict: dict[str, Any] = {}
+
+        field_dict.update({
+            "design": design,
+            "t_final": t_final,
+            "x0": x0,
+        })
+        if encoding is not UNSET:
+            field_dict["encoding"] = encoding
+        if method is not UNSET:
+            field_dict["method"] = method
+        if render is not UNSET:
+            field_dict["render"] = render
+        if samples is not UNSET:
+            field_dict["samples"] = samples
+
+        return field_dict
+
+
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.binary_array import BinaryArray # noqa: PLC0415
+        from ..models.complex_vector import ComplexVector # noqa: PLC0415
+        from ..models.design_request_ref import DesignRequestRef # noqa: PLC0415
+        d = dict(src_dict)
+        design = DesignRequestRef.from_dict(d.pop("design"))
+
+
+
+
+        t_final = d.pop("t_final")
+
+        def _parse_x0(data: object) -> BinaryArray | ComplexVector | list[float]:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_vector_input_type_0 = ComplexVector.from_dict(data)
+
+
+
+                return componentsschemas_vector_input_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_vector_input_type_1 = BinaryArray.from_dict(data)
+
+
+
+                return componentsschemas_vector_input_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, list):
+                raise TypeError()
+            componentsschemas_vector_input_type_2 = cast(list[float], data)
+
+            return componentsschemas_vector_input_type_2
+
+        x0 = _parse_x0(d.pop("x0"))
+
+
+        _encoding = d.pop("encoding", UNSET)
+        encoding: SimulateRequestEncoding | Unset
+        if isinstance(_encoding,  Unset):
+            encoding = UNSET
+        else:
+            encoding = SimulateRequestEncoding(_encoding)
+
+
+
+
+        _method = d.pop("method", UNSET)
+        method: SimulateRequestMethod | Unset
+        if isinstance(_method,  Unset):
+            method = UNSET
+        else:
+            method = SimulateRequestMethod(_method)
+
+
+
+
+        def _parse_render(data: object) -> Literal['svg'] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            render_type_0 = cast(Literal['svg'] , data)
+            if render_type_0 != 'svg':
+                raise ValueError(f"render_type_0 must match const 'svg', got '{render_type_0}'")
+            return render_type_0
+            return cast(Literal['svg'] | None | Unset, data)
+
+        render = _parse_render(d.pop("render", UNSET))
+
+
+        samples = d.pop("samples", UNSET)
+
+        simulate_request = cls(
+            design=design,
+            t_final=t_final,
+            x0=x0,
+            encoding=encoding,
+            method=method,
+            render=render,
+            samples=samples,
+        )
+
+        return simulate_request
+
