@@ -84,7 +84,14 @@ class Problem(BaseModel):
     nodes: list[int] | None = Field(None, description="0-based agents at fault, when some are.")
 
 
-def problem_response(status: int, code: str, detail: str, **details: Any) -> Response:
+#: members of a problem document that details must not overwrite
+_RESERVED = {"type", "title", "status", "detail", "code"}
+
+
+def problem_response(status: int, code: str, detail: str, /, **details: Any) -> Response:
+    # a designer detail named like a problem member (a solver's "status") keeps its value
+    # under a prefixed name
+    details = {(f"solver_{k}" if k in _RESERVED else k): v for k, v in details.items()}
     body = {
         "type": f"urn:formation-designer:{code}",
         "title": _TITLES.get(code, "Error"),

@@ -70,6 +70,8 @@ BINARY_DTYPES: dict[str, np.dtype[Any]] = {
     "int64": np.dtype("<i8"),
 }
 
+#: inputs larger than this in magnitude are refused: their squares would overflow
+MAX_MAGNITUDE = 1e150
 _B64_CHUNK = 4 * 2**20  # characters per base64 call (a multiple of 4)
 _JSON_BLOCK = 1 << 16  # numbers per orjson call when writing large arrays
 _NUMPY_OPTS = orjson.OPT_SERIALIZE_NUMPY
@@ -121,12 +123,25 @@ def _numeric(value: Any, name: str) -> np.ndarray:
     if arr.dtype.kind not in "iuf":
         raise WireError(f"{name}: expected numbers, got {_describe_kind(arr.dtype.kind)}.")
     arr = arr.astype(np.float64, copy=False)
-    if arr.size and not np.isfinite(arr).all():
-        bad = tuple(int(i) for i in np.argwhere(~np.isfinite(arr))[0])
-        raise WireError(
-            f"{name}: non-finite value at index {list(bad)}; every entry must be finite."
-        )
+    _check_finite(arr, name)
     return arr
+
+
+def _check_finite(arr: np.ndarray, name: str) -> None:
+    """Finite and at most MAX_MAGNITUDE in modulus (O(n), one pass)."""
+    if not arr.size:
+        return
+    magnitude = np.abs(arr)
+    bad_mask = ~(magnitude <= MAX_MAGNITUDE)  # NaN compares False
+    if bad_mask.any():
+        bad = [int(i) for i in np.argwhere(bad_mask)[0]]
+        value = arr[tuple(bad)]
+        if np.isfinite(value):
+            raise WireError(
+                f"{name}: value at index {bad} exceeds {MAX_MAGNITUDE:g} in magnitude; "
+                "rescale the problem."
+            )
+        raise WireError(f"{name}: non-finite value at index {bad}; every entry must be finite.")
 
 
 def _b64decode(text: str, name: str) -> bytearray:
@@ -173,11 +188,8 @@ def decode_binary(value: dict[str, Any], name: str) -> np.ndarray:
     if len(buf) != expected:
         raise WireError(f"{name}: decoded {len(buf)} bytes, expected {expected}.")
     arr = np.frombuffer(buf, dtype=dtype).reshape(shape)
-    if dtype.kind in "fc" and arr.size and not np.isfinite(arr).all():
-        bad = tuple(int(i) for i in np.argwhere(~np.isfinite(arr))[0])
-        raise WireError(
-            f"{name}: non-finite value at index {list(bad)}; every entry must be finite."
-        )
+    if dtype.kind in "fc":
+        _check_finite(arr, name)
     return arr.astype(dtype.newbyteorder("="), copy=False)
 
 
@@ -249,8 +261,7 @@ def decode_array(value: Any, name: str, *, ndim: int | None = None) -> np.ndarra
             arr = _complex_pair(value, name)
     elif isinstance(value, np.ndarray) and value.dtype.kind == "c":
         arr = value.astype(np.complex128, copy=False)
-        if arr.size and not np.isfinite(arr).all():
-            raise WireError(f"{name}: non-finite value; every entry must be finite.")
+        _check_finite(arr, name)
     else:
         arr = _numeric(value, name)
     _check_ndim(arr, name, ndim)

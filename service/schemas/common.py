@@ -439,7 +439,7 @@ class SimulateOptions(RequestModel):
     )
 
     x0: Vector = Field(description="Initial positions, one complex number per agent.")
-    t_final: float = Field(gt=0, description="Final time (the grid starts at 0).")
+    t_final: float = Field(gt=0, le=1e6, description="Final time (the grid starts at 0).")
     samples: int = Field(201, ge=2, description="Number of sample times, end points included.")
     method: Literal["auto", "modal", "star", "cycle", "expm_multiply", "ode"] = Field(
         "auto",

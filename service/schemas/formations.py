@@ -51,7 +51,9 @@ class FormationRequest(RequestModel):
         None, description="custom only: n×n eigenvectors as columns, f the column of 0."
     )
     block_sizes: IntList | None = Field(None, description="custom only: Jordan block sizes.")
-    margin: float = Field(1.0, gt=0, description="Convergence rate of the structured designs.")
+    margin: float = Field(
+        1.0, gt=0, le=1e6, description="Convergence rate of the structured designs."
+    )
     parent: IntList | None = Field(
         None, description="tree only: parent[i] is the agent i listens to, −1 at the root."
     )
@@ -72,7 +74,7 @@ class RigidRequest(RequestModel):
 
     agents: AgentsInput = Field(description="The agents (B square and invertible).")
     formation: Vector = Field(description="The formation f (n ≥ 2, f₀ ≠ f₁).")
-    size: float = Field(gt=0, description="The size d: leaders end at distance d|f₁ − f₀|.")
+    size: float = Field(gt=0, le=1e6, description="The size d: leaders end at distance d|f₁ − f₀|.")
     eigenvalues: Vector | None = Field(
         None,
         description="The n − 2 followers' eigenvalues (or all n starting 0, 0). Default −1.",
@@ -95,7 +97,9 @@ class CircularRequest(RequestModel):
     formation: Vector = Field(
         description="The formation f (relative to the target when there is one)."
     )
-    rate: float = Field(description="Angular rate b ≠ 0: counter-clockwise for b > 0.")
+    rate: float = Field(
+        ge=-1e6, le=1e6, description="Angular rate b ≠ 0: counter-clockwise for b > 0."
+    )
     target: bool = Field(
         False,
         description="Encircle a static target: it is appended as agent n (a = 0, b = 1, "

@@ -43,9 +43,9 @@ class HierarchicalRequest(RequestModel):
     leaders: Literal["star", "line", "tree", "cycle", "dense"] = Field(
         "star", description="The leader level's topology (designed for zero drift, Erratum 1)."
     )
-    margin: float = Field(1.0, gt=0, description="Convergence rate of the leader level.")
+    margin: float = Field(1.0, gt=0, le=1e6, description="Convergence rate of the leader level.")
     local_margin: float | None = Field(
-        None, gt=0, description="Groups' rate; default twice margin."
+        None, gt=0, le=1e6, description="Groups' rate; default twice margin."
     )
     tol: TolField = 1e-9
     encoding: EncodingField = "json"

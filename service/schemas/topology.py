@@ -86,9 +86,9 @@ class EigenvaluesRequest(RequestModel):
         description="margin: fastest convergence with ‖F‖ ≤ max_gain; gain: smallest ‖F‖ "
         "with rate ≥ margin; sparsity: fewest edges (reweighted ℓ1).",
     )
-    margin: float | None = Field(None, gt=0, description="Required convergence rate.")
+    margin: float | None = Field(None, gt=0, le=1e6, description="Required convergence rate.")
     max_gain: float | None = Field(
-        None, gt=0, description="Bound on ‖F‖ (required for objective margin)."
+        None, gt=0, le=1e12, description="Bound on ‖F‖ (required for objective margin)."
     )
     gain_norm: Literal["fro", "max"] = Field("fro", description="Norm of the gain bound.")
     real_gain: bool | None = Field(
@@ -99,7 +99,7 @@ class EigenvaluesRequest(RequestModel):
         default_factory=list, description="Eigenvalues to keep as given."
     )
     separation: float | None = Field(
-        None, gt=0, description="Force distinct eigenvalues this far apart (real parts)."
+        None, gt=0, le=1e6, description="Force distinct eigenvalues this far apart (real parts)."
     )
     rounds: int = Field(3, ge=1, le=20, description="Reweighting rounds for sparsity.")
     tol: TolField = 1e-9
@@ -138,7 +138,7 @@ class TopologyDesignRequest(RequestModel):
     forbidden_edges: list[EdgeRef] | None = Field(
         None, description="Edges removed from the allowed set."
     )
-    alpha: float = Field(0.5, gt=0, description="Decay rate to certify.")
+    alpha: float = Field(0.5, gt=0, le=1e6, description="Decay rate to certify.")
     objective: Literal["gain", "margin"] = Field(
         "gain", description="gain: smallest ‖F‖ at rate alpha; margin: fastest with max_gain."
     )
@@ -146,7 +146,9 @@ class TopologyDesignRequest(RequestModel):
         "gershgorin",
         description="gershgorin: second-order cones (fast, scales); lyapunov: an LMI (tighter).",
     )
-    max_gain: float | None = Field(None, gt=0, description="objective margin: bound on ‖F‖_F.")
+    max_gain: float | None = Field(
+        None, gt=0, le=1e12, description="objective margin: bound on ‖F‖_F."
+    )
     root: int | None = Field(None, ge=0, description="Preferred root of the start tree.")
     rounds: int = Field(1, ge=1, le=10, description="Certificate re-centring rounds.")
     tol: TolField = 1e-9

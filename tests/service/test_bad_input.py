@@ -412,3 +412,38 @@ def test_dense_output_of_a_large_sparse_answer_is_refused():
     with pytest.raises(wire.WireError, match="dense limit") as info:
         wire.encode_matrix(sp.eye_array(10, format="csr"), output="dense", max_dense=5)
     assert info.value.code == "limit_exceeded"
+
+
+def test_solver_status_does_not_overwrite_the_problem_status(client, monkeypatch):
+    """A designer detail named like a problem member (the solver's status) is kept aside."""
+    import designer
+    from service import calls
+
+    def stopped(*args, **kwargs):
+        raise designer.SolverError("the solver stopped at its time limit", status="user_limit")
+
+    monkeypatch.setattr(calls.designer, "design_topology", stopped)
+    body = next(e for e in EXAMPLES if e.name == "design_consensus").body
+    r = client.post("/v1/topology/design", json=body)
+    assert r.status_code == 422
+    data = r.json()
+    assert data["status"] == 422 and data["code"] == "solver_failed"
+    assert data["solver_status"] == "user_limit"
+    assert "time limit" in data["detail"]
+
+
+@pytest.mark.parametrize(
+    ("endpoint", "example", "change"),
+    [
+        ("/v1/formations/rigid", "rigid_pentagon", {"size": 1e300}),
+        ("/v1/formations/circular", "target_encircling", {"rate": -1e9}),
+        ("/v1/topology/design", "design_consensus", {"alpha": 1e300}),
+        ("/v1/repair", "repair_example2", {"gain": [[1e300] * 5] * 5}),
+    ],
+    ids=["size", "rate", "alpha", "gain-entries"],
+)
+def test_absurd_magnitudes_are_refused(client, endpoint, example, change):
+    body = {**next(e for e in EXAMPLES if e.name == example).body, **change}
+    r = client.post(endpoint, json=body)
+    assert r.status_code == 422, r.text
+    assert "than or equal" in r.text or "rescale" in r.text
