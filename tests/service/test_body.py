@@ -67,3 +67,17 @@ def test_endpoint_answers_the_same_through_the_decoder_process(client, make_clie
     ragged = dict(SQUARE, A=[[0.0] * 4] * 3 + [[0.0] * 3] * 70)
     r = via_process.post("/v1/assign", json=ragged)
     assert r.status_code == 422 and "rectangular" in r.text
+
+
+def test_decoder_module_stays_light():
+    """The decoder process imports service.decoding: numpy and orjson only."""
+    import subprocess
+    import sys
+
+    code = (
+        "import sys, service.decoding; "
+        "bad = [m for m in ('fastapi', 'starlette', 'pydantic', 'designer', 'scipy') "
+        "if m in sys.modules]; print(bad); sys.exit(1 if bad else 0)"
+    )
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert result.returncode == 0, result.stdout + result.stderr
