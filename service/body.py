@@ -15,10 +15,14 @@ The request model is still documented: :func:`request_body_doc` gives the
 
 from __future__ import annotations
 
-import multiprocessing
+import os
+import pickle
 import queue
+import subprocess
+import sys
 import threading
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any, TypeVar
 
 import anyio.to_thread
@@ -26,7 +30,7 @@ from fastapi import Depends, Request
 from fastapi.exceptions import RequestValidationError
 from pydantic import BaseModel, ValidationError
 
-from .decoding import JsonBodyError, parse, serve
+from .decoding import HEADER, JsonBodyError, parse
 from .errors import ServiceError
 from .settings import Settings, SettingsDep
 
@@ -39,29 +43,55 @@ REQUEST_MODELS: dict[str, type[BaseModel]] = {}
 
 
 class _DecoderProcess:
-    """One spawned decoder process and its pipe (daemonic: it dies with the service)."""
+    """One decoder process (``python -m service.decoding``) fed through its stdin.
+
+    A plain subprocess rather than ``multiprocessing``: it never re-imports
+    the caller's main module, and it exits at end of input, so it cannot
+    outlive the service.
+    """
 
     def __init__(self) -> None:
-        # spawn: a clean interpreter that imports only numpy and orjson
-        context = multiprocessing.get_context("spawn")
-        self._conn, child = context.Pipe(duplex=True)
-        self._process = context.Process(
-            target=serve, args=(child,), name="formation-decoder", daemon=True
+        package_root = str(Path(__file__).resolve().parents[1])
+        env = dict(os.environ)
+        env["PYTHONPATH"] = os.pathsep.join(
+            p for p in (package_root, env.get("PYTHONPATH", "")) if p
         )
-        self._process.start()
-        child.close()
+        self._process = subprocess.Popen(
+            [sys.executable, "-m", "service.decoding"],
+            stdin=subprocess.PIPE,
+            stdout=subprocess.PIPE,
+            env=env,
+        )
 
     def call(self, raw: bytes) -> tuple[str, Any]:
-        # raw bytes go as they are (no pickling); the answer holds compact arrays
-        self._conn.send_bytes(raw)
-        return self._conn.recv()  # type: ignore[no-any-return]
+        stdin, stdout = self._process.stdin, self._process.stdout
+        assert stdin is not None and stdout is not None
+        stdin.write(HEADER.pack(len(raw)))
+        stdin.write(raw)  # the raw bytes as they are: no pickling, no copy
+        stdin.flush()
+        header = stdout.read(HEADER.size)
+        if len(header) < HEADER.size:
+            raise EOFError("the decoder process stopped")
+        (size,) = HEADER.unpack(header)
+        reply = stdout.read(size)
+        if len(reply) < size:
+            raise EOFError("the decoder process stopped")
+        return pickle.loads(reply)  # type: ignore[no-any-return]
 
     def close(self) -> None:
         try:
-            self._conn.close()
+            if self._process.stdin is not None:
+                self._process.stdin.close()  # end of input: the decoder returns
+            self._process.wait(timeout=5)
+        except (OSError, subprocess.TimeoutExpired):
+            self._process.kill()
+            self._process.wait()
         finally:
-            self._process.terminate()
-            self._process.join(timeout=5)
+            if self._process.stdout is not None:
+                self._process.stdout.close()
+
+    def is_alive(self) -> bool:
+        return self._process.poll() is None
 
 
 class BodyDecoder:
@@ -106,7 +136,7 @@ class BodyDecoder:
             return None
         try:
             result = worker.call(raw)
-        except (EOFError, OSError):
+        except (EOFError, OSError, pickle.UnpicklingError):
             self._discard(worker)
             return None
         with self._lock:

@@ -17,16 +17,21 @@ from __future__ import annotations
 
 import binascii
 import math
+import pickle
+import struct
+import sys
 from typing import Any
 
 import numpy as np
 import orjson
 
-__all__ = ["parse", "parse_and_pack", "serve", "JsonBodyError"]
+__all__ = ["parse", "parse_and_pack", "main", "JsonBodyError", "HEADER"]
 
 #: lists at least this long are tried as one numpy array in the decoder process
 _PACK_MIN_LEN = 64
 _BINARY = {"float64": "<f8", "complex128": "<c16", "int64": "<i8"}
+#: frame header of the decoder pipe: the payload length, little-endian uint64
+_HEADER = HEADER = struct.Struct("<Q")
 
 
 class JsonBodyError(ValueError):
@@ -107,18 +112,27 @@ def parse_and_pack(raw: bytes) -> tuple[str, Any]:
     return "ok", _pack(document)
 
 
-def serve(conn: Any) -> None:
-    """Decoder-process main loop: raw body in, :func:`parse_and_pack` result out.
+def main() -> None:
+    """Decoder-process main loop (``python -m service.decoding``).
 
-    Returns when the service closes its end of the pipe (or dies), so a
-    decoder process never outlives the service.
+    Reads length-prefixed raw bodies from stdin and writes length-prefixed
+    pickles of :func:`parse_and_pack` results to stdout.  Returns at end of
+    input, so a decoder process never outlives the service that feeds it.
     """
+    stdin, stdout = sys.stdin.buffer, sys.stdout.buffer
     while True:
-        try:
-            raw = conn.recv_bytes()
-        except (EOFError, OSError):
+        header = stdin.read(_HEADER.size)
+        if len(header) < _HEADER.size:
             return
-        try:
-            conn.send(parse_and_pack(raw))
-        except (BrokenPipeError, OSError):
+        (size,) = _HEADER.unpack(header)
+        raw = stdin.read(size)
+        if len(raw) < size:
             return
+        reply = pickle.dumps(parse_and_pack(raw), protocol=5)
+        stdout.write(_HEADER.pack(len(reply)))
+        stdout.write(reply)
+        stdout.flush()
+
+
+if __name__ == "__main__":
+    main()

@@ -48,10 +48,10 @@ def test_decoder_process_parses_and_stops():
         assert doc["a"].shape == (100,) and doc["a"][-1] == 2.5
         assert position == 24
         workers = list(decoder._all)
-        assert len(workers) == 1 and workers[0]._process.is_alive()
+        assert len(workers) == 1 and workers[0].is_alive()
     finally:
         decoder.close()
-    assert not workers[0]._process.is_alive()
+    assert not workers[0].is_alive()
 
 
 def test_endpoint_answers_the_same_through_the_decoder_process(client, make_client):
