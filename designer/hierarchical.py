@@ -25,6 +25,7 @@ components), never by a dense eigen-solve of the whole loop.
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable, Sequence
 from typing import Any
 
@@ -445,6 +446,12 @@ def _cycle_eigenvalues(block: np.ndarray) -> np.ndarray | None:
     return d[0] + radius * np.exp(2j * np.pi * np.arange(L) / L)
 
 
+def _left_product(M: sp.csr_array, w: np.ndarray) -> np.ndarray:
+    """``wᵀ M`` from the rows where ``w`` is nonzero (a leader level's few rows)."""
+    support = np.flatnonzero(w)
+    return np.asarray(M[support].T @ w[support])
+
+
 def structural_verification(
     closed_loop: sp.sparray | np.ndarray,
     formation: np.ndarray,
@@ -578,7 +585,8 @@ def structural_verification(
         w = np.asarray(w, dtype=np.complex128)
         ok = (
             w.shape == (n,)
-            and float(np.linalg.norm(M.T @ w)) <= np.sqrt(tol) * M_norm * float(np.linalg.norm(w))
+            and float(np.linalg.norm(_left_product(M, w)))
+            <= np.sqrt(tol) * M_norm * float(np.linalg.norm(w))
             and abs(complex(w @ f) - 1.0) <= np.sqrt(tol)
         )
         if not ok:
@@ -865,7 +873,11 @@ def hierarchical(
         tol=tol,
         notes=notes,
     )
-    graph = graph_of(closed_loop, gain, tol=tol)
+    # diagonal A and B: F's off-diagonal pattern is M's (SPEC §1), so it is read once
+    graph = graph_of(closed_loop, tol=tol)
+    graph = dataclasses.replace(
+        graph, communication_sources=graph.sources, communication_targets=graph.targets
+    )
 
     local_name = local_choice if isinstance(local_choice, str) else "custom"
     leader_name = leader_choice if isinstance(leader_choice, str) else "custom"

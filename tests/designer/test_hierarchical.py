@@ -111,7 +111,10 @@ def test_default_design_is_a_tree_with_the_expected_edges():
     # gain F = B⁻¹ (M − A), sparse, and the limit predicted by the left eigenvector
     assert sp.issparse(design.gain) and sp.issparse(design.closed_loop)
     M = design.closed_loop.toarray()
-    np.testing.assert_allclose(design.gain.toarray(), (M - np.diag(a)) / b[:, None], atol=1e-13)
+    F = design.gain.toarray()
+    np.testing.assert_allclose(F, (M - np.diag(a)) / b[:, None], atol=1e-13)
+    rows, cols = np.nonzero(F - np.diag(np.diag(F)))
+    assert set(design.graph.communication_edges) == set(zip(cols.tolist(), rows.tolist()))
     w = design.verification.left_eigenvector
     np.testing.assert_allclose(w @ M, 0, atol=1e-13)
     assert w @ f == pytest.approx(1.0)
