@@ -63,11 +63,12 @@ class _DecoderProcess:
             env=env,
         )
 
-    def call(self, raw: bytes) -> tuple[str, Any]:
+    def call(self, chunks: list[bytes]) -> tuple[str, Any]:
         stdin, stdout = self._process.stdin, self._process.stdout
         assert stdin is not None and stdout is not None
-        stdin.write(HEADER.pack(len(raw)))
-        stdin.write(raw)  # the raw bytes as they are: no pickling, no copy
+        stdin.write(HEADER.pack(sum(len(c) for c in chunks)))
+        for chunk in chunks:  # the body as it was received: no pickling, no joined copy
+            stdin.write(chunk)
         stdin.flush()
         header = stdout.read(HEADER.size)
         if len(header) < HEADER.size:
@@ -129,13 +130,13 @@ class BodyDecoder:
             self._all.discard(worker)
         worker.close()
 
-    def _in_process(self, raw: bytes) -> tuple[str, Any] | None:
+    def _in_process(self, chunks: list[bytes]) -> tuple[str, Any] | None:
         """Runs in a worker thread; ``None`` when no decoder process could do it."""
         worker = self._acquire()
         if worker is None:
             return None
         try:
-            result = worker.call(raw)
+            result = worker.call(chunks)
         except (EOFError, OSError, pickle.UnpicklingError):
             self._discard(worker)
             return None
@@ -155,20 +156,24 @@ class BodyDecoder:
         for worker in workers:
             worker.close()
 
-    async def parse(self, raw: bytes) -> Any:
-        if self._threshold and len(raw) > self._threshold:
-            result = await anyio.to_thread.run_sync(self._in_process, raw)
+    async def parse(self, body: bytes | list[bytes]) -> Any:
+        """The JSON document of a body given whole or as the chunks it arrived in."""
+        chunks = [body] if isinstance(body, bytes) else body
+        size = sum(len(c) for c in chunks)
+        if self._threshold and size > self._threshold:
+            result = await anyio.to_thread.run_sync(self._in_process, chunks)
             if result is not None:
                 status, payload = result
                 if status == "json_error":
                     message, position = payload
                     raise JsonBodyError(message, position)
                 return payload
-        return await anyio.to_thread.run_sync(parse, raw)
+        return await anyio.to_thread.run_sync(parse, b"".join(chunks))
 
 
-async def read_body(request: Request, limit: int) -> bytes:
-    """The raw body, refused with 413 as soon as it is known to exceed ``limit`` bytes."""
+async def read_body(request: Request, limit: int) -> list[bytes]:
+    """The raw body as received (a list of chunks), refused with 413 as soon as it is known
+    to exceed ``limit`` bytes."""
     declared = request.headers.get("content-length")
     if declared is not None and declared.isdigit() and int(declared) > limit:
         raise _too_large(int(declared), limit)
@@ -178,8 +183,9 @@ async def read_body(request: Request, limit: int) -> bytes:
         total += len(chunk)
         if total > limit:
             raise _too_large(total, limit)
-        chunks.append(chunk)
-    return b"".join(chunks)
+        if chunk:
+            chunks.append(chunk)
+    return chunks
 
 
 def _too_large(size: int, limit: int) -> ServiceError:

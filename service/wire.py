@@ -277,9 +277,11 @@ def decode_index_array(value: Any, name: str) -> np.ndarray:
     if arr.dtype.kind == "f":
         if arr.size and not np.all(arr == np.round(arr)):
             raise WireError(f"{name}: indices must be integers.")
-        arr = arr.astype(np.int64)
     elif arr.dtype.kind not in "iu":
         raise WireError(f"{name}: indices must be integers.")
+    # refused before the cast, which would wrap (uint64) or warn and give garbage (float)
+    if arr.size and arr.dtype.kind in "fu" and np.abs(arr).max() >= 2**63:
+        raise WireError(f"{name}: index {float(np.abs(arr).max()):g} is not below 2**63.")
     arr = arr.astype(np.int64, copy=False)
     if arr.ndim != 1:
         raise WireError(f"{name}: expected a 1-D array of indices, got shape {list(arr.shape)}.")
@@ -407,13 +409,14 @@ def _json_numbers(arr: np.ndarray) -> Raw | RawParts:
 
 def encode_binary(arr: np.ndarray, dtype: str) -> dict[str, Any]:
     """The binary form of ``arr`` as ``dtype`` (little-endian, C order)."""
-    data = np.ascontiguousarray(arr, dtype=BINARY_DTYPES[dtype]).tobytes()
-    step = 3 * (_B64_CHUNK // 4)  # whole 3-byte groups per call
-    pieces = [b'"']
+    contiguous = np.ascontiguousarray(arr, dtype=BINARY_DTYPES[dtype])
+    data = memoryview(contiguous.reshape(-1).view(np.uint8))  # no copy of the array
+    step = 3 * (_B64_CHUNK // 16)  # whole 3-byte groups, about 1 MiB of text per call
+    pieces = RawParts([b'"'])
     pieces += [base64.b64encode(data[start : start + step]) for start in range(0, len(data), step)]
     pieces.append(b'"')
-    # base64 text needs no JSON escaping: written as it is
-    return {"dtype": dtype, "shape": list(arr.shape), "base64": Raw(b"".join(pieces))}
+    # base64 text needs no JSON escaping: written as it is, in pieces
+    return {"dtype": dtype, "shape": list(arr.shape), "base64": pieces}
 
 
 def encode_complex(arr: Any, encoding: Encoding = "json") -> dict[str, Any]:

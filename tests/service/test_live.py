@@ -9,6 +9,7 @@ the numerics in a worker thread, so the event loop is never held.
 from __future__ import annotations
 
 import base64
+import io
 import os
 import socket
 import subprocess
@@ -97,7 +98,9 @@ def test_health_stays_responsive_during_a_large_dense_request(server):
     rng = np.random.default_rng(7)
     a = rng.uniform(-1, 1, n)
     V = rng.standard_normal((n, n)) + 1j * rng.standard_normal((n, n))
-    lam = -1.0 - np.arange(n) / n
+    # one repeated eigenvalue: M = V Λ V⁻¹ = −I whatever V, so the answer's graph is empty
+    # and the answer stays small while the request is a full dense n = 1500 problem
+    lam = -np.ones(n)
     body = orjson.dumps(
         {
             "A": np.diag(a).tolist(),
@@ -111,10 +114,19 @@ def test_health_stays_responsive_during_a_large_dense_request(server):
     result: dict[str, object] = {}
 
     def post() -> None:
-        with httpx.Client(base_url=server, timeout=300) as c:
-            r = c.post("/v1/assign", content=body, headers={"content-type": "application/json"})
+        # the answer is read as a stream of small pieces, so that this client never holds
+        # the interpreter lock long enough to delay its own /health probes
+        sink = io.BytesIO()
+        with (
+            httpx.Client(base_url=server, timeout=300) as c,
+            c.stream(
+                "POST", "/v1/assign", content=body, headers={"content-type": "application/json"}
+            ) as r,
+        ):
+            for piece in r.iter_raw(1 << 16):
+                sink.write(piece)
             result["status"] = r.status_code
-            result["content"] = r.content
+        result["content"] = sink.getvalue()
 
     worker = threading.Thread(target=post)
     latencies = []
@@ -135,3 +147,4 @@ def test_health_stays_responsive_during_a_large_dense_request(server):
     # the answer is right: (A + F) V = V Λ, checked here
     residual = np.linalg.norm((np.diag(a) + F) @ V - V * lam) / np.linalg.norm(V)
     assert residual < 1e-8
+    assert data["graph"]["edges"] == []
