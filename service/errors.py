@@ -135,10 +135,11 @@ PROBLEM_CONTENT = {PROBLEM_MEDIA_TYPE: {"schema": {"$ref": "#/components/schemas
 PROBLEM_RESPONSES: dict[int | str, dict[str, Any]] = {
     413: {"description": "Request body too large (body_too_large).", "content": PROBLEM_CONTENT},
     422: {
-        "description": "Schema violation (FastAPI's validation body) or a request that cannot "
-        "be designed (problem+json with a `code`).",
+        "description": "Schema violation (FastAPI's validation body, application/json) or a "
+        "request that cannot be designed (application/problem+json with a `code`).",
         "content": {
-            "application/json": {"schema": {"$ref": "#/components/schemas/HTTPValidationError"}},
+            # one schema for both bodies, so that generated clients parse either
+            "application/json": {"schema": {"$ref": "#/components/schemas/UnprocessableEntity"}},
             **PROBLEM_CONTENT,
         },
     },

@@ -77,6 +77,16 @@ def build_openapi(app: FastAPI) -> dict[str, Any]:
                 "give the request and the response their own models."
             )
         components[name] = definition
+    # the 422 answer of design routes: FastAPI's validation body or a problem document
+    components["UnprocessableEntity"] = {
+        "title": "UnprocessableEntity",
+        "description": "A 422 answer: FastAPI's validation body (schema violations) or an "
+        "RFC 9457 problem document (requests that cannot be designed).",
+        "anyOf": [
+            {"$ref": "#/components/schemas/HTTPValidationError"},
+            {"$ref": "#/components/schemas/Problem"},
+        ],
+    }
     schema["components"]["schemas"] = dict(sorted(components.items()))
     app.openapi_schema = schema
     return schema

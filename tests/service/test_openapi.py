@@ -168,7 +168,15 @@ def test_request_and_response_models_are_separate():
 def test_problem_responses_are_documented():
     doc = _document()
     op = doc["paths"]["/v1/assign"]["post"]
-    assert "application/problem+json" in op["responses"]["422"]["content"]
+    content = op["responses"]["422"]["content"]
+    assert content["application/problem+json"]["schema"]["$ref"].endswith("/Problem")
+    # one application/json schema for both 422 bodies, so that generated clients parse either
+    union = doc["components"]["schemas"]["UnprocessableEntity"]
+    assert content["application/json"]["schema"]["$ref"].endswith("/UnprocessableEntity")
+    assert [s["$ref"].rsplit("/", 1)[1] for s in union["anyOf"]] == [
+        "HTTPValidationError",
+        "Problem",
+    ]
     assert "413" in op["responses"]
     assert "Problem" in doc["components"]["schemas"]
 
