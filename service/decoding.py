@@ -52,7 +52,8 @@ def parse(raw: bytes) -> Any:
 
 def _pack_binary(value: dict[str, Any]) -> Any:
     """Decode a well-formed binary form here; leave anything doubtful to the validators."""
-    dtype = _BINARY.get(value.get("dtype"))  # type: ignore[arg-type]
+    name = value.get("dtype")
+    dtype = _BINARY.get(name) if isinstance(name, str) else None
     shape = value.get("shape")
     text = value.get("base64")
     if (

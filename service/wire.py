@@ -158,7 +158,7 @@ def _b64decode(text: str, name: str) -> bytearray:
 def decode_binary(value: dict[str, Any], name: str) -> np.ndarray:
     """``{"dtype", "shape", "base64"}`` → array (little-endian, C order, writable)."""
     dtype_name = value.get("dtype")
-    if dtype_name not in BINARY_DTYPES:
+    if not isinstance(dtype_name, str) or dtype_name not in BINARY_DTYPES:
         raise WireError(
             f"{name}: binary dtype must be one of {sorted(BINARY_DTYPES)}, got {dtype_name!r}."
         )
@@ -225,10 +225,12 @@ def _complex_pair(value: dict[str, Any], name: str) -> np.ndarray:
     if "re" not in value:
         raise WireError(f"{name}: a complex array needs 're' (and 'im').")
     re = _real_part(value["re"], f"{name}.re")
-    im_value = value.get("im")
-    if im_value is None:
-        return re
-    im = _real_part(im_value, f"{name}.im")
+    if value.get("im") is None:
+        raise WireError(
+            f"{name}: a complex array needs 'im' as well as 're'; send a real array as a plain "
+            "(nested) list of numbers."
+        )
+    im = _real_part(value["im"], f"{name}.im")
     if re.shape != im.shape:
         raise WireError(
             f"{name}: 're' has shape {list(re.shape)} but 'im' has shape {list(im.shape)}; "

@@ -48,6 +48,7 @@ __all__ = [
     "SparseOrDenseMatrix",
     "Scalar",
     "IntList",
+    "IntLists",
     "VectorOut",
     "RealVectorOut",
     "MatrixOut",
@@ -76,7 +77,8 @@ __all__ = [
 class RequestModel(BaseModel):
     """Base of request models: unknown keys are errors (they are usually typos)."""
 
-    model_config = ConfigDict(extra="forbid", arbitrary_types_allowed=True)
+    # strict: no "1" for 1, 1.0 for an integer or 0 for false (what the document says is wrong)
+    model_config = ConfigDict(extra="forbid", arbitrary_types_allowed=True, strict=True)
 
 
 class ResponseModel(BaseModel):
@@ -227,6 +229,8 @@ SparseOrDenseMatrix = Annotated[
 Scalar = Annotated[Any, PlainValidator(_scalar, json_schema_input_type=ScalarInput)]
 #: a list of integers (long ones may arrive pre-decoded as arrays)
 IntList = Annotated[list[int], BeforeValidator(_tolist)]
+#: a list of lists of integers (rectangular ones may arrive as one 2-D array)
+IntLists = Annotated[list[IntList], BeforeValidator(_tolist)]
 
 EncodingField = Annotated[
     wire.Encoding,

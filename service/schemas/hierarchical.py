@@ -10,7 +10,7 @@ from ..examples import first_example
 from .common import (
     DiagonalAgents,
     EncodingField,
-    IntList,
+    IntLists,
     OutputField,
     RenderField,
     RequestModel,
@@ -29,7 +29,7 @@ class HierarchicalRequest(RequestModel):
 
     agents: DiagonalAgents = Field(description="Decoupled agents {a, b} (every b nonzero).")
     formation: Vector = Field(description="The formation f; nonzero on every leader.")
-    groups: list[IntList] | None = Field(
+    groups: IntLists | None = Field(
         None,
         description="The partition into groups (0-based); each group's first member is its "
         "leader. Default: about √n balanced consecutive groups.",

@@ -81,3 +81,17 @@ def test_decoder_module_stays_light():
     )
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert result.returncode == 0, result.stdout + result.stderr
+
+
+def test_lists_of_index_lists_survive_the_decoder_process(make_client):
+    """Rectangular integer lists arrive as 2-D arrays from the decoder; groups still validate."""
+    n = 130
+    body = {
+        "agents": {"a": [0.0] * n, "b": [1.0] * n},
+        "formation": {"re": [float(k + 1) for k in range(n)], "im": [0.0] * n},
+        "groups": [[2 * k, 2 * k + 1] for k in range(n // 2)],
+    }
+    via_process = make_client(process_decode_bytes=100)
+    r = via_process.post("/v1/hierarchical", json=body)
+    assert r.status_code == 200, r.text
+    assert r.json()["structure"]["groups"] == body["groups"]
