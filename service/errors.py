@@ -42,6 +42,10 @@ _TITLES = {
     "limit_exceeded": "Limit exceeded",
     "body_too_large": "Request body too large",
     "not_found": "Not found",
+    # service.security
+    "unauthorized": "API key required",
+    "forbidden": "API key not accepted",
+    "internal_error": "Internal server error",
 }
 
 

@@ -21,6 +21,7 @@ from .docs import install_docs
 from .errors import install_handlers
 from .openapi import DESCRIPTION, build_openapi
 from .routes import assign, examples, formations, health, hierarchical, repair, simulate, topology
+from .security import install_security
 from .settings import Settings
 
 __all__ = ["create_app", "app", "operation_id", "ROUTERS"]
@@ -85,6 +86,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         app.include_router(router)
     install_docs(app)
     app.openapi = lambda: build_openapi(app)  # type: ignore[method-assign]
+    install_security(app, settings)
     return app
 
 

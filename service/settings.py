@@ -12,7 +12,7 @@ from __future__ import annotations
 from typing import Annotated
 
 from fastapi import Depends, Request
-from pydantic import Field
+from pydantic import Field, SecretStr
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
 __all__ = ["Settings", "get_settings", "SettingsDep", "ENV_PREFIX"]
@@ -77,6 +77,19 @@ class Settings(BaseSettings):
         1,
         ge=1,
         description="Decoder processes for large bodies. Env FORMATION_DECODE_WORKERS.",
+    )
+    # access control (service.security)
+    api_keys: SecretStr | None = Field(
+        None,
+        description="API keys separated by commas. When set, every endpoint except /health "
+        "needs `Authorization: Bearer <key>` (401 without one, 403 with a wrong one); unset "
+        "or empty, no key is needed. Env FORMATION_API_KEYS.",
+    )
+    cors_origins: str = Field(
+        "",
+        description="Origins allowed to call the service from a browser, separated by commas "
+        "(`*` for any). Empty (the default) sends no CORS headers, so browsers refuse "
+        "cross-origin calls. Env FORMATION_CORS_ORIGINS.",
     )
 
 
