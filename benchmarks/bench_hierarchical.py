@@ -30,7 +30,12 @@ import time
 import tracemalloc
 from pathlib import Path
 
-import numpy as np
+# One BLAS thread unless the caller says otherwise: on a shared, oversubscribed machine
+# OpenBLAS's spinning threads slow small SVDs and LUs down by 10–30× and make every
+# column noise.  The same setting applies to all columns (and the memory subprocess).
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
@@ -243,7 +248,8 @@ def main() -> None:
         f"\n\nShared machine: 1-minute load average {load_before:.1f} at the start and "
         f"{os.getloadavg()[0]:.1f} at the end of this run on {os.cpu_count()} cores (other "
         "engineers' test suites were running), so absolute times are inflated and noisy; "
-        "the ratios are measured in the same run."
+        "the ratios are measured in the same run. BLAS threads: "
+        f"OPENBLAS_NUM_THREADS={os.environ.get('OPENBLAS_NUM_THREADS')}."
     )
     report("hierarchical", "Hierarchical synthesis (SPEC §8) next to the paper's Table", body)
 
