@@ -173,14 +173,6 @@ def _call_every_operation(generated, client) -> None:
 
 
 @pytest.mark.live
-@pytest.mark.xfail(
-    raises=ValueError,
-    strict=True,
-    reason="the OpenAPI document gives 422 two media types (application/json for FastAPI's "
-    "validation body, application/problem+json for design errors); openapi-python-client "
-    "parses every 422 as HTTPValidationError and fails on a problem body "
-    "(see the feedback on the service's document)",
-)
 def test_generated_python_client_reads_a_design_error(generated, live_server):
     operations = _operations(generated)
     module = next(m for m in operations.values() if _route(m)[1] == "/v1/assign")

@@ -2888,6 +2888,11 @@ export interface components {
             /** @description Sample times. */
             times: components["schemas"]["RealVectorOut"];
         };
+        /**
+         * UnprocessableEntity
+         * @description A 422 answer: FastAPI's validation body (schema violations) or an RFC 9457 problem document (requests that cannot be designed).
+         */
+        UnprocessableEntity: components["schemas"]["HTTPValidationError"] | components["schemas"]["Problem"];
         /** ValidationError */
         ValidationError: {
             /** Context */
@@ -3022,13 +3027,13 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description Schema violation (FastAPI's validation body) or a request that cannot be designed (problem+json with a `code`). */
+            /** @description Schema violation (FastAPI's validation body, application/json) or a request that cannot be designed (application/problem+json with a `code`). */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["UnprocessableEntity"];
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
@@ -3125,13 +3130,13 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description Schema violation (FastAPI's validation body) or a request that cannot be designed (problem+json with a `code`). */
+            /** @description Schema violation (FastAPI's validation body, application/json) or a request that cannot be designed (application/problem+json with a `code`). */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["UnprocessableEntity"];
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
@@ -3168,13 +3173,13 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description Schema violation (FastAPI's validation body) or a request that cannot be designed (problem+json with a `code`). */
+            /** @description Schema violation (FastAPI's validation body, application/json) or a request that cannot be designed (application/problem+json with a `code`). */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["UnprocessableEntity"];
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
@@ -3211,13 +3216,13 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description Schema violation (FastAPI's validation body) or a request that cannot be designed (problem+json with a `code`). */
+            /** @description Schema violation (FastAPI's validation body, application/json) or a request that cannot be designed (application/problem+json with a `code`). */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["UnprocessableEntity"];
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
@@ -3254,13 +3259,13 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description Schema violation (FastAPI's validation body) or a request that cannot be designed (problem+json with a `code`). */
+            /** @description Schema violation (FastAPI's validation body, application/json) or a request that cannot be designed (application/problem+json with a `code`). */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["UnprocessableEntity"];
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
@@ -3297,13 +3302,13 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description Schema violation (FastAPI's validation body) or a request that cannot be designed (problem+json with a `code`). */
+            /** @description Schema violation (FastAPI's validation body, application/json) or a request that cannot be designed (application/problem+json with a `code`). */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["UnprocessableEntity"];
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
@@ -3340,13 +3345,13 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description Schema violation (FastAPI's validation body) or a request that cannot be designed (problem+json with a `code`). */
+            /** @description Schema violation (FastAPI's validation body, application/json) or a request that cannot be designed (application/problem+json with a `code`). */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["UnprocessableEntity"];
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
@@ -3383,13 +3388,13 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description Schema violation (FastAPI's validation body) or a request that cannot be designed (problem+json with a `code`). */
+            /** @description Schema violation (FastAPI's validation body, application/json) or a request that cannot be designed (application/problem+json with a `code`). */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["UnprocessableEntity"];
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
@@ -3426,13 +3431,13 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description Schema violation (FastAPI's validation body) or a request that cannot be designed (problem+json with a `code`). */
+            /** @description Schema violation (FastAPI's validation body, application/json) or a request that cannot be designed (application/problem+json with a `code`). */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["UnprocessableEntity"];
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
@@ -3469,13 +3474,13 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description Schema violation (FastAPI's validation body) or a request that cannot be designed (problem+json with a `code`). */
+            /** @description Schema violation (FastAPI's validation body, application/json) or a request that cannot be designed (application/problem+json with a `code`). */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["UnprocessableEntity"];
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };

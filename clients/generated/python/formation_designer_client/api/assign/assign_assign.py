@@ -42,7 +42,7 @@ def _get_kwargs(
 
 
 
-def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> AssignResponse | HTTPValidationError | Problem | None:
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> AssignResponse | HTTPValidationError | Problem | Problem | None:
     if response.status_code == 200:
         response_200 = AssignResponse.from_dict(response.json())
 
@@ -58,9 +58,26 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
         return response_413
 
     if response.status_code == 422:
-        response_422 = HTTPValidationError.from_dict(response.json())
+        def _parse_response_422(data: object) -> HTTPValidationError | Problem:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_unprocessable_entity_type_0 = HTTPValidationError.from_dict(data)
 
 
+
+                return componentsschemas_unprocessable_entity_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            componentsschemas_unprocessable_entity_type_1 = Problem.from_dict(data)
+
+
+
+            return componentsschemas_unprocessable_entity_type_1
+
+        response_422 = _parse_response_422(response.json())
 
         return response_422
 
@@ -70,7 +87,7 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
         return None
 
 
-def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[AssignResponse | HTTPValidationError | Problem]:
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[AssignResponse | HTTPValidationError | Problem | Problem]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -84,7 +101,7 @@ def sync_detailed(
     client: AuthenticatedClient | Client,
     body: AssignRequest,
 
-) -> Response[AssignResponse | HTTPValidationError | Problem]:
+) -> Response[AssignResponse | HTTPValidationError | Problem | Problem]:
     """ Exact eigenstructure assignment
 
      Find F with (A + B F) V = V J (Moore 1976; Klein–Moore 1977; SPEC §2).
@@ -101,7 +118,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[AssignResponse | HTTPValidationError | Problem]
+        Response[AssignResponse | HTTPValidationError | Problem | Problem]
      """
 
 
@@ -121,7 +138,7 @@ def sync(
     client: AuthenticatedClient | Client,
     body: AssignRequest,
 
-) -> AssignResponse | HTTPValidationError | Problem | None:
+) -> AssignResponse | HTTPValidationError | Problem | Problem | None:
     """ Exact eigenstructure assignment
 
      Find F with (A + B F) V = V J (Moore 1976; Klein–Moore 1977; SPEC §2).
@@ -138,7 +155,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        AssignResponse | HTTPValidationError | Problem
+        AssignResponse | HTTPValidationError | Problem | Problem
      """
 
 
@@ -153,7 +170,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient | Client,
     body: AssignRequest,
 
-) -> Response[AssignResponse | HTTPValidationError | Problem]:
+) -> Response[AssignResponse | HTTPValidationError | Problem | Problem]:
     """ Exact eigenstructure assignment
 
      Find F with (A + B F) V = V J (Moore 1976; Klein–Moore 1977; SPEC §2).
@@ -170,7 +187,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[AssignResponse | HTTPValidationError | Problem]
+        Response[AssignResponse | HTTPValidationError | Problem | Problem]
      """
 
 
@@ -190,7 +207,7 @@ async def asyncio(
     client: AuthenticatedClient | Client,
     body: AssignRequest,
 
-) -> AssignResponse | HTTPValidationError | Problem | None:
+) -> AssignResponse | HTTPValidationError | Problem | Problem | None:
     """ Exact eigenstructure assignment
 
      Find F with (A + B F) V = V J (Moore 1976; Klein–Moore 1977; SPEC §2).
@@ -207,7 +224,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        AssignResponse | HTTPValidationError | Problem
+        AssignResponse | HTTPValidationError | Problem | Problem
      """
 
 

@@ -42,7 +42,7 @@ def _get_kwargs(
 
 
 
-def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> DesignResponse | HTTPValidationError | Problem | None:
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> DesignResponse | HTTPValidationError | Problem | Problem | None:
     if response.status_code == 200:
         response_200 = DesignResponse.from_dict(response.json())
 
@@ -58,9 +58,26 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
         return response_413
 
     if response.status_code == 422:
-        response_422 = HTTPValidationError.from_dict(response.json())
+        def _parse_response_422(data: object) -> HTTPValidationError | Problem:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_unprocessable_entity_type_0 = HTTPValidationError.from_dict(data)
 
 
+
+                return componentsschemas_unprocessable_entity_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            componentsschemas_unprocessable_entity_type_1 = Problem.from_dict(data)
+
+
+
+            return componentsschemas_unprocessable_entity_type_1
+
+        response_422 = _parse_response_422(response.json())
 
         return response_422
 
@@ -70,7 +87,7 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
         return None
 
 
-def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[DesignResponse | HTTPValidationError | Problem]:
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[DesignResponse | HTTPValidationError | Problem | Problem]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -84,7 +101,7 @@ def sync_detailed(
     client: AuthenticatedClient | Client,
     body: CircularRequest,
 
-) -> Response[DesignResponse | HTTPValidationError | Problem]:
+) -> Response[DesignResponse | HTTPValidationError | Problem | Problem]:
     """ Problem 3: circular motion (target encircling)
 
      x → c·1 + c' f e^{jbt}: eigenvalue j·rate with eigenvector f.
@@ -98,7 +115,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[DesignResponse | HTTPValidationError | Problem]
+        Response[DesignResponse | HTTPValidationError | Problem | Problem]
      """
 
 
@@ -118,7 +135,7 @@ def sync(
     client: AuthenticatedClient | Client,
     body: CircularRequest,
 
-) -> DesignResponse | HTTPValidationError | Problem | None:
+) -> DesignResponse | HTTPValidationError | Problem | Problem | None:
     """ Problem 3: circular motion (target encircling)
 
      x → c·1 + c' f e^{jbt}: eigenvalue j·rate with eigenvector f.
@@ -132,7 +149,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        DesignResponse | HTTPValidationError | Problem
+        DesignResponse | HTTPValidationError | Problem | Problem
      """
 
 
@@ -147,7 +164,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient | Client,
     body: CircularRequest,
 
-) -> Response[DesignResponse | HTTPValidationError | Problem]:
+) -> Response[DesignResponse | HTTPValidationError | Problem | Problem]:
     """ Problem 3: circular motion (target encircling)
 
      x → c·1 + c' f e^{jbt}: eigenvalue j·rate with eigenvector f.
@@ -161,7 +178,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[DesignResponse | HTTPValidationError | Problem]
+        Response[DesignResponse | HTTPValidationError | Problem | Problem]
      """
 
 
@@ -181,7 +198,7 @@ async def asyncio(
     client: AuthenticatedClient | Client,
     body: CircularRequest,
 
-) -> DesignResponse | HTTPValidationError | Problem | None:
+) -> DesignResponse | HTTPValidationError | Problem | Problem | None:
     """ Problem 3: circular motion (target encircling)
 
      x → c·1 + c' f e^{jbt}: eigenvalue j·rate with eigenvector f.
@@ -195,7 +212,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        DesignResponse | HTTPValidationError | Problem
+        DesignResponse | HTTPValidationError | Problem | Problem
      """
 
 

@@ -42,7 +42,7 @@ def _get_kwargs(
 
 
 
-def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> HTTPValidationError | Problem | RepairResponse | None:
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> HTTPValidationError | Problem | Problem | RepairResponse | None:
     if response.status_code == 200:
         response_200 = RepairResponse.from_dict(response.json())
 
@@ -58,9 +58,26 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
         return response_413
 
     if response.status_code == 422:
-        response_422 = HTTPValidationError.from_dict(response.json())
+        def _parse_response_422(data: object) -> HTTPValidationError | Problem:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_unprocessable_entity_type_0 = HTTPValidationError.from_dict(data)
 
 
+
+                return componentsschemas_unprocessable_entity_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            componentsschemas_unprocessable_entity_type_1 = Problem.from_dict(data)
+
+
+
+            return componentsschemas_unprocessable_entity_type_1
+
+        response_422 = _parse_response_422(response.json())
 
         return response_422
 
@@ -70,7 +87,7 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
         return None
 
 
-def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[HTTPValidationError | Problem | RepairResponse]:
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[HTTPValidationError | Problem | Problem | RepairResponse]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -84,7 +101,7 @@ def sync_detailed(
     client: AuthenticatedClient | Client,
     body: RepairRequest,
 
-) -> Response[HTTPValidationError | Problem | RepairResponse]:
+) -> Response[HTTPValidationError | Problem | Problem | RepairResponse]:
     """ Remove forbidden edges from a gain
 
      The paper's pseudo-inverse repair, or a certified convex one (SPEC §5).
@@ -102,7 +119,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[HTTPValidationError | Problem | RepairResponse]
+        Response[HTTPValidationError | Problem | Problem | RepairResponse]
      """
 
 
@@ -122,7 +139,7 @@ def sync(
     client: AuthenticatedClient | Client,
     body: RepairRequest,
 
-) -> HTTPValidationError | Problem | RepairResponse | None:
+) -> HTTPValidationError | Problem | Problem | RepairResponse | None:
     """ Remove forbidden edges from a gain
 
      The paper's pseudo-inverse repair, or a certified convex one (SPEC §5).
@@ -140,7 +157,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        HTTPValidationError | Problem | RepairResponse
+        HTTPValidationError | Problem | Problem | RepairResponse
      """
 
 
@@ -155,7 +172,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient | Client,
     body: RepairRequest,
 
-) -> Response[HTTPValidationError | Problem | RepairResponse]:
+) -> Response[HTTPValidationError | Problem | Problem | RepairResponse]:
     """ Remove forbidden edges from a gain
 
      The paper's pseudo-inverse repair, or a certified convex one (SPEC §5).
@@ -173,7 +190,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[HTTPValidationError | Problem | RepairResponse]
+        Response[HTTPValidationError | Problem | Problem | RepairResponse]
      """
 
 
@@ -193,7 +210,7 @@ async def asyncio(
     client: AuthenticatedClient | Client,
     body: RepairRequest,
 
-) -> HTTPValidationError | Problem | RepairResponse | None:
+) -> HTTPValidationError | Problem | Problem | RepairResponse | None:
     """ Remove forbidden edges from a gain
 
      The paper's pseudo-inverse repair, or a certified convex one (SPEC §5).
@@ -211,7 +228,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        HTTPValidationError | Problem | RepairResponse
+        HTTPValidationError | Problem | Problem | RepairResponse
      """
 
 

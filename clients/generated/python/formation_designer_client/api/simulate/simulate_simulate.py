@@ -42,7 +42,7 @@ def _get_kwargs(
 
 
 
-def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> HTTPValidationError | Problem | SimulateResponse | None:
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> HTTPValidationError | Problem | Problem | SimulateResponse | None:
     if response.status_code == 200:
         response_200 = SimulateResponse.from_dict(response.json())
 
@@ -58,9 +58,26 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
         return response_413
 
     if response.status_code == 422:
-        response_422 = HTTPValidationError.from_dict(response.json())
+        def _parse_response_422(data: object) -> HTTPValidationError | Problem:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_unprocessable_entity_type_0 = HTTPValidationError.from_dict(data)
 
 
+
+                return componentsschemas_unprocessable_entity_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            componentsschemas_unprocessable_entity_type_1 = Problem.from_dict(data)
+
+
+
+            return componentsschemas_unprocessable_entity_type_1
+
+        response_422 = _parse_response_422(response.json())
 
         return response_422
 
@@ -70,7 +87,7 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
         return None
 
 
-def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[HTTPValidationError | Problem | SimulateResponse]:
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[HTTPValidationError | Problem | Problem | SimulateResponse]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -84,7 +101,7 @@ def sync_detailed(
     client: AuthenticatedClient | Client,
     body: SimulateRequest,
 
-) -> Response[HTTPValidationError | Problem | SimulateResponse]:
+) -> Response[HTTPValidationError | Problem | Problem | SimulateResponse]:
     """ Simulate a design
 
      Exact trajectories for linear designs, an ODE for the rigid formation (SPEC §9).
@@ -103,7 +120,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[HTTPValidationError | Problem | SimulateResponse]
+        Response[HTTPValidationError | Problem | Problem | SimulateResponse]
      """
 
 
@@ -123,7 +140,7 @@ def sync(
     client: AuthenticatedClient | Client,
     body: SimulateRequest,
 
-) -> HTTPValidationError | Problem | SimulateResponse | None:
+) -> HTTPValidationError | Problem | Problem | SimulateResponse | None:
     """ Simulate a design
 
      Exact trajectories for linear designs, an ODE for the rigid formation (SPEC §9).
@@ -142,7 +159,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        HTTPValidationError | Problem | SimulateResponse
+        HTTPValidationError | Problem | Problem | SimulateResponse
      """
 
 
@@ -157,7 +174,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient | Client,
     body: SimulateRequest,
 
-) -> Response[HTTPValidationError | Problem | SimulateResponse]:
+) -> Response[HTTPValidationError | Problem | Problem | SimulateResponse]:
     """ Simulate a design
 
      Exact trajectories for linear designs, an ODE for the rigid formation (SPEC §9).
@@ -176,7 +193,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[HTTPValidationError | Problem | SimulateResponse]
+        Response[HTTPValidationError | Problem | Problem | SimulateResponse]
      """
 
 
@@ -196,7 +213,7 @@ async def asyncio(
     client: AuthenticatedClient | Client,
     body: SimulateRequest,
 
-) -> HTTPValidationError | Problem | SimulateResponse | None:
+) -> HTTPValidationError | Problem | Problem | SimulateResponse | None:
     """ Simulate a design
 
      Exact trajectories for linear designs, an ODE for the rigid formation (SPEC §9).
@@ -215,7 +232,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        HTTPValidationError | Problem | SimulateResponse
+        HTTPValidationError | Problem | Problem | SimulateResponse
      """
 
 
