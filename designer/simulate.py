@@ -374,11 +374,30 @@ def _star_states(
     X = np.empty((times.size, x0.size), dtype=np.complex128)
     for rows in _chunks(times.size, x0.size):
         tk = times[rows]
-        growth = np.exp(np.outer(tk, diag))
-        growth *= x0[None, :] + forced[None, :] * tk[:, None] * _phi1(np.outer(tk, mu - diag))
-        growth[:, root] = np.exp(mu * tk) * x0[root]
-        X[rows] = growth
+        decay = np.exp(np.outer(tk, diag))
+        X[rows] = decay * x0[None, :] + forced[None, :] * _star_forcing(diag, mu, tk, decay)
+        X[rows, root] = np.exp(mu * tk) * x0[root]
     return X
+
+
+def _star_forcing(lam: np.ndarray, mu: complex, t: np.ndarray, decay: np.ndarray) -> np.ndarray:
+    """``e^{λt} t φ₁((μ − λ)t) = (e^{μt} − e^{λt})/(μ − λ)`` for every sample and agent.
+
+    The φ₁ form is used where ``|(μ − λ)t| ≤ 1`` (no cancellation, ``e^z`` bounded);
+    elsewhere the difference of exponentials, which stays finite at large ``t``
+    where ``e^{λt} · φ₁`` would be ``0 · ∞`` (found by fuzzing the service with
+    ``t_final = 10⁶``).  ``decay`` is ``e^{λt}``.
+    """
+    gap = mu - lam
+    z = np.outer(t, gap)
+    near = np.abs(z) <= 1.0
+    out = decay * t[:, None] * _phi1(np.where(near, z, 0.0))
+    far = ~near
+    if far.any():
+        safe_gap = np.where(gap == 0, 1.0, gap)
+        apart = (np.exp(mu * t)[:, None] - decay) / safe_gap[None, :]
+        out[far] = apart[far]
+    return out
 
 
 def _cycle_parameters(M: np.ndarray | sp.sparray, f: np.ndarray) -> float | None:
