@@ -15,6 +15,7 @@ from typing import Any
 from fastapi import FastAPI, Request
 from fastapi.responses import Response
 from pydantic import BaseModel, ConfigDict, Field
+from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from designer import DesignError
 
@@ -46,6 +47,8 @@ _TITLES = {
     "unauthorized": "API key required",
     "forbidden": "API key not accepted",
     "internal_error": "Internal server error",
+    "method_not_allowed": "Method not allowed",
+    "http_error": "HTTP error",
 }
 
 
@@ -126,11 +129,32 @@ def _wire_error(_: Request, exc: Exception) -> Response:
     return problem_response(422, exc.code, str(exc))
 
 
+def _http_error(request: Request, exc: Exception) -> Response:
+    # the router's own 404 (no such path) and 405 (wrong method): problem documents too
+    assert isinstance(exc, StarletteHTTPException)
+    status, path = exc.status_code, request.url.path
+    headers = dict(exc.headers or {})
+    if status == 404:
+        code, detail = "not_found", f"no endpoint at {path}; /openapi.json lists the endpoints."
+    elif status == 405:
+        allowed = headers.get("Allow") or headers.get("allow")
+        code = "method_not_allowed"
+        detail = f"{request.method} is not allowed on {path}" + (
+            f"; use {allowed}." if allowed else "."
+        )
+    else:
+        code, detail = "http_error", str(exc.detail)
+    response = problem_response(status, code, detail)
+    response.headers.update(headers)
+    return response
+
+
 def install_handlers(app: FastAPI) -> None:
     """One handler per error family; domain errors all go through ``DesignError``."""
     app.add_exception_handler(DesignError, _design_error)
     app.add_exception_handler(ServiceError, _service_error)
     app.add_exception_handler(WireError, _wire_error)
+    app.add_exception_handler(StarletteHTTPException, _http_error)
 
 
 PROBLEM_CONTENT = {PROBLEM_MEDIA_TYPE: {"schema": {"$ref": "#/components/schemas/Problem"}}}
