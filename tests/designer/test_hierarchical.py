@@ -114,7 +114,9 @@ def test_default_design_is_a_tree_with_the_expected_edges():
     F = design.gain.toarray()
     np.testing.assert_allclose(F, (M - np.diag(a)) / b[:, None], atol=1e-13)
     rows, cols = np.nonzero(F - np.diag(np.diag(F)))
-    assert set(design.graph.communication_edges) == set(zip(cols.tolist(), rows.tolist()))
+    assert set(design.graph.communication_edges) == set(
+        zip(cols.tolist(), rows.tolist(), strict=True)
+    )
     w = design.verification.left_eigenvector
     np.testing.assert_allclose(w @ M, 0, atol=1e-13)
     assert w @ f == pytest.approx(1.0)
