@@ -90,17 +90,18 @@ class Trajectory:
         The target set the distance is measured to, in words.
     target_distance : float
         Distance of ``x(T)`` (the last sample) to the target set, relative to
-        ``‖x(T)‖``: Problem 1, ``span{f}``; Problem 2, ``{c·1 + d f e^{jθ}}``
+        ``max(‖x(T)‖, ‖x(0)‖)`` (so that a formation shrinking to the origin,
+        ``c = 0``, still converges): Problem 1, ``span{f}``; Problem 2, ``{c·1 + d f e^{jθ}}``
         (best ``c`` and ``θ``); Problem 3, ``span{1, f}`` (the set
         ``{c·1 + c' f e^{jbT}}``); an assignment, the span of its modes with
-        ``Re λ = 0``.
+        ``Re λ = 0`` (the origin when there is none).
     limit : ndarray or None
         The state at time ``T`` predicted from ``x(0)`` alone (Problem 1:
         ``(wᵀ x(0)) f``; Problem 3: ``c·1 + c' f e^{jbT}``; Problem 2 with the
         paper's leaders: ``c·1 + d f e^{jθ}`` from the conserved leader
         centre and direction), or None when it cannot be predicted.
     limit_distance : float or None
-        ``‖x(T) − limit‖ / ‖x(T)‖``.
+        ``‖x(T) − limit‖ / max(‖x(T)‖, ‖x(0)‖)``.
     initial_state : ndarray, shape (n,)
         ``x(0)``.
     formation : ndarray or None
@@ -569,20 +570,29 @@ def _ode_states(
 # target sets and metrics
 
 
-def _relative(numerator: float, x: np.ndarray) -> float:
-    norm = float(np.linalg.norm(x))
+def _scale(xT: np.ndarray, x0: np.ndarray) -> float:
+    """What distances are relative to: the larger of ``‖x(T)‖`` and ``‖x(0)‖``.
+
+    ``‖x(T)‖`` alone (the issue's wording) makes a formation that shrinks to
+    the origin (``c = wᵀx(0) = 0``, a legitimate point of the target set) look
+    unconverged forever; with the initial size in the scale it converges.
+    """
+    return max(float(np.linalg.norm(xT)), float(np.linalg.norm(x0)))
+
+
+def _relative(numerator: float, scale: float) -> float:
     if numerator == 0.0:
         return 0.0
-    return float(numerator / norm) if norm > 0 else float("inf")
+    return float(numerator / scale) if scale > 0 else float("inf")
 
 
-def _span_distance(x: np.ndarray, basis: np.ndarray) -> float:
-    """``‖x − Π x‖ / ‖x‖`` with ``Π`` the orthogonal projector on the columns of ``basis``."""
+def _span_distance(x: np.ndarray, basis: np.ndarray, scale: float) -> float:
+    """``‖x − Π x‖ / scale`` with ``Π`` the orthogonal projector on the columns of ``basis``."""
     Q, R = np.linalg.qr(basis)
     keep = np.abs(np.diag(R)) > 1e-14 * max(1.0, float(np.abs(R).max()))
     Q = Q[:, keep]
     residual = x - Q @ (Q.conj().T @ x)
-    return _relative(float(np.linalg.norm(residual)), x)
+    return _relative(float(np.linalg.norm(residual)), scale)
 
 
 def _marginal_columns(lam: np.ndarray, sizes: np.ndarray, tol: float) -> np.ndarray:
@@ -624,7 +634,7 @@ def _scalable_metrics(
 ) -> tuple[float, np.ndarray | None, dict[str, Any]]:
     f = plan.formation
     assert f is not None
-    distance = _span_distance(xT, f[:, None])
+    distance = _span_distance(xT, f[:, None], _scale(xT, x0))
     c_fit = complex(np.vdot(f, xT) / np.vdot(f, f))
     w, source = _left_eigenvector(plan)
     metrics: dict[str, Any] = {"c_fitted": c_fit, "left_eigenvector_source": source}
@@ -669,7 +679,7 @@ def _circular_metrics(
     assert f is not None
     xT = states[-1]
     ones = np.ones_like(f)
-    distance = _span_distance(xT, np.column_stack([ones, f]))
+    distance = _span_distance(xT, np.column_stack([ones, f]), _scale(xT, x0))
     rate = plan.extras.get("rate")
     metrics: dict[str, Any] = {"rate": None if rate is None else float(rate)}
     achieved = _rotation_rate(times, states, f, notes)
@@ -713,7 +723,7 @@ def _rigid_metrics(
     inner = np.vdot(fc, xc)
     rotation = np.exp(1j * np.angle(inner)) if inner != 0 else 1.0
     residual = xc - d * rotation * fc
-    distance = _relative(float(np.linalg.norm(residual)), xT)
+    distance = _relative(float(np.linalg.norm(residual)), _scale(xT, x0))
     center = complex((xT - d * rotation * f).mean())
     metrics: dict[str, Any] = {
         "size": d,
@@ -749,16 +759,17 @@ def _rigid_metrics(
 def _assignment_metrics(
     plan: _Plan,
     xT: np.ndarray,
+    x0: np.ndarray,
     modal: tuple[np.ndarray, np.ndarray] | None,
     marginal: np.ndarray,
 ) -> tuple[float, np.ndarray | None, dict[str, Any]]:
     V = plan.eigenvectors
     assert V is not None
     metrics: dict[str, Any] = {"marginal_modes": marginal.tolist()}
-    if marginal.size == 0:
-        distance = _relative(float(np.linalg.norm(xT)), xT) if np.any(xT) else 0.0
+    if marginal.size == 0:  # every mode decays: the target set is the origin
+        distance = _relative(float(np.linalg.norm(xT)), _scale(xT, x0))
     else:
-        distance = _span_distance(xT, V[:, marginal])
+        distance = _span_distance(xT, V[:, marginal], _scale(xT, x0))
     return distance, (None if modal is None else modal[0]), metrics
 
 
@@ -1050,7 +1061,7 @@ def simulate(
         distance, limit, metrics = _circular_metrics(plan, times, states, x0_, modal_limit, notes)
     else:
         target = "span of the modes with Re λ = 0"
-        distance, limit, metrics = _assignment_metrics(plan, xT, modal_limit, marginal)
+        distance, limit, metrics = _assignment_metrics(plan, xT, x0_, modal_limit, marginal)
         formation = _assignment_formation(plan, marginal)
         if marginal.size == 1 and modal_z0 is not None and plan.eigenvectors is not None:
             # one marginal mode v: x(t) → c v with c its modal coordinate (= wᵀ x(0))
@@ -1062,7 +1073,7 @@ def simulate(
     metrics["final_time"] = T
     limit_distance = None
     if limit is not None:
-        limit_distance = _relative(float(np.linalg.norm(xT - limit)), xT)
+        limit_distance = _relative(float(np.linalg.norm(xT - limit)), _scale(xT, x0_))
     return Trajectory(
         times=times,
         states=states,

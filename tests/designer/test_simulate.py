@@ -342,6 +342,59 @@ def test_auto_falls_back_to_expm_multiply_when_V_is_poorly_conditioned():
     assert any("modal solution may be off" in note for note in forced.notes)
 
 
+@pytest.mark.parametrize(
+    ("topology", "method"),
+    [("star", "star"), ("line", "expm_multiply"), ("tree", "expm_multiply"), ("cycle", "cycle")],
+)
+def test_formation_layer_designs_against_mpmath(topology, method):
+    # heterogeneous agents (Section VII's), the structured closed forms of SPEC §4
+    n = 5
+    kw = {"parent": np.array([-1, 0, 0, 1, 1])} if topology == "tree" else {}
+    design = formation(np.diag(P.SEC7_A), np.diag(P.SEC7_B), P.W5, topology=topology, **kw)
+    times = np.array([0.3, 2.0, 7.0])
+    traj = simulate(design, X0_PAPER, times)
+    assert traj.method == method
+    M = design.closed_loop.toarray() if sp.issparse(design.closed_loop) else design.closed_loop
+    assert_close(traj.states, mp_reference(M, X0_PAPER, times), 1e-12)
+    # Proposition 1's limit (wᵀx(0)) f is reached (line: Jordan block, so give it time)
+    long = simulate(design, X0_PAPER, np.array([60.0]))
+    assert long.target_distance < 1e-9 and long.limit_distance < 1e-9
+    assert n == design.n
+
+
+def test_hierarchical_design_uses_expm_multiply_on_its_sparse_loop():
+    from designer import hierarchical
+
+    rng = np.random.default_rng(2)
+    n = 9
+    a = rng.normal(size=n)
+    b = rng.uniform(0.5, 2.0, n) * rng.choice([-1, 1], n)
+    f = np.exp(2j * np.pi * np.arange(n) / n)
+    design = hierarchical(a, b, f, group_size=3)
+    assert sp.issparse(design.closed_loop) and design.structure["kind"] == "hierarchical"
+    x0 = rng.normal(size=n) + 1j * rng.normal(size=n)
+    times = np.array([0.5, 3.0, 40.0])
+    traj = simulate(design, x0, times)
+    assert traj.method == "expm_multiply"
+    assert_close(traj.states, mp_reference(design.closed_loop, x0, times), 1e-12)
+    assert traj.target_distance < 1e-9 and traj.limit_distance < 1e-9
+
+
+def test_a_formation_shrinking_to_the_origin_converges():
+    # x_root(0) = 0: c = 0 and every agent goes to the origin, a point of span{f}; the
+    # distance is relative to max(‖x(T)‖, ‖x(0)‖), not to the vanishing ‖x(T)‖ alone
+    design = formation(np.diag(P.SEC7_A), np.diag(P.SEC7_B), P.W5, topology="star")
+    x0 = np.array([0, 1, 2j, -1, 3])
+    traj = simulate(design, x0, np.linspace(0, 40, 81))
+    assert abs(traj.metrics["c_predicted"]) == 0
+    assert np.abs(traj.final_state).max() < 1e-15
+    assert traj.converged(1e-12)
+    # an assignment whose every mode decays: the target set is the origin
+    stable = assign(np.zeros((3, 3)), np.eye(3), [-1, -2, -3], np.eye(3) + 0.3)
+    out = simulate(stable, [1, 2, 3], [0.0, 30.0])
+    assert out.metrics["marginal_modes"] == [] and out.target_distance < 1e-12
+
+
 # ---------------------------------------------------------------------------
 # the paper's examples (Section VII): convergence at the stated final time
 
