@@ -10,7 +10,7 @@ TS_DIR := clients/generated/typescript
 NPM := $(shell command -v npm 2>/dev/null)
 TS_DEPS := $(if $(NPM),$(TS_DIR)/node_modules/.installed)
 
-.PHONY: serve test lint bench openapi clean clients
+.PHONY: serve test lint bench openapi clean clients fuzz load fault
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -44,6 +44,17 @@ $(TS_DIR)/node_modules/.installed: $(TS_DIR)/package.json $(TS_DIR)/package-lock
 
 clients: $(STAMP) $(TS_DEPS)
 	$(BIN)/python clients/generate.py $(if $(NPM),,--python-only)
+
+# -- reliability (issue 8): live uvicorn on 127.0.0.1, bounded in requests and time --------
+# Each prints a Markdown table (also in scripts/results/) and exits non-zero on a failure.
+fuzz: $(STAMP)
+	$(BIN)/python -m scripts.fuzz
+
+load: $(STAMP)
+	$(BIN)/python -m scripts.load
+
+fault: $(STAMP)
+	$(BIN)/python -m scripts.fault
 
 clean:
 	rm -rf $(VENV) .pytest_cache .mypy_cache .ruff_cache

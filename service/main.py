@@ -24,7 +24,7 @@ from .routes import assign, examples, formations, health, hierarchical, repair, 
 from .security import install_security
 from .settings import Settings
 
-__all__ = ["create_app", "app", "operation_id", "ROUTERS"]
+__all__ = ["create_app", "app", "operation_id", "ROUTERS", "limit_blas_threads"]
 
 TAGS = [
     {"name": "assign", "description": "Exact eigenstructure assignment (SPEC §2)."},
@@ -60,9 +60,24 @@ def operation_id(route: APIRoute) -> str:
     return f"{route.tags[0]}-{route.name}" if route.tags else route.name
 
 
+def limit_blas_threads(threads: int) -> None:
+    """Cap the BLAS/LAPACK threads of this process (0: leave the library's default).
+
+    Process-wide (threadpoolctl, for every OpenBLAS/MKL loaded).  Several
+    workers with multithreaded OpenBLAS on a few cores make the small solves
+    of an n = 5 design a hundred times slower (threads that wait for work
+    compete with the workers), see docs/reliability.md.
+    """
+    if threads > 0:
+        from threadpoolctl import threadpool_limits
+
+        threadpool_limits(limits=threads)
+
+
 def create_app(settings: Settings | None = None) -> FastAPI:
     """Build the application with ``settings`` (default: from the environment)."""
     settings = settings or Settings()
+    limit_blas_threads(settings.blas_threads)
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:

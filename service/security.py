@@ -8,7 +8,8 @@ first):
   answers it in the ``X-Request-ID`` header, logs one line per request with
   it (logger ``service.requests``) and turns an unhandled exception into a
   500 problem document that names the id and nothing else — no stack trace,
-  no file path (the traceback goes to the log, under the same id).
+  no file path (the traceback goes to the log, under the same id).  A client
+  that hangs up before its body is read is logged as such, not as an error.
 * Starlette's ``CORSMiddleware``, only when ``Settings.cors_origins`` is set:
   CORS is closed by default (no ``Access-Control-Allow-*`` header is ever
   sent, so browsers refuse cross-origin calls).
@@ -40,6 +41,7 @@ from typing import Any
 from fastapi import FastAPI
 from starlette.datastructures import Headers, MutableHeaders
 from starlette.middleware.cors import CORSMiddleware
+from starlette.requests import ClientDisconnect
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from .errors import PROBLEM_CONTENT, problem_response
@@ -195,8 +197,12 @@ class RequestContextMiddleware:
                 MutableHeaders(scope=message).append(REQUEST_ID_HEADER, rid)
             await send(message)
 
+        outcome: str | int = "-"
         try:
             await self.app(scope, receive, send_with_id)
+        except ClientDisconnect:
+            # the client hung up before its body was read: no one to answer, not an error
+            outcome = "client disconnected"
         except Exception:
             logger.exception("unhandled error in %s %s", scope["method"], scope["path"])
             if status:
@@ -217,7 +223,7 @@ class RequestContextMiddleware:
                 "%s %s %s %.1f ms",
                 scope["method"],
                 scope["path"],
-                status[0] if status else "-",
+                status[0] if status else outcome,
                 elapsed,
             )
             _request_id.reset(token)

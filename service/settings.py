@@ -78,6 +78,13 @@ class Settings(BaseSettings):
         ge=1,
         description="Decoder processes for large bodies. Env FORMATION_DECODE_WORKERS.",
     )
+    blas_threads: int = Field(
+        1,
+        ge=0,
+        description="BLAS/LAPACK threads per service process (0: the library's default). One "
+        "suits several workers on a few cores: multithreaded OpenBLAS made the 4×4 solves of "
+        "small designs a hundred times slower there. Env FORMATION_BLAS_THREADS.",
+    )
     # access control (service.security)
     api_keys: SecretStr | None = Field(
         None,

@@ -1,0 +1,546 @@
+"""``make fault``: scripted fault checks against a real uvicorn (issue 8, item 4).
+
+Each check starts its own server on a free 127.0.0.1 port, injects one fault,
+and says what it measured; a wrong behaviour fails the check.  Every wait is
+bounded, so the whole run ends by itself (a few minutes on a loaded 2-core
+machine).  Linux only (processes are read from ``/proc``).
+
+1. ``sigkill-worker`` — 2 workers; SIGKILL the worker that is solving a
+   request: that request fails fast (no hang), every request started after
+   the kill is answered, the supervisor starts a new worker, nothing is
+   orphaned.
+2. ``client-disconnect`` — 1 worker; clients that hang up mid-upload,
+   mid-computation and before reading a large answer: the server keeps
+   serving and its open files, threads and decoder processes come back to
+   where they were.
+3. ``convex-time-limit`` — 1 worker, ``FORMATION_CONVEX_TIME_LIMIT=0.001``:
+   a convex repair stops at the limit and is answered 422 problem+json with
+   ``code: solver_failed``; ``/health`` answers during it and designs are
+   served right after.
+4. ``body-too-large`` — ``FORMATION_MAX_BODY_BYTES=1 MiB``: 413 problem+json
+   while the client is still sending (declared and chunked bodies), i.e.
+   before the body is read, let alone parsed; the server keeps serving.
+5. ``graceful-shutdown`` — 2 workers; SIGTERM while large designs are in
+   flight: they finish (200, correct answers), the server exits 0, nothing is
+   left behind.
+
+    python -m scripts.fault [--only NAME ...]
+"""
+
+from __future__ import annotations
+
+import argparse
+import base64
+import os
+import platform
+import signal
+import socket
+import threading
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import httpx
+import numpy as np
+import orjson
+
+from scripts.server import ROOT, LiveServer, alive, children, write_result
+from service.examples import EXAMPLES
+
+HEADERS = {"content-type": "application/json"}
+SQUARE = next(e for e in EXAMPLES if e.name == "square")
+
+
+class CheckFailed(AssertionError):
+    pass
+
+
+def expect(condition: bool, message: str) -> None:
+    if not condition:
+        raise CheckFailed(message)
+
+
+@dataclass
+class Outcome:
+    name: str
+    passed: bool
+    seconds: float
+    facts: list[str] = field(default_factory=list)
+
+
+# --------------------------------------------------------------------------- requests
+
+
+def _binary(arr: np.ndarray, dtype: str) -> dict[str, Any]:
+    np_dtype = {"float64": "<f8", "complex128": "<c16", "int64": "<i8"}[dtype]
+    data = np.ascontiguousarray(arr, dtype=np_dtype)
+    return {"dtype": dtype, "shape": list(data.shape), "base64": base64.b64encode(data).decode()}
+
+
+def dense_request(n: int, seed: int = 5) -> tuple[bytes, dict[str, np.ndarray]]:
+    """A dense assignment (binary form, parsed by the decoder process) and its inputs."""
+    rng = np.random.default_rng(seed)
+    a = rng.uniform(-1.0, 1.0, n)
+    V = np.eye(n, dtype=complex)
+    for k in range(1, 4):
+        V += np.diag(0.3 * (rng.standard_normal(n - k) + 1j * rng.standard_normal(n - k)), k)
+    lam = -1.0 - np.arange(n) / n
+    body = {
+        "A": _binary(np.diag(a), "float64"),
+        "B": _binary(np.eye(n), "float64"),
+        "eigenvalues": _binary(lam, "float64"),
+        "eigenvectors": _binary(V, "complex128"),
+        "encoding": "base64",
+    }
+    return orjson.dumps(body), {"a": a, "V": V, "lam": lam}
+
+
+def dense_residual(answer: bytes, inputs: dict[str, np.ndarray]) -> float:
+    gain = orjson.loads(answer)["gain"]
+    F = np.frombuffer(base64.b64decode(gain["base64"]), dtype="<c16").reshape(gain["shape"])
+    a, V, lam = inputs["a"], inputs["V"], inputs["lam"]
+    return float(np.linalg.norm((np.diag(a) + F) @ V - V * lam) / np.linalg.norm(V))
+
+
+def convex_repair_request(n: int) -> bytes:
+    """A certified (convex) repair of a dense n-agent consensus gain: seconds of solver work."""
+    rng = np.random.default_rng(3)
+    lam = np.concatenate(([0.0], -1.0 - np.arange(n - 1) / n))
+    V = np.eye(n) + 0.3 * np.triu(rng.standard_normal((n, n)), 1)
+    V[:, 0] = 1.0
+    M = V @ np.diag(lam) @ np.linalg.inv(V)
+    forbidden = [
+        {"source": j, "target": i}
+        for i in range(1, n)
+        for j in range(n)
+        if i != j and (i + j) % 3 == 0
+    ][:n]
+    body = {
+        "agents": {"a": [0.0] * n, "b": [1.0] * n},
+        "gain": M.tolist(),
+        "forbidden": forbidden,
+        "method": "convex",
+        "formation": [1.0] * n,
+        "eigenvalues": lam.tolist(),
+        "eigenvectors": V.tolist(),
+    }
+    return orjson.dumps(body)
+
+
+def small_design_ok(base_url: str, timeout: float = 30.0) -> bool:
+    """A fresh connection, the paper's square: answered 200 with agent 3 as the root."""
+    with httpx.Client(base_url=base_url, timeout=timeout) as c:
+        r = c.post(SQUARE.endpoint, json=SQUARE.body)
+    return r.status_code == 200 and r.json()["graph"]["roots"] == [3]
+
+
+def health_time(base_url: str, timeout: float = 10.0) -> float:
+    start = time.perf_counter()
+    with httpx.Client(base_url=base_url, timeout=timeout) as c:
+        r = c.get("/health")
+    expect(r.status_code == 200, f"/health answered {r.status_code}")
+    return time.perf_counter() - start
+
+
+class Background:
+    """Run ``fn`` in a thread; keep its result or exception."""
+
+    def __init__(self, fn: Callable[[], Any]) -> None:
+        self.result: Any = None
+        self.error: BaseException | None = None
+        self.finished_at: float | None = None
+        self._thread = threading.Thread(target=self._run, args=(fn,), daemon=True)
+        self._thread.start()
+
+    def _run(self, fn: Callable[[], Any]) -> None:
+        try:
+            self.result = fn()
+        except BaseException as err:  # noqa: BLE001 - reported by the check
+            self.error = err
+        self.finished_at = time.perf_counter()
+
+    def join(self, timeout: float) -> bool:
+        self._thread.join(timeout)
+        return not self._thread.is_alive()
+
+
+def post(base_url: str, path: str, body: bytes, timeout: float = 600.0) -> httpx.Response:
+    with httpx.Client(base_url=base_url, timeout=timeout) as c:
+        return c.post(path, content=body, headers=HEADERS)
+
+
+# --------------------------------------------------------------------------- /proc
+
+
+def cpu_seconds(pid: int) -> float:
+    try:
+        fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    except OSError:
+        return 0.0
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+def open_files(pid: int) -> int:
+    return len(os.listdir(f"/proc/{pid}/fd"))
+
+
+def resident_mb(pid: int) -> float:
+    for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+        if line.startswith("VmRSS:"):
+            return int(line.split()[1]) / 1024
+    return 0.0
+
+
+def thread_count(pid: int) -> int:
+    return len(os.listdir(f"/proc/{pid}/task"))
+
+
+def busiest(pids: list[int], window: float = 0.6) -> tuple[int, float]:
+    """The pid that used the most CPU during ``window`` seconds, and how much."""
+    before = {p: cpu_seconds(p) for p in pids}
+    time.sleep(window)
+    used = {p: cpu_seconds(p) - before[p] for p in pids}
+    pid = max(used, key=lambda p: used[p])
+    return pid, used[pid]
+
+
+# --------------------------------------------------------------------------- checks
+
+
+def check_sigkill_worker(facts: list[str]) -> None:
+    with LiveServer(workers=2) as server:
+        base = server.base_url
+        workers = server.worker_pids()
+        expect(len(workers) == 2, f"expected 2 workers, found {workers}")
+        body = convex_repair_request(30)
+        victim_request = Background(lambda: post(base, "/v1/repair", body))
+        # the worker that burns CPU is the one solving it
+        deadline = time.monotonic() + 20
+        victim, used = busiest(workers)
+        while used < 0.25 and time.monotonic() < deadline and victim_request.finished_at is None:
+            victim, used = busiest(workers)
+        expect(victim_request.finished_at is None, "the slow request finished before the kill")
+        expect(used >= 0.25, f"no worker is busy (most CPU in 0.6 s: {used:.2f} s)")
+        its_children = children(victim)  # e.g. its decoder process
+        os.kill(victim, signal.SIGKILL)
+        killed_at = time.perf_counter()
+        facts.append(f"killed worker {victim} while it solved a convex repair (n = 30)")
+        # requests started after the kill: all answered, on fresh connections
+        answered = 0
+        while time.perf_counter() - killed_at < 6.0:
+            ok = small_design_ok(base) and health_time(base) < 5.0
+            expect(ok, "a request started after the kill was not answered")
+            answered += 1
+        facts.append(f"{answered} design + health pairs started after the kill: all answered")
+        expect(victim_request.join(30), "the killed worker's request hangs (> 30 s)")
+        failed_after = victim_request.finished_at - killed_at  # type: ignore[operator]
+        expect(
+            isinstance(victim_request.error, httpx.TransportError),
+            f"the killed request ended with {victim_request.error or victim_request.result}",
+        )
+        facts.append(
+            f"its in-flight request failed after {failed_after:.2f} s with "
+            f"{type(victim_request.error).__name__} (the client sees a broken connection)"
+        )
+        fresh = server.wait_for_workers(2, timeout=60, exclude={victim})
+        facts.append(
+            f"supervisor started worker {sorted(set(fresh) - set(workers))} "
+            f"{time.perf_counter() - killed_at:.1f} s after the kill"
+        )
+        expect(not alive(victim), "the killed worker is still there")
+        for _ in range(10):
+            expect(small_design_ok(base), "a design failed after the restart")
+        time.sleep(1.0)
+        orphans = [p for p in its_children if alive(p)]
+        expect(not orphans, f"children of the killed worker left running: {orphans}")
+        facts.append("10 designs after the restart: all answered; no child of it left")
+
+
+def _socket_to(base_url: str) -> socket.socket:
+    host, port = base_url.removeprefix("http://").split(":")
+    sock = socket.create_connection((host, int(port)), timeout=30)
+    return sock
+
+
+def check_client_disconnect(facts: list[str]) -> None:
+    with LiveServer(workers=1) as server:
+        base, pid = server.base_url, server.pid
+        dense, inputs = dense_request(500)
+        # warm up: decoder process started, thread pool grown, imports done
+        r = post(base, "/v1/assign", dense)
+        expect(r.status_code == 200, f"dense warm-up answered {r.status_code}")
+        expect(small_design_ok(base), "small warm-up failed")
+        time.sleep(1.0)
+        files0, threads0, rss0 = open_files(pid), thread_count(pid), resident_mb(pid)
+        decoders0 = len(server.decoder_pids())
+        convex = convex_repair_request(24)
+        rounds = 4
+        for _ in range(rounds):
+            # (a) hang up mid-upload: headers and a quarter of the body
+            sock = _socket_to(base)
+            head = (
+                f"POST /v1/assign HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+                f"Content-Length: {len(dense)}\r\n\r\n"
+            ).encode()
+            sock.sendall(head + dense[: len(dense) // 4])
+            time.sleep(0.2)
+            sock.close()
+            # (b) hang up mid-computation
+            sock = _socket_to(base)
+            head = (
+                f"POST /v1/repair HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+                f"Content-Length: {len(convex)}\r\n\r\n"
+            ).encode()
+            sock.sendall(head + convex)
+            time.sleep(0.5)
+            sock.close()
+            # (c) hang up before reading a large answer
+            sock = _socket_to(base)
+            head = (
+                f"POST /v1/assign HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+                f"Content-Length: {len(dense)}\r\n\r\n"
+            ).encode()
+            sock.sendall(head + dense)
+            sock.recv(1024)  # the answer has started
+            sock.close()
+            expect(small_design_ok(base), "a design failed right after a client hung up")
+        facts.append(
+            f"{3 * rounds} clients hung up (mid-upload, mid-computation, before reading an answer "
+            "of about 12 MB); a design was answered after each"
+        )
+        # the abandoned work finishes in its threads; then everything is back
+        deadline = time.monotonic() + 120
+        while True:
+            files, threads = open_files(pid), thread_count(pid)
+            decoders = len(server.decoder_pids())
+            settled = files <= files0 + 2 and decoders <= max(decoders0, 1)
+            if settled or time.monotonic() > deadline:
+                break
+            time.sleep(1.0)
+        facts.append(
+            f"open files {files0} → {files}, threads {threads0} → {threads} (the pool keeps idle "
+            f"threads), decoder processes {decoders0} → {decoders}, resident memory "
+            f"{rss0:.0f} → {resident_mb(pid):.0f} MB"
+        )
+        expect(files <= files0 + 2, f"open files grew from {files0} to {files}")
+        expect(decoders <= max(decoders0, 1), f"{decoders} decoder processes (had {decoders0})")
+        expect(threads <= max(threads0, 41) + 2, f"threads grew from {threads0} to {threads}")
+        r = post(base, "/v1/assign", dense)
+        expect(r.status_code == 200, f"dense design after the hang-ups: {r.status_code}")
+        residual = dense_residual(r.content, inputs)
+        expect(residual < 1e-8, f"dense design after the hang-ups: residual {residual:.2e}")
+        facts.append(f"a dense n = 500 design afterwards: 200, residual {residual:.1e}")
+
+
+def check_convex_time_limit(facts: list[str]) -> None:
+    env = {"FORMATION_CONVEX_TIME_LIMIT": "0.001"}
+    with LiveServer(workers=1, env=env) as server:
+        base = server.base_url
+        body = convex_repair_request(16)
+        start = time.perf_counter()
+        job = Background(lambda: post(base, "/v1/repair", body, timeout=120))
+        health = []
+        while job.finished_at is None and time.perf_counter() - start < 120:
+            health.append(health_time(base))
+            time.sleep(0.05)
+        expect(job.join(1), "the convex request did not finish within 120 s")
+        expect(job.error is None, f"the convex request failed: {job.error!r}")
+        elapsed = job.finished_at - start  # type: ignore[operator]
+        r: httpx.Response = job.result
+        expect(r.status_code in (422, 503), f"answered {r.status_code}, not 422/503")
+        expect(r.headers["content-type"] == "application/problem+json", "not problem+json")
+        problem = r.json()
+        expect(problem.get("code") == "solver_failed", f"code {problem.get('code')!r}")
+        facts.append(
+            f"convex repair (n = 16) with a 1 ms limit: {r.status_code} {problem['code']} "
+            f"(solver status {problem.get('solver_status')!r}) after {elapsed:.2f} s"
+        )
+        if health:
+            facts.append(f"/health during it: {len(health)} answers, slowest {max(health):.3f} s")
+        start = time.perf_counter()
+        for _ in range(10):
+            expect(small_design_ok(base), "a design failed after the time-limited request")
+        facts.append(f"10 designs right after: all answered in {time.perf_counter() - start:.2f} s")
+
+
+def _read_response(sock: socket.socket, timeout: float) -> tuple[int, dict[str, str], bytes]:
+    sock.settimeout(timeout)
+    data = b""
+    while b"\r\n\r\n" not in data:
+        chunk = sock.recv(65536)
+        expect(bool(chunk), "the server closed the connection without an answer")
+        data += chunk
+    head, _, rest = data.partition(b"\r\n\r\n")
+    lines = head.decode("latin-1").split("\r\n")
+    status = int(lines[0].split()[1])
+    headers = {k.strip().lower(): v.strip() for k, v in (ln.split(":", 1) for ln in lines[1:])}
+    length = int(headers.get("content-length", "0"))
+    while len(rest) < length:
+        chunk = sock.recv(65536)
+        if not chunk:
+            break
+        rest += chunk
+    return status, headers, rest[:length]
+
+
+def check_body_too_large(facts: list[str]) -> None:
+    limit = 1 << 20
+    with LiveServer(workers=1, env={"FORMATION_MAX_BODY_BYTES": str(limit)}) as server:
+        base = server.base_url
+        # declared: 2 MiB announced, 1 KiB of garbage sent, the rest never
+        sock = _socket_to(base)
+        head = (
+            "POST /v1/assign HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+            f"Content-Length: {2 * limit}\r\n\r\n"
+        ).encode()
+        start = time.perf_counter()
+        sock.sendall(head + b"\x00not json" * 100)
+        status, headers, body = _read_response(sock, timeout=10)
+        waited = time.perf_counter() - start
+        sock.close()
+        expect(status == 413, f"declared body: answered {status}")
+        expect(headers.get("content-type") == "application/problem+json", "declared: no problem")
+        expect(orjson.loads(body)["code"] == "body_too_large", "declared: wrong code")
+        facts.append(
+            f"Content-Length {2 * limit} (limit {limit}), 1 KiB sent: 413 body_too_large after "
+            f"{waited:.3f} s, the rest of the body never sent"
+        )
+        # chunked: no length; the answer arrives while the client is still sending
+        sock = _socket_to(base)
+        sock.sendall(
+            b"POST /v1/assign HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+            b"Transfer-Encoding: chunked\r\n\r\n"
+        )
+        piece = b"\x00" * 65536
+        sent = 0
+        status = 0
+        sock.settimeout(0.05)
+        answer = b""
+        try:
+            while sent < 4 * limit:
+                sock.sendall(f"{len(piece):x}\r\n".encode() + piece + b"\r\n")
+                sent += len(piece)
+                try:
+                    answer += sock.recv(65536)
+                except TimeoutError:
+                    continue
+                if b"\r\n\r\n" in answer:
+                    break
+        except (BrokenPipeError, ConnectionResetError):
+            pass  # the server stopped reading: fine, its answer is waiting
+        if b"\r\n\r\n" not in answer:
+            sock.settimeout(10)
+            answer += sock.recv(65536)
+        sock.close()
+        status = int(answer.split(b"\r\n", 1)[0].split()[1])
+        expect(status == 413, f"chunked body: answered {status}")
+        expect(sent < 4 * limit, "chunked body: no answer while sending 4 MiB")
+        facts.append(
+            f"chunked body without a length: 413 after {sent // 1024} KiB sent "
+            f"(limit {limit // 1024} KiB), before the final chunk"
+        )
+        expect(small_design_ok(base), "a design failed after the refused bodies")
+        facts.append("a design right after: answered")
+
+
+def check_graceful_shutdown(facts: list[str]) -> None:
+    server = LiveServer(workers=2)
+    server.start()
+    try:
+        base = server.base_url
+        requests = [dense_request(600, seed=s) for s in (1, 2)]
+        jobs = [Background(lambda b=b: post(base, "/v1/assign", b)) for b, _ in requests]
+        time.sleep(1.5)  # both under way (uploaded, parsing or solving)
+        expect(all(j.finished_at is None for j in jobs), "a request finished before SIGTERM")
+        processes = [server.pid, *server.descendants()]
+        decoders = len(server.decoder_pids())
+        start = time.perf_counter()
+        code = server.stop(signal.SIGTERM, timeout=180)
+        exited = time.perf_counter() - start
+        for job in jobs:
+            expect(job.join(30), "an in-flight request hangs after the shutdown")
+        expect(code == 0, f"the server exited with {code} (None: killed after 180 s)")
+        for job, (_, inputs) in zip(jobs, requests, strict=True):
+            expect(job.error is None, f"an in-flight request failed: {job.error!r}")
+            r: httpx.Response = job.result
+            expect(r.status_code == 200, f"an in-flight request answered {r.status_code}")
+            residual = dense_residual(r.content, inputs)
+            expect(residual < 1e-8, f"an in-flight answer has residual {residual:.2e}")
+        facts.append(
+            f"SIGTERM with 2 dense n = 600 designs in flight: both answered 200 (residuals "
+            f"< 1e-8), the server exited {code} {exited:.1f} s later"
+        )
+        time.sleep(0.5)
+        left = [p for p in processes if alive(p)]
+        expect(not left, f"processes left after the shutdown: {left}")
+        facts.append(
+            f"all {len(processes)} processes gone (supervisor, its resource tracker, 2 workers, "
+            f"{decoders} decoder processes)"
+        )
+        try:
+            httpx.get(f"{base}/health", timeout=2)
+            expect(False, "the port still answers after the shutdown")
+        except httpx.TransportError:
+            facts.append("the port refuses connections afterwards")
+    finally:
+        server.kill()
+
+
+CHECKS: dict[str, Callable[[list[str]], None]] = {
+    "sigkill-worker": check_sigkill_worker,
+    "client-disconnect": check_client_disconnect,
+    "convex-time-limit": check_convex_time_limit,
+    "body-too-large": check_body_too_large,
+    "graceful-shutdown": check_graceful_shutdown,
+}
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--only", nargs="*", choices=sorted(CHECKS), default=None)
+    args = parser.parse_args(argv)
+    outcomes = []
+    for name, check in CHECKS.items():
+        if args.only and name not in args.only:
+            continue
+        facts: list[str] = []
+        start = time.perf_counter()
+        try:
+            check(facts)
+            passed = True
+        except Exception as err:  # noqa: BLE001 - every failure is reported
+            facts.append(f"FAILED: {type(err).__name__}: {err}")
+            passed = False
+        outcome = Outcome(name, passed, time.perf_counter() - start, facts)
+        outcomes.append(outcome)
+        print(f"{'PASS' if passed else 'FAIL'} {name} ({outcome.seconds:.0f} s)", flush=True)
+        for fact in facts:
+            print(f"     {fact}", flush=True)
+    lines = [
+        "## Faults (`make fault`)",
+        "",
+        f"Each check on its own uvicorn on 127.0.0.1 ({platform.machine()}, {os.cpu_count()} "
+        f"cores, shared with other work: load average {os.getloadavg()[0]:.1f} at the end).",
+        "",
+        "| check | outcome | time (s) | what was measured |",
+        "|---|---|---|---|",
+    ]
+    for o in outcomes:
+        lines.append(
+            f"| {o.name} | {'pass' if o.passed else '**FAIL**'} | {o.seconds:.0f} | "
+            + "; ".join(o.facts).replace("|", "\\|")
+            + " |"
+        )
+    text = "\n".join(lines) + "\n"
+    print()
+    print(text)
+    if not args.only:
+        path = write_result("fault", text)
+        print(f"written to {path.relative_to(ROOT)}")
+    return 0 if all(o.passed for o in outcomes) else 1
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
