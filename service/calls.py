@@ -33,8 +33,29 @@ __all__ = [
     "eigenvalue_choice",
     "topology_design",
     "run_simulation",
+    "check_convex_agents",
     "DESIGNERS",
 ]
+
+
+def check_convex_agents(n: int, settings: Settings) -> None:
+    """Refuse certified convex models over ``Settings.max_convex_agents`` (422 limit_exceeded).
+
+    Their set-up (cvxpy compilation, the solver's first factorisation) is not
+    bounded by the convex time limit and grows quickly with n.
+    """
+    limit = settings.max_convex_agents
+    if n > limit:
+        raise ServiceError(
+            422,
+            "limit_exceeded",
+            f"{n} agents exceed the limit of {limit} for certified convex models "
+            "(FORMATION_MAX_CONVEX_AGENTS): they have n² unknowns and their set-up is not "
+            "bounded by the solver's time limit; use the 'pseudoinverse' repair or a structured "
+            "topology for larger problems.",
+            agents=n,
+            limit=limit,
+        )
 
 
 def _structured(agents: Any) -> bool:
@@ -143,6 +164,7 @@ def eigenvalue_choice(body: EigenvaluesRequest, settings: Settings) -> Any:
 
 def topology_design(body: TopologyDesignRequest, settings: Settings) -> Any:
     check_agents(body.agents.n, settings, dense=True)
+    check_convex_agents(body.agents.n, settings)
     A, B = agents_arguments(body.agents)
     return designer.design_topology(
         A,

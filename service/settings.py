@@ -60,6 +60,14 @@ class Settings(BaseSettings):
         "(the default admits a dense JSON request at the dense agent limit). "
         "Env FORMATION_MAX_BODY_BYTES.",
     )
+    max_convex_agents: int = Field(
+        40,
+        ge=1,
+        description="Most agents for the certified convex models with n² unknowns (repair "
+        "method 'convex', topology design). The solver's time limit bounds its iterations, "
+        "not the model's set-up, which grows fast with n (about 20 s at n = 40 and 2 minutes "
+        "at n = 60 on a loaded 2-core machine). Env FORMATION_MAX_CONVEX_AGENTS.",
+    )
     convex_time_limit: float = Field(
         30.0,
         gt=0,

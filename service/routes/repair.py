@@ -10,6 +10,7 @@ from fastapi.responses import Response
 import designer
 
 from ..body import json_body, request_body_doc
+from ..calls import check_convex_agents
 from ..errors import PROBLEM_RESPONSES
 from ..examples import examples_for
 from ..openapi import media_examples
@@ -37,6 +38,8 @@ async def repair(body: RepairBody, settings: SettingsDep) -> Response:
     carries no guarantee.
     """
     check_agents(body.agents.n, settings, dense=True)
+    if body.method == "convex":
+        check_convex_agents(body.agents.n, settings)
     A, B = agents_arguments(body.agents)
     options = {"time_limit": settings.convex_time_limit} if body.method == "convex" else {}
 

@@ -155,3 +155,20 @@ def test_blas_threads_setting_is_validated(monkeypatch):
     monkeypatch.setenv("FORMATION_BLAS_THREADS", "-1")
     with pytest.raises(ValueError, match="blas_threads"):
         Settings()
+
+
+def test_convex_models_over_the_convex_agent_limit_are_refused(make_client):
+    """The time limit bounds the solver's iterations, not the model's set-up: n is capped."""
+    assert Settings().max_convex_agents == 40
+    c = make_client(max_convex_agents=8)
+    body = _convex_repair(10)
+    design = {"agents": body["agents"], "formation": body["formation"], "alpha": 0.5}
+    for path, request in (("/v1/repair", body), ("/v1/topology/design", design)):
+        r = c.post(path, json=request)
+        assert r.status_code == 422, r.text
+        problem = r.json()
+        assert (problem["code"], problem["agents"], problem["limit"]) == ("limit_exceeded", 10, 8)
+        assert "FORMATION_MAX_CONVEX_AGENTS" in problem["detail"]
+        assert "use the 'pseudoinverse' repair or a structured topology" in problem["detail"]
+    paper = c.post("/v1/repair", json={**body, "method": "pseudoinverse"})
+    assert paper.status_code == 200, paper.text  # the paper's repair has no such model
