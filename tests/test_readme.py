@@ -18,7 +18,8 @@ def _blocks():
 
 
 @pytest.mark.parametrize(("code", "expected"), _blocks(), ids=lambda x: (x or "")[:40])
-def test_readme_example_runs_and_prints_what_the_readme_says(code, expected):
+def test_readme_example_runs_and_prints_what_the_readme_says(code, expected, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)  # examples that write pictures write them here
     out = io.StringIO()
     with contextlib.redirect_stdout(out):
         exec(compile(code, str(README), "exec"), {"__name__": "__readme__"})
