@@ -32,7 +32,6 @@ from typing import Any
 import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components
-from scipy.sparse.linalg import norm as sparse_norm
 
 from . import topologies
 from ._checks import as_vector
@@ -52,8 +51,6 @@ LEADER_TOPOLOGIES = ("star", "line", "tree", "cycle", "dense", "custom")
 MAX_DENSE_BLOCK = 4000
 #: |f_i| at or below this fraction of max |f| counts as zero
 ZERO_FORMATION = 1e-12
-#: above this many agents the gain residual ‖A + BF − M‖ is estimated by a random probe
-EXACT_RESIDUAL_LIMIT = 100_000
 
 EigenstructureSpec = Callable[[np.ndarray], Sequence[Any]]
 
@@ -452,10 +449,22 @@ def _left_product(M: sp.csr_array, w: np.ndarray) -> np.ndarray:
     return np.asarray(M[support].T @ w[support])
 
 
+def _norm(x: Any) -> float:
+    """2-norm of an array's entries without overflow or underflow (scaled by max |x|)."""
+    v = np.asarray(x).ravel()
+    if v.size == 0:
+        return 0.0
+    s = float(np.abs(v).max())
+    if s == 0.0 or not np.isfinite(s):
+        return s
+    return s * float(np.linalg.norm(v / s))
+
+
 def structural_verification(
     closed_loop: sp.sparray | np.ndarray,
     formation: np.ndarray,
     *,
+    reference: sp.sparray | np.ndarray | None = None,
     agents: Agents | None = None,
     gain: sp.sparray | np.ndarray | None = None,
     left_eigenvector: np.ndarray | None = None,
@@ -477,18 +486,28 @@ def structural_verification(
     Parameters
     ----------
     closed_loop : (n, n) sparse or dense array
+        The loop to verify: pass ``A + B F`` recomputed from the returned gain,
+        not the loop the gain was designed from (with ``|aᵢ| ≫ |λ|`` the two
+        differ: ``F = (M − a)/b`` can cancel ``M`` in floating point).
     formation : (n,) ndarray
+    reference : (n, n) sparse or dense array, optional
+        The designed loop: ``residual`` is ``‖closed_loop − reference‖ /
+        (‖A‖ + ‖B‖‖F‖)`` (with ``agents`` and ``gain``; ``‖reference‖``
+        otherwise).
     agents, gain : optional
-        When both are given, ``residual`` is ``‖A + B F − M‖ / (‖A‖ + ‖B‖‖F‖)``.
+        Diagonal agents and the gain: they set the residual's scale and the
+        rounding scale ``max(1, |M|, |A|, |B||F|)`` below which an eigenvalue
+        counts as zero.
     left_eigenvector : (n,) ndarray, optional
         A candidate ``w`` (``wᵀ M = 0``, ``wᵀ f = 1``); it is checked on ``M``
-        and reported only if it passes.  Without one, a root's ``e_r / f_r``
-        is used when the zero eigenvalue sits on a node with an empty row.
+        and reported only if it passes.  Without one, ``e_r / f_r`` is tried
+        when the zero eigenvalue sits on a node ``r`` that listens to nobody.
 
     Notes
     -----
     O(n + nnz) plus ``Σ |S|³`` over the non-trivial blocks that are not
     cycles (the leader level of a dense hierarchical design, for instance).
+    Norms are scaled, so entries up to the floating-point range are fine.
     """
     M = sp.csr_array(closed_loop, dtype=np.complex128, copy=True)
     M.sum_duplicates()
@@ -497,26 +516,37 @@ def structural_verification(
     f = np.asarray(formation, dtype=np.complex128)
     messages = list(notes)
     data_abs = np.abs(M.data)
-    scale = max(1.0, float(data_abs.max()) if data_abs.size else 0.0)
-    M_norm = float(np.sqrt(data_abs @ data_abs))  # canonical CSR: no duplicates
-    f_norm = float(np.linalg.norm(f))
-    formation_residual = float(np.linalg.norm(M @ f) / max(M_norm * f_norm, 1e-300))
-    residual = 0.0
-    if agents is not None and gain is not None and agents.is_diagonal:
-        assert agents.a is not None and agents.b is not None
+    M_max = float(data_abs.max()) if data_abs.size else 0.0
+    M_norm = _norm(data_abs)  # canonical CSR: no duplicates
+    scale = max(1.0, M_max)
+    F_norm = 0.0
+    diagonal_agents = agents is not None and gain is not None and agents.is_diagonal
+    if diagonal_agents:
+        assert agents is not None and agents.a is not None and agents.b is not None
         F = sp.csr_array(gain)
         F.sum_duplicates()
-        F_norm = float(np.linalg.norm(F.data))
-        denom = float(np.linalg.norm(agents.a)) + float(np.linalg.norm(agents.b)) * F_norm
-        if n <= EXACT_RESIDUAL_LIMIT:
-            diff = sp.diags_array(agents.b) @ F + sp.diags_array(agents.a) - M
-            miss = float(sparse_norm(diff))
+        F_norm = _norm(F.data)
+        F_max = float(np.abs(F.data).max()) if F.nnz else 0.0
+        # the magnitude of the operands of fl(A + B F): rounding lives at eps times this
+        scale = max(scale, float(np.abs(agents.a).max()), float(np.abs(agents.b).max()) * F_max)
+    # M f with M and f scaled to unit size, so that nothing overflows or underflows
+    f_max = float(np.abs(f).max())
+    f_unit = f / f_max if f_max > 0 else f
+    M_unit = sp.csr_array(M / M_max) if M_max > 0 else M
+    M_unit_norm = M_norm / M_max if M_max > 0 else 0.0
+    if M_max > 0 and f_max > 0:
+        formation_residual = _norm(M_unit @ f_unit) / (M_unit_norm * _norm(f_unit))
+    else:
+        formation_residual = 0.0
+    residual = 0.0
+    if reference is not None:
+        gap = _norm(sp.csr_array(M - sp.csr_array(reference, dtype=np.complex128)).data)
+        if diagonal_agents:
+            assert agents is not None and agents.a is not None and agents.b is not None
+            denom = _norm(agents.a) + _norm(agents.b) * F_norm
         else:
-            # E‖R x‖² = ‖R‖_F² for x with independent ±1 entries: one probe, O(nnz)
-            probe = np.where(np.random.default_rng(0).random(n) < 0.5, -1.0, 1.0)
-            R_x = agents.b * (F @ probe) + agents.a * probe - M @ probe
-            miss = float(np.linalg.norm(R_x))
-        residual = miss / denom if denom > 0 else 0.0
+            denom = _norm(sp.csr_array(reference).data)
+        residual = gap / denom if denom > 0 else 0.0
 
     # -- the spectrum block by block; SCCs ignore self-loops, so M's own pattern will do
     pattern = sp.csr_array((np.ones(M.nnz, dtype=np.int8), M.indices, M.indptr), shape=(n, n))
@@ -527,13 +557,15 @@ def structural_verification(
     singleton_nodes = np.flatnonzero(component_size[labels] == 1)
     big = np.flatnonzero(component_size > 1)
     unverified = False
-    block_nodes: list[np.ndarray] = []
+    # exact diagonal entries are rounded at eps·scale; eigen-solved blocks need more room
+    singleton_zero_tol = tol * scale
+    block_zero_tol = np.sqrt(tol) * scale
+    block_values: list[np.ndarray] = []
     if big.size:
         order = np.argsort(labels, kind="stable")
         bounds = np.concatenate(([0], np.cumsum(component_size)))
         for c in big.tolist():
             nodes = np.sort(order[bounds[c] : bounds[c + 1]])
-            block_nodes.append(nodes)
             block = M[nodes][:, nodes].toarray()
             values = _cycle_eigenvalues(block)
             if values is None:
@@ -545,10 +577,13 @@ def structural_verification(
                     )
                     continue
                 values = np.linalg.eigvals(block)
-            spectrum.append(values)
-    lam = np.concatenate(spectrum)
-    zero_tol = np.sqrt(tol) * scale
-    is_zero = np.abs(lam) <= zero_tol
+            block_values.append(values)
+    singles = spectrum[0]
+    blocks = np.concatenate(block_values) if block_values else np.zeros(0, np.complex128)
+    lam = np.concatenate([singles, blocks])
+    is_zero = np.concatenate(
+        [np.abs(singles) <= singleton_zero_tol, np.abs(blocks) <= block_zero_tol]
+    )
     zero_count = int(is_zero.sum())
     others = lam[~is_zero]
     if zero_count == 1:
@@ -564,8 +599,9 @@ def structural_verification(
         )
     if zero_count != 1 and not unverified:
         messages.append(
-            f"{zero_count} eigenvalues are zero (|λ| ≤ {zero_tol:.1e}); Problem 1 needs a "
-            "simple zero eigenvalue."
+            f"{zero_count} eigenvalues are zero (|λ| ≤ {tol:.0e}·{scale:.3g} on the diagonal, "
+            f"√tol·scale in coupled blocks; scale = max(1, |M|, |A|, |B||F|)); Problem 1 "
+            "needs a simple zero eigenvalue."
         )
     if zero_count == 1 and not margin > tol * scale:
         messages.append(
@@ -575,20 +611,23 @@ def structural_verification(
     # -- the left eigenvector: wᵀ M = 0, wᵀ f = 1
     w = left_eigenvector
     if w is None and zero_count == 1:
-        zero_singletons = singleton_nodes[np.abs(diag[singleton_nodes]) <= zero_tol]
+        zero_singletons = singleton_nodes[np.abs(diag[singleton_nodes]) <= singleton_zero_tol]
         if zero_singletons.size == 1:
             r = int(zero_singletons[0])
-            if M.indptr[r + 1] == M.indptr[r] and f[r] != 0:  # an empty row: the root
+            row = M.indices[M.indptr[r] : M.indptr[r + 1]]
+            if np.all(row == r) and f[r] != 0:  # r listens to nobody: the root
                 w = np.zeros(n, dtype=np.complex128)
                 w[r] = 1.0 / f[r]
     if w is not None:
         w = np.asarray(w, dtype=np.complex128)
-        ok = (
-            w.shape == (n,)
-            and float(np.linalg.norm(_left_product(M, w)))
-            <= np.sqrt(tol) * M_norm * float(np.linalg.norm(w))
-            and abs(complex(w @ f) - 1.0) <= np.sqrt(tol)
-        )
+        w_max = float(np.abs(w).max()) if w.size else 0.0
+        ok = w.shape == (n,) and w_max > 0 and np.isfinite(w_max)
+        if ok:
+            w_unit = w / w_max
+            left_gap = _norm(_left_product(M_unit, w_unit))
+            ok = left_gap <= np.sqrt(tol) * M_unit_norm * _norm(w_unit) and (
+                abs(complex(w_unit @ f) * w_max - 1.0) <= np.sqrt(tol)
+            )
         if not ok:
             messages.append("the left eigenvector candidate failed its check wᵀM = 0, wᵀf = 1.")
             w = None
@@ -863,9 +902,15 @@ def hierarchical(
     if np.iscomplexobj(gain_data) and not np.any(gain_data.imag):
         gain = sp.csr_array(gain.real)
     is_real = not np.iscomplexobj(np.asarray(gain.data))
+    # verify what the gain does: A + B F recomputed from the returned gain, with the designed
+    # loop as the reference (they differ when |aᵢ| ≫ |λ| cancels M in F = (M − a)/b)
+    designed = closed_loop
+    closed_loop = topologies.scaled_plus_diagonal(gain, b_vec, a_vec)
+    closed_loop.eliminate_zeros()
     verification = structural_verification(
         closed_loop,
         fv,
+        reference=designed,
         agents=agents,
         gain=gain,
         left_eigenvector=left,

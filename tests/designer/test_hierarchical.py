@@ -465,3 +465,36 @@ def test_balanced_groups_input_errors():
         balanced_groups(10, group_size=2.5)
     assert [g.size for g in balanced_groups(10, group_count=3)] == [4, 3, 3]
     assert [g.size for g in balanced_groups(3, group_count=10)] == [1, 1, 1]
+
+
+# -- honest at extreme scales ---------------------------------------------------------------
+
+
+def test_huge_drift_is_verified_on_the_returned_gain():
+    # |a| ≫ |λ|: F = (M − a)/b loses M in floating point, so A + B F is not the designed loop
+    n = 5
+    f = np.exp(2j * np.pi * np.arange(n) / n) + 0.3
+    a = np.array([1e150, 1.0, -1e150, 1.0, 1.0])
+    design = hierarchical(a, np.ones(n), f, groups=[[0, 1, 2], [3, 4]])
+    F = design.gain.toarray()
+    realised = np.diag(a) + F
+    np.testing.assert_array_equal(design.closed_loop.toarray(), realised)
+    assert realised[2, 2] == 0  # agent 2's own eigenvalue −2 was cancelled away
+    assert not design.verification.converges
+    assert any("eigenvalues are zero" in note for note in design.verification.notes)
+    assert design.verification.residual > 0
+
+
+@pytest.mark.parametrize("exponent", [-155, 150])
+def test_extreme_formation_scales_do_not_overflow(exponent):
+    a, b, f = _agents(6, 1)
+    f = f * 10.0**exponent
+    design = hierarchical(a, b, f, groups=[[0, 1, 2], [3, 4, 5]])  # no RuntimeWarning
+    v = design.verification
+    assert v.converges and np.isfinite(v.formation_residual) and v.formation_residual < 1e-15
+    w = v.left_eigenvector
+    assert abs(w @ f - 1) < 1e-12
+    M = design.closed_loop.toarray()
+    assert np.linalg.norm((w / np.abs(w).max()) @ M) < 1e-12 * np.abs(M).max()
+    tiny_b = hierarchical(a, b * 1e-160, f, groups=[[0, 1, 2], [3, 4, 5]])  # gains ~1e160
+    assert tiny_b.verification.converges and np.isfinite(tiny_b.verification.residual)
