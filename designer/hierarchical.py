@@ -450,10 +450,14 @@ def _left_product(M: sp.csr_array, w: np.ndarray) -> np.ndarray:
 
 
 def _norm(x: Any) -> float:
-    """2-norm of an array's entries without overflow or underflow (scaled by max |x|)."""
+    """2-norm of an array's entries without overflow or underflow (scaled when needed)."""
     v = np.asarray(x).ravel()
     if v.size == 0:
         return 0.0
+    with np.errstate(over="ignore", under="ignore"):
+        plain = float(np.linalg.norm(v))
+    if np.isfinite(plain) and plain > 1e-150:
+        return plain
     s = float(np.abs(v).max())
     if s == 0.0 or not np.isfinite(s):
         return s
@@ -509,9 +513,11 @@ def structural_verification(
     cycles (the leader level of a dense hierarchical design, for instance).
     Norms are scaled, so entries up to the floating-point range are fine.
     """
-    M = sp.csr_array(closed_loop, dtype=np.complex128, copy=True)
-    M.sum_duplicates()
-    M.eliminate_zeros()
+    M = sp.csr_array(closed_loop, dtype=np.complex128)
+    if not M.has_canonical_format or not np.all(M.data):
+        M = sp.csr_array(M, copy=True)  # never modify the caller's matrix
+        M.sum_duplicates()
+        M.eliminate_zeros()
     n = M.shape[0]
     f = np.asarray(formation, dtype=np.complex128)
     messages = list(notes)
@@ -532,8 +538,9 @@ def structural_verification(
     # M f with M and f scaled to unit size, so that nothing overflows or underflows
     f_max = float(np.abs(f).max())
     f_unit = f / f_max if f_max > 0 else f
-    M_unit = sp.csr_array(M / M_max) if M_max > 0 else M
-    M_unit_norm = M_norm / M_max if M_max > 0 else 0.0
+    safe = 1e-100 <= M_max <= 1e100  # products with a unit f can neither overflow nor vanish
+    M_unit = M if safe or M_max == 0 else sp.csr_array(M / M_max)
+    M_unit_norm = M_norm if safe else (M_norm / M_max if M_max > 0 else 0.0)
     if M_max > 0 and f_max > 0:
         formation_residual = _norm(M_unit @ f_unit) / (M_unit_norm * _norm(f_unit))
     else:
