@@ -3,16 +3,69 @@
 from __future__ import annotations
 
 import warnings
+from typing import Any
 
 import numpy as np
 import scipy.linalg as sla
+import scipy.sparse as sp
 
 from .errors import IllConditionedError
 
-__all__ = ["MAX_CONDITION", "factor_eigenvectors", "condition_estimate"]
+__all__ = [
+    "MAX_CONDITION",
+    "factor_eigenvectors",
+    "condition_estimate",
+    "safe_norm",
+    "power_of_two_scale",
+    "column_scales",
+    "divide_exactly",
+]
 
 #: cond(V) above this is an error (SPEC §2).
 MAX_CONDITION = 1e12
+
+#: inside this range the sum of squares of a norm neither overflows nor loses the small entries
+_PLAIN_NORM_RANGE = (1e-140, 1e140)
+
+
+def safe_norm(x: Any) -> float:
+    """2-norm of a vector (Frobenius of a matrix or of sparse data) without overflow or underflow.
+
+    ``np.linalg.norm`` squares the entries: above about 1e154 that overflows (a
+    ``RuntimeWarning``, an error under ``-W error``) and below about 1e-154 the
+    squares vanish, so a matrix of tiny entries would get the norm 0.  The
+    plain norm is used when its value is safely inside the range; otherwise
+    the data are scaled by their largest magnitude first.  O(size).
+    """
+    data = np.asarray(x.data if sp.issparse(x) else x)
+    if data.size == 0:
+        return 0.0
+    with np.errstate(over="ignore", under="ignore"):
+        plain = float(np.linalg.norm(data.ravel()))
+    lo, hi = _PLAIN_NORM_RANGE
+    if lo < plain < hi:
+        return plain
+    peak = float(np.max(np.abs(data)))
+    if peak == 0.0 or not np.isfinite(peak):
+        return peak
+    with np.errstate(under="ignore"):
+        scaled = float(np.linalg.norm((data / peak).ravel()))
+    with np.errstate(over="ignore"):
+        return peak * scaled
+
+
+def power_of_two_scale(x: np.ndarray) -> float:
+    """A power of two close to ``max |x|`` (1 for a zero vector).
+
+    Dividing by it is exact (no rounding) for every entry that stays a normal
+    number, so quantities that depend only on ratios of entries — the closed
+    forms of SPEC §4, relative residuals — are unchanged, while products and
+    squares stay far from overflow and underflow.
+    """
+    peak = float(np.max(np.abs(x))) if np.size(x) else 0.0
+    if peak == 0.0 or not np.isfinite(peak):
+        return 1.0
+    return float(np.ldexp(1.0, int(np.frexp(peak)[1])))
 
 
 def condition_estimate(lu: np.ndarray, norm_1: float) -> float:
@@ -45,3 +98,47 @@ def factor_eigenvectors(V: np.ndarray) -> tuple[tuple[np.ndarray, np.ndarray], f
             condition=cond,
         )
     return (lu, piv), cond
+
+
+def divide_exactly(x: np.ndarray, scale: float) -> np.ndarray:
+    """``x / scale`` for a power of two ``scale``, real and imaginary parts separately.
+
+    numpy divides a complex array by a scalar with complex division, whose
+    intermediate ``1/scale`` overflows for a subnormal ``scale``; dividing the
+    parts is exact and never overflows when ``scale`` comes from
+    :func:`power_of_two_scale`.
+    """
+    if not np.iscomplexobj(x):
+        return np.asarray(x, dtype=np.float64) / scale
+    out = np.empty(np.shape(x), dtype=np.complex128)
+    out.real = np.real(x) / scale
+    out.imag = np.imag(x) / scale
+    return out
+
+
+def column_scales(V: np.ndarray, block_sizes: np.ndarray | None = None) -> np.ndarray:
+    """Powers of two ``d`` that bring every column of ``V`` to a largest magnitude in [½, 1).
+
+    Eigenvectors are defined up to scale, and ``F = W V⁻¹`` does not change when
+    ``V`` and ``W`` have their columns scaled alike; neither does
+    ``M = V J V⁻¹`` as long as the scale is constant inside each Jordan block
+    (then ``D J D⁻¹ = J``).  So cond(V) and the residuals are computed on
+    ``V · diag(d)`` — a column formed by a formation vector of size 1e150 next
+    to unit vectors is no reason to call ``V`` ill-conditioned (van der Sluis:
+    equilibrated columns give a condition number within √n of the best
+    column scaling).  Scaling by powers of two is exact.  O(n²).
+
+    Parameters
+    ----------
+    V : (n, n) ndarray
+    block_sizes : (r,) ndarray of int, optional
+        Jordan block sizes; one scale per block (its largest column decides).
+    """
+    peaks = np.max(np.abs(V), axis=0) if V.size else np.zeros(0)
+    if block_sizes is not None and np.any(np.asarray(block_sizes) > 1):
+        sizes = np.asarray(block_sizes, dtype=np.int64)
+        starts = np.concatenate(([0], np.cumsum(sizes)[:-1]))
+        peaks = np.repeat(np.maximum.reduceat(peaks, starts), sizes)
+    exponents = np.frexp(np.where(peaks > 0, peaks, 1.0))[1]
+    # 2^±1020 stays a normal number; subnormal columns are only partly rescaled
+    return np.ldexp(1.0, -np.clip(exponents, -1020, 1020).astype(np.int64))

@@ -20,7 +20,13 @@ import numpy as np
 import scipy.linalg as sla
 
 from ._checks import as_block_sizes, as_matrix, as_vector, is_diagonal
-from ._linalg import factor_eigenvectors
+from ._linalg import (
+    column_scales,
+    divide_exactly,
+    factor_eigenvectors,
+    power_of_two_scale,
+    safe_norm,
+)
 from .errors import InvalidInputError, NotAchievableError
 from .graph import DEFAULT_TOL, Graph, graph_of
 from .jordan import chain_mask, jordan_matrix, times_jordan
@@ -53,12 +59,18 @@ class Assignment:
     block_sizes : tuple of int
         Jordan block sizes (all ones for a diagonalizable design).
     residual : float
-        ``‖M V − V J‖_F / ((‖A‖_F + ‖B‖_F ‖F‖_F) ‖V‖_F)`` on the returned numbers.
+        ``‖M V − V J‖_F / ((‖A‖_F + ‖B‖_F ‖F‖_F) ‖V‖_F)`` on the returned numbers,
+        with each Jordan block's columns of ``V`` scaled by a power of two to unit
+        magnitude (eigenvectors are defined up to scale; this way a column much
+        larger than the others cannot hide the residual of the others).
     residual_method : str
         ``"exact"`` (dense product, n ≤ 512) or ``"probed (8 random vectors)"``
         (an unbiased O(n²) estimate of the same norm for larger n).
     condition : float
-        1-norm condition number estimate of ``V``.
+        1-norm condition number estimate of ``V`` with its columns scaled as for
+        ``residual`` (exact powers of two, constant inside a Jordan block): the
+        quantity that governs the accuracy of ``F = W V⁻¹``, which column
+        scaling does not change.
     is_real : bool
         True when ``A``, ``B`` are real and the eigenstructure is
         self-conjugate; the gain is then a real array.
@@ -228,17 +240,29 @@ def _relative_residual(
     def apply_b(X: np.ndarray) -> np.ndarray:
         return B[:, None] * X if diag_B else B @ X
 
-    if n <= EXACT_RESIDUAL_MAX_N:
-        R = apply_b(F @ V) - T
-        norm, method = float(np.linalg.norm(R)), "exact"
-    else:
-        rng = np.random.default_rng(0x5EED)
-        k = RESIDUAL_PROBES
-        X = (rng.standard_normal((n, k)) + 1j * rng.standard_normal((n, k))) / np.sqrt(2)
-        RX = apply_b(F @ (V @ X)) - T @ X
-        norm = float(np.sqrt(np.sum(np.abs(RX) ** 2) / k))
-        method = f"probed ({k} random vectors)"
-    denom = (A_norm + B_norm * float(np.linalg.norm(F))) * float(np.linalg.norm(V))
+    # F scaled by a power of two inside the products: no intermediate overflow when the
+    # gain is huge (tiny B), and the scale is restored exactly afterwards
+    s = power_of_two_scale(F)
+    Fs = divide_exactly(F, s)
+    with np.errstate(over="ignore", invalid="ignore"):
+        if n <= EXACT_RESIDUAL_MAX_N:
+            R = apply_b(Fs @ V) * s - T
+            norm, method = safe_norm(R), "exact"
+        else:
+            rng = np.random.default_rng(0x5EED)
+            k = RESIDUAL_PROBES
+            X = (rng.standard_normal((n, k)) + 1j * rng.standard_normal((n, k))) / np.sqrt(2)
+            RX = apply_b(Fs @ (V @ X)) * s - T @ X
+            norm = safe_norm(RX) / float(np.sqrt(k))
+            method = f"probed ({k} random vectors)"
+    # Python floats: a product beyond 1e308 becomes inf (residual 0 against it), no warning
+    denom = (A_norm + B_norm * safe_norm(F)) * safe_norm(V)
+    if not np.isfinite(norm):
+        raise InvalidInputError(
+            "the residual of the assignment overflows double precision: the data are too "
+            "badly scaled to verify the gain; rescale the inputs or the states.",
+            quantity="overflow",
+        )
     return (norm / denom if denom > 0 else 0.0), method
 
 
@@ -291,7 +315,10 @@ def assign(
         Some columns are not achievable (``.columns`` names them) and
         ``project`` is False.
     IllConditionedError
-        ``V`` is singular or ``cond(V) > 1e12``.
+        ``V`` is singular or ``cond(V) > 1e12`` (columns scaled to unit magnitude).
+    InvalidInputError
+        Also when the data are so badly scaled that ``V J − A V``, the gain or the
+        closed loop would overflow double precision (the message says which).
 
     Notes
     -----
@@ -321,8 +348,24 @@ def assign(
     def a_times(X: np.ndarray) -> np.ndarray:
         return np.diag(A_)[:, None] * X if diag_A else A_ @ X
 
+    # Eigenvectors are defined up to scale: work with each Jordan block's columns scaled
+    # by a power of two to unit magnitude (exact), so that cond(V), the achievability
+    # test and the residual do not depend on how the caller scaled them (a formation
+    # vector of size 1e150 next to unit vectors is not an ill-conditioned V), and the
+    # products below stay inside the floating-point range.  F = W V⁻¹ is unchanged.
+    d = column_scales(V, sizes)
+    V_user = V
+    V = V * d[np.newaxis, :]
+
     # target of B W: T = V J − A V
-    T = times_jordan(V, lam, sizes) - a_times(V)
+    with np.errstate(over="ignore", invalid="ignore"):
+        T = times_jordan(V, lam, sizes) - a_times(V)
+    _require_finite(
+        T,
+        "V J − A V overflows double precision: A or the eigenvalues are too large "
+        f"(‖A‖_max ≈ {_peak(A_):.3g}, max |λ| ≈ {_peak(lam):.3g}). Rescale time: dividing A, B "
+        "and the eigenvalues by a common factor leaves the gain unchanged.",
+    )
 
     if diag_B:
         b = np.diag(B_)
@@ -336,7 +379,8 @@ def assign(
             )
 
         def solve_b(X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-            return X / b[:, None], np.zeros(X.shape[1])
+            with np.errstate(over="ignore", invalid="ignore"):
+                return X / b[:, None], np.zeros(X.shape[1])
     else:
         Q, R, perm = sla.qr(B_, mode="economic", pivoting=True)
         rdiag = np.abs(np.diag(R))
@@ -348,22 +392,31 @@ def assign(
         inv_perm = np.argsort(perm)
 
         def solve_b(X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-            coeffs = Q.conj().T @ X
-            miss = np.linalg.norm(X - Q @ coeffs, axis=0)
-            W = sla.solve_triangular(R, coeffs, check_finite=False)[inv_perm]
-            return W, miss
+            # columns scaled to unit magnitude first: the norms below cannot overflow
+            s = column_scales(X)
+            Xs = X * s[np.newaxis, :]
+            coeffs = Q.conj().T @ Xs
+            miss = np.linalg.norm(Xs - Q @ coeffs, axis=0) / s
+            with np.errstate(over="ignore", invalid="ignore"):
+                W = sla.solve_triangular(R, coeffs / s[np.newaxis, :], check_finite=False)
+            return W[inv_perm], miss
 
-    A_norm = float(np.linalg.norm(A_))
-    B_norm = float(np.linalg.norm(B_))
+    A_norm = safe_norm(A_)
+    B_norm = safe_norm(B_)
     mask = chain_mask(sizes)
 
     def column_scale(j: int) -> float:
-        prev = np.linalg.norm(V[:, j - 1]) if mask[j] else 0.0
-        return float((A_norm + abs(lam[j])) * np.linalg.norm(V[:, j]) + prev) or 1.0
+        prev = safe_norm(V[:, j - 1]) if mask[j] else 0.0
+        return float((A_norm + abs(lam[j])) * safe_norm(V[:, j]) + prev) or 1.0
+
+    def relative_miss(miss: np.ndarray, columns: Sequence[int]) -> np.ndarray:
+        # Python floats: an overflowing scale gives inf (and a zero ratio), never a warning
+        return np.array(
+            [float(miss[k]) / column_scale(j) if miss[k] else 0.0 for k, j in enumerate(columns)]
+        )
 
     W, miss = solve_b(T)
-    scales = np.array([column_scale(j) for j in range(n)]) if np.any(miss) else np.ones(n)
-    rel_miss = miss / scales
+    rel_miss = relative_miss(miss, range(n)) if np.any(miss) else np.zeros(n)
     failing = np.flatnonzero(rel_miss > tol)
     projected: list[ProjectedColumn] = []
     if failing.size and not project:
@@ -386,24 +439,33 @@ def assign(
             v_prev = V[:, j - 1] if mask[j] else np.zeros(n, dtype=np.complex128)
             T[:, j] = lam[j] * V[:, j] + v_prev - a_times(V[:, [j]])[:, 0]
             _, miss_j = solve_b(T[:, [j]])
-            if miss_j[0] / column_scale(j) <= tol:
+            if relative_miss(miss_j, [j])[0] <= tol:
                 continue
             v_old = V[:, j].copy()
             V[:, j] = _project_column(A_, B_, lam[j], v_old, v_prev)
             T[:, j] = lam[j] * V[:, j] + v_prev - a_times(V[:, [j]])[:, 0]
             changed[j] = True
             projected.append(
-                ProjectedColumn(
-                    j,
-                    float(np.linalg.norm(V[:, j] - v_old))
-                    / max(float(np.linalg.norm(v_old)), 1e-300),
-                )
+                ProjectedColumn(j, safe_norm(V[:, j] - v_old) / max(safe_norm(v_old), 1e-300))
             )
         W, _ = solve_b(T)
+    _require_finite(
+        W,
+        "the gain overflows double precision: B is too small for the requested "
+        f"eigenstructure (smallest |B| entry ≈ {_smallest(B_):.3g}, the inputs would need "
+        "gains beyond 1e308). Rescale the inputs (u' = s·u) or the states.",
+    )
 
     (lu, piv), condition = factor_eigenvectors(V)
     # F = W V⁻¹  ⇔  Vᵀ Fᵀ = Wᵀ
-    F = sla.lu_solve((lu, piv), W.T, trans=1, check_finite=False).T
+    with np.errstate(over="ignore", invalid="ignore"):
+        F = sla.lu_solve((lu, piv), W.T, trans=1, check_finite=False).T
+    _require_finite(
+        F,
+        "the gain F = W V⁻¹ overflows double precision (‖W‖_max ≈ "
+        f"{_peak(W):.3g}, cond(V) ≈ {condition:.3g}); rescale the inputs or the states, or "
+        "choose better conditioned eigenvectors.",
+    )
 
     real_data = not (np.iscomplexobj(A_) or np.iscomplexobj(B_))
     is_real = False
@@ -413,15 +475,25 @@ def assign(
             F = np.ascontiguousarray(F.real)
             is_real = True
 
+    with np.errstate(over="ignore", invalid="ignore"):
+        if diag_A and diag_B:
+            M = np.diag(B_)[:, None] * F
+            M[np.diag_indices(n)] += np.diag(A_)
+        else:
+            M = A_ + (np.diag(B_)[:, None] * F if diag_B else B_ @ F)
+    _require_finite(
+        M,
+        "the closed loop A + B F overflows double precision; rescale the inputs or the states.",
+    )
+
     residual, residual_method = _relative_residual(
         F, V, T, B_ if not diag_B else np.diag(B_), diag_B, A_norm, B_norm
     )
 
-    if diag_A and diag_B:
-        M = np.diag(B_)[:, None] * F
-        M[np.diag_indices(n)] += np.diag(A_)
-    else:
-        M = A_ + (np.diag(B_)[:, None] * F if diag_B else B_ @ F)
+    # the caller's eigenvectors, with the projected columns replaced (back in their scale)
+    eigenvectors = np.array(V_user, dtype=np.complex128)
+    for column in projected:
+        eigenvectors[:, column.column] = V[:, column.column] / d[column.column]
 
     controllable = True if (m == n) else is_controllable(A_, B_)
     graph = graph_of(M, F, tol=tol)
@@ -429,7 +501,7 @@ def assign(
         gain=F,
         closed_loop=M,
         eigenvalues=lam,
-        eigenvectors=V,
+        eigenvectors=eigenvectors,
         block_sizes=tuple(int(s) for s in sizes),
         residual=residual,
         residual_method=residual_method,
@@ -440,3 +512,18 @@ def assign(
         graph=graph,
         tolerance=float(tol),
     )
+
+
+def _peak(X: np.ndarray) -> float:
+    return float(np.max(np.abs(X))) if X.size else 0.0
+
+
+def _smallest(B: np.ndarray) -> float:
+    magnitudes = np.abs(B[B != 0])
+    return float(magnitudes.min()) if magnitudes.size else 0.0
+
+
+def _require_finite(X: np.ndarray, message: str) -> None:
+    """Raise when floating-point overflow left inf or NaN in an intermediate result."""
+    if not np.all(np.isfinite(X)):
+        raise InvalidInputError(message, quantity="overflow")

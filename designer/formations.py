@@ -39,7 +39,13 @@ import scipy.sparse as sp
 
 from . import topologies
 from ._checks import as_matrix, as_vector
-from ._linalg import factor_eigenvectors
+from ._linalg import (
+    column_scales,
+    divide_exactly,
+    factor_eigenvectors,
+    power_of_two_scale,
+    safe_norm,
+)
 from .assign import assign
 from .design import Agents, FormationDesign, Problem, Verification
 from .errors import InvalidInputError
@@ -163,11 +169,15 @@ def _is_real_data(agents: Agents) -> bool:
 
 def _realize(
     agents: Agents, M0: sp.csr_array | np.ndarray
-) -> tuple[sp.csr_array | np.ndarray, sp.csr_array | np.ndarray, bool]:
+) -> tuple[
+    sp.csr_array | np.ndarray, sp.csr_array | np.ndarray, bool, sp.csr_array | np.ndarray
+]:
     """``F = B⁻¹ (M₀ − A)``, then ``M = A + B F`` recomputed from the returned ``F``.
 
     The gain is returned real when the data are real and its imaginary part is
-    exactly zero (a real formation with real eigenvalues).
+    exactly zero (a real formation with real eigenvalues).  The fourth value
+    bounds, entry by entry, how far the computed ``M`` may be from the exact
+    ``A + B F`` of the returned gain (:func:`_rounding_bound`).
     """
     F = gain_from_closed_loop(agents, M0)
     real = False
@@ -182,7 +192,56 @@ def _realize(
     else:
         assert agents.A is not None and agents.B is not None
         M = agents.A + agents.B @ F
-    return F, M, real
+    return F, M, real, _rounding_bound(agents, F, M)
+
+
+def _rounding_bound(
+    agents: Agents, F: sp.csr_array | np.ndarray, M: sp.csr_array | np.ndarray
+) -> sp.csr_array | np.ndarray:
+    """Entrywise bound on ``|fl(A + B F) − (A + B F)|`` (Higham, *Accuracy and Stability*, §3).
+
+    The verification must hold for the closed loop the returned gain really
+    produces, not only for its rounded image: when ``F`` cancels a large ``A``
+    (``|aᵢ| ≫ |λ|``) the rounding of ``a + b F`` can exceed the eigenvalues
+    themselves.  Diagonal agents: one product and one sum per entry, so
+    ``u (|bᵢ| |Fᵢⱼ| + |Mᵢⱼ|)`` with ``u = eps/2`` (the sum's rounding is
+    relative to its computed value); ``m`` inputs: ``γ_{m+1} (|A| + |B| |F|)``.
+    O(nnz) for diagonal agents, O(n² m) otherwise.
+    """
+    u = 0.5 * float(np.finfo(float).eps) * 1.01
+    with np.errstate(over="ignore"):
+        if agents.is_diagonal:
+            assert agents.a is not None and agents.b is not None
+            magnitude = sp.csr_array(F, copy=True)
+            magnitude.data = np.abs(magnitude.data)
+            E = scaled_plus_diagonal(magnitude, np.abs(agents.b), np.zeros(agents.n))
+            E = E + abs(sp.csr_array(M))
+            E.data *= u
+            return sp.csr_array(E)
+        assert agents.A is not None and agents.B is not None
+        m = agents.B.shape[1]
+        dense_F = F.toarray() if sp.issparse(F) else np.asarray(F)  # type: ignore[union-attr]
+        gamma = (m + 1) * u / (1.0 - (m + 1) * u)
+        return gamma * (np.abs(agents.A) + np.abs(agents.B) @ np.abs(dense_F))
+
+
+def _rounding_residual(
+    E: sp.csr_array | np.ndarray, M: sp.csr_array | np.ndarray, x: np.ndarray
+) -> float:
+    """How much rounding of ``A + B F`` can add to ``‖M x − μ x‖ / (‖M‖ ‖x‖)``."""
+    xs = np.abs(divide_exactly(x, power_of_two_scale(x)))
+    with np.errstate(over="ignore"):
+        spread = safe_norm(np.asarray(E @ xs))
+    return _relative(spread, _fro(M) * safe_norm(xs))
+
+
+def _rounding_note(uncertainty: float, what: str, notes: list[str]) -> None:
+    notes.append(
+        f"the closed loop A + B F of the returned gain is only known to ±{uncertainty:.2e} "
+        f"({what}) in double precision — some |aᵢ| or |bᵢ Fᵢⱼ| is far above the eigenvalues — "
+        "so convergence is not certified; rescale time (divide a, b and the eigenvalues by a "
+        "common factor) or the states"
+    )
 
 
 def _entries(M: sp.csr_array | np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -197,12 +256,56 @@ def _entries(M: sp.csr_array | np.ndarray) -> tuple[np.ndarray, np.ndarray, np.n
 
 
 def _fro(M: sp.csr_array | np.ndarray) -> float:
-    data = M.data if sp.issparse(M) else M  # type: ignore[union-attr]
-    return float(np.sqrt(np.sum(np.abs(data) ** 2)))
+    """Frobenius norm, without overflow for huge entries or underflow for tiny ones."""
+    return safe_norm(M)
+
+
+def _formation_residual(M: sp.csr_array | np.ndarray, f: np.ndarray, mu: complex = 0.0) -> float:
+    """``‖M f − μ f‖ / (‖M‖ ‖f‖)``, computed on ``f`` scaled exactly by a power of two.
+
+    The ratio does not depend on the scale of ``f``, so a formation of size 1e300
+    (or 1e-300) gets the same number as the same formation of size 1, with no
+    overflow in ``M f`` or in the squares of the norms.
+    """
+    fs = divide_exactly(f, power_of_two_scale(f))
+    with np.errstate(over="ignore", invalid="ignore"):
+        miss = safe_norm(_times(M, fs) - mu * fs)
+    return _relative(miss, _fro(M) * safe_norm(fs))
+
+
+def _structured_left(loop: StructuredLoop, notes: list[str]) -> np.ndarray | None:
+    """The closed form's left eigenvector, or None with the reason when it overflows."""
+    try:
+        return loop.left_eigenvector()
+    except InvalidInputError as err:
+        notes.append(err.message)
+        return None
+
+
+def _finite_left(w: np.ndarray | None, notes: list[str]) -> np.ndarray | None:
+    """The left eigenvector when it is representable; None (and a note) when 1/f overflowed."""
+    if w is None or np.all(np.isfinite(w)):
+        return w
+    notes.append(
+        "the left eigenvector (entries 1/f) overflows double precision for this scale of f: "
+        "not reported; multiply f by a constant (the formation is defined up to scale)"
+    )
+    return None
 
 
 def _relative(numerator: float, denominator: float) -> float:
     return numerator / denominator if denominator > 0 else numerator
+
+
+def _realization_note(mismatch: float, tol: float, notes: list[str]) -> None:
+    """Say so when ``A + B F`` misses the designed closed form (cancellation in ``a + b F``)."""
+    if mismatch > tol:
+        notes.append(
+            f"the returned gain realises the designed closed loop only to a relative "
+            f"{mismatch:.2e}: F = B⁻¹(M − A) cancels A in double precision, which fails when "
+            "some |aᵢ| (or |bᵢ F|) is many orders of magnitude above the eigenvalues; rescale "
+            "time (divide a, b and the eigenvalues by a common factor) or the states"
+        )
 
 
 def _mismatch(M: sp.csr_array | np.ndarray, M0: sp.csr_array | np.ndarray) -> float:
@@ -250,6 +353,7 @@ def _verify_tree(
     loop: StructuredLoop,
     tol: float,
     real: bool,
+    rounding: sp.csr_array | np.ndarray,
 ) -> Verification:
     """Problem 1 on a tree closed loop (star, line, tree), read off its structure.
 
@@ -274,11 +378,10 @@ def _verify_tree(
     diag = _diagonal(M)
     others = np.delete(diag, root)
     margin = float(-others.real.max()) if n > 1 else float("inf")
-    norm_M = _fro(M)
-    formation_residual = _relative(
-        float(np.linalg.norm(_times(M, f))), norm_M * float(np.linalg.norm(f))
-    )
+    formation_residual = _formation_residual(M, f)
     method = "structure"
+    mismatch = _mismatch(M, M0)
+    _realization_note(mismatch, tol, notes)
     if off_pattern.any():
         bad = np.flatnonzero(off_pattern)[:5]
         notes.append(
@@ -294,20 +397,37 @@ def _verify_tree(
         notes.append(note)
     if not margin > 0:
         worst = int(np.delete(np.arange(n), root)[int(np.argmax(others.real))])
+        advice = (
+            "see the note on the realised closed loop"
+            if mismatch > tol
+            else "choose eigenvalues with negative real parts"
+        )
         notes.append(
             f"agent {worst} has closed-loop eigenvalue {diag[worst]:.6g} with Re ≥ 0: "
-            "the formation is not reached; choose eigenvalues with negative real parts"
+            f"the formation is not reached; {advice}"
         )
     if formation_residual > tol:
         notes.append(f"‖M f‖ / (‖M‖‖f‖) = {formation_residual:.2e}: f is not in the kernel of M")
+    # the exact A + B F has the same pattern (F's zeros are exact), so its spectrum is its
+    # diagonal, within the rounding bound of the computed one
+    diag_error = np.abs(_diagonal(rounding))
+    spread = float(np.delete(diag_error, root).max()) if n > 1 else 0.0
+    f_spread = _rounding_residual(rounding, M, f)
+    certified = margin > spread and formation_residual + f_spread <= tol
+    if margin > 0 and formation_residual <= tol and not certified:
+        _rounding_note(max(spread, f_spread), "eigenvalues, relative M f", notes)
     converges = bool(
-        not off_pattern.any() and not root_row.any() and margin > 0 and formation_residual <= tol
+        not off_pattern.any()
+        and not root_row.any()
+        and margin > 0
+        and formation_residual <= tol
+        and certified
     )
-    w = loop.left_eigenvector()
+    w = _structured_left(loop, notes)
     return Verification(
         converges=converges,
         margin=margin,
-        residual=_mismatch(M, M0),
+        residual=mismatch,
         formation_residual=formation_residual,
         condition=None,
         is_real=real,
@@ -324,6 +444,7 @@ def _verify_cycle(
     loop: StructuredLoop,
     tol: float,
     real: bool,
+    rounding: sp.csr_array | np.ndarray,
 ) -> Verification:
     """Problem 1 on a cycle: ``C = D⁻¹ M D`` (``D = diag(f)``) must be circulant.
 
@@ -343,7 +464,8 @@ def _verify_cycle(
     allowed = on_diag | on_super
     big = np.abs(vals) > thr
     notes: list[str] = []
-    c = vals * f[cols] / f[rows]
+    fs = divide_exactly(f, power_of_two_scale(f))  # exact; keeps vals·f inside the range
+    c = vals * fs[cols] / fs[rows]
     c0_vals = np.zeros(n, dtype=np.complex128)
     c1_vals = np.zeros(n, dtype=np.complex128)
     c0_vals[rows[on_diag]] = c[on_diag]
@@ -363,10 +485,7 @@ def _verify_cycle(
     step = -2.0 * np.sin(np.pi * k / n) ** 2 + 1j * np.sin(2.0 * np.pi * k / n)
     spectrum = (c0 + c1) + c1 * step
     margin = float(-spectrum.real.max()) - deviation
-    norm_M = _fro(M)
-    formation_residual = _relative(
-        float(np.linalg.norm(_times(M, f))), norm_M * float(np.linalg.norm(f))
-    )
+    formation_residual = _formation_residual(M, f)
     off_pattern = big & ~allowed
     if off_pattern.any():
         notes.append("entries outside the cycle pattern")
@@ -377,23 +496,35 @@ def _verify_cycle(
         notes.append("some eigenvalue c₀ + c₁ωᵏ has Re ≥ 0: the cycle does not converge")
     if zero > thr or formation_residual > tol:
         notes.append("0 is not an eigenvalue with eigenvector f (c₀ + c₁ ≠ 0)")
+    # the exact A + B F differs from M by at most the rounding bound E, i.e. D⁻¹ M D by
+    # D⁻¹ E D (Bauer–Fike again, the circulant being normal); E has M's pattern
+    e_rows, e_cols, e_vals = _entries(rounding)
+    spread = safe_norm(e_vals * np.abs(f[e_cols] / f[e_rows]))
+    f_spread = _rounding_residual(rounding, M, f)
+    certified = margin > spread and formation_residual + f_spread <= tol
+    if margin > 0 and formation_residual <= tol and not certified:
+        _rounding_note(max(spread, f_spread), "eigenvalues, relative M f", notes)
     converges = bool(
         not off_pattern.any()
         and circulant
         and margin > 0
         and zero <= thr
         and formation_residual <= tol
+        and certified
     )
+    mismatch = _mismatch(M, M0)
+    _realization_note(mismatch, tol, notes)
+    w = _structured_left(loop, notes)
     return Verification(
         converges=converges,
         margin=margin,
-        residual=_mismatch(M, M0),
+        residual=mismatch,
         formation_residual=formation_residual,
         condition=None,
         is_real=real,
         tolerance=tol,
         method="structure",
-        left_eigenvector=loop.left_eigenvector(),
+        left_eigenvector=w,
         notes=tuple(notes),
     )
 
@@ -454,10 +585,11 @@ def _custom_eigenstructure(
         sizes = np.asarray(block_sizes, dtype=np.int64)
         starts = set(np.concatenate(([0], np.cumsum(sizes)[:-1])).tolist())
         zeros = np.array([k for k in zeros.tolist() if k in starts], dtype=np.int64)
-    f_unit = f / np.linalg.norm(f)
+    f_unit = divide_exactly(f, power_of_two_scale(f))
+    f_unit = f_unit / safe_norm(f_unit)
     for k in zeros.tolist():
-        v = V[:, k]
-        norm = float(np.linalg.norm(v))
+        v = divide_exactly(V[:, k], power_of_two_scale(V[:, k]))
+        norm = safe_norm(v)
         if norm > 0 and abs(abs(np.vdot(f_unit, v)) / norm - 1.0) <= 1e-10:
             return int(k)
     raise InvalidInputError(
@@ -494,11 +626,16 @@ def _custom_design(
     sizes = np.asarray(result.block_sizes, dtype=np.int64)
     n = f.size
     notes: list[str] = []
-    # eigenvalues of M are those of J + G, G = V⁻¹ (M V − V J)
-    (lu, piv), _ = factor_eigenvectors(V)
-    R = M @ V - times_jordan(V, lam, sizes)
-    G = sla.lu_solve((lu, piv), R, check_finite=False)
-    shift = _perturbation_bound(float(np.linalg.norm(G)), int(sizes.max()))
+    # eigenvalues of M are those of J + G, G = V⁻¹ (M V − V J); with V's columns scaled
+    # by powers of two, constant inside each Jordan block (D J D⁻¹ = J), G is replaced by
+    # the similar D⁻¹ G D, which is not inflated by how the columns happen to be scaled
+    d = column_scales(V, sizes)
+    Vd = V * d[np.newaxis, :]
+    (lu, piv), _ = factor_eigenvectors(Vd)
+    with np.errstate(over="ignore", invalid="ignore"):
+        R = M @ Vd - times_jordan(Vd, lam, sizes)
+        G = sla.lu_solve((lu, piv), R, check_finite=False)
+    shift = _perturbation_bound(safe_norm(G), int(sizes.max()))
     block_of = np.repeat(np.arange(sizes.size), sizes)
     scale = max(1.0, float(np.abs(lam).max()))
     zero_cols = np.flatnonzero(np.abs(lam) <= tol * scale)
@@ -522,13 +659,26 @@ def _custom_design(
             f"the residual allows the eigenvalues to move by up to {shift:.2e}, comparable with "
             f"the margin {margin:.3g}: convergence is not certified"
         )
-    # left eigenvector: row k0 of V⁻¹, scaled so that wᵀ f = 1
+    # left eigenvector: row k0 of V⁻¹, scaled so that wᵀ f = 1 (computed with f·d[k0],
+    # of unit size, then rescaled: wᵀ f = 1 fixes the scale whatever f's magnitude)
     e = np.zeros(n, dtype=np.complex128)
     e[k0] = 1.0
     y = sla.lu_solve((lu, piv), e, trans=1, check_finite=False)
-    w = y / (y @ f)
-    norm_M = float(np.linalg.norm(M))
-    formation_residual = _relative(float(np.linalg.norm(M @ f)), norm_M * float(np.linalg.norm(f)))
+    with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
+        w = (y / (y @ (f * d[k0]))) * d[k0]
+    w_checked = _finite_left(w, notes)
+    if w_checked is not None:
+        # reported only when it is one: wᵀ M = 0 to √tol (cond(V) limits its accuracy)
+        w_scaled = divide_exactly(w_checked, power_of_two_scale(w_checked))
+        with np.errstate(over="ignore", invalid="ignore"):
+            w_miss = _relative(safe_norm(w_scaled @ M), _fro(M) * safe_norm(w_scaled))
+        if not w_miss <= np.sqrt(tol):
+            notes.append(
+                f"the left eigenvector from V⁻¹ misses wᵀ M = 0 by a relative {w_miss:.1e} "
+                f"(cond(V) ≈ {result.condition:.2e}): not reported"
+            )
+            w_checked = None
+    formation_residual = _formation_residual(M, f)
     if formation_residual > tol:
         notes.append(f"‖M f‖ / (‖M‖‖f‖) = {formation_residual:.2e}")
     if result.residual > tol:
@@ -550,7 +700,7 @@ def _custom_design(
         is_real=result.is_real,
         tolerance=tol,
         method="residual",
-        left_eigenvector=w,
+        left_eigenvector=w_checked,
         notes=tuple(notes),
     )
     return FormationDesign(
@@ -678,12 +828,12 @@ def formation(
     if parent is not None and topology != "tree":
         raise InvalidInputError(f"parent= applies to topology='tree', not to {topology!r}.")
     loop = _structured_loop(topology, f_vec, eigenvalues, margin, parent, root)
-    F, M, real = _realize(agents, loop.closed_loop)
+    F, M, real, rounding = _realize(agents, loop.closed_loop)
     if loop.kind == "cycle":
-        verification = _verify_cycle(M, loop.closed_loop, loop, tol, real)
+        verification = _verify_cycle(M, loop.closed_loop, loop, tol, real, rounding)
         structure: dict[str, Any] = {"kind": "cycle", "scale": loop.scale}
     else:
-        verification = _verify_tree(M, loop.closed_loop, loop, tol, real)
+        verification = _verify_tree(M, loop.closed_loop, loop, tol, real, rounding)
         structure = {
             "kind": "tree",
             "parent": loop.parent,
@@ -792,7 +942,8 @@ def _verify_two_leaders(
     tol: float,
     real: bool,
     problem: Problem,
-) -> tuple[Verification, np.ndarray]:
+    rounding: sp.csr_array | np.ndarray,
+) -> tuple[Verification, np.ndarray | None]:
     """Problems 2/3 by structure: leader block ``K`` closed, followers read only the leaders.
 
     In the order (leaders, followers) ``M`` is block lower triangular with a
@@ -816,9 +967,15 @@ def _verify_two_leaders(
         ((rows[in_block] == l1).astype(int), (cols[in_block] == l1).astype(int)),
         vals[in_block],
     )
-    tr, det = dense_K[0, 0] + dense_K[1, 1], np.linalg.det(dense_K)
+    # the 2×2 block's eigenvalues in closed form, on K scaled by a power of two (no
+    # overflow of tr² when a huge drift left rounding garbage in the leaders' rows)
+    k_scale = power_of_two_scale(dense_K)
+    K_unit = divide_exactly(dense_K, k_scale)
+    tr = K_unit[0, 0] + K_unit[1, 1]
+    det = K_unit[0, 0] * K_unit[1, 1] - K_unit[0, 1] * K_unit[1, 0]
     disc = np.sqrt(tr * tr - 4 * det)
-    eig_K = np.array([(tr + disc) / 2, (tr - disc) / 2])
+    with np.errstate(over="ignore"):
+        eig_K = np.array([(tr + disc) / 2, (tr - disc) / 2]) * k_scale
     want = np.array([0.0, mu])
     match = min(
         max(abs(eig_K[0] - want[0]), abs(eig_K[1] - want[1])),
@@ -835,11 +992,8 @@ def _verify_two_leaders(
         method = "structure+eigensolve"
         notes.append(note)
     ones = np.ones(n, dtype=np.complex128)
-    norm_M = _fro(M)
-    res_ones = _relative(float(np.linalg.norm(_times(M, ones))), norm_M * np.sqrt(n))
-    res_f = _relative(
-        float(np.linalg.norm(_times(M, f) - mu * f)), norm_M * float(np.linalg.norm(f))
-    )
+    res_ones = _formation_residual(M, ones)
+    res_f = _formation_residual(M, f, mu)
     formation_residual = max(res_ones, res_f)
     structure_ok = not off_pattern.any() and match <= thr
     if off_pattern.any():
@@ -859,22 +1013,45 @@ def _verify_two_leaders(
             "with x₀(0) ≠ x₁(0) (Proposition 5)"
         )
         structure_ok = structure_ok and two_rooted
-    converges = bool(structure_ok and margin > 0 and formation_residual <= tol)
-    # left eigenvectors live on the leaders: rows of [[1, f_l0], [1, f_l1]]⁻¹
-    T = np.array([[1.0, f[l0]], [1.0, f[l1]]], dtype=np.complex128)
-    Y = np.linalg.inv(T)
-    left = np.zeros((2, n), dtype=np.complex128)
-    left[:, [l0, l1]] = Y
+    # the exact A + B F: followers' eigenvalues within the diagonal rounding, the leaders'
+    # 2×2 block within κ(T)·‖E_K‖ (Bauer–Fike, T = [[1, f_l0], [1, f_l1]] its eigenvectors)
+    diag_error = np.abs(_diagonal(rounding))
+    spread = float(diag_error[~is_leader].max()) if n > 2 else 0.0
+    e_rows, e_cols, e_vals = _entries(rounding)
+    in_K = is_leader[e_rows] & is_leader[e_cols]
+    T_K = np.array([[1.0, f[l0]], [1.0, f[l1]]], dtype=np.complex128)
+    T_K = T_K / np.abs(T_K).max(axis=0)
+    with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
+        kappa = float(np.linalg.cond(T_K))
+    K_spread = kappa * safe_norm(e_vals[in_K]) if np.isfinite(kappa) else float("inf")
+    f_spread = max(_rounding_residual(rounding, M, ones), _rounding_residual(rounding, M, f))
+    certified = (
+        margin > spread and match + K_spread <= thr and formation_residual + f_spread <= tol
+    )
+    if structure_ok and margin > 0 and formation_residual <= tol and not certified:
+        _rounding_note(max(spread, K_spread, f_spread), "eigenvalues, relative M f", notes)
+    converges = bool(structure_ok and margin > 0 and formation_residual <= tol and certified)
+    # left eigenvectors live on the leaders: rows of [[1, f_l0], [1, f_l1]]⁻¹, in closed form
+    with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
+        Y = np.array([[f[l1], -f[l0]], [-1.0, 1.0]], dtype=np.complex128) / (f[l1] - f[l0])
+    left: np.ndarray | None = None
+    if np.all(np.isfinite(Y)):
+        left = np.zeros((2, n), dtype=np.complex128)
+        left[:, [l0, l1]] = Y
+    else:
+        _finite_left(Y[0], notes)
+    mismatch = _mismatch(M, M0)
+    _realization_note(mismatch, tol, notes)
     verification = Verification(
         converges=converges,
         margin=margin,
-        residual=_mismatch(M, M0),
+        residual=mismatch,
         formation_residual=formation_residual,
         condition=None,
         is_real=real,
         tolerance=tol,
         method=method,
-        left_eigenvector=None if problem == "rigid" else left[0],
+        left_eigenvector=None if problem == "rigid" or left is None else left[0],
         notes=tuple(notes),
     )
     return verification, left
@@ -1035,9 +1212,11 @@ def rigid_formation(
     lam = _follower_eigenvalues(eigenvalues, n, 0.0, "rigid formation")
     leaders = (0, 1)
     M0, followers = _two_leader_loop(f_vec, leaders, 0.0, lam)
-    F, M, real = _realize(agents, M0)
+    F, M, real, rounding = _realize(agents, M0)
     graph = graph_of(M, F, tol=tol)
-    verification, _ = _verify_two_leaders(M, M0, graph, f_vec, leaders, 0.0, tol, real, "rigid")
+    verification, _ = _verify_two_leaders(
+        M, M0, graph, f_vec, leaders, 0.0, tol, real, "rigid", rounding
+    )
     control = RigidControl(
         gain=F, closed_loop=M, agents=agents, formation=f_vec, size=size, leaders=leaders
     )
@@ -1197,10 +1376,10 @@ def circular_motion(
     N = f_vec.size
     lam = _follower_eigenvalues(eigenvalues, N, mu, "circular motion")
     M0, followers = _two_leader_loop(f_vec, leaders, mu, lam)
-    F, M, real = _realize(agents, M0)
+    F, M, real, rounding = _realize(agents, M0)
     graph = graph_of(M, F, tol=tol)
     verification, left = _verify_two_leaders(
-        M, M0, graph, f_vec, leaders, mu, tol, real, "circular"
+        M, M0, graph, f_vec, leaders, mu, tol, real, "circular", rounding
     )
     eigen = np.concatenate([[0.0, mu], lam]).astype(np.complex128)
     return FormationDesign(

@@ -22,7 +22,7 @@ import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components
 
 from ._checks import as_block_sizes, as_matrix, as_vector
-from ._linalg import factor_eigenvectors
+from ._linalg import column_scales, factor_eigenvectors
 from .errors import InvalidInputError
 from .jordan import chain_mask, times_jordan
 
@@ -307,13 +307,18 @@ def predict_edges(
     Raises
     ------
     IllConditionedError
-        When ``V`` is singular or ``cond(V) > 1e12``.
+        When ``V`` is singular or ``cond(V) > 1e12`` (each Jordan block's columns
+        scaled to unit magnitude first: the closed loop does not depend on their scale).
 
     Notes
     -----
     One LU of ``V`` and one solve with ``n`` right-hand sides: O(n³).
     """
     lam, V, sizes = _check_eigenstructure(eigenvalues, eigenvectors, block_sizes)
+    # M = V J V⁻¹ = (V D) J (V D)⁻¹ for D constant inside each block: scale the columns
+    # to unit magnitude (exactly, by powers of two) so that only a truly ill-conditioned
+    # V is refused, whatever scale each eigenvector was given in
+    V = V * column_scales(V, sizes)[np.newaxis, :]
     (lu, piv), _ = factor_eigenvectors(V)
     VJ = times_jordan(V, lam, sizes)
     # M = VJ V⁻¹  ⇔  Vᵀ Mᵀ = (VJ)ᵀ
@@ -359,6 +364,8 @@ def edge_coefficients(eigenvectors: Any, pairs: Iterable[Sequence[int]]) -> np.n
     p = _pairs(pairs, n)
     if p.size == 0:
         return np.zeros((0, n), dtype=np.complex128)
+    # c_ij[k] = V[i, k] (V⁻¹)[k, j] does not change when column k is scaled: equilibrate
+    V = V * column_scales(V)[np.newaxis, :]
     sources, inverse = np.unique(p[:, 0], return_inverse=True)
     Vinv_cols = _inverse_columns(V, sources)  # (V⁻¹)[:, j] for each distinct source j
     return V[p[:, 1], :] * Vinv_cols[:, inverse].T
@@ -382,6 +389,8 @@ def edge_offsets(
     ks = np.flatnonzero(chain_mask(sizes))
     if ks.size == 0:
         return np.zeros(p.shape[0], dtype=np.complex128)
+    # invariant under a scale that is constant inside each block: equilibrate
+    V = V * column_scales(V, sizes)[np.newaxis, :]
     sources, inverse = np.unique(p[:, 0], return_inverse=True)
     Vinv_cols = _inverse_columns(V, sources)
     left = V[p[:, 1]][:, ks - 1]  # V[i, k-1]

@@ -31,6 +31,7 @@ import scipy.sparse as sp
 from scipy.sparse.csgraph import breadth_first_order, connected_components
 
 from ._checks import as_vector
+from ._linalg import divide_exactly, power_of_two_scale
 from .design import Agents
 from .errors import InfeasibleDesignError, InvalidInputError
 
@@ -121,13 +122,27 @@ class StructuredLoop:
 
         Tree rooted at ``r``: ``w = e_r / f_r`` (the root row of ``M`` is zero).
         Cycle: ``w_i = 1 / (n f_i)`` (``1ᵀ (P − I) = 0``).  O(n).
+
+        Raises
+        ------
+        InvalidInputError
+            When ``1/f`` overflows (``f`` scaled down to the edge of the
+            floating-point range): ``w`` is then not representable.
         """
         n = self.n
-        if self.kind == "cycle":
-            return 1.0 / (n * self.formation)
-        assert self.root is not None
-        w = np.zeros(n, dtype=np.complex128)
-        w[self.root] = 1.0 / self.formation[self.root]
+        with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
+            if self.kind == "cycle":
+                w = 1.0 / (n * self.formation)
+            else:
+                assert self.root is not None
+                w = np.zeros(n, dtype=np.complex128)
+                w[self.root] = 1.0 / self.formation[self.root]
+        if not np.all(np.isfinite(w)):
+            raise InvalidInputError(
+                "the left eigenvector w (entries 1/f) overflows double precision: f is scaled "
+                f"down to max |f| ≈ {float(np.abs(self.formation).max()):.3g}; multiply f by a "
+                "constant (a formation is defined up to scale)."
+            )
         return w
 
 
@@ -518,7 +533,10 @@ def _tree_loop(
     _require_nonzero(
         f, np.flatnonzero(internal), f"the {kind} closed form (M[i, p(i)] = −λ_i f_i / f_p(i))"
     )
-    off = -lam[nonroot] * f[nonroot] / f[p]
+    # ratios from f scaled exactly by a power of two: no overflow for f near the
+    # floating-point limits (the closed form only depends on ratios of f)
+    fs = divide_exactly(f, power_of_two_scale(f))
+    off = -lam[nonroot] * fs[nonroot] / fs[p]
     M = _tree_matrix(n, nonroot, p, lam[nonroot], off)
     weights = np.zeros(n, dtype=np.complex128)
     weights[nonroot] = off
@@ -752,7 +770,8 @@ def cycle(f: Any, *, margin: float | None = None) -> StructuredLoop:
     nxt = (nodes + 1) % n
     rows = np.concatenate([nodes, nodes])
     cols = np.concatenate([nodes, nxt])
-    vals = np.concatenate([np.full(n, -s, dtype=np.complex128), s * vec / vec[nxt]])
+    fs = divide_exactly(vec, power_of_two_scale(vec))  # exact: only ratios of f matter
+    vals = np.concatenate([np.full(n, -s, dtype=np.complex128), s * fs / fs[nxt]])
     M = sp.csr_array((vals, (rows, cols)), shape=(n, n), dtype=np.complex128)
     eigenvalues = s * (np.exp(2j * np.pi * np.arange(n) / n) - 1.0)
     eigenvalues[0] = 0.0
@@ -950,7 +969,15 @@ def gain_from_closed_loop(agents: Agents, closed_loop: Any) -> sp.csr_array | np
             )
         dtype = np.result_type(closed_loop.dtype, a.dtype, b.dtype)
         # F = diag(1/b) (M − diag(a)), row scaling on the stored entries
-        F = scaled_plus_diagonal(closed_loop, 1.0 / b, -a / b, dtype=dtype)
+        with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
+            inv_b = 1.0 / b
+            if np.all(np.isfinite(inv_b)):
+                F = scaled_plus_diagonal(closed_loop, inv_b, -a / b, dtype=dtype)
+            else:
+                # a subnormal bᵢ: 1/bᵢ overflows, but (M − aᵢ)/bᵢ may not
+                F = scaled_plus_diagonal(closed_loop, np.ones_like(b), -a, dtype=dtype)
+                F.data /= np.repeat(b, np.diff(F.indptr))
+        _require_finite_gain(F.data, np.repeat(np.arange(n), np.diff(F.indptr)), b)
         F.eliminate_zeros()
         return F
     assert agents.A is not None and agents.B is not None
@@ -969,4 +996,28 @@ def gain_from_closed_loop(agents: Agents, closed_loop: Any) -> sp.csr_array | np
             "input, so F = B⁻¹(M − A) does not exist; use topology='custom' with achievable "
             "eigenvectors instead."
         )
-    return np.linalg.solve(B, dense - A)
+    with np.errstate(over="ignore", invalid="ignore"):
+        F_dense = np.linalg.solve(B, dense - A)
+    bad = ~np.isfinite(F_dense)
+    if bad.any():
+        raise InvalidInputError(
+            "the gain F = B⁻¹(M − A) overflows double precision: B is too small (smallest "
+            f"singular value ≈ {singular[-1]:.3g}) for this closed loop; rescale the inputs "
+            "(u' = s·u) or the states.",
+            nodes=np.flatnonzero(bad.any(axis=1)).tolist(),
+        )
+    return F_dense
+
+
+def _require_finite_gain(data: np.ndarray, rows: np.ndarray, b: np.ndarray) -> None:
+    """Name the agents whose gain row overflowed (|bᵢ| too small for ``M − A``)."""
+    bad = ~np.isfinite(data)
+    if not bad.any():
+        return
+    agents = np.unique(rows[bad])
+    shown = ", ".join(f"{int(i)} (b = {b[i]:.3g})" for i in agents[:10].tolist())
+    raise InvalidInputError(
+        f"b is too close to zero at agent(s) {shown}: the gain F = (M − A)/b overflows double "
+        "precision there. Rescale those agents' inputs (u' = s·u), or the time and states.",
+        nodes=agents.tolist(),
+    )

@@ -1,0 +1,341 @@
+"""Numerical honesty under adversarial input, continued: hierarchical, repair, simulate.
+
+The same contract as ``test_adversarial.py`` (whose independent 40-digit checks
+are reused): a ``DesignError`` that says why, or claims that are true on the
+returned numbers.  Known findings in modules still being edited elsewhere are
+pinned by strict ``xfail`` tests (once a finding is fixed its test XPASSes, which
+fails, and the marker must go); the property tests stay clear of those inputs.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import mpmath
+import numpy as np
+import pytest
+import scipy.sparse as sp
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
+
+from designer import (
+    DesignError,
+    assign,
+    circular_motion,
+    formation,
+    hierarchical,
+    repair,
+    simulate,
+)
+from designer.design import RepairResult
+from tests.designer.test_adversarial import (
+    DPS,
+    EPS,
+    NO_SHRINK,
+    assert_finite,
+    check_design,
+    check_graph,
+    check_rounding,
+    clustered_eigenvalues,
+    dense,
+    diagonal_agents,
+    exact_closed_loop,
+    formations,
+    matched_distance,
+    mp_eigenvalues,
+    mp_fro,
+    mp_max,
+    mp_vector,
+    nearly_dependent,
+    outcome,
+    power_of_ten,
+    random_parent,
+    ratio,
+    to_float,
+)
+
+# ---------------------------------------------------------------------------
+# hierarchical (Section V)
+
+LOCAL = ["star", "line", "tree", "dense"]
+LEADERS = ["star", "line", "tree", "cycle", "dense"]
+
+
+@st.composite
+def partitions(draw: Any, n: int) -> list[list[int]]:
+    order = draw(st.permutations(range(n)))
+    cuts = sorted(set(draw(st.lists(st.integers(1, n - 1), max_size=3)))) if n > 1 else []
+    bounds = [0, *cuts, n]
+    return [list(order[bounds[k] : bounds[k + 1]]) for k in range(len(bounds) - 1)]
+
+
+@settings(max_examples=50, phases=NO_SHRINK)
+@given(
+    data=st.data(),
+    n=st.integers(2, 7),
+    local=st.sampled_from(LOCAL),
+    leaders=st.sampled_from(LEADERS),
+)
+def test_hierarchical_is_honest(data, n, local, leaders):
+    a, b = data.draw(diagonal_agents(n))
+    # a dense level divides by ‖g‖, which underflows to 0 below about 1e-154 (finding H3,
+    # pinned below), so the formation's scale starts at 1e-140 here
+    f = data.draw(formations(n, scale=(-140, 300)))
+    groups = data.draw(partitions(n))
+    margin = data.draw(power_of_ten(-3, 3))
+    design = outcome(
+        lambda: hierarchical(a, b, f, groups=groups, local=local, leaders=leaders, margin=margin)
+    )
+    if design is not None:
+        check_design(design)
+
+
+def _hierarchical_with_a_large_drift():
+    n = 5
+    f = np.exp(2j * np.pi * np.arange(n) / n) + 0.3
+    a = np.array([1e150, 1.0, -1e150, 1.0, 1.0])
+    return hierarchical(a, np.ones(n), f, groups=[[0, 1, 2], [3, 4]])
+
+
+@pytest.mark.xfail(
+    strict=True,
+    raises=ZeroDivisionError,
+    reason="finding H3 (hierarchical.py, not ours to edit): _dense_level divides by "
+    "np.linalg.norm(g), whose squares underflow to 0 for a configuration below ~1e-154",
+)
+def test_hierarchical_dense_level_with_a_tiny_formation():
+    f = 1e-296 * np.exp(2j * np.pi * np.arange(6) / 6)
+    design = hierarchical(np.zeros(6), np.ones(6), f, groups=[[0, 1, 2], [3, 4, 5]], local="dense")
+    assert design.verification.converges
+
+
+def test_hierarchical_large_drift_is_not_claimed():
+    """Finding H1 (fixed): |aᵢ| ≫ |λ| left A + B F with a double zero eigenvalue while the
+    designed loop was verified; the claims must hold for A + B F of the returned gain."""
+    design = _hierarchical_with_a_large_drift()
+    check_design(design)
+    A, B = design.agents.dense()
+    spectrum = mp_eigenvalues(exact_closed_loop(A, B, dense(design.gain)))
+    if np.sum(np.abs(spectrum) < 1e-8) > 1:
+        assert not design.verification.converges
+
+
+# ---------------------------------------------------------------------------
+# repair (Section III.B, the paper's pseudo-inverse)
+
+
+def _repair_with_a_huge_gain():
+    V = np.eye(3, dtype=complex)
+    V[:, 0] = [1.0, 2.0, 3.0]
+    b = np.array([1.0, 1e-200, 1.0])
+    design = assign(np.zeros((3, 3)), np.diag(b), [0.0, -1.0, -2.0], V)
+    return repair(np.zeros(3), b, design, [(0, 1)])
+
+
+@pytest.mark.xfail(
+    strict=True,
+    raises=RuntimeWarning,
+    reason="finding R1 (repair.py, not ours to edit): norms of the gain and of the repaired "
+    "closed loop square their entries, so a gain above 1e154 (b ≈ 1e-200) overflows",
+)
+def test_repair_with_a_huge_gain():
+    result = _repair_with_a_huge_gain()
+    assert np.all(np.isfinite(result.gain))
+
+
+def check_repair(result: RepairResult, A: np.ndarray, B: np.ndarray, f: np.ndarray) -> None:
+    v = result.verification
+    assert_finite(result.gain, result.closed_loop, result.eigenvalues, result.eigenvectors)
+    assert math.isfinite(v.margin) or v.margin == math.inf
+    if not v.converges:
+        assert v.notes
+    F = dense(result.gain)
+    for source, target in result.forbidden:
+        assert F[target, source] == 0  # an exact zero, as documented
+    M = exact_closed_loop(A, B, F)
+    check_rounding(M, np.asarray(result.closed_loop), A, B, F)
+    check_graph(result.graph, np.asarray(result.closed_loop))
+    assert result.change == pytest.approx(float(np.linalg.norm(F - result.original_gain)))
+    if not v.converges:
+        return
+    with mpmath.workdps(DPS):
+        fm = mp_vector(f / np.abs(f).max())
+        size = max(mp_fro(M), mpmath.mpf(1))
+        res = ratio(mpmath.norm(M * fm), size * mpmath.norm(fm))
+        scale = max(1.0, to_float(mp_max(M)))
+    assert res <= v.tolerance * 1.01 + 1e-14
+    spectrum = mp_eigenvalues(M)
+    k = int(np.argmin(np.abs(spectrum)))
+    assert abs(spectrum[k]) <= 1e-8 * scale
+    rest = np.delete(spectrum, k)
+    if rest.size:
+        worst = float(rest.real.max())
+        assert worst < 0 and worst <= -0.5 * v.margin + 1e-12 * scale, (worst, v.margin)
+    assert matched_distance(spectrum, np.asarray(result.eigenvalues)) <= 1e-4 * scale
+
+
+@settings(max_examples=40, phases=NO_SHRINK)
+@given(data=st.data(), n=st.integers(3, 6))
+def test_repair_is_honest(data, n):
+    rng = np.random.default_rng(data.draw(st.integers(0, 2**32 - 1)))
+    a, b = data.draw(diagonal_agents(n))
+    # gains or closed loops beyond 1e154 overflow a norm in repair.py (finding R1, pinned
+    # below)
+    assume(np.abs(b).min() >= 1e-100 and np.abs(a).max() <= 1e100)
+    f = data.draw(formations(n, zeros=False))
+    V = data.draw(nearly_dependent(n))
+    V[:, 0] = f
+    lam = np.concatenate([[0.0], data.draw(clustered_eigenvalues(n - 1))])
+    A, B = np.diag(a), np.diag(b)
+    design = outcome(lambda: assign(A, B, lam, V))
+    assume(design is not None)
+    count = data.draw(st.integers(1, n))
+    pairs = set()
+    while len(pairs) < count:
+        s, t = (int(x) for x in rng.choice(n, size=2, replace=False))
+        pairs.add((s, t))
+    result = outcome(lambda: repair(a, b, design, sorted(pairs), formation=f))
+    if result is not None:
+        check_repair(result, A, B, f)
+
+
+# ---------------------------------------------------------------------------
+# simulate (SPEC §9)
+
+
+def mp_expm_times(M: mpmath.matrix, x0: np.ndarray, t: float) -> np.ndarray:
+    with mpmath.workdps(DPS):
+        y = mpmath.expm(M * mpmath.mpf(t)) * mp_vector(x0)
+        return np.array([complex(y[i]) for i in range(M.rows)], dtype=np.complex128)
+
+
+@st.composite
+def linear_designs(draw: Any) -> Any:
+    """Converging linear designs from the adversarial generators: structured, custom, circular."""
+    n = draw(st.integers(2, 5))
+    a, b = draw(diagonal_agents(n))
+    assume(np.abs(a).max() <= 1e6)
+    # simulate.py is still being edited: its target distance drops a basis column much
+    # smaller than the others (finding S2: ‖f‖ < 1e-14, or 1 next to a huge f) and its
+    # fitted c overflows for |f| > 1e154 (S3), so this test keeps f moderate
+    f = draw(formations(n, zeros=False, scale=(-6, 6)))
+    kind = draw(st.sampled_from(["star", "cycle", "line", "tree", "custom", "circular"]))
+    rng = np.random.default_rng(draw(st.integers(0, 2**32 - 1)))
+    if kind == "custom":
+        V = draw(nearly_dependent(n))
+        V[:, 0] = f
+        lam = np.concatenate([[0.0], draw(clustered_eigenvalues(n - 1))])
+        call = lambda: formation(  # noqa: E731
+            a, b, f, topology="custom", eigenvalues=lam, eigenvectors=V
+        )
+    elif kind == "circular":
+        rate = draw(st.sampled_from([-1.0, 1.0])) * draw(power_of_ten(-2, 2))
+        call = lambda: circular_motion(a, b, f, rate)  # noqa: E731
+    else:
+        kwargs: dict[str, Any] = {}
+        if kind == "tree":
+            kwargs["parent"] = random_parent(n, rng)
+        call = lambda: formation(a, b, f, topology=kind, **kwargs)  # noqa: E731
+    design = outcome(call)
+    assume(design is not None and design.verification.converges)
+    return design
+
+
+@settings(max_examples=20, phases=NO_SHRINK)
+@given(design=linear_designs(), data=st.data())
+def test_simulate_is_honest(design, data):
+    """Trajectories against 40-digit ``expm`` of the exact closed loop; metrics recomputed."""
+    n = design.n
+    rng = np.random.default_rng(data.draw(st.integers(0, 2**32 - 1)))
+    x0 = (rng.normal(size=n) + 1j * rng.normal(size=n)) * data.draw(power_of_ten(-100, 100))
+    margin = design.verification.margin
+    horizon = min(20.0 / margin, 1e6) if math.isfinite(margin) else 1.0
+    times = np.linspace(0.0, horizon, 5)
+    trajectory = outcome(lambda: simulate(design, x0, times))
+    if trajectory is None:
+        return
+    assert np.all(np.isfinite(trajectory.states))
+    assert math.isfinite(trajectory.target_distance)
+    A, B = design.agents.dense()
+    M = exact_closed_loop(A, B, dense(design.gain))
+    reference = mp_expm_times(M, x0, horizon)
+    got = trajectory.final_state
+    scale = max(float(np.linalg.norm(reference)), float(np.linalg.norm(x0)))
+    # backward-stable methods: an error of about eps·‖M‖·T, amplified by the eigenvector
+    # condition (the design's, with equilibrated columns, or the modal solver's own)
+    kappa = max(1.0, design.verification.condition or 1.0, trajectory.condition or 1.0)
+    with mpmath.workdps(DPS):
+        size = to_float(mp_fro(M))
+    slack = 1e-9 + 100 * EPS * max(1.0, size * horizon) * kappa
+    assert float(np.linalg.norm(got - reference)) <= slack * scale, trajectory.method
+    # the reported distance to the target set (relative to max(‖x(T)‖, ‖x(0)‖), as
+    # documented) is that of the reference, to the same slack
+    f = np.asarray(design.formation, dtype=np.complex128)
+    basis = f[:, None] if design.problem == "scalable" else np.column_stack([np.ones(n), f])
+    Q, _ = np.linalg.qr(basis / np.abs(basis).max(axis=0))
+    distance = float(np.linalg.norm(reference - Q @ (Q.conj().T @ reference))) / scale
+    assert abs(trajectory.target_distance - distance) <= 10 * slack + 1e-12, (
+        trajectory.target_distance,
+        distance,
+    )
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="finding S2 (simulate.py, not ours to edit): _span_distance keeps a basis column "
+    "only when |R_kk| > 1e-14·max(1, max|R|), an absolute floor, so a formation with "
+    "‖f‖ < 1e-14 is dropped and a converged state is reported at distance ≈ 1",
+)
+def test_simulate_target_distance_of_a_small_formation():
+    f = 1e-20 * np.array([1.0, 2.0, 3.0])
+    design = formation(np.zeros(3), np.ones(3), f, topology="star")
+    trajectory = simulate(design, np.array([1.0, -2.0, 0.5j]), np.linspace(0.0, 40.0, 3))
+    # x(40) = (wᵀx(0)) f + O(e⁻⁴⁰): converged
+    assert trajectory.target_distance < 1e-12
+
+
+def test_simulate_with_a_huge_formation():
+    """Finding S3 (fixed in simulate.py): vdot(f, f) overflowed for |f| > 1e154."""
+    f = 1e200 * np.array([1.0, 2.0, 3.0])
+    design = formation(np.zeros(3), np.ones(3), f, topology="star")
+    trajectory = simulate(design, np.array([1.0, -2.0, 0.5j]), np.linspace(0.0, 40.0, 3))
+    assert trajectory.target_distance < 1e-12
+
+
+# ---------------------------------------------------------------------------
+# the structured designs' certificates under a drift far above the eigenvalues
+
+
+@pytest.mark.parametrize("topology", ["star", "cycle", "line", "tree"])
+def test_large_drift_is_not_certified(topology):
+    """|a₁| = 1e17 ≫ |λ|: F = (M − a)/b cannot cancel a in double precision, and says so."""
+    n = 4
+    a = np.array([0.5, 1e17, -0.3, 0.2])
+    f = np.array([1.0, 2.0, -1.0, 1j])
+    kwargs = {"parent": [-1, 0, 1, 1]} if topology == "tree" else {}
+    design = formation(a, np.ones(n), f, topology=topology, **kwargs)
+    v = design.verification
+    assert not v.converges
+    assert any("double precision" in note for note in v.notes), v.notes
+    check_design(design)
+
+
+def test_tiny_inputs_refused_with_the_agent_named():
+    b = np.array([1.0, 1e-310, 1.0])
+    with pytest.raises(DesignError, match=r"b is too close to zero at agent\(s\) 1 ") as info:
+        formation(np.zeros(3), b, [1.0, 2.0, 3.0], topology="star")
+    assert info.value.details["nodes"] == [1]
+
+
+def test_sparse_and_dense_results_agree_on_adversarial_scales():
+    """The same structured design through 1-D and 2-D agents: identical claims."""
+    a = np.array([0.5, -2.0, 3.0, 1e-150])
+    b = np.array([1e-5, 2.0, -1.0, 1e5])  # a dense B must stay invertible to 1e-13
+    f = np.array([1e150, 2e150, -1e150, 3e149])
+    sparse_design = formation(a, b, f, topology="line")
+    dense_design = formation(np.diag(a), np.diag(b), f, topology="line")
+    assert sp.issparse(sparse_design.gain)
+    for design in (sparse_design, dense_design):
+        check_design(design)
+    assert sparse_design.verification.converges == dense_design.verification.converges
