@@ -153,7 +153,7 @@ def large_rows() -> tuple[list[list[object]], float]:
     times: dict[int, float] = {}
     for n in LARGE:
         a, b, f = problem(n)
-        repeats = 5 if n < 1_000_000 else 3
+        repeats = 7 if n < 1_000_000 else 5
         samples = []
         design = hierarchical(a, b, f)  # warm-up, and the design that is reported
         for _ in range(repeats):

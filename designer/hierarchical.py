@@ -51,6 +51,8 @@ LEADER_TOPOLOGIES = ("star", "line", "tree", "cycle", "dense", "custom")
 MAX_DENSE_BLOCK = 4000
 #: |f_i| at or below this fraction of max |f| counts as zero
 ZERO_FORMATION = 1e-12
+#: above this many agents the residual ‖(A + BF) − M_designed‖ is estimated by a random probe
+EXACT_RESIDUAL_LIMIT = 100_000
 
 EigenstructureSpec = Callable[[np.ndarray], Sequence[Any]]
 
@@ -385,8 +387,10 @@ def _structured_followers(
         parent = np.full(n, -1, dtype=np.int64)
         parent[followers] = lead
         present = vals != 0
+        if not present.all():
+            rows, cols, vals = rows[present], cols[present], vals[present]
         return (
-            (rows[present], cols[present], vals[present]),
+            (rows, cols, vals),
             lam,
             (1,) * followers.size,
             parent,
@@ -547,7 +551,14 @@ def structural_verification(
         formation_residual = 0.0
     residual = 0.0
     if reference is not None:
-        gap = _norm(sp.csr_array(M - sp.csr_array(reference, dtype=np.complex128)).data)
+        R = sp.csr_array(reference)
+        if n <= EXACT_RESIDUAL_LIMIT:
+            gap = _norm(sp.csr_array(M - R).data)
+        else:
+            # E‖D x‖² = ‖D‖_F² for x with independent ±1 entries: one probe, two matvecs,
+            # and no third matrix in memory
+            probe = np.where(np.random.default_rng(0).random(n) < 0.5, -1.0, 1.0)
+            gap = _norm(M @ probe - R @ probe)
         if diagonal_agents:
             assert agents is not None and agents.a is not None and agents.b is not None
             denom = _norm(agents.a) + _norm(agents.b) * F_norm
