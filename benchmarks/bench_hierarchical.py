@@ -77,11 +77,15 @@ def _status_mib(field: str) -> float:
     return float("nan")
 
 
-def memory_child(n: int) -> None:
-    """Run in a subprocess: one structured design of n agents, print peak memory as JSON.
+def large_child(n: int, repeats: int) -> None:
+    """Run in a fresh subprocess: peak memory of one design of n agents, then its timings.
 
-    ``VmHWM`` (unlike ``ru_maxrss``, which survives ``exec`` and so starts at
-    the parent's size) is the peak resident set of this process alone.
+    Every size gets an identical fresh process, so no size inherits another's heap
+    (glibc reuses freed blocks below its mmap threshold, which otherwise flatters
+    whichever size runs after a larger one).  The first design runs under
+    tracemalloc and doubles as the warm-up; ``VmHWM`` (unlike ``ru_maxrss``, which
+    survives ``exec`` and so starts at the parent's size) is read right after it.
+    Prints one JSON line.
     """
     a, b, f = problem(n)
     before = _status_mib("VmRSS")
@@ -89,13 +93,25 @@ def memory_child(n: int) -> None:
     design = hierarchical(a, b, f)
     _, traced_peak = tracemalloc.get_traced_memory()
     tracemalloc.stop()
+    peak = _status_mib("VmHWM")
+    samples = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        hierarchical(a, b, f)
+        samples.append(time.perf_counter() - start)
+    v = design.verification
     print(
         json.dumps(
             {
-                "rss_peak_mib": _status_mib("VmHWM"),
+                "groups": len(design.structure["groups"]),
+                "times": samples,
+                "rss_peak_mib": peak,
                 "rss_before_mib": before,
                 "traced_peak_mib": traced_peak / 2**20,
-                "converges": bool(design.verification.converges),
+                "nnz": int(design.closed_loop.nnz),
+                "converges": bool(v.converges),
+                "formation_residual": float(v.formation_residual),
+                "margin": float(v.margin),
             }
         )
     )
@@ -152,37 +168,28 @@ def large_rows() -> tuple[list[list[object]], float]:
     rows: list[list[object]] = []
     times: dict[int, float] = {}
     for n in LARGE:
-        a, b, f = problem(n)
         repeats = 7 if n < 1_000_000 else 5
-        samples = []
-        design = hierarchical(a, b, f)  # warm-up, and the design that is reported
-        for _ in range(repeats):
-            start = time.perf_counter()
-            hierarchical(a, b, f)
-            samples.append(time.perf_counter() - start)
-        t = statistics.median(samples)
-        times[n] = t
         child = subprocess.run(
-            [sys.executable, __file__, "--memory", str(n)],
+            [sys.executable, __file__, "--large", str(n), str(repeats)],
             capture_output=True,
             text=True,
             check=True,
         )
-        mem = json.loads(child.stdout.strip().splitlines()[-1])
-        v = design.verification
+        out = json.loads(child.stdout.strip().splitlines()[-1])
+        times[n] = statistics.median(out["times"])
         rows.append(
             [
                 n,
-                len(design.structure["groups"]),
-                t,
-                min(samples),
-                mem["rss_peak_mib"],
-                mem["rss_before_mib"],
-                mem["traced_peak_mib"],
-                int(design.closed_loop.nnz),
-                "✓" if v.converges and mem["converges"] else "✗",
-                f"{v.formation_residual:.1e}",
-                v.margin,
+                out["groups"],
+                times[n],
+                min(out["times"]),
+                out["rss_peak_mib"],
+                out["rss_before_mib"],
+                out["traced_peak_mib"],
+                out["nnz"],
+                "✓" if out["converges"] else "✗",
+                f"{out['formation_residual']:.1e}",
+                out["margin"],
             ]
         )
         print(f"  n = {n}: done", file=sys.stderr, flush=True)
@@ -239,10 +246,10 @@ def main() -> None:
     )
     body += (
         f"\n\nt(10⁶) / t(10⁵) = {ratio:.1f} (linear growth would be 10; target ≤ 12). "
-        "Memory is measured in a fresh child process: peak RSS (`VmHWM`) covers everything "
-        "(interpreter, numpy/scipy, the inputs and the design), RSS before is that process "
-        "after imports and inputs, and peak traced is what tracemalloc saw allocated during "
-        "the design call."
+        "Each size runs in its own fresh process (a first design under tracemalloc as "
+        "warm-up, then the timed runs): peak RSS (`VmHWM`) covers everything (interpreter, "
+        "numpy/scipy, the inputs and the design), RSS before is that process after imports "
+        "and inputs, and peak traced is what tracemalloc saw allocated during the design call."
     )
     body += (
         f"\n\nShared machine: 1-minute load average {load_before:.1f} at the start and "
@@ -255,7 +262,7 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    if len(sys.argv) == 3 and sys.argv[1] == "--memory":
-        memory_child(int(sys.argv[2]))
+    if len(sys.argv) == 4 and sys.argv[1] == "--large":
+        large_child(int(sys.argv[2]), int(sys.argv[3]))
     else:
         main()
