@@ -40,6 +40,11 @@ def safe_norm(x: Any) -> float:
     data = np.asarray(x.data if sp.issparse(x) else x)
     if data.size == 0:
         return 0.0
+    if np.iscomplexobj(data):
+        # the norm of the real and imaginary parts: real division by a subnormal peak
+        # cannot overflow, complex division (through 1/peak) does (found by fuzzing the
+        # service with margin = 5e-324)
+        data = np.concatenate((data.real.ravel(), data.imag.ravel()))
     with np.errstate(over="ignore", under="ignore"):
         plain = float(np.linalg.norm(data.ravel()))
     lo, hi = _PLAIN_NORM_RANGE

@@ -35,6 +35,7 @@ from scipy.sparse.csgraph import connected_components
 
 from . import topologies
 from ._checks import as_vector
+from ._linalg import divide_exactly
 from .assign import assign
 from .design import Agents, FormationDesign, Verification
 from .errors import DesignError, InvalidInputError
@@ -465,7 +466,7 @@ def _norm(x: Any) -> float:
     s = float(np.abs(v).max())
     if s == 0.0 or not np.isfinite(s):
         return s
-    return s * float(np.linalg.norm(v / s))
+    return s * float(np.linalg.norm(divide_exactly(v, s)))  # no 1/s: s may be subnormal
 
 
 def structural_verification(
@@ -543,7 +544,12 @@ def structural_verification(
     f_max = float(np.abs(f).max())
     f_unit = f / f_max if f_max > 0 else f
     safe = 1e-100 <= M_max <= 1e100  # products with a unit f can neither overflow nor vanish
-    M_unit = M if safe or M_max == 0 else sp.csr_array(M / M_max)
+    M_unit = M
+    if not (safe or M_max == 0):
+        # the stored entries divided part by part: scipy's M / M_max multiplies by 1/M_max,
+        # which overflows for a subnormal M_max (found by fuzzing with margin = 5e-324)
+        M_unit = sp.csr_array(M, copy=True)
+        M_unit.data = divide_exactly(M_unit.data, M_max)
     M_unit_norm = M_norm if safe else (M_norm / M_max if M_max > 0 else 0.0)
     if M_max > 0 and f_max > 0:
         formation_residual = _norm(M_unit @ f_unit) / (M_unit_norm * _norm(f_unit))

@@ -216,3 +216,32 @@ def test_finding_router_errors_are_problem_documents(raw, method, path, status, 
     assert problem["detail"].startswith(detail)
     if status == 405:
         assert r.headers["allow"] in detail
+
+
+@pytest.mark.parametrize("endpoint", ["/v1/formations", "/v1/hierarchical"])
+def test_finding_subnormal_margin(raw, endpoint):
+    """``margin = 5e-324`` gave a null residual: norms divided complex data by a subnormal
+    peak (numpy's complex division goes through 1/peak = ∞).  Now a number, and the design
+    honestly does not converge (its eigenvalues are 0 to double precision)."""
+    if endpoint == "/v1/formations":
+        body = {**_example("pentagon_star"), "margin": 5e-324}
+    else:
+        body = {**_example("hierarchical_decagon"), "margin": 5e-324, "local_margin": 5e-324}
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        r = raw.post(endpoint, json=body)
+    assert r.status_code == 200, r.text
+    verification = r.json()["verification"]
+    assert isinstance(verification["residual"], float)
+    assert verification["converges"] is False
+
+
+def test_safe_norm_of_subnormal_complex_data():
+    import math
+
+    from designer._linalg import safe_norm
+
+    z = np.full(4, 1e-320 + 1e-320j)
+    assert safe_norm(z) == pytest.approx(math.hypot(*([1e-320] * 8)), rel=1e-3)
+    assert safe_norm(np.array([3 + 4j, 0])) == 5.0
+    assert safe_norm(np.array([1e200 + 1e200j])) == pytest.approx(math.hypot(1e200, 1e200))
