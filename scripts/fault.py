@@ -264,10 +264,44 @@ def _socket_to(base_url: str) -> socket.socket:
     return sock
 
 
+def _hang_ups(base: str, dense: bytes, convex: bytes, rounds: int) -> None:
+    """``rounds`` × three clients that hang up; a design must be answered after each round."""
+    for _ in range(rounds):
+        # (a) hang up mid-upload: headers and a quarter of the body
+        sock = _socket_to(base)
+        head = (
+            f"POST /v1/assign HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+            f"Content-Length: {len(dense)}\r\n\r\n"
+        ).encode()
+        sock.sendall(head + dense[: len(dense) // 4])
+        time.sleep(0.2)
+        sock.close()
+        # (b) hang up mid-computation
+        sock = _socket_to(base)
+        head = (
+            f"POST /v1/repair HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+            f"Content-Length: {len(convex)}\r\n\r\n"
+        ).encode()
+        sock.sendall(head + convex)
+        time.sleep(0.5)
+        sock.close()
+        # (c) hang up before reading a large answer
+        sock = _socket_to(base)
+        head = (
+            f"POST /v1/assign HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+            f"Content-Length: {len(dense)}\r\n\r\n"
+        ).encode()
+        sock.sendall(head + dense)
+        sock.recv(1024)  # the answer has started
+        sock.close()
+        expect(small_design_ok(base), "a design failed right after a client hung up")
+
+
 def check_client_disconnect(facts: list[str]) -> None:
     with LiveServer(workers=1) as server:
         base, pid = server.base_url, server.pid
         dense, inputs = dense_request(500)
+        convex = convex_repair_request(24)
         # warm up: decoder process started, thread pool grown, imports done
         r = post(base, "/v1/assign", dense)
         expect(r.status_code == 200, f"dense warm-up answered {r.status_code}")
@@ -275,58 +309,37 @@ def check_client_disconnect(facts: list[str]) -> None:
         time.sleep(1.0)
         files0, threads0, rss0 = open_files(pid), thread_count(pid), resident_mb(pid)
         decoders0 = len(server.decoder_pids())
-        convex = convex_repair_request(24)
-        rounds = 4
-        for _ in range(rounds):
-            # (a) hang up mid-upload: headers and a quarter of the body
-            sock = _socket_to(base)
-            head = (
-                f"POST /v1/assign HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
-                f"Content-Length: {len(dense)}\r\n\r\n"
-            ).encode()
-            sock.sendall(head + dense[: len(dense) // 4])
-            time.sleep(0.2)
-            sock.close()
-            # (b) hang up mid-computation
-            sock = _socket_to(base)
-            head = (
-                f"POST /v1/repair HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
-                f"Content-Length: {len(convex)}\r\n\r\n"
-            ).encode()
-            sock.sendall(head + convex)
-            time.sleep(0.5)
-            sock.close()
-            # (c) hang up before reading a large answer
-            sock = _socket_to(base)
-            head = (
-                f"POST /v1/assign HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
-                f"Content-Length: {len(dense)}\r\n\r\n"
-            ).encode()
-            sock.sendall(head + dense)
-            sock.recv(1024)  # the answer has started
-            sock.close()
-            expect(small_design_ok(base), "a design failed right after a client hung up")
+        rounds, batches, rss = 3, 3, [rss0]
+        for _ in range(batches):
+            _hang_ups(base, dense, convex, rounds)
+            # the abandoned work finishes in its threads; then everything is back
+            deadline = time.monotonic() + 120
+            while True:
+                files, threads = open_files(pid), thread_count(pid)
+                decoders = len(server.decoder_pids())
+                if files <= files0 + 2 and decoders <= max(decoders0, 1):
+                    break
+                if time.monotonic() > deadline:
+                    break
+                time.sleep(1.0)
+            time.sleep(2.0)  # the convex solves of (b) run on in their threads
+            rss.append(resident_mb(pid))
+            expect(files <= files0 + 2, f"open files grew from {files0} to {files}")
+            expect(decoders <= max(decoders0, 1), f"{decoders} decoder processes ({decoders0})")
+            expect(threads <= max(threads0, 41) + 2, f"threads grew from {threads0} to {threads}")
         facts.append(
-            f"{3 * rounds} clients hung up (mid-upload, mid-computation, before reading an answer "
-            "of about 12 MB); a design was answered after each"
+            f"{3 * rounds * batches} clients hung up (mid-upload, mid-computation, before reading "
+            "an answer of about 12 MB); a design was answered after each round"
         )
-        # the abandoned work finishes in its threads; then everything is back
-        deadline = time.monotonic() + 120
-        while True:
-            files, threads = open_files(pid), thread_count(pid)
-            decoders = len(server.decoder_pids())
-            settled = files <= files0 + 2 and decoders <= max(decoders0, 1)
-            if settled or time.monotonic() > deadline:
-                break
-            time.sleep(1.0)
         facts.append(
             f"open files {files0} → {files}, threads {threads0} → {threads} (the pool keeps idle "
-            f"threads), decoder processes {decoders0} → {decoders}, resident memory "
-            f"{rss0:.0f} → {resident_mb(pid):.0f} MB"
+            f"threads), decoder processes {decoders0} → {decoders}; resident memory after each "
+            f"batch of {3 * rounds}: " + " → ".join(f"{m:.0f}" for m in rss) + " MB"
         )
-        expect(files <= files0 + 2, f"open files grew from {files0} to {files}")
-        expect(decoders <= max(decoders0, 1), f"{decoders} decoder processes (had {decoders0})")
-        expect(threads <= max(threads0, 41) + 2, f"threads grew from {threads0} to {threads}")
+        # allocator caches fill in the first batch; an answer kept per hang-up would add
+        # about 12 MB each (36 MB a batch) in every later batch as well
+        later = rss[-1] - rss[1]
+        expect(later < 12 * rounds, f"resident memory grew {later:.0f} MB after the first batch")
         r = post(base, "/v1/assign", dense)
         expect(r.status_code == 200, f"dense design after the hang-ups: {r.status_code}")
         residual = dense_residual(r.content, inputs)
@@ -450,9 +463,9 @@ def check_graceful_shutdown(facts: list[str]) -> None:
     server.start()
     try:
         base = server.base_url
-        requests = [dense_request(600, seed=s) for s in (1, 2)]
+        requests = [dense_request(1000, seed=s) for s in (1, 2)]
         jobs = [Background(lambda b=b: post(base, "/v1/assign", b)) for b, _ in requests]
-        time.sleep(1.5)  # both under way (uploaded, parsing or solving)
+        time.sleep(0.6)  # both uploaded (21 MB each over loopback), now parsed or solved
         expect(all(j.finished_at is None for j in jobs), "a request finished before SIGTERM")
         processes = [server.pid, *server.descendants()]
         decoders = len(server.decoder_pids())
@@ -469,7 +482,7 @@ def check_graceful_shutdown(facts: list[str]) -> None:
             residual = dense_residual(r.content, inputs)
             expect(residual < 1e-8, f"an in-flight answer has residual {residual:.2e}")
         facts.append(
-            f"SIGTERM with 2 dense n = 600 designs in flight: both answered 200 (residuals "
+            f"SIGTERM with 2 dense n = 1000 designs in flight: both answered 200 (residuals "
             f"< 1e-8), the server exited {code} {exited:.1f} s later"
         )
         time.sleep(0.5)

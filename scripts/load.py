@@ -5,11 +5,17 @@ phases against ``uvicorn service.main:app --workers 2`` on 127.0.0.1:
 
 1. ``/health`` alone, ``--concurrency`` requests in flight: the baseline;
 2. small designs alone (the paper's n = 4…10 examples on five endpoints),
-   same concurrency;
-3. small designs again while one more client keeps a large design in
-   flight at all times, alternating n = 1000 dense (``/v1/assign``) and
-   n = 10⁵ hierarchical (``/v1/hierarchical``), both sent and answered in
-   the binary base64 form.
+   same concurrency: both saturate the server, so their throughputs compare
+   capacities;
+3. small designs at ``--mixed-concurrency`` (below saturation, so that
+   their latency shows the interference, not a queue) while one more client
+   keeps a large design in flight at all times, alternating n = 1000 dense
+   (``/v1/assign``) and n = 10⁵ hierarchical (``/v1/hierarchical``), both
+   sent and answered in the binary base64 form.
+
+Before the phases, each request kind is sent 40 times one after the other and
+the workers' CPU time (from ``/proc``) per request is reported: what a
+request costs the server, apart from the client and the queue.
 
 Bodies are serialised once, before the clock starts.  Every answer must be
 200; one answer of each large kind is checked afterwards (off the clock):
@@ -22,7 +28,7 @@ of small designs < 100 ms while large ones run) are reported as met or
 missed; the exit status is non-zero on any error (and on a missed target with
 ``--strict``).  The machine is shared with other work: figures are noisy.
 
-    python -m scripts.load [--seconds 8] [--concurrency 8]
+    python -m scripts.load [--seconds 8] [--concurrency 8] [--mixed-concurrency 4]
 """
 
 from __future__ import annotations
@@ -36,6 +42,7 @@ import sys
 import time
 from collections import defaultdict
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 import httpx
@@ -180,7 +187,9 @@ async def _loop(
             stats.kept[label] = content
 
 
-async def drive(base_url: str, seconds: float, concurrency: int, larges: list[Large]) -> Stats:
+async def drive(
+    base_url: str, seconds: float, concurrency: int, mixed: int, larges: list[Large]
+) -> Stats:
     health = [("GET /health", "/health", None)]
     small = []
     for label, endpoint, name in SMALL:
@@ -205,7 +214,8 @@ async def drive(base_url: str, seconds: float, concurrency: int, larges: list[La
         ):
             begin = time.perf_counter()
             stop = begin + (2 * seconds if extra else seconds)
-            tasks = [_loop(client, requests, phase, stop, stats, k) for k in range(concurrency)]
+            clients = mixed if extra else concurrency
+            tasks = [_loop(client, requests, phase, stop, stats, k) for k in range(clients)]
             if extra:
                 tasks.append(_loop(client, large, phase, stop, stats, 0, keep=True))
             await asyncio.gather(*tasks)
@@ -213,17 +223,58 @@ async def drive(base_url: str, seconds: float, concurrency: int, larges: list[La
     return stats
 
 
+def _cpu_seconds(pids: list[int]) -> float:
+    total = 0.0
+    for pid in pids:
+        try:
+            fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        total += (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+    return total
+
+
+def server_cpu(base_url: str, workers: list[int], repeat: int = 40) -> dict[str, float]:
+    """Milliseconds of worker CPU per request of each small kind (sequential, one client)."""
+    out: dict[str, float] = {}
+    kinds = [("GET /health", "/health", None)]
+    for label, endpoint, name in SMALL:
+        example = next(e for e in EXAMPLES if e.name == name)
+        body = {k: v for k, v in example.body.items() if k not in ("simulate", "render")}
+        kinds.append((label, endpoint, orjson.dumps(body)))
+    with httpx.Client(base_url=base_url, timeout=60) as client:
+        for label, endpoint, body in kinds:
+
+            def call(endpoint: str = endpoint, body: bytes | None = body) -> None:
+                r = (
+                    client.get(endpoint)
+                    if body is None
+                    else client.post(endpoint, content=body, headers=HEADERS)
+                )
+                r.raise_for_status()
+
+            call()
+            before = _cpu_seconds(workers)
+            for _ in range(repeat):
+                call()
+            out[label] = 1e3 * (_cpu_seconds(workers) - before) / repeat
+    return out
+
+
 def _ms(values: np.ndarray, q: float) -> str:
     return f"{1e3 * float(np.percentile(values, q)):.1f}"
 
 
-def report(stats: Stats, args: argparse.Namespace, problems: list[str]) -> tuple[str, list[str]]:
+def report(
+    stats: Stats, args: argparse.Namespace, problems: list[str], cpu: dict[str, float]
+) -> tuple[str, list[str]]:
     lines = [
         "## Load (`make load`)",
         "",
         f"uvicorn with 2 workers on 127.0.0.1, one httpx.AsyncClient on the same machine "
         f"({platform.machine()}, {os.cpu_count()} cores, shared with other work: load average "
-        f"{os.getloadavg()[0]:.1f} at the end), {args.concurrency} requests in flight; phases of "
+        f"{os.getloadavg()[0]:.1f} at the end); {args.concurrency} requests in flight in the first "
+        f"two phases, {args.mixed_concurrency} small ones and a large one in the third; phases of "
         f"{args.seconds:g} s, {args.seconds:g} s and {2 * args.seconds:g} s.",
         "",
         "| phase | endpoint | requests | throughput (1/s) | p50 (ms) | p95 (ms) | p99 (ms) |",
@@ -266,6 +317,13 @@ def report(stats: Stats, args: argparse.Namespace, problems: list[str]) -> tuple
         lines.append(f"| {name} | {value} | {'met' if ok else '**missed**'} |")
         if not ok:
             missed.append(name)
+    lines += [
+        "",
+        "Server CPU per request (both workers, requests sent one at a time; the clock ticks "
+        "every 10 ms, so ±0.3 ms): "
+        + ", ".join(f"{label} {ms:.1f} ms" for label, ms in cpu.items())
+        + ".",
+    ]
     if stats.errors or problems:
         lines += ["", "Errors:", ""] + [f"- {e}" for e in (stats.errors + problems)[:20]]
     return "\n".join(lines) + "\n", missed
@@ -275,11 +333,15 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seconds", type=float, default=8.0, help="length of phases 1 and 2")
     parser.add_argument("--concurrency", type=int, default=8)
+    parser.add_argument("--mixed-concurrency", type=int, default=4)
     parser.add_argument("--strict", action="store_true", help="also fail on a missed target")
     args = parser.parse_args(argv)
     larges = large_requests()
     with LiveServer(workers=2) as server:
-        stats = asyncio.run(drive(server.base_url, args.seconds, args.concurrency, larges))
+        cpu = server_cpu(server.base_url, server.worker_pids())
+        stats = asyncio.run(
+            drive(server.base_url, args.seconds, args.concurrency, args.mixed_concurrency, larges)
+        )
     problems = []
     for item in larges:
         if item.label not in stats.kept:
@@ -287,7 +349,7 @@ def main(argv: list[str] | None = None) -> int:
         message = check_large(item, stats.kept[item.label])
         if message:
             problems.append(f"{item.label}: wrong answer: {message}")
-    text, missed = report(stats, args, problems)
+    text, missed = report(stats, args, problems, cpu)
     print(text)
     path = write_result("load", text)
     print(f"written to {path.relative_to(ROOT)}")
