@@ -226,7 +226,11 @@ def test_structured_designs_converge_as_verified(data, topology, coupled):
     np.testing.assert_allclose(w @ M, 0, atol=1e-10 * np.abs(M).max() * np.abs(w).max())
     assert w @ f == pytest.approx(1)
     if topology == "line":
-        assert v.margin == pytest.approx(margin)  # −margin repeated, defective: no eig compare
+        # −margin repeated, defective: no eig compare.  With a full A the formation layer adds a
+        # dense eigen-solve, whose eigenvalues of a Jordan block of size k are only good to
+        # about eps^(1/k) — so only the structure-only margin is exact.
+        rel = 1e-2 if "eigensolve" in v.method else 1e-6
+        assert v.margin == pytest.approx(margin, rel=rel)
     else:
         assert _matched(got, design.eigenvalues) < 1e-6
         assert v.margin == pytest.approx(-rest.real.max(), rel=1e-6)
