@@ -298,7 +298,9 @@ def _hang_ups(base: str, dense: bytes, convex: bytes, rounds: int) -> None:
 
 
 def check_client_disconnect(facts: list[str]) -> None:
-    with LiveServer(workers=1) as server:
+    # one malloc arena pool: freed memory of many worker threads would otherwise sit in
+    # per-thread arenas and look like growth (a leak grows in every batch all the same)
+    with LiveServer(workers=1, env={"MALLOC_ARENA_MAX": "2"}) as server:
         base, pid = server.base_url, server.pid
         dense, inputs = dense_request(500)
         convex = convex_repair_request(24)
@@ -309,7 +311,7 @@ def check_client_disconnect(facts: list[str]) -> None:
         time.sleep(1.0)
         files0, threads0, rss0 = open_files(pid), thread_count(pid), resident_mb(pid)
         decoders0 = len(server.decoder_pids())
-        rounds, batches, rss = 3, 3, [rss0]
+        rounds, batches, rss = 3, 4, [rss0]
         for _ in range(batches):
             _hang_ups(base, dense, convex, rounds)
             # the abandoned work finishes in its threads; then everything is back
@@ -322,7 +324,9 @@ def check_client_disconnect(facts: list[str]) -> None:
                 if time.monotonic() > deadline:
                     break
                 time.sleep(1.0)
-            time.sleep(2.0)  # the convex solves of (b) run on in their threads
+            idle_by = time.monotonic() + 60  # the convex solves of (b) run on in their threads
+            while busiest([pid], 0.5)[1] > 0.05 and time.monotonic() < idle_by:
+                pass
             rss.append(resident_mb(pid))
             expect(files <= files0 + 2, f"open files grew from {files0} to {files}")
             expect(decoders <= max(decoders0, 1), f"{decoders} decoder processes ({decoders0})")
@@ -336,10 +340,10 @@ def check_client_disconnect(facts: list[str]) -> None:
             f"threads), decoder processes {decoders0} → {decoders}; resident memory after each "
             f"batch of {3 * rounds}: " + " → ".join(f"{m:.0f}" for m in rss) + " MB"
         )
-        # allocator caches fill in the first batch; an answer kept per hang-up would add
-        # about 12 MB each (36 MB a batch) in every later batch as well
-        later = rss[-1] - rss[1]
-        expect(later < 12 * rounds, f"resident memory grew {later:.0f} MB after the first batch")
+        # allocator caches fill in the first batches; an answer kept per hang-up would add
+        # about 12 MB each (36 MB a batch) in every batch, the last two as well
+        later = rss[-1] - rss[-3]
+        expect(later < 12 * rounds, f"resident memory grew {later:.0f} MB in the last 2 batches")
         r = post(base, "/v1/assign", dense)
         expect(r.status_code == 200, f"dense design after the hang-ups: {r.status_code}")
         residual = dense_residual(r.content, inputs)

@@ -48,7 +48,9 @@ def run(max_examples: int, seed: int, workers: int, log: Path) -> tuple[int, dic
             "--checks", ",".join((*BUILTIN_CHECKS, *CUSTOM_CHECKS)),
             "--max-examples", str(max_examples),
             "--seed", str(seed),
-            "--workers", "2",
+            # one schemathesis worker: two threads once crashed CPython 3.11's compiler inside
+            # Hypothesis ("AST constructor recursion depth mismatch"), a tool error
+            "--workers", "1",
             "--continue-on-failure",
             "--request-timeout", "120",
             "--report", "json",
@@ -80,7 +82,7 @@ def summary(data: dict[str, Any], code: int, elapsed: float, args: argparse.Name
         f"**{cases.get('generated', 0)} requests** to "
         f"{data.get('operations', {}).get('tested', 0)} operations in {elapsed:.0f} s: "
         f"**{len(data.get('failures', []))} failure kinds**, "
-        f"{cases.get('errored', 0)} errored cases; exit code {code}.",
+        f"{len(data.get('errors', []))} errors of the tool; exit code {code}.",
         "",
         "Checks: " + ", ".join(f"`{c}`" for c in (*BUILTIN_CHECKS, *CUSTOM_CHECKS)) + ".",
         "",
@@ -135,7 +137,7 @@ def main(argv: list[str] | None = None) -> int:
     if not data:
         print("schemathesis wrote no report", file=sys.stderr)
         return 2
-    return 1 if code or server_errors or data.get("failures") else 0
+    return 1 if code or server_errors or data.get("failures") or data.get("errors") else 0
 
 
 if __name__ == "__main__":
