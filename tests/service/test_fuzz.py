@@ -245,3 +245,24 @@ def test_safe_norm_of_subnormal_complex_data():
     assert safe_norm(z) == pytest.approx(math.hypot(*([1e-320] * 8)), rel=1e-3)
     assert safe_norm(np.array([3 + 4j, 0])) == 5.0
     assert safe_norm(np.array([1e200 + 1e200j])) == pytest.approx(math.hypot(1e200, 1e200))
+
+
+def test_other_http_errors_are_problem_documents_too():
+    from starlette.exceptions import HTTPException
+
+    app = create_app(Settings())
+
+    @app.get("/teapot", include_in_schema=False)
+    async def teapot() -> None:
+        raise HTTPException(418, "short and stout")
+
+    with TestClient(app) as c:
+        r = c.get("/teapot")
+    assert r.status_code == 418 and r.headers["content-type"] == "application/problem+json"
+    assert r.json() == {
+        "type": "urn:formation-designer:http_error",
+        "title": "HTTP error",
+        "status": 418,
+        "detail": "short and stout",
+        "code": "http_error",
+    }

@@ -292,6 +292,9 @@ def test_an_unhandled_error_is_a_bare_500_with_the_request_id(monkeypatch, caplo
     assert r.headers["content-type"] == "application/problem+json"
     problem = r.json()
     assert problem["code"] == "internal_error" and problem["status"] == 500
+    assert problem["detail"] == (
+        "the service failed on this request; the server log has the details under this request id."
+    )
     assert problem["request_id"] == r.headers["x-request-id"]
     assert "boom" not in r.text
     assert_no_internals(r.text)
