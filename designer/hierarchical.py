@@ -35,7 +35,7 @@ from scipy.sparse.csgraph import connected_components
 
 from . import topologies
 from ._checks import as_vector
-from ._linalg import divide_exactly
+from ._linalg import divide_exactly, power_of_two_scale, safe_norm
 from .assign import assign
 from .design import Agents, FormationDesign, Verification
 from .errors import DesignError, InvalidInputError
@@ -298,7 +298,10 @@ def _dense_level(
         raise type(err)(f"{what}: {err.message}", **err.details) from err  # type: ignore[call-arg]
     M = np.asarray(design.closed_loop, dtype=np.complex128)
     scale = max(1.0, float(np.abs(M).max()))
-    miss = float(np.linalg.norm(M @ g)) / (scale * float(np.linalg.norm(g)))
+    # g scaled exactly and safe norms: the squares of a configuration below ~1e-154
+    # underflow and M g of one near 1e308 overflows (finding H3)
+    g_unit = divide_exactly(g, power_of_two_scale(g))
+    miss = safe_norm(M @ g_unit) / (scale * safe_norm(g_unit))
     if miss > np.sqrt(tol):
         raise InvalidInputError(
             f"{what}: the eigenstructure does not have the configuration g as eigenvector for "

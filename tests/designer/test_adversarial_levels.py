@@ -79,9 +79,7 @@ def partitions(draw: Any, n: int) -> list[list[int]]:
 )
 def test_hierarchical_is_honest(data, n, local, leaders):
     a, b = data.draw(diagonal_agents(n))
-    # a dense level divides by ‖g‖, which underflows to 0 below about 1e-154 (finding H3,
-    # pinned below), so the formation's scale starts at 1e-140 here
-    f = data.draw(formations(n, scale=(-140, 300)))
+    f = data.draw(formations(n))
     groups = data.draw(partitions(n))
     margin = data.draw(power_of_ten(-3, 3))
     design = outcome(
@@ -98,16 +96,13 @@ def _hierarchical_with_a_large_drift():
     return hierarchical(a, np.ones(n), f, groups=[[0, 1, 2], [3, 4]])
 
 
-@pytest.mark.xfail(
-    strict=True,
-    raises=ZeroDivisionError,
-    reason="finding H3 (hierarchical.py, not ours to edit): _dense_level divides by "
-    "np.linalg.norm(g), whose squares underflow to 0 for a configuration below ~1e-154",
-)
 def test_hierarchical_dense_level_with_a_tiny_formation():
+    """Finding H3 (fixed): _dense_level divided by np.linalg.norm(g), whose squares
+    underflow to 0 for a configuration below ~1e-154 (ZeroDivisionError)."""
     f = 1e-296 * np.exp(2j * np.pi * np.arange(6) / 6)
     design = hierarchical(np.zeros(6), np.ones(6), f, groups=[[0, 1, 2], [3, 4, 5]], local="dense")
     assert design.verification.converges
+    check_design(design)
 
 
 def test_hierarchical_large_drift_is_not_claimed():
