@@ -1,12 +1,16 @@
-"""Request bodies read raw, parsed and validated off the event loop.
+"""Request bodies read raw, parsed off the event loop when large, validated in the worker.
 
 FastAPI parses JSON bodies inside the event loop; for a large body that
 blocks every other request.  Routes here take their body through
 :func:`json_body` instead: the raw bytes are read with a size limit (413
-before anything is parsed), parsed by :class:`BodyDecoder` in a worker
-thread or, for large bodies, a decoder process (see :mod:`service.decoding`),
-and validated by the pydantic request model in a worker thread.  Errors come
-back exactly as FastAPI's own: 422 with ``{"detail": [...]}``.
+before anything is parsed) and parsed by :class:`BodyDecoder` — on the loop
+when small (orjson needs microseconds), in a worker thread or, for large
+bodies, a decoder process (see :mod:`service.decoding`).  The route gets a
+:class:`ParsedBody`; the pydantic request model is validated by
+:meth:`ParsedBody.validate` in the same worker thread as the designer call
+(:func:`service.responses.json_response`), so that a small request crosses
+to a thread once, and validators that build arrays never run on the loop.
+Errors come back exactly as FastAPI's own: 422 with ``{"detail": [...]}``.
 
 The request model is still documented: :func:`request_body_doc` gives the
 ``openapi_extra`` that points the operation at the model's schema, and
@@ -22,8 +26,9 @@ import subprocess
 import sys
 import threading
 from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import Any, Generic, TypeVar
 
 import anyio.to_thread
 from fastapi import Depends, Request
@@ -34,12 +39,24 @@ from .decoding import HEADER, JsonBodyError, parse
 from .errors import ServiceError
 from .settings import Settings, SettingsDep
 
-__all__ = ["BodyDecoder", "json_body", "request_body_doc", "REQUEST_MODELS", "read_body"]
+__all__ = [
+    "BodyDecoder",
+    "ParsedBody",
+    "json_body",
+    "request_body_doc",
+    "REQUEST_MODELS",
+    "read_body",
+    "LOOP_PARSE_BYTES",
+]
 
 ModelT = TypeVar("ModelT", bound=BaseModel)
 
 #: every request model used through json_body, for the OpenAPI document
 REQUEST_MODELS: dict[str, type[BaseModel]] = {}
+
+#: bodies up to this size are parsed on the event loop: orjson takes well under
+#: 0.1 ms for them, less than the hand-over to a worker thread
+LOOP_PARSE_BYTES = 64 * 1024
 
 
 class _DecoderProcess:
@@ -168,6 +185,8 @@ class BodyDecoder:
                     message, position = payload
                     raise JsonBodyError(message, position)
                 return payload
+        if size <= LOOP_PARSE_BYTES:
+            return parse(b"".join(chunks))
         return await anyio.to_thread.run_sync(parse, b"".join(chunks))
 
 
@@ -216,19 +235,35 @@ def clean_errors(err: ValidationError) -> list[dict[str, Any]]:
     return cleaned
 
 
-def _validate(model: type[ModelT], document: Any, settings: Settings) -> ModelT:
-    try:
-        # the settings reach validators that need limits (e.g. densifying a coo matrix)
-        return model.model_validate(document, context={"settings": settings})
-    except ValidationError as err:
-        raise RequestValidationError(clean_errors(err)) from None
+@dataclass(frozen=True, slots=True)
+class ParsedBody(Generic[ModelT]):
+    """A request body parsed as JSON and not yet validated against its ``model``.
+
+    :meth:`validate` runs in the worker thread of the request (see
+    :func:`service.responses.json_response`): validation builds numpy arrays
+    (a coo matrix densified up to the agent limits), work that does not
+    belong on the event loop.
+    """
+
+    model: type[ModelT]
+    document: Any
+    settings: Settings
+
+    def validate(self) -> ModelT:
+        """The request model, or FastAPI's 422 ``{"detail": [...]}`` (loc starts with "body")."""
+        try:
+            # the settings reach validators that need limits (e.g. densifying a coo matrix)
+            return self.model.model_validate(self.document, context={"settings": self.settings})
+        except ValidationError as err:
+            raise RequestValidationError(clean_errors(err)) from None
 
 
 def json_body(model: type[ModelT]) -> Callable[..., Any]:
-    """A dependency giving the validated ``model`` of the request body (off the loop)."""
+    """A dependency giving the :class:`ParsedBody` of the request (parsed off the loop when
+    large; validated later, in the request's worker thread)."""
     REQUEST_MODELS[model.__name__] = model
 
-    async def dependency(request: Request, settings: SettingsDep) -> ModelT:
+    async def dependency(request: Request, settings: SettingsDep) -> ParsedBody[ModelT]:
         raw = await read_body(request, settings.max_body_bytes)
         if not raw:
             raise RequestValidationError(
@@ -248,7 +283,7 @@ def json_body(model: type[ModelT]) -> Callable[..., Any]:
                     }
                 ]
             ) from None
-        return await anyio.to_thread.run_sync(_validate, model, document, settings)
+        return ParsedBody(model, document, settings)
 
     dependency.__name__ = f"{model.__name__}_body"
     return Depends(dependency)  # type: ignore[no-any-return]

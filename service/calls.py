@@ -21,7 +21,8 @@ from .schemas.assign import AssignRequest
 from .schemas.common import DiagonalAgents, SimulateOptions
 from .schemas.formations import CircularRequest, FormationRequest, RigidRequest
 from .schemas.hierarchical import HierarchicalRequest
-from .schemas.topology import EigenvaluesRequest, TopologyDesignRequest
+from .schemas.repair import RepairRequest
+from .schemas.topology import EigenvaluesRequest, PredictRequest, TopologyDesignRequest
 from .settings import Settings
 
 __all__ = [
@@ -32,6 +33,8 @@ __all__ = [
     "hierarchical_design",
     "eigenvalue_choice",
     "topology_design",
+    "edge_prediction",
+    "gain_repair",
     "run_simulation",
     "check_convex_agents",
     "DESIGNERS",
@@ -180,6 +183,34 @@ def topology_design(body: TopologyDesignRequest, settings: Settings) -> Any:
         rounds=body.rounds,
         tol=body.tol,
         time_limit=settings.convex_time_limit,
+    )
+
+
+def edge_prediction(body: PredictRequest, settings: Settings) -> designer.Graph:
+    check_agents(int(body.eigenvectors.shape[0]), settings, dense=True)
+    return designer.predict_edges(
+        body.eigenvalues, body.eigenvectors, body.block_sizes, tol=body.tol
+    )
+
+
+def gain_repair(body: RepairRequest, settings: Settings) -> Any:
+    check_agents(body.agents.n, settings, dense=True)
+    if body.method == "convex":
+        check_convex_agents(body.agents.n, settings)
+    A, B = agents_arguments(body.agents)
+    options = {"time_limit": settings.convex_time_limit} if body.method == "convex" else {}
+    return designer.repair(
+        A,
+        B,
+        body.gain,
+        [(e.source, e.target) for e in body.forbidden],
+        method=body.method,
+        eigenvalues=body.eigenvalues,
+        eigenvectors=body.eigenvectors,
+        block_sizes=body.block_sizes,
+        formation=body.formation,
+        tol=body.tol,
+        **options,
     )
 
 

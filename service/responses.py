@@ -2,8 +2,9 @@
 
 Each builder takes a designer result dataclass and the request's output
 options and returns a plain dict whose large arrays are pre-serialised
-fragments (see :mod:`service.wire`).  :func:`json_response` runs a builder in
-a worker thread and wraps the bytes in a response.
+fragments (see :mod:`service.wire`).  :func:`json_response` validates the
+request and runs a builder in one worker thread and wraps the bytes in a
+response.
 """
 
 from __future__ import annotations
@@ -21,6 +22,7 @@ import designer
 import designer.design
 
 from . import wire
+from .body import ParsedBody
 from .settings import Settings
 
 __all__ = [
@@ -38,16 +40,22 @@ __all__ = [
 _STREAM_BYTES = 1 << 20
 
 
-async def json_response(build: Callable[[], Any]) -> Response:
-    """Run ``build`` (designer call + encoding) in a worker thread; answer its JSON."""
+async def json_response(body: ParsedBody[Any], build: Callable[[Any], Any]) -> Response:
+    """Validate ``body`` and run ``build`` on the request model (designer call + encoding)
+    in one worker thread; answer its JSON.
 
-    def work() -> list[bytes]:
-        return wire.to_chunks(build())
+    One hand-over to a thread per request: for the paper's n = 5 examples each
+    costs about as much CPU as the designer call itself.
+    """
 
-    chunks = await anyio.to_thread.run_sync(work)
-    size = sum(len(c) for c in chunks)
-    if size <= _STREAM_BYTES:
-        return Response(b"".join(chunks), media_type="application/json")
+    def work() -> tuple[int, list[bytes]]:
+        chunks = wire.to_chunks(build(body.validate()))
+        size = sum(len(c) for c in chunks)
+        return size, [b"".join(chunks)] if size <= _STREAM_BYTES else chunks
+
+    size, chunks = await anyio.to_thread.run_sync(work)
+    if len(chunks) == 1:
+        return Response(chunks[0], media_type="application/json")
     return StreamingResponse(
         _coalesce(chunks), media_type="application/json", headers={"content-length": str(size)}
     )

@@ -7,7 +7,7 @@ from typing import Annotated
 from fastapi import APIRouter
 from fastapi.responses import Response
 
-from ..body import json_body, request_body_doc
+from ..body import ParsedBody, json_body, request_body_doc
 from ..calls import assign_design
 from ..errors import PROBLEM_RESPONSES
 from ..examples import examples_for
@@ -18,7 +18,7 @@ from ..settings import SettingsDep
 
 router = APIRouter(prefix="/v1/assign", tags=["assign"])
 
-AssignBody = Annotated[AssignRequest, json_body(AssignRequest)]
+AssignBody = Annotated[ParsedBody[AssignRequest], json_body(AssignRequest)]
 
 
 @router.post(
@@ -35,11 +35,11 @@ async def assign(body: AssignBody, settings: SettingsDep) -> Response:
     `project` is true; an ill-conditioned V is a 422 `ill_conditioned`.
     """
 
-    def build() -> dict:
+    def build(body: AssignRequest) -> dict:
         result = assign_design(body, settings)
         answer = assignment_body(
             result, encoding=body.encoding, output=body.output, settings=settings
         )
         return with_extras(answer, result, body, settings)
 
-    return await json_response(build)
+    return await json_response(body, build)

@@ -8,7 +8,7 @@ from typing import Annotated
 from fastapi import APIRouter
 from fastapi.responses import Response
 
-from ..body import json_body, request_body_doc
+from ..body import ParsedBody, json_body, request_body_doc
 from ..calls import circular_design, formation_design, rigid_design
 from ..errors import PROBLEM_RESPONSES
 from ..examples import examples_for
@@ -19,9 +19,9 @@ from ..settings import SettingsDep
 
 router = APIRouter(prefix="/v1/formations", tags=["formations"])
 
-FormationBody = Annotated[FormationRequest, json_body(FormationRequest)]
-RigidBody = Annotated[RigidRequest, json_body(RigidRequest)]
-CircularBody = Annotated[CircularRequest, json_body(CircularRequest)]
+FormationBody = Annotated[ParsedBody[FormationRequest], json_body(FormationRequest)]
+RigidBody = Annotated[ParsedBody[RigidRequest], json_body(RigidRequest)]
+CircularBody = Annotated[ParsedBody[CircularRequest], json_body(CircularRequest)]
 
 
 def _doc(model: type, endpoint: str) -> dict:
@@ -38,12 +38,12 @@ def _doc(model: type, endpoint: str) -> dict:
 async def scalable(body: FormationBody, settings: SettingsDep) -> Response:
     """x(t) → c f for every x(0): 0 simple with eigenvector f, the rest stable."""
 
-    def build() -> dict:
+    def build(body: FormationRequest) -> dict:
         design = formation_design(body, settings)
         answer = design_body(design, encoding=body.encoding, output=body.output, settings=settings)
         return with_extras(answer, design, body, settings)
 
-    return await json_response(build)
+    return await json_response(body, build)
 
 
 @router.post(
@@ -56,12 +56,12 @@ async def scalable(body: FormationBody, settings: SettingsDep) -> Response:
 async def rigid(body: RigidBody, settings: SettingsDep) -> Response:
     """x → c·1 + d f e^{jθ}: two leaders keep distance d|f₁ − f₀| (nonlinear law)."""
 
-    def build() -> dict:
+    def build(body: RigidRequest) -> dict:
         design = rigid_design(body, settings)
         answer = design_body(design, encoding=body.encoding, output=body.output, settings=settings)
         return with_extras(answer, design, body, settings)
 
-    return await json_response(build)
+    return await json_response(body, build)
 
 
 @router.post(
@@ -74,9 +74,9 @@ async def rigid(body: RigidBody, settings: SettingsDep) -> Response:
 async def circular(body: CircularBody, settings: SettingsDep) -> Response:
     """x → c·1 + c' f e^{jbt}: eigenvalue j·rate with eigenvector f."""
 
-    def build() -> dict:
+    def build(body: CircularRequest) -> dict:
         design = circular_design(body, settings)
         answer = design_body(design, encoding=body.encoding, output=body.output, settings=settings)
         return with_extras(answer, design, body, settings)
 
-    return await json_response(build)
+    return await json_response(body, build)

@@ -7,7 +7,7 @@ from typing import Annotated
 from fastapi import APIRouter
 from fastapi.responses import Response
 
-from ..body import json_body, request_body_doc
+from ..body import ParsedBody, json_body, request_body_doc
 from ..calls import hierarchical_design
 from ..errors import PROBLEM_RESPONSES
 from ..examples import examples_for
@@ -19,7 +19,7 @@ from ..settings import SettingsDep
 
 router = APIRouter(prefix="/v1/hierarchical", tags=["hierarchical"])
 
-HierarchicalBody = Annotated[HierarchicalRequest, json_body(HierarchicalRequest)]
+HierarchicalBody = Annotated[ParsedBody[HierarchicalRequest], json_body(HierarchicalRequest)]
 
 
 @router.post(
@@ -34,9 +34,9 @@ HierarchicalBody = Annotated[HierarchicalRequest, json_body(HierarchicalRequest)
 async def hierarchical(body: HierarchicalBody, settings: SettingsDep) -> Response:
     """Groups converge to their local shapes, leaders to theirs; O(n) and sparse."""
 
-    def build() -> dict:
+    def build(body: HierarchicalRequest) -> dict:
         design = hierarchical_design(body, settings)
         answer = design_body(design, encoding=body.encoding, output=body.output, settings=settings)
         return with_extras(answer, design, body, settings)
 
-    return await json_response(build)
+    return await json_response(body, build)

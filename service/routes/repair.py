@@ -7,20 +7,18 @@ from typing import Annotated
 from fastapi import APIRouter
 from fastapi.responses import Response
 
-import designer
-
-from ..body import json_body, request_body_doc
-from ..calls import check_convex_agents
+from ..body import ParsedBody, json_body, request_body_doc
+from ..calls import gain_repair
 from ..errors import PROBLEM_RESPONSES
 from ..examples import examples_for
 from ..openapi import media_examples
-from ..responses import agents_arguments, check_agents, json_response, repair_body
+from ..responses import json_response, repair_body
 from ..schemas.repair import RepairRequest, RepairResponse
 from ..settings import SettingsDep
 
 router = APIRouter(prefix="/v1/repair", tags=["repair"])
 
-RepairBody = Annotated[RepairRequest, json_body(RepairRequest)]
+RepairBody = Annotated[ParsedBody[RepairRequest], json_body(RepairRequest)]
 
 
 @router.post(
@@ -37,26 +35,9 @@ async def repair(body: RepairBody, settings: SettingsDep) -> Response:
     `verification.converges` (with notes), not raised: the paper's method
     carries no guarantee.
     """
-    check_agents(body.agents.n, settings, dense=True)
-    if body.method == "convex":
-        check_convex_agents(body.agents.n, settings)
-    A, B = agents_arguments(body.agents)
-    options = {"time_limit": settings.convex_time_limit} if body.method == "convex" else {}
 
-    def build() -> dict:
-        result = designer.repair(
-            A,
-            B,
-            body.gain,
-            [(e.source, e.target) for e in body.forbidden],
-            method=body.method,
-            eigenvalues=body.eigenvalues,
-            eigenvectors=body.eigenvectors,
-            block_sizes=body.block_sizes,
-            formation=body.formation,
-            tol=body.tol,
-            **options,
-        )
+    def build(body: RepairRequest) -> dict:
+        result = gain_repair(body, settings)
         return repair_body(result, encoding=body.encoding, output=body.output, settings=settings)
 
-    return await json_response(build)
+    return await json_response(body, build)

@@ -7,15 +7,12 @@ from typing import Annotated
 from fastapi import APIRouter
 from fastapi.responses import Response
 
-import designer
-
-from ..body import json_body, request_body_doc
-from ..calls import eigenvalue_choice, topology_design
+from ..body import ParsedBody, json_body, request_body_doc
+from ..calls import edge_prediction, eigenvalue_choice, topology_design
 from ..errors import PROBLEM_RESPONSES
 from ..examples import examples_for
 from ..openapi import media_examples
 from ..responses import (
-    check_agents,
     choice_body,
     design_body,
     graph_body,
@@ -34,9 +31,9 @@ from ..settings import SettingsDep
 
 router = APIRouter(prefix="/v1/topology", tags=["topology"])
 
-PredictBody = Annotated[PredictRequest, json_body(PredictRequest)]
-EigenvaluesBody = Annotated[EigenvaluesRequest, json_body(EigenvaluesRequest)]
-TopologyDesignBody = Annotated[TopologyDesignRequest, json_body(TopologyDesignRequest)]
+PredictBody = Annotated[ParsedBody[PredictRequest], json_body(PredictRequest)]
+EigenvaluesBody = Annotated[ParsedBody[EigenvaluesRequest], json_body(EigenvaluesRequest)]
+TopologyDesignBody = Annotated[ParsedBody[TopologyDesignRequest], json_body(TopologyDesignRequest)]
 
 
 @router.post(
@@ -50,15 +47,11 @@ TopologyDesignBody = Annotated[TopologyDesignRequest, json_body(TopologyDesignRe
 )
 async def predict(body: PredictBody, settings: SettingsDep) -> Response:
     """The graph of M = V J V⁻¹: every gain assigning this eigenstructure has it."""
-    check_agents(int(body.eigenvectors.shape[0]), settings, dense=True)
 
-    def build() -> dict:
-        graph = designer.predict_edges(
-            body.eigenvalues, body.eigenvectors, body.block_sizes, tol=body.tol
-        )
-        return {"graph": graph_body(graph)}
+    def build(body: PredictRequest) -> dict:
+        return {"graph": graph_body(edge_prediction(body, settings))}
 
-    return await json_response(build)
+    return await json_response(body, build)
 
 
 @router.post(
@@ -76,11 +69,11 @@ async def choose_eigenvalues(body: EigenvaluesBody, settings: SettingsDep) -> Re
     Infeasible requests are a 422 `infeasible` naming the conflicting constraints.
     """
 
-    def build() -> dict:
+    def build(body: EigenvaluesRequest) -> dict:
         choice = eigenvalue_choice(body, settings)
         return choice_body(choice, encoding=body.encoding, output=body.output, settings=settings)
 
-    return await json_response(build)
+    return await json_response(body, build)
 
 
 @router.post(
@@ -98,9 +91,9 @@ async def design_topology(body: TopologyDesignBody, settings: SettingsDep) -> Re
     No spanning tree in the allowed graph is a 422 `infeasible`.
     """
 
-    def build() -> dict:
+    def build(body: TopologyDesignRequest) -> dict:
         design = topology_design(body, settings)
         answer = design_body(design, encoding=body.encoding, output=body.output, settings=settings)
         return with_extras(answer, design, body, settings)
 
-    return await json_response(build)
+    return await json_response(body, build)
