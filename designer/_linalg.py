@@ -19,10 +19,19 @@ __all__ = [
     "power_of_two_scale",
     "column_scales",
     "divide_exactly",
+    "solve",
+    "solve_triangular",
+    "SMALL_SOLVE_N",
 ]
 
 #: cond(V) above this is an error (SPEC §2).
 MAX_CONDITION = 1e12
+
+#: up to this order a solve re-factors the matrix with LAPACK ``?gesv`` (numpy) instead of
+#: reusing its LU with ``?getrs``/``?trsm`` (scipy): OpenBLAS hands those two to its thread
+#: pool whatever the size, and the woken thread then spins for milliseconds of CPU after a
+#: solve of a few microseconds (``?gesv`` and ``?getrf`` stay on one thread below 10⁴ entries)
+SMALL_SOLVE_N = 64
 
 #: inside this range the sum of squares of a norm neither overflows nor loses the small entries
 _PLAIN_NORM_RANGE = (1e-140, 1e140)
@@ -147,3 +156,40 @@ def column_scales(V: np.ndarray, block_sizes: np.ndarray | None = None) -> np.nd
     exponents = np.frexp(np.where(peaks > 0, peaks, 1.0))[1]
     # 2^±1020 stays a normal number; subnormal columns are only partly rescaled
     return np.ldexp(1.0, -np.clip(exponents, -1020, 1020).astype(np.int64))
+
+
+def solve(
+    matrix: np.ndarray,
+    rhs: np.ndarray,
+    factors: tuple[np.ndarray, np.ndarray] | None = None,
+    *,
+    trans: bool = False,
+) -> np.ndarray:
+    """``matrix⁻¹ rhs`` (``matrix⁻ᵀ rhs`` with ``trans``), reusing ``factors`` for large n.
+
+    ``factors`` is the ``(lu, piv)`` pair of ``matrix`` (from
+    :func:`factor_eigenvectors`).  Up to :data:`SMALL_SOLVE_N` the system is solved
+    by ``numpy.linalg.solve`` (one ``?gesv``: the same partial-pivoting LU, done
+    again) — cheaper than waking OpenBLAS's threads for ``?getrs``; above, by
+    ``scipy.linalg.lu_solve`` on the given factors.  The matrix must be
+    non-singular (callers have checked its condition).
+
+    Notes
+    -----
+    O(n³) below the threshold (a few microseconds there), O(n² k) above.
+    """
+    if factors is None or matrix.shape[0] <= SMALL_SOLVE_N:
+        return np.linalg.solve(matrix.T if trans else matrix, rhs)
+    return sla.lu_solve(factors, rhs, trans=1 if trans else 0, check_finite=False)
+
+
+def solve_triangular(R: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+    """``R⁻¹ rhs`` for an upper triangular, non-singular ``R`` (see :func:`solve` on threads).
+
+    Up to :data:`SMALL_SOLVE_N` by ``?gesv``, whose partial pivoting keeps the
+    diagonal of an exactly triangular ``R`` (the entries below it are zeros), so
+    it is back substitution; above, ``scipy.linalg.solve_triangular``.
+    """
+    if R.shape[0] <= SMALL_SOLVE_N:
+        return np.linalg.solve(R, rhs)
+    return sla.solve_triangular(R, rhs, check_finite=False)

@@ -26,6 +26,8 @@ from ._linalg import (
     factor_eigenvectors,
     power_of_two_scale,
     safe_norm,
+    solve,
+    solve_triangular,
 )
 from .errors import InvalidInputError, NotAchievableError
 from .graph import DEFAULT_TOL, Graph, graph_of
@@ -398,7 +400,7 @@ def assign(
             coeffs = Q.conj().T @ Xs
             miss = np.linalg.norm(Xs - Q @ coeffs, axis=0) / s
             with np.errstate(over="ignore", invalid="ignore"):
-                W = sla.solve_triangular(R, coeffs / s[np.newaxis, :], check_finite=False)
+                W = solve_triangular(R, coeffs / s[np.newaxis, :])
             return W[inv_perm], miss
 
     A_norm = safe_norm(A_)
@@ -459,7 +461,7 @@ def assign(
     (lu, piv), condition = factor_eigenvectors(V)
     # F = W V⁻¹  ⇔  Vᵀ Fᵀ = Wᵀ
     with np.errstate(over="ignore", invalid="ignore"):
-        F = sla.lu_solve((lu, piv), W.T, trans=1, check_finite=False).T
+        F = solve(V, W.T, (lu, piv), trans=True).T
     _require_finite(
         F,
         "the gain F = W V⁻¹ overflows double precision (‖W‖_max ≈ "

@@ -34,7 +34,6 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-import scipy.linalg as sla
 import scipy.sparse as sp
 
 from . import topologies
@@ -45,6 +44,7 @@ from ._linalg import (
     factor_eigenvectors,
     power_of_two_scale,
     safe_norm,
+    solve,
 )
 from .assign import assign
 from .design import Agents, FormationDesign, Problem, Verification
@@ -634,7 +634,7 @@ def _custom_design(
     (lu, piv), _ = factor_eigenvectors(Vd)
     with np.errstate(over="ignore", invalid="ignore"):
         R = M @ Vd - times_jordan(Vd, lam, sizes)
-        G = sla.lu_solve((lu, piv), R, check_finite=False)
+        G = solve(Vd, R, (lu, piv))
     shift = _perturbation_bound(safe_norm(G), int(sizes.max()))
     block_of = np.repeat(np.arange(sizes.size), sizes)
     scale = max(1.0, float(np.abs(lam).max()))
@@ -663,7 +663,7 @@ def _custom_design(
     # of unit size, then rescaled: wᵀ f = 1 fixes the scale whatever f's magnitude)
     e = np.zeros(n, dtype=np.complex128)
     e[k0] = 1.0
-    y = sla.lu_solve((lu, piv), e, trans=1, check_finite=False)
+    y = solve(Vd, e, (lu, piv), trans=True)
     with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
         w = (y / (y @ (f * d[k0]))) * d[k0]
     w_checked = _finite_left(w, notes)

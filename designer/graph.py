@@ -17,12 +17,11 @@ from typing import Any, Literal
 
 import networkx as nx
 import numpy as np
-import scipy.linalg as sla
 import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components
 
 from ._checks import as_block_sizes, as_matrix, as_vector
-from ._linalg import column_scales, factor_eigenvectors
+from ._linalg import column_scales, factor_eigenvectors, solve
 from .errors import InvalidInputError
 from .jordan import chain_mask, times_jordan
 
@@ -322,7 +321,7 @@ def predict_edges(
     (lu, piv), _ = factor_eigenvectors(V)
     VJ = times_jordan(V, lam, sizes)
     # M = VJ V⁻¹  ⇔  Vᵀ Mᵀ = (VJ)ᵀ
-    M = sla.lu_solve((lu, piv), VJ.T, trans=1, check_finite=False).T
+    M = solve(V, VJ.T, (lu, piv), trans=True).T
     return graph_of(M, tol=tol)
 
 
@@ -339,7 +338,7 @@ def _inverse_columns(V: np.ndarray, columns: np.ndarray) -> np.ndarray:
     n = V.shape[0]
     unit = np.zeros((n, columns.size), dtype=np.complex128)
     unit[columns, np.arange(columns.size)] = 1.0
-    return sla.lu_solve((lu, piv), unit, check_finite=False)
+    return solve(V, unit, (lu, piv))
 
 
 def edge_coefficients(eigenvectors: Any, pairs: Iterable[Sequence[int]]) -> np.ndarray:
