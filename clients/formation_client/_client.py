@@ -1,9 +1,18 @@
 """``DesignerClient`` and ``AsyncDesignerClient``: one method per endpoint of the service.
 
-Both send the calls built in :mod:`formation_client._endpoints` through an
-``httpx`` client — their own, or one passed as ``http_client`` (for example
-``fastapi.testclient.TestClient(app)``, which runs the service in-process,
-or ``httpx.AsyncClient(transport=httpx.ASGITransport(app))``).
+Every endpoint is described once, in :mod:`formation_client._endpoints`: a
+builder with the method's signature and docstring that returns a
+:class:`~formation_client._endpoints.Call` (method, path, encoded body, and
+the parser of the answer).  The two classes make their public methods from
+those builders with :func:`_sync` and :func:`_async` and differ only in how a
+call is sent: ``_send`` through an ``httpx.Client`` (``time.sleep`` between
+retries) or an ``httpx.AsyncClient`` (``await asyncio.sleep``).  Headers,
+URLs, the retry policy and the decoding of answers are shared (:class:`_Base`).
+
+Both send through an ``httpx`` client — their own, or one passed as
+``http_client`` (for example ``fastapi.testclient.TestClient(app)``, which
+runs the service in-process, or
+``httpx.AsyncClient(transport=httpx.ASGITransport(app))``).
 
 Retries (with exponential backoff, ``Retry-After`` honoured up to the cap)
 are made only where repeating cannot do anything twice: for ``GET`` requests
@@ -15,9 +24,10 @@ server).  A ``POST`` that may have reached the server is never repeated.
 from __future__ import annotations
 
 import asyncio
+import inspect
 import time
-from collections.abc import Iterable, Mapping, Sequence
-from typing import Any, Literal, TypeVar
+from collections.abc import Callable, Coroutine
+from typing import Any, Concatenate, Literal, ParamSpec, TypeVar
 
 import httpx
 import orjson
@@ -36,6 +46,7 @@ from .errors import (
 __all__ = ["DesignerClient", "AsyncDesignerClient", "DEFAULT_BASE_URL", "DEFAULT_TIMEOUT"]
 
 T = TypeVar("T")
+P = ParamSpec("P")
 
 DEFAULT_BASE_URL = "http://127.0.0.1:8000"
 #: generous read time for large designs; a short connect time so retries start soon
@@ -46,9 +57,73 @@ _MAX_BACKOFF = 8.0
 Encoding = Literal["json", "base64"]
 Output = Literal["auto", "dense", "sparse"]
 
+Builder = Callable[Concatenate[ep.Options, P], ep.Call[T]]
+
+
+# --------------------------------------------------------------------------- methods
+
+
+def _as_method(method: Any, builder: Callable[..., Any], doc: str | None) -> None:
+    """Give ``method`` the public face of ``builder``: name, docstring, signature.
+
+    The signature is the builder's with ``self`` for its ``opts`` and the
+    parsed result type for ``Call[...]`` (what ``help``, ``inspect`` and
+    editors show; the annotations stay strings, as everywhere in the package).
+    """
+    sig = inspect.signature(builder)
+    params = list(sig.parameters.values())
+    returned = str(sig.return_annotation)
+    if not (returned.startswith("Call[") and returned.endswith("]")):
+        raise TypeError(f"{builder.__name__}: a builder returns Call[...], not {returned}.")
+    returned = returned[len("Call[") : -1]
+    self_param = inspect.Parameter("self", inspect.Parameter.POSITIONAL_OR_KEYWORD)
+    method.__name__ = builder.__name__
+    method.__qualname__ = builder.__name__  # completed with the class name by _Base
+    method.__module__ = __name__
+    method.__doc__ = doc
+    method.__signature__ = sig.replace(
+        parameters=[self_param, *params[1:]], return_annotation=returned
+    )
+    method.__annotations__ = {
+        **{k: v for k, v in builder.__annotations__.items() if k not in ("opts", "return")},
+        "return": returned,
+    }
+    method._builder = builder
+
+
+def _sync(builder: Builder[P, T]) -> Callable[Concatenate[DesignerClient, P], T]:
+    """The ``DesignerClient`` method of an endpoint: build the call, send it, parse."""
+
+    def method(self: DesignerClient, /, *args: P.args, **kwargs: P.kwargs) -> T:
+        return self._send(builder(self._opts, *args, **kwargs))
+
+    _as_method(method, builder, builder.__doc__)
+    return method
+
+
+def _async(
+    builder: Builder[P, T],
+) -> Callable[Concatenate[AsyncDesignerClient, P], Coroutine[Any, Any, T]]:
+    """The ``AsyncDesignerClient`` method of an endpoint (the same call, awaited)."""
+
+    async def method(self: AsyncDesignerClient, /, *args: P.args, **kwargs: P.kwargs) -> T:
+        return await self._send(builder(self._opts, *args, **kwargs))
+
+    _as_method(method, builder, f"See :meth:`DesignerClient.{builder.__name__}`.")
+    return method
+
+
+# --------------------------------------------------------------------------- shared
+
 
 class _Base:
     """What the sync and async clients share: URLs, headers, retry policy, parsing."""
+
+    def __init_subclass__(cls, **kwargs: Any) -> None:
+        super().__init_subclass__(**kwargs)
+        for name, value in vars(cls).items():
+            if hasattr(value, "_builder"):
+                value.__qualname__ = f"{cls.__qualname__}.{name}"
 
     def __init__(
         self,
@@ -87,10 +162,20 @@ class _Base:
             headers["authorization"] = f"Bearer {self.api_key}"
         return headers
 
-    def _content(self, call: ep.Call[Any]) -> bytes | None:
-        if call.body is None:
-            return None
-        return orjson.dumps(call.body, option=orjson.OPT_SERIALIZE_NUMPY)
+    def _request(self, call: ep.Call[Any]) -> dict[str, Any]:
+        """The keyword arguments of ``httpx``'s ``request`` for ``call``."""
+        content = (
+            None
+            if call.body is None
+            else orjson.dumps(call.body, option=orjson.OPT_SERIALIZE_NUMPY)
+        )
+        return {
+            "method": call.method,
+            "url": self._url(call.path),
+            "content": content,
+            "headers": self._headers(content is not None),
+            "timeout": self._request_timeout,
+        }
 
     def _retry_exception(self, call: ep.Call[Any], exc: httpx.TransportError) -> bool:
         if isinstance(exc, httpx.ConnectError | httpx.ConnectTimeout):
@@ -112,6 +197,27 @@ class _Base:
                 except ValueError:
                     pass
         return min(delay, _MAX_BACKOFF)
+
+    def _retry_delay(
+        self,
+        call: ep.Call[Any],
+        attempt: int,
+        *,
+        error: httpx.TransportError | None = None,
+        response: httpx.Response | None = None,
+    ) -> float | None:
+        """Seconds to wait before repeating ``call``, or ``None``: do not repeat it.
+
+        ``attempt`` counts the retries made so far; ``error`` is the transport
+        failure of the last try, or ``response`` its answer.
+        """
+        if attempt >= self.max_retries:
+            return None
+        if error is not None:
+            return self._delay(attempt) if self._retry_exception(call, error) else None
+        if response is not None and self._retry_status(call, response):
+            return self._delay(attempt, response)
+        return None
 
     @staticmethod
     def _transport_error(exc: httpx.TransportError, call: ep.Call[Any]) -> APIConnectionError:
@@ -148,6 +254,9 @@ class _Base:
             ) from err
 
 
+# --------------------------------------------------------------------------- sync
+
+
 class DesignerClient(_Base):
     """Synchronous client of the formation-designer service.
 
@@ -157,8 +266,12 @@ class DesignerClient(_Base):
         Where the service runs (``formation-designer serve`` starts it on
         ``http://127.0.0.1:8000``).
     api_key : str, optional
-        Sent as ``Authorization: Bearer <key>`` (for a gateway in front of the
-        service; the service itself needs none).
+        Sent as ``Authorization: Bearer <key>`` on every request: one of the
+        service's ``FORMATION_API_KEYS`` (or a gateway's key).  Without the
+        right key a service with keys answers 401
+        (:class:`~formation_client.AuthenticationError`, ``code``
+        ``unauthorized``) or 403 (:class:`~formation_client.PermissionDeniedError`,
+        ``code`` ``forbidden``); ``/health`` needs none.
     timeout : float or httpx.Timeout, optional
         Per-request timeout (default 120 s to read, 5 s to connect).
     max_retries : int
@@ -232,430 +345,47 @@ class DesignerClient(_Base):
         self.close()
 
     def _send(self, call: ep.Call[T]) -> T:
-        content = self._content(call)
-        headers = self._headers(content is not None)
+        request = self._request(call)
         attempt = 0
         while True:
             try:
-                response = self._http.request(
-                    call.method,
-                    self._url(call.path),
-                    content=content,
-                    headers=headers,
-                    timeout=self._request_timeout,
-                )
+                response = self._http.request(**request)
             except httpx.TransportError as exc:
-                if attempt < self.max_retries and self._retry_exception(call, exc):
-                    time.sleep(self._delay(attempt))
-                    attempt += 1
-                    continue
-                raise self._transport_error(exc, call) from exc
-            if attempt < self.max_retries and self._retry_status(call, response):
-                time.sleep(self._delay(attempt, response))
-                attempt += 1
-                continue
-            return self._parse(call, response)
+                delay = self._retry_delay(call, attempt, error=exc)
+                if delay is None:
+                    raise self._transport_error(exc, call) from exc
+            else:
+                delay = self._retry_delay(call, attempt, response=response)
+                if delay is None:
+                    return self._parse(call, response)
+            time.sleep(delay)
+            attempt += 1
 
-    # -- endpoints ------------------------------------------------------------
+    # -- endpoints (described in formation_client._endpoints) -----------------
 
-    def assign(
-        self,
-        A: Any,
-        B: Any,
-        eigenvalues: Any,
-        eigenvectors: Any,
-        *,
-        block_sizes: Sequence[int] | None = None,
-        project: bool | None = None,
-        tol: float | None = None,
-        output: Output | None = None,
-        encoding: Encoding | None = None,
-        simulate: Mapping[str, Any] | None = None,
-        render: Literal["svg"] | None = None,
-    ) -> t.Assignment:
-        """``POST /v1/assign``: F with (A + B F) V = V J (SPEC §2).
-
-        ``A`` (n×n), ``B`` (n×m), ``eigenvalues`` (n) and ``eigenvectors`` (n×n,
-        columns) are array-likes, complex allowed (``B`` may be scipy.sparse).
-        ``block_sizes`` groups columns into Jordan chains; ``project`` replaces
-        non-achievable columns by the closest achievable ones instead of raising
-        :class:`~formation_client.NotAchievableError`.  ``simulate``
-        (``{"x0", "t_final", "samples"}``) adds a trajectory, ``render="svg"``
-        pictures.  ``None`` leaves the server's default.
-        """
-        return self._send(
-            ep.assign(
-                self._opts,
-                A=A,
-                B=B,
-                eigenvalues=eigenvalues,
-                eigenvectors=eigenvectors,
-                block_sizes=block_sizes,
-                project=project,
-                tol=tol,
-                output=output,
-                encoding=encoding,
-                simulate=simulate,
-                render=render,
-            )
-        )
-
-    def predict_edges(
-        self,
-        eigenvalues: Any,
-        eigenvectors: Any,
-        *,
-        block_sizes: Sequence[int] | None = None,
-        tol: float | None = None,
-    ) -> t.Prediction:
-        """``POST /v1/topology/predict``: the graph of M = V J V⁻¹ without a gain (Theorem 2)."""
-        return self._send(
-            ep.predict_edges(
-                self._opts,
-                eigenvalues=eigenvalues,
-                eigenvectors=eigenvectors,
-                block_sizes=block_sizes,
-                tol=tol,
-            )
-        )
-
-    def repair(
-        self,
-        agents: Any,
-        gain: Any,
-        forbidden: Iterable[Any],
-        *,
-        eigenvalues: Any,
-        eigenvectors: Any,
-        block_sizes: Sequence[int] | None = None,
-        formation: Any = None,
-        method: Literal["pseudoinverse", "convex"] | None = None,
-        tol: float | None = None,
-        output: Output | None = None,
-        encoding: Encoding | None = None,
-    ) -> t.Repair:
-        """``POST /v1/repair``: remove ``forbidden`` edges ``(source, target)`` from ``gain``.
-
-        ``agents`` is ``(a, b)`` (1-D, diagonal agents), ``(A, B)`` (matrices)
-        or a mapping with those keys.  ``method="pseudoinverse"`` is the paper's
-        Section III.B (it may fail: see ``verification.converges``);
-        ``"convex"`` a certified repair (SPEC §5).
-        """
-        return self._send(
-            ep.repair(
-                self._opts,
-                agents=agents,
-                gain=gain,
-                forbidden=forbidden,
-                eigenvalues=eigenvalues,
-                eigenvectors=eigenvectors,
-                block_sizes=block_sizes,
-                formation=formation,
-                method=method,
-                tol=tol,
-                output=output,
-                encoding=encoding,
-            )
-        )
-
-    def formation(
-        self,
-        agents: Any,
-        formation: Any,
-        *,
-        topology: Literal["star", "cycle", "line", "tree", "custom"] | None = None,
-        eigenvalues: Any = None,
-        eigenvectors: Any = None,
-        block_sizes: Sequence[int] | None = None,
-        margin: float | None = None,
-        parent: Sequence[int] | None = None,
-        root: int | None = None,
-        tol: float | None = None,
-        output: Output | None = None,
-        encoding: Encoding | None = None,
-        simulate: Mapping[str, Any] | None = None,
-        render: Literal["svg"] | None = None,
-    ) -> t.FormationDesign:
-        """``POST /v1/formations``: Problem 1, the agents converge to c·f (Proposition 1).
-
-        ``topology`` ``star`` (default), ``cycle``, ``line`` or ``tree`` (with
-        ``parent``) are O(n) closed forms answered sparse (SPEC §4); ``custom``
-        assigns the given ``eigenvalues`` / ``eigenvectors`` exactly.
-        """
-        return self._send(
-            ep.formation(
-                self._opts,
-                agents=agents,
-                formation=formation,
-                topology=topology,
-                eigenvalues=eigenvalues,
-                eigenvectors=eigenvectors,
-                block_sizes=block_sizes,
-                margin=margin,
-                parent=parent,
-                root=root,
-                tol=tol,
-                output=output,
-                encoding=encoding,
-                simulate=simulate,
-                render=render,
-            )
-        )
-
-    def rigid_formation(
-        self,
-        agents: Any,
-        formation: Any,
-        size: float,
-        *,
-        eigenvalues: Any = None,
-        tol: float | None = None,
-        output: Output | None = None,
-        encoding: Encoding | None = None,
-        simulate: Mapping[str, Any] | None = None,
-        render: Literal["svg"] | None = None,
-    ) -> t.FormationDesign:
-        """``POST /v1/formations/rigid``: Problem 2, a rigid formation of size d (``size``).
-
-        Agents 0 and 1 lead; the inter-leader distance converges to
-        ``size·|f₁ − f₀|`` (``extras`` reports it; the nonlinear leader law runs in
-        simulations).
-        """
-        return self._send(
-            ep.rigid_formation(
-                self._opts,
-                agents=agents,
-                formation=formation,
-                size=size,
-                eigenvalues=eigenvalues,
-                tol=tol,
-                output=output,
-                encoding=encoding,
-                simulate=simulate,
-                render=render,
-            )
-        )
-
-    def circular_motion(
-        self,
-        agents: Any,
-        formation: Any,
-        rate: float,
-        *,
-        target: bool | None = None,
-        eigenvalues: Any = None,
-        tol: float | None = None,
-        output: Output | None = None,
-        encoding: Encoding | None = None,
-        simulate: Mapping[str, Any] | None = None,
-        render: Literal["svg"] | None = None,
-    ) -> t.FormationDesign:
-        """``POST /v1/formations/circular``: Problem 3, circle at angular ``rate`` b (b > 0: ccw).
-
-        ``target=True`` appends a static target as agent n and makes it the root
-        (target encircling, Section VII).
-        """
-        return self._send(
-            ep.circular_motion(
-                self._opts,
-                agents=agents,
-                formation=formation,
-                rate=rate,
-                target=target,
-                eigenvalues=eigenvalues,
-                tol=tol,
-                output=output,
-                encoding=encoding,
-                simulate=simulate,
-                render=render,
-            )
-        )
-
-    def hierarchical(
-        self,
-        agents: Any,
-        formation: Any,
-        *,
-        groups: Sequence[Sequence[int]] | None = None,
-        group_size: int | None = None,
-        local: Literal["star", "line", "tree", "dense"] | None = None,
-        leaders: Literal["star", "line", "tree", "cycle", "dense"] | None = None,
-        margin: float | None = None,
-        local_margin: float | None = None,
-        tol: float | None = None,
-        output: Output | None = None,
-        encoding: Encoding | None = None,
-        simulate: Mapping[str, Any] | None = None,
-        render: Literal["svg"] | None = None,
-    ) -> t.FormationDesign:
-        """``POST /v1/hierarchical``: hierarchical synthesis (Section V, Erratum 1 fixed).
-
-        ``agents`` are diagonal ``(a, b)``; ``groups`` (each led by its first member)
-        or ``group_size`` partition them.  The answer is sparse, O(n).
-        """
-        return self._send(
-            ep.hierarchical(
-                self._opts,
-                agents=agents,
-                formation=formation,
-                groups=groups,
-                group_size=group_size,
-                local=local,
-                leaders=leaders,
-                margin=margin,
-                local_margin=local_margin,
-                tol=tol,
-                output=output,
-                encoding=encoding,
-                simulate=simulate,
-                render=render,
-            )
-        )
-
-    def choose_eigenvalues(
-        self,
-        agents: Any,
-        eigenvectors: Any,
-        *,
-        zero_edges: Iterable[Any] = (),
-        objective: Literal["margin", "gain", "sparsity"] | None = None,
-        margin: float | None = None,
-        max_gain: float | None = None,
-        gain_norm: Literal["fro", "max"] | None = None,
-        real_gain: bool | None = None,
-        formation_index: int | None = None,
-        fixed: Mapping[int, Any] | Iterable[tuple[int, Any]] | None = None,
-        separation: float | None = None,
-        rounds: int | None = None,
-        tol: float | None = None,
-        output: Output | None = None,
-        encoding: Encoding | None = None,
-    ) -> t.EigenvalueChoice:
-        """``POST /v1/topology/eigenvalues``: eigenvalues for fixed eigenvectors (SPEC §6).
-
-        ``zero_edges`` are ``(source, target)`` entries of M that must vanish;
-        infeasible requests raise :class:`~formation_client.InfeasibleDesignError`.
-        """
-        return self._send(
-            ep.choose_eigenvalues(
-                self._opts,
-                agents=agents,
-                eigenvectors=eigenvectors,
-                zero_edges=zero_edges,
-                objective=objective,
-                margin=margin,
-                max_gain=max_gain,
-                gain_norm=gain_norm,
-                real_gain=real_gain,
-                formation_index=formation_index,
-                fixed=fixed,
-                separation=separation,
-                rounds=rounds,
-                tol=tol,
-                output=output,
-                encoding=encoding,
-            )
-        )
-
-    def design_topology(
-        self,
-        agents: Any,
-        formation: Any,
-        *,
-        allowed_edges: Iterable[Any] | None = None,
-        forbidden_edges: Iterable[Any] | None = None,
-        alpha: float | None = None,
-        objective: Literal["gain", "margin"] | None = None,
-        certificate: Literal["gershgorin", "lyapunov"] | None = None,
-        max_gain: float | None = None,
-        root: int | None = None,
-        rounds: int | None = None,
-        tol: float | None = None,
-        output: Output | None = None,
-        encoding: Encoding | None = None,
-        simulate: Mapping[str, Any] | None = None,
-        render: Literal["svg"] | None = None,
-    ) -> t.TopologyDesign:
-        """``POST /v1/topology/design``: a Problem 1 design inside ``allowed_edges``
-        (or avoiding ``forbidden_edges``), certified by convex optimisation (SPEC §6).
-        """
-        return self._send(
-            ep.design_topology(
-                self._opts,
-                agents=agents,
-                formation=formation,
-                allowed_edges=allowed_edges,
-                forbidden_edges=forbidden_edges,
-                alpha=alpha,
-                objective=objective,
-                certificate=certificate,
-                max_gain=max_gain,
-                root=root,
-                rounds=rounds,
-                tol=tol,
-                output=output,
-                encoding=encoding,
-                simulate=simulate,
-                render=render,
-            )
-        )
-
-    def simulate(
-        self,
-        design: Any,
-        x0: Any,
-        t_final: float,
-        *,
-        samples: int | None = None,
-        method: str | None = None,
-        encoding: Encoding | None = None,
-        render: Literal["svg"] | None = None,
-    ) -> t.Simulation:
-        """``POST /v1/simulate``: simulate the design made by ``design`` from ``x0`` to ``t_final``.
-
-        ``design`` is the request that makes it: ``(endpoint, body)``,
-        ``{"endpoint", "body"}`` or an :class:`~formation_client.Example`.  The
-        service recomputes the design and solves the closed loop exactly (SPEC §9).
-        """
-        return self._send(
-            ep.simulate(
-                self._opts,
-                design=design,
-                x0=x0,
-                t_final=t_final,
-                samples=samples,
-                method=method,
-                encoding=encoding,
-                render=render,
-            )
-        )
-
-    def examples(self) -> list[t.Example]:
-        """``GET /v1/examples``: the paper's worked examples as ready-to-send bodies."""
-        return self._send(ep.examples(self._opts))
-
-    def example(self, name: str) -> t.Example:
-        """``GET /v1/examples/{name}``: one example (``NotFoundError`` for an unknown name)."""
-        return self._send(ep.example(self._opts, name=name))
-
-    def health(self) -> t.Health:
-        """``GET /health``: liveness and the server's version."""
-        return self._send(ep.health(self._opts))
-
-    def post(self, endpoint: str, body: Mapping[str, Any]) -> Any:
-        """Send any request ``body`` to the ``POST`` ``endpoint`` (e.g. an example's).
-
-        numpy arrays inside ``body`` are encoded; the answer is parsed into the
-        endpoint's result type (a decoded dict for endpoints the client does not
-        know).
-        """
-        return self._send(ep.post(self._opts, endpoint=endpoint, body=body))
+    assign = _sync(ep.assign)
+    predict_edges = _sync(ep.predict_edges)
+    repair = _sync(ep.repair)
+    formation = _sync(ep.formation)
+    rigid_formation = _sync(ep.rigid_formation)
+    circular_motion = _sync(ep.circular_motion)
+    hierarchical = _sync(ep.hierarchical)
+    choose_eigenvalues = _sync(ep.choose_eigenvalues)
+    design_topology = _sync(ep.design_topology)
+    simulate = _sync(ep.simulate)
+    examples = _sync(ep.examples)
+    example = _sync(ep.example)
+    health = _sync(ep.health)
+    post = _sync(ep.post)
 
     def run_example(self, example: t.Example | str) -> Any:
         """Post a paper example (or the example called ``example``) to its endpoint."""
         if isinstance(example, str):
             example = self.example(example)
         return self.post(example.endpoint, example.body)
+
+
+# --------------------------------------------------------------------------- async
 
 
 class AsyncDesignerClient(_Base):
@@ -727,373 +457,38 @@ class AsyncDesignerClient(_Base):
         await self.aclose()
 
     async def _send(self, call: ep.Call[T]) -> T:
-        content = self._content(call)
-        headers = self._headers(content is not None)
+        request = self._request(call)
         attempt = 0
         while True:
             try:
-                response = await self._http.request(
-                    call.method,
-                    self._url(call.path),
-                    content=content,
-                    headers=headers,
-                    timeout=self._request_timeout,
-                )
+                response = await self._http.request(**request)
             except httpx.TransportError as exc:
-                if attempt < self.max_retries and self._retry_exception(call, exc):
-                    await asyncio.sleep(self._delay(attempt))
-                    attempt += 1
-                    continue
-                raise self._transport_error(exc, call) from exc
-            if attempt < self.max_retries and self._retry_status(call, response):
-                await asyncio.sleep(self._delay(attempt, response))
-                attempt += 1
-                continue
-            return self._parse(call, response)
+                delay = self._retry_delay(call, attempt, error=exc)
+                if delay is None:
+                    raise self._transport_error(exc, call) from exc
+            else:
+                delay = self._retry_delay(call, attempt, response=response)
+                if delay is None:
+                    return self._parse(call, response)
+            await asyncio.sleep(delay)
+            attempt += 1
 
-    async def assign(
-        self,
-        A: Any,
-        B: Any,
-        eigenvalues: Any,
-        eigenvectors: Any,
-        *,
-        block_sizes: Sequence[int] | None = None,
-        project: bool | None = None,
-        tol: float | None = None,
-        output: Output | None = None,
-        encoding: Encoding | None = None,
-        simulate: Mapping[str, Any] | None = None,
-        render: Literal["svg"] | None = None,
-    ) -> t.Assignment:
-        """See :meth:`DesignerClient.assign`."""
-        return await self._send(
-            ep.assign(
-                self._opts,
-                A=A,
-                B=B,
-                eigenvalues=eigenvalues,
-                eigenvectors=eigenvectors,
-                block_sizes=block_sizes,
-                project=project,
-                tol=tol,
-                output=output,
-                encoding=encoding,
-                simulate=simulate,
-                render=render,
-            )
-        )
+    # -- endpoints (described in formation_client._endpoints) -----------------
 
-    async def predict_edges(
-        self,
-        eigenvalues: Any,
-        eigenvectors: Any,
-        *,
-        block_sizes: Sequence[int] | None = None,
-        tol: float | None = None,
-    ) -> t.Prediction:
-        """See :meth:`DesignerClient.predict_edges`."""
-        return await self._send(
-            ep.predict_edges(
-                self._opts,
-                eigenvalues=eigenvalues,
-                eigenvectors=eigenvectors,
-                block_sizes=block_sizes,
-                tol=tol,
-            )
-        )
-
-    async def repair(
-        self,
-        agents: Any,
-        gain: Any,
-        forbidden: Iterable[Any],
-        *,
-        eigenvalues: Any,
-        eigenvectors: Any,
-        block_sizes: Sequence[int] | None = None,
-        formation: Any = None,
-        method: Literal["pseudoinverse", "convex"] | None = None,
-        tol: float | None = None,
-        output: Output | None = None,
-        encoding: Encoding | None = None,
-    ) -> t.Repair:
-        """See :meth:`DesignerClient.repair`."""
-        return await self._send(
-            ep.repair(
-                self._opts,
-                agents=agents,
-                gain=gain,
-                forbidden=forbidden,
-                eigenvalues=eigenvalues,
-                eigenvectors=eigenvectors,
-                block_sizes=block_sizes,
-                formation=formation,
-                method=method,
-                tol=tol,
-                output=output,
-                encoding=encoding,
-            )
-        )
-
-    async def formation(
-        self,
-        agents: Any,
-        formation: Any,
-        *,
-        topology: Literal["star", "cycle", "line", "tree", "custom"] | None = None,
-        eigenvalues: Any = None,
-        eigenvectors: Any = None,
-        block_sizes: Sequence[int] | None = None,
-        margin: float | None = None,
-        parent: Sequence[int] | None = None,
-        root: int | None = None,
-        tol: float | None = None,
-        output: Output | None = None,
-        encoding: Encoding | None = None,
-        simulate: Mapping[str, Any] | None = None,
-        render: Literal["svg"] | None = None,
-    ) -> t.FormationDesign:
-        """See :meth:`DesignerClient.formation`."""
-        return await self._send(
-            ep.formation(
-                self._opts,
-                agents=agents,
-                formation=formation,
-                topology=topology,
-                eigenvalues=eigenvalues,
-                eigenvectors=eigenvectors,
-                block_sizes=block_sizes,
-                margin=margin,
-                parent=parent,
-                root=root,
-                tol=tol,
-                output=output,
-                encoding=encoding,
-                simulate=simulate,
-                render=render,
-            )
-        )
-
-    async def rigid_formation(
-        self,
-        agents: Any,
-        formation: Any,
-        size: float,
-        *,
-        eigenvalues: Any = None,
-        tol: float | None = None,
-        output: Output | None = None,
-        encoding: Encoding | None = None,
-        simulate: Mapping[str, Any] | None = None,
-        render: Literal["svg"] | None = None,
-    ) -> t.FormationDesign:
-        """See :meth:`DesignerClient.rigid_formation`."""
-        return await self._send(
-            ep.rigid_formation(
-                self._opts,
-                agents=agents,
-                formation=formation,
-                size=size,
-                eigenvalues=eigenvalues,
-                tol=tol,
-                output=output,
-                encoding=encoding,
-                simulate=simulate,
-                render=render,
-            )
-        )
-
-    async def circular_motion(
-        self,
-        agents: Any,
-        formation: Any,
-        rate: float,
-        *,
-        target: bool | None = None,
-        eigenvalues: Any = None,
-        tol: float | None = None,
-        output: Output | None = None,
-        encoding: Encoding | None = None,
-        simulate: Mapping[str, Any] | None = None,
-        render: Literal["svg"] | None = None,
-    ) -> t.FormationDesign:
-        """See :meth:`DesignerClient.circular_motion`."""
-        return await self._send(
-            ep.circular_motion(
-                self._opts,
-                agents=agents,
-                formation=formation,
-                rate=rate,
-                target=target,
-                eigenvalues=eigenvalues,
-                tol=tol,
-                output=output,
-                encoding=encoding,
-                simulate=simulate,
-                render=render,
-            )
-        )
-
-    async def hierarchical(
-        self,
-        agents: Any,
-        formation: Any,
-        *,
-        groups: Sequence[Sequence[int]] | None = None,
-        group_size: int | None = None,
-        local: Literal["star", "line", "tree", "dense"] | None = None,
-        leaders: Literal["star", "line", "tree", "cycle", "dense"] | None = None,
-        margin: float | None = None,
-        local_margin: float | None = None,
-        tol: float | None = None,
-        output: Output | None = None,
-        encoding: Encoding | None = None,
-        simulate: Mapping[str, Any] | None = None,
-        render: Literal["svg"] | None = None,
-    ) -> t.FormationDesign:
-        """See :meth:`DesignerClient.hierarchical`."""
-        return await self._send(
-            ep.hierarchical(
-                self._opts,
-                agents=agents,
-                formation=formation,
-                groups=groups,
-                group_size=group_size,
-                local=local,
-                leaders=leaders,
-                margin=margin,
-                local_margin=local_margin,
-                tol=tol,
-                output=output,
-                encoding=encoding,
-                simulate=simulate,
-                render=render,
-            )
-        )
-
-    async def choose_eigenvalues(
-        self,
-        agents: Any,
-        eigenvectors: Any,
-        *,
-        zero_edges: Iterable[Any] = (),
-        objective: Literal["margin", "gain", "sparsity"] | None = None,
-        margin: float | None = None,
-        max_gain: float | None = None,
-        gain_norm: Literal["fro", "max"] | None = None,
-        real_gain: bool | None = None,
-        formation_index: int | None = None,
-        fixed: Mapping[int, Any] | Iterable[tuple[int, Any]] | None = None,
-        separation: float | None = None,
-        rounds: int | None = None,
-        tol: float | None = None,
-        output: Output | None = None,
-        encoding: Encoding | None = None,
-    ) -> t.EigenvalueChoice:
-        """See :meth:`DesignerClient.choose_eigenvalues`."""
-        return await self._send(
-            ep.choose_eigenvalues(
-                self._opts,
-                agents=agents,
-                eigenvectors=eigenvectors,
-                zero_edges=zero_edges,
-                objective=objective,
-                margin=margin,
-                max_gain=max_gain,
-                gain_norm=gain_norm,
-                real_gain=real_gain,
-                formation_index=formation_index,
-                fixed=fixed,
-                separation=separation,
-                rounds=rounds,
-                tol=tol,
-                output=output,
-                encoding=encoding,
-            )
-        )
-
-    async def design_topology(
-        self,
-        agents: Any,
-        formation: Any,
-        *,
-        allowed_edges: Iterable[Any] | None = None,
-        forbidden_edges: Iterable[Any] | None = None,
-        alpha: float | None = None,
-        objective: Literal["gain", "margin"] | None = None,
-        certificate: Literal["gershgorin", "lyapunov"] | None = None,
-        max_gain: float | None = None,
-        root: int | None = None,
-        rounds: int | None = None,
-        tol: float | None = None,
-        output: Output | None = None,
-        encoding: Encoding | None = None,
-        simulate: Mapping[str, Any] | None = None,
-        render: Literal["svg"] | None = None,
-    ) -> t.TopologyDesign:
-        """See :meth:`DesignerClient.design_topology`."""
-        return await self._send(
-            ep.design_topology(
-                self._opts,
-                agents=agents,
-                formation=formation,
-                allowed_edges=allowed_edges,
-                forbidden_edges=forbidden_edges,
-                alpha=alpha,
-                objective=objective,
-                certificate=certificate,
-                max_gain=max_gain,
-                root=root,
-                rounds=rounds,
-                tol=tol,
-                output=output,
-                encoding=encoding,
-                simulate=simulate,
-                render=render,
-            )
-        )
-
-    async def simulate(
-        self,
-        design: Any,
-        x0: Any,
-        t_final: float,
-        *,
-        samples: int | None = None,
-        method: str | None = None,
-        encoding: Encoding | None = None,
-        render: Literal["svg"] | None = None,
-    ) -> t.Simulation:
-        """See :meth:`DesignerClient.simulate`."""
-        return await self._send(
-            ep.simulate(
-                self._opts,
-                design=design,
-                x0=x0,
-                t_final=t_final,
-                samples=samples,
-                method=method,
-                encoding=encoding,
-                render=render,
-            )
-        )
-
-    async def examples(self) -> list[t.Example]:
-        """See :meth:`DesignerClient.examples`."""
-        return await self._send(ep.examples(self._opts))
-
-    async def example(self, name: str) -> t.Example:
-        """See :meth:`DesignerClient.example`."""
-        return await self._send(ep.example(self._opts, name=name))
-
-    async def health(self) -> t.Health:
-        """See :meth:`DesignerClient.health`."""
-        return await self._send(ep.health(self._opts))
-
-    async def post(self, endpoint: str, body: Mapping[str, Any]) -> Any:
-        """See :meth:`DesignerClient.post`."""
-        return await self._send(ep.post(self._opts, endpoint=endpoint, body=body))
+    assign = _async(ep.assign)
+    predict_edges = _async(ep.predict_edges)
+    repair = _async(ep.repair)
+    formation = _async(ep.formation)
+    rigid_formation = _async(ep.rigid_formation)
+    circular_motion = _async(ep.circular_motion)
+    hierarchical = _async(ep.hierarchical)
+    choose_eigenvalues = _async(ep.choose_eigenvalues)
+    design_topology = _async(ep.design_topology)
+    simulate = _async(ep.simulate)
+    examples = _async(ep.examples)
+    example = _async(ep.example)
+    health = _async(ep.health)
+    post = _async(ep.post)
 
     async def run_example(self, example: t.Example | str) -> Any:
         """See :meth:`DesignerClient.run_example`."""

@@ -1,9 +1,14 @@
-"""One request builder per endpoint, shared by the sync and async clients.
+"""One request builder per endpoint: the single description the sync and async clients share.
 
 A builder turns numpy arrays and plain Python values into a :class:`Call`:
 the HTTP method, the path, the JSON body (wire format, binary above the
-threshold) and the parser that turns the answer into a typed result.  The
-clients only send calls; no endpoint knowledge lives in them.
+threshold) and the parser that turns the answer into a typed result.  Each
+builder has the signature and the docstring of the client method of the
+same name, with the client's :class:`Options` first: ``DesignerClient`` and
+``AsyncDesignerClient`` make their methods from these builders
+(:func:`formation_client._client._sync` / ``_async``), so that the two
+classes differ only in how they send a call.  No endpoint knowledge lives in
+the clients.
 """
 
 from __future__ import annotations
@@ -184,19 +189,29 @@ _PARSERS: dict[str, Callable[[Any], Any]] = {
 
 def assign(
     opts: Options,
-    *,
     A: Any,
     B: Any,
     eigenvalues: Any,
     eigenvectors: Any,
-    block_sizes: Sequence[int] | None,
-    project: bool | None,
-    tol: float | None,
-    output: Output | None,
-    encoding: Encoding | None,
+    *,
+    block_sizes: Sequence[int] | None = None,
+    project: bool | None = None,
+    tol: float | None = None,
+    output: Output | None = None,
+    encoding: Encoding | None = None,
     simulate: Mapping[str, Any] | None = None,
     render: Literal["svg"] | None = None,
 ) -> Call[t.Assignment]:
+    """``POST /v1/assign``: F with (A + B F) V = V J (SPEC §2).
+
+    ``A`` (n×n), ``B`` (n×m), ``eigenvalues`` (n) and ``eigenvectors`` (n×n,
+    columns) are array-likes, complex allowed (``B`` may be scipy.sparse).
+    ``block_sizes`` groups columns into Jordan chains; ``project`` replaces
+    non-achievable columns by the closest achievable ones instead of raising
+    :class:`~formation_client.NotAchievableError`.  ``simulate``
+    (``{"x0", "t_final", "samples"}``) adds a trajectory, ``render="svg"``
+    pictures.  ``None`` leaves the server's default.
+    """
     thr = opts.binary_threshold
     body: dict[str, Any] = {
         "A": encode_matrix(A, "A", threshold=thr),
@@ -217,12 +232,13 @@ def assign(
 
 def predict_edges(
     opts: Options,
-    *,
     eigenvalues: Any,
     eigenvectors: Any,
-    block_sizes: Sequence[int] | None,
-    tol: float | None,
+    *,
+    block_sizes: Sequence[int] | None = None,
+    tol: float | None = None,
 ) -> Call[t.Prediction]:
+    """``POST /v1/topology/predict``: the graph of M = V J V⁻¹ without a gain (Theorem 2)."""
     thr = opts.binary_threshold
     body: dict[str, Any] = {
         "eigenvalues": encode_array(eigenvalues, "eigenvalues", threshold=thr),
@@ -235,19 +251,26 @@ def predict_edges(
 
 def repair(
     opts: Options,
-    *,
     agents: Any,
     gain: Any,
     forbidden: Iterable[Any],
+    *,
     eigenvalues: Any,
     eigenvectors: Any,
-    block_sizes: Sequence[int] | None,
-    formation: Any,
-    method: Literal["pseudoinverse", "convex"] | None,
-    tol: float | None,
-    output: Output | None,
-    encoding: Encoding | None,
+    block_sizes: Sequence[int] | None = None,
+    formation: Any = None,
+    method: Literal["pseudoinverse", "convex"] | None = None,
+    tol: float | None = None,
+    output: Output | None = None,
+    encoding: Encoding | None = None,
 ) -> Call[t.Repair]:
+    """``POST /v1/repair``: remove ``forbidden`` edges ``(source, target)`` from ``gain``.
+
+    ``agents`` is ``(a, b)`` (1-D, diagonal agents), ``(A, B)`` (matrices)
+    or a mapping with those keys.  ``method="pseudoinverse"`` is the paper's
+    Section III.B (it may fail: see ``verification.converges``);
+    ``"convex"`` a certified repair (SPEC §5).
+    """
     thr = opts.binary_threshold
     body: dict[str, Any] = {
         "agents": agents_body(agents, opts),
@@ -314,22 +337,28 @@ def _vector(value: Any, name: str, opts: Options) -> Any:
 
 def formation(
     opts: Options,
-    *,
     agents: Any,
     formation: Any,
-    topology: Literal["star", "cycle", "line", "tree", "custom"] | None,
-    eigenvalues: Any,
-    eigenvectors: Any,
-    block_sizes: Sequence[int] | None,
-    margin: float | None,
-    parent: Sequence[int] | None,
-    root: int | None,
-    tol: float | None,
-    output: Output | None,
-    encoding: Encoding | None,
-    simulate: Mapping[str, Any] | None,
-    render: Literal["svg"] | None,
+    *,
+    topology: Literal["star", "cycle", "line", "tree", "custom"] | None = None,
+    eigenvalues: Any = None,
+    eigenvectors: Any = None,
+    block_sizes: Sequence[int] | None = None,
+    margin: float | None = None,
+    parent: Sequence[int] | None = None,
+    root: int | None = None,
+    tol: float | None = None,
+    output: Output | None = None,
+    encoding: Encoding | None = None,
+    simulate: Mapping[str, Any] | None = None,
+    render: Literal["svg"] | None = None,
 ) -> Call[t.FormationDesign]:
+    """``POST /v1/formations``: Problem 1, the agents converge to c·f (Proposition 1).
+
+    ``topology`` ``star`` (default), ``cycle``, ``line`` or ``tree`` (with
+    ``parent``) are O(n) closed forms answered sparse (SPEC §4); ``custom``
+    assigns the given ``eigenvalues`` / ``eigenvectors`` exactly.
+    """
     body: dict[str, Any] = {
         "agents": agents_body(agents, opts),
         "formation": encode_array(formation, "formation", threshold=opts.binary_threshold),
@@ -364,17 +393,23 @@ def formation(
 
 def rigid_formation(
     opts: Options,
-    *,
     agents: Any,
     formation: Any,
     size: float,
-    eigenvalues: Any,
-    tol: float | None,
-    output: Output | None,
-    encoding: Encoding | None,
-    simulate: Mapping[str, Any] | None,
-    render: Literal["svg"] | None,
+    *,
+    eigenvalues: Any = None,
+    tol: float | None = None,
+    output: Output | None = None,
+    encoding: Encoding | None = None,
+    simulate: Mapping[str, Any] | None = None,
+    render: Literal["svg"] | None = None,
 ) -> Call[t.FormationDesign]:
+    """``POST /v1/formations/rigid``: Problem 2, a rigid formation of size d (``size``).
+
+    Agents 0 and 1 lead; the inter-leader distance converges to
+    ``size·|f₁ − f₀|`` (``extras`` reports it; the nonlinear leader law runs in
+    simulations).
+    """
     body: dict[str, Any] = {
         "agents": agents_body(agents, opts),
         "formation": encode_array(formation, "formation", threshold=opts.binary_threshold),
@@ -397,18 +432,23 @@ def rigid_formation(
 
 def circular_motion(
     opts: Options,
-    *,
     agents: Any,
     formation: Any,
     rate: float,
-    target: bool | None,
-    eigenvalues: Any,
-    tol: float | None,
-    output: Output | None,
-    encoding: Encoding | None,
-    simulate: Mapping[str, Any] | None,
-    render: Literal["svg"] | None,
+    *,
+    target: bool | None = None,
+    eigenvalues: Any = None,
+    tol: float | None = None,
+    output: Output | None = None,
+    encoding: Encoding | None = None,
+    simulate: Mapping[str, Any] | None = None,
+    render: Literal["svg"] | None = None,
 ) -> Call[t.FormationDesign]:
+    """``POST /v1/formations/circular``: Problem 3, circle at angular ``rate`` b (b > 0: ccw).
+
+    ``target=True`` appends a static target as agent n and makes it the root
+    (target encircling, Section VII).
+    """
     body: dict[str, Any] = {
         "agents": agents_body(agents, opts),
         "formation": encode_array(formation, "formation", threshold=opts.binary_threshold),
@@ -432,21 +472,26 @@ def circular_motion(
 
 def hierarchical(
     opts: Options,
-    *,
     agents: Any,
     formation: Any,
-    groups: Sequence[Sequence[int]] | None,
-    group_size: int | None,
-    local: Literal["star", "line", "tree", "dense"] | None,
-    leaders: Literal["star", "line", "tree", "cycle", "dense"] | None,
-    margin: float | None,
-    local_margin: float | None,
-    tol: float | None,
-    output: Output | None,
-    encoding: Encoding | None,
-    simulate: Mapping[str, Any] | None,
-    render: Literal["svg"] | None,
+    *,
+    groups: Sequence[Sequence[int]] | None = None,
+    group_size: int | None = None,
+    local: Literal["star", "line", "tree", "dense"] | None = None,
+    leaders: Literal["star", "line", "tree", "cycle", "dense"] | None = None,
+    margin: float | None = None,
+    local_margin: float | None = None,
+    tol: float | None = None,
+    output: Output | None = None,
+    encoding: Encoding | None = None,
+    simulate: Mapping[str, Any] | None = None,
+    render: Literal["svg"] | None = None,
 ) -> Call[t.FormationDesign]:
+    """``POST /v1/hierarchical``: hierarchical synthesis (Section V, Erratum 1 fixed).
+
+    ``agents`` are diagonal ``(a, b)``; ``groups`` (each led by its first member)
+    or ``group_size`` partition them.  The answer is sparse, O(n).
+    """
     agents_wire = agents_body(agents, opts)
     if set(agents_wire) != {"a", "b"}:
         raise ValueError("hierarchical: agents must be diagonal, (a, b) or {'a': ..., 'b': ...}.")
@@ -476,23 +521,28 @@ def hierarchical(
 
 def choose_eigenvalues(
     opts: Options,
-    *,
     agents: Any,
     eigenvectors: Any,
-    zero_edges: Iterable[Any],
-    objective: Literal["margin", "gain", "sparsity"] | None,
-    margin: float | None,
-    max_gain: float | None,
-    gain_norm: Literal["fro", "max"] | None,
-    real_gain: bool | None,
-    formation_index: int | None,
-    fixed: Mapping[int, Any] | Iterable[tuple[int, Any]] | None,
-    separation: float | None,
-    rounds: int | None,
-    tol: float | None,
-    output: Output | None,
-    encoding: Encoding | None,
+    *,
+    zero_edges: Iterable[Any] = (),
+    objective: Literal["margin", "gain", "sparsity"] | None = None,
+    margin: float | None = None,
+    max_gain: float | None = None,
+    gain_norm: Literal["fro", "max"] | None = None,
+    real_gain: bool | None = None,
+    formation_index: int | None = None,
+    fixed: Mapping[int, Any] | Iterable[tuple[int, Any]] | None = None,
+    separation: float | None = None,
+    rounds: int | None = None,
+    tol: float | None = None,
+    output: Output | None = None,
+    encoding: Encoding | None = None,
 ) -> Call[t.EigenvalueChoice]:
+    """``POST /v1/topology/eigenvalues``: eigenvalues for fixed eigenvectors (SPEC §6).
+
+    ``zero_edges`` are ``(source, target)`` entries of M that must vanish;
+    infeasible requests raise :class:`~formation_client.InfeasibleDesignError`.
+    """
     body: dict[str, Any] = {
         "agents": agents_body(agents, opts),
         "eigenvectors": encode_matrix(
@@ -521,23 +571,26 @@ def choose_eigenvalues(
 
 def design_topology(
     opts: Options,
-    *,
     agents: Any,
     formation: Any,
-    allowed_edges: Iterable[Any] | None,
-    forbidden_edges: Iterable[Any] | None,
-    alpha: float | None,
-    objective: Literal["gain", "margin"] | None,
-    certificate: Literal["gershgorin", "lyapunov"] | None,
-    max_gain: float | None,
-    root: int | None,
-    rounds: int | None,
-    tol: float | None,
-    output: Output | None,
-    encoding: Encoding | None,
-    simulate: Mapping[str, Any] | None,
-    render: Literal["svg"] | None,
+    *,
+    allowed_edges: Iterable[Any] | None = None,
+    forbidden_edges: Iterable[Any] | None = None,
+    alpha: float | None = None,
+    objective: Literal["gain", "margin"] | None = None,
+    certificate: Literal["gershgorin", "lyapunov"] | None = None,
+    max_gain: float | None = None,
+    root: int | None = None,
+    rounds: int | None = None,
+    tol: float | None = None,
+    output: Output | None = None,
+    encoding: Encoding | None = None,
+    simulate: Mapping[str, Any] | None = None,
+    render: Literal["svg"] | None = None,
 ) -> Call[t.TopologyDesign]:
+    """``POST /v1/topology/design``: a Problem 1 design inside ``allowed_edges``
+    (or avoiding ``forbidden_edges``), certified by convex optimisation (SPEC §6).
+    """
     body: dict[str, Any] = {
         "agents": agents_body(agents, opts),
         "formation": encode_array(formation, "formation", threshold=opts.binary_threshold),
@@ -588,15 +641,21 @@ def design_reference(design: Any) -> dict[str, Any]:
 
 def simulate(
     opts: Options,
-    *,
     design: Any,
     x0: Any,
     t_final: float,
-    samples: int | None,
-    method: str | None,
-    encoding: Encoding | None,
-    render: Literal["svg"] | None,
+    *,
+    samples: int | None = None,
+    method: str | None = None,
+    encoding: Encoding | None = None,
+    render: Literal["svg"] | None = None,
 ) -> Call[t.Simulation]:
+    """``POST /v1/simulate``: simulate the design made by ``design`` from ``x0`` to ``t_final``.
+
+    ``design`` is the request that makes it: ``(endpoint, body)``,
+    ``{"endpoint", "body"}`` or an :class:`~formation_client.Example`.  The
+    service recomputes the design and solves the closed loop exactly (SPEC §9).
+    """
     ref = design_reference(design)
     body: dict[str, Any] = {
         "design": {"endpoint": ref["endpoint"], "body": value_body(ref["body"], "design", opts)},
@@ -612,22 +671,31 @@ def simulate(
 
 
 def examples(opts: Options) -> Call[list[t.Example]]:
+    """``GET /v1/examples``: the paper's worked examples as ready-to-send bodies."""
+
     def parse(data: Any) -> list[t.Example]:
         return [t.Example.from_wire(e) for e in data["examples"]]
 
     return Call("GET", "/v1/examples", None, parse)
 
 
-def example(opts: Options, *, name: str) -> Call[t.Example]:
+def example(opts: Options, name: str) -> Call[t.Example]:
+    """``GET /v1/examples/{name}``: one example (``NotFoundError`` for an unknown name)."""
     return Call("GET", f"/v1/examples/{quote(name, safe='')}", None, t.Example.from_wire)
 
 
 def health(opts: Options) -> Call[t.Health]:
+    """``GET /health``: liveness and the server's version."""
     return Call("GET", "/health", None, t.Health.from_wire)
 
 
-def post(opts: Options, *, endpoint: str, body: Mapping[str, Any]) -> Call[Any]:
-    """Any body to any ``POST`` endpoint; arrays in ``body`` are encoded, the answer parsed."""
+def post(opts: Options, endpoint: str, body: Mapping[str, Any]) -> Call[Any]:
+    """Send any request ``body`` to the ``POST`` ``endpoint`` (e.g. an example's).
+
+    numpy arrays inside ``body`` are encoded; the answer is parsed into the
+    endpoint's result type (a decoded dict for endpoints the client does not
+    know).
+    """
     if not endpoint.startswith("/"):
         raise ValueError(f"endpoint must be a path such as /v1/assign, got {endpoint!r}.")
     encoded = value_body(dict(body), "body", opts)
