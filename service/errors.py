@@ -75,9 +75,9 @@ class Problem(BaseModel):
     status: int = Field(description="The HTTP status code.")
     detail: str = Field(description="What was wrong with this request, and what to do.")
     code: str = Field(
-        description="Stable machine-readable name: `invalid_input`, `not_achievable`, "
-        "`ill_conditioned`, `infeasible`, `solver_failed`, `limit_exceeded`, "
-        "`body_too_large`, `not_found`."
+        description="Stable machine-readable name, one of: "
+        + ", ".join(f"`{code}`" for code in _TITLES)
+        + "."
     )
     columns: list[int] | None = Field(
         None, description="0-based eigenvector columns at fault (not_achievable, invalid_input)."

@@ -193,3 +193,29 @@ def test_docs_page_works_offline(client):
         assert r.status_code == 200 and len(r.content) > 1000, asset
     assert client.get("/redoc").status_code == 200
     assert client.get("/openapi.json").json() == _document()
+
+
+def _subclasses(cls: type) -> list[type]:
+    return [cls] + [c for sub in cls.__subclasses__() for c in _subclasses(sub)]
+
+
+def test_problem_code_lists_every_code_the_service_answers():
+    """The documented ``code`` values cover the designer's error classes and every code
+    the service's own sources pass to a problem document (read from the sources, so that a
+    new code cannot be left out of the document)."""
+    from designer.errors import DesignError
+
+    documented = set(
+        re.findall(r"`([a-z_]+)`", _document()["components"]["schemas"]["Problem"]["properties"]
+                   ["code"]["description"])
+    )  # fmt: skip
+    designer_codes = {cls.code for cls in _subclasses(DesignError)}
+    service_codes: set[str] = set()
+    for path in (ROOT / "service").rglob("*.py"):
+        text = path.read_text(encoding="utf-8")
+        service_codes |= set(re.findall(r"ServiceError\(\s*\d+,\s*\"([a-z_]+)\"", text))
+        service_codes |= set(re.findall(r"problem_response\(\s*\d+,\s*\"([a-z_]+)\"", text))
+        service_codes |= set(re.findall(r"\bcode(?:,\s*detail)?\s*=\s*\"([a-z_]+)\"", text))
+    assert {"limit_exceeded", "unauthorized", "not_found"} <= service_codes  # the scan works
+    answered = designer_codes | service_codes
+    assert answered <= documented, answered - documented

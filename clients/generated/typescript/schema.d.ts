@@ -1972,7 +1972,7 @@ export interface components {
         Problem: {
             /**
              * Code
-             * @description Stable machine-readable name: `invalid_input`, `not_achievable`, `ill_conditioned`, `infeasible`, `solver_failed`, `limit_exceeded`, `body_too_large`, `not_found`.
+             * @description Stable machine-readable name, one of: `design_error`, `invalid_input`, `not_achievable`, `ill_conditioned`, `infeasible`, `solver_failed`, `limit_exceeded`, `body_too_large`, `not_found`, `unauthorized`, `forbidden`, `internal_error`, `method_not_allowed`, `http_error`.
              */
             code: string;
             /**

@@ -25,8 +25,9 @@ class Problem:
     """ An RFC 9457 problem document, with the designer's machine-readable ``code``.
 
         Attributes:
-            code (str): Stable machine-readable name: `invalid_input`, `not_achievable`, `ill_conditioned`, `infeasible`,
-                `solver_failed`, `limit_exceeded`, `body_too_large`, `not_found`.
+            code (str): Stable machine-readable name, one of: `design_error`, `invalid_input`, `not_achievable`,
+                `ill_conditioned`, `infeasible`, `solver_failed`, `limit_exceeded`, `body_too_large`, `not_found`,
+                `unauthorized`, `forbidden`, `internal_error`, `method_not_allowed`, `http_error`.
             detail (str): What was wrong with this request, and what to do.
             status (int): The HTTP status code.
             title (str): Short human-readable summary of the problem type.
