@@ -38,6 +38,10 @@ __all__ = [
 GraphKind = Literal["star", "cycle", "line", "tree", "general"]
 
 DEFAULT_TOL = 1e-9
+#: up to this many agents a graph is analysed on dense arrays (boolean reachability by
+#: repeated squaring, O(n³ log n)) instead of scipy.sparse + csgraph, whose set-up costs
+#: hundreds of microseconds — far more than the analysis of a small graph
+SMALL_GRAPH_N = 32
 #: at most this many source components are listed (a graph with no edges has n of them)
 MAX_LISTED_COMPONENTS = 64
 
@@ -149,7 +153,13 @@ class Graph:
 def _off_diagonal_pattern(
     matrix: np.ndarray | sp.sparray | sp.spmatrix, tol: float
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(rows, cols, values) of the off-diagonal entries above the zero threshold."""
+    """(rows, cols, values) of the off-diagonal entries above the zero threshold.
+
+    Row-major order.  A small sparse matrix is read densely (the same entries,
+    duplicates summed, without the set-up cost of a COO copy).
+    """
+    if sp.issparse(matrix) and max(matrix.shape) <= SMALL_GRAPH_N:
+        matrix = matrix.toarray()  # type: ignore[union-attr]
     if sp.issparse(matrix):
         thr = zero_threshold(matrix, tol)
         coo = sp.coo_array(matrix)
@@ -171,6 +181,30 @@ def _off_diagonal_pattern(
     return rows.astype(np.int64), cols.astype(np.int64), np.asarray(vals, dtype=np.complex128)
 
 
+def _strong_labels(n: int, sources: np.ndarray, targets: np.ndarray) -> np.ndarray:
+    """Strongly connected component of each node, labelled by its smallest member.
+
+    Up to ``SMALL_GRAPH_N`` nodes from boolean reachability: ``R[i, j]`` (``j``
+    reachable from ``i``) is ``(I + Adj)^(n−1)`` by repeated squaring, and ``i``, ``j``
+    share a component iff ``R[i, j] and R[j, i]`` — O(n³ log n) on tiny arrays.
+    Above, csgraph (Pearce's algorithm, O(n + |E|)), relabelled.
+    """
+    if n <= SMALL_GRAPH_N:
+        reach = np.eye(n)  # 0/1 in floating point: BLAS products, single-threaded at this size
+        reach[sources, targets] = 1.0
+        for _ in range(int(n - 1).bit_length()):  # paths of up to 2^k ≥ n − 1 steps
+            reach = np.minimum(reach @ reach, 1.0)
+        mutual = (reach * reach.T) > 0
+        return np.argmax(mutual, axis=1)  # the first True of a row: the smallest member
+    adjacency = sp.csr_array(
+        (np.ones(sources.size, dtype=np.int8), (sources, targets)), shape=(n, n)
+    )
+    count, labels = connected_components(adjacency, directed=True, connection="strong")
+    smallest = np.full(count, n, dtype=np.int64)
+    np.minimum.at(smallest, labels, np.arange(n, dtype=np.int64))
+    return smallest[labels]
+
+
 def _source_components(
     n: int, sources: np.ndarray, targets: np.ndarray
 ) -> tuple[tuple[int, ...], ...]:
@@ -178,21 +212,23 @@ def _source_components(
 
     Every node is reachable from the union of these; the graph has a directed
     spanning tree iff there is exactly one, and then its members are the roots.
+    Listed in the order of their smallest members, members ascending.
+
+    Notes
+    -----
+    O(n + |E|) (dense arrays up to ``SMALL_GRAPH_N`` nodes: :func:`_strong_labels`).
     """
     if n == 1:
         return ((0,),)
-    adjacency = sp.csr_array(
-        (np.ones(sources.size, dtype=np.int8), (sources, targets)), shape=(n, n)
-    )
-    _, labels = connected_components(adjacency, directed=True, connection="strong")
+    labels = _strong_labels(n, sources, targets)  # labels[i]: smallest member of i's component
     crossing = labels[sources] != labels[targets]
-    has_incoming = np.zeros(labels.max() + 1, dtype=bool)
+    has_incoming = np.zeros(n, dtype=bool)
     has_incoming[labels[targets[crossing]]] = True
-    nodes = np.flatnonzero(~has_incoming[labels])  # members of source components
-    node_labels = labels[nodes]
-    order = np.argsort(node_labels, kind="stable")
-    nodes, node_labels = nodes[order], node_labels[order]
-    cuts = np.flatnonzero(np.diff(node_labels)) + 1
+    nodes = np.flatnonzero(~has_incoming[labels])  # members of source components, ascending
+    key = labels[nodes]
+    order = np.argsort(key, kind="stable")
+    nodes, key = nodes[order], key[order]
+    cuts = np.flatnonzero(np.diff(key)) + 1
     groups = np.split(nodes, cuts)[:MAX_LISTED_COMPONENTS]
     return tuple(tuple(g.tolist()) for g in groups)
 
