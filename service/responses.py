@@ -44,8 +44,8 @@ async def json_response(body: ParsedBody[Any], build: Callable[[Any], Any]) -> R
     """Validate ``body`` and run ``build`` on the request model (designer call + encoding)
     in one worker thread; answer its JSON.
 
-    One hand-over to a thread per request: for the paper's n = 5 examples each
-    costs about as much CPU as the designer call itself.
+    One hand-over to a thread per request: each costs about 0.3 ms of CPU here,
+    a fifth of the designer call of one of the paper's n = 5 examples.
     """
 
     def work() -> tuple[int, list[bytes]]:
