@@ -25,7 +25,7 @@ import scipy.linalg as sla
 import scipy.sparse as sp
 
 from ._checks import as_block_sizes, as_matrix, as_vector
-from ._linalg import factor_eigenvectors
+from ._linalg import column_scales, divide_exactly, factor_eigenvectors, safe_norm
 from .assign import Assignment
 from .design import Agents, FormationDesign, RepairResult, Verification
 from .errors import IllConditionedError, InvalidInputError
@@ -33,7 +33,7 @@ from .formations import as_agents
 from .graph import DEFAULT_TOL, graph_of
 from .jordan import times_jordan
 
-__all__ = ["repair", "repair_rows", "problem1_verification"]
+__all__ = ["repair", "repair_rows", "problem1_verification", "rounding_bound"]
 
 METHODS = ("pseudoinverse", "convex")
 
@@ -48,6 +48,68 @@ def _agents_matrices(agents: Agents) -> tuple[np.ndarray, np.ndarray]:
 
 def _dense(x: Any) -> np.ndarray:
     return np.asarray(x.toarray() if sp.issparse(x) else x)
+
+
+def _require_finite(x: np.ndarray, what: str) -> None:
+    """Refuse (rather than return) a step that overflowed double precision."""
+    bad = ~np.isfinite(x)
+    if not np.any(bad):
+        return
+    rows = np.flatnonzero(np.any(bad, axis=1) if bad.ndim == 2 else bad).tolist()
+    raise InvalidInputError(
+        f"{what} overflows double precision in row(s) {rows[:20]}: some |aᵢ| is too large or "
+        "some |bᵢ| too small next to the eigenvalues and eigenvectors (the gain would hold "
+        "inf/NaN); rescale the states or time, e.g. divide A and the eigenvalues by a common "
+        "factor, or scale B up.",
+        rows=rows[:100],
+    )
+
+
+def _power_of_two_scale(x: np.ndarray) -> float:
+    """A power of two near ``max |x|`` (1 for zero): dividing by it is exact.
+
+    As :func:`designer._linalg.power_of_two_scale`, but capped at 2¹⁰²³ so that
+    entries above 2¹⁰²³ ≈ 9e307 do not overflow the scale itself.
+    """
+    peak = float(np.max(np.abs(x))) if np.size(x) else 0.0
+    if peak == 0.0 or not np.isfinite(peak):
+        return 1.0
+    return float(np.ldexp(1.0, min(int(np.frexp(peak)[1]), 1023)))
+
+
+def _change(F_hat: np.ndarray, F: np.ndarray) -> float:
+    """``‖F̂ − F‖_F`` without overflow: both scaled exactly by one power of two first."""
+    s = max(_power_of_two_scale(F_hat), _power_of_two_scale(F))
+    unit = safe_norm(divide_exactly(F_hat, s) - divide_exactly(F, s))
+    with np.errstate(over="ignore"):
+        change = s * unit
+    if not np.isfinite(change):
+        raise InvalidInputError(
+            f"the change ‖F̂ − F‖ of the repair ({unit:.3g} × {s:.3g}) overflows double "
+            "precision: the gains are near the largest float; scale B up (or the states) so "
+            "that the gains are smaller."
+        )
+    return change
+
+
+def rounding_bound(
+    agents: Agents, A: np.ndarray, B: np.ndarray, F: np.ndarray, M: np.ndarray
+) -> np.ndarray:
+    """Entrywise bound on ``|fl(A + B F) − (A + B F)|`` (Higham, *Accuracy and Stability*, §3).
+
+    ``M`` is the computed ``A + B F``.  Diagonal agents: one product and one sum
+    per entry (the other terms of ``B @ F`` are exact zeros), so
+    ``u (|bᵢ| |Fᵢⱼ| + |Mᵢⱼ|)`` with ``u = eps/2``; ``m`` inputs:
+    ``γ_{m+1} (|A| + |B| |F|)``.  O(n² m).
+    """
+    u = 0.5 * float(np.finfo(float).eps) * 1.01
+    with np.errstate(over="ignore"):
+        if agents.is_diagonal:
+            b = np.abs(np.asarray(agents.b))
+            return u * (b[:, None] * np.abs(F) + np.abs(M))  # type: ignore[no-any-return]
+        m = B.shape[1]
+        gamma = (m + 1) * u / (1.0 - (m + 1) * u)
+        return gamma * (np.abs(A) + np.abs(B) @ np.abs(F))  # type: ignore[no-any-return]
 
 
 def _forbidden_pairs(forbidden: Any, m: int, n: int) -> tuple[tuple[int, int], ...]:
@@ -136,7 +198,10 @@ def _eigenstructure_of(
         raise InvalidInputError("eigenvectors were given without eigenvalues: pass both.")
     lam = as_vector("eigenvalues", eigenvalues, length=n).astype(np.complex128)
     sizes = as_block_sizes(block_sizes, n)
-    factor_eigenvectors(V)  # ψ and the repair mean nothing for a singular V
+    # ψ and the repair mean nothing for a singular V; its columns are scaled first (one
+    # power of two per Jordan block), as in assign: a formation column of size 1e-300
+    # next to unit vectors does not make V singular
+    factor_eigenvectors(V * column_scales(V, sizes)[np.newaxis, :])
     return lam, V, sizes
 
 
@@ -211,6 +276,7 @@ def problem1_verification(
     is_real: bool,
     tol: float = DEFAULT_TOL,
     notes: Sequence[str] = (),
+    rounding: np.ndarray | None = None,
 ) -> tuple[Verification, np.ndarray, np.ndarray]:
     """Check Problem 1 on a dense closed loop by eigen-solves (small n).
 
@@ -220,6 +286,25 @@ def problem1_verification(
     spectrum is ``{0} ∪ spec(G)`` with ``G = (Uᴴ M U)[1:, 1:]``: the verdict
     uses the eigenvalues of the deflated ``G``, never a guess of which computed
     eigenvalue of ``M`` "is" the zero one.
+
+    Parameters
+    ----------
+    closed_loop : (n, n) ndarray
+        ``M``, as computed.
+    formation : (n,) ndarray or None
+        ``f``.
+    is_real : bool
+        Whether the gain is real (a real left eigenvector is then returned real).
+    tol : float
+        Relative tolerance of ``‖M f‖ / (‖M‖ ‖f‖)`` and of the eigenvalue 0.
+    notes : sequence of str
+        Notes to carry into the verification.
+    rounding : (n, n) ndarray, optional
+        Entrywise bound ``E`` on how far the exact closed loop (``A + B F`` of the
+        returned gain) may be from ``closed_loop`` (:func:`rounding_bound`).
+        Convergence is then certified only if it survives ``E``: the formation
+        residual plus ``‖E |f|‖ / (‖M‖ ‖f‖)`` within ``tol``, and the eigenvalue
+        shift allowed by Bauer–Fike, ``cond(V̂) ‖E‖_F``, below half the margin.
 
     Returns
     -------
@@ -233,7 +318,9 @@ def problem1_verification(
 
     Notes
     -----
-    Two dense eigen-solves and one SVD: O(n³).
+    Two dense eigen-solves and one SVD: O(n³).  Norms and residuals are taken
+    on ``M`` and ``f`` scaled exactly by powers of two, so entries from
+    1e-300 to 1e300 neither overflow nor underflow.
     """
     M = np.asarray(closed_loop, dtype=np.complex128)
     n = M.shape[0]
@@ -241,9 +328,12 @@ def problem1_verification(
     lam, vecs = np.linalg.eig(M)
     order = np.lexsort((lam.imag, -lam.real))
     lam, vecs = lam[order], vecs[:, order]
-    M_norm = float(np.linalg.norm(M))
-    eig_residual = float(
-        np.linalg.norm(M @ vecs - vecs * lam) / max(M_norm * float(np.linalg.norm(vecs)), 1e-300)
+    # residuals on M scaled exactly by a power of two (‖M‖ of entries above 1e154 overflows)
+    s_M = _power_of_two_scale(M)
+    M_unit = divide_exactly(M, s_M)
+    M_norm = safe_norm(M_unit)
+    eig_residual = safe_norm(M_unit @ vecs - vecs * divide_exactly(lam, s_M)) / max(
+        M_norm * safe_norm(vecs), 1e-300
     )
     with np.errstate(divide="ignore"):
         condition = float(np.linalg.cond(vecs)) if n else 1.0
@@ -265,15 +355,36 @@ def problem1_verification(
         )
         return verification, lam, vecs
     f = np.asarray(formation, dtype=np.complex128)
-    f_norm = float(np.linalg.norm(f))
-    formation_residual = float(np.linalg.norm(M @ f) / max(M_norm * f_norm, 1e-300))
-    U = sla.qr(f[:, None] / f_norm)[0]
+    s_f = _power_of_two_scale(f)
+    f_unit = divide_exactly(f, s_f)
+    f_norm = safe_norm(f_unit)
+    formation_residual = safe_norm(M_unit @ f_unit) / max(M_norm * f_norm, 1e-300)
+    U = sla.qr(f_unit[:, None] / f_norm)[0]
     G = (U.conj().T @ M @ U)[1:, 1:]
     others = np.linalg.eigvals(G) if n > 1 else np.zeros(0, dtype=np.complex128)
     margin = float(-others.real.max()) if others.size else float("inf")
     holds_formation = formation_residual <= tol
     stable = margin > tol * scale
-    converges = bool(holds_formation and stable)
+    certified = True
+    if rounding is not None:
+        # the exact loop is M + Δ with |Δ| ≤ E entrywise: ‖Δ f‖ ≤ ‖E |f|‖, and its
+        # eigenvalues are within cond(V̂) ‖Δ‖₂ ≤ cond(V̂) ‖E‖_F of M's (Bauer–Fike)
+        with np.errstate(over="ignore", invalid="ignore"):
+            E_unit = divide_exactly(np.asarray(rounding, dtype=np.float64), s_M)
+            f_spread = safe_norm(E_unit @ np.abs(f_unit)) / max(M_norm * f_norm, 1e-300)
+            shift = condition * safe_norm(E_unit) * s_M
+        certified = bool(formation_residual + f_spread <= tol and shift < margin / 2)
+        if not certified and holds_formation and stable:  # noted when it changes the verdict
+            messages.append(
+                f"the closed loop A + B F of the returned gain is only known to "
+                f"±{shift:.2e} in its eigenvalues and ±{f_spread:.2e} in the relative "
+                "‖M f‖ in double precision (margin "
+                f"{margin:.3g}) — some |aᵢ| or |bᵢ Fᵢⱼ| is far above the eigenvalues, or "
+                "the eigenvectors are nearly dependent — so convergence is not "
+                "certified; rescale time (divide A, B and the eigenvalues by a common "
+                "factor) or the states"
+            )
+    converges = bool(holds_formation and stable and certified)
     left: np.ndarray | None = None
     if not holds_formation:
         messages.append(
@@ -288,11 +399,21 @@ def problem1_verification(
             "or some mode does not decay, so Problem 1 fails."
         )
     if converges:
-        # wᵀ M = 0, wᵀ f = 1: the left singular vector of the smallest singular value
-        u = sla.svd(M)[0][:, -1]
-        w = np.conj(u)
-        w = w / (w @ f)
-        left = w.real.copy() if is_real and np.allclose(w.imag, 0.0, atol=1e-12) else w
+        # wᵀ M = 0, wᵀ f = 1: the left singular vector of the smallest singular value,
+        # normalised against f of unit size, then divided by f's scale (may overflow)
+        u = sla.svd(M_unit)[0][:, -1]
+        w_unit = np.conj(u)
+        w_unit = w_unit / (w_unit @ f_unit)
+        with np.errstate(over="ignore", invalid="ignore"):
+            w = divide_exactly(w_unit, s_f)
+        if np.all(np.isfinite(w)):
+            real = is_real and bool(np.all(np.abs(w.imag) <= 1e-12 * float(np.abs(w).max())))
+            left = w.real.copy() if real else w
+        else:
+            messages.append(
+                "the left eigenvector (wᵀ f = 1, entries about 1/|f|) overflows double "
+                "precision for this scale of f: not reported; multiply f by a constant."
+            )
     verification = Verification(
         converges=converges,
         margin=margin,
@@ -453,15 +574,22 @@ def repair(
             "(options are for method='convex')."
         )
 
-    # ψ = B⁻¹ (V J − A V): what F V must equal (paper Section III.B)
-    target = times_jordan(V, lam, sizes) - A_ @ V
-    if agents.is_diagonal:
-        psi = target / np.asarray(agents.b)[:, None]
-    elif m == n:
-        psi = np.linalg.solve(B_, target)
-    else:
-        psi = np.linalg.lstsq(B_, target, rcond=None)[0]
-    F_hat = repair_rows(gain, V, psi, pairs)
+    # ψ = B⁻¹ (V J − A V): what F V must equal (paper Section III.B); every step is
+    # checked for overflow (a huge a or a tiny b), which would leave inf/NaN in the gain
+    with np.errstate(over="ignore", invalid="ignore"):
+        target = times_jordan(V, lam, sizes) - A_ @ V
+    _require_finite(target, "V J − A V (A times the eigenvectors)")
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        if agents.is_diagonal:
+            psi = target / np.asarray(agents.b)[:, None]
+        elif m == n:
+            psi = np.linalg.solve(B_, target)
+        else:
+            psi = np.linalg.lstsq(B_, target, rcond=None)[0]
+    _require_finite(psi, "ψ = B⁻¹ (V J − A V)")
+    with np.errstate(over="ignore", invalid="ignore"):
+        F_hat = repair_rows(gain, V, psi, pairs)
+    _require_finite(F_hat, "the repaired gain F̂")
 
     real_data = not (np.iscomplexobj(A_) or np.iscomplexobj(B_) or np.iscomplexobj(gain))
     is_real = False
@@ -473,12 +601,22 @@ def repair(
     for source, target in pairs:
         F_hat[target, source] = 0.0  # exact zeros (already, by construction)
 
-    M_hat = A_ + B_ @ F_hat
+    change = _change(F_hat, gain)
+    with np.errstate(over="ignore", invalid="ignore"):
+        M_hat = A_ + B_ @ F_hat
+    _require_finite(M_hat, "the repaired closed loop A + B F̂")
     notes = (
         f"paper's pseudo-inverse repair of {len(pairs)} entr{'y' if len(pairs) == 1 else 'ies'}",
     )
+    # the verdict must hold for the exact A + B F̂ of the returned gain, not only for its
+    # rounded image M̂ (a large |a| cancelled by b F̂ leaves rounding above the eigenvalues)
     verification, new_lam, new_vecs = problem1_verification(
-        M_hat, f, is_real=is_real, tol=tol, notes=notes
+        M_hat,
+        f,
+        is_real=is_real,
+        tol=tol,
+        notes=notes,
+        rounding=rounding_bound(agents, A_, B_, F_hat, M_hat),
     )
     original = gain.real.copy() if not np.iscomplexobj(gain) else gain.copy()
     return RepairResult(
@@ -489,7 +627,7 @@ def repair(
         eigenvalues=new_lam,
         graph=graph_of(M_hat, F_hat, tol=tol),
         verification=verification,
-        change=float(np.linalg.norm(F_hat - gain)),
+        change=change,
         forbidden=pairs,
         eigenvectors=new_vecs,
     )

@@ -45,6 +45,7 @@ from tests.designer.test_adversarial import (
     matched_distance,
     mp_eigenvalues,
     mp_fro,
+    mp_matrix,
     mp_max,
     mp_vector,
     nearly_dependent,
@@ -128,15 +129,44 @@ def _repair_with_a_huge_gain():
     return repair(np.zeros(3), b, design, [(0, 1)])
 
 
-@pytest.mark.xfail(
-    strict=True,
-    raises=RuntimeWarning,
-    reason="finding R1 (repair.py, not ours to edit): norms of the gain and of the repaired "
-    "closed loop square their entries, so a gain above 1e154 (b ≈ 1e-200) overflows",
-)
 def test_repair_with_a_huge_gain():
+    """Finding R1 (fixed): the norms of the gain change and of the repaired closed loop
+    squared entries above 1e154 (b ≈ 1e-200), a RuntimeWarning overflow."""
     result = _repair_with_a_huge_gain()
-    assert np.all(np.isfinite(result.gain))
+    assert np.abs(result.gain).max() > 1e199  # the gain of agent 1 really is huge
+    check_repair(result, np.zeros((3, 3)), np.diag([1.0, 1e-200, 1.0]), np.array([1.0, 2.0, 3.0]))
+
+
+def test_repair_with_a_huge_drift_is_not_certified():
+    """|a₀| = 1e17 ≫ |λ|: F̂ cancels a₀ only to rounding ±10, far above the margin; the
+    verdict on the computed A + B F̂ must not be passed off as the exact loop's."""
+    a = np.array([1e17, 0.0, 0.0])
+    V = np.eye(3, dtype=complex)
+    V[:, 0] = [1.0, 2.0, 3.0]
+    design = assign(np.diag(a), np.eye(3), [0.0, -1.0, -2.0], V)
+    result = repair(a, np.ones(3), design, [(1, 2)], formation=V[:, 0])
+    check_repair(result, np.diag(a), np.eye(3), V[:, 0])
+    assert not result.verification.converges
+    assert any("only known to" in note for note in result.verification.notes)
+
+
+def test_repair_refuses_an_overflowing_psi():
+    """ψ = B⁻¹(V J − A V) of a subnormal b overflows: refused, the row named."""
+    V = np.eye(3, dtype=complex)
+    V[:, 0] = [1.0, 2.0, 3.0]
+    gain = np.zeros((3, 3))
+    with pytest.raises(
+        DesignError, match=r"ψ = B⁻¹ \(V J − A V\) overflows.*row\(s\) \[1\]"
+    ) as info:
+        repair(
+            np.zeros(3),
+            np.array([1.0, 5e-324, 1.0]),
+            gain,
+            [(0, 1)],
+            eigenvalues=[0.0, -1.0, -2.0],
+            eigenvectors=V,
+        )
+    assert info.value.details["rows"] == [1]
 
 
 def check_repair(result: RepairResult, A: np.ndarray, B: np.ndarray, f: np.ndarray) -> None:
@@ -151,7 +181,9 @@ def check_repair(result: RepairResult, A: np.ndarray, B: np.ndarray, f: np.ndarr
     M = exact_closed_loop(A, B, F)
     check_rounding(M, np.asarray(result.closed_loop), A, B, F)
     check_graph(result.graph, np.asarray(result.closed_loop))
-    assert result.change == pytest.approx(float(np.linalg.norm(F - result.original_gain)))
+    with mpmath.workdps(DPS):
+        change = to_float(mp_fro(mp_matrix(F) - mp_matrix(dense(result.original_gain))))
+    assert result.change == pytest.approx(change, rel=1e-12)
     if not v.converges:
         return
     with mpmath.workdps(DPS):
@@ -175,9 +207,6 @@ def check_repair(result: RepairResult, A: np.ndarray, B: np.ndarray, f: np.ndarr
 def test_repair_is_honest(data, n):
     rng = np.random.default_rng(data.draw(st.integers(0, 2**32 - 1)))
     a, b = data.draw(diagonal_agents(n))
-    # gains or closed loops beyond 1e154 overflow a norm in repair.py (finding R1, pinned
-    # below)
-    assume(np.abs(b).min() >= 1e-100 and np.abs(a).max() <= 1e100)
     f = data.draw(formations(n, zeros=False))
     V = data.draw(nearly_dependent(n))
     V[:, 0] = f

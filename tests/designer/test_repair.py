@@ -383,3 +383,86 @@ def test_convex_method_through_the_switch_on_example2():
     assert round(result.change, 2) == 1.68
     assert result.verification.converges
     assert _problem1_holds(result.closed_loop, ONES5)
+
+
+# -- double precision at the edges (issue 8, item 2) ---------------------------------------
+
+
+def _tiny_formation_design(scale: float):
+    V = np.eye(3, dtype=complex)
+    V[:, 0] = scale * np.array([1.0, 2.0, 3.0])
+    return V, assign(np.zeros((3, 3)), np.eye(3), [0.0, -1.0, -2.0], V)
+
+
+def test_a_change_that_overflows_is_refused():
+    V = np.eye(3, dtype=complex)
+    V[:, 0] = [1.0, 2.0, 3.0]
+    gain = np.full((3, 3), -1.7e308)  # ‖F̂ − F‖ of row 1 is about √3 · 1.7e308
+    with pytest.raises(InvalidInputError, match=r"the change ‖F̂ − F‖ of the repair .* overflows"):
+        repair(np.zeros(3), np.ones(3), gain, [(0, 1)], eigenvalues=[0, -1, -2], eigenvectors=V)
+
+
+def test_a_tiny_formation_column_is_not_a_singular_eigenvector_matrix():
+    """V = [1e-300 f, e₁, e₂] is well conditioned once its columns are scaled."""
+    V, design = _tiny_formation_design(1e-300)
+    result = repair(np.zeros(3), np.ones(3), design, [(2, 1)])
+    assert result.gain[1, 2] == 0
+    # the paper's least squares weighs the equation fᵀ x = 0 by |f| ≈ 1e-300, below lstsq's
+    # cut-off: f is lost, and the verification says so (checked independently)
+    assert result.verification.converges == _problem1_holds(result.closed_loop, V[:, 0] * 1e300)
+    assert not result.verification.converges
+    assert any("no longer an eigenvector" in note for note in result.verification.notes)
+
+
+def test_problem1_verification_of_tiny_and_huge_loops():
+    """Norms on M and f scaled by powers of two: no overflow at 1e300, no underflow at 1e-300;
+    the verdict and the formation residual do not depend on those scales."""
+    from designer.repair import problem1_verification
+
+    _, design = _tiny_formation_design(1.0)
+    f = np.array([1.0, 2.0, 3.0])
+    reference, _, _ = problem1_verification(design.closed_loop, f, is_real=True)
+    assert reference.converges
+    for m_scale, f_scale in [(1e300, 1.0), (1e-300, 1.0), (1.0, 1e300), (1.0, 1e-300)]:
+        v, lam, _ = problem1_verification(design.closed_loop * m_scale, f * f_scale, is_real=True)
+        assert v.formation_residual <= 1e-15
+        # eigenvalues of a scaled loop are the scaled eigenvalues (recomputed by numpy)
+        np.testing.assert_allclose(
+            np.sort(lam.real),
+            np.sort(np.linalg.eigvals(design.closed_loop).real) * m_scale,
+            atol=1e-12 * m_scale,
+        )
+        if m_scale >= 1.0:
+            assert v.converges, (m_scale, f_scale, v.notes)
+
+
+def test_a_left_eigenvector_that_overflows_is_not_reported():
+    """wᵀ f = 1 makes w about 1/|f|: for f ≈ 1e-310 that is not a double."""
+    from designer.repair import problem1_verification
+
+    _, design = _tiny_formation_design(1.0)
+    f = 1e-310 * np.array([1.0, 2.0, 3.0])
+    v, _, _ = problem1_verification(design.closed_loop, f, is_real=True)
+    assert v.converges
+    assert v.left_eigenvector is None
+    assert any("left eigenvector" in note and "overflows" in note for note in v.notes)
+    # with f of unit size the same loop has one, and it is one: wᵀ M = 0, wᵀ f = 1
+    unit = np.array([1.0, 2.0, 3.0])
+    v1, _, _ = problem1_verification(design.closed_loop, unit, is_real=True)
+    w = v1.left_eigenvector
+    np.testing.assert_allclose(w @ design.closed_loop, 0.0, atol=1e-12)
+    assert w @ unit == pytest.approx(1.0)
+
+
+def test_a_rounding_bound_above_the_margin_is_not_certified():
+    """The exact A + B F̂ differs from the computed loop by up to the rounding bound."""
+    from designer.repair import problem1_verification
+
+    _, design = _tiny_formation_design(1.0)
+    M = np.asarray(design.closed_loop)
+    f = np.array([1.0, 2.0, 3.0])
+    small, _, _ = problem1_verification(M, f, is_real=True, rounding=np.full((3, 3), 1e-14))
+    assert small.converges
+    large, _, _ = problem1_verification(M, f, is_real=True, rounding=np.full((3, 3), 0.2))
+    assert not large.converges  # Bauer–Fike: cond(V̂)·‖E‖_F ≥ 0.6 > margin / 2 = 0.5
+    assert any("only known to" in note for note in large.notes)
