@@ -20,15 +20,20 @@ __all__ = ["InProcessTransport", "local_app"]
 
 
 def local_app(**settings: Any) -> Any:
-    """``service.main.create_app`` with one-user settings (bodies parsed in a thread).
+    """``service.main.create_app`` with one-user settings.
 
-    Keyword arguments override :class:`service.settings.Settings` fields (the
-    rest come from ``FORMATION_*`` environment variables as usual).
+    Bodies are parsed in a thread (no decoder process), and no API key is
+    required: the service answers only this process, which could call the
+    designer directly, so a ``FORMATION_API_KEYS`` meant for a server does
+    not lock the command line's in-process runs.  Keyword arguments override
+    :class:`service.settings.Settings` fields (``api_keys="k"`` to require a
+    key all the same); the rest come from ``FORMATION_*`` environment
+    variables as usual.
     """
     from service.main import create_app
     from service.settings import Settings
 
-    overrides: dict[str, Any] = {"process_decode_bytes": 0, **settings}
+    overrides: dict[str, Any] = {"process_decode_bytes": 0, "api_keys": None, **settings}
     return create_app(Settings(**overrides))
 
 

@@ -14,6 +14,11 @@ Commands (``formation-designer COMMAND --help`` shows each one's options and exa
 "endpoint", "body", …}``) or a bare request body, whose endpoint is given with
 ``--endpoint`` (or recognised from its fields).  Long work shows a progress
 line on a terminal (stderr) and nothing when stderr is piped.
+
+A server started with ``FORMATION_API_KEYS`` wants one of its keys: give it
+with ``--api-key KEY`` or in the environment variable ``FORMATION_API_KEY``
+(the option wins); it is sent as ``Authorization: Bearer KEY`` with every
+request to ``--url``.  In-process runs need no key.
 """
 
 from __future__ import annotations
@@ -38,7 +43,10 @@ from ._client import DEFAULT_BASE_URL, DesignerClient
 from ._endpoints import Call, parse_for
 from .errors import APIStatusError, FormationClientError, RequestValidationError
 
-__all__ = ["main", "build_parser", "ENDPOINT_NAMES", "CommandError"]
+__all__ = ["main", "build_parser", "ENDPOINT_NAMES", "CommandError", "API_KEY_ENV"]
+
+#: environment variable with the API key sent to ``--url`` (``--api-key`` wins)
+API_KEY_ENV = "FORMATION_API_KEY"
 
 #: short names accepted by ``--endpoint``
 ENDPOINT_NAMES = {
@@ -204,11 +212,35 @@ def load_request(path: str, endpoint: str | None) -> tuple[str, dict[str, Any]]:
     return chosen, body
 
 
+def _api_key(args: argparse.Namespace) -> str | None:
+    """``--api-key``, else ``$FORMATION_API_KEY``, else none."""
+    key = getattr(args, "api_key", None)
+    if key is None:
+        key = os.environ.get(API_KEY_ENV) or None
+    return key
+
+
+def _client(url: str | None, api_key: str | None) -> DesignerClient:
+    """A client of the server at ``url``, or of the service in this process."""
+    if url is None:
+        return DesignerClient.local(api_key=api_key)
+    return DesignerClient(url, api_key=api_key)
+
+
 def run_request(
-    endpoint: str, body: Mapping[str, Any], *, url: str | None, progress: Progress
+    endpoint: str,
+    body: Mapping[str, Any],
+    *,
+    url: str | None,
+    progress: Progress,
+    api_key: str | None = None,
 ) -> tuple[Any, dict[str, Any]]:
-    """Send ``body`` to ``endpoint`` (in-process unless ``url``): ``(typed result, raw JSON)``."""
-    with DesignerClient(url) if url is not None else DesignerClient.local() as client:
+    """Send ``body`` to ``endpoint`` (in-process unless ``url``): ``(typed result, raw JSON)``.
+
+    ``api_key`` is sent as ``Authorization: Bearer <key>`` (a server with
+    ``FORMATION_API_KEYS`` wants one).
+    """
+    with _client(url, api_key) as client:
         progress.stage(1)
         raw = client._send(_raw_call(endpoint, body))
     progress.stage(2)
@@ -474,7 +506,7 @@ def _local_examples() -> list[t.Example]:
 
 def _cmd_examples(args: argparse.Namespace, out: IO[str]) -> int:
     if args.url:
-        with DesignerClient(args.url) as client:
+        with _client(args.url, _api_key(args)) as client:
             examples = client.examples()
     else:
         examples = _local_examples()
@@ -509,7 +541,9 @@ def _cmd_design(args: argparse.Namespace, out: IO[str], err: IO[str]) -> int:
     endpoint, body = load_request(args.file, args.endpoint)
     stages = ["read request", "design", "decode answer", "write"]
     with Progress(stages, err, enabled=not args.no_progress) as progress:
-        result, raw = run_request(endpoint, body, url=args.url, progress=progress)
+        result, raw = run_request(
+            endpoint, body, url=args.url, progress=progress, api_key=_api_key(args)
+        )
         progress.stage(3)
         if args.json is not None:
             _write_json(raw, args.json, out)
@@ -542,7 +576,9 @@ def _cmd_plot(args: argparse.Namespace, out: IO[str], err: IO[str]) -> int:
     endpoint, body = load_request(args.file, args.endpoint)
     stages = ["read request", "design", "decode answer", "simulate", "draw"]
     with Progress(stages, err, enabled=not args.no_progress) as progress:
-        result, _ = run_request(endpoint, body, url=args.url, progress=progress)
+        result, _ = run_request(
+            endpoint, body, url=args.url, progress=progress, api_key=_api_key(args)
+        )
         trajectory = _trajectory_of(result)
         graph = getattr(result, "graph", None)
         if (
@@ -558,6 +594,7 @@ def _cmd_plot(args: argparse.Namespace, out: IO[str], err: IO[str]) -> int:
                 _simulation_body(endpoint, body, result, args),
                 url=args.url,
                 progress=progress,
+                api_key=_api_key(args),
             )
             trajectory = simulation.trajectory
         progress.stage(4)
@@ -586,6 +623,8 @@ examples:
   formation-designer serve                      # http://127.0.0.1:8000, docs at /docs
   formation-designer serve --host 0.0.0.0 --port 9000 --workers 2
   FORMATION_MAX_DENSE_AGENTS=1000 formation-designer serve   # limits from FORMATION_*
+  FORMATION_API_KEYS=k-2f9c81,k-77ab03 formation-designer serve   # Bearer keys required
+                                                # (every endpoint except /health)
 """
 
 _EPILOG_EXAMPLES = """\
@@ -594,6 +633,7 @@ examples:
   formation-designer examples square            # one example as JSON (endpoint and body)
   formation-designer examples square --body     # only the request body
   formation-designer examples --url http://127.0.0.1:8000   # ask a running server
+  formation-designer examples --url http://127.0.0.1:8000 --api-key k-2f9c81
 """
 
 _EPILOG_DESIGN = """\
@@ -606,6 +646,7 @@ examples:
   formation-designer design pentagon.json --json out.json # and the full answer
   formation-designer design body.json --endpoint repair
   formation-designer design pentagon.json --url http://127.0.0.1:8000
+  FORMATION_API_KEY=k-2f9c81 formation-designer design pentagon.json --url http://127.0.0.1:8000
   formation-designer examples square --body | formation-designer design - --endpoint assign
 """
 
@@ -624,12 +665,22 @@ examples:
 """
 
 
+def _api_key_option(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--api-key",
+        metavar="KEY",
+        help="API key for a --url server started with FORMATION_API_KEYS, sent as "
+        f"'Authorization: Bearer KEY' (default: ${API_KEY_ENV})",
+    )
+
+
 def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("file", metavar="FILE.json", help="request body or example (- for stdin)")
     p.add_argument(
         "--endpoint", "-e", help="endpoint path or short name: " + ", ".join(ENDPOINT_NAMES)
     )
     p.add_argument("--url", help=f"send to a running server instead (e.g. {DEFAULT_BASE_URL})")
+    _api_key_option(p)
     p.add_argument("--no-progress", action="store_true", help="no progress line on a terminal")
 
 
@@ -671,6 +722,7 @@ def build_parser() -> argparse.ArgumentParser:
     examples.add_argument("name", nargs="?", help="print this example as JSON")
     examples.add_argument("--body", action="store_true", help="print only the request body")
     examples.add_argument("--url", help="ask a running server instead of the local list")
+    _api_key_option(examples)
 
     design = sub.add_parser(
         "design",
@@ -753,6 +805,10 @@ def main(
     except APIStatusError as e:
         name = type(e).__name__
         err.write(f"formation-designer: {name} ({e.code or e.status_code}): {e.detail}\n")
+        if e.status_code in (401, 403):
+            err.write(
+                f"formation-designer: give the server's key with --api-key KEY or ${API_KEY_ENV}.\n"
+            )
         return 1
     except FormationClientError as e:
         err.write(f"formation-designer: {type(e).__name__}: {e}\n")

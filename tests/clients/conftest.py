@@ -7,6 +7,7 @@ hand-written client, the generated Python client and the TypeScript client.
 
 from __future__ import annotations
 
+import contextlib
 import os
 import socket
 import subprocess
@@ -64,14 +65,23 @@ def client_for():
         tc.__exit__(None, None, None)
 
 
-@pytest.fixture(scope="session")
-def live_server() -> Iterator[str]:
-    """Base URL of a real uvicorn serving ``service.main:app`` on a free loopback port."""
+#: the keys of ``keyed_server`` (FORMATION_API_KEYS) and of the in-process ``keyed_app``
+API_KEYS = ("k-2f9c81", "k-77ab03")
+
+
+@contextlib.contextmanager
+def _uvicorn(**env_overrides: str) -> Iterator[str]:
+    """Serve ``service.main:app`` with uvicorn on a free loopback port; yields its base URL.
+
+    The server sees none of this process's ``FORMATION_*`` variables, only
+    ``env_overrides``.
+    """
     sock = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
     sock.bind(("127.0.0.1", 0))
     sock.listen(64)
     port = sock.getsockname()[1]
     env = {k: v for k, v in os.environ.items() if not k.startswith("FORMATION_")}
+    env.update(env_overrides)
     proc = subprocess.Popen(
         [
             sys.executable,
@@ -108,3 +118,23 @@ def live_server() -> Iterator[str]:
             proc.kill()
             proc.wait()
         sock.close()
+
+
+@pytest.fixture(scope="session")
+def live_server() -> Iterator[str]:
+    """Base URL of a real uvicorn serving ``service.main:app`` on a free loopback port."""
+    with _uvicorn() as base:
+        yield base
+
+
+@pytest.fixture(scope="session")
+def keyed_server() -> Iterator[str]:
+    """Like ``live_server``, started with ``FORMATION_API_KEYS`` set to :data:`API_KEYS`."""
+    with _uvicorn(FORMATION_API_KEYS=",".join(API_KEYS)) as base:
+        yield base
+
+
+@pytest.fixture(scope="session")
+def keyed_app():
+    """The service in-process with :data:`API_KEYS` required (``Settings(api_keys=...)``)."""
+    return create_app(Settings(api_keys=",".join(API_KEYS)))
