@@ -12,7 +12,7 @@ kernel per eigenvalue).  Then ``F = W V⁻¹`` from one LU of ``V``.  O(n³).
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -156,7 +156,8 @@ def _self_conjugate_eigenvalues(lam: np.ndarray) -> bool:
     """True when the multiset of eigenvalues equals its conjugate (O(n log n))."""
     a = np.sort_complex(lam)
     b = np.sort_complex(np.conj(lam))
-    return bool(np.allclose(a, b, rtol=1e-12, atol=1e-12 * max(1.0, float(np.abs(lam).max()))))
+    atol = 1e-12 * max(1.0, float(np.abs(lam).max()))
+    return bool((np.abs(a - b) <= atol + 1e-12 * np.abs(b)).all())  # np.allclose's test
 
 
 def is_controllable(A: Any, B: Any, *, tol: float = 1e-10) -> bool:
@@ -364,9 +365,11 @@ def assign(
         T = times_jordan(V, lam, sizes) - a_times(V)
     _require_finite(
         T,
-        "V J − A V overflows double precision: A or the eigenvalues are too large "
-        f"(‖A‖_max ≈ {_peak(A_):.3g}, max |λ| ≈ {_peak(lam):.3g}). Rescale time: dividing A, B "
-        "and the eigenvalues by a common factor leaves the gain unchanged.",
+        lambda: (
+            "V J − A V overflows double precision: A or the eigenvalues are too large "
+            f"(‖A‖_max ≈ {_peak(A_):.3g}, max |λ| ≈ {_peak(lam):.3g}). Rescale time: dividing A, B "
+            "and the eigenvalues by a common factor leaves the gain unchanged."
+        ),
     )
 
     if diag_B:
@@ -453,9 +456,11 @@ def assign(
         W, _ = solve_b(T)
     _require_finite(
         W,
-        "the gain overflows double precision: B is too small for the requested "
-        f"eigenstructure (smallest |B| entry ≈ {_smallest(B_):.3g}, the inputs would need "
-        "gains beyond 1e308). Rescale the inputs (u' = s·u) or the states.",
+        lambda: (
+            "the gain overflows double precision: B is too small for the requested "
+            f"eigenstructure (smallest |B| entry ≈ {_smallest(B_):.3g}, the inputs would need "
+            "gains beyond 1e308). Rescale the inputs (u' = s·u) or the states."
+        ),
     )
 
     (lu, piv), condition = factor_eigenvectors(V)
@@ -464,9 +469,11 @@ def assign(
         F = solve(V, W.T, (lu, piv), trans=True).T
     _require_finite(
         F,
-        "the gain F = W V⁻¹ overflows double precision (‖W‖_max ≈ "
-        f"{_peak(W):.3g}, cond(V) ≈ {condition:.3g}); rescale the inputs or the states, or "
-        "choose better conditioned eigenvectors.",
+        lambda: (
+            "the gain F = W V⁻¹ overflows double precision (‖W‖_max ≈ "
+            f"{_peak(W):.3g}, cond(V) ≈ {condition:.3g}); rescale the inputs or the states, or "
+            "choose better conditioned eigenvectors."
+        ),
     )
 
     real_data = not (np.iscomplexobj(A_) or np.iscomplexobj(B_))
@@ -485,7 +492,9 @@ def assign(
             M = A_ + (np.diag(B_)[:, None] * F if diag_B else B_ @ F)
     _require_finite(
         M,
-        "the closed loop A + B F overflows double precision; rescale the inputs or the states.",
+        lambda: (
+            "the closed loop A + B F overflows double precision; rescale the inputs or the states."
+        ),
     )
 
     residual, residual_method = _relative_residual(
@@ -525,7 +534,10 @@ def _smallest(B: np.ndarray) -> float:
     return float(magnitudes.min()) if magnitudes.size else 0.0
 
 
-def _require_finite(X: np.ndarray, message: str) -> None:
-    """Raise when floating-point overflow left inf or NaN in an intermediate result."""
-    if not np.all(np.isfinite(X)):
-        raise InvalidInputError(message, quantity="overflow")
+def _require_finite(X: np.ndarray, message: Callable[[], str]) -> None:
+    """Raise when floating-point overflow left inf or NaN in an intermediate result.
+
+    ``message`` is called only then (it may compute the magnitudes it quotes).
+    """
+    if not np.isfinite(X).all():
+        raise InvalidInputError(message(), quantity="overflow")
