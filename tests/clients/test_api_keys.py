@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import asyncio
 import importlib
-import io
 import json
 import os
 import subprocess
@@ -29,6 +28,7 @@ import formation_client as fc
 from formation_client import cli
 from tests import paper_data as paper
 from tests.clients.conftest import API_KEYS
+from tests.clients.test_cli import run
 from tests.clients.test_client import assert_printed
 
 with warnings.catch_warnings():
@@ -163,12 +163,6 @@ def test_in_process_runs_need_no_key_even_with_the_servers_variable_set(monkeypa
 # --------------------------------------------------------------------------- command line
 
 
-def run(*argv: str) -> tuple[int, str, str]:
-    out, err = io.StringIO(), io.StringIO()
-    code = cli.main(list(argv), stdout=out, stderr=err)
-    return code, out.getvalue(), err.getvalue()
-
-
 @pytest.mark.parametrize("command", ["examples", "design", "plot"])
 def test_cli_help_documents_the_api_key_option_and_variable(command, capsys):
     with pytest.raises(SystemExit):
@@ -185,20 +179,11 @@ def test_cli_serve_help_shows_how_to_require_keys(capsys):
     assert "FORMATION_API_KEYS=" in capsys.readouterr().out
 
 
-@pytest.fixture
-def square_file(tmp_path) -> Path:
-    code, text, _ = run("examples", "square")
-    assert code == 0
-    path = tmp_path / "square.json"
-    path.write_text(text)
-    return path
-
-
 @pytest.mark.live
-def test_cli_sends_the_key_from_the_option_or_the_environment(
-    square_file, keyed_server, monkeypatch
-):
+def test_cli_sends_the_key_from_the_option_or_the_environment(tmp_path, keyed_server, monkeypatch):
     monkeypatch.delenv(cli.API_KEY_ENV, raising=False)
+    square_file = tmp_path / "square.json"
+    square_file.write_text(run("examples", "square")[1])
     code, text, err = run("design", str(square_file), "--url", keyed_server, "--api-key", RIGHT)
     assert code == 0, err
     assert "roots [3]" in text
