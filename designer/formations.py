@@ -49,11 +49,12 @@ from ._linalg import (
 from .assign import assign
 from .design import Agents, FormationDesign, Problem, Verification
 from .errors import InvalidInputError
-from .graph import DEFAULT_TOL, Graph, graph_of, zero_threshold
+from .graph import DEFAULT_TOL, SMALL_GRAPH_N, Graph, graph_of, zero_threshold
 from .jordan import times_jordan
 from .topologies import (
     ZERO_FORMATION,
     StructuredLoop,
+    _canonical_csr,
     gain_from_closed_loop,
     scaled_plus_diagonal,
 )
@@ -169,9 +170,7 @@ def _is_real_data(agents: Agents) -> bool:
 
 def _realize(
     agents: Agents, M0: sp.csr_array | np.ndarray
-) -> tuple[
-    sp.csr_array | np.ndarray, sp.csr_array | np.ndarray, bool, sp.csr_array | np.ndarray
-]:
+) -> tuple[sp.csr_array | np.ndarray, sp.csr_array | np.ndarray, bool, sp.csr_array | np.ndarray]:
     """``F = B⁻¹ (M₀ − A)``, then ``M = A + B F`` recomputed from the returned ``F``.
 
     The gain is returned real when the data are real and its imaginary part is
@@ -184,7 +183,7 @@ def _realize(
     if _is_real_data(agents):
         imag = F.imag if not sp.issparse(F) else F.data.imag  # type: ignore[union-attr]
         if not np.any(imag):
-            F = sp.csr_array(F.real) if sp.issparse(F) else np.ascontiguousarray(F.real)
+            F = F.real if sp.issparse(F) else np.ascontiguousarray(F.real)
             real = True
     if agents.is_diagonal:
         assert agents.a is not None and agents.b is not None
@@ -212,12 +211,16 @@ def _rounding_bound(
     with np.errstate(over="ignore"):
         if agents.is_diagonal:
             assert agents.a is not None and agents.b is not None
-            magnitude = sp.csr_array(F, copy=True)
-            magnitude.data = np.abs(magnitude.data)
-            E = scaled_plus_diagonal(magnitude, np.abs(agents.b), np.zeros(agents.n))
-            E = E + abs(sp.csr_array(M))
+            E = scaled_plus_diagonal(abs(F), np.abs(agents.b), np.zeros(agents.n))
+            M_csr = _canonical_csr(M)
+            if np.array_equal(E.indptr, M_csr.indptr) and np.array_equal(E.indices, M_csr.indices):
+                # M = scaled_plus_diagonal(F, b, a) has exactly this pattern: add entrywise
+                E.data += np.abs(M_csr.data)
+            else:
+                E = sp.csr_array(E + abs(M_csr))
             E.data *= u
-            return sp.csr_array(E)
+            E.eliminate_zeros()  # the entries of the sparse sum E + |M| (which drops zeros)
+            return E
         assert agents.A is not None and agents.B is not None
         m = agents.B.shape[1]
         dense_F = F.toarray() if sp.issparse(F) else np.asarray(F)  # type: ignore[union-attr]
@@ -247,8 +250,7 @@ def _rounding_note(uncertainty: float, what: str, notes: list[str]) -> None:
 def _entries(M: sp.csr_array | np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(rows, cols, values) of the stored / nonzero entries of ``M``."""
     if sp.issparse(M):
-        csr = sp.csr_array(M)
-        csr.sum_duplicates()
+        csr = _canonical_csr(M)
         rows = np.repeat(np.arange(csr.shape[0], dtype=np.int64), np.diff(csr.indptr))
         return rows, csr.indices.astype(np.int64), csr.data
     rows, cols = np.nonzero(M)
@@ -310,11 +312,17 @@ def _realization_note(mismatch: float, tol: float, notes: list[str]) -> None:
 
 def _mismatch(M: sp.csr_array | np.ndarray, M0: sp.csr_array | np.ndarray) -> float:
     """‖M − M₀‖_F / ‖M₀‖_F: how exactly the returned gain realises the closed form."""
-    if sp.issparse(M) or sp.issparse(M0):
+    if (sp.issparse(M) or sp.issparse(M0)) and M.shape[0] <= SMALL_GRAPH_N:
+        diff = _dense(M) - _dense(M0)  # the same differences, without a sparse subtraction
+    elif sp.issparse(M) or sp.issparse(M0):
         diff = sp.csr_array(M) - sp.csr_array(M0)
     else:
         diff = np.asarray(M) - np.asarray(M0)
     return _relative(_fro(diff), _fro(M0))
+
+
+def _dense(M: sp.csr_array | np.ndarray) -> np.ndarray:
+    return M.toarray() if sp.issparse(M) else np.asarray(M)  # type: ignore[union-attr]
 
 
 def _diagonal(M: sp.csr_array | np.ndarray) -> np.ndarray:
@@ -1025,9 +1033,7 @@ def _verify_two_leaders(
         kappa = float(np.linalg.cond(T_K))
     K_spread = kappa * safe_norm(e_vals[in_K]) if np.isfinite(kappa) else float("inf")
     f_spread = max(_rounding_residual(rounding, M, ones), _rounding_residual(rounding, M, f))
-    certified = (
-        margin > spread and match + K_spread <= thr and formation_residual + f_spread <= tol
-    )
+    certified = margin > spread and match + K_spread <= thr and formation_residual + f_spread <= tol
     if structure_ok and margin > 0 and formation_residual <= tol and not certified:
         _rounding_note(max(spread, K_spread, f_spread), "eigenvalues, relative M f", notes)
     converges = bool(structure_ok and margin > 0 and formation_residual <= tol and certified)

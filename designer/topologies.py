@@ -883,26 +883,37 @@ def spanning_tree(
 # the gain
 
 
-def _with_diagonal(M: Any) -> sp.csr_array:
-    """A canonical CSR copy of ``M`` with every diagonal entry stored (zeros inserted)."""
-    out = sp.csr_array(M, copy=True)
-    out.sum_duplicates()
-    n = out.shape[0]
-    counts = np.diff(out.indptr)
-    rows = np.repeat(np.arange(n, dtype=np.int64), counts)
+def _canonical_csr(M: Any) -> sp.csr_array:
+    """``M`` as a canonical CSR array (sorted indices, no duplicates), not copied when it is one."""
+    csr = M if isinstance(M, sp.csr_array) else sp.csr_array(M)
+    if not csr.has_canonical_format:
+        csr = csr.copy()
+        csr.sum_duplicates()
+    return csr
+
+
+def _diagonal_parts(M: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """``(indptr, indices, data, rows)`` of ``M`` in canonical CSR with every diagonal entry
+    stored (zeros inserted); fresh arrays, ``rows`` the row of each stored entry."""
+    csr = _canonical_csr(M)
+    n = csr.shape[0]
+    indptr = csr.indptr.astype(np.int64)
+    indices = csr.indices.astype(np.int64)
+    data = csr.data.copy()
+    rows = np.repeat(np.arange(n, dtype=np.int64), np.diff(indptr))
     have = np.zeros(n, dtype=bool)
-    have[rows[out.indices == rows]] = True
+    have[rows[indices == rows]] = True
     missing = np.flatnonzero(~have)
-    if missing.size == 0:
-        return out
-    keys = rows * n + out.indices.astype(np.int64)  # sorted: canonical CSR
-    pos = np.searchsorted(keys, missing * n + missing)
-    indices = np.insert(out.indices.astype(np.int64), pos, missing)
-    data = np.insert(out.data, pos, 0)
-    added = np.zeros(n + 1, dtype=np.int64)
-    added[missing + 1] = 1
-    indptr = out.indptr.astype(np.int64) + np.cumsum(added)
-    return sp.csr_array((data, indices, indptr), shape=out.shape)
+    if missing.size:
+        keys = rows * n + indices  # sorted: canonical CSR
+        pos = np.searchsorted(keys, missing * n + missing)
+        indices = np.insert(indices, pos, missing)
+        data = np.insert(data, pos, 0)
+        rows = np.insert(rows, pos, missing)
+        added = np.zeros(n + 1, dtype=np.int64)
+        added[missing + 1] = 1
+        indptr = indptr + np.cumsum(added)
+    return indptr, indices, data, rows
 
 
 def scaled_plus_diagonal(
@@ -910,19 +921,18 @@ def scaled_plus_diagonal(
 ) -> sp.csr_array:
     """``diag(scale) · M + diag(add)`` for a sparse ``M`` in O(n + nnz), no sparse product.
 
-    Used for ``F = B⁻¹ (M − A)`` and ``M = A + B F`` with diagonal agents.
+    Used for ``F = B⁻¹ (M − A)`` and ``M = A + B F`` with diagonal agents.  The
+    result has the stored pattern of ``M`` plus the diagonal, in canonical order
+    (so two calls on the same ``M`` give the same pattern).
     """
-    out = _with_diagonal(M)
-    if dtype is not None:
-        out = out.astype(dtype)
-    elif out.dtype != np.result_type(out.dtype, scale.dtype, add.dtype):
-        out = out.astype(np.result_type(out.dtype, scale.dtype, add.dtype))
-    n = out.shape[0]
-    rows = np.repeat(np.arange(n, dtype=np.int64), np.diff(out.indptr))
-    out.data *= scale[rows]
-    diag = out.indices == rows
-    out.data[diag] += add[rows[diag]]
-    return out
+    indptr, indices, data, rows = _diagonal_parts(M)
+    if dtype is None:
+        dtype = np.result_type(data.dtype, scale.dtype, add.dtype)
+    data = data.astype(dtype, copy=False)
+    data *= scale[rows]
+    diag = indices == rows
+    data[diag] += add[rows[diag]]
+    return sp.csr_array((data, indices, indptr), shape=M.shape)
 
 
 def gain_from_closed_loop(agents: Agents, closed_loop: Any) -> sp.csr_array | np.ndarray:
