@@ -39,7 +39,7 @@ from scipy.sparse.linalg import expm_multiply, splu
 from scipy.special import gammaln
 
 from ._checks import as_vector
-from ._linalg import factor_eigenvectors
+from ._linalg import column_scales, divide_exactly, factor_eigenvectors, safe_norm
 from .assign import Assignment
 from .design import FormationDesign
 from .errors import IllConditionedError, InvalidInputError, SolverError
@@ -113,7 +113,8 @@ class Trajectory:
         ``achieved_rate``, ``target_drift`` (Problem 3); the ODE's ``rtol``,
         ``atol``, ``nfev``.
     condition : float or None
-        cond(V) when the modal solution factored ``V``.
+        cond(V) when the modal solution factored ``V`` (with its columns scaled by
+        powers of two, one scale per Jordan block, as :func:`designer.assign` does).
     notes : tuple of str
         Why a method was chosen, what could not be predicted.
     """
@@ -165,12 +166,27 @@ class _Plan:
     tolerance: float
     design: Any
     factors: tuple[tuple[np.ndarray, np.ndarray], float] | None = None
+    scaled: np.ndarray | None = None
+    column_scale: np.ndarray | None = None
+
+    def scaled_eigenvectors(self) -> np.ndarray:
+        """``V D``: the columns scaled by powers of two, one scale per Jordan block.
+
+        ``D`` is constant inside each block, so ``D e^{Jt} D⁻¹ = e^{Jt}`` and
+        ``x(t) = (V D) e^{Jt} (V D)⁻¹ x(0)``: the modal solution is the same, but its
+        conditioning is that of the equilibrated columns (a formation column of
+        size 1e150 next to unit vectors is no reason for a poor cond(V)).
+        """
+        if self.scaled is None:
+            assert self.eigenvectors is not None
+            self.column_scale = column_scales(self.eigenvectors, self.block_sizes)
+            self.scaled = self.eigenvectors * self.column_scale[np.newaxis, :]
+        return self.scaled
 
     def factor(self) -> tuple[tuple[np.ndarray, np.ndarray], float]:
-        """One LU of ``V`` and its condition estimate, computed once."""
+        """One LU of ``V D`` and its condition estimate, computed once."""
         if self.factors is None:
-            assert self.eigenvectors is not None
-            self.factors = factor_eigenvectors(self.eigenvectors)
+            self.factors = factor_eigenvectors(self.scaled_eigenvectors())
         return self.factors
 
 
@@ -437,16 +453,23 @@ def _cycle_states(s: float, f: np.ndarray, x0: np.ndarray, times: np.ndarray) ->
     """Exact cycle trajectories by FFT: ``ẏᵢ = s(y_{i+1} − yᵢ)`` in ``y = x / f``.
 
     The shift has Fourier multipliers ``e^{2πjk/n}``, so mode ``k`` evolves by
-    ``exp(s(e^{2πjk/n} − 1)t)``.  O(n log n) per sample.
+    ``exp(s(e^{2πjk/n} − 1)t)``.  O(n log n) per sample.  ``x`` and ``f`` are
+    scaled by powers of two first (``x / f`` of a tiny ``f`` overflows): with
+    ``x = σₓ x̂`` and ``f = σ_f f̂``, ``x(t) = σₓ (f̂ ⊙ ŷ(t))`` where ``ŷ(0) = x̂ / f̂``.
+    Entries of ``x / f`` beyond double precision (``f`` spread over more than
+    ~300 orders of magnitude) leave inf/NaN, which the caller checks.
     """
     n = f.size
-    Y0 = np.fft.fft(x0 / f)
-    rate = s * (np.exp(2j * np.pi * np.arange(n) / n) - 1.0)
+    sx = _power_of_two(x0)
+    fs, xs = divide_exactly(f, _power_of_two(f)), divide_exactly(x0, sx)
     X = np.empty((times.size, n), dtype=np.complex128)
-    for rows in _chunks(times.size, n):
-        Y = np.exp(np.outer(times[rows], rate))
-        Y *= Y0[None, :]
-        X[rows] = np.fft.ifft(Y, axis=1) * f[None, :]
+    with np.errstate(over="ignore", invalid="ignore"):
+        Y0 = np.fft.fft(xs / fs)
+        rate = s * (np.exp(2j * np.pi * np.arange(n) / n) - 1.0)
+        for rows in _chunks(times.size, n):
+            Y = np.exp(np.outer(times[rows], rate))
+            Y *= Y0[None, :]
+            X[rows] = np.fft.ifft(Y, axis=1) * fs[None, :] * sx
     return X
 
 
@@ -577,7 +600,7 @@ def _scale(xT: np.ndarray, x0: np.ndarray) -> float:
     the origin (``c = wᵀx(0) = 0``, a legitimate point of the target set) look
     unconverged forever; with the initial size in the scale it converges.
     """
-    return max(float(np.linalg.norm(xT)), float(np.linalg.norm(x0)))
+    return max(safe_norm(xT), safe_norm(x0))
 
 
 def _relative(numerator: float, scale: float) -> float:
@@ -587,12 +610,26 @@ def _relative(numerator: float, scale: float) -> float:
 
 
 def _span_distance(x: np.ndarray, basis: np.ndarray, scale: float) -> float:
-    """``‖x − Π x‖ / scale`` with ``Π`` the orthogonal projector on the columns of ``basis``."""
-    Q, R = np.linalg.qr(basis)
-    keep = np.abs(np.diag(R)) > 1e-14 * max(1.0, float(np.abs(R).max()))
-    Q = Q[:, keep]
-    residual = x - Q @ (Q.conj().T @ x)
-    return _relative(float(np.linalg.norm(residual)), scale)
+    """``‖x − Π x‖ / scale`` with ``Π`` the orthogonal projector on the columns of ``basis``.
+
+    The columns are scaled exactly by powers of two to a largest magnitude in [½, 1)
+    before the QR, and a column is dropped only when it is (numerically) in the span
+    of the ones before it, ``|R_kk| ≤ 1e-14 ‖column k‖`` — the span does not depend on
+    the columns' scales (a formation of size 1e-20, or ``1`` next to ``f ≈ 1e15``).
+    ``x`` is scaled alike, so neither it nor the residual over- or underflows.  O(n k²).
+    """
+    B = np.asarray(basis, dtype=np.complex128)
+    B = B[:, np.any(B != 0, axis=0)]
+    residual_scale = _power_of_two(x)
+    xs = divide_exactly(x, residual_scale)
+    if B.shape[1]:
+        B = B * column_scales(B)[np.newaxis, :]
+        Q, R = np.linalg.qr(B)
+        norms = np.linalg.norm(B, axis=0)  # in [½, √n]: no over- or underflow
+        keep = np.abs(np.diag(R)) > 1e-14 * norms
+        Q = Q[:, keep]
+        xs = xs - Q @ (Q.conj().T @ xs)
+    return _relative(safe_norm(xs), scale / residual_scale)
 
 
 def _marginal_columns(lam: np.ndarray, sizes: np.ndarray, tol: float) -> np.ndarray:
@@ -635,17 +672,65 @@ def _scalable_metrics(
     f = plan.formation
     assert f is not None
     distance = _span_distance(xT, f[:, None], _scale(xT, x0))
-    c_fit = complex(np.vdot(f, xT) / np.vdot(f, f))
+    c_fit = _coefficient(f, xT)
     w, source = _left_eigenvector(plan)
     metrics: dict[str, Any] = {"c_fitted": c_fit, "left_eigenvector_source": source}
     limit = None
     if w is None:
         notes.append("no left eigenvector of 0 available: the limit c f is not predicted")
     else:
-        c_pred = complex(w @ x0)
-        limit = c_pred * f
-        metrics.update(c_predicted=c_pred, c_error=abs(c_fit - c_pred))
+        with np.errstate(over="ignore", invalid="ignore"):
+            c_pred = complex(w @ x0)
+            limit = c_pred * f
+        if np.all(np.isfinite(limit)):
+            _coefficient_metrics(metrics, c_fit, c_pred, notes)
+        else:
+            limit = None
+            notes.append("c = wᵀ x(0) or the limit c f overflows double precision: not predicted")
     return distance, limit, metrics
+
+
+def _times_power_of_two(z: complex, d: float) -> complex | None:
+    """``z·d`` for a power of two ``d``, None when it is not representable."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        out = complex(z.real * d, z.imag * d)
+    return out if np.isfinite(out.real) and np.isfinite(out.imag) else None
+
+
+def _coefficient(v: np.ndarray, x: np.ndarray) -> complex | None:
+    """``c`` minimising ``‖x − c v‖`` (``vᴴx / vᴴv``), None when it is not representable.
+
+    Computed from ``v`` and ``x`` scaled exactly by powers of two (``vᴴv`` of a
+    formation of size 1e200 overflows, and BLAS does so silently).  O(n).
+    """
+    sv, sx = _power_of_two(v), _power_of_two(x)
+    vs, xs = divide_exactly(v, sv), divide_exactly(x, sx)
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        unit = complex(np.vdot(vs, xs) / np.vdot(vs, vs))
+        exponent = int(np.frexp(sx)[1]) - int(np.frexp(sv)[1])
+        out = complex(np.ldexp(unit.real, exponent), np.ldexp(unit.imag, exponent))
+    return out if np.isfinite(out.real) and np.isfinite(out.imag) else None
+
+
+def _coefficient_metrics(
+    metrics: dict[str, Any], c_fit: complex | None, c_pred: complex | None, notes: list[str]
+) -> None:
+    """``c_fitted``, ``c_predicted`` and ``c_error`` (each None when not representable)."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        error = None if c_fit is None or c_pred is None else abs(c_fit - c_pred)
+    if error is not None and not np.isfinite(error):
+        error = None
+    metrics.update(c_fitted=c_fit, c_predicted=c_pred, c_error=error)
+    if c_fit is None or c_pred is None:
+        notes.append("the coefficient c of the limit c·v is not representable in double precision")
+
+
+def _power_of_two(x: np.ndarray) -> float:
+    """A power of two near ``max |x|`` (1 for zero), capped at 2¹⁰²³ (no overflow of its own)."""
+    peak = float(np.max(np.abs(x))) if np.size(x) else 0.0
+    if peak == 0.0 or not np.isfinite(peak):
+        return 1.0
+    return float(np.ldexp(1.0, min(int(np.frexp(peak)[1]), 1023)))
 
 
 def _rotation_rate(
@@ -656,14 +741,22 @@ def _rotation_rate(
     if times.size < 2:
         notes.append("one sample only: the achieved rotation rate is not measured")
         return None
-    basis = np.column_stack([np.ones_like(f), f])
+    # f scaled by a power of two: lstsq's cut-off would drop 1 next to a huge f, and
+    # only the phase of the coefficient is used
+    basis = np.column_stack([np.ones_like(f), divide_exactly(f, _power_of_two(f))])
     coeffs = np.linalg.lstsq(basis, states[-tail:].T, rcond=None)[0][1]
     if np.any(coeffs == 0):
         notes.append("the formation component vanished: no rotation rate")
         return None
     phase = np.unwrap(np.angle(coeffs))
     t_tail = times[-tail:]
-    slope = float(np.polyfit(t_tail - t_tail[0], phase, 1)[0])
+    # on a time axis scaled to [0, 1]: the squares of a span like 1e-300 underflow
+    span = float(t_tail[-1] - t_tail[0])
+    with np.errstate(over="ignore"):
+        slope = float(np.polyfit((t_tail - t_tail[0]) / span, phase, 1)[0]) / span
+    if not np.isfinite(slope):
+        notes.append("the rotation rate over so short a time span overflows: not measured")
+        return None
     return slope
 
 
@@ -720,10 +813,10 @@ def _rigid_metrics(
     # distance to {c·1 + d f e^{jθ}}: remove means, best θ aligns d·f with x
     xc = xT - xT.mean()
     fc = f - f.mean()
-    inner = np.vdot(fc, xc)
+    inner = np.vdot(divide_exactly(fc, _power_of_two(fc)), divide_exactly(xc, _power_of_two(xc)))
     rotation = np.exp(1j * np.angle(inner)) if inner != 0 else 1.0
     residual = xc - d * rotation * fc
-    distance = _relative(float(np.linalg.norm(residual)), _scale(xT, x0))
+    distance = _relative(safe_norm(residual), _scale(xT, x0))
     center = complex((xT - d * rotation * f).mean())
     metrics: dict[str, Any] = {
         "size": d,
@@ -767,16 +860,20 @@ def _assignment_metrics(
     assert V is not None
     metrics: dict[str, Any] = {"marginal_modes": marginal.tolist()}
     if marginal.size == 0:  # every mode decays: the target set is the origin
-        distance = _relative(float(np.linalg.norm(xT)), _scale(xT, x0))
+        distance = _relative(safe_norm(xT), _scale(xT, x0))
     else:
         distance = _span_distance(xT, V[:, marginal], _scale(xT, x0))
     return distance, (None if modal is None else modal[0]), metrics
 
 
 def _marginal_limit(plan: _Plan, z0: np.ndarray, T: float, marginal: np.ndarray) -> np.ndarray:
-    """The part of ``V e^{JT} z(0)`` carried by the modes with ``Re λ = 0``."""
-    V, lam, sizes = plan.eigenvectors, plan.eigenvalues, plan.block_sizes
-    assert V is not None and lam is not None and sizes is not None
+    """The part of ``V D e^{JT} z(0)`` carried by the modes with ``Re λ = 0``.
+
+    ``z(0) = (V D)⁻¹ x(0)``, the modal coordinates of the scaled columns
+    (:meth:`_Plan.scaled_eigenvectors`).
+    """
+    V, lam, sizes = plan.scaled_eigenvectors(), plan.eigenvalues, plan.block_sizes
+    assert lam is not None and sizes is not None
     limit = np.zeros(plan.n, dtype=np.complex128)
     if marginal.size == 0:
         return limit
@@ -1017,12 +1114,23 @@ def simulate(
         assert cycle_scale is not None and plan.formation is not None
         states = _cycle_states(cycle_scale, plan.formation, x0_, times)
         info = {"cycle_scale": cycle_scale}
+        if not np.all(np.isfinite(states)):
+            if method == "cycle":
+                raise InvalidInputError(
+                    "the cycle solution in y = x / f overflows double precision (the entries "
+                    "of f span too many orders of magnitude for x / f): use 'auto' or "
+                    "'expm_multiply'.",
+                    method=method,
+                )
+            notes.append("x / f overflows for this formation: expm_multiply ran instead")
+            chosen, info = "expm_multiply", {}
+            states = _expm_states(plan.closed_loop, x0_, times)
     elif chosen == "modal":
         assert plan.eigenvectors is not None and plan.eigenvalues is not None
         assert plan.block_sizes is not None
         (lu_piv, condition) = plan.factor()
         states, modal_z0 = _modal_states(
-            plan.eigenvectors, plan.eigenvalues, plan.block_sizes, lu_piv, x0_, times
+            plan.scaled_eigenvectors(), plan.eigenvalues, plan.block_sizes, lu_piv, x0_, times
         )
         if condition > MODAL_MAX_CONDITION:
             notes.append(
@@ -1064,16 +1172,23 @@ def simulate(
         distance, limit, metrics = _assignment_metrics(plan, xT, x0_, modal_limit, marginal)
         formation = _assignment_formation(plan, marginal)
         if marginal.size == 1 and modal_z0 is not None and plan.eigenvectors is not None:
-            # one marginal mode v: x(t) → c v with c its modal coordinate (= wᵀ x(0))
-            v = plan.eigenvectors[:, int(marginal[0])]
-            c_fit = complex(np.vdot(v, xT) / np.vdot(v, v))
-            c_pred = complex(modal_z0[int(marginal[0])])
-            metrics.update(c_fitted=c_fit, c_predicted=c_pred, c_error=abs(c_fit - c_pred))
+            # one marginal mode v: x(t) → c v with c its modal coordinate (= wᵀ x(0)); the
+            # coordinate of the scaled column v·d is c/d (d a power of two)
+            k = int(marginal[0])
+            assert plan.column_scale is not None
+            d_k = float(plan.column_scale[k])
+            c_fit = _coefficient(plan.eigenvectors[:, k], xT)
+            c_pred = _times_power_of_two(complex(modal_z0[k]), d_k)
+            _coefficient_metrics(metrics, c_fit, c_pred, notes)
     metrics.update(info)
     metrics["final_time"] = T
     limit_distance = None
     if limit is not None:
-        limit_distance = _relative(float(np.linalg.norm(xT - limit)), _scale(xT, x0_))
+        with np.errstate(over="ignore", invalid="ignore"):
+            gap = xT - limit
+        limit_distance = (
+            _relative(safe_norm(gap), _scale(xT, x0_)) if np.all(np.isfinite(gap)) else None
+        )
     return Trajectory(
         times=times,
         states=states,

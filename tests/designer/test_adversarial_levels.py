@@ -240,10 +240,7 @@ def linear_designs(draw: Any) -> Any:
     n = draw(st.integers(2, 5))
     a, b = draw(diagonal_agents(n))
     assume(np.abs(a).max() <= 1e6)
-    # simulate.py is still being edited: its target distance drops a basis column much
-    # smaller than the others (finding S2: ‖f‖ < 1e-14, or 1 next to a huge f) and its
-    # fitted c overflows for |f| > 1e154 (S3), so this test keeps f moderate
-    f = draw(formations(n, zeros=False, scale=(-6, 6)))
+    f = draw(formations(n, zeros=False))
     kind = draw(st.sampled_from(["star", "cycle", "line", "tree", "custom", "circular"]))
     rng = np.random.default_rng(draw(st.integers(0, 2**32 - 1)))
     if kind == "custom":
@@ -305,18 +302,90 @@ def test_simulate_is_honest(design, data):
     )
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="finding S2 (simulate.py, not ours to edit): _span_distance keeps a basis column "
-    "only when |R_kk| > 1e-14·max(1, max|R|), an absolute floor, so a formation with "
-    "‖f‖ < 1e-14 is dropped and a converged state is reported at distance ≈ 1",
-)
-def test_simulate_target_distance_of_a_small_formation():
-    f = 1e-20 * np.array([1.0, 2.0, 3.0])
+def mp_span_distance(x: np.ndarray, basis: np.ndarray, scale: float) -> float:
+    """``‖x − Π x‖ / scale`` at 40 digits: least squares on the exact float data (each
+    column divided by its largest magnitude, which does not change the span)."""
+    with mpmath.workdps(DPS):
+        X, Bm = mp_vector(x), mp_matrix(basis)
+        for k in range(Bm.cols):
+            peak = max(abs(Bm[i, k]) for i in range(Bm.rows))
+            for i in range(Bm.rows):
+                Bm[i, k] /= peak
+        c = mpmath.lu_solve(Bm.H * Bm, Bm.H * X)
+        return to_float(mpmath.norm(X - Bm * c) / mpmath.mpf(scale))
+
+
+def mp_scale(*xs: np.ndarray) -> float:
+    """``max ‖x‖`` (what simulate's distances are relative to), at 40 digits."""
+    with mpmath.workdps(DPS):
+        return to_float(max(mpmath.norm(mp_vector(x)) for x in xs))
+
+
+@pytest.mark.parametrize("size", [1e-20, 1e-300, 1.0, 1e200])
+def test_simulate_target_distance_of_a_small_formation(size):
+    """Finding S2 (fixed): a basis column was kept only when |R_kk| > 1e-14·max(1, max|R|),
+    an absolute floor, so a formation with ‖f‖ < 1e-14 was dropped and a converged state
+    was reported at distance ≈ 1."""
+    f = size * np.array([1.0, 2.0, 3.0])
+    x0 = np.array([1.0, -2.0, 0.5j])
     design = formation(np.zeros(3), np.ones(3), f, topology="star")
-    trajectory = simulate(design, np.array([1.0, -2.0, 0.5j]), np.linspace(0.0, 40.0, 3))
-    # x(40) = (wᵀx(0)) f + O(e⁻⁴⁰): converged
-    assert trajectory.target_distance < 1e-12
+    trajectory = simulate(design, x0, np.linspace(0.0, 40.0, 3))
+    xT = trajectory.final_state
+    want = mp_span_distance(xT, f[:, None], mp_scale(xT, x0))
+    # x(40) = (wᵀx(0)) f + O(e⁻⁴⁰): converged, and reported as the 40-digit distance says
+    assert want < 1e-12
+    assert abs(trajectory.target_distance - want) <= 1e-15
+
+
+@pytest.mark.parametrize("size", [1e15, 1e-15, 1e150])
+def test_simulate_target_distance_next_to_a_huge_formation(size):
+    """Finding S2 (b, fixed): max|R| covered all columns, so the column 1 of the basis
+    [1, f] was dropped next to a large f (0.53 was reported for a converged state)."""
+    n = 4
+    f = size * np.exp(2j * np.pi * np.arange(n) / n) * (1 + 0.1 * np.arange(n))
+    x0 = np.array([1.0, -2.0, 0.5j, 3.0])
+    design = circular_motion(np.zeros(n), np.ones(n), f, 1.0)
+    assert design.verification.converges
+    trajectory = simulate(design, x0, np.linspace(0.0, 40.0, 161))
+    xT = trajectory.final_state
+    want = mp_span_distance(xT, np.column_stack([np.ones(n), f]), mp_scale(xT, x0))
+    assert want < 1e-12
+    assert abs(trajectory.target_distance - want) <= 1e-15
+    # a state off the target set: x(T) + δ with δ ⟂ span{1, f}, at the distance ‖δ‖
+    Q = np.linalg.qr(np.column_stack([np.ones(n), f / size, np.eye(n)[:, :2]]))[0]
+    delta = 1e-9 * Q[:, 2]
+    moved = simulate(design, x0 + delta, np.linspace(0.0, 1e-300, 2))  # x(T) ≈ x(0)
+    xT = moved.final_state
+    want = mp_span_distance(xT, np.column_stack([np.ones(n), f]), mp_scale(xT, x0 + delta))
+    assert want > 1e-11
+    assert moved.target_distance == pytest.approx(want, rel=1e-6)
+
+
+def test_simulate_conditions_its_modal_solution_on_scaled_columns():
+    """Finding S1 (fixed): cond(V) was that of the unscaled V, ≈ 5e154 for a formation column
+    of size 1e150 (cond ≈ 24 once scaled): method='modal' raised IllConditionedError."""
+    f = 1e150 * np.array([1.0, 2.0, 3.0])
+    V = np.eye(3, dtype=complex)
+    V[:, 0] = f
+    V[2, 1] = 1.0  # not a star (which "auto" would solve in closed form)
+    design = formation(
+        np.zeros(3), np.ones(3), f, topology="custom", eigenvalues=[0, -1, -2], eigenvectors=V
+    )
+    x0 = np.array([1.0, -2.0, 0.5j])
+    horizon = 40.0
+    trajectory = simulate(design, x0, np.linspace(0.0, horizon, 4), method="modal")
+    assert trajectory.method == "modal"
+    Vd = V / np.abs(V).max(axis=0)  # equilibrated columns (any scaling by 2^k within 2×)
+    assert trajectory.condition <= 4 * np.linalg.cond(Vd)
+    A, B = design.agents.dense()
+    reference = mp_expm_times(exact_closed_loop(A, B, dense(design.gain)), x0, horizon)
+    np.testing.assert_allclose(trajectory.final_state, reference, rtol=0, atol=1e-13)
+    # the fitted and predicted c of the limit c f are about 1e-150 and agree
+    c = trajectory.metrics["c_predicted"]
+    assert abs(trajectory.metrics["c_fitted"] - c) <= 1e-12 * abs(c)
+    assert 1e-151 < abs(c) < 1e-149
+    # "auto" picks the modal solution too (before: expm_multiply, for a poor cond(V))
+    assert simulate(design, x0, np.linspace(0.0, horizon, 4)).method == "modal"
 
 
 def test_simulate_with_a_huge_formation():
