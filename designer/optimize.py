@@ -52,12 +52,12 @@ from ._convex import (
     real_rows,
     solve,
 )
-from ._linalg import factor_eigenvectors
+from ._linalg import factor_eigenvectors, power_of_two_scale, safe_norm
 from .assign import Assignment, assign
 from .design import FormationDesign, RepairResult, SolverStats, Verification
 from .errors import IllConditionedError, InfeasibleDesignError, InvalidInputError, SolverError
 from .graph import DEFAULT_TOL, Graph, edge_coefficients, graph_of, zero_threshold
-from .repair import problem1_verification
+from .repair import problem1_verification, rounding_bound
 
 __all__ = [
     "EigenvalueChoice",
@@ -129,7 +129,8 @@ def _input_inverse(B: np.ndarray) -> tuple[Any, Any]:
             )
 
         def solve_diag(X: np.ndarray) -> np.ndarray:
-            return X / (b[:, None] if X.ndim == 2 else b)
+            with np.errstate(over="ignore", invalid="ignore"):
+                return _representable(X / (b[:, None] if X.ndim == 2 else b))
 
         def miss_diag(X: np.ndarray) -> np.ndarray:
             return np.zeros_like(X)
@@ -144,12 +145,41 @@ def _input_inverse(B: np.ndarray) -> tuple[Any, Any]:
         )
 
     def solve_qr(X: np.ndarray) -> np.ndarray:
-        return np.asarray(sla.solve_triangular(R, Q.conj().T @ X))
+        with np.errstate(over="ignore", invalid="ignore"):
+            return _representable(np.asarray(sla.solve_triangular(R, Q.conj().T @ X)))
 
     def miss_qr(X: np.ndarray) -> np.ndarray:
         return np.asarray(X - Q @ (Q.conj().T @ X))
 
     return solve_qr, miss_qr
+
+
+def _representable(X: np.ndarray) -> np.ndarray:
+    """``X`` if every entry is finite; otherwise a clear error (a gain beyond double precision)."""
+    if not np.all(np.isfinite(X)):
+        raise InvalidInputError(
+            "the gains this model needs exceed double precision (an input gain bᵢ tiny next to "
+            "the formation's or A's entries): rescale the agents' inputs or the state units.",
+        )
+    return X
+
+
+#: the largest entry the convex models accept in A, B and the gains: their data enter
+#: quadratic forms (‖F‖², Gram matrices) that must not overflow, and the solver's
+#: tolerances are relative to the data's scale
+MODEL_DATA_LIMIT = 1e100
+
+
+def _moderate(what: str, X: np.ndarray) -> None:
+    """Refuse convex-model data whose entries exceed :data:`MODEL_DATA_LIMIT`."""
+    peak = float(np.max(np.abs(X))) if X.size else 0.0
+    if not peak <= MODEL_DATA_LIMIT:
+        raise InvalidInputError(
+            f"{what} has entries up to {peak:.3g}, beyond the {MODEL_DATA_LIMIT:g} the convex "
+            "models accept (their quadratic forms would overflow): rescale the state or time "
+            "units, or use the exact designs (formation, repair method='pseudoinverse').",
+            limit=MODEL_DATA_LIMIT,
+        )
 
 
 def _unreached(n: int, mask: np.ndarray) -> list[int]:
@@ -508,6 +538,8 @@ def _setup_eigen(
     # ‖F‖² with F = B⁺(V Λ V⁻¹ − A): Gram of the columns vec(b_k w_kᵀ)
     Bv = solve_b(V)
     a0 = solve_b(A.astype(np.complex128))
+    for what, X in (("B⁺ V", Bv), ("B⁺ A", a0), ("V⁻¹", W)):
+        _moderate(what, X)
     gram = (Bv.conj().T @ Bv) * (W.conj() @ W.T)
     h = np.einsum("ik,ij,kj->k", Bv.conj(), a0, W.conj())
     return _EigenSetup(
@@ -652,6 +684,8 @@ def choose_eigenvalues(
     gain_norm = _choice("gain_norm", gain_norm, ("fro", "max"))
     agents = as_agents(a_or_A, b_or_B)
     A, B = (np.asarray(x) for x in agents.dense())
+    for what, X in (("A", A), ("B", B)):
+        _moderate(what, X)
     n = A.shape[0]
     V = as_matrix("eigenvectors", eigenvectors).astype(np.complex128)
     if V.shape != (n, n):
@@ -884,7 +918,12 @@ def choose_eigenvalues(
         )
     f = V[:, f_index]
     verification, _, _ = problem1_verification(
-        M, f, is_real=result.is_real, tol=tol, notes=(f"eigenvalues chosen by {objective}",)
+        M,
+        f,
+        is_real=result.is_real,
+        tol=tol,
+        notes=(f"eigenvalues chosen by {objective}",),
+        rounding=rounding_bound(agents, A, B, np.asarray(result.gain), M),
     )
     if margin_req is not None and verification.margin < margin_req * (1 - 1e-6):
         notes.append(
@@ -1242,11 +1281,7 @@ def _repair_model(
         else:
             H = Gr + Gr.T
             size = k
-        shift = (
-            2 * rate * np.eye(size)
-            if not isinstance(rate, cp.Variable)
-            else 2 * rate * np.eye(size)
-        )
+        shift = 2 * rate * np.eye(size)
         if relaxed:
             s = cp.Variable(nonneg=True)
             cons.append(H + shift << s * np.eye(size))
@@ -1434,6 +1469,8 @@ def convex_repair(
     A, B = (np.asarray(x) for x in agents.dense())
     n, m = B.shape
     F = as_matrix("gain", _dense(gain), rows=m, cols=n)
+    for what, X in (("A", A), ("B", B), ("the gain", F)):
+        _moderate(what, X)
     f = _formation(formation, n)
     pairs = as_pairs("forbidden", forbidden, n)
     out_of_rows = [p for p in pairs if p[1] >= m]
@@ -1448,8 +1485,9 @@ def convex_repair(
     else:
         f_model = f
     solve_b, miss_b = _input_inverse(B)
-    Af = A @ f_model
-    if np.linalg.norm(miss_b(Af)) > 1e-9 * max(1.0, float(np.linalg.norm(Af))):
+    with np.errstate(over="ignore"):
+        Af = _representable(A @ f_model)
+    if safe_norm(miss_b(Af)) > 1e-9 * max(1.0, safe_norm(Af)):
         raise InfeasibleDesignError(
             "A f is not in Im B: no gain gives M f = 0 for this formation with these inputs.",
             status="infeasible",
@@ -1515,7 +1553,12 @@ def convex_repair(
             f"certificate proves rate {rate:.6g}, below alpha = {alpha_:g} (solver tolerance)"
         )
     verification, lam, vecs = problem1_verification(
-        M_hat, f_model, is_real=real_model, tol=tol, notes=tuple(notes)
+        M_hat,
+        f_model,
+        is_real=real_model,
+        tol=tol,
+        notes=tuple(notes),
+        rounding=rounding_bound(agents, A, B, F_hat, M_hat),
     )
     _accept_or_raise(stats, solves, verification, rate, alpha_, "convex repair")
     if inaccurate(stats):
@@ -1837,13 +1880,19 @@ def design_topology(
     start = tree(formation, parent, lam0, root=tree_root)
     M0: np.ndarray = _dense(start.closed_loop).astype(np.complex128)
     F0 = _dense(gain_from_closed_loop(agents, start.closed_loop))
+    for what, X in (("A", A), ("B", B), ("the spanning-tree start's gain", F0)):
+        _moderate(what, X)
 
     real_model = _is_real(A, B, formation)
-    f_model = formation.real.astype(np.complex128) if real_model else formation
+    # only f's direction matters (M f = 0): the model uses f scaled exactly by a power of two
+    f_model = formation / power_of_two_scale(formation)
+    f_model = f_model.real.astype(np.complex128) if real_model else f_model
+    f_check = formation.real.astype(np.complex128) if real_model else formation
     if real_model:
         A, B, M0, F0 = A.real, B.real, M0.real, F0.real
     solve_b, _ = _input_inverse(B)
-    rhs = -solve_b(A @ f_model)
+    with np.errstate(over="ignore"):
+        rhs = -solve_b(_representable(A @ f_model))
     free = np.eye(n, dtype=bool)
     for s_, t_ in edges:
         free[t_, s_] = True
@@ -1908,7 +1957,12 @@ def design_topology(
         M_hat = A + B @ F_hat
         rate, parts = _certificate_rate(cert_used, M_hat, "rows")
         checked = problem1_verification(
-            M_hat, f_model, is_real=real_model, tol=tol, notes=tuple(notes)
+            M_hat,
+            f_check,
+            is_real=real_model,
+            tol=tol,
+            notes=tuple(notes),
+            rounding=rounding_bound(agents, A, B, F_hat, M_hat),
         )
         rate_ok = objective == "margin" or rate >= alpha_ * (1 - 1e-6)
         if checked[0].converges and rate > 0 and rate_ok:
@@ -1922,10 +1976,18 @@ def design_topology(
     else:
         notes.append("the certified model was infeasible; returning the spanning-tree start")
     if chosen is None:
-        rate, parts = _certificate_rate(cert, M0, "rows")
+        # checked on A + B F₀ as computed from the returned gain, not on the tree's closed
+        # form M₀: a drift |aᵢ| ≫ |λ| cannot be cancelled in floating point
+        M_start = A + B @ F0
+        rate, parts = _certificate_rate(cert, M_start, "rows")
         cert_dict = _certificate_dict(cert, alpha_, rate, parts, "rows", 0)
         checked = problem1_verification(
-            M0, f_model, is_real=real_model, tol=tol, notes=tuple(notes)
+            M_start,
+            f_check,
+            is_real=real_model,
+            tol=tol,
+            notes=tuple(notes),
+            rounding=rounding_bound(agents, A, B, F0, M_start),
         )
         chosen = (F0, cert_dict, solves[-1] if solves else None, checked)
     F_hat, cert_dict, stats_final, (verification, lam, vecs) = chosen
