@@ -752,12 +752,16 @@ def _rotation_rate(
     t_tail = times[-tail:]
     # on a time axis scaled to [0, 1]: the squares of a span like 1e-300 underflow
     span = float(t_tail[-1] - t_tail[0])
-    with np.errstate(over="ignore"):
-        slope = float(np.polyfit((t_tail - t_tail[0]) / span, phase, 1)[0]) / span
-    if not np.isfinite(slope):
-        notes.append("the rotation rate over so short a time span overflows: not measured")
+    turn = float(np.polyfit((t_tail - t_tail[0]) / span, phase, 1)[0])  # phase change
+    if abs(turn) <= 1e3 * _ROUNDING * max(1.0, float(np.abs(phase).max())):
+        notes.append(
+            "the phase of the formation changes by less than its rounding over the samples' "
+            "time span: the rotation rate is not measured; sample a longer span"
+        )
         return None
-    return slope
+    with np.errstate(over="ignore"):
+        slope = turn / span
+    return slope if np.isfinite(slope) else None
 
 
 def _circular_metrics(
@@ -791,10 +795,18 @@ def _circular_metrics(
     left = plan.extras.get("left_eigenvectors")
     if left is not None and np.shape(left) == (2, plan.n) and rate is not None:
         # rows w₀, w₁ with x(t) → (w₀ᵀx(0))·1 + (w₁ᵀx(0)) f e^{jbt} (Proposition 6)
-        c, c_prime = np.asarray(left, dtype=np.complex128) @ x0
-        limit = c * ones + c_prime * f * np.exp(1j * float(rate) * float(times[-1]))
-        metrics.update(center_predicted=complex(c), scale_predicted=complex(c_prime))
+        with np.errstate(over="ignore", invalid="ignore"):
+            c, c_prime = np.asarray(left, dtype=np.complex128) @ x0
+            limit = c * ones + c_prime * f * np.exp(1j * float(rate) * float(times[-1]))
         metrics["left_eigenvector_source"] = "extras"
+        if np.all(np.isfinite(limit)) and np.isfinite(c) and np.isfinite(c_prime):
+            metrics.update(center_predicted=complex(c), scale_predicted=complex(c_prime))
+        else:
+            limit = None
+            notes.append(
+                "c = w₀ᵀx(0), c' = w₁ᵀx(0) or the limit c·1 + c' f e^{jbT} overflows double "
+                "precision (w₁ is about 1/f): not predicted"
+            )
     elif modal is not None:
         limit = modal[0]
         metrics["left_eigenvector_source"] = "modes of V"
@@ -1115,16 +1127,15 @@ def simulate(
         states = _cycle_states(cycle_scale, plan.formation, x0_, times)
         info = {"cycle_scale": cycle_scale}
         if not np.all(np.isfinite(states)):
-            if method == "cycle":
-                raise InvalidInputError(
-                    "the cycle solution in y = x / f overflows double precision (the entries "
-                    "of f span too many orders of magnitude for x / f): use 'auto' or "
-                    "'expm_multiply'.",
-                    method=method,
-                )
-            notes.append("x / f overflows for this formation: expm_multiply ran instead")
-            chosen, info = "expm_multiply", {}
-            states = _expm_states(plan.closed_loop, x0_, times)
+            # no fallback to expm_multiply: its cost grows with ‖M‖ t, and this M has
+            # entries s·fᵢ/fᵢ₊₁ as far apart as the entries of f
+            raise InvalidInputError(
+                "the cycle solution in y = x / f overflows double precision: the entries of "
+                "f span too many orders of magnitude for x / f (or x(0) is huge next to the "
+                "smallest |fᵢ|); rescale the states or use a formation whose entries are "
+                "closer in magnitude.",
+                method=method,
+            )
     elif chosen == "modal":
         assert plan.eigenvectors is not None and plan.eigenvalues is not None
         assert plan.block_sizes is not None

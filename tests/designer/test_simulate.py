@@ -665,3 +665,74 @@ def test_trajectory_type(pentagon):
     np.testing.assert_array_equal(traj.final_state, traj.states[-1])
     # x(0.5) is not x(0): the first sample is at t = 0.5, not at 0
     assert np.abs(traj.states[0] - X0_PAPER).max() > 1e-3
+
+
+# ---------------------------------------------------------------------------
+# double precision at the edges (issue 8, item 2)
+
+
+def test_a_cycle_solution_that_overflows_is_refused():
+    """y = x / f of a formation spread over 320 orders of magnitude is not a double."""
+    import dataclasses
+
+    design = formation(np.zeros(4), np.ones(4), [1.0, 1j, -1.0, -1j], topology="cycle")
+    f = np.array([1e-160, 1.0, 1e160, 1.0], dtype=complex)
+    n = f.size
+    # the designed cycle s·diag(f)(P − I)diag(f)⁻¹ with s = 1, entries s fᵢ / fᵢ₊₁ up to 1e160
+    M = -np.eye(n, dtype=complex)
+    M[np.arange(n), (np.arange(n) + 1) % n] = f / np.roll(f, -1)
+    spread = dataclasses.replace(design, formation=f, closed_loop=sp.csr_array(M))
+    for method in ("auto", "cycle"):
+        with pytest.raises(InvalidInputError, match=r"the cycle solution in y = x / f overflows"):
+            simulate(spread, np.ones(n), [0.0, 1.0], method=method)
+
+
+def test_coefficients_that_overflow_are_not_reported():
+    """x(T) → c f with c ≈ 1e400 for f ≈ 1e-300 and x(0) ≈ 1e100: c is not a double."""
+    f = 1e-300 * np.array([1.0, 2.0, 3.0])
+    design = formation(np.zeros(3), np.ones(3), f, topology="star")
+    x0 = 1e100 * np.array([1.0, -2.0, 0.5j])
+    traj = simulate(design, x0, np.linspace(0.0, 40.0, 3))
+    assert traj.metrics["c_fitted"] is None
+    assert traj.limit is None and traj.limit_distance is None
+    assert any("overflows double precision: not predicted" in note for note in traj.notes)
+    # the state itself is fine: x(40) = x₀(0)·[1, 2, 3] up to e⁻⁴⁰ (the star's leader is fixed)
+    np.testing.assert_allclose(traj.final_state, x0[0] * np.array([1, 2, 3]), rtol=1e-12)
+    assert traj.target_distance < 1e-14
+
+
+def test_fitted_coefficient_of_a_huge_formation():
+    """c = fᴴx / fᴴf for f ≈ 1e200: fᴴf overflowed silently (BLAS) and c_fitted was 0."""
+    f = 1e200 * np.array([1.0, 2.0, 3.0])
+    design = formation(np.zeros(3), np.ones(3), f, topology="star")
+    x0 = np.array([1.0, -2.0, 0.5j])
+    traj = simulate(design, x0, np.linspace(0.0, 40.0, 3))
+    # the limit is x₀(0)·[1, 2, 3] = c f with c = x₀(0) / f₀ = 1e-200
+    assert traj.metrics["c_fitted"] == pytest.approx(1e-200, rel=1e-12)
+    assert traj.metrics["c_predicted"] == pytest.approx(1e-200, rel=1e-12)
+
+
+def test_rotation_rate_over_a_subnormal_time_span():
+    """The rate is the phase change over the samples' time span: over 1e-310 the change is
+    below rounding (the slope was about 1e294)."""
+    n = 4
+    f = np.exp(2j * np.pi * np.arange(n) / n)
+    design = circular_motion(np.zeros(n), np.ones(n), f, 1.0)
+    x0 = np.array([1.0, -2.0, 0.5j, 3.0])
+    traj = simulate(design, x0, [0.0, 1e-310])
+    assert traj.metrics["achieved_rate"] is None
+    assert any("changes by less than its rounding" in note for note in traj.notes)
+    np.testing.assert_allclose(traj.final_state, x0, rtol=1e-15)  # e^{M·1e-310} = I
+
+
+def test_circular_limit_that_overflows_is_not_predicted():
+    """c' = w₁ᵀx(0) with w₁ ≈ 1/f: for f ≈ 1e-300 and x(0) ≈ 1e61 it is not a double."""
+    n = 4
+    f = 1e-300 * np.exp(2j * np.pi * np.arange(n) / n)
+    design = circular_motion(np.zeros(n), np.ones(n), f, 1.0)
+    assert design.verification.converges
+    x0 = 1e61 * np.array([1.0, -2.0, 0.5j, 3.0])
+    traj = simulate(design, x0, np.linspace(0.0, 40.0, 161))
+    assert traj.limit is None and "scale_predicted" not in traj.metrics
+    assert any("c' = w₁ᵀx(0)" in note and "overflows" in note for note in traj.notes)
+    assert np.all(np.isfinite(traj.states))
