@@ -249,25 +249,41 @@ def _origins(settings: Settings) -> list[str]:
     return [o for o in re.split(r"[,\s]+", settings.cors_origins) if o]
 
 
-_UNAUTHORIZED = {"description": "No API key (unauthorized).", "content": PROBLEM_CONTENT}
-_FORBIDDEN = {"description": "Wrong API key (forbidden).", "content": PROBLEM_CONTENT}
+_UNAUTHORIZED = {
+    "description": "No API key, when the service needs one (unauthorized).",
+    "content": PROBLEM_CONTENT,
+}
+_FORBIDDEN = {
+    "description": "An API key that is not one of the service's (forbidden).",
+    "content": PROBLEM_CONTENT,
+}
 
 
-def secure_document(document: dict[str, Any]) -> dict[str, Any]:
-    """Declare bearer keys in an OpenAPI document (in place; idempotent)."""
+def secure_document(document: dict[str, Any], *, required: bool) -> dict[str, Any]:
+    """Declare bearer keys in an OpenAPI document (in place; idempotent).
+
+    The scheme, and the 401/403 answers of every operation but ``/health``, are
+    always declared: whether keys are needed is a setting of the deployment,
+    not of the API, and generated clients then parse those answers either way.
+    ``required`` (keys configured) makes the key mandatory; otherwise it is
+    optional (``security: [{}, {bearerAuth: []}]``).
+    """
     schemes = document.setdefault("components", {}).setdefault("securitySchemes", {})
     schemes[SECURITY_SCHEME] = {
         "type": "http",
         "scheme": "bearer",
-        "description": "An API key of this service (FORMATION_API_KEYS), sent as "
-        "`Authorization: Bearer <key>`.",
+        "description": "An API key of this service, sent as `Authorization: Bearer <key>`: "
+        "needed on every endpoint except /health when the service is started with "
+        "FORMATION_API_KEYS, ignored otherwise.",
     }
     for path, item in document.get("paths", {}).items():
         for operation in item.values():
             if path in OPEN_PATHS:
                 operation["security"] = []
                 continue
-            operation["security"] = [{SECURITY_SCHEME: []}]
+            operation["security"] = (
+                [{SECURITY_SCHEME: []}] if required else [{}, {SECURITY_SCHEME: []}]
+            )
             responses = operation.setdefault("responses", {})
             responses.setdefault("401", _UNAUTHORIZED)
             responses.setdefault("403", _FORBIDDEN)
@@ -277,14 +293,15 @@ def secure_document(document: dict[str, Any]) -> dict[str, Any]:
 def install_security(app: FastAPI, settings: Settings) -> None:
     """Install request ids, CORS (when configured) and API keys (when configured).
 
-    Call after ``app.openapi`` is set: with keys, the document is wrapped by
-    :func:`secure_document`.
+    Call after ``app.openapi`` is set: the document is wrapped by
+    :func:`secure_document` (the key required when keys are configured).
     """
     keys = KeyRing.from_settings(settings)
     if keys:
         app.add_middleware(ApiKeyMiddleware, keys=keys)
-        build: Callable[[], dict[str, Any]] = app.openapi
-        app.openapi = lambda: secure_document(build())  # type: ignore[method-assign]
+    build: Callable[[], dict[str, Any]] = app.openapi
+    required = bool(keys)
+    app.openapi = lambda: secure_document(build(), required=required)  # type: ignore[method-assign]
     origins = _origins(settings)
     if origins:
         app.add_middleware(

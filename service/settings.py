@@ -96,9 +96,9 @@ class Settings(BaseSettings):
     # access control (service.security)
     api_keys: SecretStr | None = Field(
         None,
-        description="API keys separated by commas. When set, every endpoint except /health "
-        "needs `Authorization: Bearer <key>` (401 without one, 403 with a wrong one); unset "
-        "or empty, no key is needed. Env FORMATION_API_KEYS.",
+        description="API keys separated by commas or whitespace. When set, every endpoint "
+        "except /health needs `Authorization: Bearer <key>` (401 without one, 403 with a "
+        "wrong one); unset or empty, no key is needed. Env FORMATION_API_KEYS.",
     )
     cors_origins: str = Field(
         "",

@@ -65,8 +65,11 @@ def assert_no_internals(text: str) -> None:
 
 
 def test_without_keys_every_endpoint_is_open(client, document):
-    assert "securitySchemes" not in document.get("components", {})
+    # the document declares the key as optional (a deployment may require it)
+    assert document["components"]["securitySchemes"]["bearerAuth"]["scheme"] == "bearer"
     for path, method in _operations(document):
+        op = document["paths"][path][method]
+        assert op["security"] == ([] if path == "/health" else [{}, {"bearerAuth": []}])
         r = _call(client, path, method)
         assert r.status_code not in (401, 403), (path, method, r.status_code)
 

@@ -9,6 +9,7 @@ from ...types import Response, UNSET
 from ... import errors
 
 from ...models.example_list import ExampleList
+from ...models.problem import Problem
 from typing import cast
 
 
@@ -32,7 +33,7 @@ def _get_kwargs(
 
 
 
-def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ExampleList | None:
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ExampleList | Problem | None:
     if response.status_code == 200:
         response_200 = ExampleList.from_dict(response.json())
 
@@ -40,13 +41,27 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
         return response_200
 
+    if response.status_code == 401:
+        response_401 = Problem.from_dict(response.json())
+
+
+
+        return response_401
+
+    if response.status_code == 403:
+        response_403 = Problem.from_dict(response.json())
+
+
+
+        return response_403
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
         return None
 
 
-def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[ExampleList]:
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[ExampleList | Problem]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -57,9 +72,9 @@ def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
 def sync_detailed(
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
 
-) -> Response[ExampleList]:
+) -> Response[ExampleList | Problem]:
     """ List the paper's worked examples
 
      Every example: name, description, the endpoint to POST to, and the body.
@@ -69,7 +84,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[ExampleList]
+        Response[ExampleList | Problem]
      """
 
 
@@ -85,9 +100,9 @@ def sync_detailed(
 
 def sync(
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
 
-) -> ExampleList | None:
+) -> ExampleList | Problem | None:
     """ List the paper's worked examples
 
      Every example: name, description, the endpoint to POST to, and the body.
@@ -97,7 +112,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        ExampleList
+        ExampleList | Problem
      """
 
 
@@ -108,9 +123,9 @@ def sync(
 
 async def asyncio_detailed(
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
 
-) -> Response[ExampleList]:
+) -> Response[ExampleList | Problem]:
     """ List the paper's worked examples
 
      Every example: name, description, the endpoint to POST to, and the body.
@@ -120,7 +135,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[ExampleList]
+        Response[ExampleList | Problem]
      """
 
 
@@ -136,9 +151,9 @@ async def asyncio_detailed(
 
 async def asyncio(
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
 
-) -> ExampleList | None:
+) -> ExampleList | Problem | None:
     """ List the paper's worked examples
 
      Every example: name, description, the endpoint to POST to, and the body.
@@ -148,7 +163,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        ExampleList
+        ExampleList | Problem
      """
 
 
