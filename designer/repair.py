@@ -488,16 +488,21 @@ def repair(
     ------
     InvalidInputError
         Unknown ``method``; a forbidden edge out of range or on the diagonal;
-        a raw gain without its eigenstructure; shapes that do not match.
+        a raw gain without its eigenstructure; shapes that do not match;
+        ``V J − A V``, ``ψ``, ``F̂``, ``A + B F̂`` or ``‖F̂ − F‖`` beyond double
+        precision (a huge ``a`` or a tiny ``b``; the rows are named).
 
     Notes
     -----
     ``ψ = B⁻¹(V J − A V)`` (``B⁺`` for ``m < n``), then one least-squares
     solve per repaired row and a dense eigen-decomposition of the repaired
     closed loop: O(n³ + r n³) for ``r`` repaired rows — small and medium
-    ``n`` only.  With a non-diagonal ``A`` the forbidden entries are those of
-    the gain (what agent ``target`` must receive, SPEC §1); physical coupling
-    in ``A`` stays in the closed loop.
+    ``n`` only.  ``converges`` is judged for the exact ``A + B F̂`` of the
+    returned gain: the rounding of the computed loop (:func:`rounding_bound`)
+    must leave ``M f = 0`` within ``tol`` and move no eigenvalue by half the
+    margin (Bauer–Fike), else a note says so.  With a non-diagonal ``A`` the
+    forbidden entries are those of the gain (what agent ``target`` must
+    receive, SPEC §1); physical coupling in ``A`` stays in the closed loop.
 
     Examples
     --------
