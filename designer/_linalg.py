@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import warnings
 from typing import Any
 
@@ -46,16 +47,19 @@ def safe_norm(x: Any) -> float:
     plain norm is used when its value is safely inside the range; otherwise
     the data are scaled by their largest magnitude first.  O(size).
     """
-    data = np.asarray(x.data if sp.issparse(x) else x)
+    data = np.asarray(x.data if sp.issparse(x) else x).reshape(-1)
     if data.size == 0:
         return 0.0
-    if np.iscomplexobj(data):
-        # the norm of the real and imaginary parts: real division by a subnormal peak
-        # cannot overflow, complex division (through 1/peak) does (found by fuzzing the
-        # service with margin = 5e-324)
-        data = np.concatenate((data.real.ravel(), data.imag.ravel()))
+    kind = data.dtype.kind
+    if kind == "c":
+        # the norm of the real and imaginary parts (a real view, interleaved): real division
+        # by a subnormal peak cannot overflow, complex division (through 1/peak) does (found
+        # by fuzzing the service with margin = 5e-324)
+        data = np.ascontiguousarray(data).view(f"f{data.itemsize // 2}")
+    elif kind != "f":
+        data = data.astype(np.float64)
     with np.errstate(over="ignore", under="ignore"):
-        plain = float(np.linalg.norm(data.ravel()))
+        plain = math.sqrt(float(np.dot(data, data)))  # what np.linalg.norm computes
     lo, hi = _PLAIN_NORM_RANGE
     if lo < plain < hi:
         return plain

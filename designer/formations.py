@@ -55,6 +55,7 @@ from .topologies import (
     ZERO_FORMATION,
     StructuredLoop,
     _canonical_csr,
+    _diagonal_parts,
     gain_from_closed_loop,
     scaled_plus_diagonal,
 )
@@ -183,7 +184,10 @@ def _realize(
     if _is_real_data(agents):
         imag = F.imag if not sp.issparse(F) else F.data.imag  # type: ignore[union-attr]
         if not np.any(imag):
-            F = F.real if sp.issparse(F) else np.ascontiguousarray(F.real)
+            if isinstance(F, np.ndarray):
+                F = np.ascontiguousarray(F.real)
+            else:  # the sparse gain made real in place, its pattern unchanged
+                F.data = np.ascontiguousarray(F.data.real)
             real = True
     if agents.is_diagonal:
         assert agents.a is not None and agents.b is not None
@@ -211,15 +215,16 @@ def _rounding_bound(
     with np.errstate(over="ignore"):
         if agents.is_diagonal:
             assert agents.a is not None and agents.b is not None
-            E = scaled_plus_diagonal(abs(F), np.abs(agents.b), np.zeros(agents.n))
+            # |b| |F| on F's pattern plus the diagonal: the pattern of M = diag(b) F + diag(a)
+            indptr, indices, data, rows = _diagonal_parts(F)
+            product = np.abs(agents.b)[rows] * np.abs(data)
             M_csr = _canonical_csr(M)
-            if np.array_equal(E.indptr, M_csr.indptr) and np.array_equal(E.indices, M_csr.indices):
-                # M = scaled_plus_diagonal(F, b, a) has exactly this pattern: add entrywise
-                E.data += np.abs(M_csr.data)
-            else:
-                E = sp.csr_array(E + abs(M_csr))
-            E.data *= u
-            E.eliminate_zeros()  # the entries of the sparse sum E + |M| (which drops zeros)
+            if np.array_equal(indptr, M_csr.indptr) and np.array_equal(indices, M_csr.indices):
+                E = sp.csr_array(((product + np.abs(M_csr.data)) * u, indices, indptr), M.shape)
+            else:  # M of another pattern: the sparse sum
+                E = sp.csr_array(sp.csr_array((product, indices, indptr), M.shape) + abs(M_csr))
+                E.data *= u
+            E.eliminate_zeros()  # as the sparse sum, which drops zeros
             return E
         assert agents.A is not None and agents.B is not None
         m = agents.B.shape[1]
