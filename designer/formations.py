@@ -233,16 +233,6 @@ def _rounding_bound(
         return gamma * (np.abs(agents.A) + np.abs(agents.B) @ np.abs(dense_F))
 
 
-def _rounding_residual(
-    E: sp.csr_array | np.ndarray, M: sp.csr_array | np.ndarray, x: np.ndarray
-) -> float:
-    """How much rounding of ``A + B F`` can add to ``‖M x − μ x‖ / (‖M‖ ‖x‖)``."""
-    xs = np.abs(divide_exactly(x, power_of_two_scale(x)))
-    with np.errstate(over="ignore"):
-        spread = safe_norm(np.asarray(E @ xs))
-    return _relative(spread, _fro(M) * safe_norm(xs))
-
-
 def _rounding_note(uncertainty: float, what: str, notes: list[str]) -> None:
     notes.append(
         f"the closed loop A + B F of the returned gain is only known to ±{uncertainty:.2e} "
@@ -267,17 +257,33 @@ def _fro(M: sp.csr_array | np.ndarray) -> float:
     return safe_norm(M)
 
 
-def _formation_residual(M: sp.csr_array | np.ndarray, f: np.ndarray, mu: complex = 0.0) -> float:
-    """``‖M f − μ f‖ / (‖M‖ ‖f‖)``, computed on ``f`` scaled exactly by a power of two.
+def _formation_check(
+    M: sp.csr_array | np.ndarray,
+    E: sp.csr_array | np.ndarray | None,
+    f: np.ndarray,
+    mu: complex = 0.0,
+    M_norm: float | None = None,
+) -> tuple[float, float]:
+    """``‖M f − μ f‖ / (‖M‖ ‖f‖)`` and how much rounding of ``A + B F`` can add to it.
 
-    The ratio does not depend on the scale of ``f``, so a formation of size 1e300
-    (or 1e-300) gets the same number as the same formation of size 1, with no
-    overflow in ``M f`` or in the squares of the norms.
+    Both on ``f`` scaled exactly by a power of two: the ratio does not depend on
+    the scale of ``f``, so a formation of size 1e300 (or 1e-300) gets the same
+    number as the same formation of size 1, with no overflow in ``M f`` or in the
+    squares of the norms.  The second value is ``‖E |f|‖ / (‖M‖ ‖f‖)`` for the
+    entrywise rounding bound ``E`` of :func:`_rounding_bound` (0 without ``E``).
+    ``M_norm`` is ``‖M‖_F`` when the caller has it.
     """
     fs = divide_exactly(f, power_of_two_scale(f))
+    norm = _fro(M) if M_norm is None else M_norm
     with np.errstate(over="ignore", invalid="ignore"):
         miss = safe_norm(_times(M, fs) - mu * fs)
-    return _relative(miss, _fro(M) * safe_norm(fs))
+    residual = _relative(miss, norm * safe_norm(fs))
+    if E is None:
+        return residual, 0.0
+    magnitude = np.abs(fs)
+    with np.errstate(over="ignore"):
+        spread = safe_norm(np.asarray(E @ magnitude))
+    return residual, _relative(spread, norm * safe_norm(magnitude))
 
 
 def _structured_left(loop: StructuredLoop, notes: list[str]) -> np.ndarray | None:
@@ -391,7 +397,7 @@ def _verify_tree(
     diag = _diagonal(M)
     others = np.delete(diag, root)
     margin = float(-others.real.max()) if n > 1 else float("inf")
-    formation_residual = _formation_residual(M, f)
+    formation_residual, f_spread = _formation_check(M, rounding, f)
     method = "structure"
     mismatch = _mismatch(M, M0)
     _realization_note(mismatch, tol, notes)
@@ -425,7 +431,6 @@ def _verify_tree(
     # diagonal, within the rounding bound of the computed one
     diag_error = np.abs(_diagonal(rounding))
     spread = float(np.delete(diag_error, root).max()) if n > 1 else 0.0
-    f_spread = _rounding_residual(rounding, M, f)
     certified = margin > spread and formation_residual + f_spread <= tol
     if margin > 0 and formation_residual <= tol and not certified:
         _rounding_note(max(spread, f_spread), "eigenvalues, relative M f", notes)
@@ -498,7 +503,7 @@ def _verify_cycle(
     step = -2.0 * np.sin(np.pi * k / n) ** 2 + 1j * np.sin(2.0 * np.pi * k / n)
     spectrum = (c0 + c1) + c1 * step
     margin = float(-spectrum.real.max()) - deviation
-    formation_residual = _formation_residual(M, f)
+    formation_residual, f_spread = _formation_check(M, rounding, f)
     off_pattern = big & ~allowed
     if off_pattern.any():
         notes.append("entries outside the cycle pattern")
@@ -513,7 +518,6 @@ def _verify_cycle(
     # D⁻¹ E D (Bauer–Fike again, the circulant being normal); E has M's pattern
     e_rows, e_cols, e_vals = _entries(rounding)
     spread = safe_norm(e_vals * np.abs(f[e_cols] / f[e_rows]))
-    f_spread = _rounding_residual(rounding, M, f)
     certified = margin > spread and formation_residual + f_spread <= tol
     if margin > 0 and formation_residual <= tol and not certified:
         _rounding_note(max(spread, f_spread), "eigenvalues, relative M f", notes)
@@ -635,6 +639,7 @@ def _custom_design(
     A, B = agents.dense()
     result = assign(A, B, eigenvalues, eigenvectors, block_sizes=block_sizes, tol=tol)
     M, F = result.closed_loop, result.gain
+    M_norm = _fro(M)
     V, lam = result.eigenvectors, result.eigenvalues
     sizes = np.asarray(result.block_sizes, dtype=np.int64)
     n = f.size
@@ -684,14 +689,14 @@ def _custom_design(
         # reported only when it is one: wᵀ M = 0 to √tol (cond(V) limits its accuracy)
         w_scaled = divide_exactly(w_checked, power_of_two_scale(w_checked))
         with np.errstate(over="ignore", invalid="ignore"):
-            w_miss = _relative(safe_norm(w_scaled @ M), _fro(M) * safe_norm(w_scaled))
+            w_miss = _relative(safe_norm(w_scaled @ M), M_norm * safe_norm(w_scaled))
         if not w_miss <= np.sqrt(tol):
             notes.append(
                 f"the left eigenvector from V⁻¹ misses wᵀ M = 0 by a relative {w_miss:.1e} "
                 f"(cond(V) ≈ {result.condition:.2e}): not reported"
             )
             w_checked = None
-    formation_residual = _formation_residual(M, f)
+    formation_residual, _ = _formation_check(M, None, f, M_norm=M_norm)
     if formation_residual > tol:
         notes.append(f"‖M f‖ / (‖M‖‖f‖) = {formation_residual:.2e}")
     if result.residual > tol:
@@ -1005,8 +1010,9 @@ def _verify_two_leaders(
         method = "structure+eigensolve"
         notes.append(note)
     ones = np.ones(n, dtype=np.complex128)
-    res_ones = _formation_residual(M, ones)
-    res_f = _formation_residual(M, f, mu)
+    M_norm = _fro(M)
+    res_ones, spread_ones = _formation_check(M, rounding, ones, M_norm=M_norm)
+    res_f, spread_f = _formation_check(M, rounding, f, mu, M_norm=M_norm)
     formation_residual = max(res_ones, res_f)
     structure_ok = not off_pattern.any() and match <= thr
     if off_pattern.any():
@@ -1037,7 +1043,7 @@ def _verify_two_leaders(
     with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
         kappa = float(np.linalg.cond(T_K))
     K_spread = kappa * safe_norm(e_vals[in_K]) if np.isfinite(kappa) else float("inf")
-    f_spread = max(_rounding_residual(rounding, M, ones), _rounding_residual(rounding, M, f))
+    f_spread = max(spread_ones, spread_f)
     certified = margin > spread and match + K_spread <= thr and formation_residual + f_spread <= tol
     if structure_ok and margin > 0 and formation_residual <= tol and not certified:
         _rounding_note(max(spread, K_spread, f_spread), "eigenvalues, relative M f", notes)
