@@ -34,7 +34,7 @@ from scipy.signal import place_poles
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from _common import report, table  # noqa: E402
+from _common import median_time, report, table  # noqa: E402
 
 import designer  # noqa: E402
 from service.examples import EXAMPLES  # noqa: E402  (plain data, no web stack)
@@ -88,16 +88,6 @@ def _call(endpoint: str, body: dict[str, Any]) -> Callable[[], object]:
     raise ValueError(f"no designer call for {endpoint}")
 
 
-def _median(fn: Callable[[], object], repeats: int = REPEATS) -> float:
-    fn()
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - start)
-    return float(np.median(times))
-
-
 def _cpu_with_gaps(fn: Callable[[], object]) -> float:
     """Process CPU time per call (all threads) when calls are separated by idle gaps."""
     fn()
@@ -133,8 +123,8 @@ def main() -> None:
         result: Any = call()
         n = int(result.n if hasattr(result, "n") else result.closed_loop.shape[0])
         pp, solve, np_solve = _baselines(n)
-        t_call, t_pp = _median(call), _median(pp)
-        t_solve, t_np_solve = _median(solve), _median(np_solve)
+        t_call, t_pp = median_time(call, REPEATS), median_time(pp, REPEATS)
+        t_solve, t_np_solve = median_time(solve, REPEATS), median_time(np_solve, REPEATS)
         cpu_call, cpu_pp = _cpu_with_gaps(call), _cpu_with_gaps(pp)
         rows.append(
             [
