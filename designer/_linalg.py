@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-import warnings
 from typing import Any
 
 import numpy as np
@@ -103,10 +102,10 @@ def factor_eigenvectors(V: np.ndarray) -> tuple[tuple[np.ndarray, np.ndarray], f
     IllConditionedError
         When ``V`` is singular or its condition estimate exceeds 1e12.
     """
-    with warnings.catch_warnings():
-        # a singular V gets its own error below, with advice
-        warnings.simplefilter("ignore", sla.LinAlgWarning)
-        lu, piv = sla.lu_factor(V, check_finite=False)
+    # LAPACK ?getrf as scipy.linalg.lu_factor calls it, without its wrapper's checks and
+    # warning (a singular V, info > 0, gets its own error below, with advice)
+    (getrf,) = sla.get_lapack_funcs(("getrf",), (V,))
+    lu, piv, _ = getrf(V, overwrite_a=False)
     cond = condition_estimate(lu, float(np.linalg.norm(V, 1)))
     if not cond <= MAX_CONDITION:
         shown = "∞ (singular)" if not np.isfinite(cond) else f"{cond:.3g}"
