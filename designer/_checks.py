@@ -11,15 +11,16 @@ from .errors import InvalidInputError
 
 __all__ = ["as_matrix", "as_vector", "as_block_sizes", "is_diagonal"]
 
+#: dtype kinds of numpy's numbers and booleans (np.number ∪ np.bool_; "m" is timedelta64)
+_NUMERIC_KINDS = frozenset("biufcm")
+
 
 def _as_array(name: str, value: Any) -> np.ndarray:
     try:
         arr = np.asarray(value)
     except (TypeError, ValueError) as err:  # ragged lists and the like
         raise InvalidInputError(f"{name} is not a numeric array: {err}") from err
-    if arr.dtype == object or not (
-        np.issubdtype(arr.dtype, np.number) or np.issubdtype(arr.dtype, np.bool_)
-    ):
+    if arr.dtype.kind not in _NUMERIC_KINDS:
         raise InvalidInputError(
             f"{name} must be a numeric array (real or complex), got dtype {arr.dtype}; "
             "check for ragged rows or strings."
@@ -28,7 +29,7 @@ def _as_array(name: str, value: Any) -> np.ndarray:
         arr = arr.astype(np.complex128, copy=False)
     else:
         arr = arr.astype(np.float64, copy=False)
-    if arr.size and not np.all(np.isfinite(arr)):
+    if arr.size and not np.isfinite(arr).all():
         bad = np.argwhere(~np.isfinite(arr))[0]
         raise InvalidInputError(
             f"{name} contains a non-finite value (NaN or inf) at index "
@@ -94,6 +95,5 @@ def is_diagonal(matrix: np.ndarray) -> bool:
     """True when a square matrix has no nonzero entry off its diagonal (exact test)."""
     if matrix.shape[0] != matrix.shape[1]:
         return False
-    off = matrix.copy()
-    np.fill_diagonal(off, 0)
-    return not np.any(off)
+    # every nonzero entry is on the diagonal (no copy of the matrix)
+    return int(np.count_nonzero(matrix)) == int(np.count_nonzero(np.diagonal(matrix)))

@@ -29,7 +29,7 @@ from designer.topologies import gain_from_closed_loop, scaled_plus_diagonal
 graph_module = importlib.import_module("designer.graph")
 linalg_module = importlib.import_module("designer._linalg")
 formations_module = importlib.import_module("designer.formations")
-topologies_module = importlib.import_module("designer.topologies")
+checks_module = importlib.import_module("designer._checks")
 
 
 @contextmanager
@@ -296,3 +296,22 @@ def test_small_solves_agree_with_lu_solves_to_rounding():
         R = np.triu(rng.normal(size=(n, n))) + 3 * np.eye(n)
         got = linalg_module.solve_triangular(R, X)
         np.testing.assert_allclose(R @ got, X, atol=1e-10 * np.abs(X).max())
+
+
+@settings(max_examples=100)
+@given(st.integers(1, 6), st.integers(0, 2**32 - 1), st.sampled_from([0.0, 0.3, 1.0]))
+def test_is_diagonal_is_the_copy_and_clear_definition(n, seed, density):
+    rng = np.random.default_rng(seed)
+    M = np.diag(rng.normal(size=n)) * (rng.random(n) < 0.7)
+    M = M + (rng.random((n, n)) < density * 0.2) * rng.normal(size=(n, n)) * 1e-300
+    off = M.copy()
+    np.fill_diagonal(off, 0)
+    assert checks_module.is_diagonal(M) == (not np.any(off))
+
+
+def test_numeric_kinds_are_numpys_numbers_and_booleans():
+    for t in (bool, np.int8, np.uint64, np.float16, np.float64, np.complex64, np.longdouble,
+              np.timedelta64, np.datetime64, np.str_, np.bytes_, object):  # fmt: skip
+        dtype = np.dtype(t)
+        numeric = np.issubdtype(dtype, np.number) or np.issubdtype(dtype, np.bool_)
+        assert (dtype.kind in checks_module._NUMERIC_KINDS) == numeric, dtype
