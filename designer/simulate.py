@@ -27,7 +27,6 @@ at the final time and the limit predicted from ``x(0)`` (Proposition 1:
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -35,7 +34,7 @@ import numpy as np
 import scipy.linalg as sla
 import scipy.sparse as sp
 from scipy.integrate import solve_ivp
-from scipy.sparse.linalg import expm_multiply, splu
+from scipy.sparse.linalg import aslinearoperator, expm_multiply, onenormest, splu
 from scipy.special import gammaln
 
 from ._checks import as_vector
@@ -43,9 +42,17 @@ from ._linalg import column_scales, divide_exactly, factor_eigenvectors, safe_no
 from .assign import Assignment
 from .design import FormationDesign
 from .errors import IllConditionedError, InvalidInputError, SolverError
+from .formations import rigid_vector_field
 from .topologies import StructuredLoop
 
-__all__ = ["Trajectory", "simulate", "METHODS", "MODAL_MAX_CONDITION", "DEFAULT_MAX_SAMPLES"]
+__all__ = [
+    "Trajectory",
+    "simulate",
+    "expm_work",
+    "METHODS",
+    "MODAL_MAX_CONDITION",
+    "DEFAULT_MAX_SAMPLES",
+]
 
 #: Values accepted by ``simulate(..., method=...)``.
 METHODS = ("auto", "modal", "star", "cycle", "expm_multiply", "ode")
@@ -496,19 +503,156 @@ def _expm_states(M: np.ndarray | sp.sparray, x0: np.ndarray, times: np.ndarray) 
     return X
 
 
+#: θ_m of Al-Mohy & Higham (2011), Table A.3 (double precision, as scipy's expm_multiply):
+#: a Taylor polynomial of degree m is accurate to unit roundoff on ‖t A‖ ≤ θ_m
+_EXPM_THETA = {
+    1: 2.29e-16, 2: 2.58e-08, 3: 1.39e-05, 4: 3.40e-04, 5: 2.40e-03, 6: 9.07e-03,
+    7: 2.38e-02, 8: 5.00e-02, 9: 8.96e-02, 10: 1.44e-01, 11: 2.14e-01, 12: 3.00e-01,
+    13: 4.00e-01, 14: 5.14e-01, 15: 6.41e-01, 16: 7.81e-01, 17: 9.31e-01, 18: 1.09,
+    19: 1.26, 20: 1.44, 21: 1.62, 22: 1.82, 23: 2.01, 24: 2.22, 25: 2.43, 26: 2.64,
+    27: 2.86, 28: 3.08, 29: 3.31, 30: 3.54, 35: 4.70, 40: 6.00, 45: 7.20, 50: 8.50,
+    55: 9.90,
+}  # fmt: skip
+_EXPM_M_MAX = 55
+#: the largest p with p(p − 1) ≤ m_max + 1 (code fragment 3.1)
+_EXPM_P_MAX = 8
+#: condition (3.13) of Al-Mohy & Higham with one right-hand side and ell = 2: up to this
+#: ‖tA‖₁ the number of Taylor steps follows from ‖tA‖₁ alone
+_EXPM_CHEAP = 2 * 2 * _EXPM_P_MAX * (_EXPM_P_MAX + 3) * _EXPM_THETA[_EXPM_M_MAX] / _EXPM_M_MAX
+#: the fixed cost of one product in expm_multiply's loop, in multiply–adds (≈ 1 µs)
+_EXPM_STEP_COST = 1000
+
+
+def _taylor_steps(norm: float, alphas: dict[int, float] | None) -> tuple[int, int]:
+    """``(m, s)`` minimising ``m·s``: Al-Mohy & Higham's code fragment 3.1.
+
+    ``s`` Taylor steps of degree ``m`` (``m·s`` matrix–vector products);
+    ``norm = ‖tA‖₁``; ``alphas[p] = max(d_p, d_{p+1})`` with
+    ``d_p ≈ ‖(tA)^p‖₁^{1/p}`` when the cheap bound (3.13) does not hold, else
+    None (``s = ⌈‖tA‖₁/θ_m⌉``).
+    """
+    if norm == 0:
+        return 0, 1
+    candidates: list[tuple[int, int]] = []
+    if alphas is None:
+        candidates = [(m, int(np.ceil(norm / theta))) for m, theta in _EXPM_THETA.items()]
+    else:
+        for p in range(2, _EXPM_P_MAX + 1):
+            for m, theta in _EXPM_THETA.items():
+                if m >= p * (p - 1) - 1:
+                    candidates.append((m, max(1, int(np.ceil(alphas[p] / theta)))))
+    return min(candidates, key=lambda ms: ms[0] * ms[1])
+
+
+def expm_work(closed_loop: np.ndarray | sp.sparray, times: np.ndarray) -> tuple[int, float]:
+    """Estimated cost of ``method="expm_multiply"`` on ``times``: (products, work).
+
+    The matrix–vector products are bounded by expm_multiply's own choice
+    (Al-Mohy & Higham 2011, code fragment 3.1 on ``t_last (M − μI)`` with
+    ``μ = trace M / n``; ``‖(tA)^p‖₁`` by :func:`scipy.sparse.linalg.onenormest`):
+    ``m·s`` products for ``s`` Taylor steps of degree ``m``, plus ``m`` per
+    sample when the grid has more samples than steps (algorithm 5.2 expands
+    every sample inside a step), else ``m_h·s_h`` per interval ``h``.  The
+    Taylor series usually stops early, so the run takes fewer (1 to 4 times
+    fewer in our measurements).  The work is
+    products × (nnz(M) + n + 1000): one sparse product plus the fixed cost of
+    one step of expm_multiply's Python loop (about 1 µs, the cost of ~1000
+    multiply–adds), so that a budget bounds the time at every size.  It grows
+    like ‖M‖·t: a stiff loop simulated over a long horizon costs far more than
+    its size suggests.
+
+    Notes
+    -----
+    O(nnz) for ``‖M − μI‖₁``; when bound (3.13) fails, about 2·p·(p + 1)
+    products more for the power estimates, p ≤ 9.  Cheap next to the run it
+    bounds.
+    """
+    A = sp.csr_array(closed_loop, dtype=np.complex128)
+    n = int(A.shape[0])
+    samples = int(np.size(times))
+    t_last = float(times[-1]) if samples else 0.0
+    mu = complex(A.diagonal().sum()) / max(n, 1)
+    shifted = sp.csr_array(A - mu * sp.eye_array(n, dtype=np.complex128, format="csr"))
+    with np.errstate(over="ignore", invalid="ignore"):
+        norm = float(np.abs(shifted).sum(axis=0).max()) * t_last if n else 0.0
+    if not np.isfinite(norm):
+        return _EXPM_M_MAX * max(samples, 1), float("inf")
+    alphas: dict[int, float] | None = None
+    if norm > _EXPM_CHEAP:
+        op = aslinearoperator(shifted * t_last)
+        d: dict[int, float] = {}
+        for p in range(2, _EXPM_P_MAX + 2):
+            with np.errstate(over="ignore", invalid="ignore"):
+                d[p] = float(onenormest(op**p)) ** (1.0 / p) if n > 1 else norm
+        alphas = {p: max(d[p], d[p + 1]) for p in range(2, _EXPM_P_MAX + 1)}
+    m, steps = _taylor_steps(norm, alphas)
+    intervals = max(samples - 1, 0)
+    if 0 < intervals <= steps:
+        # algorithm 5.2 with q ≤ s: each interval h = t/q gets its own (m, s) for h A
+        h_norm = norm / intervals
+        h_alphas = (
+            None
+            if alphas is None or h_norm <= _EXPM_CHEAP
+            else {p: a / intervals for p, a in alphas.items()}
+        )
+        m_h, s_h = _taylor_steps(h_norm, h_alphas)
+        products = intervals * m_h * s_h
+    else:
+        products = m * steps + m * intervals
+    return products, float(products) * float(A.nnz + n + _EXPM_STEP_COST)
+
+
+def _check_work(plan: _Plan, times: np.ndarray, max_work: float | None) -> None:
+    """Refuse, before integrating, an expm_multiply run estimated above ``max_work``."""
+    if max_work is None:
+        return
+    products, work = expm_work(plan.closed_loop, times)
+    if work <= max_work:
+        return
+    raise InvalidInputError(
+        f"simulating this design up to t = {float(times[-1]):.4g} by expm_multiply needs about "
+        f"{products:.3g} matrix–vector products ({work:.3g} multiply–adds), more than the "
+        f"budget max_work = {max_work:.3g}: the cost grows like ‖M‖₁·t (a fast, stiff closed "
+        "loop over a long horizon). Shorten the horizon (t_final) — a loop with margin m "
+        "has settled by t ≈ 40/m — or use a smaller margin, or raise max_work.",
+        products=int(products),
+        work=float(work),
+        max_work=float(max_work),
+    )
+
+
+def _refuse_overflow(plan: _Plan, states: np.ndarray, times: np.ndarray, x0: np.ndarray) -> None:
+    """Raise when the computed states hold inf/NaN: the trajectory left double precision."""
+    finite = np.all(np.isfinite(states), axis=1)
+    if finite.all():
+        return
+    k = int(np.flatnonzero(~finite)[0])
+    last = f"{float(times[k - 1]):.4g}" if k > 0 else "0"
+    verification = getattr(plan.design, "verification", None)
+    lam = plan.eigenvalues
+    growth = float(np.max(lam.real)) if lam is not None and lam.size else None
+    if verification is not None and not verification.converges:
+        why = "the design does not converge (verification.converges is False)"
+    elif growth is not None and growth > 0:
+        why = f"the closed loop has an eigenvalue with Re λ = {growth:.4g} > 0"
+    else:
+        why = "the transient from this x(0) grows beyond the largest float"
+    if growth is not None and growth > 0:
+        size = float(np.max(np.abs(x0))) if x0.size else 0.0
+        ln_size = float(np.log(size)) if size > 0 else 0.0
+        when = (709.78 - ln_size) / growth  # ln(1.8e308) = 709.78
+        why += f" (e^{{{growth:.3g} t}}·|x(0)| reaches 1.8e308 near t ≈ {when:.4g})"
+    raise InvalidInputError(
+        f"the trajectory overflows double precision at about t = {float(times[k]):.4g} (last "
+        f"finite sample t = {last}): {why}. Shorten t (t_final) to before the overflow, or "
+        "simulate a design that converges.",
+        overflow_time=float(times[k]),
+        sample=k,
+    )
+
+
 # ---------------------------------------------------------------------------
 # the rigid formation (Problem 2)
-
-
-def _rigid_field(design: Any) -> Callable[[np.ndarray], np.ndarray]:
-    try:
-        from .formations import rigid_vector_field  # type: ignore[attr-defined]
-    except ImportError as err:  # pragma: no cover - depends on the formation layer
-        raise SolverError(
-            "simulating a rigid formation needs designer.formations.rigid_vector_field, "
-            f"which could not be imported: {err}"
-        ) from err
-    return rigid_vector_field(design)
 
 
 def _leaders(plan: _Plan) -> tuple[int, int]:
@@ -533,7 +677,7 @@ def _ode_states(
     max_evaluations: int,
 ) -> tuple[np.ndarray, dict[str, Any]]:
     n = plan.n
-    vector_field = _rigid_field(plan.design)
+    vector_field = rigid_vector_field(plan.design)
     calls = [0]
 
     def rhs(_t: float, y: np.ndarray) -> np.ndarray:
@@ -997,6 +1141,7 @@ def simulate(
     atol: float | None = None,
     ode_method: str = "LSODA",
     ode_max_evaluations: int = 200_000,
+    max_work: float | None = None,
 ) -> Trajectory:
     """Simulate the closed loop of a design from ``x(0)`` on a time grid (SPEC §9).
 
@@ -1032,6 +1177,14 @@ def simulate(
     ode_max_evaluations : int
         Budget of vector-field evaluations; beyond it the solve stops with a
         :class:`~designer.SolverError` instead of running on.
+    max_work : float, optional
+        Budget of the ``"expm_multiply"`` path in multiply–adds, checked
+        *before* integrating: :func:`expm_work` estimates the matrix–vector
+        products expm_multiply will take (its own cost model, growing like
+        ``‖M − μI‖₁ · t[-1]``) times ``nnz(M) + n + 1000``; above the budget an
+        :class:`~designer.InvalidInputError` says so.  None (default): no
+        bound.  The closed forms (modal, star, cycle) cost O(T n²) at most and
+        are not bounded by it; the ODE has ``ode_max_evaluations``.
 
     Returns
     -------
@@ -1046,7 +1199,11 @@ def simulate(
         not strictly increasing, starting before 0 or with more than
         ``max_samples`` samples; a rigid formation started with its two
         leaders at the same point (``x₀(0) = x₁(0)``, the paper's excluded
-        case); a ``method`` that does not apply to the design.
+        case); a ``method`` that does not apply to the design; an
+        ``"expm_multiply"`` run estimated above ``max_work``; a trajectory
+        that overflows double precision (a design that does not converge,
+        simulated long enough for ``e^{Re λ t}`` to pass 1.8e308 — the error
+        gives the time of the overflow; shorten ``t``).
     IllConditionedError
         ``method="modal"`` with a singular or very ill-conditioned ``V``.
     SolverError
@@ -1081,6 +1238,18 @@ def simulate(
         )
     x0_ = x.astype(np.complex128)
     times = _check_times(t, max_samples)
+    if max_work is not None:
+        try:
+            max_work_ = float(max_work)
+        except (TypeError, ValueError) as err:
+            raise InvalidInputError(
+                f"max_work must be a positive number or None, got {max_work!r}."
+            ) from err
+        if isinstance(max_work, bool) or not (max_work_ > 0):
+            raise InvalidInputError(
+                f"max_work must be a positive number or None, got {max_work!r}."
+            )
+        max_work = max_work_
     notes: list[str] = []
     chosen, root, cycle_scale, condition = _choose(plan, method, notes)
 
@@ -1120,7 +1289,9 @@ def simulate(
         )
     elif chosen == "star":
         assert root is not None
-        states = _star_states(plan.closed_loop, root, x0_, times)
+        with np.errstate(over="ignore", invalid="ignore"):  # an unstable star: refused below
+            states = _star_states(plan.closed_loop, root, x0_, times)
+        _refuse_overflow(plan, states, times, x0_)
         info = {"root": root}
     elif chosen == "cycle":
         assert cycle_scale is not None and plan.formation is not None
@@ -1140,16 +1311,21 @@ def simulate(
         assert plan.eigenvectors is not None and plan.eigenvalues is not None
         assert plan.block_sizes is not None
         (lu_piv, condition) = plan.factor()
-        states, modal_z0 = _modal_states(
-            plan.scaled_eigenvectors(), plan.eigenvalues, plan.block_sizes, lu_piv, x0_, times
-        )
+        with np.errstate(over="ignore", invalid="ignore"):  # an unstable mode: refused below
+            states, modal_z0 = _modal_states(
+                plan.scaled_eigenvectors(), plan.eigenvalues, plan.block_sizes, lu_piv, x0_, times
+            )
+        _refuse_overflow(plan, states, times, x0_)
         if condition > MODAL_MAX_CONDITION:
             notes.append(
                 f"cond(V) ≈ {condition:.3g}: the modal solution may be off by about "
                 f"{condition * np.finfo(float).eps:.1e} (relative)"
             )
     else:
-        states = _expm_states(plan.closed_loop, x0_, times)
+        _check_work(plan, times, max_work)
+        with np.errstate(over="ignore", invalid="ignore"):
+            states = _expm_states(plan.closed_loop, x0_, times)
+        _refuse_overflow(plan, states, times, x0_)
 
     xT = states[-1]
     T = float(times[-1])

@@ -736,3 +736,130 @@ def test_circular_limit_that_overflows_is_not_predicted():
     assert traj.limit is None and "scale_predicted" not in traj.metrics
     assert any("c' = w₁ᵀx(0)" in note and "overflows" in note for note in traj.notes)
     assert np.all(np.isfinite(traj.states))
+
+
+# ---------------------------------------------------------------------------
+# designs that do not converge, and the work bound of expm_multiply (review F4, S1-1)
+
+
+def _overflow_time(exponent_rate, x0_size):
+    """The time at which e^{rate·t}·|x(0)| passes the largest double, in 40 digits."""
+    mpmath.mp.dps = 40
+    return float(
+        (mpmath.log(mpmath.mpf(np.finfo(float).max)) - mpmath.log(x0_size)) / exponent_rate
+    )
+
+
+@pytest.mark.parametrize(
+    ("make", "method"),
+    [
+        # a star with the follower eigenvalue +1: the library returns it with converges=False
+        (lambda: formation(np.zeros(3), np.ones(3), [1, 2j, -1], eigenvalues=[1.0, -1]), "star"),
+        (lambda: assign(np.zeros((2, 2)), np.eye(2), [1, -1], np.eye(2)), "modal"),
+        (
+            lambda: assign(np.zeros((3, 3)), np.eye(3), [1, 1, 1], np.eye(3), block_sizes=[3]),
+            "modal",
+        ),
+    ],
+)
+def test_an_unstable_trajectory_that_overflows_is_refused(make, method):
+    """e^{t} passes 1.8e308 near t = 709.8: an InvalidInputError naming the time, not a
+    RuntimeWarning (an error under -W error) or inf in the states."""
+    design = make()
+    n = design.closed_loop.shape[0]
+    x0 = np.ones(n)
+    M = design.closed_loop
+    lam = np.linalg.eigvals(M.toarray() if sp.issparse(M) else np.asarray(M))
+    rate = float(lam.real.max())
+    assert rate == pytest.approx(1.0)
+    blow_up = _overflow_time(rate, 1.0)
+    # before the overflow the trajectory is returned, finite, by the same method
+    early = simulate(design, x0, [0.0, 0.9 * blow_up])
+    assert early.method == method and np.all(np.isfinite(early.states))
+    with pytest.raises(
+        InvalidInputError, match=r"overflows double precision at about t = 1000"
+    ) as err:
+        simulate(design, x0, [0.0, 1.0, 1000.0])
+    message = str(err.value)
+    assert "last finite sample t = 1" in message and "Shorten t" in message
+    assert "does not converge" in message or "Re λ = 1 > 0" in message
+    assert f"near t ≈ {blow_up:.4g}" in message
+    assert err.value.details["overflow_time"] == 1000.0
+
+
+def _counted_products(M, x0, times):
+    """Matrix–vector products scipy's expm_multiply really takes (a counting operator)."""
+    from scipy.sparse.linalg import LinearOperator, expm_multiply
+
+    A = sp.csr_array(M, dtype=complex)
+    count = [0]
+
+    def product(v, matrix):
+        count[0] += 1 if v.ndim == 1 else v.shape[1]
+        return matrix @ v
+
+    op = LinearOperator(
+        A.shape,
+        matvec=lambda v: product(v, A),
+        rmatvec=lambda v: product(v, A.conj().T),
+        matmat=lambda v: product(v, A),
+        rmatmat=lambda v: product(v, A.conj().T),
+        dtype=complex,
+    )
+    start, stop = float(times[0]), float(times[-1])
+    expm_multiply(op, x0, start=start, stop=stop, num=times.size, traceA=A.diagonal().sum())
+    return count[0]
+
+
+@pytest.mark.parametrize(
+    ("margin", "t_final", "samples"),
+    [(1.0, 20.0, 201), (30.0, 2.0, 21), (1e3, 1.0, 201), (1e3, 2.0, 3)],
+)
+def test_expm_work_bounds_the_products_expm_multiply_takes(margin, t_final, samples):
+    """The estimate is an upper bound of the products counted on scipy's own run."""
+    from designer.hierarchical import hierarchical
+    from designer.simulate import expm_work
+
+    n = 10
+    f = np.exp(2j * np.pi * np.arange(n) / n)
+    design = hierarchical(
+        np.linspace(-1, 1, n), np.ones(n), f, groups=[range(5), range(5, 10)], margin=margin
+    )
+    times = np.linspace(0.0, t_final, samples)
+    products, work = expm_work(design.closed_loop, times)
+    actual = _counted_products(design.closed_loop, np.ones(n, complex), times)
+    assert actual <= products <= 8 * actual
+    assert work == products * (design.closed_loop.nnz + n + 1000)
+
+
+def test_a_simulation_over_its_work_budget_is_refused_before_it_runs():
+    """The service's 460 s request (the decagon with margin 1e3 to t = 1000): refused at
+    once with what to do; a budget it fits in changes nothing."""
+    from designer.hierarchical import hierarchical
+    from designer.simulate import expm_work
+
+    a, b = np.tile(np.diag(P.SEC7_A), 2), np.tile(np.diag(P.SEC7_B), 2)
+    n = a.size
+    f = np.exp(2j * np.pi * np.arange(n) / n)
+    design = hierarchical(a, b, f, groups=[range(5), range(5, 10)], margin=1e3)
+    times = np.linspace(0.0, 1000.0, 201)
+    products, work = expm_work(design.closed_loop, times)
+    assert products > 1e6  # the run would take millions of products
+    with pytest.raises(InvalidInputError, match=r"more than the budget max_work = 1e\+08") as err:
+        simulate(design, np.arange(n, dtype=float), times, max_work=1e8)
+    assert "Shorten the horizon (t_final)" in str(err.value)
+    assert err.value.details["work"] == work and err.value.details["max_work"] == 1e8
+    # the same design over t ≤ 0.02 fits, and the budget does not change the states
+    short = np.linspace(0.0, 0.02, 5)
+    assert expm_work(design.closed_loop, short)[1] < 1e8
+    bounded = simulate(design, np.arange(n, dtype=float), short, max_work=1e8)
+    free = simulate(design, np.arange(n, dtype=float), short)
+    assert bounded.method == "expm_multiply"
+    np.testing.assert_array_equal(bounded.states, free.states)
+
+
+@pytest.mark.parametrize("bad", ["a", 0, -1.0, float("nan"), True])
+def test_max_work_must_be_a_positive_number(bad):
+    design = assign(np.zeros((2, 2)), np.eye(2), [0, -1], np.eye(2))
+    with pytest.raises(InvalidInputError, match=r"max_work must be a positive number or None"):
+        simulate(design, [1, 2], [0, 1], max_work=bad)
