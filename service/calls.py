@@ -237,7 +237,12 @@ def run_simulation(design: Any, options: SimulateOptions, settings: Settings) ->
         )
     times = np.linspace(0.0, options.t_final, options.samples)  # the time grid, not maths
     return designer.simulate(
-        design, options.x0, times, method=options.method, max_samples=settings.max_samples
+        design,
+        options.x0,
+        times,
+        method=options.method,
+        max_samples=settings.max_samples,
+        max_work=settings.max_simulation_work,
     )
 
 

@@ -48,6 +48,16 @@ class Settings(BaseSettings):
         description="Most complex values (samples × agents) in one trajectory. "
         "Env FORMATION_MAX_TRAJECTORY_VALUES.",
     )
+    max_simulation_work: float = Field(
+        2e9,
+        gt=0,
+        description="Most estimated work of one simulation by expm_multiply (sparse and "
+        "hierarchical designs), in multiply-adds: the matrix-vector products it takes, which "
+        "grow like ‖M‖₁·t_final, times nnz(M) + n + 1000 (designer.simulate's max_work, "
+        "checked before integrating; above it the request gets 422 invalid_input at once). "
+        "The default is a few seconds of work on one core. "
+        "Env FORMATION_MAX_SIMULATION_WORK.",
+    )
     max_render_agents: int = Field(
         300,
         ge=1,
