@@ -8,6 +8,7 @@ call, so that ``/v1/simulate`` can replay "the request that made" a design.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from typing import Any
 
@@ -37,11 +38,23 @@ __all__ = [
     "gain_repair",
     "run_simulation",
     "check_convex_agents",
+    "check_eigenvalue_agents",
+    "check_simulation_limits",
+    "check_render_agents",
+    "check_hierarchical_groups",
+    "balanced_group_sizes",
+    "check_extras",
+    "design_size",
     "DESIGNERS",
 ]
 
 
-def check_convex_agents(n: int, settings: Settings) -> None:
+def check_convex_agents(
+    n: int,
+    settings: Settings,
+    *,
+    hint: str = "use the 'pseudoinverse' repair or a structured topology for larger problems",
+) -> None:
     """Refuse certified convex models over ``Settings.max_convex_agents`` (422 limit_exceeded).
 
     Their set-up (cvxpy compilation, the solver's first factorisation) is not
@@ -52,11 +65,170 @@ def check_convex_agents(n: int, settings: Settings) -> None:
         raise ServiceError(
             422,
             "limit_exceeded",
-            f"{n} agents exceed the limit of {limit} for certified convex models "
-            "(FORMATION_MAX_CONVEX_AGENTS): they have n² unknowns and their set-up is not "
-            "bounded by the solver's time limit; use the 'pseudoinverse' repair or a structured "
-            "topology for larger problems.",
+            f"{n} agents exceed the limit of {limit} for convex models with n² unknowns or "
+            "dense n²×n maps (FORMATION_MAX_CONVEX_AGENTS): their set-up is not bounded by the "
+            f"solver's time limit; {hint}.",
             agents=n,
+            limit=limit,
+        )
+
+
+def check_eigenvalue_agents(n: int, settings: Settings) -> None:
+    """Refuse an eigenvalue choice over ``Settings.max_eigenvalue_agents`` (422 limit_exceeded).
+
+    The LP/SOCP of ``objective`` margin or gain with the Frobenius bound has n
+    unknowns, but its set-up (Theorem 2 coefficients, the zero-edge
+    elimination, O(n³ + |Z| n²)) is not bounded by the solver's time limit.
+    """
+    limit = settings.max_eigenvalue_agents
+    if n > limit:
+        raise ServiceError(
+            422,
+            "limit_exceeded",
+            f"{n} agents exceed the limit of {limit} for the eigenvalue choice "
+            "(FORMATION_MAX_EIGENVALUE_AGENTS): its set-up, O(n³ + |zero_edges|·n²), is not "
+            "bounded by the solver's time limit; choose the eigenvalues yourself and post them "
+            "to /v1/assign or /v1/formations (topology custom) for larger problems.",
+            agents=n,
+            limit=limit,
+        )
+
+
+def check_simulation_limits(samples: int, n: int, settings: Settings) -> None:
+    """Refuse trajectories over ``max_samples`` or ``max_trajectory_values`` (422).
+
+    ``n`` is the closed loop's size; it is known from the request, so the
+    check runs before the design (:func:`check_extras`) as well as in
+    :func:`run_simulation`.
+    """
+    if samples > settings.max_samples:
+        raise ServiceError(
+            422,
+            "limit_exceeded",
+            f"{samples} samples exceed the limit of {settings.max_samples} "
+            "(FORMATION_MAX_SAMPLES).",
+            samples=samples,
+            limit=settings.max_samples,
+        )
+    if samples * n > settings.max_trajectory_values:
+        raise ServiceError(
+            422,
+            "limit_exceeded",
+            f"{samples} samples × {n} agents exceed the trajectory limit of "
+            f"{settings.max_trajectory_values} values (FORMATION_MAX_TRAJECTORY_VALUES); "
+            "ask for fewer samples.",
+            limit=settings.max_trajectory_values,
+        )
+
+
+def check_render_agents(n: int, settings: Settings) -> None:
+    """Refuse ``render: svg`` over ``Settings.max_render_agents`` agents (422)."""
+    if n > settings.max_render_agents:
+        raise ServiceError(
+            422,
+            "limit_exceeded",
+            f"{n} agents are too many to draw (limit {settings.max_render_agents}, "
+            "FORMATION_MAX_RENDER_AGENTS); leave out render.",
+            agents=n,
+            limit=settings.max_render_agents,
+        )
+
+
+def design_size(body: Any) -> int:
+    """Agents of the closed loop a design request makes, read off the request (O(1))."""
+    if isinstance(body, AssignRequest):
+        return int(body.A.shape[0])
+    if isinstance(body, HierarchicalRequest):
+        return int(body.agents.a.size)
+    if isinstance(body, CircularRequest):
+        return body.agents.n + int(body.target)
+    return int(body.agents.n)
+
+
+def check_extras(
+    body: Any, settings: Settings, *, simulate: Any = None, render: str | None = None
+) -> None:
+    """The simulation and render limits of a design request, checked before the design.
+
+    ``simulate``/``render`` default to the request's own options; ``/v1/simulate``
+    passes its outer ones (the inner design request has none).
+    """
+    simulate = simulate if simulate is not None else getattr(body, "simulate", None)
+    render = render if render is not None else getattr(body, "render", None)
+    if simulate is None and render is None:
+        return
+    n = design_size(body)
+    if simulate is not None:
+        check_simulation_limits(int(simulate.samples), n, settings)
+    if render == "svg":
+        check_render_agents(n, settings)
+
+
+def balanced_group_sizes(n: int, group_size: int | None) -> dict[int, int]:
+    """``{size: count}`` of the groups of ``designer.hierarchical.balanced_groups``, in O(1).
+
+    The same arithmetic (``ceil(n / group_size)`` groups, or ``round(√n)``;
+    sizes differing by at most one) without building the index arrays;
+    ``tests/service/test_limits.py`` compares the two.
+    """
+    if group_size is not None:
+        count = -(-n // int(group_size))
+    else:
+        count = max(1, int(round(math.sqrt(n))))
+    count = max(1, min(count, n))
+    base, extra = divmod(n, count)
+    sizes = {base + 1: extra, base: count - extra}
+    return {size: k for size, k in sizes.items() if k}
+
+
+def check_hierarchical_groups(body: HierarchicalRequest, settings: Settings) -> None:
+    """Dense groups and a dense leader level within the dense limits, before the design.
+
+    ``local: dense`` runs one dense assignment per group, ``leaders: dense``
+    one on the leader level (``O(n_k³)`` and ``O(l³)``, n_k×n_k matrices): the
+    largest group, the number of leaders and the total work ``Σ n_k³ + l³``
+    (no more than one dense design at the dense limit) are checked from
+    ``groups``/``group_size`` without designing anything.
+    """
+    dense_local = body.local == "dense"
+    dense_leaders = body.leaders == "dense"
+    if not (dense_local or dense_leaders):
+        return
+    if body.groups is not None:
+        counts: dict[int, int] = {}
+        for g in body.groups:
+            counts[len(g)] = counts.get(len(g), 0) + 1
+    else:
+        counts = balanced_group_sizes(int(body.agents.a.size), body.group_size)
+    limit = settings.max_dense_agents
+    work = 0
+    parts: list[tuple[str, int]] = []
+    if dense_local:
+        parts.append(("the largest group", max(counts, default=0)))
+        work += sum(count * size**3 for size, count in counts.items() if size > 1)
+    if dense_leaders:
+        leaders = sum(counts.values())
+        parts.append(("the leader level", leaders))
+        work += leaders**3 if leaders > 1 else 0
+    for what, size in parts:
+        if size > limit:
+            raise ServiceError(
+                422,
+                "limit_exceeded",
+                f"{what} has {size} agents, over the dense limit of {limit} "
+                "(FORMATION_MAX_DENSE_AGENTS) for a dense level; use star, line or tree "
+                "groups and leaders, or smaller groups.",
+                agents=size,
+                limit=limit,
+            )
+    if work > limit**3:
+        raise ServiceError(
+            422,
+            "limit_exceeded",
+            f"the dense levels together cost Σ n_k³ = {work:.3g}, more than one dense design at "
+            f"the dense limit ({limit}³ = {limit**3:.3g}, FORMATION_MAX_DENSE_AGENTS); use star, "
+            "line or tree groups, or fewer agents.",
+            work=work,
             limit=limit,
         )
 
@@ -71,6 +243,7 @@ def _pairs(edges: Any) -> list[tuple[int, int]] | None:
 
 def assign_design(body: AssignRequest, settings: Settings) -> designer.Assignment:
     check_agents(int(body.A.shape[0]), settings, dense=True)
+    check_extras(body, settings)
     return designer.assign(
         body.A,
         body.B,
@@ -85,6 +258,7 @@ def assign_design(body: AssignRequest, settings: Settings) -> designer.Assignmen
 def formation_design(body: FormationRequest, settings: Settings) -> Any:
     dense = body.topology == "custom" or not _structured(body.agents)
     check_agents(body.agents.n, settings, dense=dense)
+    check_extras(body, settings)
     A, B = agents_arguments(body.agents)
     return designer.formation(
         A,
@@ -103,6 +277,7 @@ def formation_design(body: FormationRequest, settings: Settings) -> Any:
 
 def rigid_design(body: RigidRequest, settings: Settings) -> Any:
     check_agents(body.agents.n, settings, dense=not _structured(body.agents))
+    check_extras(body, settings)
     A, B = agents_arguments(body.agents)
     return designer.rigid_formation(
         A, B, body.formation, body.size, eigenvalues=body.eigenvalues, tol=body.tol
@@ -111,6 +286,7 @@ def rigid_design(body: RigidRequest, settings: Settings) -> Any:
 
 def circular_design(body: CircularRequest, settings: Settings) -> Any:
     check_agents(body.agents.n + int(body.target), settings, dense=not _structured(body.agents))
+    check_extras(body, settings)
     A, B = agents_arguments(body.agents)
     return designer.circular_motion(
         A,
@@ -129,6 +305,8 @@ def hierarchical_design(body: HierarchicalRequest, settings: Settings) -> Any:
         raise ServiceError(
             422, "invalid_input", "give groups or group_size, not both.", fields=["groups"]
         )
+    check_hierarchical_groups(body, settings)
+    check_extras(body, settings)
     return designer.hierarchical(
         body.agents.a,
         body.agents.b,
@@ -145,6 +323,16 @@ def hierarchical_design(body: HierarchicalRequest, settings: Settings) -> Any:
 
 def eigenvalue_choice(body: EigenvaluesRequest, settings: Settings) -> Any:
     check_agents(body.agents.n, settings, dense=True)
+    if body.objective == "sparsity" or body.gain_norm == "max":
+        # dense n²×n coefficient maps (designer.choose_eigenvalues, Notes)
+        check_convex_agents(
+            body.agents.n,
+            settings,
+            hint="objective 'margin' or 'gain' with gain_norm 'fro' go further "
+            "(FORMATION_MAX_EIGENVALUE_AGENTS)",
+        )
+    else:
+        check_eigenvalue_agents(body.agents.n, settings)
     A, B = agents_arguments(body.agents)
     return designer.choose_eigenvalues(
         A,
@@ -168,6 +356,7 @@ def eigenvalue_choice(body: EigenvaluesRequest, settings: Settings) -> Any:
 def topology_design(body: TopologyDesignRequest, settings: Settings) -> Any:
     check_agents(body.agents.n, settings, dense=True)
     check_convex_agents(body.agents.n, settings)
+    check_extras(body, settings)
     A, B = agents_arguments(body.agents)
     return designer.design_topology(
         A,
@@ -217,24 +406,7 @@ def gain_repair(body: RepairRequest, settings: Settings) -> Any:
 def run_simulation(design: Any, options: SimulateOptions, settings: Settings) -> Any:
     """:func:`designer.simulate` on ``linspace(0, t_final, samples)``, within the limits."""
     n = int(design.closed_loop.shape[0])
-    if options.samples > settings.max_samples:
-        raise ServiceError(
-            422,
-            "limit_exceeded",
-            f"{options.samples} samples exceed the limit of {settings.max_samples} "
-            "(FORMATION_MAX_SAMPLES).",
-            samples=options.samples,
-            limit=settings.max_samples,
-        )
-    if options.samples * n > settings.max_trajectory_values:
-        raise ServiceError(
-            422,
-            "limit_exceeded",
-            f"{options.samples} samples × {n} agents exceed the trajectory limit of "
-            f"{settings.max_trajectory_values} values (FORMATION_MAX_TRAJECTORY_VALUES); "
-            "ask for fewer samples.",
-            limit=settings.max_trajectory_values,
-        )
+    check_simulation_limits(options.samples, n, settings)
     times = np.linspace(0.0, options.t_final, options.samples)  # the time grid, not maths
     return designer.simulate(
         design,

@@ -348,18 +348,10 @@ def svg_body(design: Any, traj: Any, settings: Settings) -> dict[str, Any]:
 
     from designer import plot
 
-    from .errors import ServiceError
+    from .calls import check_render_agents
 
-    n = int(design.closed_loop.shape[0])
-    if n > settings.max_render_agents:
-        raise ServiceError(
-            422,
-            "limit_exceeded",
-            f"{n} agents are too many to draw (limit {settings.max_render_agents}, "
-            "FORMATION_MAX_RENDER_AGENTS); leave out render.",
-            agents=n,
-            limit=settings.max_render_agents,
-        )
+    # checked from the request before the design too (calls.check_extras)
+    check_render_agents(int(design.closed_loop.shape[0]), settings)
 
     def svg(figure: Any) -> str:
         out = StringIO()

@@ -14,11 +14,15 @@ first):
   CORS is closed by default (no ``Access-Control-Allow-*`` header is ever
   sent, so browsers refuse cross-origin calls).
 * :class:`ApiKeyMiddleware`, only when ``Settings.api_keys`` is set: every
-  path except ``/health`` needs ``Authorization: Bearer <key>`` — 401
-  without it, 403 with a key that is not one of the configured ones.  The
-  check runs before the body is read.  Keys are compared as SHA-256 digests
-  with :func:`hmac.compare_digest`, against every configured key (no early
-  exit), and are never logged or echoed.
+  path except ``/health`` and the documentation (:func:`is_open`: ``/docs``,
+  ``/redoc``, their assets under ``/static/docs/`` and ``/openapi.json``,
+  which carry no secrets and which a browser loads without a key) needs
+  ``Authorization: Bearer <key>`` — 401 without it, 403 with a key that is
+  not one of the configured ones.  The check runs before the body is read.
+  A setting that holds no key refuses to start (``Settings`` validation,
+  and :func:`install_security` again): it never opens the service.  Keys
+  are compared as SHA-256 digests with :func:`hmac.compare_digest`, against
+  every configured key (no early exit), and are never logged or echoed.
 
 When keys are configured the OpenAPI document says so (an HTTP bearer
 security scheme on every operation except ``/health``, and the 401/403
@@ -44,8 +48,9 @@ from starlette.middleware.cors import CORSMiddleware
 from starlette.requests import ClientDisconnect
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
+from .docs import STATIC_URL
 from .errors import PROBLEM_CONTENT, problem_response
-from .settings import Settings
+from .settings import Settings, split_keys
 
 __all__ = [
     "install_security",
@@ -55,12 +60,17 @@ __all__ = [
     "request_id",
     "REQUEST_ID_HEADER",
     "OPEN_PATHS",
+    "OPEN_PREFIX",
+    "is_open",
     "SECURITY_SCHEME",
 ]
 
 REQUEST_ID_HEADER = "X-Request-ID"
-#: paths answered without a key (liveness probes carry no secrets)
-OPEN_PATHS = frozenset({"/health"})
+#: paths answered without a key: the liveness probe, and the documentation pages and the
+#: document they load (no secrets; a browser sends no Authorization header for them)
+OPEN_PATHS = frozenset({"/health", "/docs", "/redoc", "/openapi.json"})
+#: path prefix of the documentation pages' assets (service.docs.STATIC_URL), open too
+OPEN_PREFIX = STATIC_URL + "/"
 #: name of the security scheme in the OpenAPI document
 SECURITY_SCHEME = "bearerAuth"
 
@@ -118,10 +128,10 @@ class KeyRing:
 
     @classmethod
     def from_settings(cls, settings: Settings) -> KeyRing:
-        """Keys from ``Settings.api_keys``: separated by commas or whitespace."""
+        """Keys from ``Settings.api_keys`` (:func:`service.settings.split_keys`); empty when
+        unset.  A set value that holds no key raises ``ValueError``."""
         secret = settings.api_keys
-        text = secret.get_secret_value() if secret is not None else ""
-        return cls(k for k in re.split(r"[,\s]+", text) if k)
+        return cls(split_keys(secret.get_secret_value()) if secret is not None else ())
 
 
 def _digest(key: str) -> bytes:
@@ -139,6 +149,15 @@ def _bearer_token(headers: Headers) -> str | None:
     return token
 
 
+def is_open(path: str) -> bool:
+    """Whether ``path`` is answered without a key (:data:`OPEN_PATHS`, :data:`OPEN_PREFIX`).
+
+    A path under the assets prefix is routed to the static files only (the
+    router matches the raw path; ``..`` never leaves the mount).
+    """
+    return path in OPEN_PATHS or path.startswith(OPEN_PREFIX)
+
+
 class ApiKeyMiddleware:
     """Refuses requests without a configured key (401) or with a wrong one (403)."""
 
@@ -147,7 +166,7 @@ class ApiKeyMiddleware:
         self.keys = keys
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
-        if scope["type"] != "http" or scope["path"] in OPEN_PATHS:
+        if scope["type"] != "http" or is_open(scope["path"]):
             await self.app(scope, receive, send)
             return
         token = _bearer_token(Headers(scope=scope))
@@ -156,7 +175,7 @@ class ApiKeyMiddleware:
                 401,
                 "unauthorized",
                 "this service needs an API key: send the header 'Authorization: Bearer <key>' "
-                "(every endpoint except /health).",
+                "(every endpoint except /health and the documentation pages).",
             )
             response.headers["WWW-Authenticate"] = 'Bearer realm="formation-designer"'
         elif not self.keys.accepts(token):
@@ -296,6 +315,7 @@ def install_security(app: FastAPI, settings: Settings) -> None:
     Call after ``app.openapi`` is set: the document is wrapped by
     :func:`secure_document` (the key required when keys are configured).
     """
+    # a set value that holds no key raises here (and in Settings validation): never open
     keys = KeyRing.from_settings(settings)
     if keys:
         app.add_middleware(ApiKeyMiddleware, keys=keys)

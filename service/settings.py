@@ -9,13 +9,14 @@ override the ``get_settings`` dependency.
 
 from __future__ import annotations
 
+import re
 from typing import Annotated
 
 from fastapi import Depends, Request
-from pydantic import Field, SecretStr
+from pydantic import Field, SecretStr, field_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
-__all__ = ["Settings", "get_settings", "SettingsDep", "ENV_PREFIX"]
+__all__ = ["Settings", "get_settings", "SettingsDep", "ENV_PREFIX", "split_keys"]
 
 ENV_PREFIX = "FORMATION_"
 
@@ -23,7 +24,10 @@ ENV_PREFIX = "FORMATION_"
 class Settings(BaseSettings):
     """Limits of the service (environment variables ``FORMATION_<NAME>``)."""
 
-    model_config = SettingsConfigDict(env_prefix=ENV_PREFIX, frozen=True, extra="ignore")
+    # errors never show the input: it may be a key
+    model_config = SettingsConfigDict(
+        env_prefix=ENV_PREFIX, frozen=True, extra="ignore", hide_input_in_errors=True
+    )
 
     max_dense_agents: int = Field(
         2000,
@@ -73,10 +77,19 @@ class Settings(BaseSettings):
     max_convex_agents: int = Field(
         40,
         ge=1,
-        description="Most agents for the certified convex models with n² unknowns (repair "
-        "method 'convex', topology design). The solver's time limit bounds its iterations, "
-        "not the model's set-up, which grows fast with n (about 20 s at n = 40 and 2 minutes "
-        "at n = 60 on a loaded 2-core machine). Env FORMATION_MAX_CONVEX_AGENTS.",
+        description="Most agents for the convex models with n² unknowns or dense n²×n maps: "
+        "repair method 'convex', topology design, and the eigenvalue choice with objective "
+        "'sparsity' or gain_norm 'max'. The solver's time limit bounds its iterations, not "
+        "the model's set-up, which grows fast with n (about 20 s at n = 40 and 2 minutes at "
+        "n = 60 on a loaded 2-core machine). Env FORMATION_MAX_CONVEX_AGENTS.",
+    )
+    max_eigenvalue_agents: int = Field(
+        200,
+        ge=1,
+        description="Most agents for the eigenvalue choice with objective 'margin' or 'gain' "
+        "and gain_norm 'fro' (an LP/SOCP with n unknowns). Its set-up, O(n³ + |zero_edges|·n²), "
+        "is not bounded by the solver's time limit: 2–9 s at n = 200, 36 s at n = 800 on a "
+        "loaded 2-core machine. Env FORMATION_MAX_EIGENVALUE_AGENTS.",
     )
     convex_time_limit: float = Field(
         30.0,
@@ -106,9 +119,12 @@ class Settings(BaseSettings):
     # access control (service.security)
     api_keys: SecretStr | None = Field(
         None,
-        description="API keys separated by commas or whitespace. When set, every endpoint "
-        "except /health needs `Authorization: Bearer <key>` (401 without one, 403 with a "
-        "wrong one); unset or empty, no key is needed. Env FORMATION_API_KEYS.",
+        description="API keys separated by commas or whitespace, each of printable ASCII "
+        "characters. When set, every endpoint except /health (and the documentation pages "
+        "/docs, /redoc, their assets and /openapi.json) needs `Authorization: Bearer <key>` "
+        "(401 without one, 403 with a wrong one); unset, no key is needed. A value that "
+        "holds no key (empty, or only commas and spaces) is refused at start-up, never read "
+        "as 'no keys'. Env FORMATION_API_KEYS.",
     )
     cors_origins: str = Field(
         "",
@@ -116,6 +132,43 @@ class Settings(BaseSettings):
         "(`*` for any). Empty (the default) sends no CORS headers, so browsers refuse "
         "cross-origin calls. Env FORMATION_CORS_ORIGINS.",
     )
+
+    @field_validator("api_keys")
+    @classmethod
+    def _keys_are_tokens(cls, value: SecretStr | None) -> SecretStr | None:
+        if value is not None:
+            split_keys(value.get_secret_value())  # raises ValueError; the value is never shown
+        return value
+
+
+def split_keys(text: str) -> list[str]:
+    """The API keys of a ``FORMATION_API_KEYS`` value: separated by commas or ASCII whitespace.
+
+    Raises ``ValueError`` when the value holds no key, or when a key has a
+    character that is not printable ASCII (such a key could never match: the
+    ``Authorization`` header is read as latin-1).  The message names the
+    key's position, never the key.
+    """
+    keys = [k for k in _KEY_SEPARATORS.split(text) if k]
+    if not keys:
+        raise ValueError(
+            "FORMATION_API_KEYS is set but holds no key (empty, or only commas and spaces); "
+            "give at least one key, or unset it to run without keys."
+        )
+    for position, key in enumerate(keys, start=1):
+        bad = next((i for i, ch in enumerate(key) if not "!" <= ch <= "~"), None)
+        if bad is not None:
+            raise ValueError(
+                f"FORMATION_API_KEYS: key {position} of {len(keys)} has a character that is "
+                f"not printable ASCII at position {bad + 1}; keys are tokens of the "
+                "characters ! to ~ (letters, digits, punctuation), separated by commas or "
+                "spaces."
+            )
+    return keys
+
+
+#: commas and ASCII whitespace separate keys (not other Unicode spaces: those are refused)
+_KEY_SEPARATORS = re.compile(r"[,\s]+", re.ASCII)
 
 
 def get_settings(request: Request) -> Settings:

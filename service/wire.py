@@ -31,6 +31,7 @@ import base64
 import binascii
 import math
 from collections.abc import Sequence
+from itertools import chain
 from typing import Any, Literal
 
 import numpy as np
@@ -72,6 +73,8 @@ BINARY_DTYPES: dict[str, np.dtype[Any]] = {
 
 #: inputs larger than this in magnitude are refused: their squares would overflow
 MAX_MAGNITUDE = 1e150
+#: largest coo shape whatever the agent limits say (2**31 rows: a 16 GiB CSR index)
+MAX_SHAPE = 2**31 - 1
 _B64_CHUNK = 4 * 2**20  # characters per base64 call (a multiple of 4)
 _JSON_BLOCK = 1 << 16  # numbers per orjson call when writing large arrays
 _NUMPY_OPTS = orjson.OPT_SERIALIZE_NUMPY
@@ -116,6 +119,9 @@ def _numeric(value: Any, name: str) -> np.ndarray:
             raise WireError(
                 f"{name}: not a rectangular array of numbers (rows of different lengths?): {err}"
             ) from err
+        if arr.dtype.kind in "iuf" and _has_boolean(value, arr.ndim):
+            # numpy reads true as 1 and false as 0 next to numbers: refused, not converted
+            raise WireError(f"{name}: expected numbers, got a boolean entry (true or false).")
     else:
         raise WireError(
             f"{name}: expected a number or a nested array of numbers, got {type(value).__name__}."
@@ -125,6 +131,19 @@ def _numeric(value: Any, name: str) -> np.ndarray:
     arr = arr.astype(np.float64, copy=False)
     _check_finite(arr, name)
     return arr
+
+
+def _has_boolean(value: list[Any], ndim: int) -> bool:
+    """Whether a rectangular nested list of numbers (``ndim`` levels) holds a ``bool``.
+
+    One C-level pass over the elements (``bool in map(type, ...)`` compares
+    types by identity, no set, no Python loop): about as long as the
+    ``numpy.asarray`` that read the list (``benchmarks/bench_wire.py``).
+    """
+    items: Any = value
+    for _ in range(ndim - 1):
+        items = chain.from_iterable(items)
+    return bool in map(type, items)
 
 
 def _check_finite(arr: np.ndarray, name: str) -> None:
@@ -292,8 +311,17 @@ def decode_index_array(value: Any, name: str) -> np.ndarray:
     return arr
 
 
-def decode_sparse(value: dict[str, Any], name: str) -> sp.csr_array:
-    """``{"format": "coo", "shape", "row", "col", "re", "im"?}`` → CSR (duplicates summed)."""
+def decode_sparse(
+    value: dict[str, Any], name: str, *, max_size: int, limit: str = "agent"
+) -> sp.csr_array:
+    """``{"format": "coo", "shape", "row", "col", "re", "im"?}`` → CSR (duplicates summed).
+
+    ``shape`` is checked against ``max_size`` rows and columns (the caller's
+    agent limit, named ``limit`` in the message) before anything is built:
+    CSR allocates ``rows + 1`` index entries whatever the number of entries,
+    so an 80-byte coo object could otherwise ask for gigabytes.  More stored
+    entries than the matrix has cells are refused too.
+    """
     shape = value.get("shape")
     if (
         not isinstance(shape, list | tuple)
@@ -301,6 +329,13 @@ def decode_sparse(value: dict[str, Any], name: str) -> sp.csr_array:
         or not all(isinstance(s, int) and not isinstance(s, bool) and s >= 1 for s in shape)
     ):
         raise WireError(f"{name}: coo 'shape' must be two positive integers, got {shape!r}.")
+    if max(shape) > min(max_size, MAX_SHAPE):
+        # the numbers of an absurd shape are not echoed in full
+        shown = ", ".join(str(s) if s < 10**15 else f"{float(s):.3g}" for s in shape)
+        raise WireError(
+            f"{name}: coo shape [{shown}] exceeds the {limit} limit of "
+            f"{min(max_size, MAX_SHAPE)} agents (rows and columns)."
+        )
     for key in ("row", "col", "re"):
         if key not in value:
             raise WireError(f"{name}: coo matrix needs '{key}'.")
@@ -314,6 +349,12 @@ def decode_sparse(value: dict[str, Any], name: str) -> sp.csr_array:
             f"{name}: coo 'row', 'col', 're' and 'im' must be 1-D of equal length, got "
             f"{row.size}, {col.size}, {re.size}" + (f", {im.size}." if im is not None else ".")
         )
+    if row.size > shape[0] * shape[1]:
+        raise WireError(
+            f"{name}: {row.size} coo entries for a {shape[0]}×{shape[1]} matrix of "
+            f"{shape[0] * shape[1]} cells; list each entry once (duplicates are summed, but "
+            "more entries than cells is not a sparse matrix)."
+        )
     if row.size and (row.max() >= shape[0] or col.max() >= shape[1]):
         raise WireError(
             f"{name}: coo index out of range for shape {list(shape)} "
@@ -323,12 +364,23 @@ def decode_sparse(value: dict[str, Any], name: str) -> sp.csr_array:
     return sp.csr_array((data, (row, col)), shape=(int(shape[0]), int(shape[1])))
 
 
-def decode_matrix(value: Any, name: str, *, sparse: bool = True) -> np.ndarray | sp.csr_array:
-    """A matrix in any wire form; coo gives a CSR array when ``sparse`` is allowed."""
+def decode_matrix(
+    value: Any,
+    name: str,
+    *,
+    max_size: int,
+    sparse: bool = True,
+    limit: str = "agent",
+) -> np.ndarray | sp.csr_array:
+    """A matrix in any wire form; coo gives a CSR array when ``sparse`` is allowed.
+
+    ``max_size`` bounds a coo shape (see :func:`decode_sparse`); dense forms
+    are bounded by the body size already.
+    """
     if isinstance(value, dict) and value.get("format") == "coo":
         if not sparse:
             raise WireError(f"{name}: a sparse (coo) matrix is not accepted here; send it dense.")
-        return decode_sparse(value, name)
+        return decode_sparse(value, name, max_size=max_size, limit=limit)
     return decode_array(value, name, ndim=2)
 
 

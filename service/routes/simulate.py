@@ -10,7 +10,7 @@ from fastapi.responses import Response
 from pydantic import BaseModel, ValidationError
 
 from ..body import ParsedBody, clean_errors, json_body, request_body_doc
-from ..calls import DESIGNERS, run_simulation
+from ..calls import DESIGNERS, check_extras, run_simulation
 from ..errors import PROBLEM_RESPONSES
 from ..examples import examples_for
 from ..openapi import media_examples
@@ -35,7 +35,10 @@ async def simulate(body: SimulateBody, settings: SettingsDep) -> Response:
 
     def build(body: SimulateRequest) -> dict:
         model, design_call = DESIGNERS[body.design.endpoint]
-        design = design_call(_design_request(model, body, settings), settings)
+        request = _design_request(model, body, settings)
+        # the trajectory and render limits, from the request, before the design runs
+        check_extras(request, settings, simulate=body, render=body.render)
+        design = design_call(request, settings)
         traj = run_simulation(design, body, settings)
         answer: dict = {"trajectory": trajectory_body(traj, body.encoding)}
         if body.render == "svg":

@@ -26,6 +26,7 @@ from pydantic import (
 )
 
 from .. import wire
+from ..settings import Settings
 
 __all__ = [
     "RequestModel",
@@ -173,10 +174,12 @@ def _name(info: ValidationInfo) -> str:
     return info.field_name or "value"
 
 
-def _max_dense(info: ValidationInfo) -> int | None:
-    context = info.context or {}
-    settings = context.get("settings")
-    return getattr(settings, "max_dense_agents", None)
+def _limit(info: ValidationInfo, field: str) -> int:
+    """An agent limit of the settings in the validation context (their defaults without one)."""
+    settings = (info.context or {}).get("settings")
+    if settings is None:
+        return int(Settings.model_fields[field].default)
+    return int(getattr(settings, field))
 
 
 def _vector(value: Any, info: ValidationInfo) -> np.ndarray:
@@ -188,20 +191,17 @@ def _real_vector(value: Any, info: ValidationInfo) -> np.ndarray:
 
 
 def _dense_matrix(value: Any, info: ValidationInfo) -> np.ndarray:
-    name = _name(info)
-    matrix = wire.decode_matrix(value, name, sparse=True)
-    if sp.issparse(matrix):
-        limit = _max_dense(info)
-        if limit is not None and max(matrix.shape) > limit:
-            raise wire.WireError(
-                f"{name}: shape {list(matrix.shape)} exceeds the dense limit of {limit} agents."
-            )
-        return matrix.toarray()
-    return matrix
+    # a coo shape is checked against the dense limit before anything is allocated
+    matrix = wire.decode_matrix(
+        value, _name(info), max_size=_limit(info, "max_dense_agents"), limit="dense"
+    )
+    return matrix.toarray() if sp.issparse(matrix) else matrix
 
 
 def _any_matrix(value: Any, info: ValidationInfo) -> np.ndarray | sp.csr_array:
-    return wire.decode_matrix(value, _name(info), sparse=True)
+    return wire.decode_matrix(
+        value, _name(info), max_size=_limit(info, "max_structured_agents"), limit="structured"
+    )
 
 
 def _scalar(value: Any, info: ValidationInfo) -> complex | float:
@@ -444,7 +444,15 @@ class SimulateOptions(RequestModel):
 
     x0: Vector = Field(description="Initial positions, one complex number per agent.")
     t_final: float = Field(gt=0, le=1e6, description="Final time (the grid starts at 0).")
-    samples: int = Field(201, ge=2, description="Number of sample times, end points included.")
+    samples: int = Field(
+        201,
+        ge=2,
+        description="Number of sample times, end points included. At most the server's "
+        "FORMATION_MAX_SAMPLES (default 10000), and samples × agents at most "
+        "FORMATION_MAX_TRAJECTORY_VALUES (default 5000000): above either, a 422 "
+        "`limit_exceeded` before anything is designed. The limits are settings of the "
+        "deployment, so the schema states no maximum.",
+    )
     method: Literal["auto", "modal", "star", "cycle", "expm_multiply", "ode"] = Field(
         "auto",
         description="How to compute the states: `auto` picks the exact closed form or modal "

@@ -11,6 +11,7 @@ from pathlib import Path
 
 import anyio.to_thread
 import pytest
+from pydantic import SecretStr, ValidationError
 
 with warnings.catch_warnings():
     warnings.simplefilter("ignore")  # starlette's test client prefers httpx2
@@ -78,7 +79,13 @@ def test_with_keys_every_endpoint_but_health_needs_one(keyed, document):
     health = keyed.get("/health")
     assert health.status_code == 200 and health.json()["status"] == "ok"
     paths = [(p, m) for p, m in _operations(document) if p != "/health"]
-    paths += [("/docs", "get"), ("/redoc", "get"), ("/openapi.json", "get")]
+    # paths near the open ones are not open
+    paths += [
+        ("/health/x", "get"),
+        ("/docs/x", "get"),
+        ("/static", "get"),
+        ("/openapi.yaml", "get"),
+    ]
     assert len(paths) >= 15
     for path, method in paths:
         r = _call(keyed, path, method)
@@ -143,7 +150,41 @@ def test_settings_and_keyring_do_not_show_the_keys(monkeypatch):
     assert not ring.accepts("alpha") and not ring.accepts("")
     for text in (repr(settings), str(settings), repr(ring)):
         assert "alpha-7f3c1e" not in text and "beta-90d2aa" not in text
-    assert not KeyRing.from_settings(Settings(api_keys=" , "))  # empty: no keys, open
+    assert not KeyRing.from_settings(Settings(api_keys=None))  # unset: no keys, open
+
+
+@pytest.mark.parametrize("value", ["", " , ", ",,", " \t\n"], ids=repr)
+def test_a_key_setting_without_keys_refuses_to_start(monkeypatch, value):
+    """Set but holding no key: an error at start-up, never a service without keys."""
+    monkeypatch.setenv("FORMATION_API_KEYS", value)
+    with pytest.raises(ValidationError, match="FORMATION_API_KEYS is set but holds no key"):
+        Settings()
+    with pytest.raises(ValidationError, match="holds no key"):
+        Settings(api_keys=value)
+    # settings built without validation are checked again when the app is built
+    unchecked = Settings.model_construct(api_keys=SecretStr(value))
+    with pytest.raises(ValueError, match="holds no key"):
+        create_app(unchecked)
+
+
+@pytest.mark.parametrize(
+    "value",
+    ["alpha-7f3c1e,k-\u00fcber-secret", "k\u00a0secret-1", "secret\x00key", "caf\u00e9"],
+    ids=["umlaut", "nbsp", "nul", "accent"],
+)
+def test_keys_must_be_printable_ascii_and_are_not_shown_in_the_error(value):
+    with pytest.raises(ValidationError) as info:
+        Settings(api_keys=value)
+    text = str(info.value)
+    assert "not printable ASCII" in text and "key " in text
+    for part in re.split(r"[,\s]+", value, flags=re.ASCII):
+        if part:
+            assert part not in text  # neither the bad key nor its neighbours
+
+
+def test_a_key_with_punctuation_is_accepted_whole():
+    ring = KeyRing.from_settings(Settings(api_keys="a!b#c$~%, x_y.z"))
+    assert len(ring) == 2 and ring.accepts("a!b#c$~%") and ring.accepts("x_y.z")
 
 
 def test_key_comparison_is_constant_time_over_every_key(monkeypatch):
@@ -177,6 +218,45 @@ def test_the_document_declares_the_keys_when_they_are_set(keyed):
         for status in ("401", "403"):
             schema = op["responses"][status]["content"]["application/problem+json"]["schema"]
             assert schema == {"$ref": "#/components/schemas/Problem"}
+
+
+# --------------------------------------------------------------------------- documentation
+
+
+def test_the_documentation_pages_open_without_a_key(keyed):
+    """/docs, /redoc, their assets and /openapi.json carry no secrets; a browser sends no key."""
+    docs = keyed.get("/docs")
+    assert docs.status_code == 200 and "swagger-ui" in docs.text
+    redoc = keyed.get("/redoc")
+    assert redoc.status_code == 200 and "redoc" in redoc.text.lower()
+    assets = set(re.findall(r"""["'](/static/docs/[^"']+)["']""", docs.text + redoc.text))
+    assert {a.rsplit("/", 1)[-1] for a in assets} >= {
+        "swagger-ui-bundle.js",
+        "swagger-ui.css",
+        "redoc.standalone.js",
+    }
+    for asset in assets:
+        r = keyed.get(asset)
+        assert r.status_code == 200 and len(r.content) > 100, asset
+    # the page's document declares the key as required, so "Authorize" asks for it
+    doc = keyed.get("/openapi.json")
+    assert doc.status_code == 200
+    assert doc.json()["paths"]["/v1/assign"]["post"]["security"] == [{"bearerAuth": []}]
+    # ... and the API behind it still needs the key
+    assert keyed.get("/v1/examples").status_code == 401
+
+
+@pytest.mark.parametrize(
+    "path",
+    ["/static/docs/../../v1/examples", "/static/docs/%2e%2e/%2e%2e/v1/examples", "/static/docs/"],
+)
+def test_the_open_asset_prefix_reaches_only_the_assets(keyed, path):
+    # the client removes plain dot segments (then the key check answers); the encoded ones
+    # reach the server as /static/docs/../.. and go to the static files, which refuse them
+    r = keyed.get(path)
+    assert r.status_code in (401, 404), (path, r.status_code, r.text[:200])
+    assert r.json()["code"] in ("unauthorized", "not_found")
+    assert "square" not in r.text  # never the examples list
 
 
 # --------------------------------------------------------------------------- CORS

@@ -39,8 +39,37 @@ ERRORS = [
     ("non-integer-index", lambda: wire.decode_index_array([0.5], "x"), "must be integers"),
     ("negative-index", lambda: wire.decode_index_array([-1], "x"), "non-negative"),
     ("index-matrix", lambda: wire.decode_index_array([[1]], "x"), "1-D array of indices"),
-    ("coo-bad-shape", lambda: wire.decode_sparse({"shape": [0, 2]}, "x"), "two positive"),
-    ("coo-missing-row", lambda: wire.decode_sparse({"shape": [2, 2]}, "x"), "needs 'row'"),
+    (
+        "coo-bad-shape",
+        lambda: wire.decode_sparse({"shape": [0, 2]}, "x", max_size=9),
+        "two positive",
+    ),
+    (
+        "coo-missing-row",
+        lambda: wire.decode_sparse({"shape": [2, 2]}, "x", max_size=9),
+        "needs 'row'",
+    ),
+    (
+        "coo-over-the-limit",
+        lambda: wire.decode_sparse({"shape": [10, 2]}, "x", max_size=9, limit="dense"),
+        r"coo shape \[10, 2\] exceeds the dense limit of 9 agents",
+    ),
+    (
+        "coo-over-int32-whatever-the-limit",
+        lambda: wire.decode_sparse({"shape": [2**31, 1]}, "x", max_size=2**40),
+        f"limit of {2**31 - 1} agents",
+    ),
+    (
+        "coo-more-entries-than-cells",
+        lambda: wire.decode_sparse(
+            {"shape": [1, 2], "row": [0, 0, 0], "col": [0, 1, 1], "re": [1, 2, 3]}, "x", max_size=9
+        ),
+        "3 coo entries for a 1×2 matrix",
+    ),
+    ("bool-among-ints", lambda: wire.decode_array([0, True, -2], "x"), "boolean entry"),
+    ("bool-among-floats", lambda: wire.decode_real([0.5, False], "x"), "boolean entry"),
+    ("bool-in-a-row", lambda: wire.decode_array([[1, 2], [3, True]], "x"), "boolean entry"),
+    ("bool-index", lambda: wire.decode_index_array([0, True], "x"), "boolean entry"),
     ("not-a-vector", lambda: wire.decode_array([[1, 2]], "x", ndim=1), "vector"),
     ("not-a-number", lambda: wire.decode_array([1, 2], "x", ndim=0), "a number"),
     (
@@ -61,6 +90,7 @@ def test_sparse_input_sums_duplicates_and_keeps_im_optional():
     m = wire.decode_matrix(
         {"format": "coo", "shape": [2, 3], "row": [0, 0, 1], "col": [2, 2, 0], "re": [1, 2, 5]},
         "m",
+        max_size=3,
     )
     np.testing.assert_array_equal(m.toarray(), [[0, 0, 3], [5, 0, 0]])
     assert not np.iscomplexobj(m.toarray())
@@ -88,7 +118,7 @@ def test_matrix_encodings_round_trip_exactly(M, encoding, output):
     back = decode(_roundtrip(wire.encode_matrix(M, output=output, encoding=encoding)))
     np.testing.assert_array_equal(back, M)
     again = wire.decode_matrix(
-        _roundtrip(wire.encode_matrix(M, output=output, encoding=encoding)), "m"
+        _roundtrip(wire.encode_matrix(M, output=output, encoding=encoding)), "m", max_size=6
     )
     np.testing.assert_array_equal(again.toarray() if sp.issparse(again) else again, M)
 
@@ -115,3 +145,22 @@ def test_edge_objects_match_a_plain_encoding():
         orjson.loads(b"".join(wire.to_chunks(wire._edge_objects(sources[:0], targets[:0], None))))
         == []
     )
+
+
+def test_numbers_equal_to_one_and_zero_are_not_booleans():
+    """The boolean check looks at types, not values: 1, 0, 1.0 and 0.0 are numbers."""
+    np.testing.assert_array_equal(wire.decode_array([1, 0, 1.0, 0.0], "x"), [1, 0, 1, 0])
+    np.testing.assert_array_equal(wire.decode_array([[1, 0], [0, 1]], "x"), np.eye(2))
+    # pre-decoded arrays (the decoder process, the binary form) skip the list check
+    big = np.arange(10**5, dtype=np.float64) % 2
+    np.testing.assert_array_equal(wire.decode_real(big, "x"), big)
+
+
+def test_a_boolean_is_found_anywhere_in_a_long_nested_list():
+    rows = np.zeros((300, 300)).tolist()
+    for i, j in ((0, 0), (299, 299), (150, 7)):
+        bad = [list(r) for r in rows]
+        bad[i][j] = False
+        with pytest.raises(wire.WireError, match=r"x: expected numbers, got a boolean entry"):
+            wire.decode_array(bad, "x")
+    assert wire.decode_array(rows, "x").shape == (300, 300)

@@ -2421,7 +2421,7 @@ export interface components {
             method?: "auto" | "modal" | "star" | "cycle" | "expm_multiply" | "ode";
             /**
              * Samples
-             * @description Number of sample times, end points included.
+             * @description Number of sample times, end points included. At most the server's FORMATION_MAX_SAMPLES (default 10000), and samples × agents at most FORMATION_MAX_TRAJECTORY_VALUES (default 5000000): above either, a 422 `limit_exceeded` before anything is designed. The limits are settings of the deployment, so the schema states no maximum.
              * @default 201
              */
             samples?: number;
@@ -2611,7 +2611,7 @@ export interface components {
             render?: "svg" | null;
             /**
              * Samples
-             * @description Number of sample times, end points included.
+             * @description Number of sample times, end points included. At most the server's FORMATION_MAX_SAMPLES (default 10000), and samples × agents at most FORMATION_MAX_TRAJECTORY_VALUES (default 5000000): above either, a 422 `limit_exceeded` before anything is designed. The limits are settings of the deployment, so the schema states no maximum.
              * @default 201
              */
             samples?: number;

@@ -35,7 +35,10 @@ class SimulateOptions:
             method (SimulateOptionsMethod | Unset): How to compute the states: `auto` picks the exact closed form or modal
                 solution, expm_multiply for sparse loops, an ODE solver for the rigid formation. Default:
                 SimulateOptionsMethod.AUTO.
-            samples (int | Unset): Number of sample times, end points included. Default: 201.
+            samples (int | Unset): Number of sample times, end points included. At most the server's FORMATION_MAX_SAMPLES
+                (default 10000), and samples × agents at most FORMATION_MAX_TRAJECTORY_VALUES (default 5000000): above either, a
+                422 `limit_exceeded` before anything is designed. The limits are settings of the deployment, so the schema
+                states no maximum. Default: 201.
      """
 
     t_final: float

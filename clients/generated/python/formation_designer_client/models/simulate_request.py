@@ -48,7 +48,10 @@ class SimulateRequest:
                 SimulateRequestMethod.AUTO.
             render (Literal['svg'] | None | Unset): `svg` adds `svg.graph` (and `svg.trajectory` with `simulate`) to the
                 answer: pictures drawn by designer.plot.
-            samples (int | Unset): Number of sample times, end points included. Default: 201.
+            samples (int | Unset): Number of sample times, end points included. At most the server's FORMATION_MAX_SAMPLES
+                (default 10000), and samples × agents at most FORMATION_MAX_TRAJECTORY_VALUES (default 5000000): above either, a
+                422 `limit_exceeded` before anything is designed. The limits are settings of the deployment, so the schema
+                states no maximum. Default: 201.
      """
 
     design: DesignRequestRef
