@@ -34,13 +34,14 @@ import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components
 
 from . import topologies
-from ._checks import as_vector
+from ._checks import as_block_sizes, as_matrix, as_vector
 from ._linalg import divide_exactly, power_of_two_scale, safe_norm
 from .assign import assign
 from .design import Agents, FormationDesign, Verification
 from .errors import DesignError, InvalidInputError
-from .formations import as_agents
+from .formations import _tolerance, as_agents
 from .graph import DEFAULT_TOL, graph_of
+from .topologies import ZERO_FORMATION  # |f_i| at or below this fraction of max |f| is zero
 
 __all__ = ["hierarchical", "balanced_groups", "structural_verification"]
 
@@ -50,8 +51,6 @@ LOCAL_TOPOLOGIES = ("star", "line", "tree", "dense", "custom")
 LEADER_TOPOLOGIES = ("star", "line", "tree", "cycle", "dense", "custom")
 #: strongly connected blocks up to this size get a dense eigen-solve in the verification
 MAX_DENSE_BLOCK = 4000
-#: |f_i| at or below this fraction of max |f| counts as zero
-ZERO_FORMATION = 1e-12
 #: above this many agents the residual ‖(A + BF) − M_designed‖ is estimated by a random probe
 EXACT_RESIDUAL_LIMIT = 100_000
 
@@ -94,6 +93,10 @@ def balanced_groups(
             raise InvalidInputError(f"group_size must be at least 1, got {group_size}.")
         count = -(-n // int(group_size))
     elif group_count is not None:
+        if isinstance(group_count, bool) or not isinstance(group_count, int | np.integer):
+            raise InvalidInputError(f"group_count must be a positive integer, got {group_count!r}.")
+        if group_count < 1:
+            raise InvalidInputError(f"group_count must be at least 1, got {group_count}.")
         count = int(group_count)
     else:
         count = max(1, int(round(np.sqrt(n))))
@@ -272,11 +275,68 @@ def _spec(spec: Any, g: np.ndarray, margin: float) -> tuple[np.ndarray, np.ndarr
     return lam, V, None
 
 
-def _clean(M: np.ndarray, tol: float) -> np.ndarray:
-    """Exact zeros where a dense design has rounding-level entries (SPEC §1 zero rule)."""
+def _clean(M: np.ndarray, tol: float, rounding: float, what: str) -> np.ndarray:
+    """Exact zeros where a dense design has entries ``≤ tol·max(1, |M|)`` (SPEC §1 zero rule).
+
+    Only rounding may be dropped: an entry above ``rounding`` (the accuracy of
+    the computed ``M``) but below the zero threshold is part of the designed
+    loop, and dropping it would change the spectrum the design reports (leader
+    eigenvalues ``[1e-3, −1e6, −2e6]``: the ``1e-3`` entry is below
+    ``1e-9·2e6``).  That is refused, with what to do.
+    """
     out = M.copy()
-    out[np.abs(out) <= tol * max(1.0, float(np.abs(out).max()))] = 0.0
+    small = np.abs(out) <= tol * max(1.0, float(np.abs(out).max()))
+    dropped = np.abs(out[small])
+    if dropped.size and float(dropped.max()) > rounding:
+        raise InvalidInputError(
+            f"{what}: the eigenstructure gives closed-loop entries as small as "
+            f"{float(dropped.max()):.3g}, below the zero threshold tol·max|M| = "
+            f"{tol * max(1.0, float(np.abs(out).max())):.3g} but above rounding "
+            f"({rounding:.2g}); they would be read as missing edges (SPEC §1) and change the "
+            "spectrum. Choose eigenvalues closer in magnitude, or a smaller tol.",
+        )
+    out[small] = 0.0
     return out
+
+
+def _formation_column(
+    lam: np.ndarray, V: np.ndarray, sizes: np.ndarray, g: np.ndarray, tol: float, what: str
+) -> int:
+    """The column of ``V`` that is the configuration ``g`` (up to scale), eigenvalue 0.
+
+    It must start a Jordan block (an eigenvector, not a generalized one), be
+    parallel to ``g`` to ``√tol`` and have the eigenvalue 0 to ``tol``
+    (absolute: a positive "zero" next to fast modes would let the group
+    drift along ``g``).  Columns and ``g`` are compared scaled by powers of
+    two, so their size does not matter.  O(n²).
+    """
+    starts = np.concatenate(([0], np.cumsum(sizes)[:-1])).astype(np.int64)
+    g_unit = divide_exactly(g, power_of_two_scale(g))
+    g_unit = g_unit / safe_norm(g_unit)
+    best = -1
+    for k in starts.tolist():
+        v = V[:, k]
+        v_unit = divide_exactly(v, power_of_two_scale(v))
+        norm = safe_norm(v_unit)
+        if norm == 0:
+            continue
+        # sin of the angle between v and g: ‖v̂ − (ĝᴴv̂) ĝ‖
+        v_unit = v_unit / norm
+        gap = safe_norm(v_unit - np.vdot(g_unit, v_unit) * g_unit)
+        if gap <= np.sqrt(tol) and (best < 0 or abs(lam[k]) < abs(lam[best])):
+            best = k
+    if best < 0:
+        raise InvalidInputError(
+            f"{what}: no eigenvector column is the configuration g (up to a factor); the "
+            "eigenstructure must have g as the eigenvector of the eigenvalue 0 (any column).",
+        )
+    if not abs(lam[best]) <= tol:
+        raise InvalidInputError(
+            f"{what}: the configuration g is column {best} of the eigenvectors, but its "
+            f"eigenvalue is {complex(lam[best]):.4g}, not 0; give it the eigenvalue 0.",
+            columns=[int(best)],
+        )
+    return int(best)
 
 
 def _dense_level(
@@ -289,12 +349,25 @@ def _dense_level(
     *,
     what: str,
     root_row: bool,
-) -> tuple[np.ndarray, np.ndarray, tuple[int, ...]]:
-    """A level designed by :func:`designer.assign`: closed loop, eigenvalues, block sizes."""
+) -> tuple[np.ndarray, np.ndarray, tuple[int, ...], int]:
+    """A level designed by :func:`designer.assign`.
+
+    Returns the closed loop, its eigenvalues and block sizes as assigned, and
+    the column ``k0`` of the configuration ``g`` (eigenvalue exactly 0: a value
+    within ``tol`` of 0 is assigned as 0, so the reported spectrum is the loop's).
+    """
     lam, V, sizes = _spec(spec, g, margin)
     try:
-        design = assign(np.diag(a), np.diag(b), lam, V, block_sizes=sizes, tol=tol)
+        V_ = as_matrix("eigenvectors", V, rows=g.size, cols=g.size).astype(np.complex128)
+        lam_ = as_vector("eigenvalues", lam, length=g.size).astype(np.complex128)
+        sizes_ = as_block_sizes(sizes, g.size)
+        k0 = _formation_column(lam_, V_, sizes_, g, tol, what)
+        block = int(np.searchsorted(np.cumsum(sizes_), k0, side="right"))
+        lam_[k0 : k0 + int(sizes_[block])] = 0.0  # the whole block of g: exactly 0
+        design = assign(np.diag(a), np.diag(b), lam_, V_, block_sizes=sizes_.tolist(), tol=tol)
     except DesignError as err:
+        if err.message.startswith(what):
+            raise
         raise type(err)(f"{what}: {err.message}", **err.details) from err  # type: ignore[call-arg]
     M = np.asarray(design.closed_loop, dtype=np.complex128)
     scale = max(1.0, float(np.abs(M).max()))
@@ -305,7 +378,7 @@ def _dense_level(
     if miss > np.sqrt(tol):
         raise InvalidInputError(
             f"{what}: the eigenstructure does not have the configuration g as eigenvector for "
-            f"eigenvalue 0 (‖M g‖ relative {miss:.2e}); put g first with eigenvalue 0.",
+            f"eigenvalue 0 (‖M g‖ relative {miss:.2e}); give g the eigenvalue 0.",
         )
     if root_row:
         row = float(np.abs(M[0]).max())
@@ -317,8 +390,10 @@ def _dense_level(
                 "hierarchy needs the leader row zero (e.g. the star eigenstructure).",
             )
         M[0] = 0.0
-    M = _clean(M, tol)
-    return M, np.asarray(design.eigenvalues), tuple(design.block_sizes)
+    # the computed M = V J V⁻¹ is accurate to about cond(V)·eps·‖M‖ per entry
+    rounding = 64 * g.size * float(np.finfo(float).eps) * float(design.condition) * scale
+    M = _clean(M, tol, rounding, what)
+    return M, np.asarray(design.eigenvalues), tuple(design.block_sizes), k0
 
 
 def _structured_leaders(
@@ -457,21 +532,6 @@ def _left_product(M: sp.csr_array, w: np.ndarray) -> np.ndarray:
     return np.asarray(M[support].T @ w[support])
 
 
-def _norm(x: Any) -> float:
-    """2-norm of an array's entries without overflow or underflow (scaled when needed)."""
-    v = np.asarray(x).ravel()
-    if v.size == 0:
-        return 0.0
-    with np.errstate(over="ignore", under="ignore"):
-        plain = float(np.linalg.norm(v))
-    if np.isfinite(plain) and plain > 1e-150:
-        return plain
-    s = float(np.abs(v).max())
-    if s == 0.0 or not np.isfinite(s):
-        return s
-    return s * float(np.linalg.norm(divide_exactly(v, s)))  # no 1/s: s may be subnormal
-
-
 def structural_verification(
     closed_loop: sp.sparray | np.ndarray,
     formation: np.ndarray,
@@ -493,7 +553,14 @@ def structural_verification(
     its closed-form spectrum; any other block (at most ``MAX_DENSE_BLOCK``
     nodes) a dense eigen-solve of that block only.  Problem 1 holds iff
     ``M f = 0`` (relative ``tol``), exactly one eigenvalue is zero and all the
-    others have ``Re < −tol·scale``.
+    others have ``Re < 0``.  Certified here: the eigenvalue nearest 0 is 0
+    within its bound and is the only one with ``|λ| ≤ tol·scale``, and every
+    other has ``Re λ < −bound`` and ``< −tol·scale``, where the bound of a
+    diagonal entry or a cycle's closed form is ``tol·scale`` and that of an
+    eigen-solved block of size ``k`` is Bauer–Fike's
+    ``cond(X)·16·k·eps·scale`` (``X`` its computed eigenvectors; infinite
+    when they are numerically dependent).  A slow stable mode (``−1e-6``) is
+    not a zero; a value inside its bound is reported "not certified".
 
     Parameters
     ----------
@@ -531,7 +598,7 @@ def structural_verification(
     messages = list(notes)
     data_abs = np.abs(M.data)
     M_max = float(data_abs.max()) if data_abs.size else 0.0
-    M_norm = _norm(data_abs)  # canonical CSR: no duplicates
+    M_norm = safe_norm(data_abs)  # canonical CSR: no duplicates
     scale = max(1.0, M_max)
     F_norm = 0.0
     diagonal_agents = agents is not None and gain is not None and agents.is_diagonal
@@ -539,7 +606,7 @@ def structural_verification(
         assert agents is not None and agents.a is not None and agents.b is not None
         F = sp.csr_array(gain)
         F.sum_duplicates()
-        F_norm = _norm(F.data)
+        F_norm = safe_norm(F.data)
         F_max = float(np.abs(F.data).max()) if F.nnz else 0.0
         # the magnitude of the operands of fl(A + B F): rounding lives at eps times this
         scale = max(scale, float(np.abs(agents.a).max()), float(np.abs(agents.b).max()) * F_max)
@@ -555,24 +622,24 @@ def structural_verification(
         M_unit.data = divide_exactly(M_unit.data, M_max)
     M_unit_norm = M_norm if safe else (M_norm / M_max if M_max > 0 else 0.0)
     if M_max > 0 and f_max > 0:
-        formation_residual = _norm(M_unit @ f_unit) / (M_unit_norm * _norm(f_unit))
+        formation_residual = safe_norm(M_unit @ f_unit) / (M_unit_norm * safe_norm(f_unit))
     else:
         formation_residual = 0.0
     residual = 0.0
     if reference is not None:
         R = sp.csr_array(reference)
         if n <= EXACT_RESIDUAL_LIMIT:
-            gap = _norm(sp.csr_array(M - R).data)
+            gap = safe_norm(sp.csr_array(M - R).data)
         else:
             # E‖D x‖² = ‖D‖_F² for x with independent ±1 entries: one probe, two matvecs,
             # and no third matrix in memory
             probe = np.where(np.random.default_rng(0).random(n) < 0.5, -1.0, 1.0)
-            gap = _norm(M @ probe - R @ probe)
+            gap = safe_norm(M @ probe - R @ probe)
         if diagonal_agents:
             assert agents is not None and agents.a is not None and agents.b is not None
-            denom = _norm(agents.a) + _norm(agents.b) * F_norm
+            denom = safe_norm(agents.a) + safe_norm(agents.b) * F_norm
         else:
-            denom = _norm(sp.csr_array(reference).data)
+            denom = safe_norm(sp.csr_array(reference).data)
         residual = gap / denom if denom > 0 else 0.0
 
     # -- the spectrum block by block; SCCs ignore self-loops, so M's own pattern will do
@@ -584,10 +651,14 @@ def structural_verification(
     singleton_nodes = np.flatnonzero(component_size[labels] == 1)
     big = np.flatnonzero(component_size > 1)
     unverified = False
-    # exact diagonal entries are rounded at eps·scale; eigen-solved blocks need more room
-    singleton_zero_tol = tol * scale
-    block_zero_tol = np.sqrt(tol) * scale
+    # how far each computed eigenvalue may be from the exact one of M: a diagonal entry or a
+    # cycle's closed form is exact up to rounding (tol·scale covers it); an eigen-solved
+    # block by Bauer–Fike, cond(X)·‖ΔB‖ with ‖ΔB‖ ≤ 16·k·eps·scale for its computed
+    # eigenvectors X (infinite for a numerically defective block: nothing certified)
+    zero_tol = tol * scale
+    eps = float(np.finfo(float).eps)
     block_values: list[np.ndarray] = []
+    block_errors: list[np.ndarray] = []
     if big.size:
         order = np.argsort(labels, kind="stable")
         bounds = np.concatenate(([0], np.cumsum(component_size)))
@@ -595,6 +666,7 @@ def structural_verification(
             nodes = np.sort(order[bounds[c] : bounds[c + 1]])
             block = M[nodes][:, nodes].toarray()
             values = _cycle_eigenvalues(block)
+            error = zero_tol
             if values is None:
                 if nodes.size > MAX_DENSE_BLOCK:
                     unverified = True
@@ -603,42 +675,69 @@ def structural_verification(
                         "dense eigen-solve; convergence not verified."
                     )
                     continue
-                values = np.linalg.eigvals(block)
+                values, X = np.linalg.eig(block)
+                with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
+                    cond_X = float(np.linalg.cond(X))
+                if not np.isfinite(cond_X):
+                    cond_X = float("inf")
+                error = max(zero_tol, cond_X * 16 * nodes.size * eps * scale)
             block_values.append(values)
+            block_errors.append(np.full(values.size, error))
     singles = spectrum[0]
     blocks = np.concatenate(block_values) if block_values else np.zeros(0, np.complex128)
     lam = np.concatenate([singles, blocks])
-    is_zero = np.concatenate(
-        [np.abs(singles) <= singleton_zero_tol, np.abs(blocks) <= block_zero_tol]
-    )
-    zero_count = int(is_zero.sum())
-    others = lam[~is_zero]
-    if zero_count == 1:
-        margin = float(-others.real.max()) if others.size else float("inf")
-    else:
-        margin = float(-lam.real.max()) if lam.size else float("inf")
+    errors = np.concatenate([np.full(singles.size, zero_tol), *block_errors])
+    # the formation's zero is the eigenvalue nearest 0; it must be 0 within its bound, and
+    # every other one stable beyond its own bound
+    k0 = int(np.argmin(np.abs(lam))) if lam.size else -1
+    zero_found = k0 >= 0 and bool(np.abs(lam[k0]) <= errors[k0])
+    rest = np.ones(lam.size, dtype=bool)
+    if zero_found:
+        rest[k0] = False
+    others, other_errors = lam[rest], errors[rest]
+    extra_zeros = int(np.sum(np.abs(others) <= zero_tol)) if zero_found else 0
+    uncertain = (others.real >= -other_errors) & (others.real < -zero_tol)
+    margin = float(-others.real.max()) if others.size else float("inf")
+    simple_zero = zero_found and extra_zeros == 0
     holds = formation_residual <= tol
-    converges = bool(holds and not unverified and zero_count == 1 and margin > tol * scale)
+    converges = bool(
+        holds and not unverified and simple_zero and not uncertain.any() and margin > zero_tol
+    )
     if not holds:
         messages.append(
             f"‖M f‖/(‖M‖‖f‖) = {formation_residual:.3g} > {tol:.0e}: f is not an eigenvector "
             "for eigenvalue 0."
         )
-    if zero_count != 1 and not unverified:
-        messages.append(
-            f"{zero_count} eigenvalues are zero (|λ| ≤ {tol:.0e}·{scale:.3g} on the diagonal, "
-            f"√tol·scale in coupled blocks; scale = max(1, |M|, |A|, |B||F|)); Problem 1 "
-            "needs a simple zero eigenvalue."
-        )
-    if zero_count == 1 and not margin > tol * scale:
-        messages.append(
-            f"an eigenvalue other than the formation's 0 has Re ≥ 0 (margin {margin:.3g})."
-        )
+    if not unverified:
+        if not zero_found:
+            smallest = f"{complex(lam[k0]):.3g}" if lam.size else "none"
+            messages.append(
+                f"no eigenvalue is zero (the nearest to 0 is {smallest}); Problem 1 needs a "
+                "simple zero eigenvalue."
+            )
+        elif extra_zeros:
+            messages.append(
+                f"{extra_zeros + 1} eigenvalues are zero (|λ| ≤ {tol:.0e}·{scale:.3g}; scale = "
+                "max(1, |M|, |A|, |B||F|)); Problem 1 needs a simple zero eigenvalue."
+            )
+        elif not margin > zero_tol:
+            messages.append(
+                f"an eigenvalue other than the formation's 0 has Re ≥ 0 (to {tol:.0e}·"
+                f"{scale:.3g}; margin {margin:.3g})."
+            )
+        elif uncertain.any():
+            shown = ", ".join(f"{z:.3g}" for z in others[uncertain][:5])
+            bound = float(other_errors[uncertain].max())
+            messages.append(
+                f"eigenvalue(s) {shown} of a coupled block are within their perturbation bound "
+                f"({bound:.2g}: cond of its eigenvectors × rounding) of Re λ = 0: convergence "
+                "not certified."
+            )
 
     # -- the left eigenvector: wᵀ M = 0, wᵀ f = 1
     w = left_eigenvector
-    if w is None and zero_count == 1:
-        zero_singletons = singleton_nodes[np.abs(diag[singleton_nodes]) <= singleton_zero_tol]
+    if w is None and simple_zero:
+        zero_singletons = singleton_nodes[np.abs(diag[singleton_nodes]) <= zero_tol]
         if zero_singletons.size == 1:
             r = int(zero_singletons[0])
             row = M.indices[M.indptr[r] : M.indptr[r + 1]]
@@ -651,8 +750,8 @@ def structural_verification(
         ok = w.shape == (n,) and w_max > 0 and np.isfinite(w_max)
         if ok:
             w_unit = w / w_max
-            left_gap = _norm(_left_product(M_unit, w_unit))
-            ok = left_gap <= np.sqrt(tol) * M_unit_norm * _norm(w_unit) and (
+            left_gap = safe_norm(_left_product(M_unit, w_unit))
+            ok = left_gap <= np.sqrt(tol) * M_unit_norm * safe_norm(w_unit) and (
                 abs(complex(w_unit @ f) * w_max - 1.0) <= np.sqrt(tol)
             )
         if not ok:
@@ -808,8 +907,7 @@ def hierarchical(
     local_margin_ = (
         2.0 * margin_ if local_margin is None else _positive("local_margin", local_margin)
     )
-    if not (np.isfinite(tol) and 0 < tol < 1):
-        raise InvalidInputError(f"tol must be a number in (0, 1), got {tol!r}.")
+    tol = _tolerance(tol)
     if groups is not None and group_size is not None:
         raise InvalidInputError("give groups or group_size, not both.")
     if groups is not None:
@@ -839,7 +937,7 @@ def hierarchical(
         for k, g in enumerate(group_list):
             if g.size == 1:
                 continue
-            Mk, lam_k, blocks_k = _dense_level(
+            Mk, lam_k, blocks_k, k0 = _dense_level(
                 a_vec[g],
                 b_vec[g],
                 fv[g],
@@ -853,11 +951,14 @@ def hierarchical(
             rows_l.append(g[r])
             cols_l.append(g[c])
             vals_l.append(Mk[r, c])
-            # drop the leader's block: the first column is g with eigenvalue 0
-            lam_parts.append(lam_k[1:])
-            block_parts.extend(
-                blocks_k[1:] if blocks_k[0] == 1 else (blocks_k[0] - 1, *blocks_k[1:])
-            )
+            # drop g's eigenvalue (column k0, the start of its Jordan block): the group's
+            # zero belongs to the leader level
+            lam_parts.append(np.delete(lam_k, k0))
+            ends = np.cumsum(blocks_k)
+            b0 = int(np.searchsorted(ends, k0, side="right"))
+            shrunk = list(blocks_k)
+            shrunk[b0] -= 1
+            block_parts.extend(size for size in shrunk if size > 0)
         follower_entries = (
             np.concatenate(rows_l) if rows_l else np.zeros(0, np.int64),
             np.concatenate(cols_l) if cols_l else np.zeros(0, np.int64),
@@ -874,7 +975,7 @@ def hierarchical(
     elif l == 1:
         M0, lam0, blocks0, left0 = _structured_leaders("star", g0, margin_)
     else:
-        M0_dense, lam0, blocks0 = _dense_level(
+        M0_dense, lam0, blocks0, _ = _dense_level(
             np.zeros(l),
             b_vec[leader_idx],
             g0,

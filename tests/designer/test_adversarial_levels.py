@@ -82,7 +82,7 @@ def test_hierarchical_is_honest(data, n, local, leaders):
     a, b = data.draw(diagonal_agents(n))
     f = data.draw(formations(n))
     groups = data.draw(partitions(n))
-    margin = data.draw(power_of_ten(-3, 3))
+    margin = data.draw(power_of_ten(-7, 3))
     design = outcome(
         lambda: hierarchical(a, b, f, groups=groups, local=local, leaders=leaders, margin=margin)
     )

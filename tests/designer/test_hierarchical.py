@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import mpmath
 import numpy as np
 import pytest
 import scipy.linalg as sla
@@ -434,7 +435,7 @@ def test_custom_local_design_must_make_the_leader_the_root():
     def wrong_first_column(g):
         return np.r_[0, -np.ones(g.size - 1)], np.eye(g.size)
 
-    with pytest.raises(InvalidInputError, match="does not have the configuration g"):
+    with pytest.raises(InvalidInputError, match="no eigenvector column is the configuration g"):
         hierarchical(A12, B12, F12, groups=GROUPS_3x4, local=wrong_first_column)
 
     with pytest.raises(InvalidInputError, match="must return \\(eigenvalues, eigenvectors\\)"):
@@ -498,3 +499,131 @@ def test_extreme_formation_scales_do_not_overflow(exponent):
     assert np.linalg.norm((w / np.abs(w).max()) @ M) < 1e-12 * np.abs(M).max()
     tiny_b = hierarchical(a, b * 1e-160, f, groups=[[0, 1, 2], [3, 4, 5]])  # gains ~1e160
     assert tiny_b.verification.converges and np.isfinite(tiny_b.verification.residual)
+
+
+# -- review findings F3, F10, F4 (second session) -------------------------------------------
+
+N9 = 9
+F9 = np.exp(2j * np.pi * np.arange(N9) / N9)
+GROUPS_3x3 = [[0, 1, 2], [3, 4, 5], [6, 7, 8]]
+
+
+def _sorted_spectrum(M):
+    lam = np.linalg.eigvals(M.toarray() if sp.issparse(M) else np.asarray(M))
+    return lam[np.lexsort((lam.imag.round(9), lam.real.round(9)))]
+
+
+def test_custom_local_eigenstructure_with_g_in_any_column():
+    """Review F3: g in column 1 (eigenvalue 0 there) gave eigenvalues with four zeros; the
+    reported spectrum is now the closed loop's (numpy eigvals)."""
+
+    def g_second(g):
+        V = np.eye(g.size, dtype=complex)
+        V[:, 0] = g
+        return [-3, 0, -3], V[:, [1, 0, 2]]
+
+    design = hierarchical(np.zeros(N9), np.ones(N9), F9, groups=GROUPS_3x3, local=g_second)
+    assert design.verification.converges
+    reported = np.sort_complex(np.asarray(design.eigenvalues))
+    true = np.sort_complex(_sorted_spectrum(design.closed_loop))
+    np.testing.assert_allclose(reported, true, atol=1e-9)
+    assert int(np.sum(np.abs(reported) < 1e-9)) == 1  # one zero, the leader level's
+    # and the same gain as with g first
+    first = hierarchical(
+        np.zeros(N9),
+        np.ones(N9),
+        F9,
+        groups=GROUPS_3x3,
+        local=lambda g: ([0, -3, -3], g_second(g)[1][:, [1, 0, 2]]),
+    )
+    np.testing.assert_allclose(design.gain.toarray(), first.gain.toarray(), atol=1e-12)
+
+
+def test_custom_eigenstructure_whose_g_eigenvalue_is_not_zero_is_refused():
+    """A "zero" of 1e-3 next to −1e6 passed the relative check ‖M g‖ ≤ √tol‖M‖‖g‖."""
+
+    def positive_zero(g):
+        V = np.eye(g.size, dtype=complex)
+        V[:, 0] = g
+        return [1e-3, -1e6, -2e6], V
+
+    with pytest.raises(
+        InvalidInputError, match=r"^leader level: the configuration g is column 0 .* not 0"
+    ) as err:
+        hierarchical(np.zeros(N9), np.ones(N9), F9, groups=GROUPS_3x3, leaders=positive_zero)
+    assert err.value.details["columns"] == [0]
+
+
+def test_entries_below_the_zero_threshold_but_above_rounding_are_refused():
+    """Review F3 (_clean): eigenvalues [0, −1e-3, −2e6] give an entry 1e-3 below
+    tol·max|M| = 2e-3; dropping it changed the spectrum (the loop had a double 0)."""
+
+    def wide(g):
+        V = np.eye(g.size, dtype=complex)
+        V[:, 0] = g
+        return [0, -1e-3, -2e6], V
+
+    with pytest.raises(InvalidInputError, match=r"^leader level: .* as small as 0\.001") as err:
+        hierarchical(np.zeros(N9), np.ones(N9), F9, groups=GROUPS_3x3, leaders=wide)
+    assert "Choose eigenvalues closer in magnitude, or a smaller tol" in str(err.value)
+    # with a smaller tol the entry is kept and the spectrum is as reported
+    design = hierarchical(np.zeros(N9), np.ones(N9), F9, groups=GROUPS_3x3, leaders=wide, tol=1e-12)
+    lam = _sorted_spectrum(design.closed_loop)
+    assert np.sum(np.abs(lam) < 1e-9) == 1
+    assert np.min(np.abs(lam + 1e-3)) < 1e-9
+
+
+@pytest.mark.parametrize("leaders", ["cycle", "star", "dense"])
+def test_slow_stable_leader_modes_are_not_zeros(leaders):
+    """Review F10: a cycle of leaders with margin 1e-6 was '3 eigenvalues are zero',
+    converges=False, although numpy's eigenvalues have real parts −1e-6, −1e-6, 0."""
+    f = np.arange(1, 7.0)
+    design = hierarchical(
+        np.zeros(6), np.ones(6), f, groups=[[0, 1], [2, 3], [4, 5]], leaders=leaders, margin=1e-6
+    )
+    lam = _sorted_spectrum(design.closed_loop)
+    others = lam[np.argsort(np.abs(lam))[1:]]
+    v = design.verification
+    assert v.converges, v.notes
+    assert v.margin == pytest.approx(-others.real.max(), rel=1e-6)
+    assert v.margin == pytest.approx(1e-6, rel=1e-6)
+
+
+def test_an_eigen_solved_block_inside_its_perturbation_bound_is_not_certified():
+    """A strongly connected block that is nearly a Jordan block (not a cycle, so it is
+    eigen-solved): its eigenvalues −1e-6 + O(1e-9) are within cond(X)·rounding of Re λ = 0,
+    so convergence is not claimed; well conditioned, the same kind of block is certified."""
+    M = np.zeros((4, 4), dtype=complex)
+    M[1:, 1:] = [[-1e-6, 1.0, 0.0], [0.0, -1e-6, 1.0], [1e-27, 1e-27, -1e-6]]
+    v = structural_verification(sp.csr_array(M), np.array([1.0, 0.0, 0.0, 0.0]))
+    with mpmath.workdps(40):
+        exact = mpmath.eig(mpmath.matrix(M[1:, 1:].real.tolist()), left=False, right=False)
+    assert all(-1.01e-6 < float(mpmath.re(z)) < -0.99e-6 for z in exact)  # stable, slowly
+    assert not v.converges
+    assert any("not certified" in note for note in v.notes), v.notes
+    # a well-conditioned non-cycle block: eigenvalues −1, −2 ± 1j·…; certified, margin by numpy
+    M[1:, 1:] = [[-2.0, 1.0, 0.0], [0.0, -2.0, 1.0], [1.0, 1.0, -2.0]]
+    v = structural_verification(sp.csr_array(M), np.array([1.0, 0.0, 0.0, 0.0]))
+    lam = np.linalg.eigvals(M[1:, 1:])
+    assert v.converges and v.margin == pytest.approx(-lam.real.max(), rel=1e-12)
+
+
+@pytest.mark.parametrize("tol", ["x", None, [1e-9]])
+def test_tol_that_is_not_a_number_is_refused(tol):
+    with pytest.raises(InvalidInputError, match=r"tol must be a number in \(0, 1\), got"):
+        hierarchical(A12, B12, F12, groups=GROUPS_3x4, tol=tol)
+
+
+@pytest.mark.parametrize(
+    ("count", "message"),
+    [
+        (0, "group_count must be at least 1, got 0"),
+        (-2, "group_count must be at least 1, got -2"),
+        ("a", "group_count must be a positive integer, got 'a'"),
+        (2.5, "group_count must be a positive integer, got 2.5"),
+        (True, "group_count must be a positive integer, got True"),
+    ],
+)
+def test_group_count_must_be_a_positive_integer(count, message):
+    with pytest.raises(InvalidInputError, match=message):
+        balanced_groups(10, group_count=count)
