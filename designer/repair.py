@@ -310,7 +310,9 @@ def problem1_verification(
     -------
     verification : Verification
         ``method="eigensolve"``; ``residual`` is that of the eigen-decomposition
-        ``‖M V̂ − V̂ Λ̂‖ / (‖M‖ ‖V̂‖)``.
+        ``‖M V̂ − V̂ Λ̂‖ / (‖M‖ ‖V̂‖)``; ``condition`` is cond(V̂) of the computed
+        eigenvectors, or None when they are numerically dependent (a defective
+        loop: cond(V̂) = ∞, said in the notes).
     eigenvalues : (n,) ndarray
         Eigenvalues of ``M`` sorted by decreasing real part.
     eigenvectors : (n, n) ndarray
@@ -335,9 +337,19 @@ def problem1_verification(
     eig_residual = safe_norm(M_unit @ vecs - vecs * divide_exactly(lam, s_M)) / max(
         M_norm * safe_norm(vecs), 1e-300
     )
-    with np.errstate(divide="ignore"):
+    with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
         condition = float(np.linalg.cond(vecs)) if n else 1.0
     messages = list(notes)
+    reported_condition: float | None = condition
+    if not np.isfinite(condition):
+        # a defective loop: the computed eigenvectors are numerically dependent, no finite
+        # cond(V̂) exists to report (and Bauer–Fike certifies nothing below)
+        reported_condition = None
+        condition = float("inf")
+        messages.append(
+            "the computed eigenvectors of the closed loop are numerically dependent (a "
+            "defective or nearly defective M): cond(V̂) is not reported"
+        )
     if formation is None:
         messages.append(
             "no formation vector was given and no eigenvalue is exactly 0: Problem 1 not checked."
@@ -347,7 +359,7 @@ def problem1_verification(
             margin=float(-lam.real.max()),
             residual=eig_residual,
             formation_residual=float("nan"),
-            condition=condition,
+            condition=reported_condition,
             is_real=is_real,
             tolerance=tol,
             method="eigensolve",
@@ -419,7 +431,7 @@ def problem1_verification(
         margin=margin,
         residual=eig_residual,
         formation_residual=formation_residual,
-        condition=condition,
+        condition=reported_condition,
         is_real=is_real,
         tolerance=tol,
         method="eigensolve",
@@ -487,7 +499,9 @@ def repair(
     Raises
     ------
     InvalidInputError
-        Unknown ``method``; a forbidden edge out of range or on the diagonal;
+        A rigid (Problem 2) or circular (Problem 3) design: only Problem 1
+        designs are repaired (both methods); unknown ``method``; a forbidden
+        edge out of range or on the diagonal;
         a raw gain without its eigenstructure; shapes that do not match;
         ``V J − A V``, ``ψ``, ``F̂``, ``A + B F̂`` or ``‖F̂ − F‖`` beyond double
         precision (a huge ``a`` or a tiny ``b``; the rows are named).
@@ -524,6 +538,19 @@ def repair(
         raise InvalidInputError(
             f"unknown repair method {method!r}; use one of {', '.join(METHODS)}.",
             method=str(method),
+        )
+    if isinstance(design_or_gain, FormationDesign) and design_or_gain.problem != "scalable":
+        which = {"rigid": "Problem 2, rigid", "circular": "Problem 3, circular"}.get(
+            design_or_gain.problem, str(design_or_gain.problem)
+        )
+        raise InvalidInputError(
+            f"repair supports Problem 1 (scalable) designs only; this is a {which} formation, "
+            "whose convergence conditions are different (rigid: M 1 = 0, M f = 0 and two "
+            "roots; circular: M 1 = 0, M f = jb f), so neither the pseudo-inverse repair's "
+            "check nor the convex certificate applies. To avoid an edge, design the formation "
+            "again with eigenvectors whose coefficient for that edge is zero (SPEC §6, "
+            "designer.edge_coefficients), and check the new design's verification.",
+            problem=str(design_or_gain.problem),
         )
     if A is None and B is None:
         if not isinstance(design_or_gain, FormationDesign):

@@ -16,6 +16,7 @@ from designer import (
     assign,
     repair,
 )
+from designer.repair import problem1_verification
 from tests.paper_data import (
     EXAMPLE2_EIG,
     EXAMPLE2_F,
@@ -466,3 +467,54 @@ def test_a_rounding_bound_above_the_margin_is_not_certified():
     large, _, _ = problem1_verification(M, f, is_real=True, rounding=np.full((3, 3), 0.2))
     assert not large.converges  # Bauer–Fike: cond(V̂)·‖E‖_F ≥ 0.6 > margin / 2 = 0.5
     assert any("only known to" in note for note in large.notes)
+
+
+# ---------------------------------------------------------------------------
+# review findings F2 and the reported condition (second session)
+
+
+def _rigid_design():
+    import designer
+
+    f = np.array([1, 1j, 1, -1j, 0.5])  # f2 = f0: follower 2 already ignores leader 1
+    return designer.rigid_formation(np.zeros(5), np.ones(5), f, 1.0)
+
+
+def _circular_design():
+    import designer
+
+    f = np.array([1, 2j, -1, 0.5])
+    return designer.circular_motion(np.zeros(4), np.ones(4), f, 1.0)
+
+
+@pytest.mark.parametrize("make", [_rigid_design, _circular_design], ids=["rigid", "circular"])
+@pytest.mark.parametrize("method", ["pseudoinverse", "convex"])
+def test_repair_refuses_rigid_and_circular_designs(make, method):
+    """Review F2: a rigid or circular design was checked against Problem 1 and always
+    reported 'does not converge' (0 is double for rigid, M f = jb f for circular)."""
+    design = make()
+    assert design.verification.converges
+    with pytest.raises(
+        InvalidInputError, match=r"^repair supports Problem 1 \(scalable\) designs only"
+    ) as err:
+        repair(None, None, design, [(1, 2)], method=method)
+    message = str(err.value)
+    assert design.problem in message and "edge_coefficients" in message
+    assert err.value.details["problem"] == design.problem
+
+
+def test_a_defective_loop_reports_no_condition_number():
+    """cond(V̂) of a defective loop can be ∞ (numpy's eigenvectors exactly dependent): it is
+    reported as None with a note, as Verification.condition is documented (finite or None),
+    and such a loop is not certified."""
+    M = np.array([[0.0, 0.0], [1.0, 0.0]])  # a Jordan block at 0: 0 is not simple
+    f = np.array([0.0, 1.0])
+    assert np.all(M @ f == 0)
+    with np.errstate(all="ignore"):
+        assert not np.isfinite(np.linalg.cond(np.linalg.eig(M.astype(complex))[1]))
+    for rounding in (None, np.full((2, 2), 1e-30)):
+        v, lam, _ = problem1_verification(M, f, is_real=True, rounding=rounding)
+        assert v.condition is None
+        assert any("numerically dependent" in note for note in v.notes)
+        assert not v.converges
+        np.testing.assert_array_equal(lam, [0, 0])
