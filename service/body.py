@@ -19,9 +19,9 @@ The request model is still documented: :func:`request_body_doc` gives the
 
 from __future__ import annotations
 
+import logging
 import os
 import pickle
-import queue
 import subprocess
 import sys
 import threading
@@ -57,6 +57,10 @@ REQUEST_MODELS: dict[str, type[BaseModel]] = {}
 #: bodies up to this size are parsed on the event loop: orjson takes well under
 #: 0.1 ms for them, less than the hand-over to a worker thread
 LOOP_PARSE_BYTES = 64 * 1024
+#: a request waiting for a busy decoder re-checks this often (it is woken when one is free)
+_WAIT_RECHECK_SECONDS = 1.0
+
+logger = logging.getLogger("service.requests")
 
 
 class _DecoderProcess:
@@ -116,35 +120,57 @@ class BodyDecoder:
     """Parses JSON bodies: small ones in a thread, large ones in decoder processes.
 
     Decoder processes are started on the first large body and reused; at
-    most ``Settings.decode_workers`` exist.  A decoder that fails is
-    discarded and that body is parsed in a thread instead.
+    most ``Settings.decode_workers`` exist, and a request that finds them all
+    busy waits for one in its worker thread.  A decoder that stops (or whose
+    pipe breaks) is discarded and that body is parsed in a thread instead; so
+    is a body the decoder answers ``failed`` on (it stays in use).  Waiting
+    requests are woken whenever a decoder is returned, discarded or the
+    decoder is closed; after :meth:`close` no decoder is handed out or
+    started, and bodies are parsed in threads.
     """
 
     def __init__(self, settings: Settings) -> None:
         self._threshold = settings.process_decode_bytes
         self._workers = settings.decode_workers
-        self._idle: queue.SimpleQueue[_DecoderProcess] = queue.SimpleQueue()
+        self._idle: list[_DecoderProcess] = []
         self._all: set[_DecoderProcess] = set()
-        self._lock = threading.Lock()
+        self._changed = threading.Condition()
         self._closed = False
 
     def _acquire(self) -> _DecoderProcess | None:
-        try:
-            return self._idle.get_nowait()
-        except queue.Empty:
-            pass
-        with self._lock:
-            if self._closed:
-                return None
-            if len(self._all) < self._workers:
-                worker = _DecoderProcess()
-                self._all.add(worker)
-                return worker
-        return self._idle.get()  # all busy: wait in this worker thread
+        """An idle or new decoder, waiting while all are busy; ``None`` once closed."""
+        with self._changed:
+            while not self._closed:
+                if self._idle:
+                    return self._idle.pop()
+                if len(self._all) < self._workers:
+                    try:
+                        worker = _DecoderProcess()
+                    except OSError as err:  # e.g. no process can be started: parse in a thread
+                        logger.warning("decoder process not started (%s)", type(err).__name__)
+                        return None
+                    self._all.add(worker)
+                    return worker
+                # notified by _release, _discard and close; the timeout only re-checks
+                self._changed.wait(timeout=_WAIT_RECHECK_SECONDS)
+            return None
+
+    def _release(self, worker: _DecoderProcess) -> None:
+        """Give ``worker`` back after a body (stopped instead when closed meanwhile)."""
+        with self._changed:
+            keep = not self._closed and worker in self._all
+            if keep:
+                self._idle.append(worker)
+            else:
+                self._all.discard(worker)
+            self._changed.notify()
+        if not keep:
+            worker.close()
 
     def _discard(self, worker: _DecoderProcess) -> None:
-        with self._lock:
+        with self._changed:
             self._all.discard(worker)
+            self._changed.notify()  # a waiting request may start a new decoder now
         worker.close()
 
     def _in_process(self, chunks: list[bytes]) -> tuple[str, Any] | None:
@@ -154,23 +180,32 @@ class BodyDecoder:
             return None
         try:
             result = worker.call(chunks)
-        except (EOFError, OSError, pickle.UnpicklingError):
+        except (EOFError, OSError, ValueError, pickle.UnpicklingError) as err:
+            # the process stopped, or its pipe was closed under us (ValueError: shutdown)
             self._discard(worker)
+            logger.warning(
+                "decoder process stopped (%s); the body is parsed in a thread",
+                type(err).__name__,
+            )
             return None
-        with self._lock:
-            alive = not self._closed and worker in self._all
-        if alive:
-            self._idle.put(worker)
-        else:
-            worker.close()
+        self._release(worker)
+        if result[0] == "failed":
+            logger.warning(
+                "decoder process could not parse a body of %d bytes (%s); parsed in a thread",
+                sum(len(c) for c in chunks),
+                result[1],
+            )
+            return None
         return result
 
     def close(self) -> None:
-        """Stop every decoder process (lifespan shutdown)."""
-        with self._lock:
+        """Stop the decoder processes (lifespan shutdown); busy ones stop when released."""
+        with self._changed:
             self._closed = True
-            workers, self._all = list(self._all), set()
-        for worker in workers:
+            idle, self._idle = self._idle, []
+            self._all.difference_update(idle)
+            self._changed.notify_all()
+        for worker in idle:
             worker.close()
 
     async def parse(self, body: bytes | list[bytes]) -> Any:

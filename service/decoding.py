@@ -20,18 +20,22 @@ import math
 import pickle
 import struct
 import sys
-from typing import Any
+from collections.abc import Iterable
+from itertools import chain
+from typing import Any, BinaryIO
 
 import numpy as np
 import orjson
 
-__all__ = ["parse", "parse_and_pack", "main", "JsonBodyError", "HEADER"]
+__all__ = ["parse", "parse_and_pack", "serve", "main", "JsonBodyError", "HEADER"]
 
 #: lists at least this long are tried as one numpy array in the decoder process
 _PACK_MIN_LEN = 64
 _BINARY = {"float64": "<f8", "complex128": "<c16", "int64": "<i8"}
 #: frame header of the decoder pipe: the payload length, little-endian uint64
 _HEADER = HEADER = struct.Struct("<Q")
+#: orjson's nesting limit: no valid body is deeper
+_MAX_DEPTH = 1024
 
 
 class JsonBodyError(ValueError):
@@ -74,34 +78,61 @@ def _pack_binary(value: dict[str, Any]) -> Any:
     return np.frombuffer(buf, dtype=dtype).reshape(shape).copy()
 
 
+def _packed_list(value: list[Any]) -> Any:
+    """One numpy array for a long numeric list (any depth of equal-length lists), else ``None``."""
+    if len(value) < _PACK_MIN_LEN or not isinstance(value[0], int | float | list):
+        return None
+    if isinstance(value[0], bool):
+        return None
+    try:
+        arr = np.asarray(value)
+    except (ValueError, TypeError):  # ragged, or deeper than numpy's dimension limit
+        return None
+    if arr.dtype.kind not in "iuf":
+        return None
+    # numpy reads true/false as 1/0; the validators refuse them, so such a list stays a list
+    flat: Iterable[Any] = value
+    for _ in range(arr.ndim - 1):
+        flat = chain.from_iterable(flat)
+    return None if bool in set(map(type, flat)) else arr
+
+
 def _pack(value: Any) -> Any:
-    """Replace long numeric lists and binary forms by numpy arrays (in place, recursively)."""
-    if isinstance(value, dict):
-        if "base64" in value and "dtype" in value:
-            return _pack_binary(value)
-        for key, item in value.items():
-            if isinstance(item, list | dict):
-                value[key] = _pack(item)
-        return value
+    """Replace long numeric lists and binary forms by numpy arrays (in place).
+
+    Iterative (an explicit stack of containers), so that the deepest document
+    orjson accepts (1024 levels) is packed without recursion; every container
+    is visited once.
+    """
+    if isinstance(value, dict) and "base64" in value and "dtype" in value:
+        return _pack_binary(value)
     if isinstance(value, list):
-        if len(value) >= _PACK_MIN_LEN and isinstance(value[0], int | float | list):
-            first = value[0]
-            if not isinstance(first, bool):
-                try:
-                    arr = np.asarray(value)
-                except (ValueError, TypeError):
-                    arr = None
-                if arr is not None and arr.dtype.kind in "iuf":
-                    return arr
-        for i, item in enumerate(value):
-            if isinstance(item, list | dict):
-                value[i] = _pack(item)
+        packed = _packed_list(value)
+        if packed is not None:
+            return packed
+    if not isinstance(value, list | dict):
         return value
+    stack: list[list[Any] | dict[str, Any]] = [value]
+    while stack:
+        container = stack.pop()
+        items = container.items() if isinstance(container, dict) else enumerate(container)
+        for key, item in items:
+            if isinstance(item, dict):
+                if "base64" in item and "dtype" in item:
+                    container[key] = _pack_binary(item)  # type: ignore[index]
+                else:
+                    stack.append(item)
+            elif isinstance(item, list):
+                packed = _packed_list(item)
+                if packed is not None:
+                    container[key] = packed  # type: ignore[index]
+                else:
+                    stack.append(item)
     return value
 
 
 def parse_and_pack(raw: bytes) -> tuple[str, Any]:
-    """Decoder-process entry point: ``("ok", document)`` or ``("json_error", (msg, pos))``.
+    """One body: ``("ok", document)`` or ``("json_error", (msg, pos))``.
 
     Errors are returned, not raised, so that nothing large (orjson's error
     keeps the whole document) is pickled back.
@@ -113,14 +144,28 @@ def parse_and_pack(raw: bytes) -> tuple[str, Any]:
     return "ok", _pack(document)
 
 
-def main() -> None:
-    """Decoder-process main loop (``python -m service.decoding``).
+def _reply(raw: bytes) -> bytes:
+    """The pickled answer to one body; any failure is a ``("failed", name)`` answer.
 
-    Reads length-prefixed raw bodies from stdin and writes length-prefixed
-    pickles of :func:`parse_and_pack` results to stdout.  Returns at end of
-    input, so a decoder process never outlives the service that feeds it.
+    A failure (say ``MemoryError``) concerns this body only: the process goes
+    on, the service parses that body in a thread instead, and the server's
+    stderr gets one line naming the exception class — no traceback, no path.
     """
-    stdin, stdout = sys.stdin.buffer, sys.stdout.buffer
+    try:
+        return pickle.dumps(parse_and_pack(raw), protocol=5)
+    except Exception as err:  # noqa: BLE001 - the process must outlive any one body
+        name = type(err).__name__
+        print(
+            f"formation-designer decoder: a body of {len(raw)} bytes failed ({name}); "
+            "the service parses it in a thread",
+            file=sys.stderr,
+            flush=True,
+        )
+        return pickle.dumps(("failed", name), protocol=5)
+
+
+def serve(stdin: BinaryIO, stdout: BinaryIO) -> None:
+    """Answer length-prefixed bodies from ``stdin`` on ``stdout`` until end of input."""
     while True:
         header = stdin.read(_HEADER.size)
         if len(header) < _HEADER.size:
@@ -129,10 +174,28 @@ def main() -> None:
         raw = stdin.read(size)
         if len(raw) < size:
             return
-        reply = pickle.dumps(parse_and_pack(raw), protocol=5)
+        reply = _reply(raw)
+        del raw
         stdout.write(_HEADER.pack(len(reply)))
         stdout.write(reply)
         stdout.flush()
+
+
+def main() -> None:
+    """Decoder-process main loop (``python -m service.decoding``).
+
+    Reads length-prefixed raw bodies from stdin and writes length-prefixed
+    pickles of :func:`parse_and_pack` results (or ``("failed", name)``) to
+    stdout.  Returns at end of input, so a decoder process never outlives the
+    service that feeds it.  The recursion limit is raised above orjson's
+    depth limit (1024) so that pickling the deepest valid document succeeds:
+    the process answers exactly what a thread parse would.
+    """
+    sys.setrecursionlimit(max(sys.getrecursionlimit(), 4 * _MAX_DEPTH))
+    try:
+        serve(sys.stdin.buffer, sys.stdout.buffer)
+    except BrokenPipeError:  # the service went away mid-answer
+        return
 
 
 if __name__ == "__main__":
