@@ -13,14 +13,20 @@ machine).  Linux only (processes are read from ``/proc``).
    mid-computation and before reading a large answer: the server keeps
    serving and its open files, threads and decoder processes come back to
    where they were.
-3. ``convex-time-limit`` — 1 worker, ``FORMATION_CONVEX_TIME_LIMIT=0.001``:
-   a convex repair stops at the limit and is answered 422 problem+json with
-   ``code: solver_failed``; ``/health`` answers during it and designs are
-   served right after.
-4. ``body-too-large`` — ``FORMATION_MAX_BODY_BYTES=1 MiB``: 413 problem+json
+3. ``convex-time-limit`` — a convex repair (n = 24) on 1 worker, first with
+   the default limit (200, certified; its time is the reference), then with
+   ``FORMATION_CONVEX_TIME_LIMIT=0.001``: answered 422 problem+json with
+   ``code: solver_failed`` and solver status ``user_limit`` in less than half
+   the reference time (the limit stops the iterations, not cvxpy's set-up),
+   ``/health`` answered within 0.5 s throughout, designs served right after.
+4. ``responsive-during-large`` — 1 worker, a dense n = 1500 assignment sent
+   as about 100 MB of JSON text: ``/health`` answers within 0.5 s throughout
+   (issue 6's requirement, measured here rather than in the test suite), the
+   body went to a decoder process, and the answer is right.
+5. ``body-too-large`` — ``FORMATION_MAX_BODY_BYTES=1 MiB``: 413 problem+json
    while the client is still sending (declared and chunked bodies), i.e.
    before the body is read, let alone parsed; the server keeps serving.
-5. ``graceful-shutdown`` — 2 workers; SIGTERM while large designs are in
+6. ``graceful-shutdown`` — 2 workers; SIGTERM while large designs are in
    flight: they finish (200, correct answers), the server exits 0, nothing is
    left behind.
 
@@ -148,6 +154,7 @@ class Background:
     """Run ``fn`` in a thread; keep its result or exception."""
 
     def __init__(self, fn: Callable[[], Any]) -> None:
+        self.started_at = time.perf_counter()
         self.result: Any = None
         self.error: BaseException | None = None
         self.finished_at: float | None = None
@@ -351,35 +358,117 @@ def check_client_disconnect(facts: list[str]) -> None:
         facts.append(f"a dense n = 500 design afterwards: 200, residual {residual:.1e}")
 
 
+def _with_health_probes(base: str, job: Background, limit: float) -> list[float]:
+    """/health latencies, one probe every 50 ms on fresh connections, while ``job`` runs."""
+    health = []
+    start = time.perf_counter()
+    while job.finished_at is None and time.perf_counter() - start < limit:
+        health.append(health_time(base))
+        time.sleep(0.05)
+    expect(job.join(5), f"the request did not finish within {limit:.0f} s")
+    expect(job.error is None, f"the request failed: {job.error!r}")
+    return health
+
+
+#: /health must answer within this while a long request runs on the same worker (issue 6)
+HEALTH_BOUND = 0.5
+
+
 def check_convex_time_limit(facts: list[str]) -> None:
-    env = {"FORMATION_CONVEX_TIME_LIMIT": "0.001"}
+    n, limit = 24, 0.001
+    body = convex_repair_request(n)
+    # the same request without the limit: a certified repair, and how long it takes
+    with LiveServer(workers=1) as server:
+        start = time.perf_counter()
+        r = post(server.base_url, "/v1/repair", body, timeout=300)
+        unlimited = time.perf_counter() - start
+        expect(r.status_code == 200, f"without the limit: answered {r.status_code}, not 200")
+        expect(r.json()["verification"]["converges"] is True, "without the limit: not certified")
+    facts.append(f"convex repair (n = {n}) with the default limit: 200 in {unlimited:.2f} s")
+    env = {"FORMATION_CONVEX_TIME_LIMIT": str(limit)}
     with LiveServer(workers=1, env=env) as server:
         base = server.base_url
-        body = convex_repair_request(16)
         start = time.perf_counter()
-        job = Background(lambda: post(base, "/v1/repair", body, timeout=120))
-        health = []
-        while job.finished_at is None and time.perf_counter() - start < 120:
-            health.append(health_time(base))
-            time.sleep(0.05)
-        expect(job.join(1), "the convex request did not finish within 120 s")
-        expect(job.error is None, f"the convex request failed: {job.error!r}")
+        job = Background(lambda: post(base, "/v1/repair", body, timeout=300))
+        health = _with_health_probes(base, job, 300)
         elapsed = job.finished_at - start  # type: ignore[operator]
         r: httpx.Response = job.result
         expect(r.status_code in (422, 503), f"answered {r.status_code}, not 422/503")
         expect(r.headers["content-type"] == "application/problem+json", "not problem+json")
         problem = r.json()
         expect(problem.get("code") == "solver_failed", f"code {problem.get('code')!r}")
-        facts.append(
-            f"convex repair (n = 16) with a 1 ms limit: {r.status_code} {problem['code']} "
-            f"(solver status {problem.get('solver_status')!r}) after {elapsed:.2f} s"
+        expect(
+            problem.get("solver_status") == "user_limit",
+            f"solver status {problem.get('solver_status')!r}, not the time limit",
         )
-        if health:
-            facts.append(f"/health during it: {len(health)} answers, slowest {max(health):.3f} s")
+        facts.append(
+            f"with a {1e3 * limit:g} ms limit: {r.status_code} {problem['code']} (solver status "
+            f"'user_limit') after {elapsed:.2f} s, {elapsed / unlimited:.0%} of the unlimited time"
+        )
+        # the limit stops the iterations, not cvxpy's set-up: half the unlimited time is the bar
+        expect(
+            elapsed < 0.5 * unlimited,
+            f"the limited request took {elapsed:.2f} s, not well below the {unlimited:.2f} s of "
+            "the unlimited one: the limit did not stop the solver",
+        )
+        expect(bool(health), "no /health probe was answered during the request")
+        facts.append(f"/health during it: {len(health)} answers, slowest {max(health):.3f} s")
+        expect(
+            max(health) < HEALTH_BOUND,
+            f"/health took {max(health):.3f} s (bound {HEALTH_BOUND} s) during the request",
+        )
         start = time.perf_counter()
         for _ in range(10):
             expect(small_design_ok(base), "a design failed after the time-limited request")
         facts.append(f"10 designs right after: all answered in {time.perf_counter() - start:.2f} s")
+
+
+def dense_text_request(n: int, seed: int = 7) -> tuple[bytes, dict[str, np.ndarray]]:
+    """A dense n×n assignment as JSON text (the slow case for a parser), whose answer is small.
+
+    One repeated eigenvalue: M = V Λ V⁻¹ = −I whatever V, so the graph is empty and the
+    answer (binary form) stays small while the request is a full dense problem.
+    """
+    rng = np.random.default_rng(seed)
+    a = rng.uniform(-1, 1, n)
+    V = rng.standard_normal((n, n)) + 1j * rng.standard_normal((n, n))
+    lam = -np.ones(n)
+    body = {
+        "A": np.diag(a).tolist(),
+        "B": np.eye(n).tolist(),
+        "eigenvalues": lam.tolist(),
+        "eigenvectors": {"re": V.real.tolist(), "im": V.imag.tolist()},
+        "encoding": "base64",
+    }
+    return orjson.dumps(body), {"a": a, "V": V, "lam": lam}
+
+
+def check_responsive_during_large(facts: list[str]) -> None:
+    n = 1500
+    body, inputs = dense_text_request(n)
+    with LiveServer(workers=1) as server:
+        base = server.base_url
+        expect(health_time(base) < 5.0, "/health before the request")
+        job = Background(lambda: post(base, "/v1/assign", body, timeout=300))
+        health = _with_health_probes(base, job, 300)
+        r: httpx.Response = job.result
+        expect(r.status_code == 200, f"the large request answered {r.status_code}")
+        residual = dense_residual(r.content, inputs)
+        expect(residual < 1e-8, f"the large answer has residual {residual:.2e}")
+        took = job.finished_at - job.started_at  # type: ignore[operator]
+        facts.append(
+            f"dense n = {n} assignment ({len(body) / 1e6:.0f} MB of JSON text) on 1 worker: "
+            f"200 in {took:.1f} s, residual {residual:.1e}"
+        )
+        expect(len(health) >= 10, f"only {len(health)} /health probes: too fast to observe")
+        facts.append(
+            f"/health during it: {len(health)} answers, median {np.median(health):.3f} s, "
+            f"slowest {max(health):.3f} s (bound {HEALTH_BOUND} s)"
+        )
+        expect(max(health) < HEALTH_BOUND, f"/health took {max(health):.3f} s")
+        decoders = server.decoder_pids()
+        expect(bool(decoders), "no decoder process: the body was parsed in the worker")
+        facts.append(f"parsed by a decoder process ({len(decoders)} running afterwards)")
 
 
 def _read_response(sock: socket.socket, timeout: float) -> tuple[int, dict[str, str], bytes]:
@@ -509,6 +598,7 @@ CHECKS: dict[str, Callable[[list[str]], None]] = {
     "sigkill-worker": check_sigkill_worker,
     "client-disconnect": check_client_disconnect,
     "convex-time-limit": check_convex_time_limit,
+    "responsive-during-large": check_responsive_during_large,
     "body-too-large": check_body_too_large,
     "graceful-shutdown": check_graceful_shutdown,
 }

@@ -18,17 +18,24 @@ the workers' CPU time (from ``/proc``) per request is reported: what a
 request costs the server, apart from the client and the queue.
 
 Bodies are serialised once, before the clock starts.  Every answer must be
-200; one answer of each large kind is checked afterwards (off the clock):
-the dense gain satisfies ``(A + B F) V = V Λ`` and the hierarchical design
-says it converges on its own closed loop.
+200; one answer of each large kind is checked afterwards (off the clock),
+from the request's own numbers: the dense gain satisfies ``(A + B F) V = V Λ``;
+for the hierarchical design, the returned gain gives the returned closed loop
+(``M = A + B F``), ``M f = 0``, ``M`` is block triangular over the returned
+groups (leaders listen to leaders only, followers to their own group), and
+numpy's eigenvalues of the leader block and of two groups' follower blocks
+have one zero (the leaders') and otherwise real parts at most ``−margin``.
 
 Reported per endpoint and phase: requests, throughput, p50/p95/p99 latency.
 The issue's targets (small designs ≥ 50 % of ``/health``'s throughput; p99
-of small designs < 100 ms while large ones run) are reported as met or
-missed; the exit status is non-zero on any error (and on a missed target with
-``--strict``).  The machine is shared with other work: figures are noisy.
+of small designs < 100 ms while large ones run) are the point of the run: a
+missed target exits 2 (``FAIL``), unless ``--lenient`` is given for a machine
+known to be loaded (the misses are still reported).  An error, a wrong
+answer, or no large design completed during the mixed phase (which leaves
+the p99 beside large designs unmeasured) exits 1 even with ``--lenient``.
+The machine is shared with other work: figures are noisy.
 
-    python -m scripts.load [--seconds 8] [--concurrency 8] [--mixed-concurrency 4]
+    python -m scripts.load [--seconds 8] [--concurrency 8] [--mixed-concurrency 4] [--lenient]
 """
 
 from __future__ import annotations
@@ -48,6 +55,7 @@ from typing import Any
 import httpx
 import numpy as np
 import orjson
+import scipy.sparse as sp
 
 from scripts.server import ROOT, LiveServer, write_result
 from service.examples import EXAMPLES
@@ -118,18 +126,84 @@ def large_requests(seed: int = 11) -> list[Large]:
     }
     m = 100_000
     angles = 2 * np.pi * np.arange(m) / m
+    ha, hb = rng.uniform(-1, 1, m), rng.uniform(0.5, 2.0, m)
+    hf = np.exp(1j * angles) * (1 + 0.1 * np.cos(7 * angles))
     hier = {
-        "agents": {"a": _binary(rng.uniform(-1, 1, m), "float64"),
-                   "b": _binary(rng.uniform(0.5, 2.0, m), "float64")},
-        "formation": _binary(np.exp(1j * angles) * (1 + 0.1 * np.cos(7 * angles)), "complex128"),
+        "agents": {"a": _binary(ha, "float64"), "b": _binary(hb, "float64")},
+        "formation": _binary(hf, "complex128"),
         "encoding": "base64",
-    }  # fmt: skip
+    }
     return [
         Large(
             "assign dense (n=1000)", "/v1/assign", orjson.dumps(dense), {"a": a, "V": V, "lam": lam}
         ),
-        Large("hierarchical (n=100000)", "/v1/hierarchical", orjson.dumps(hier)),
-    ]
+        Large(
+            "hierarchical (n=100000)", "/v1/hierarchical", orjson.dumps(hier),
+            {"a": ha, "b": hb, "f": hf},
+        ),
+    ]  # fmt: skip
+
+
+def _coo(value: dict[str, Any]) -> sp.csr_array:
+    parts = [_decode(value[k]) for k in ("row", "col", "re")]
+    data = parts[2] + 1j * _decode(value["im"]) if "im" in value else parts[2]
+    return sp.csr_array((data, (parts[0], parts[1])), shape=tuple(value["shape"]))
+
+
+def check_hierarchical(data: dict[str, Any], a: np.ndarray, b: np.ndarray, f: np.ndarray) -> str:
+    """Recompute what makes the hierarchical answer converge, from the request's numbers.
+
+    The structure (SPEC §8): with leaders listening only to leaders and
+    followers only to their own group, ``M`` is block lower triangular in the
+    leaders-first order, so its spectrum is the leader block's together with
+    each group's follower block; the zero eigenvalue (eigenvector ``f``) must
+    be the leader block's only one on the imaginary axis.  Dense eigenvalues
+    of the leader block (about √n leaders) and of the first and last groups'
+    follower blocks, by numpy; the other groups are checked for the pattern
+    only (the same closed form made every group).
+    """
+    n = f.size
+    M, F = _coo(data["closed_loop"]), _coo(data["gain"])
+    scale = float(abs(M).max())
+    mismatch = float(abs(M - (sp.diags_array(a) + sp.diags_array(b) @ F)).max()) / scale
+    if not mismatch < 1e-12:
+        return f"hierarchical: the gain does not give the closed loop (relative {mismatch:.1e})"
+    Mf = float(np.linalg.norm(M @ f)) / (float(abs(M).sum(axis=0).max()) * np.linalg.norm(f))
+    if not Mf < 1e-12:
+        return f"hierarchical: ‖M f‖ / (‖M‖₁ ‖f‖) = {Mf:.1e}, f is not an equilibrium"
+    groups = [_decode(g) for g in data["structure"]["groups"]]
+    members = np.concatenate(groups)
+    if members.size != n or not np.array_equal(np.sort(members), np.arange(n)):
+        return "hierarchical: the groups are not a partition of the agents"
+    group_of = np.empty(n, dtype=np.int64)
+    for k, g in enumerate(groups):
+        group_of[g] = k
+    leaders = np.array([g[0] for g in groups])
+    is_leader = np.zeros(n, dtype=bool)
+    is_leader[leaders] = True
+    coo = M.tocoo()
+    i, j = coo.row, coo.col
+    wrong = np.where(is_leader[i], ~is_leader[j], group_of[i] != group_of[j])
+    if wrong.any():
+        return f"hierarchical: {int(wrong.sum())} entries of M break the block structure"
+    margin = float(data["verification"]["margin"])
+    blocks = [("leader block", leaders, 1)]
+    for k in (0, len(groups) - 1):
+        blocks.append((f"group {k}'s followers", groups[k][1:], 0))
+    for name, idx, zeros in blocks:
+        lam = np.linalg.eigvals(M[idx][:, idx].toarray())
+        order = np.argsort(-lam.real)
+        if zeros and not abs(lam[order[0]]) <= 1e-9 * scale:
+            return f"hierarchical: {name} has no zero eigenvalue (largest {lam[order[0]]:.2e})"
+        rest = lam[order[zeros:]].real
+        if rest.size and not rest.max() <= -margin * (1 - 1e-9):
+            return (
+                f"hierarchical: {name} has an eigenvalue with real part {rest.max():.3g}, "
+                f"above −margin = {-margin:.3g}"
+            )
+    if not margin > 0:
+        return f"hierarchical: margin {margin}"
+    return ""
 
 
 def check_large(item: Large, answer: bytes) -> str:
@@ -140,11 +214,7 @@ def check_large(item: Large, answer: bytes) -> str:
         a, V, lam = item.inputs["a"], item.inputs["V"], item.inputs["lam"]
         residual = np.linalg.norm((np.diag(a) + F) @ V - V * lam) / np.linalg.norm(V)
         return "" if residual < 1e-8 else f"dense residual {residual:.2e}"
-    verification = data["verification"]
-    shape = data["closed_loop"]["shape"]
-    if shape != [100_000, 100_000] or verification.get("converges") is not True:
-        return f"hierarchical: shape {shape}, converges {verification.get('converges')}"
-    return ""
+    return check_hierarchical(data, item.inputs["a"], item.inputs["b"], item.inputs["f"])
 
 
 @dataclass
@@ -267,7 +337,8 @@ def _ms(values: np.ndarray, q: float) -> str:
 
 def report(
     stats: Stats, args: argparse.Namespace, problems: list[str], cpu: dict[str, float]
-) -> tuple[str, list[str]]:
+) -> tuple[str, list[str], list[str]]:
+    """The Markdown report, the missed targets, and the errors (given and found here)."""
     lines = [
         "## Load (`make load`)",
         "",
@@ -306,17 +377,23 @@ def report(
     p99 = 1e3 * float(np.percentile(loaded, 99))
     larges = sum(len(v) for (p, lbl), v in stats.latencies.items() if p == "small + large"
                  and lbl.startswith(("assign dense", "hierarchical (n=100000)")))  # fmt: skip
+    if larges == 0:
+        problems = [*problems, "no large design completed during the mixed phase"]
     missed = []
     lines += ["", "| target | measured | |", "|---|---|---|"]
     for name, ok, value in (
         ("small designs ≥ 50 % of /health's throughput", ratio >= 0.5, f"{100 * ratio:.0f} %"),
         ("p99 of small designs < 100 ms while large ones run", p99 < 100.0, f"{p99:.1f} ms"),
-        ("large designs completed during the mixed phase", larges > 0, f"{larges}"),
-        ("no errors", not stats.errors and not problems, f"{len(stats.errors) + len(problems)}"),
     ):
         lines.append(f"| {name} | {value} | {'met' if ok else '**missed**'} |")
         if not ok:
             missed.append(name)
+    for name, ok, value in (
+        ("large designs completed during the mixed phase", larges > 0, f"{larges}"),
+        ("no errors, every checked answer right", not stats.errors and not problems,
+         f"{len(stats.errors) + len(problems)}"),
+    ):  # fmt: skip
+        lines.append(f"| {name} | {value} | {'met' if ok else '**error**'} |")
     lines += [
         "",
         "Server CPU per request (both workers, requests sent one at a time; the clock ticks "
@@ -326,7 +403,7 @@ def report(
     ]
     if stats.errors or problems:
         lines += ["", "Errors:", ""] + [f"- {e}" for e in (stats.errors + problems)[:20]]
-    return "\n".join(lines) + "\n", missed
+    return "\n".join(lines) + "\n", missed, problems
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -334,7 +411,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seconds", type=float, default=8.0, help="length of phases 1 and 2")
     parser.add_argument("--concurrency", type=int, default=8)
     parser.add_argument("--mixed-concurrency", type=int, default=4)
-    parser.add_argument("--strict", action="store_true", help="also fail on a missed target")
+    parser.add_argument(
+        "--lenient",
+        action="store_true",
+        help="report missed targets without failing (for a machine known to be loaded); "
+        "errors, wrong answers and a mixed phase without a large design still fail",
+    )
     args = parser.parse_args(argv)
     larges = large_requests()
     with LiveServer(workers=2) as server:
@@ -349,17 +431,17 @@ def main(argv: list[str] | None = None) -> int:
         message = check_large(item, stats.kept[item.label])
         if message:
             problems.append(f"{item.label}: wrong answer: {message}")
-    text, missed = report(stats, args, problems, cpu)
+    text, missed, problems = report(stats, args, problems, cpu)
     print(text)
     path = write_result("load", text)
     print(f"written to {path.relative_to(ROOT)}")
     if stats.errors or problems:
-        return 1
-    if missed and args.strict:
+        print("FAIL: " + "; ".join((stats.errors + problems)[:5]), file=sys.stderr)
         return 1
     if missed:
-        print("targets missed: " + "; ".join(missed) + " (not an error without --strict)",
-              file=sys.stderr)  # fmt: skip
+        verdict = "missed (--lenient: not a failure)" if args.lenient else "FAIL: missed"
+        print(f"{verdict}: " + "; ".join(missed), file=sys.stderr)
+        return 0 if args.lenient else 2
     return 0
 
 

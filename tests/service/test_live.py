@@ -1,9 +1,13 @@
 """The real server: uvicorn on a free loopback port, spoken to over a real socket.
 
-Also the responsiveness requirement of issue 6: on one worker, ``/health``
-answers within 0.5 s while an n = 1500 dense request (about 100 MB of JSON
-text) is being parsed and solved — parsing happens in a decoder process and
-the numerics in a worker thread, so the event loop is never held.
+Also the responsiveness requirement of issue 6 on one worker, while an
+n = 1500 dense request (about 100 MB of JSON text) is parsed and solved:
+its body goes to a decoder process, ``/health`` keeps being answered while
+it is in flight, and its answer is right.  The requirement's number
+(``/health`` within 0.5 s) is a wall-clock bound, so it is measured and
+reported by ``make fault`` (``responsive-during-large``), not asserted here;
+that the event loop is never held by a parse or a solve is shown causally,
+in-process, by ``tests/service/test_body.py``.
 """
 
 from __future__ import annotations
@@ -30,7 +34,8 @@ pytestmark = [pytest.mark.live, pytest.mark.slow]
 
 
 @pytest.fixture(scope="module")
-def server() -> Iterator[str]:
+def live() -> Iterator[tuple[str, int]]:
+    """The base URL and the pid of a uvicorn (one worker: the pid is the serving process)."""
     sock = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
     sock.bind(("127.0.0.1", 0))  # the kernel picks a free port; uvicorn serves this socket
     sock.listen(64)
@@ -63,7 +68,7 @@ def server() -> Iterator[str]:
             assert proc.poll() is None, "uvicorn exited during start-up"
             assert time.monotonic() < deadline, "uvicorn did not come up"
             time.sleep(0.1)
-        yield base
+        yield base, proc.pid
     finally:
         proc.terminate()
         try:
@@ -88,12 +93,32 @@ def test_real_server_answers_over_a_socket(server):
         assert c.get("/openapi.json").json()["info"]["title"] == "formation-designer"
 
 
+@pytest.fixture(scope="module")
+def server(live: tuple[str, int]) -> str:
+    return live[0]
+
+
+def _decoder_processes(pid: int) -> list[int]:
+    """Children of ``pid`` running ``python -m service.decoding`` (Linux: read from /proc)."""
+    found = []
+    for task in os.listdir(f"/proc/{pid}/task"):
+        for child in Path(f"/proc/{pid}/task/{task}/children").read_text().split():
+            try:
+                cmd = Path(f"/proc/{child}/cmdline").read_bytes()
+            except OSError:
+                continue
+            if b"service.decoding" in cmd:
+                found.append(int(child))
+    return found
+
+
 def _decode(value):
     dtype = {"float64": "<f8", "complex128": "<c16"}[value["dtype"]]
     return np.frombuffer(base64.b64decode(value["base64"]), dtype=dtype).reshape(value["shape"])
 
 
-def test_health_stays_responsive_during_a_large_dense_request(server):
+def test_health_is_answered_during_a_large_dense_request_parsed_by_a_decoder(live):
+    server, server_pid = live
     n = 1500
     rng = np.random.default_rng(7)
     a = rng.uniform(-1, 1, n)
@@ -128,20 +153,23 @@ def test_health_stays_responsive_during_a_large_dense_request(server):
             result["status"] = r.status_code
         result["content"] = sink.getvalue()
 
-    worker = threading.Thread(target=post)
-    latencies = []
-    with httpx.Client(base_url=server, timeout=10) as c:
+    worker = threading.Thread(target=post, daemon=True)
+    answered = 0
+    decoders: set[int] = set()
+    assert _decoder_processes(server_pid) == []  # none yet: no large body was sent before
+    with httpx.Client(base_url=server, timeout=60) as c:
         c.get("/health")  # connection up before the large request starts
         worker.start()
         while worker.is_alive():
-            start = time.perf_counter()
             assert c.get("/health").status_code == 200
-            latencies.append(time.perf_counter() - start)
+            answered += worker.is_alive()  # answered while the large request is in flight
+            decoders |= set(_decoder_processes(server_pid))
             time.sleep(0.05)
-    worker.join()
+    worker.join(300)
     assert result["status"] == 200, result["content"][:500]
-    assert len(latencies) >= 10, "the large request finished too fast to observe anything"
-    assert max(latencies) < 0.5, f"/health took {max(latencies):.3f} s"
+    # a loop held by the parse and the solve would answer one probe, after the large request
+    assert answered >= 10, f"only {answered} /health answers while the large request ran"
+    assert decoders, "the large body was not parsed in a decoder process"
     data = orjson.loads(result["content"])
     F = _decode(data["gain"])
     # the answer is right: (A + F) V = V Λ, checked here
