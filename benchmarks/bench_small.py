@@ -52,6 +52,7 @@ SMALL = (
 REPEATS = 200
 GAP_CALLS = 60
 GAP = 0.002  # seconds of idle time between the calls of the CPU measurement
+SETTLE = 0.5  # seconds of rest after scipy's solve, until the BLAS threads it woke sleep
 
 
 def _array(value: Any) -> Any:
@@ -123,9 +124,12 @@ def main() -> None:
         result: Any = call()
         n = int(result.n if hasattr(result, "n") else result.closed_loop.shape[0])
         pp, solve, np_solve = _baselines(n)
-        t_call, t_pp = median_time(call, REPEATS), median_time(pp, REPEATS)
-        t_solve, t_np_solve = median_time(solve, REPEATS), median_time(np_solve, REPEATS)
+        # scipy's solve last, then a pause: the OpenBLAS threads it wakes spin for a while
+        # and would be charged to whatever runs next
         cpu_call, cpu_pp = _cpu_with_gaps(call), _cpu_with_gaps(pp)
+        t_call, t_pp = median_time(call, REPEATS), median_time(pp, REPEATS)
+        t_np_solve, t_solve = median_time(np_solve, REPEATS), median_time(solve, REPEATS)
+        time.sleep(SETTLE)
         rows.append(
             [
                 label,
