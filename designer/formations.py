@@ -37,7 +37,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from . import topologies
-from ._checks import as_matrix, as_vector
+from ._checks import as_block_sizes, as_matrix, as_vector
 from ._linalg import (
     column_scales,
     divide_exactly,
@@ -586,8 +586,18 @@ def _structured_loop(
 
 def _custom_eigenstructure(
     f: np.ndarray, eigenvalues: Any, eigenvectors: Any, block_sizes: Any, tol: float
-) -> int:
-    """Index of the column that carries ``f`` for eigenvalue 0 (checked)."""
+) -> tuple[int, np.ndarray, np.ndarray, np.ndarray]:
+    """The column ``k0`` that carries ``f`` for the eigenvalue 0, and the checked data.
+
+    ``f`` must be the eigenvector (first column of a Jordan block) of some
+    column, parallel to it to ``√tol`` (both scaled by powers of two, so their
+    size does not matter), and that column's eigenvalue must be 0 to ``tol``
+    *absolute*: a threshold relative to ``max |λ|`` would accept ``+1e-3`` next
+    to ``−1e6`` as "zero", and the loop would then diverge along ``f``.  The
+    returned eigenvalues have the whole block of ``f`` set to exactly 0, so the
+    assigned spectrum is the one that is verified (SPEC §3, Problem 1).
+    Returns ``(k0, eigenvalues, eigenvectors, block_sizes)``.  O(n²).
+    """
     if eigenvalues is None or eigenvectors is None:
         raise InvalidInputError(
             "topology='custom' needs eigenvalues= and eigenvectors= (one eigenvector per "
@@ -596,25 +606,53 @@ def _custom_eigenstructure(
     n = f.size
     lam = as_vector("eigenvalues", eigenvalues, length=n).astype(np.complex128)
     V = as_matrix("eigenvectors", eigenvectors, rows=n, cols=n).astype(np.complex128)
-    scale = max(1.0, float(np.abs(lam).max()))
-    zeros = np.flatnonzero(np.abs(lam) <= tol * scale)
-    if block_sizes is not None:
-        sizes = np.asarray(block_sizes, dtype=np.int64)
-        starts = set(np.concatenate(([0], np.cumsum(sizes)[:-1])).tolist())
-        zeros = np.array([k for k in zeros.tolist() if k in starts], dtype=np.int64)
+    sizes = as_block_sizes(block_sizes, n)
+    k0 = formation_column(lam, V, sizes, f, tol, "topology='custom'")
+    lam = lam.copy()
+    block = int(np.searchsorted(np.cumsum(sizes), k0, side="right"))
+    lam[k0 : k0 + int(sizes[block])] = 0.0  # the whole block of f: exactly 0
+    return k0, lam, V, sizes
+
+
+def formation_column(
+    lam: np.ndarray, V: np.ndarray, sizes: np.ndarray, f: np.ndarray, tol: float, what: str
+) -> int:
+    """The column of ``V`` that is ``f`` (up to a factor) with the eigenvalue 0 (to ``tol``).
+
+    Only first columns of Jordan blocks are candidates (eigenvectors, not
+    generalized ones); a candidate is parallel to ``f`` when the sine of the
+    angle, ``‖v̂ − (f̂ᴴv̂) f̂‖``, is at most ``√tol``.  Among several the one
+    with the smallest ``|λ|`` is taken; its eigenvalue must satisfy
+    ``|λ| ≤ tol`` (absolute), else InvalidInputError says so.  ``what`` names
+    the caller in the messages.  O(n²).
+    """
+    starts = np.concatenate(([0], np.cumsum(sizes)[:-1])).astype(np.int64)
     f_unit = divide_exactly(f, power_of_two_scale(f))
     f_unit = f_unit / safe_norm(f_unit)
-    for k in zeros.tolist():
+    best = -1
+    for k in starts.tolist():
         v = divide_exactly(V[:, k], power_of_two_scale(V[:, k]))
         norm = safe_norm(v)
-        if norm > 0 and abs(abs(np.vdot(f_unit, v)) / norm - 1.0) <= 1e-10:
-            return int(k)
-    raise InvalidInputError(
-        "Problem 1 needs the formation f as the eigenvector of eigenvalue 0, but no column of "
-        "eigenvectors with eigenvalue 0 is parallel to f "
-        f"(eigenvalue-0 columns: {zeros.tolist()}); put f in the column of the 0 eigenvalue.",
-        columns=zeros.tolist(),
-    )
+        if norm == 0:
+            continue
+        v = v / norm
+        gap = safe_norm(v - np.vdot(f_unit, v) * f_unit)
+        if gap <= np.sqrt(tol) and (best < 0 or abs(lam[k]) < abs(lam[best])):
+            best = k
+    if best < 0:
+        raise InvalidInputError(
+            f"{what}: Problem 1 needs the formation f as the eigenvector of the eigenvalue 0, "
+            "but no eigenvector column is parallel to f; put f (up to a factor) in the column "
+            "of the 0 eigenvalue.",
+        )
+    if not abs(lam[best]) <= tol:
+        raise InvalidInputError(
+            f"{what}: f is column {best} of the eigenvectors, but its eigenvalue is "
+            f"{complex(lam[best]):.4g}, not 0 (to the absolute tolerance {tol:.1e}); Problem 1 "
+            "needs M f = 0: give that column the eigenvalue 0.",
+            columns=[int(best)],
+        )
+    return int(best)
 
 
 def _perturbation_bound(theta: float, block: int) -> float:
@@ -635,9 +673,11 @@ def _custom_design(
     block_sizes: Sequence[int] | None,
     tol: float,
 ) -> FormationDesign:
-    k0 = _custom_eigenstructure(f, eigenvalues, eigenvectors, block_sizes, tol)
+    k0, lam_in, V_in, sizes_in = _custom_eigenstructure(
+        f, eigenvalues, eigenvectors, block_sizes, tol
+    )
     A, B = agents.dense()
-    result = assign(A, B, eigenvalues, eigenvectors, block_sizes=block_sizes, tol=tol)
+    result = assign(A, B, lam_in, V_in, block_sizes=sizes_in.tolist(), tol=tol)
     M, F = result.closed_loop, result.gain
     M_norm = _fro(M)
     V, lam = result.eigenvectors, result.eigenvalues
@@ -995,6 +1035,15 @@ def _verify_two_leaders(
     with np.errstate(over="ignore"):
         eig_K = np.array([(tr + disc) / 2, (tr - disc) / 2]) * k_scale
     want = np.array([0.0, mu])
+    # the marginal eigenvalues 0 and μ are held to tol on the scale of the designed leader
+    # block (not of all of M: fast followers would let a positive "0" of the leaders pass,
+    # review F1's pattern); the exact K of the returned gain is within K_spread of eig_K
+    K0 = (
+        _dense(M0[[l0, l1]][:, [l0, l1]])
+        if sp.issparse(M0)
+        else np.asarray(M0)[np.ix_([l0, l1], [l0, l1])]
+    )
+    thr_K = tol * max(1.0, abs(mu), float(np.abs(K0).max()))
     match = min(
         max(abs(eig_K[0] - want[0]), abs(eig_K[1] - want[1])),
         max(abs(eig_K[1] - want[0]), abs(eig_K[0] - want[1])),
@@ -1014,10 +1063,10 @@ def _verify_two_leaders(
     res_ones, spread_ones = _formation_check(M, rounding, ones, M_norm=M_norm)
     res_f, spread_f = _formation_check(M, rounding, f, mu, M_norm=M_norm)
     formation_residual = max(res_ones, res_f)
-    structure_ok = not off_pattern.any() and match <= thr
+    structure_ok = not off_pattern.any() and match <= thr_K
     if off_pattern.any():
         notes.append("a follower listens to another follower, or a leader to a follower")
-    if match > thr:
+    if match > thr_K:
         notes.append(f"the leaders' block has eigenvalues {eig_K[0]:.6g}, {eig_K[1]:.6g}")
     if not margin > 0:
         notes.append("some follower's eigenvalue has Re ≥ 0: the formation is not reached")
@@ -1044,7 +1093,9 @@ def _verify_two_leaders(
         kappa = float(np.linalg.cond(T_K))
     K_spread = kappa * safe_norm(e_vals[in_K]) if np.isfinite(kappa) else float("inf")
     f_spread = max(spread_ones, spread_f)
-    certified = margin > spread and match + K_spread <= thr and formation_residual + f_spread <= tol
+    certified = (
+        margin > spread and match + K_spread <= thr_K and formation_residual + f_spread <= tol
+    )
     if structure_ok and margin > 0 and formation_residual <= tol and not certified:
         _rounding_note(max(spread, K_spread, f_spread), "eigenvalues, relative M f", notes)
     converges = bool(structure_ok and margin > 0 and formation_residual <= tol and certified)

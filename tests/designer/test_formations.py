@@ -468,7 +468,7 @@ def test_as_agents_errors(args, message):
                 eigenvalues=P.PENTAGON_EIG,
                 eigenvectors=P.PENTAGON_V,
             ),
-            "no column of eigenvectors with eigenvalue 0 is parallel to f",
+            "no eigenvector column is parallel to f",
         ),
         (lambda: formation(A7, B7, P.W5, tol=0), "tol must be a number in"),
         (lambda: formation(A7, B7, P.W5, tol="x"), "tol must be a number in"),
@@ -561,3 +561,82 @@ def test_roots_and_trees_through_formation():
     assert set(design.graph.edges) <= {(3, 0), (0, 1), (0, 2), (2, 4), (1, 4)}
     M = _dense_loop(design)
     assert _matched(np.linalg.eigvals(M), design.eigenvalues) < 1e-6
+
+
+# --- review F1: the formation column's eigenvalue must be 0 (absolute), not small vs max|λ|
+
+
+def test_custom_positive_zero_next_to_fast_modes_is_refused():
+    """+1e-3 next to −1e6 was 'zero' to tol·max|λ|: converges=True on a diverging loop."""
+    f = np.array([1.0, 2, 3])
+    V = np.column_stack([f, [0, 1, 0], [0, 0, 1]])
+    with pytest.raises(InvalidInputError, match=r"f is column 0 .* eigenvalue is 0\.001.*not 0"):
+        formation(
+            np.zeros(3),
+            np.ones(3),
+            f,
+            topology="custom",
+            eigenvalues=[1e-3, -1e6, -2e6],
+            eigenvectors=V,
+        )
+
+
+@pytest.mark.parametrize("zero", [1e-12, -3e-10 + 2e-10j, 0.0])
+@pytest.mark.parametrize("col", [0, 2])
+def test_custom_formation_eigenvalue_is_assigned_exactly_zero(zero, col):
+    f = np.array([1.0, 2, 3])
+    V = np.eye(3)
+    V[:, col] = f
+    lam = np.array([-1e6, -2e6, -5e5], dtype=complex)
+    lam[col] = zero
+    d = formation(np.zeros(3), np.ones(3), f, topology="custom", eigenvalues=lam, eigenvectors=V)
+    assert d.eigenvalues[col] == 0
+    M = _dense_loop(d)
+    spectrum = np.linalg.eigvals(M)
+    nearest = int(np.argmin(np.abs(spectrum)))
+    assert abs(spectrum[nearest]) <= 1e-9 * np.abs(spectrum).max()
+    assert np.delete(spectrum, nearest).real.max() < 0
+    assert d.verification.converges
+    assert np.linalg.norm(M @ f) <= 1e-9 * np.linalg.norm(M) * np.linalg.norm(f)
+
+
+def test_custom_block_sizes_not_integers_is_invalid_input():
+    f = np.array([1.0, 2, 3])
+    with pytest.raises(InvalidInputError, match="block_sizes must be a non-empty list of positive"):
+        formation(
+            np.zeros(3),
+            np.ones(3),
+            f,
+            topology="custom",
+            eigenvalues=[0, -1, -2],
+            eigenvectors=np.column_stack([f, [0, 1, 0], [0, 0, 1]]),
+            block_sizes="ab",
+        )
+
+
+@pytest.mark.parametrize("problem", ["rigid", "circular"])
+def test_two_leader_marginal_eigenvalues_held_to_leader_scale(problem):
+    """Fast followers (−1e3) once widened the leaders' 0/jb test to tol·max|M|: with a leader
+    drift of 3e8 the exact loop of the returned gain has its marginal modes 1e-8 away from
+    0 and jb (40-digit check) and was certified.  Certified now means within tol."""
+    import mpmath
+
+    mpmath.mp.dps = 40
+    a = np.array([1.2345678901, -0.7123456789, 0.3e-8, 0]) * 3e8
+    b = np.array([0.7, 1.3, 0.9, 1.1])
+    f = np.array([1, 1j, 2, -1])
+    if problem == "rigid":
+        d = rigid_formation(a, b, f, 1.0, eigenvalues=[-1e3, -2e3])
+        marginal = [0.0, 0.0]
+    else:
+        d = circular_motion(a, b, f, 1.0, eigenvalues=[-1e3, -2e3])
+        marginal = [0.0, 1j]
+    F = d.gain.toarray() if sp.issparse(d.gain) else np.asarray(d.gain)
+    M = mpmath.matrix(4, 4)
+    for i in range(4):
+        for j in range(4):
+            M[i, j] = mpmath.mpf(b[i]) * mpmath.mpc(complex(F[i, j])) + (a[i] if i == j else 0)
+    ev = sorted((complex(e) for e in mpmath.eig(M, left=False, right=False)), key=lambda z: z.real)
+    miss = max(min(abs(e - m) for e in ev[-2:]) for m in marginal)
+    assert miss > 1e-9  # the case is a real one: rounding moves the marginal modes past tol
+    assert not d.verification.converges
