@@ -6,16 +6,32 @@ from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
+import scipy.sparse as sp
 
 from .errors import InvalidInputError
 
-__all__ = ["as_matrix", "as_vector", "as_block_sizes", "is_diagonal"]
+__all__ = [
+    "as_matrix",
+    "as_vector",
+    "as_block_sizes",
+    "is_diagonal",
+    "as_tolerance",
+    "as_positive",
+    "as_eigenvalue",
+]
 
 #: dtype kinds of numpy's numbers and booleans (np.number ∪ np.bool_; "m" is timedelta64)
 _NUMERIC_KINDS = frozenset("biufcm")
 
 
 def _as_array(name: str, value: Any) -> np.ndarray:
+    if sp.issparse(value):
+        # np.asarray of a sparse matrix is a 0-d object array; the functions that take
+        # array_like work on dense data, so densifying silently could allocate n² memory
+        raise InvalidInputError(
+            f"{name} is a scipy.sparse matrix, but this function takes a dense array; "
+            f"pass {name}.toarray() (the dense designs are O(n²) memory anyway)."
+        )
     try:
         arr = np.asarray(value)
     except (TypeError, ValueError) as err:  # ragged lists and the like
@@ -97,3 +113,52 @@ def is_diagonal(matrix: np.ndarray) -> bool:
         return False
     # every nonzero entry is on the diagonal (no copy of the matrix)
     return int(np.count_nonzero(matrix)) == int(np.count_nonzero(np.diagonal(matrix)))
+
+
+def _as_float(name: str, value: Any, requirement: str, hint: str = "") -> float:
+    """``float(value)`` for a real number (Python or numpy; booleans and strings refused)."""
+    message = f"{name} must be {requirement}, got {value!r}{hint}."
+    if isinstance(value, bool | np.bool_ | str | bytes) or np.ndim(value) != 0:
+        raise InvalidInputError(message)
+    try:
+        out = float(value)
+    except (TypeError, ValueError) as err:  # None, complex, arrays of several entries
+        raise InvalidInputError(message) from err
+    return out
+
+
+def as_tolerance(tol: Any, name: str = "tol") -> float:
+    """A relative tolerance: a finite real number in ``(0, 1)`` (np.float32 etc. accepted).
+
+    The one parser of ``tol=`` for the designer's public functions (SPEC §1:
+    the zero rule and residual tests are relative to it).  O(1).
+    """
+    value = _as_float(name, tol, "a number in (0, 1)", "; e.g. 1e-9")
+    if not (np.isfinite(value) and 0 < value < 1):
+        raise InvalidInputError(f"{name} must be a number in (0, 1), got {tol!r}; e.g. 1e-9.")
+    return value
+
+
+def as_positive(name: str, value: Any, *, allow_none: bool = False) -> float | None:
+    """A positive finite real number (None passes through when ``allow_none``).  O(1)."""
+    if value is None and allow_none:
+        return None
+    out = _as_float(name, value, "a positive number")
+    if not (np.isfinite(out) and out > 0):
+        raise InvalidInputError(f"{name} must be a positive finite number, got {value!r}.")
+    return out
+
+
+def as_eigenvalue(name: str, value: Any) -> complex:
+    """A finite complex scalar (real or complex Python/numpy number).  O(1)."""
+    if isinstance(value, bool | np.bool_ | str | bytes) or np.ndim(value) != 0:
+        raise InvalidInputError(f"{name} must be a finite (complex) number, got {value!r}.")
+    try:
+        out = complex(value)
+    except (TypeError, ValueError) as err:
+        raise InvalidInputError(
+            f"{name} must be a finite (complex) number, got {value!r}."
+        ) from err
+    if not (np.isfinite(out.real) and np.isfinite(out.imag)):
+        raise InvalidInputError(f"{name} must be a finite (complex) number, got {value!r}.")
+    return out

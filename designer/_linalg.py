@@ -72,7 +72,7 @@ def safe_norm(x: Any) -> float:
 
 
 def power_of_two_scale(x: np.ndarray) -> float:
-    """A power of two close to ``max |x|`` (1 for a zero vector).
+    """A power of two close to ``max |x|`` (1 for a zero vector), at most 2¹⁰²³.
 
     Dividing by it is exact (no rounding) for every entry that stays a normal
     number, so quantities that depend only on ratios of entries — the closed
@@ -82,7 +82,9 @@ def power_of_two_scale(x: np.ndarray) -> float:
     peak = float(np.max(np.abs(x))) if np.size(x) else 0.0
     if peak == 0.0 or not np.isfinite(peak):
         return 1.0
-    return float(np.ldexp(1.0, int(np.frexp(peak)[1])))
+    # 2^e ≥ peak with e ≤ 1023: a peak ≥ 2¹⁰²³ would need 2¹⁰²⁴, which overflows; with
+    # 2¹⁰²³ the scaled entries are below 2 in magnitude, as good for products and squares
+    return float(np.ldexp(1.0, min(int(np.frexp(peak)[1]), 1023)))
 
 
 def condition_estimate(lu: np.ndarray, norm_1: float) -> float:

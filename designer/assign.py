@@ -19,7 +19,14 @@ from typing import Any
 import numpy as np
 import scipy.linalg as sla
 
-from ._checks import as_block_sizes, as_matrix, as_vector, is_diagonal
+from ._checks import (
+    as_block_sizes,
+    as_eigenvalue,
+    as_matrix,
+    as_tolerance,
+    as_vector,
+    is_diagonal,
+)
 from ._linalg import (
     column_scales,
     divide_exactly,
@@ -110,6 +117,14 @@ class Assignment:
         return jordan_matrix(self.eigenvalues, np.asarray(self.block_sizes))
 
 
+def _square(name: str, value: Any) -> np.ndarray:
+    """``value`` as a finite square matrix (InvalidInputError otherwise)."""
+    M = as_matrix(name, value)
+    if M.shape[0] != M.shape[1]:
+        raise InvalidInputError(f"{name} must be square (n×n), got shape {M.shape}.")
+    return M
+
+
 def _validate_inputs(
     A: Any,
     B: Any,
@@ -118,10 +133,8 @@ def _validate_inputs(
     block_sizes: Sequence[int] | None,
     tol: float,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    A_ = as_matrix("A", A)
+    A_ = _square("A", A)
     n = A_.shape[0]
-    if A_.shape[1] != n:
-        raise InvalidInputError(f"A must be square (n×n), got shape {A_.shape}.")
     B_ = as_matrix("B", B, rows=n)
     if B_.shape[1] > n:
         raise InvalidInputError(
@@ -136,8 +149,6 @@ def _validate_inputs(
         )
     lam = as_vector("eigenvalues", eigenvalues, length=n).astype(np.complex128)
     sizes = as_block_sizes(block_sizes, n)
-    if not (np.isfinite(tol) and 0 < tol < 1):
-        raise InvalidInputError(f"tol must be a number in (0, 1), got {tol!r}.")
     # inside a block all eigenvalues are equal
     starts = np.repeat(np.concatenate(([0], np.cumsum(sizes)[:-1])), sizes)
     lead = lam[starts]
@@ -167,17 +178,36 @@ def is_controllable(A: Any, B: Any, *, tol: float = 1e-10) -> bool:
     this costs an eigenvalue decomposition of ``A`` and one SVD per distinct
     eigenvalue, O(n⁴) in the worst case.
     """
-    A_ = as_matrix("A", A)
+    A_ = _square("A", A)
     B_ = as_matrix("B", B, rows=A_.shape[0])
-    n = A_.shape[0]
-    if np.linalg.matrix_rank(B_) == n:
-        return True
-    scale = max(1.0, float(np.abs(A_).max()), float(np.abs(B_).max()))
-    for mu in np.linalg.eigvals(A_):
-        s = sla.svdvals(np.hstack([mu * np.eye(n) - A_, B_]))
-        if s[-1] <= tol * scale * n:
-            return False
-    return True
+    return not uncontrollable_modes(A_, B_, as_tolerance(tol), first_only=True)
+
+
+def uncontrollable_modes(
+    A: np.ndarray, B: np.ndarray, tol: float, *, first_only: bool = False
+) -> list[complex]:
+    """Eigenvalues ``μ`` of ``A`` with ``rank [μI − A, B] < n`` (PBH), on checked arrays.
+
+    ``A`` and ``B`` are divided by one power of two near their largest entry
+    first (exact; the rank test is invariant), so data near 1e300 neither
+    overflows nor is judged against an absolute floor; a smallest singular
+    value ``≤ tol·n·max(1, |A|, |B|)`` (scaled data) is rank deficient.
+    ``first_only`` stops at the first one.  O(n⁴) worst case.
+    """
+    n = A.shape[0]
+    if np.linalg.matrix_rank(B) == n:
+        return []
+    s = power_of_two_scale(np.array([np.abs(A).max(), np.abs(B).max()]))
+    A1, B1 = divide_exactly(A, s), divide_exactly(B, s)
+    scale = max(1.0, float(np.abs(A1).max()), float(np.abs(B1).max()))
+    found: list[complex] = []
+    for mu in np.linalg.eigvals(A1):
+        sv = sla.svdvals(np.hstack([mu * np.eye(n) - A1, B1]))
+        if sv[-1] <= tol * scale * n:
+            found.append(complex(mu) * s)
+            if first_only:
+                break
+    return found
 
 
 def achievable_basis(A: Any, B: Any, eigenvalue: complex) -> np.ndarray:
@@ -186,10 +216,12 @@ def achievable_basis(A: Any, B: Any, eigenvalue: complex) -> np.ndarray:
     ``N(λ) = [N₁; N₂]`` spans ``Ker [A − λI, B]``; ``v`` is assignable for ``λ``
     iff ``v ∈ Im N₁(λ)`` (Moore 1976, Lemma 1).  O((n + m)³).
     """
-    A_ = as_matrix("A", A)
+    A_ = _square("A", A)
     n = A_.shape[0]
     B_ = as_matrix("B", B, rows=n)
-    N = sla.null_space(np.hstack([A_ - eigenvalue * np.eye(n), B_]))
+    lam = as_eigenvalue("eigenvalue", eigenvalue)
+    shift = lam.real if lam.imag == 0 else lam  # a real λ keeps real data real
+    N = sla.null_space(np.hstack([A_ - shift * np.eye(n), B_]))
     N1 = N[:n, :]
     if N1.size == 0:
         return np.zeros((n, 0), dtype=np.complex128)
@@ -342,6 +374,7 @@ def assign(
     >>> result.graph.roots
     (3,)
     """
+    tol = as_tolerance(tol)
     A_, B_, lam, V, sizes = _validate_inputs(A, B, eigenvalues, eigenvectors, block_sizes, tol)
     n, m = B_.shape
     V = np.array(V, dtype=np.complex128)  # a private copy: projection edits columns

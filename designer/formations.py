@@ -37,7 +37,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from . import topologies
-from ._checks import as_block_sizes, as_matrix, as_vector
+from ._checks import as_block_sizes, as_matrix, as_tolerance, as_vector
 from ._linalg import (
     column_scales,
     divide_exactly,
@@ -150,14 +150,8 @@ def _formation_vector(f: Any, n: int) -> np.ndarray:
     return vec
 
 
-def _tolerance(tol: Any) -> float:
-    try:
-        value = float(tol)
-    except (TypeError, ValueError) as err:
-        raise InvalidInputError(f"tol must be a number in (0, 1), got {tol!r}.") from err
-    if not (np.isfinite(value) and 0 < value < 1):
-        raise InvalidInputError(f"tol must be a number in (0, 1), got {tol!r}.")
-    return value
+#: the shared tolerance parser (hierarchical imports it under this name)
+_tolerance = as_tolerance
 
 
 def _is_real_data(agents: Agents) -> bool:

@@ -17,9 +17,10 @@ from typing import Any
 import numpy as np
 import scipy.linalg as sla
 
-from ._checks import as_block_sizes, as_matrix, as_vector
-from .assign import achievable_basis
-from .errors import InvalidInputError
+from ._checks import as_block_sizes, as_matrix, as_tolerance, as_vector
+from ._linalg import divide_exactly, power_of_two_scale, safe_norm
+from .assign import achievable_basis, uncontrollable_modes
+from .formations import as_agents
 from .jordan import chain_mask, times_jordan
 
 __all__ = ["ConditionCheck", "ConditionsReport", "check_conditions", "achievable_formations"]
@@ -84,18 +85,18 @@ class ConditionsReport:
 
 
 def _pair(A: Any, B: Any) -> tuple[np.ndarray, np.ndarray]:
+    """Dense ``(A, B)``: matrices through :func:`designer.as_agents`; 1-D diagonals may
+    have ``bᵢ = 0`` here (an agent without input is what Theorem 4 is about)."""
     if np.ndim(A) == 1 and np.ndim(B) == 1:
         a = as_vector("a", A)
         b = as_vector("b", B, length=a.size)
         return np.diag(a), np.diag(b)
-    A_ = as_matrix("A", A)
-    n = A_.shape[0]
-    if A_.shape[1] != n:
-        raise InvalidInputError(f"A must be square (n×n), got shape {A_.shape}.")
-    B_ = as_matrix("B", B, rows=n)
-    if B_.shape[1] > n:
-        raise InvalidInputError(f"B must be n×m with m ≤ n (n = {n}), got shape {B_.shape}.")
-    return A_, B_
+    return as_agents(A, B).dense()
+
+
+def _column_norms(X: np.ndarray) -> np.ndarray:
+    """2-norm of each column without overflow or underflow (:func:`safe_norm`)."""
+    return np.array([safe_norm(X[:, k]) for k in range(X.shape[1])], dtype=np.float64)
 
 
 def _shown(values: Sequence[complex]) -> str:
@@ -157,19 +158,15 @@ def check_conditions(
     (1,)
     """
     A_, B_ = _pair(A, B)
+    tol = as_tolerance(tol)
     n, m = B_.shape
     V = as_matrix("eigenvectors", eigenvectors, rows=n, cols=n).astype(np.complex128)
     lam = as_vector("eigenvalues", eigenvalues, length=n).astype(np.complex128)
     sizes = as_block_sizes(block_sizes, n)
-    scale = max(1.0, float(np.abs(A_).max()), float(np.abs(B_).max()))
 
-    # (i) PBH at every eigenvalue of A
-    uncontrollable: list[complex] = []
-    if np.linalg.matrix_rank(B_) < n:
-        for mu in np.linalg.eigvals(A_):
-            s = sla.svdvals(np.hstack([mu * np.eye(n) - A_, B_]))
-            if s[-1] <= tol * scale * n:
-                uncontrollable.append(complex(mu))
+    # (i) PBH at every eigenvalue of A (designer.is_controllable's test)
+    uncontrollable = uncontrollable_modes(A_, B_, tol)
+
     cond_i = ConditionCheck(
         condition="i",
         statement="(A, B) is controllable",
@@ -186,17 +183,20 @@ def check_conditions(
         ),
     )
 
-    # (ii) Im B ⊆ Im (A − λ I) for each distinct assigned λ
-    B_norm = float(np.linalg.norm(B_)) or 1.0
+    # (ii) Im B ⊆ Im (A − λ I) for each distinct assigned λ: invariant under (A, B, λ) → /s,
+    # so with s a power of two near the largest entry the products cannot overflow
+    s = power_of_two_scale(np.array([np.abs(A_).max(), np.abs(B_).max(), np.abs(lam).max()]))
+    A2, B2, lam2 = divide_exactly(A_, s), divide_exactly(B_, s), divide_exactly(lam, s)
+    B_norm = safe_norm(B2) or 1.0
     fail_ii: list[int] = []
     res_ii: list[float] = []
     miss_by_value: dict[complex, float] = {}
     for k in range(n):
-        value = complex(lam[k])
+        value = complex(lam2[k])
         if value not in miss_by_value:
-            K = A_ - value * np.eye(n)
-            X = np.linalg.lstsq(K, B_.astype(np.complex128), rcond=None)[0]
-            miss_by_value[value] = float(np.linalg.norm(K @ X - B_)) / B_norm
+            K = A2 - value * np.eye(n)
+            X = np.linalg.lstsq(K, B2.astype(np.complex128), rcond=None)[0]
+            miss_by_value[value] = safe_norm(K @ X - B2) / B_norm
         if miss_by_value[value] > tol * n:
             fail_ii.append(k)
             res_ii.append(miss_by_value[value])
@@ -216,14 +216,16 @@ def check_conditions(
         ),
     )
 
-    # (iii) v_k ∈ Im N₁(λ_k): (V J − A V)_k ∈ Im B
+    # (iii) v_k ∈ Im N₁(λ_k): (V J − A V)_k ∈ Im B (not scaled: the chain's 1s are not
+    # invariant under λ → λ/s; the norms are overflow-safe column by column)
     Q = sla.orth(B_.astype(np.complex128))
-    T = times_jordan(V, lam, sizes) - A_ @ V
-    miss = np.linalg.norm(T - Q @ (Q.conj().T @ T), axis=0)
+    with np.errstate(over="ignore", invalid="ignore"):
+        T = times_jordan(V, lam, sizes) - A_ @ V
+        miss = _column_norms(T - Q @ (Q.conj().T @ T))
     mask = chain_mask(sizes)
-    A_norm = float(np.linalg.norm(A_))
-    col_scale = (A_norm + np.abs(lam)) * np.linalg.norm(V, axis=0)
-    col_scale[mask] += np.linalg.norm(V[:, np.flatnonzero(mask) - 1], axis=0)
+    A_norm = safe_norm(A_)
+    col_scale = (A_norm + np.abs(lam)) * _column_norms(V)
+    col_scale[mask] += _column_norms(V[:, np.flatnonzero(mask) - 1])
     rel = miss / np.where(col_scale > 0, col_scale, 1.0)
     fail_iii = np.flatnonzero(rel > tol).tolist()
     cond_iii = ConditionCheck(

@@ -20,7 +20,7 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components
 
-from ._checks import as_block_sizes, as_matrix, as_vector
+from ._checks import as_block_sizes, as_matrix, as_tolerance, as_vector
 from ._linalg import column_scales, factor_eigenvectors, solve
 from .errors import InvalidInputError
 from .jordan import chain_mask, times_jordan
@@ -74,7 +74,8 @@ class Graph:
         Nodes from which every node is reachable (empty: no spanning tree).
     source_components : tuple of tuple of int
         The strongly connected components that no edge enters from outside
-        (at most 64 listed); together they reach every node.  One component:
+        (at most 64 listed: ``rooted_count`` has the true number); together
+        they reach every node.  One component:
         a spanning tree rooted at any of its members.  Two singletons
         ``(0,), (1,)``: the 2-rooted topology of Problem 2.
     kind : {"star", "cycle", "line", "tree", "general"}
@@ -97,6 +98,9 @@ class Graph:
     tolerance: float
     communication_sources: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
     communication_targets: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
+    #: the true number of source components (``source_components`` lists at most 64);
+    #: -1 when not given: then the listed ones are counted
+    source_count: int = -1
 
     @cached_property
     def edges(self) -> list[tuple[int, int]]:
@@ -125,8 +129,12 @@ class Graph:
 
     @property
     def rooted_count(self) -> int:
-        """How many source components the graph has: 1 with a spanning tree, 2 for Problem 2."""
-        return len(self.source_components)
+        """How many source components the graph has: 1 with a spanning tree, 2 for Problem 2.
+
+        The true count, also when more than ``MAX_LISTED_COMPONENTS`` exist
+        (only that many are listed in ``source_components``).
+        """
+        return self.source_count if self.source_count >= 0 else len(self.source_components)
 
     def is_k_rooted(self, roots: Sequence[int]) -> bool:
         """True when each of ``roots`` is a root on its own and together they reach everything.
@@ -135,7 +143,11 @@ class Graph:
         (SPEC §3: Problem 2 needs a 2-rooted topology with roots 0 and 1).
         """
         wanted = {(int(r),) for r in roots}
-        return len(wanted) == len(roots) and set(self.source_components) == wanted
+        return (
+            len(wanted) == len(roots)
+            and self.rooted_count == len(wanted)  # the listed components may be truncated
+            and set(self.source_components) == wanted
+        )
 
     def has_edge(self, source: int, target: int) -> bool:
         return bool(np.any((self.sources == source) & (self.targets == target)))
@@ -207,19 +219,20 @@ def _strong_labels(n: int, sources: np.ndarray, targets: np.ndarray) -> np.ndarr
 
 def _source_components(
     n: int, sources: np.ndarray, targets: np.ndarray
-) -> tuple[tuple[int, ...], ...]:
+) -> tuple[tuple[tuple[int, ...], ...], int]:
     """Strongly connected components with no edge entering them from outside.
 
     Every node is reachable from the union of these; the graph has a directed
     spanning tree iff there is exactly one, and then its members are the roots.
-    Listed in the order of their smallest members, members ascending.
+    Listed in the order of their smallest members, members ascending, at most
+    ``MAX_LISTED_COMPONENTS`` of them; the second value is how many there are.
 
     Notes
     -----
     O(n + |E|) (dense arrays up to ``SMALL_GRAPH_N`` nodes: :func:`_strong_labels`).
     """
     if n == 1:
-        return ((0,),)
+        return ((0,),), 1
     labels = _strong_labels(n, sources, targets)  # labels[i]: smallest member of i's component
     crossing = labels[sources] != labels[targets]
     has_incoming = np.zeros(n, dtype=bool)
@@ -229,8 +242,9 @@ def _source_components(
     order = np.argsort(key, kind="stable")
     nodes, key = nodes[order], key[order]
     cuts = np.flatnonzero(np.diff(key)) + 1
+    count = int(cuts.size) + 1 if nodes.size else 0
     groups = np.split(nodes, cuts)[:MAX_LISTED_COMPONENTS]
-    return tuple(tuple(g.tolist()) for g in groups)
+    return tuple(tuple(g.tolist()) for g in groups), count
 
 
 def _kind(n: int, sources: np.ndarray, targets: np.ndarray, roots: tuple[int, ...]) -> GraphKind:
@@ -252,6 +266,22 @@ def _kind(n: int, sources: np.ndarray, targets: np.ndarray, roots: tuple[int, ..
     if e == n and len(roots) == n and np.all(in_deg == 1) and np.all(out_deg == 1):
         return "cycle"
     return "general"
+
+
+def _graph_matrix(name: str, value: Any) -> Any:
+    """A finite, non-empty 2-D matrix, dense or scipy.sparse (kept sparse)."""
+    if not sp.issparse(value):
+        return as_matrix(name, value)
+    if value.ndim != 2 or 0 in value.shape:
+        raise InvalidInputError(f"{name} is empty (shape {value.shape}); give at least one agent.")
+    data = value.data
+    if data.dtype.kind not in "biufc":
+        raise InvalidInputError(f"{name} must have numeric entries, got dtype {data.dtype}.")
+    if data.size and not np.isfinite(data).all():
+        raise InvalidInputError(
+            f"{name} contains a non-finite value (NaN or inf); every entry must be a finite number."
+        )
+    return value
 
 
 def graph_of(
@@ -280,22 +310,26 @@ def graph_of(
     -----
     O(n + nnz) for sparse input, O(n²) for dense input.
     """
-    if not sp.issparse(closed_loop):
-        closed_loop = np.asarray(closed_loop)
-    if closed_loop.ndim != 2 or closed_loop.shape[0] != closed_loop.shape[1]:
+    tol = as_tolerance(tol)
+    closed_loop = _graph_matrix("closed_loop", closed_loop)
+    if closed_loop.shape[0] != closed_loop.shape[1]:
         raise InvalidInputError(
             f"closed_loop must be a square matrix, got shape {closed_loop.shape}."
         )
     n = int(closed_loop.shape[0])
     rows, cols, vals = _off_diagonal_pattern(closed_loop, tol)
     sources, targets = cols, rows
-    components = _source_components(n, sources, targets)
+    components, count = _source_components(n, sources, targets)
     roots = components[0] if len(components) == 1 else ()
     kind = _kind(n, sources, targets, roots)
     comm_s = comm_t = np.zeros(0, dtype=np.int64)
     if gain is not None:
-        if not sp.issparse(gain):
-            gain = np.asarray(gain)
+        gain = _graph_matrix("gain", gain)
+        if gain.shape[1] != n:
+            raise InvalidInputError(
+                f"gain must be m×n with n = {n} columns (one per agent of the closed loop), "
+                f"got shape {gain.shape}."
+            )
         g_rows, g_cols, _ = _off_diagonal_pattern(gain, tol)
         comm_s, comm_t = g_cols, g_rows
     return Graph(
@@ -305,6 +339,7 @@ def graph_of(
         weights=vals,
         roots=roots,
         source_components=components,
+        source_count=count,
         kind=kind,
         tolerance=float(tol),
         communication_sources=comm_s,
@@ -349,6 +384,7 @@ def predict_edges(
     -----
     One LU of ``V`` and one solve with ``n`` right-hand sides: O(n³).
     """
+    tol = as_tolerance(tol)
     lam, V, sizes = _check_eigenstructure(eigenvalues, eigenvectors, block_sizes)
     # M = V J V⁻¹ = (V D) J (V D)⁻¹ for D constant inside each block: scale the columns
     # to unit magnitude (exactly, by powers of two) so that only a truly ill-conditioned
@@ -362,7 +398,19 @@ def predict_edges(
 
 
 def _pairs(pairs: Iterable[Sequence[int]], n: int) -> np.ndarray:
-    arr = np.asarray(list(pairs), dtype=np.int64).reshape(-1, 2)
+    try:
+        arr = np.asarray(list(pairs), dtype=np.int64)
+    except (TypeError, ValueError) as err:  # ragged, strings, non-integers
+        raise InvalidInputError(
+            f"pairs must be a list of (source, target) pairs of agent indices: {err}"
+        ) from err
+    if arr.size == 0:
+        return arr.reshape(0, 2)
+    if arr.ndim != 2 or arr.shape[1] != 2:
+        raise InvalidInputError(
+            f"pairs must be a list of (source, target) pairs of agent indices, got an array "
+            f"of shape {arr.shape}."
+        )
     if arr.size and (arr.min() < 0 or arr.max() >= n):
         raise InvalidInputError(f"edge indices must lie in 0..{n - 1}, got {arr.tolist()}.")
     return arr

@@ -39,7 +39,7 @@ import scipy.linalg as sla
 import scipy.sparse as sp
 from scipy.sparse.csgraph import breadth_first_order, connected_components
 
-from ._checks import as_matrix, as_vector
+from ._checks import as_matrix, as_positive, as_tolerance, as_vector
 from ._convex import (
     GainPattern,
     Infeasible,
@@ -85,22 +85,9 @@ _FILTER_BUDGET = 60
 # =============================================================================
 
 
-def _positive(name: str, value: Any, *, allow_none: bool = False) -> float | None:
-    if value is None and allow_none:
-        return None
-    try:
-        out = float(value)
-    except (TypeError, ValueError) as err:
-        raise InvalidInputError(f"{name} must be a positive number, got {value!r}.") from err
-    if not (np.isfinite(out) and out > 0):
-        raise InvalidInputError(f"{name} must be a positive finite number, got {value!r}.")
-    return out
-
-
-def _tolerance(tol: Any) -> float:
-    if not (isinstance(tol, int | float) and np.isfinite(tol) and 0 < tol < 1):
-        raise InvalidInputError(f"tol must be a number in (0, 1), got {tol!r}.")
-    return float(tol)
+#: the shared parsers (optimize's own accepted only Python int/float, not np.float32)
+_positive = as_positive
+_tolerance = as_tolerance
 
 
 def _choice(name: str, value: Any, options: Sequence[str]) -> str:

@@ -162,3 +162,27 @@ def test_predictor_errors():
         predict_edges([0, -1], np.ones((2, 3)))
     with pytest.raises(InvalidInputError, match="0..1"):
         edge_coefficients(np.eye(2), [(0, 2)])
+
+
+# --- review F6: the true number of source components, not the listed 64
+
+
+@pytest.mark.parametrize("n", [3, 64, 65, 100])
+def test_rooted_count_is_the_true_number_of_source_components(n):
+    import networkx as nx
+
+    g = graph_of(np.zeros((n, n)))  # no edges: every node is its own source component
+    assert g.rooted_count == n
+    assert len(g.source_components) == min(n, 64)
+    # independently: strongly connected components with no edge entering them
+    M = -np.eye(n)
+    M[1, 0] = 1.0  # 0 → 1: node 1 is no longer a source
+    h = graph_of(M)
+    cond = nx.condensation(h.to_networkx())
+    assert h.rooted_count == sum(1 for v in cond if cond.in_degree(v) == 0) == n - 1
+
+
+def test_is_k_rooted_is_not_fooled_by_the_truncated_list():
+    g = graph_of(np.zeros((65, 65)))  # 65 singleton sources, 64 of them listed
+    assert not g.is_k_rooted(range(64))
+    assert graph_of(np.zeros((2, 2))).is_k_rooted([0, 1])
