@@ -22,6 +22,7 @@ __all__ = [
     "solve",
     "solve_triangular",
     "SMALL_SOLVE_N",
+    "input_qr",
 ]
 
 #: cond(V) above this is an error (SPEC §2).
@@ -85,6 +86,22 @@ def power_of_two_scale(x: np.ndarray) -> float:
     # 2^e ≥ peak with e ≤ 1023: a peak ≥ 2¹⁰²³ would need 2¹⁰²⁴, which overflows; with
     # 2¹⁰²³ the scaled entries are below 2 in magnitude, as good for products and squares
     return float(np.ldexp(1.0, min(int(np.frexp(peak)[1]), 1023)))
+
+
+def input_qr(B: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+    """Column-pivoted economic QR of ``B`` (``B[:, perm] = Q R``), or None when ``Ker B ≠ 0``.
+
+    The one rank test for an input matrix (assign and optimize): with column
+    pivoting ``|R[k, k]|`` decreases, and ``B`` has dependent columns when the
+    last is at most ``max(n, m)·ε·|R[0, 0]|``.  Returns ``(Q, R, inv_perm)``:
+    ``B⁺ X = solve_triangular(R, Qᴴ X)[inv_perm]``.  O(n m²).
+    """
+    n, m = B.shape
+    Q, R, perm = sla.qr(B, mode="economic", pivoting=True)
+    rdiag = np.abs(np.diag(R))
+    if rdiag.size == 0 or rdiag[-1] <= max(n, m) * np.finfo(float).eps * rdiag[0]:
+        return None
+    return Q, R, np.argsort(perm)
 
 
 def condition_estimate(lu: np.ndarray, norm_1: float) -> float:

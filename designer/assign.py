@@ -31,6 +31,7 @@ from ._linalg import (
     column_scales,
     divide_exactly,
     factor_eigenvectors,
+    input_qr,
     power_of_two_scale,
     safe_norm,
     solve,
@@ -420,14 +421,13 @@ def assign(
             with np.errstate(over="ignore", invalid="ignore"):
                 return X / b[:, None], np.zeros(X.shape[1])
     else:
-        Q, R, perm = sla.qr(B_, mode="economic", pivoting=True)
-        rdiag = np.abs(np.diag(R))
-        if rdiag.size == 0 or rdiag[-1] <= max(n, m) * np.finfo(float).eps * rdiag[0]:
+        qr = input_qr(B_)
+        if qr is None:
             raise InvalidInputError(
                 "B has dependent columns (Ker B ≠ 0), so the gain would not be unique; "
                 "remove redundant inputs so that B has full column rank."
             )
-        inv_perm = np.argsort(perm)
+        Q, R, inv_perm = qr
 
         def solve_b(X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
             # columns scaled to unit magnitude first: the norms below cannot overflow

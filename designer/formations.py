@@ -246,11 +246,6 @@ def _entries(M: sp.csr_array | np.ndarray) -> tuple[np.ndarray, np.ndarray, np.n
     return rows.astype(np.int64), cols.astype(np.int64), M[rows, cols]
 
 
-def _fro(M: sp.csr_array | np.ndarray) -> float:
-    """Frobenius norm, without overflow for huge entries or underflow for tiny ones."""
-    return safe_norm(M)
-
-
 def _formation_check(
     M: sp.csr_array | np.ndarray,
     E: sp.csr_array | np.ndarray | None,
@@ -268,7 +263,7 @@ def _formation_check(
     ``M_norm`` is ``‖M‖_F`` when the caller has it.
     """
     fs = divide_exactly(f, power_of_two_scale(f))
-    norm = _fro(M) if M_norm is None else M_norm
+    norm = safe_norm(M) if M_norm is None else M_norm
     with np.errstate(over="ignore", invalid="ignore"):
         miss = safe_norm(_times(M, fs) - mu * fs)
     residual = _relative(miss, norm * safe_norm(fs))
@@ -323,7 +318,7 @@ def _mismatch(M: sp.csr_array | np.ndarray, M0: sp.csr_array | np.ndarray) -> fl
         diff = sp.csr_array(M) - sp.csr_array(M0)
     else:
         diff = np.asarray(M) - np.asarray(M0)
-    return _relative(_fro(diff), _fro(M0))
+    return _relative(safe_norm(diff), safe_norm(M0))
 
 
 def _dense(M: sp.csr_array | np.ndarray) -> np.ndarray:
@@ -673,7 +668,7 @@ def _custom_design(
     A, B = agents.dense()
     result = assign(A, B, lam_in, V_in, block_sizes=sizes_in.tolist(), tol=tol)
     M, F = result.closed_loop, result.gain
-    M_norm = _fro(M)
+    M_norm = safe_norm(M)
     V, lam = result.eigenvectors, result.eigenvalues
     sizes = np.asarray(result.block_sizes, dtype=np.int64)
     n = f.size
@@ -1053,7 +1048,7 @@ def _verify_two_leaders(
         method = "structure+eigensolve"
         notes.append(note)
     ones = np.ones(n, dtype=np.complex128)
-    M_norm = _fro(M)
+    M_norm = safe_norm(M)
     res_ones, spread_ones = _formation_check(M, rounding, ones, M_norm=M_norm)
     res_f, spread_f = _formation_check(M, rounding, f, mu, M_norm=M_norm)
     formation_residual = max(res_ones, res_f)

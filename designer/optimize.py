@@ -52,7 +52,7 @@ from ._convex import (
     real_rows,
     solve,
 )
-from ._linalg import factor_eigenvectors, power_of_two_scale, safe_norm
+from ._linalg import factor_eigenvectors, input_qr, power_of_two_scale, safe_norm
 from .assign import Assignment, assign
 from .design import FormationDesign, RepairResult, SolverStats, Verification
 from .errors import IllConditionedError, InfeasibleDesignError, InvalidInputError, SolverError
@@ -123,17 +123,18 @@ def _input_inverse(B: np.ndarray) -> tuple[Any, Any]:
             return np.zeros_like(X)
 
         return solve_diag, miss_diag
-    Q, R = sla.qr(B, mode="economic")
-    rdiag = np.abs(np.diag(R))
-    if rdiag.size == 0 or rdiag.min() <= max(n, m) * np.finfo(float).eps * rdiag.max():
+    qr = input_qr(B)  # the same rank test as designer.assign's
+    if qr is None:
         raise InvalidInputError(
             "B has dependent columns (Ker B ≠ 0); remove redundant inputs so that B has "
             "full column rank."
         )
+    Q, R, inv_perm = qr
 
     def solve_qr(X: np.ndarray) -> np.ndarray:
         with np.errstate(over="ignore", invalid="ignore"):
-            return _representable(np.asarray(sla.solve_triangular(R, Q.conj().T @ X)))
+            W = np.asarray(sla.solve_triangular(R, Q.conj().T @ X))
+            return _representable(W[inv_perm])
 
     def miss_qr(X: np.ndarray) -> np.ndarray:
         return np.asarray(X - Q @ (Q.conj().T @ X))

@@ -180,3 +180,30 @@ def test_check_conditions_near_1e200_does_not_overflow():
         assert got.condition_iii.failing_columns == ref.condition_iii.failing_columns
     got = designer.check_conditions(EYE2 * 1e200, [[1e200], [0]], [0, -1], EYE2)
     assert got.condition_i.failing_eigenvalues[0] == 1e200  # the unreachable state's mode
+
+
+def test_optimize_and_assign_agree_on_dependent_inputs():
+    """optimize's unpivoted QR (min/max of |diag R|) judged the second column's residual
+    against the first column's tiny norm and accepted this B, numerically of rank 1
+    (σ₂/σ₁ < 3ε); assign's pivoted test (relative to the largest column) refuses it."""
+    from designer import optimize
+
+    B = np.array(
+        [
+            [3.45584192064786e-07, 0.20082523053295329],
+            [3.304370761833871e-07, 0.19202296726790524],
+            [9.053558666731177e-07, 0.5261186848641314],
+        ]
+    )
+    s = np.linalg.svd(B, compute_uv=False)
+    assert s[-1] <= 3 * np.finfo(float).eps * s[0]  # numerically dependent columns
+    with pytest.raises(InvalidInputError, match=r"B has dependent columns \(Ker B ≠ 0\)"):
+        designer.assign(np.zeros((3, 3)), B, [-1, -2, -3], np.eye(3))
+    with pytest.raises(InvalidInputError, match=r"B has dependent columns \(Ker B ≠ 0\)"):
+        optimize._input_inverse(B)
+    # an independent, badly scaled B: both solve it, and B⁺(B X) = X
+    C = np.array([[1.0, 0.0], [0.0, 1e-8], [1.0, 1.0]])
+    solve, miss = optimize._input_inverse(C)
+    X = np.array([[1.0, -2.0], [3.0, 0.5]])
+    np.testing.assert_allclose(solve(C @ X), X, rtol=1e-7)
+    np.testing.assert_allclose(miss(C @ X), 0, atol=1e-12)
