@@ -30,6 +30,7 @@ test: $(STAMP) lint $(TS_DEPS)
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/run_all.py
+	$(BIN)/python benchmarks/publish.py
 
 openapi: $(STAMP)
 	$(BIN)/python -m service.export_openapi openapi/openapi.json

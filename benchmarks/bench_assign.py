@@ -76,8 +76,8 @@ def main() -> None:
     )
     body += (
         "\n\n`assign` computes the gain *and* verifies it (residual ‖MV − VJ‖ on the returned "
-        "gain, cond(V) estimate, graph). `place_poles` assigns eigenvalues only (one run, "
-        "skipped — — once a run exceeds ~8 s)."
+        "gain, cond(V) estimate, graph). `place_poles` assigns eigenvalues only (one run per "
+        "size; larger sizes are skipped, shown as —, once a run exceeds ~8 s)."
     )
     report("assign", "Eigenstructure assignment vs a bare solve and place_poles", body)
 
