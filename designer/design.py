@@ -60,8 +60,12 @@ class Verification:
         The problem's convergence conditions hold on the actual closed loop
         (Problem 1: ``M f = 0``, 0 a simple eigenvalue, all others ``Re < 0``).
     margin : float
-        Convergence rate: ``−max Re λ`` over the eigenvalues other than the
-        formation's (negative or zero when it does not converge).
+        ``−max Re λ`` over the non-formation eigenvalues, as assigned (custom)
+        or read off the structure (closed forms): the convergence rate *when*
+        ``converges`` is True.  It is not a verdict by itself: it can be
+        positive with ``converges=False`` (a residual that does not certify
+        it, ``formation_residual > tolerance``, a cycle that is not circulant,
+        a zero that is not simple) — see ``converges`` and ``notes``.
     residual : float
         Relative residual of the assigned structure on the returned numbers
         (``‖M V − V J‖ / ((‖A‖ + ‖B‖‖F‖)‖V‖)``, or the structured analogue).
@@ -78,7 +82,13 @@ class Verification:
         topological order with a known diagonal, or circulant), ``"residual"``
         (assigned eigenstructure certified by its residual), ``"eigensolve"``.
     left_eigenvector : ndarray or None
-        ``w`` with ``wᵀ M = 0`` and ``wᵀ f = 1``: ``x(t) → (wᵀ x(0)) f``.
+        Problem 1 (scalable, hierarchical, repairs): ``w`` with ``wᵀ M = 0``
+        and ``wᵀ f = 1``, so that ``x(t) → (wᵀ x(0)) f``.  Problem 3
+        (circular): the left eigenvector ``w₀`` of the eigenvalue 0 with
+        ``w₀ᵀ 1 = 1`` and ``w₀ᵀ f = 0`` — the centre is ``c = w₀ᵀ x(0)``; both
+        rows (for 0 and ``jb``) are in ``extras["left_eigenvectors"]``.
+        Problem 2 (rigid): None (the leaders' law is nonlinear).  None also
+        when it is not representable or not accurate (a note says why).
     notes : tuple of str
         Anything a user should know (why it does not converge, …).
     """

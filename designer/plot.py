@@ -58,6 +58,9 @@ def subplots(
     Like ``pyplot.subplots`` but without pyplot: the figure is not registered
     anywhere and is freed with its last reference.
     """
+    for name, value in (("nrows", nrows), ("ncols", ncols)):
+        if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < 1:
+            raise InvalidInputError(f"{name} must be a positive integer, got {value!r}.")
     if figsize is None:
         figsize = (4.8 * ncols, 4.6 * nrows)
     fig = Figure(figsize=figsize, layout="constrained")
@@ -311,13 +314,29 @@ def _graph_and_positions(graph: Any, positions: Any) -> tuple[Graph, np.ndarray 
         )
     if positions is None:
         return graph, default
-    pos = np.asarray(positions)
+    try:
+        pos = np.asarray(positions)
+    except (TypeError, ValueError) as err:  # ragged lists
+        raise InvalidInputError(
+            f"positions must be {graph.n} finite points (complex, or an n×2 array of x, y): {err}"
+        ) from err
+    if pos.dtype.kind not in "biufc":
+        raise InvalidInputError(
+            f"positions must be numbers (complex, or an n×2 array of x, y), got dtype {pos.dtype}."
+        )
     if pos.ndim == 2 and pos.shape == (graph.n, 2) and not np.iscomplexobj(pos):
         pos = pos[:, 0] + 1j * pos[:, 1]
-    if pos.shape != (graph.n,) or not np.all(np.isfinite(pos)):
+    if pos.shape != (graph.n,):
         raise InvalidInputError(
             f"positions must be {graph.n} finite points (complex, or an n×2 array of x, y), "
             f"got shape {np.shape(positions)}."
+        )
+    bad = np.flatnonzero(~np.isfinite(pos))
+    if bad.size:
+        raise InvalidInputError(
+            f"positions must be finite (entry {int(bad[0])} is {pos[bad[0]]}); give every "
+            "agent a finite position.",
+            nodes=bad.tolist(),
         )
     return graph, pos.astype(complex)
 

@@ -640,3 +640,21 @@ def test_two_leader_marginal_eigenvalues_held_to_leader_scale(problem):
     miss = max(min(abs(e - m) for e in ev[-2:]) for m in marginal)
     assert miss > 1e-9  # the case is a real one: rounding moves the marginal modes past tol
     assert not d.verification.converges
+    # review F7: margin is −max Re λ of the followers as designed, not a verdict
+    assert d.verification.margin == pytest.approx(1e3)
+
+
+def test_circular_left_eigenvector_is_the_centre_row():
+    """review F5: for Problem 3 it is w₀ with w₀ᵀM = 0, w₀ᵀ1 = 1, w₀ᵀf = 0 (the centre)."""
+    f = np.array([1, 2j, -1, 0.5])
+    d = circular_motion(np.zeros(4), np.ones(4), f, 1.0)
+    M = _dense_loop(d)
+    w = d.verification.left_eigenvector
+    np.testing.assert_allclose(w @ M, 0, atol=1e-12)
+    assert w @ np.ones(4) == pytest.approx(1)
+    assert abs(w @ f) <= 1e-12
+    x0 = np.array([0.3, -1j, 2.0, 1 + 1j])
+    x_t = sla.expm(M * 40 * np.pi) @ x0  # t = 20 turns: x → c·1 + c' f e^{jbt}, e^{jbt} = 1
+    np.testing.assert_allclose(
+        x_t - (w @ x0) * np.ones(4), (d.extras["left_eigenvectors"][1] @ x0) * f, atol=1e-8
+    )

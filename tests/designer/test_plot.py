@@ -14,7 +14,7 @@ from matplotlib.image import imread
 from matplotlib.lines import Line2D
 from matplotlib.patches import Circle, FancyArrowPatch
 
-from designer import InvalidInputError, assign, plot, simulate
+from designer import InvalidInputError, assign, formation, plot, simulate
 from tests import paper_data as P
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -249,3 +249,20 @@ def test_legend_proxy_lines_are_not_data(pentagon_traj):
     on_axes = fig.axes[0].get_lines()
     assert all(isinstance(ln, Line2D) for ln in on_axes)
     assert len(on_axes) == 5 * 3 + 1  # path, start, end per agent, and the outline
+
+
+def test_plot_messages_name_the_real_problem():
+    """review F8: a NaN position was reported as a wrong shape; subplots(0, 1) leaked
+    matplotlib's ValueError."""
+    d = formation(np.zeros(3), np.ones(3), np.array([1.0, 2, 3]), topology="star")
+    with pytest.raises(InvalidInputError, match=r"positions must be finite \(entry 1 is nan\)"):
+        plot.topology(d, positions=[1, np.nan, 2])
+    with pytest.raises(InvalidInputError, match=r"positions must be finite \(entry 2 is"):
+        plot.topology(d, positions=[[0, 0], [1, 0], [np.inf, 1]])
+    with pytest.raises(InvalidInputError, match="positions must be numbers"):
+        plot.topology(d, positions=["a", "b", "c"])
+    for rows, cols, name in ((0, 1, "nrows"), (1, -2, "ncols"), (1.5, 1, "nrows")):
+        with pytest.raises(InvalidInputError, match=f"{name} must be a positive integer"):
+            plot.subplots(rows, cols)
+    fig, axes = plot.subplots(2, 3)
+    assert axes.shape == (2, 3)
