@@ -4,10 +4,11 @@ README, nothing else different."""
 
 from __future__ import annotations
 
-import re
 from pathlib import Path
 
 import pytest
+
+from scripts.publish import as_in_readme as _as_in_readme
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -16,12 +17,6 @@ COPIES = {
     "docs/service.md": ("## The service", "## Clients"),
     "docs/reliability.md": ("## Reliability and access control", "## Measured"),
 }
-
-
-def _as_in_readme(page: str) -> str:
-    """A docs page as the README prints it: headings demoted, ``other.md#x`` links as ``#x``."""
-    text = re.sub(r"^(#+) ", r"#\1 ", page, flags=re.M)
-    return re.sub(r"\]\((?:service|reliability|clients)\.md(#[^)]*)\)", r"](\1)", text)
 
 
 def _readme_section(start: str, stop: str) -> str:
