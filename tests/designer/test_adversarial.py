@@ -521,6 +521,9 @@ def test_structured_formation_scale_invariance(data, n, topology):
     reference = outcome(lambda: formation(a, b, f, topology=topology, **kwargs))
     assume(reference is not None)
     k = data.draw(st.integers(-1000, 1000))
+    # the same formation only when 2ᵏ f is exact (an entry scaled into the subnormals, like
+    # an imaginary part of 1e-106 times 2⁻⁹⁸⁸, is rounded: a different f, a different gain)
+    assume(np.array_equal((f * 2.0**k) * 2.0**-k, f))
     scaled = outcome(lambda: formation(a, b, f * 2.0**k, topology=topology, **kwargs))
     assert scaled is not None, f"formation scaled by 2^{k} was refused"
     check_design(scaled)
