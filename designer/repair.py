@@ -25,7 +25,13 @@ import scipy.linalg as sla
 import scipy.sparse as sp
 
 from ._checks import as_block_sizes, as_matrix, as_vector
-from ._linalg import column_scales, divide_exactly, factor_eigenvectors, safe_norm
+from ._linalg import (
+    column_scales,
+    divide_exactly,
+    factor_eigenvectors,
+    power_of_two_scale,
+    safe_norm,
+)
 from .assign import Assignment
 from .design import Agents, FormationDesign, RepairResult, Verification
 from .errors import IllConditionedError, InvalidInputError
@@ -65,21 +71,9 @@ def _require_finite(x: np.ndarray, what: str) -> None:
     )
 
 
-def _power_of_two_scale(x: np.ndarray) -> float:
-    """A power of two near ``max |x|`` (1 for zero): dividing by it is exact.
-
-    As :func:`designer._linalg.power_of_two_scale`, but capped at 2¹⁰²³ so that
-    entries above 2¹⁰²³ ≈ 9e307 do not overflow the scale itself.
-    """
-    peak = float(np.max(np.abs(x))) if np.size(x) else 0.0
-    if peak == 0.0 or not np.isfinite(peak):
-        return 1.0
-    return float(np.ldexp(1.0, min(int(np.frexp(peak)[1]), 1023)))
-
-
 def _change(F_hat: np.ndarray, F: np.ndarray) -> float:
     """``‖F̂ − F‖_F`` without overflow: both scaled exactly by one power of two first."""
-    s = max(_power_of_two_scale(F_hat), _power_of_two_scale(F))
+    s = max(power_of_two_scale(F_hat), power_of_two_scale(F))
     unit = safe_norm(divide_exactly(F_hat, s) - divide_exactly(F, s))
     with np.errstate(over="ignore"):
         change = s * unit
@@ -331,7 +325,7 @@ def problem1_verification(
     order = np.lexsort((lam.imag, -lam.real))
     lam, vecs = lam[order], vecs[:, order]
     # residuals on M scaled exactly by a power of two (‖M‖ of entries above 1e154 overflows)
-    s_M = _power_of_two_scale(M)
+    s_M = power_of_two_scale(M)
     M_unit = divide_exactly(M, s_M)
     M_norm = safe_norm(M_unit)
     eig_residual = safe_norm(M_unit @ vecs - vecs * divide_exactly(lam, s_M)) / max(
@@ -367,7 +361,7 @@ def problem1_verification(
         )
         return verification, lam, vecs
     f = np.asarray(formation, dtype=np.complex128)
-    s_f = _power_of_two_scale(f)
+    s_f = power_of_two_scale(f)
     f_unit = divide_exactly(f, s_f)
     f_norm = safe_norm(f_unit)
     formation_residual = safe_norm(M_unit @ f_unit) / max(M_norm * f_norm, 1e-300)

@@ -38,7 +38,13 @@ from scipy.sparse.linalg import aslinearoperator, expm_multiply, onenormest, spl
 from scipy.special import gammaln
 
 from ._checks import as_vector
-from ._linalg import column_scales, divide_exactly, factor_eigenvectors, safe_norm
+from ._linalg import (
+    column_scales,
+    divide_exactly,
+    factor_eigenvectors,
+    power_of_two_scale,
+    safe_norm,
+)
 from .assign import Assignment
 from .design import FormationDesign
 from .errors import IllConditionedError, InvalidInputError, SolverError
@@ -467,8 +473,8 @@ def _cycle_states(s: float, f: np.ndarray, x0: np.ndarray, times: np.ndarray) ->
     ~300 orders of magnitude) leave inf/NaN, which the caller checks.
     """
     n = f.size
-    sx = _power_of_two(x0)
-    fs, xs = divide_exactly(f, _power_of_two(f)), divide_exactly(x0, sx)
+    sx = power_of_two_scale(x0)
+    fs, xs = divide_exactly(f, power_of_two_scale(f)), divide_exactly(x0, sx)
     X = np.empty((times.size, n), dtype=np.complex128)
     with np.errstate(over="ignore", invalid="ignore"):
         Y0 = np.fft.fft(xs / fs)
@@ -764,7 +770,7 @@ def _span_distance(x: np.ndarray, basis: np.ndarray, scale: float) -> float:
     """
     B = np.asarray(basis, dtype=np.complex128)
     B = B[:, np.any(B != 0, axis=0)]
-    residual_scale = _power_of_two(x)
+    residual_scale = power_of_two_scale(x)
     xs = divide_exactly(x, residual_scale)
     if B.shape[1]:
         B = B * column_scales(B)[np.newaxis, :]
@@ -834,7 +840,7 @@ def _scalable_metrics(
     return distance, limit, metrics
 
 
-def _times_power_of_two(z: complex, d: float) -> complex | None:
+def _timespower_of_two_scale(z: complex, d: float) -> complex | None:
     """``z·d`` for a power of two ``d``, None when it is not representable."""
     with np.errstate(over="ignore", invalid="ignore"):
         out = complex(z.real * d, z.imag * d)
@@ -847,7 +853,7 @@ def _coefficient(v: np.ndarray, x: np.ndarray) -> complex | None:
     Computed from ``v`` and ``x`` scaled exactly by powers of two (``vᴴv`` of a
     formation of size 1e200 overflows, and BLAS does so silently).  O(n).
     """
-    sv, sx = _power_of_two(v), _power_of_two(x)
+    sv, sx = power_of_two_scale(v), power_of_two_scale(x)
     vs, xs = divide_exactly(v, sv), divide_exactly(x, sx)
     with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
         unit = complex(np.vdot(vs, xs) / np.vdot(vs, vs))
@@ -869,14 +875,6 @@ def _coefficient_metrics(
         notes.append("the coefficient c of the limit c·v is not representable in double precision")
 
 
-def _power_of_two(x: np.ndarray) -> float:
-    """A power of two near ``max |x|`` (1 for zero), capped at 2¹⁰²³ (no overflow of its own)."""
-    peak = float(np.max(np.abs(x))) if np.size(x) else 0.0
-    if peak == 0.0 or not np.isfinite(peak):
-        return 1.0
-    return float(np.ldexp(1.0, min(int(np.frexp(peak)[1]), 1023)))
-
-
 def _rotation_rate(
     times: np.ndarray, states: np.ndarray, f: np.ndarray, notes: list[str]
 ) -> float | None:
@@ -887,7 +885,7 @@ def _rotation_rate(
         return None
     # f scaled by a power of two: lstsq's cut-off would drop 1 next to a huge f, and
     # only the phase of the coefficient is used
-    basis = np.column_stack([np.ones_like(f), divide_exactly(f, _power_of_two(f))])
+    basis = np.column_stack([np.ones_like(f), divide_exactly(f, power_of_two_scale(f))])
     coeffs = np.linalg.lstsq(basis, states[-tail:].T, rcond=None)[0][1]
     if np.any(coeffs == 0):
         notes.append("the formation component vanished: no rotation rate")
@@ -969,7 +967,9 @@ def _rigid_metrics(
     # distance to {c·1 + d f e^{jθ}}: remove means, best θ aligns d·f with x
     xc = xT - xT.mean()
     fc = f - f.mean()
-    inner = np.vdot(divide_exactly(fc, _power_of_two(fc)), divide_exactly(xc, _power_of_two(xc)))
+    inner = np.vdot(
+        divide_exactly(fc, power_of_two_scale(fc)), divide_exactly(xc, power_of_two_scale(xc))
+    )
     rotation = np.exp(1j * np.angle(inner)) if inner != 0 else 1.0
     residual = xc - d * rotation * fc
     distance = _relative(safe_norm(residual), _scale(xT, x0))
@@ -1365,7 +1365,7 @@ def simulate(
             assert plan.column_scale is not None
             d_k = float(plan.column_scale[k])
             c_fit = _coefficient(plan.eigenvectors[:, k], xT)
-            c_pred = _times_power_of_two(complex(modal_z0[k]), d_k)
+            c_pred = _timespower_of_two_scale(complex(modal_z0[k]), d_k)
             _coefficient_metrics(metrics, c_fit, c_pred, notes)
     metrics.update(info)
     metrics["final_time"] = T
