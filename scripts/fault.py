@@ -41,6 +41,7 @@ import os
 import platform
 import signal
 import socket
+import statistics
 import threading
 import time
 from collections.abc import Callable
@@ -318,7 +319,7 @@ def check_client_disconnect(facts: list[str]) -> None:
         time.sleep(1.0)
         files0, threads0, rss0 = open_files(pid), thread_count(pid), resident_mb(pid)
         decoders0 = len(server.decoder_pids())
-        rounds, batches, rss = 3, 4, [rss0]
+        rounds, batches, rss = 3, 6, [rss0]
         for _ in range(batches):
             _hang_ups(base, dense, convex, rounds)
             # the abandoned work finishes in its threads; then everything is back
@@ -347,10 +348,15 @@ def check_client_disconnect(facts: list[str]) -> None:
             f"threads), decoder processes {decoders0} → {decoders}; resident memory after each "
             f"batch of {3 * rounds}: " + " → ".join(f"{m:.0f}" for m in rss) + " MB"
         )
-        # allocator caches fill in the first batches; an answer kept per hang-up would add
-        # about 12 MB each (36 MB a batch) in every batch, the last two as well
-        later = rss[-1] - rss[-3]
-        expect(later < 12 * rounds, f"resident memory grew {later:.0f} MB in the last 2 batches")
+        # allocator caches fill in the first batch, then resident memory wanders by ±30 MB
+        # (10 batches measured 223 → 463 → 479 → 470 → 482 → 471 → 476 → 483 → 480 → 481 →
+        # 469 MB); an answer kept per hang-up would add about 12 MB each, 36 MB a batch, so
+        # the median of batches 4–6 would be about 108 MB above that of batches 1–3
+        later = statistics.median(rss[-3:]) - statistics.median(rss[1:4])
+        expect(
+            later < 1.5 * 12 * rounds,
+            f"resident memory grew {later:.0f} MB from batches 1–3 to batches 4–6 (medians)",
+        )
         r = post(base, "/v1/assign", dense)
         expect(r.status_code == 200, f"dense design after the hang-ups: {r.status_code}")
         residual = dense_residual(r.content, inputs)
