@@ -142,12 +142,13 @@ class Graph:
         That is, the source components are exactly the singletons ``{r}``
         (SPEC §3: Problem 2 needs a 2-rooted topology with roots 0 and 1).
         """
-        wanted = {(int(r),) for r in roots}
-        return (
-            len(wanted) == len(roots)
-            and self.rooted_count == len(wanted)  # the listed components may be truncated
-            and set(self.source_components) == wanted
-        )
+        wanted = {int(r) for r in roots}
+        if len(wanted) != len(roots) or not all(0 <= r < self.n for r in wanted):
+            return False
+        # {r} is a source component iff no edge enters r; with exactly len(roots) source
+        # components those are all of them (exact also beyond the listed components)
+        entered = np.isin(np.fromiter(wanted, dtype=np.int64), self.targets)
+        return self.rooted_count == len(wanted) and not bool(np.any(entered))
 
     def has_edge(self, source: int, target: int) -> bool:
         return bool(np.any((self.sources == source) & (self.targets == target)))

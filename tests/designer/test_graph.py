@@ -186,3 +186,17 @@ def test_is_k_rooted_is_not_fooled_by_the_truncated_list():
     g = graph_of(np.zeros((65, 65)))  # 65 singleton sources, 64 of them listed
     assert not g.is_k_rooted(range(64))
     assert graph_of(np.zeros((2, 2))).is_k_rooted([0, 1])
+
+
+def test_is_k_rooted_beyond_the_listed_components():
+    """More roots than MAX_LISTED_COMPONENTS: decided from the edges, not the listed 64."""
+    n = 100
+    assert graph_of(np.zeros((n, n))).is_k_rooted(range(n))
+    M = np.zeros((n, n))
+    M[1, 0] = 1.0  # 0 → 1: every node but 1 is a root on its own
+    g = graph_of(M)
+    others = [i for i in range(n) if i != 1]
+    assert g.is_k_rooted(others)
+    assert not g.is_k_rooted(range(n))  # 1 is entered by an edge
+    assert not g.is_k_rooted(others[:-1])  # a source component left out
+    assert not g.is_k_rooted([*others[:-1], n])  # no node n
