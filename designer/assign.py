@@ -509,14 +509,6 @@ def assign(
         ),
     )
 
-    real_data = not (np.iscomplexobj(A_) or np.iscomplexobj(B_))
-    is_real = False
-    if real_data and _self_conjugate_eigenvalues(lam):
-        imag = float(np.abs(F.imag).max()) if F.size else 0.0
-        if imag <= np.sqrt(np.finfo(float).eps) * max(1.0, float(np.abs(F).max())):
-            F = np.ascontiguousarray(F.real)
-            is_real = True
-
     with np.errstate(over="ignore", invalid="ignore"):
         if diag_A and diag_B:
             M = np.diag(B_)[:, None] * F
@@ -529,6 +521,25 @@ def assign(
             "the closed loop A + B F overflows double precision; rescale the inputs or the states."
         ),
     )
+
+    # a real gain when the data are real, the eigenstructure self-conjugate, and dropping
+    # Im F moves the closed loop by rounding only: |B Im F| (bounded row by row, O(nm + n²))
+    # against M's scale — not Im F against F's largest entry, which a row with a tiny bᵢ
+    # (and so a huge gain) would make hide a needed imaginary part in every other row
+    real_data = not (np.iscomplexobj(A_) or np.iscomplexobj(B_))
+    is_real = False
+    if real_data and _self_conjugate_eigenvalues(lam):
+        if not np.iscomplexobj(F):
+            is_real = True
+        else:
+            row_imag = np.abs(F.imag).max(axis=1) if F.size else np.zeros(m)
+            with np.errstate(over="ignore", invalid="ignore"):
+                moved = np.abs(np.diag(B_)) * row_imag if diag_B else np.abs(B_) @ row_imag
+            peak = float(np.abs(M).max()) if M.size else 0.0
+            if float(moved.max(initial=0.0)) <= np.sqrt(np.finfo(float).eps) * max(1.0, peak):
+                F = np.ascontiguousarray(F.real)
+                M = np.ascontiguousarray(M.real)  # A, B real: the real part is A + B Re F
+                is_real = True
 
     residual, residual_method = _relative_residual(
         F, V, T, B_ if not diag_B else np.diag(B_), diag_B, A_norm, B_norm

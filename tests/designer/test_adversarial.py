@@ -755,3 +755,29 @@ def test_equilibrated_columns_accept_a_huge_formation_column():
     assert design.verification.converges
     check_design(design)
     assert predict_edges([0.0, -1.0, -2.0], V).edges == result.graph.edges
+
+
+def test_a_tiny_input_gain_does_not_make_another_rows_gain_real():
+    """Found by test_simulate_is_honest: b₁ = 5e-254 makes row 1 of F about 1e256, and the
+    realness test compared Im F with that largest entry, so row 0's needed imaginary part
+    (about 500) was dropped: the returned loop missed (A + B F) V = V Λ by 0.33 in column 1
+    while the reported residual was 3e-254, and the modal trajectory was 20 % off."""
+    a = np.array([-1.827439814661655, 1.5])
+    b = np.array([-0.3680096238139797, 5.332797533613587e-254])
+    f = np.array([1.0000000002e-61 + 9.68514496656e-312j, -1.15e-69 + 5.845287866872493e-71j])
+    V = np.array(
+        [
+            [f[0], 1.0397760184478197 - 0.5717867494277682j],
+            [f[1], -1.0224080165392606 + 0.14819739096088033j],
+        ]
+    )
+    design = formation(a, b, f, topology="custom", eigenvalues=[0.0, -1100.0], eigenvectors=V)
+    F = dense(design.gain)
+    assert np.iscomplexobj(F) and not design.verification.is_real
+    M = exact_closed_loop(np.diag(a), np.diag(b), F)
+    with mpmath.workdps(DPS):
+        for k, lam_k in enumerate([0.0, -1100.0]):
+            v = mp_vector(V[:, k] / np.abs(V[:, k]).max())
+            miss = ratio(mpmath.norm(M * v - lam_k * v), mp_fro(M) * mpmath.norm(v))
+            assert miss <= 1e-12, (k, miss)
+    check_design(design)
