@@ -34,7 +34,7 @@ import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components
 
 from . import topologies
-from ._checks import as_block_sizes, as_matrix, as_vector
+from ._checks import as_block_sizes, as_matrix, as_positive, as_vector
 from ._linalg import divide_exactly, power_of_two_scale, safe_norm
 from .assign import assign
 from .design import Agents, FormationDesign, Verification
@@ -794,13 +794,9 @@ def _topology_choice(name: str, value: Any, allowed: Sequence[str]) -> str | Cal
 
 
 def _positive(name: str, value: Any) -> float:
-    try:
-        x = float(value)
-    except (TypeError, ValueError) as err:
-        raise InvalidInputError(f"{name} must be a positive number, got {value!r}.") from err
-    if not (np.isfinite(x) and x > 0):
-        raise InvalidInputError(f"{name} must be a positive finite number, got {value!r}.")
-    return x
+    out = as_positive(name, value)
+    assert out is not None  # as_positive returns None only with allow_none
+    return out
 
 
 def hierarchical(
