@@ -603,17 +603,16 @@ def _custom_eigenstructure(
     return k0, lam, V, sizes
 
 
-def formation_column(
-    lam: np.ndarray, V: np.ndarray, sizes: np.ndarray, f: np.ndarray, tol: float, what: str
+def parallel_eigenvector(
+    lam: np.ndarray, V: np.ndarray, sizes: np.ndarray, f: np.ndarray, tol: float
 ) -> int:
-    """The column of ``V`` that is ``f`` (up to a factor) with the eigenvalue 0 (to ``tol``).
+    """The column of ``V`` that is ``f`` up to a factor, or -1 when none is.
 
     Only first columns of Jordan blocks are candidates (eigenvectors, not
     generalized ones); a candidate is parallel to ``f`` when the sine of the
     angle, ``‖v̂ − (f̂ᴴv̂) f̂‖``, is at most ``√tol``.  Among several the one
-    with the smallest ``|λ|`` is taken; its eigenvalue must satisfy
-    ``|λ| ≤ tol`` (absolute), else InvalidInputError says so.  ``what`` names
-    the caller in the messages.  O(n²).
+    with the smallest ``|λ|`` is taken.  Columns and ``f`` are compared scaled
+    by powers of two, so their size does not matter.  O(n²).
     """
     starts = np.concatenate(([0], np.cumsum(sizes)[:-1])).astype(np.int64)
     f_unit = divide_exactly(f, power_of_two_scale(f))
@@ -628,6 +627,19 @@ def formation_column(
         gap = safe_norm(v - np.vdot(f_unit, v) * f_unit)
         if gap <= np.sqrt(tol) and (best < 0 or abs(lam[k]) < abs(lam[best])):
             best = k
+    return best
+
+
+def formation_column(
+    lam: np.ndarray, V: np.ndarray, sizes: np.ndarray, f: np.ndarray, tol: float, what: str
+) -> int:
+    """The column of ``V`` that is ``f`` (up to a factor) with the eigenvalue 0 (to ``tol``).
+
+    The column is :func:`parallel_eigenvector`'s; its eigenvalue must satisfy
+    ``|λ| ≤ tol`` (absolute), else InvalidInputError says so.  ``what`` names
+    the caller in the messages.  O(n²).
+    """
+    best = parallel_eigenvector(lam, V, sizes, f, tol)
     if best < 0:
         raise InvalidInputError(
             f"{what}: Problem 1 needs the formation f as the eigenvector of the eigenvalue 0, "

@@ -39,7 +39,7 @@ from ._linalg import divide_exactly, power_of_two_scale, safe_norm
 from .assign import assign
 from .design import Agents, FormationDesign, Verification
 from .errors import DesignError, InvalidInputError
-from .formations import _tolerance, as_agents
+from .formations import _tolerance, as_agents, parallel_eigenvector
 from .graph import DEFAULT_TOL, graph_of
 from .topologies import ZERO_FORMATION  # |f_i| at or below this fraction of max |f| is zero
 
@@ -304,27 +304,12 @@ def _formation_column(
 ) -> int:
     """The column of ``V`` that is the configuration ``g`` (up to scale), eigenvalue 0.
 
-    It must start a Jordan block (an eigenvector, not a generalized one), be
-    parallel to ``g`` to ``√tol`` and have the eigenvalue 0 to ``tol``
-    (absolute: a positive "zero" next to fast modes would let the group
-    drift along ``g``).  Columns and ``g`` are compared scaled by powers of
-    two, so their size does not matter.  O(n²).
+    It must start a Jordan block, be parallel to ``g`` to ``√tol``
+    (:func:`designer.formations.parallel_eigenvector`) and have the eigenvalue
+    0 to ``tol`` (absolute: a positive "zero" next to fast modes would let the
+    group drift along ``g``).  O(n²).
     """
-    starts = np.concatenate(([0], np.cumsum(sizes)[:-1])).astype(np.int64)
-    g_unit = divide_exactly(g, power_of_two_scale(g))
-    g_unit = g_unit / safe_norm(g_unit)
-    best = -1
-    for k in starts.tolist():
-        v = V[:, k]
-        v_unit = divide_exactly(v, power_of_two_scale(v))
-        norm = safe_norm(v_unit)
-        if norm == 0:
-            continue
-        # sin of the angle between v and g: ‖v̂ − (ĝᴴv̂) ĝ‖
-        v_unit = v_unit / norm
-        gap = safe_norm(v_unit - np.vdot(g_unit, v_unit) * g_unit)
-        if gap <= np.sqrt(tol) and (best < 0 or abs(lam[k]) < abs(lam[best])):
-            best = k
+    best = parallel_eigenvector(lam, V, sizes, g, tol)
     if best < 0:
         raise InvalidInputError(
             f"{what}: no eigenvector column is the configuration g (up to a factor); the "
