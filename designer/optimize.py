@@ -1937,25 +1937,31 @@ def design_topology(
         f"designed on {len(edges)} allowed edge(s) from a spanning tree rooted at {tree_root} "
         f"({certificate}, objective {objective})"
     ]
-    chosen: tuple[np.ndarray, dict[str, Any], SolverStats | None, Any] | None = None
-    if best is not None:
-        _, x, cert_used, stats = best
-        F_hat = pattern.gain(x)
-        F_hat = pattern.gain(x, drop=1e-9 * max(1.0, float(np.abs(F_hat).max())))
-        M_hat = A + B @ F_hat
-        rate, parts = _certificate_rate(cert_used, M_hat, "rows")
-        checked = problem1_verification(
-            M_hat,
+
+    def verified(F_: np.ndarray) -> tuple[np.ndarray, Any]:
+        """``A + B F`` of a gain that may be returned, and Problem 1 checked on it (with
+        its rounding): never on a closed form the gain was designed from."""
+        M_ = A + B @ F_
+        return M_, problem1_verification(
+            M_,
             f_check,
             is_real=real_model,
             tol=tol,
             notes=tuple(notes),
-            rounding=rounding_bound(agents, A, B, F_hat, M_hat),
+            rounding=rounding_bound(agents, A, B, F_, M_),
         )
+
+    chosen: tuple[np.ndarray, np.ndarray, dict[str, Any], SolverStats | None, Any] | None = None
+    if best is not None:
+        _, x, cert_used, stats = best
+        F_hat = pattern.gain(x)
+        F_hat = pattern.gain(x, drop=1e-9 * max(1.0, float(np.abs(F_hat).max())))
+        M_hat, checked = verified(F_hat)
+        rate, parts = _certificate_rate(cert_used, M_hat, "rows")
         rate_ok = objective == "margin" or rate >= alpha_ * (1 - 1e-6)
         if checked[0].converges and rate > 0 and rate_ok:
             cert_dict = _certificate_dict(cert_used, alpha_, rate, parts, "rows", 0)
-            chosen = (F_hat, cert_dict, stats, checked)
+            chosen = (F_hat, M_hat, cert_dict, stats, checked)
         else:
             notes.append(
                 f"the optimised gain failed the exact check (certified rate {rate:.3g}, "
@@ -1964,22 +1970,13 @@ def design_topology(
     else:
         notes.append("the certified model was infeasible; returning the spanning-tree start")
     if chosen is None:
-        # checked on A + B F₀ as computed from the returned gain, not on the tree's closed
-        # form M₀: a drift |aᵢ| ≫ |λ| cannot be cancelled in floating point
-        M_start = A + B @ F0
+        # A + B F₀ of the returned gain, not the tree's closed form M₀: a drift |aᵢ| ≫ |λ|
+        # cannot be cancelled in floating point
+        M_start, checked = verified(F0)
         rate, parts = _certificate_rate(cert, M_start, "rows")
         cert_dict = _certificate_dict(cert, alpha_, rate, parts, "rows", 0)
-        checked = problem1_verification(
-            M_start,
-            f_check,
-            is_real=real_model,
-            tol=tol,
-            notes=tuple(notes),
-            rounding=rounding_bound(agents, A, B, F0, M_start),
-        )
-        chosen = (F0, cert_dict, solves[-1] if solves else None, checked)
-    F_hat, cert_dict, stats_final, (verification, lam, vecs) = chosen
-    M_hat = A + B @ F_hat
+        chosen = (F0, M_start, cert_dict, solves[-1] if solves else None, checked)
+    F_hat, M_hat, cert_dict, stats_final, (verification, lam, vecs) = chosen
     return FormationDesign(
         problem="scalable",
         topology="designed",
