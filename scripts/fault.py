@@ -36,7 +36,6 @@ machine).  Linux only (processes are read from ``/proc``).
 from __future__ import annotations
 
 import argparse
-import base64
 import os
 import platform
 import signal
@@ -53,7 +52,7 @@ import httpx
 import numpy as np
 import orjson
 
-from scripts.server import ROOT, LiveServer, alive, children, write_result
+from scripts.server import ROOT, LiveServer, alive, binary, children, decode_array, write_result
 from service.examples import EXAMPLES
 
 HEADERS = {"content-type": "application/json"}
@@ -80,12 +79,6 @@ class Outcome:
 # --------------------------------------------------------------------------- requests
 
 
-def _binary(arr: np.ndarray, dtype: str) -> dict[str, Any]:
-    np_dtype = {"float64": "<f8", "complex128": "<c16", "int64": "<i8"}[dtype]
-    data = np.ascontiguousarray(arr, dtype=np_dtype)
-    return {"dtype": dtype, "shape": list(data.shape), "base64": base64.b64encode(data).decode()}
-
-
 def dense_request(n: int, seed: int = 5) -> tuple[bytes, dict[str, np.ndarray]]:
     """A dense assignment (binary form, parsed by the decoder process) and its inputs."""
     rng = np.random.default_rng(seed)
@@ -95,23 +88,22 @@ def dense_request(n: int, seed: int = 5) -> tuple[bytes, dict[str, np.ndarray]]:
         V += np.diag(0.3 * (rng.standard_normal(n - k) + 1j * rng.standard_normal(n - k)), k)
     lam = -1.0 - np.arange(n) / n
     body = {
-        "A": _binary(np.diag(a), "float64"),
-        "B": _binary(np.eye(n), "float64"),
-        "eigenvalues": _binary(lam, "float64"),
-        "eigenvectors": _binary(V, "complex128"),
+        "A": binary(np.diag(a)),
+        "B": binary(np.eye(n)),
+        "eigenvalues": binary(lam),
+        "eigenvectors": binary(V),
         "encoding": "base64",
     }
     return orjson.dumps(body), {"a": a, "V": V, "lam": lam}
 
 
 def dense_residual(answer: bytes, inputs: dict[str, np.ndarray]) -> float:
-    gain = orjson.loads(answer)["gain"]
-    F = np.frombuffer(base64.b64decode(gain["base64"]), dtype="<c16").reshape(gain["shape"])
+    F = decode_array(orjson.loads(answer)["gain"])
     a, V, lam = inputs["a"], inputs["V"], inputs["lam"]
     return float(np.linalg.norm((np.diag(a) + F) @ V - V * lam) / np.linalg.norm(V))
 
 
-def convex_repair_request(n: int) -> bytes:
+def convex_repair_body(n: int) -> dict[str, Any]:
     """A certified (convex) repair of a dense n-agent consensus gain: seconds of solver work."""
     rng = np.random.default_rng(3)
     lam = np.concatenate(([0.0], -1.0 - np.arange(n - 1) / n))
@@ -124,7 +116,7 @@ def convex_repair_request(n: int) -> bytes:
         for j in range(n)
         if i != j and (i + j) % 3 == 0
     ][:n]
-    body = {
+    return {
         "agents": {"a": [0.0] * n, "b": [1.0] * n},
         "gain": M.tolist(),
         "forbidden": forbidden,
@@ -133,7 +125,11 @@ def convex_repair_request(n: int) -> bytes:
         "eigenvalues": lam.tolist(),
         "eigenvectors": V.tolist(),
     }
-    return orjson.dumps(body)
+
+
+def convex_repair_request(n: int) -> bytes:
+    """:func:`convex_repair_body` as the bytes of a request body."""
+    return orjson.dumps(convex_repair_body(n))
 
 
 def small_design_ok(base_url: str, timeout: float = 30.0) -> bool:
@@ -272,34 +268,30 @@ def _socket_to(base_url: str) -> socket.socket:
     return sock
 
 
+def _send(base_url: str, path: str, body: bytes, upto: int | None = None) -> socket.socket:
+    """A raw POST of ``body`` (its first ``upto`` bytes only, when given) on a new socket."""
+    sock = _socket_to(base_url)
+    head = (
+        f"POST {path} HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+        f"Content-Length: {len(body)}\r\n\r\n"
+    ).encode()
+    sock.sendall(head + (body if upto is None else body[:upto]))
+    return sock
+
+
 def _hang_ups(base: str, dense: bytes, convex: bytes, rounds: int) -> None:
     """``rounds`` × three clients that hang up; a design must be answered after each round."""
     for _ in range(rounds):
         # (a) hang up mid-upload: headers and a quarter of the body
-        sock = _socket_to(base)
-        head = (
-            f"POST /v1/assign HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
-            f"Content-Length: {len(dense)}\r\n\r\n"
-        ).encode()
-        sock.sendall(head + dense[: len(dense) // 4])
+        sock = _send(base, "/v1/assign", dense, upto=len(dense) // 4)
         time.sleep(0.2)
         sock.close()
         # (b) hang up mid-computation
-        sock = _socket_to(base)
-        head = (
-            f"POST /v1/repair HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
-            f"Content-Length: {len(convex)}\r\n\r\n"
-        ).encode()
-        sock.sendall(head + convex)
+        sock = _send(base, "/v1/repair", convex)
         time.sleep(0.5)
         sock.close()
         # (c) hang up before reading a large answer
-        sock = _socket_to(base)
-        head = (
-            f"POST /v1/assign HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
-            f"Content-Length: {len(dense)}\r\n\r\n"
-        ).encode()
-        sock.sendall(head + dense)
+        sock = _send(base, "/v1/assign", dense)
         sock.recv(1024)  # the answer has started
         sock.close()
         expect(small_design_ok(base), "a design failed right after a client hung up")

@@ -42,7 +42,6 @@ from __future__ import annotations
 
 import argparse
 import asyncio
-import base64
 import os
 import platform
 import sys
@@ -57,7 +56,7 @@ import numpy as np
 import orjson
 import scipy.sparse as sp
 
-from scripts.server import ROOT, LiveServer, write_result
+from scripts.server import ROOT, LiveServer, binary, decode_array, decode_matrix, write_result
 from service.examples import EXAMPLES
 
 #: the small designs: (label, endpoint, example) — n = 4 to 10, no convex solve
@@ -71,30 +70,6 @@ SMALL = (
     ("predict (n=4)", "/v1/topology/predict", "predict_square"),
 )
 HEADERS = {"content-type": "application/json"}
-
-
-def _binary(arr: np.ndarray, dtype: str) -> dict[str, Any]:
-    np_dtype = {"float64": "<f8", "complex128": "<c16", "int64": "<i8"}[dtype]
-    data = np.ascontiguousarray(arr, dtype=np_dtype)
-    return {"dtype": dtype, "shape": list(data.shape), "base64": base64.b64encode(data).decode()}
-
-
-def _decode(value: dict[str, Any]) -> np.ndarray:
-    dtype = {"float64": "<f8", "complex128": "<c16", "int64": "<i8"}[value["dtype"]]
-    raw = base64.b64decode(value["base64"])
-    return np.frombuffer(raw, dtype=dtype).reshape(value["shape"])
-
-
-def _coo_diagonal(values: np.ndarray) -> dict[str, Any]:
-    n = values.size
-    idx = np.arange(n, dtype=np.int64)
-    return {
-        "format": "coo",
-        "shape": [n, n],
-        "row": _binary(idx, "int64"),
-        "col": _binary(idx, "int64"),
-        "re": _binary(values, "float64"),
-    }
 
 
 @dataclass
@@ -118,10 +93,10 @@ def large_requests(seed: int = 11) -> list[Large]:
         V += np.diag(0.3 * (rng.standard_normal(n - k) + 1j * rng.standard_normal(n - k)), k)
     lam = -1.0 - np.arange(n) / n
     dense = {
-        "A": _coo_diagonal(a),
-        "B": _coo_diagonal(np.ones(n)),
-        "eigenvalues": _binary(lam, "float64"),
-        "eigenvectors": _binary(V, "complex128"),
+        "A": binary(sp.diags_array(a).tocoo()),
+        "B": binary(sp.eye_array(n).tocoo()),
+        "eigenvalues": binary(lam),
+        "eigenvectors": binary(V),
         "encoding": "base64",
     }
     m = 100_000
@@ -129,8 +104,8 @@ def large_requests(seed: int = 11) -> list[Large]:
     ha, hb = rng.uniform(-1, 1, m), rng.uniform(0.5, 2.0, m)
     hf = np.exp(1j * angles) * (1 + 0.1 * np.cos(7 * angles))
     hier = {
-        "agents": {"a": _binary(ha, "float64"), "b": _binary(hb, "float64")},
-        "formation": _binary(hf, "complex128"),
+        "agents": {"a": binary(ha), "b": binary(hb)},
+        "formation": binary(hf),
         "encoding": "base64",
     }
     return [
@@ -142,12 +117,6 @@ def large_requests(seed: int = 11) -> list[Large]:
             {"a": ha, "b": hb, "f": hf},
         ),
     ]  # fmt: skip
-
-
-def _coo(value: dict[str, Any]) -> sp.csr_array:
-    parts = [_decode(value[k]) for k in ("row", "col", "re")]
-    data = parts[2] + 1j * _decode(value["im"]) if "im" in value else parts[2]
-    return sp.csr_array((data, (parts[0], parts[1])), shape=tuple(value["shape"]))
 
 
 def check_hierarchical(data: dict[str, Any], a: np.ndarray, b: np.ndarray, f: np.ndarray) -> str:
@@ -163,7 +132,10 @@ def check_hierarchical(data: dict[str, Any], a: np.ndarray, b: np.ndarray, f: np
     only (the same closed form made every group).
     """
     n = f.size
-    M, F = _coo(data["closed_loop"]), _coo(data["gain"])
+    M, F = (
+        sp.csr_array(decode_matrix(data["closed_loop"])),
+        sp.csr_array(decode_matrix(data["gain"])),
+    )
     scale = float(abs(M).max())
     mismatch = float(abs(M - (sp.diags_array(a) + sp.diags_array(b) @ F)).max()) / scale
     if not mismatch < 1e-12:
@@ -171,7 +143,7 @@ def check_hierarchical(data: dict[str, Any], a: np.ndarray, b: np.ndarray, f: np
     Mf = float(np.linalg.norm(M @ f)) / (float(abs(M).sum(axis=0).max()) * np.linalg.norm(f))
     if not Mf < 1e-12:
         return f"hierarchical: ‖M f‖ / (‖M‖₁ ‖f‖) = {Mf:.1e}, f is not an equilibrium"
-    groups = [_decode(g) for g in data["structure"]["groups"]]
+    groups = [decode_array(g).astype(np.int64) for g in data["structure"]["groups"]]
     members = np.concatenate(groups)
     if members.size != n or not np.array_equal(np.sort(members), np.arange(n)):
         return "hierarchical: the groups are not a partition of the agents"
@@ -210,7 +182,7 @@ def check_large(item: Large, answer: bytes) -> str:
     """An independent check of one large answer ('' when it holds)."""
     data = orjson.loads(answer)
     if item.endpoint == "/v1/assign":
-        F = _decode(data["gain"])
+        F = decode_array(data["gain"])
         a, V, lam = item.inputs["a"], item.inputs["V"], item.inputs["lam"]
         residual = np.linalg.norm((np.diag(a) + F) @ V - V * lam) / np.linalg.norm(V)
         return "" if residual < 1e-8 else f"dense residual {residual:.2e}"

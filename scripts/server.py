@@ -14,10 +14,25 @@ import time
 from collections.abc import Mapping
 from pathlib import Path
 from types import TracebackType
+from typing import Any
 
 import httpx
 
-__all__ = ["ROOT", "LiveServer", "free_port", "children", "cmdline", "RESULTS", "write_result"]
+# the wire forms as the project's own client writes and reads them
+from formation_client._wire import decode_array, decode_matrix, encode_matrix
+
+__all__ = [
+    "ROOT",
+    "LiveServer",
+    "free_port",
+    "children",
+    "cmdline",
+    "RESULTS",
+    "write_result",
+    "binary",
+    "decode_array",
+    "decode_matrix",
+]
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "scripts" / "results"
@@ -61,6 +76,11 @@ def alive(pid: int) -> bool:
     except OSError:
         return False
     return stat.rsplit(")", 1)[1].split()[0] != "Z"
+
+
+def binary(value: Any) -> dict[str, Any]:
+    """An array, or a scipy.sparse matrix as coo, in the service's binary (base64) wire form."""
+    return encode_matrix(value, threshold=0)  # type: ignore[no-any-return]
 
 
 def write_result(name: str, text: str) -> Path:

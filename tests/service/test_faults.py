@@ -10,10 +10,10 @@ from __future__ import annotations
 import logging
 
 import anyio
-import numpy as np
 import pytest
 from threadpoolctl import threadpool_info
 
+from scripts.fault import convex_repair_body
 from service.main import create_app, limit_blas_threads
 from service.settings import Settings
 
@@ -100,27 +100,9 @@ def test_a_client_that_hangs_up_mid_body_is_not_a_server_error(small_limit_app, 
     assert any("POST /v1/assign client disconnected" in r.getMessage() for r in caplog.records)
 
 
-def _convex_repair(n: int) -> dict:
-    rng = np.random.default_rng(3)
-    lam = np.concatenate(([0.0], -1.0 - np.arange(n - 1) / n))
-    V = np.eye(n) + 0.3 * np.triu(rng.standard_normal((n, n)), 1)
-    V[:, 0] = 1.0
-    M = V @ np.diag(lam) @ np.linalg.inv(V)
-    pairs = [(j, i) for i in range(1, n) for j in range(n) if i != j and (i + j) % 3 == 0][:n]
-    return {
-        "agents": {"a": [0.0] * n, "b": [1.0] * n},
-        "gain": M.tolist(),
-        "forbidden": [{"source": j, "target": i} for j, i in pairs],
-        "method": "convex",
-        "formation": [1.0] * n,
-        "eigenvalues": lam.tolist(),
-        "eigenvectors": V.tolist(),
-    }
-
-
 def test_a_convex_request_over_its_time_limit_is_solver_failed_and_the_app_goes_on(make_client):
     c = make_client(convex_time_limit=0.001)
-    r = c.post("/v1/repair", json=_convex_repair(10))
+    r = c.post("/v1/repair", json=convex_repair_body(10))
     assert r.status_code == 422
     assert r.headers["content-type"] == "application/problem+json"
     problem = r.json()
@@ -128,7 +110,7 @@ def test_a_convex_request_over_its_time_limit_is_solver_failed_and_the_app_goes_
     assert problem["solver_status"] == "user_limit"  # Clarabel stopped at the time limit
     assert "fails the exact re-check on the returned numbers" in problem["detail"]
     # the same request with the default limit is a certified repair
-    ok = make_client().post("/v1/repair", json=_convex_repair(10))
+    ok = make_client().post("/v1/repair", json=convex_repair_body(10))
     assert ok.status_code == 200, ok.text
     assert c.get("/health").status_code == 200
 
@@ -161,7 +143,7 @@ def test_convex_models_over_the_convex_agent_limit_are_refused(make_client):
     """The time limit bounds the solver's iterations, not the model's set-up: n is capped."""
     assert Settings().max_convex_agents == 40
     c = make_client(max_convex_agents=8)
-    body = _convex_repair(10)
+    body = convex_repair_body(10)
     design = {"agents": body["agents"], "formation": body["formation"], "alpha": 0.5}
     for path, request in (("/v1/repair", body), ("/v1/topology/design", design)):
         r = c.post(path, json=request)
