@@ -60,29 +60,21 @@ EigenstructureSpec = Callable[[np.ndarray], Sequence[Any]]
 # -- groups ---------------------------------------------------------------------------------
 
 
-def balanced_groups(
+def balanced_group_sizes(
     n: int, *, group_count: int | None = None, group_size: int | None = None
-) -> list[np.ndarray]:
-    """Split agents ``0..n-1`` into consecutive groups of nearly equal size.
+) -> np.ndarray:
+    """The sizes of :func:`balanced_groups`' groups, without building them.
 
-    Parameters
-    ----------
-    n : int
-        Number of agents.
-    group_count : int, optional
-        Number of groups; default ``round(√n)`` (the paper's "balanced"
-        partition of Section VII: 500 agents → 16 groups of 23 and 6 of 22).
-    group_size : int, optional
-        Largest group size instead: ``ceil(n / group_size)`` groups.
+    Parameters and defaults as :func:`balanced_groups`.
 
     Returns
     -------
-    list of ndarray of int64
-        The groups, larger ones first, sizes differing by at most one.
+    ndarray of int64
+        One size per group, larger ones first, differing by at most one.
 
     Notes
     -----
-    O(n).
+    O(number of groups): a caller can check limits before any O(n) work.
     """
     if group_count is not None and group_size is not None:
         raise InvalidInputError("give group_count or group_size, not both.")
@@ -104,8 +96,36 @@ def balanced_groups(
     base, extra = divmod(n, count)
     sizes = np.full(count, base, dtype=np.int64)
     sizes[:extra] += 1
-    cuts = np.cumsum(sizes)[:-1]
-    return np.split(np.arange(n, dtype=np.int64), cuts)
+    return sizes
+
+
+def balanced_groups(
+    n: int, *, group_count: int | None = None, group_size: int | None = None
+) -> list[np.ndarray]:
+    """Split agents ``0..n-1`` into consecutive groups of nearly equal size.
+
+    Parameters
+    ----------
+    n : int
+        Number of agents.
+    group_count : int, optional
+        Number of groups; default ``round(√n)`` (the paper's "balanced"
+        partition of Section VII: 500 agents → 16 groups of 23 and 6 of 22).
+    group_size : int, optional
+        Largest group size instead: ``ceil(n / group_size)`` groups.
+
+    Returns
+    -------
+    list of ndarray of int64
+        The groups, larger ones first, sizes differing by at most one
+        (:func:`balanced_group_sizes`).
+
+    Notes
+    -----
+    O(n).
+    """
+    sizes = balanced_group_sizes(n, group_count=group_count, group_size=group_size)
+    return np.split(np.arange(n, dtype=np.int64), np.cumsum(sizes)[:-1])
 
 
 def _explicit_groups(groups: Any, n: int) -> list[np.ndarray]:

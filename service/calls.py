@@ -8,13 +8,14 @@ call, so that ``/v1/simulate`` can replay "the request that made" a design.
 
 from __future__ import annotations
 
-import math
+from collections import Counter
 from collections.abc import Callable
 from typing import Any
 
 import numpy as np
 
 import designer
+from designer.hierarchical import balanced_group_sizes
 
 from .errors import ServiceError
 from .responses import agents_arguments, check_agents
@@ -42,7 +43,6 @@ __all__ = [
     "check_simulation_limits",
     "check_render_agents",
     "check_hierarchical_groups",
-    "balanced_group_sizes",
     "check_extras",
     "design_size",
     "DESIGNERS",
@@ -164,23 +164,6 @@ def check_extras(
         check_render_agents(n, settings)
 
 
-def balanced_group_sizes(n: int, group_size: int | None) -> dict[int, int]:
-    """``{size: count}`` of the groups of ``designer.hierarchical.balanced_groups``, in O(1).
-
-    The same arithmetic (``ceil(n / group_size)`` groups, or ``round(√n)``;
-    sizes differing by at most one) without building the index arrays;
-    ``tests/service/test_limits.py`` compares the two.
-    """
-    if group_size is not None:
-        count = -(-n // int(group_size))
-    else:
-        count = max(1, int(round(math.sqrt(n))))
-    count = max(1, min(count, n))
-    base, extra = divmod(n, count)
-    sizes = {base + 1: extra, base: count - extra}
-    return {size: k for size, k in sizes.items() if k}
-
-
 def check_hierarchical_groups(body: HierarchicalRequest, settings: Settings) -> None:
     """Dense groups and a dense leader level within the dense limits, before the design.
 
@@ -199,7 +182,11 @@ def check_hierarchical_groups(body: HierarchicalRequest, settings: Settings) -> 
         for g in body.groups:
             counts[len(g)] = counts.get(len(g), 0) + 1
     else:
-        counts = balanced_group_sizes(int(body.agents.a.size), body.group_size)
+        counts = dict(
+            Counter(
+                balanced_group_sizes(int(body.agents.a.size), group_size=body.group_size).tolist()
+            )
+        )
     limit = settings.max_dense_agents
     work = 0
     parts: list[tuple[str, int]] = []

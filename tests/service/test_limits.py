@@ -19,7 +19,7 @@ import httpx
 import numpy as np
 import pytest
 
-from designer.hierarchical import balanced_groups
+from designer.hierarchical import balanced_group_sizes, balanced_groups
 from service import calls
 from service.examples import EXAMPLES
 from service.main import create_app
@@ -222,7 +222,10 @@ def test_group_sizes_without_building_the_groups_match_the_designer(n, group_siz
     counted: dict[int, int] = {}
     for g in built:
         counted[g.size] = counted.get(g.size, 0) + 1
-    assert calls.balanced_group_sizes(n, group_size) == counted
+    sizes: dict[int, int] = {}
+    for size in balanced_group_sizes(n, group_size=group_size).tolist():
+        sizes[size] = sizes.get(size, 0) + 1
+    assert sizes == counted
 
 
 # --------------------------------------------------------------------------- S2-4 simulate, render
