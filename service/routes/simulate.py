@@ -7,9 +7,9 @@ from typing import Annotated, Any
 from fastapi import APIRouter
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import Response
-from pydantic import BaseModel, ValidationError
+from pydantic import BaseModel
 
-from ..body import ParsedBody, clean_errors, json_body, request_body_doc
+from ..body import ParsedBody, json_body, request_body_doc
 from ..calls import DESIGNERS, check_extras, run_simulation
 from ..errors import PROBLEM_RESPONSES
 from ..examples import examples_for
@@ -52,9 +52,8 @@ def _design_request(model: type[BaseModel], body: SimulateRequest, settings: Set
     """The request that made the design, validated (errors located under body.design.body)."""
     inner = {k: v for k, v in body.design.body.items() if k not in ("simulate", "render")}
     try:
-        return model.model_validate(inner, context={"settings": settings})
-    except ValidationError as err:
-        errors = clean_errors(err)
-        for e in errors:
-            e["loc"] = ["body", "design", "body", *e["loc"][1:]]
-        raise RequestValidationError(errors) from None
+        return ParsedBody(model, inner, settings).validate()
+    except RequestValidationError as err:
+        raise RequestValidationError(
+            [{**e, "loc": ["body", "design", "body", *e["loc"][1:]]} for e in err.errors()]
+        ) from None
