@@ -45,6 +45,9 @@ from .hierarchical import hierarchical
 # -- optimize (designer/optimize.py: cvxpy + Clarabel, SPEC §5, §6) ------------
 from .optimize import EigenvalueChoice, choose_eigenvalues, convex_repair, design_topology
 
+# -- parallel (designer/parallel.py: serial, process pool or Dask) ---------------
+from .parallel import run_tasks
+
 # -- repair (designer/repair.py) -------------------------------------------------
 from .repair import repair
 
@@ -104,6 +107,8 @@ __all__ = [
     "choose_eigenvalues",
     "convex_repair",
     "design_topology",
+    # parallel
+    "run_tasks",
     # repair
     "repair",
     # simulate
