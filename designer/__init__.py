@@ -8,6 +8,10 @@ Motoyama & Cai, "Top-Down Synthesis of Multi-Agent Formation Control".
 
 from __future__ import annotations
 
+# -- affine formations in d dimensions (designer/affine.py, anchors.py) ----------
+from .affine import AffineDesign, AffineMap, AffineVerification, affine_formation, similar_copy
+from .anchors import AnchorPlan
+
 # -- core (assign, graph) ------------------------------------------------------
 from .assign import Assignment, ProjectedColumn, achievable_basis, assign, is_controllable
 from .errors import (
@@ -114,6 +118,13 @@ __all__ = [
     # simulate
     "Trajectory",
     "simulate",
+    # affine formations (d = 2, 3)
+    "affine_formation",
+    "similar_copy",
+    "AffineDesign",
+    "AffineMap",
+    "AffineVerification",
+    "AnchorPlan",
     # errors
     "DesignError",
     "InvalidInputError",
