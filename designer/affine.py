@@ -34,7 +34,8 @@ import numpy as np
 import scipy.sparse as sp
 
 from ._checks import as_matrix, as_positive, as_tolerance, as_vector
-from .anchors import AnchorPlan, plan_anchors
+from .allowed_anchors import anchors_from_allowed
+from .anchors import AnchorPlan, automatic_anchors, given_anchors
 from .errors import InvalidInputError
 
 __all__ = [
@@ -282,6 +283,25 @@ def similar_copy(
 
 # ---------------------------------------------------------------------------
 # construction
+
+
+def _anchor_plan(
+    P: Any, *, leaders: Any = None, anchors: Any = None, allowed: Any = None
+) -> AnchorPlan:
+    """Dispatch: ``anchors`` given, else ``allowed`` links, else the automatic choice."""
+    if anchors is not None:
+        if allowed is not None:
+            raise InvalidInputError("give either anchors or allowed links, not both.")
+        plan = given_anchors(P, anchors)
+        if leaders is not None and not np.array_equal(np.sort(np.asarray(leaders)), plan.leaders):
+            raise InvalidInputError(
+                f"leaders {list(leaders)} differ from the agents without anchors "
+                f"{plan.leaders.tolist()}; omit leaders when giving anchors."
+            )
+        return plan
+    if allowed is not None:
+        return anchors_from_allowed(P, allowed, leaders=leaders)
+    return automatic_anchors(P, leaders=leaders)
 
 
 def _follower_eigenvalues(eigenvalues: Any, margin: float, plan: AnchorPlan) -> np.ndarray:
@@ -538,7 +558,7 @@ def affine_formation(
     tol = as_tolerance(tol)
     margin_value = as_positive("margin", margin)
     assert margin_value is not None
-    plan = plan_anchors(P, leaders=leaders, anchors=anchors, allowed=allowed)
+    plan = _anchor_plan(P, leaders=leaders, anchors=anchors, allowed=allowed)
     Parr = as_matrix("P", P)
     n, d = Parr.shape
     a_vec = np.zeros(n) if a is None else as_vector("a", a, length=n)
