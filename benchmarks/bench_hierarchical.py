@@ -221,9 +221,10 @@ def main() -> None:
         "timed and multiplied by n (all kernels are the same size), plus the final solve. "
         "(b) is one `assign` call on the same problem (star eigenstructure, distinct "
         "eigenvalues). (c) and (d) use the paper's balanced groups (about √n groups of "
-        "about √n agents) and design the leader level for zero drift (SPEC §8, Erratum 1); "
+        "about √n agents) and design the leader level for zero drift (docs/theory.md §8, "
+        "Erratum 1); "
         "every time includes the verification and the graph. Paper columns: Matlab R2014b "
-        "on an i7-4510U laptop (SPEC §8)."
+        "on an i7-4510U laptop (docs/theory.md §8)."
     )
     if notes:
         body += "\n\n" + " ".join(notes)
@@ -258,7 +259,8 @@ def main() -> None:
         "the ratios are measured in the same run. BLAS threads: "
         f"OPENBLAS_NUM_THREADS={os.environ.get('OPENBLAS_NUM_THREADS')}."
     )
-    report("hierarchical", "Hierarchical synthesis (SPEC §8) next to the paper's Table", body)
+    title = "Hierarchical synthesis (docs/theory.md §8) next to the paper's Table"
+    report("hierarchical", title, body)
 
 
 if __name__ == "__main__":

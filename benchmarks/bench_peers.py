@@ -21,7 +21,7 @@ process and run:
   self-conjugate set, so they get the same agents with the real poles
   ``−1, …, −n``.
 
-The paper's published seconds (Matlab R2014b, i7-4510U laptop; SPEC §8) are
+The paper's published seconds (Matlab R2014b, i7-4510U laptop; docs/theory.md §8) are
 quoted next to them.  Medians of several runs; the machine is shared with other
 engineers' test runs, so absolute times are noisy — the ratios are measured in
 the same run.
@@ -52,7 +52,7 @@ from scipy.signal import place_poles  # noqa: E402
 from designer import assign, hierarchical  # noqa: E402
 
 SIZES = (100, 500, 900, 1000)
-#: the paper's Table (SPEC §8): n → (centralized, hierarchical) seconds
+#: the paper's Table (docs/theory.md §8): n → (centralized, hierarchical) seconds
 PAPER = {100: (0.398, 0.027), 500: (57.308, 0.179), 900: (552.8419, 0.394), 1000: (1068.729, 0.525)}
 #: the paper's O(n⁴) procedure runs in full only below this many seconds (else extrapolated)
 MOORE_BUDGET = 20.0
@@ -156,7 +156,8 @@ def main() -> None:
         "structure. *paper's procedure here*: Section II as the paper runs it (one SVD kernel per "
         f'eigenvalue, O(n⁴)) on the same dense A, B; "(est.)" = longer than {MOORE_BUDGET:.0f} s, '
         "so a few kernels were timed and multiplied by n (all kernels have the same size). "
-        "*paper*: the published Table (Matlab R2014b, i7-4510U; SPEC §8). *place_poles* and "
+        "*paper*: the published Table (Matlab R2014b, i7-4510U; docs/theory.md §8). "
+        "*place_poles* and "
         "*control.place* (python-control, which wraps `place_poles` with the Tits–Yang method) "
         "place **eigenvalues only** — no eigenvectors, so neither the formation nor the "
         "topology is assigned — and need real poles here (−1 … −n); each ran 3 times, "

@@ -1,31 +1,46 @@
-"""Copy the latest benchmark tables into the README's "Measured" section (``make bench``).
+"""Copy the latest benchmark tables into ``docs/benchmarks.md`` and the README's headline table.
 
 Every ``bench_*.py`` writes its table to ``benchmarks/results/<topic>.md``; this
-script rebuilds the section from those files, so that the README quotes exactly
-what was measured last.  ``tests/test_readme.py`` checks that the section equals
-:func:`render` of the committed results.
+script rebuilds ``docs/benchmarks.md`` from those files, and the README's one
+headline table (the paper's Table beside this project, between the
+``<!-- headline: hierarchical -->`` markers) from ``hierarchical.md``, so that both
+quote exactly what was measured last.  ``tests/test_readme.py`` checks that the
+committed page and table equal :func:`render` and :func:`headline`.
 
-    python benchmarks/publish.py          # rewrite README.md
-    python benchmarks/publish.py --check  # exit 1 if README.md is stale
+    python benchmarks/publish.py          # rewrite docs/benchmarks.md and the README table
+    python benchmarks/publish.py --check  # exit 1 if either is stale
 """
 
 from __future__ import annotations
 
+import re
 import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "benchmarks" / "results"
 README = ROOT / "README.md"
-HEADING = "## Measured"
+PAGE = ROOT / "docs" / "benchmarks.md"
+HEADING = "# Benchmarks"
+#: the README's headline table: between these markers
+HEADLINE = re.compile(r"(<!-- headline: hierarchical -->\n)(.*?)(<!-- /headline -->)", re.S)
+#: (column of the first table of hierarchical.md, the README's name for it)
+HEADLINE_COLUMNS = (
+    ("agents", "agents"),
+    ("paper: centralized (s)", "paper: centralized (s)"),
+    ("paper: hierarchical (s)", "paper: hierarchical (s)"),
+    ("(b) `assign` (s)", "`assign`, centralized (s)"),
+    ("(d) hierarchical, star groups (s)", "hierarchical, star groups (s)"),
+)
 
 INTRO = """\
 `make bench` runs every script in `benchmarks/` and prints its table (also kept in
-`benchmarks/results/`, and copied here by `benchmarks/publish.py`). Tests never assert
+`benchmarks/results/`, and copied here by `benchmarks/publish.py`, which also copies the
+hierarchical table's first columns into the README). Tests never assert
 durations. All numbers below were measured on this project's 2-core machine, which other
 work shared, so absolute seconds are noisy; ratios are measured in the same run."""
 
-#: (results file, README heading, README-only text before the results)
+#: (results file, heading on the page, text before the results)
 SECTIONS: tuple[tuple[str, str, str], ...] = (
     ("assign", "`assign` against a bare LAPACK solve and `place_poles`", ""),
     (
@@ -59,36 +74,67 @@ def _body(topic: str) -> str:
 
 
 def render() -> str:
-    """The "Measured" section, from its heading to the end of its last table."""
+    """``docs/benchmarks.md``, from its heading to the end of its last table."""
     parts = [HEADING, "", INTRO]
     for topic, title, before in SECTIONS:
-        parts += ["", f"### {title}", ""]
+        parts += ["", f"## {title}", ""]
         if before:
             parts += [before, ""]
         parts.append(_body(topic))
     return "\n".join(parts) + "\n"
 
 
-def split(text: str) -> tuple[str, str, str]:
-    """README text as (before, the Measured section, after)."""
-    start = text.index(f"\n{HEADING}\n") + 1
-    end = text.find("\n## ", start + len(HEADING))
-    end = len(text) if end < 0 else end + 1
-    return text[:start], text[start:end], text[end:]
+def _cells(row: str) -> list[str]:
+    return [cell.strip() for cell in row.strip().strip("|").split("|")]
+
+
+def headline() -> str:
+    """The README's headline table: chosen columns of the first table of ``hierarchical.md``."""
+    lines = (RESULTS / "hierarchical.md").read_text(encoding="utf-8").splitlines()
+    start = next(i for i, line in enumerate(lines) if line.startswith("|"))
+    table = []
+    for line in lines[start:]:
+        if not line.startswith("|"):
+            break
+        table.append(_cells(line))
+    header, rows = table[0], table[2:]
+    at = [header.index(column) for column, _ in HEADLINE_COLUMNS]
+    out = ["| " + " | ".join(name for _, name in HEADLINE_COLUMNS) + " |"]
+    out.append("|" + "---|" * len(at))
+    out += ["| " + " | ".join(row[i] for i in at) + " |" for row in rows]
+    return "\n".join(out) + "\n"
+
+
+def readme_headline(text: str) -> str:
+    """The headline table as the README has it (between the markers)."""
+    match = HEADLINE.search(text)
+    if match is None:
+        raise ValueError("README.md has no <!-- headline: hierarchical --> table")
+    return match.group(2)
 
 
 def main(argv: list[str] | None = None) -> int:
     args = sys.argv[1:] if argv is None else argv
-    text = README.read_text(encoding="utf-8")
-    before, section, after = split(text)
-    new = render() + ("\n" if after else "")
+    page = render()
+    readme = README.read_text(encoding="utf-8")
+    table = headline()
     if "--check" in args:
-        if section != new:
-            print("README.md's Measured section is stale: run `python benchmarks/publish.py`")
+        stale = [
+            name
+            for name, fresh in (
+                ("docs/benchmarks.md", PAGE.read_text(encoding="utf-8") == page),
+                ("README.md's headline table", readme_headline(readme) == table),
+            )
+            if not fresh
+        ]
+        if stale:
+            print(f"{', '.join(stale)} stale: run `python benchmarks/publish.py`")
             return 1
         return 0
-    README.write_text(before + new + after, encoding="utf-8")
-    print(f"README.md: Measured section rebuilt from {len(SECTIONS)} results files")
+    PAGE.write_text(page, encoding="utf-8")
+    readme = HEADLINE.sub(lambda m: m.group(1) + table + m.group(3), readme)
+    README.write_text(readme, encoding="utf-8")
+    print(f"docs/benchmarks.md rebuilt from {len(SECTIONS)} results files; README table updated")
     return 0
 
 

@@ -2,7 +2,7 @@
 
 The public API.  Agents are points in the complex plane with ``ẋ = A x + B u``;
 a gain ``F`` gives the closed loop ``M = A + B F`` whose nonzero pattern is the
-communication graph.  See SPEC §1–§11 of the project documentation and
+communication graph.  See docs/theory.md §1–§11 of the project documentation and
 Motoyama & Cai, "Top-Down Synthesis of Multi-Agent Formation Control".
 """
 
@@ -46,7 +46,7 @@ from .graph import Graph, edge_coefficients, edge_offsets, graph_of, predict_edg
 # -- hierarchical (designer/hierarchical.py) -------------------------------------
 from .hierarchical import hierarchical
 
-# -- optimize (designer/optimize.py: cvxpy + Clarabel, SPEC §5, §6) ------------
+# -- optimize (designer/optimize.py: cvxpy + Clarabel, docs/theory.md §5, §6) ------------
 from .optimize import EigenvalueChoice, choose_eigenvalues, convex_repair, design_topology
 
 # -- parallel (designer/parallel.py: serial, process pool or Dask) ---------------
@@ -58,7 +58,7 @@ from .repair import repair
 # -- simulate (designer/simulate.py; pictures: `from designer import plot`) -----
 from .simulate import Trajectory, simulate
 
-# -- topologies (structured closed forms, SPEC §4) ------------------------------
+# -- topologies (structured closed forms, docs/theory.md §4) ------------------------------
 from .topologies import (
     StructuredLoop,
     cycle,

@@ -130,7 +130,7 @@ def _as_float(name: str, value: Any, requirement: str, hint: str = "") -> float:
 def as_tolerance(tol: Any, name: str = "tol") -> float:
     """A relative tolerance: a finite real number in ``(0, 1)`` (np.float32 etc. accepted).
 
-    The one parser of ``tol=`` for the designer's public functions (SPEC §1:
+    The one parser of ``tol=`` for the designer's public functions (docs/theory.md §1:
     the zero rule and residual tests are relative to it).  O(1).
     """
     value = _as_float(name, tol, "a number in (0, 1)", "; e.g. 1e-9")

@@ -25,7 +25,7 @@ __all__ = [
     "input_qr",
 ]
 
-#: cond(V) above this is an error (SPEC §2).
+#: cond(V) above this is an error (docs/theory.md §2).
 MAX_CONDITION = 1e12
 
 #: up to this order a solve re-factors the matrix with LAPACK ``?gesv`` (numpy) instead of
@@ -77,7 +77,7 @@ def power_of_two_scale(x: np.ndarray) -> float:
 
     Dividing by it is exact (no rounding) for every entry that stays a normal
     number, so quantities that depend only on ratios of entries — the closed
-    forms of SPEC §4, relative residuals — are unchanged, while products and
+    forms of docs/theory.md §4, relative residuals — are unchanged, while products and
     squares stay far from overflow and underflow.
     """
     peak = float(np.max(np.abs(x))) if np.size(x) else 0.0

@@ -1,4 +1,4 @@
-"""Exact eigenstructure assignment (Moore 1976; Klein–Moore 1977; SPEC §2).
+"""Exact eigenstructure assignment (Moore 1976; Klein–Moore 1977; docs/theory.md §2).
 
 Given ``A`` (n×n), ``B`` (n×m, ``Ker B = 0``), eigenvalues ``λ_k``, the desired
 eigenvector matrix ``V`` and Jordan block sizes, find ``F`` with
@@ -316,8 +316,8 @@ def assign(
 
     Finds ``F`` with ``(A + B F) V = V J``, where ``J`` is the Jordan matrix of
     ``eigenvalues`` and ``block_sizes`` (Moore 1976; Klein & Moore 1977;
-    SPEC §2).  Inside a block the columns are a chain in the standard
-    convention ``(M − λI) v_j = v_{j−1}`` (SPEC §10).
+    docs/theory.md §2).  Inside a block the columns are a chain in the standard
+    convention ``(M − λI) v_j = v_{j−1}`` (docs/theory.md §10).
 
     Parameters
     ----------

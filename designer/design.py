@@ -173,7 +173,7 @@ class SolverStats:
 
 @dataclass(frozen=True, eq=False)
 class RepairResult:
-    """A gain repaired so that forbidden edges are absent (SPEC §5).
+    """A gain repaired so that forbidden edges are absent (docs/theory.md §5).
 
     Attributes
     ----------

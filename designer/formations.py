@@ -1,4 +1,4 @@
-"""The formation problems of the paper: Problems 1, 2 and 3 (SPEC §3, §4).
+"""The formation problems of the paper: Problems 1, 2 and 3 (docs/theory.md §3, §4).
 
 - :func:`formation` — Problem 1, scalable formation ``x(t) → c f``: a star,
   cycle, line or any tree in closed form (O(n), sparse), or a ``custom``
@@ -584,7 +584,7 @@ def _custom_eigenstructure(
     *absolute*: a threshold relative to ``max |λ|`` would accept ``+1e-3`` next
     to ``−1e6`` as "zero", and the loop would then diverge along ``f``.  The
     returned eigenvalues have the whole block of ``f`` set to exactly 0, so the
-    assigned spectrum is the one that is verified (SPEC §3, Problem 1).
+    assigned spectrum is the one that is verified (docs/theory.md §3, Problem 1).
     Returns ``(k0, eigenvalues, eigenvectors, block_sizes)``.  O(n²).
     """
     if eigenvalues is None or eigenvectors is None:
@@ -809,7 +809,7 @@ def formation(
     f : (n,) array_like
         Formation configuration (complex: points of the plane).
     topology : {"star", "cycle", "line", "tree", "custom"}
-        Closed forms of SPEC §4 (O(n), sparse gain) or a caller-given
+        Closed forms of docs/theory.md §4 (O(n), sparse gain) or a caller-given
         eigenstructure through :func:`designer.assign`.
     eigenvalues : array_like, optional
         star/tree: per node (0 at the root) or for the ``n − 1`` non-root nodes;
@@ -818,7 +818,7 @@ def formation(
     eigenvectors : (n, n) array_like, optional
         custom only: ``f`` must be the column of the eigenvalue 0.
     block_sizes : sequence of int, optional
-        custom only: Jordan block sizes (SPEC §2).
+        custom only: Jordan block sizes (docs/theory.md §2).
     margin : float
         Convergence rate of the structured designs: ``−max Re λ`` over the
         non-formation eigenvalues (for the cycle, ``s (1 − cos 2π/n) = margin``;
@@ -831,7 +831,7 @@ def formation(
         star: the leader (default 0); line: the head of the line (the others
         follow in index order); tree: checked against ``parent``.
     tol : float
-        Relative zero tolerance (SPEC §1) and the residual accepted as exact.
+        Relative zero tolerance (docs/theory.md §1) and the residual accepted as exact.
 
     Returns
     -------
@@ -1141,7 +1141,7 @@ class RigidControl:
 
     ``u(x) = F x + B⁻¹ [r(x₀, x₁); 0]`` with the leaders' distance law
     ``r(x₀,x₁) = ((x₁−x₀)(|x₁−x₀|² − d²|f₁−f₀|²), (x₀−x₁)(|x₀−x₁|² − d²|f₀−f₁|²))``
-    (SPEC §3).  Calling the object evaluates ``u``; :meth:`vector_field` gives
+    (docs/theory.md §3).  Calling the object evaluates ``u``; :meth:`vector_field` gives
     ``ẋ = A x + B u(x) = M x + [r; 0]`` for an ODE solver.
 
     Attributes

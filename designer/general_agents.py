@@ -5,7 +5,7 @@ invertible, Theorem 3) every eigenstructure is assignable and
 :func:`designer.formation` handles it directly (``assign``'s fast path for
 diagonal ``B``).  With non-stabilizable agents (``B ∈ R^{n×m}``, ``m < n``,
 Theorem 4) the formation must be chosen in the achievable set; this module
-says which condition fails and what that set is (SPEC §7).
+says which condition fails and what that set is (docs/theory.md §7).
 """
 
 from __future__ import annotations
@@ -58,7 +58,7 @@ class ConditionCheck:
 
 @dataclass(frozen=True)
 class ConditionsReport:
-    """The three conditions of Theorem 4, one by one (SPEC §7).
+    """The three conditions of Theorem 4, one by one (docs/theory.md §7).
 
     ``holds`` is their conjunction: the theorem's sufficient condition for the
     eigenstructure to be assignable.  Condition (iii) alone (with ``V``
@@ -117,7 +117,7 @@ def check_conditions(
     (i) ``(A, B)`` is controllable (PBH: ``rank [μI − A, B] = n`` at every
     eigenvalue ``μ`` of ``A``); (ii) ``Im B ⊆ Im (A − λ_k I)`` for every assigned
     ``λ_k``; (iii) ``v_k ∈ Im N₁(λ_k)``, i.e. ``(A − λ_k I) v_k`` (minus the previous
-    chain vector inside a Jordan block, SPEC §2) lies in ``Im B``.
+    chain vector inside a Jordan block, docs/theory.md §2) lies in ``Im B``.
 
     Parameters
     ----------
@@ -247,7 +247,7 @@ def check_conditions(
 
 
 def achievable_formations(A: Any, B: Any) -> np.ndarray:
-    """Orthonormal basis of the achievable formations ``Im N₁(0)`` (SPEC §7).
+    """Orthonormal basis of the achievable formations ``Im N₁(0)`` (docs/theory.md §7).
 
     ``f`` can be the eigenvector of the eigenvalue 0 of ``A + B F`` for some
     ``F`` iff ``A f ∈ Im B``, i.e. ``f ∈ Im N₁(0)`` (Moore's Lemma 1).  With

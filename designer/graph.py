@@ -1,7 +1,7 @@
 """Communication graphs read off a closed loop, and Theorem 2's predictor.
 
 Agent ``j`` talks to agent ``i`` (edge ``j → i``) iff ``M[i, j] ≠ 0``,
-``i ≠ j`` (SPEC §1).  "Zero" is ``|M[i, j]| ≤ tol · max(1, ‖M‖_max)``.
+``i ≠ j`` (docs/theory.md §1).  "Zero" is ``|M[i, j]| ≤ tol · max(1, ‖M‖_max)``.
 
 Reachability and roots use ``scipy.sparse.csgraph`` (strongly connected
 components in O(n + |E|)), which keeps million-agent structured designs fast;
@@ -85,7 +85,7 @@ class Graph:
     communication_sources, communication_targets : ndarray of int
         The gain's own pattern: input ``target`` reads state ``source``
         (``F[target, source] ≠ 0``, off-diagonal).  Differs from the closed
-        loop's edges when ``A`` is not diagonal (SPEC §1).
+        loop's edges when ``A`` is not diagonal (docs/theory.md §1).
     """
 
     n: int
@@ -140,7 +140,7 @@ class Graph:
         """True when each of ``roots`` is a root on its own and together they reach everything.
 
         That is, the source components are exactly the singletons ``{r}``
-        (SPEC §3: Problem 2 needs a 2-rooted topology with roots 0 and 1).
+        (docs/theory.md §3: Problem 2 needs a 2-rooted topology with roots 0 and 1).
         """
         wanted = {int(r) for r in roots}
         if len(wanted) != len(roots) or not all(0 <= r < self.n for r in wanted):
@@ -301,7 +301,7 @@ def graph_of(
         The gain ``F``; its off-diagonal pattern is reported as
         ``communication_edges``.
     tol : float
-        Relative zero tolerance (SPEC §1).
+        Relative zero tolerance (docs/theory.md §1).
 
     Returns
     -------

@@ -1,4 +1,4 @@
-"""Hierarchical synthesis (paper Section V) with the leader-level erratum fixed (SPEC §8).
+"""Hierarchical synthesis (paper Section V) with the leader-level erratum fixed (docs/theory.md §8).
 
 The agents are split into groups ``G_1..G_l``; the first member of each group is
 its leader.  Step (i): each group gets a closed loop with simple eigenvalue 0,
@@ -296,7 +296,7 @@ def _spec(spec: Any, g: np.ndarray, margin: float) -> tuple[np.ndarray, np.ndarr
 
 
 def _clean(M: np.ndarray, tol: float, rounding: float, what: str) -> np.ndarray:
-    """Exact zeros where a dense design has entries ``≤ tol·max(1, |M|)`` (SPEC §1 zero rule).
+    """Exact zeros where a dense design has entries ``≤ tol·max(1, |M|)`` (docs/theory.md §1).
 
     Only rounding may be dropped: an entry above ``rounding`` (the accuracy of
     the computed ``M``) but below the zero threshold is part of the designed
@@ -312,8 +312,8 @@ def _clean(M: np.ndarray, tol: float, rounding: float, what: str) -> np.ndarray:
             f"{what}: the eigenstructure gives closed-loop entries as small as "
             f"{float(dropped.max()):.3g}, below the zero threshold tol·max|M| = "
             f"{tol * max(1.0, float(np.abs(out).max())):.3g} but above rounding "
-            f"({rounding:.2g}); they would be read as missing edges (SPEC §1) and change the "
-            "spectrum. Choose eigenvalues closer in magnitude, or a smaller tol.",
+            f"({rounding:.2g}); they would be read as missing edges (docs/theory.md §1) and "
+            "change the spectrum. Choose eigenvalues closer in magnitude, or a smaller tol.",
         )
     out[small] = 0.0
     return out
@@ -442,7 +442,7 @@ def _structured_followers(
     """All groups' follower rows at once, from the closed forms (step (i) for every group).
 
     Star groups (the common, hot case) are written directly from the star's
-    closed form (SPEC §4, eq. (star eig)): ``M[i, i] = λ``,
+    closed form (docs/theory.md §4, eq. (star eig)): ``M[i, i] = λ``,
     ``M[i, leader] = −λ f_i / f_leader`` — a star is always diagonalizable, so
     its Jordan blocks are all ones.  Line and tree groups go through
     :func:`designer.topologies.tree` once for all groups: the groups form a
@@ -606,6 +606,7 @@ def structural_verification(
     M_norm = safe_norm(data_abs)  # canonical CSR: no duplicates
     scale = max(1.0, M_max)
     F_norm = 0.0
+    operands = 0.0  # the largest term of fl(A + B F), when the agents are known
     diagonal_agents = agents is not None and gain is not None and agents.is_diagonal
     if diagonal_agents:
         assert agents is not None and agents.a is not None and agents.b is not None
@@ -614,7 +615,8 @@ def structural_verification(
         F_norm = safe_norm(F.data)
         F_max = float(np.abs(F.data).max()) if F.nnz else 0.0
         # the magnitude of the operands of fl(A + B F): rounding lives at eps times this
-        scale = max(scale, float(np.abs(agents.a).max()), float(np.abs(agents.b).max()) * F_max)
+        operands = max(float(np.abs(agents.a).max()), float(np.abs(agents.b).max()) * F_max)
+        scale = max(scale, operands)
     # M f with M and f scaled to unit size, so that nothing overflows or underflows
     f_max = float(np.abs(f).max())
     f_unit = f / f_max if f_max > 0 else f
@@ -626,6 +628,10 @@ def structural_verification(
         M_unit = sp.csr_array(M, copy=True)
         M_unit.data = divide_exactly(M_unit.data, M_max)
     M_unit_norm = M_norm if safe else (M_norm / M_max if M_max > 0 else 0.0)
+    if safe:
+        # relative to the operands of fl(A + B F) too: when their terms cancel (one agent,
+        # M = a + b(−a/b) = 2e−16) ‖M‖ is rounding noise and M f / ‖M‖ would be 1
+        M_unit_norm = max(M_unit_norm, operands)
     if M_max > 0 and f_max > 0:
         formation_residual = safe_norm(M_unit @ f_unit) / (M_unit_norm * safe_norm(f_unit))
     else:
@@ -817,7 +823,7 @@ def hierarchical(
     local_margin: float | None = None,
     tol: float = DEFAULT_TOL,
 ) -> FormationDesign:
-    """Hierarchical formation design (paper Section V; SPEC §8 with Erratum 1 fixed).
+    """Hierarchical formation design (paper Section V; docs/theory.md §8 with Erratum 1 fixed).
 
     Parameters
     ----------
@@ -836,7 +842,7 @@ def hierarchical(
     local : {"star", "line", "tree", "dense", "custom"} or callable
         Each group's topology with the leader as root.  ``star``, ``line`` and
         ``tree`` (a balanced binary tree in group order) are the O(n) closed
-        forms of SPEC §4; ``dense`` (alias ``custom``) assigns the star
+        forms of docs/theory.md §4; ``dense`` (alias ``custom``) assigns the star
         eigenstructure (eq. (star eig)) by :func:`designer.assign` per group,
         ``O(n_k³)`` — the paper's own step (i); a callable
         ``g ↦ (eigenvalues, eigenvectors[, block_sizes])`` gives any custom
@@ -1016,7 +1022,9 @@ def hierarchical(
         np.isin(follower_values, np.asarray(lam0, complex)).any()
     )
     block_sizes: tuple[int, ...] = () if overlap else (*blocks0, *follower_blocks)
-    notes: list[str] = ["leader level designed for zero drift (0, B₀) — SPEC §8, Erratum 1"]
+    notes: list[str] = [
+        "leader level designed for zero drift (0, B₀) — docs/theory.md §8, Erratum 1"
+    ]
     if overlap:
         notes.append(
             "leader-level and group eigenvalues coincide, so Jordan chains may span the two "
@@ -1047,7 +1055,7 @@ def hierarchical(
         tol=tol,
         notes=notes,
     )
-    # diagonal A and B: F's off-diagonal pattern is M's (SPEC §1), so it is read once
+    # diagonal A and B: F's off-diagonal pattern is M's (docs/theory.md §1), so it is read once
     graph = graph_of(closed_loop, tol=tol)
     graph = dataclasses.replace(
         graph, communication_sources=graph.sources, communication_targets=graph.targets

@@ -1,8 +1,8 @@
 """Jordan structure helpers: the columns of ``V J`` without forming ``J``.
 
-Columns are grouped consecutively by block (SPEC §2).  Inside a block the
+Columns are grouped consecutively by block (docs/theory.md §2).  Inside a block the
 first column is the eigenvector and the others are generalized eigenvectors in
-the standard convention ``(M - λI) v_j = v_{j-1}`` (SPEC §10, erratum 2), so
+the standard convention ``(M - λI) v_j = v_{j-1}`` (docs/theory.md §10, erratum 2), so
 ``J`` has the eigenvalues on its diagonal and ones on the superdiagonal inside
 each block.
 """

@@ -360,7 +360,7 @@ def topology(
     ----------
     graph : Graph, Assignment or FormationDesign
         The graph (a design's ``graph``).  Edge ``j → i``: agent ``i`` uses
-        agent ``j``'s state (``M[i, j] ≠ 0``, SPEC §1).
+        agent ``j``'s state (``M[i, j] ≠ 0``, docs/theory.md §1).
     positions : (n,) complex or (n, 2) array_like, optional
         Where to draw the agents.  Default: the formation ``f`` of a design
         (the zero-eigenvalue eigenvector of an assignment); agents on a circle

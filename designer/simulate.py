@@ -1,12 +1,12 @@
 """Closed-loop trajectories of a design, and how close they end to the target set.
 
-SPEC §9.  The designer knows the eigenstructure it assigned, so a linear
+docs/theory.md §9.  The designer knows the eigenstructure it assigned, so a linear
 closed loop has an exact solution and needs no ODE integrator:
 
 - ``"modal"``: ``x(t) = V e^{J t} V⁻¹ x(0)`` with Jordan blocks included, one
   LU of ``V`` reused for every sample (dense designs with a well-conditioned
   ``V``);
-- ``"star"``: the closed form of a star out of a root ``r`` (SPEC §4),
+- ``"star"``: the closed form of a star out of a root ``r`` (docs/theory.md §4),
   ``xᵢ(t) = e^{λᵢ t} xᵢ(0) + κᵢ x_r(0) (e^{λᵢ t} − 1)/λᵢ`` with
   ``κᵢ = M[i, r]`` — for the designed star ``κᵢ = −λᵢ fᵢ/f_r`` and this is
   the issue's ``e^{λᵢt}(xᵢ(0) − fᵢx_r(0)/f_r) + fᵢx_r(0)/f_r``; O(n) per sample;
@@ -431,7 +431,7 @@ def _star_forcing(lam: np.ndarray, mu: complex, t: np.ndarray, decay: np.ndarray
 
 
 def _cycle_parameters(M: np.ndarray | sp.sparray, f: np.ndarray) -> float | None:
-    """``s`` when ``M = s·diag(f)(P − I)diag(f)⁻¹`` to rounding (SPEC §4 cycle), else None.
+    """``s`` when ``M = s·diag(f)(P − I)diag(f)⁻¹`` to rounding (docs/theory.md §4), else None.
 
     O(nnz): every stored entry is either on the diagonal (``−s``), at
     ``(i, i+1 mod n)`` (``s fᵢ/f_{i+1}``) or at rounding level.
@@ -1103,7 +1103,7 @@ def _choose(
         if method == "cycle":
             raise InvalidInputError(
                 "method='cycle' needs the designed cycle s·diag(f)(P − I)diag(f)⁻¹ "
-                "(SPEC §4) with every f_i ≠ 0; this closed loop is not one: use 'auto'.",
+                "(docs/theory.md §4) with every f_i ≠ 0; this closed loop is not one: use 'auto'.",
                 method=method,
             )
     if method in ("auto", "modal"):
@@ -1143,7 +1143,7 @@ def simulate(
     ode_max_evaluations: int = 200_000,
     max_work: float | None = None,
 ) -> Trajectory:
-    """Simulate the closed loop of a design from ``x(0)`` on a time grid (SPEC §9).
+    """Simulate the closed loop of a design from ``x(0)`` on a time grid (docs/theory.md §9).
 
     Parameters
     ----------

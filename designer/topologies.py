@@ -1,4 +1,4 @@
-"""Closed-form structured closed loops: star, cycle, line and any spanning tree (SPEC §4).
+"""Closed-form structured closed loops: star, cycle, line and any spanning tree (docs/theory.md §4).
 
 Whatever the agents are, a gain that assigns the eigenstructures of the paper's
 Section III.C (eqs. (star eig), (cyclic eig), (line eig)) produces a closed loop
@@ -619,7 +619,7 @@ def line(f: Any, *, margin: float = 1.0, order: Sequence[int] | None = None) -> 
     """Directed line closed loop ``order[0] → order[1] → …`` (eq. (line eig), Prop. 4).
 
     ``M[i, i] = −margin``, ``M[i, prev(i)] = margin · f_i / f_prev(i)``, root row
-    zero (SPEC §4 with ``margin = 1``; SPEC §10 for the Jordan-chain sign).
+    zero (docs/theory.md §4 with ``margin = 1``; docs/theory.md §10 for the Jordan-chain sign).
     The eigenvalue ``−margin`` is repeated with a single Jordan block of size
     ``n − 1``: the loop is strongly non-normal, so do not trust a dense
     eigen-solve of it.
@@ -680,7 +680,7 @@ def tree(
     root: int | None = None,
     margin: float = 1.0,
 ) -> StructuredLoop:
-    """Closed loop on any directed spanning tree (SPEC §4).
+    """Closed loop on any directed spanning tree (docs/theory.md §4).
 
     ``M[i, i] = λ_i``, ``M[i, parent[i]] = −λ_i f_i / f_parent[i]``, root row
     zero.  ``M f = 0``, and in a topological order ``M`` is lower triangular,
@@ -818,7 +818,7 @@ def spanning_tree(
     ------
     InfeasibleDesignError
         No node reaches every node, so no formation design with these edges
-        exists (SPEC §6).  ``details["nodes"]`` names the nodes that the
+        exists (docs/theory.md §6).  ``details["nodes"]`` names the nodes that the
         best candidate root (reported as ``details["root"]``) does not reach.
     InvalidInputError
         Edge indices outside ``0..n-1``.

@@ -122,7 +122,7 @@ def large_requests(seed: int = 11) -> list[Large]:
 def check_hierarchical(data: dict[str, Any], a: np.ndarray, b: np.ndarray, f: np.ndarray) -> str:
     """Recompute what makes the hierarchical answer converge, from the request's numbers.
 
-    The structure (SPEC §8): with leaders listening only to leaders and
+    The structure (docs/theory.md §8): with leaders listening only to leaders and
     followers only to their own group, ``M`` is block lower triangular in the
     leaders-first order, so its spectrum is the leader block's together with
     each group's follower block; the zero eigenvalue (eigenvector ``f``) must

@@ -3,9 +3,7 @@
 Each reliability script writes its table to ``scripts/results/<name>.md`` (not
 committed: a run on one machine).  This script puts those tables between the
 ``<!-- results: <name> -->`` … ``<!-- /results -->`` markers of
-``docs/reliability.md`` and copies that page into the README's "Reliability and
-access control" section, the way ``tests/service/test_doc_copies.py`` checks it
-(headings one level down, links to the other docs pages made README anchors).
+``docs/reliability.md`` (the README links to that page; it keeps no copy).
 
     python -m scripts.publish             # every results file that exists
     python -m scripts.publish load fault  # only these
@@ -20,9 +18,6 @@ from scripts.server import ROOT
 
 NAMES = ("fuzz", "load", "fault")
 PAGE = ROOT / "docs" / "reliability.md"
-README = ROOT / "README.md"
-#: the README's heading of its copy of the page, and the heading that follows the copy
-COPY = ("## Reliability and access control", "## Measured")
 BLOCK = re.compile(r"(<!-- results: (\w+) -->\n)(.*?)(\n<!-- /results -->)", re.S)
 
 
@@ -37,14 +32,8 @@ def results_body(name: str) -> str | None:
     return "\n".join(lines).strip()
 
 
-def as_in_readme(page: str) -> str:
-    """A docs page as the README prints it: headings demoted, ``other.md#x`` links as ``#x``."""
-    text = re.sub(r"^(#+) ", r"#\1 ", page, flags=re.M)
-    return re.sub(r"\]\((?:service|reliability|clients)\.md(#[^)]*)\)", r"](\1)", text)
-
-
 def publish(names: tuple[str, ...] = NAMES) -> list[str]:
-    """Update the page and the README copy; returns the names that were published."""
+    """Update the page; returns the names that were published."""
     page = PAGE.read_text(encoding="utf-8")
     done: list[str] = []
 
@@ -57,13 +46,6 @@ def publish(names: tuple[str, ...] = NAMES) -> list[str]:
 
     page = BLOCK.sub(fill, page)
     PAGE.write_text(page, encoding="utf-8")
-    readme = README.read_text(encoding="utf-8")
-    start, stop = COPY
-    begin = readme.index(start + "\n")
-    end = readme.index("\n" + stop + "\n", begin) + 1
-    copy = as_in_readme(page).strip().splitlines()
-    copy[0] = start  # the README's own name for the section
-    README.write_text(readme[:begin] + "\n".join(copy) + "\n\n" + readme[end:], encoding="utf-8")
     return done
 
 
@@ -74,7 +56,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"unknown results {unknown}; choose from {', '.join(NAMES)}", file=sys.stderr)
         return 2
     done = publish(args or NAMES)
-    print(f"published {', '.join(done) or 'nothing'} into docs/reliability.md and README.md")
+    print(f"published {', '.join(done) or 'nothing'} into docs/reliability.md")
     return 0
 
 

@@ -1,4 +1,4 @@
-"""The paper's worked examples as ready-to-send request bodies (SPEC §11).
+"""The paper's worked examples as ready-to-send request bodies (docs/theory.md §11).
 
 Each :class:`Example` names the endpoint it is for and a body in the wire
 format; ``GET /v1/examples`` lists them and the OpenAPI document shows them
@@ -236,8 +236,8 @@ EXAMPLES: list[Example] = [
     Example(
         "eigenvalues_example2",
         "/v1/topology/eigenvalues",
-        "SPEC §6 on Example 2's eigenvectors: asking for no edge 3 → 1 (paper's entry (2,4)) "
-        "forces λ₁ = λ₄; the smallest gain with rate 1.",
+        "docs/theory.md §6 on Example 2's eigenvectors: asking for no edge 3 → 1 (paper's "
+        "entry (2,4)) forces λ₁ = λ₄; the smallest gain with rate 1.",
         {
             "agents": {"a": [0.0] * 5, "b": [1.0] * 5},
             "eigenvectors": [[float(v) for v in row] for row in EXAMPLE2_V],

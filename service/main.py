@@ -27,16 +27,22 @@ from .settings import Settings
 __all__ = ["create_app", "app", "operation_id", "ROUTERS", "limit_blas_threads"]
 
 TAGS = [
-    {"name": "assign", "description": "Exact eigenstructure assignment (SPEC §2)."},
-    {"name": "formations", "description": "Problems 1–3: scalable, rigid, circular (SPEC §3)."},
-    {"name": "hierarchical", "description": "Hierarchical synthesis (Section V, SPEC §8)."},
+    {"name": "assign", "description": "Exact eigenstructure assignment (docs/theory.md §2)."},
+    {
+        "name": "formations",
+        "description": "Problems 1–3: scalable, rigid, circular (docs/theory.md §3).",
+    },
+    {
+        "name": "hierarchical",
+        "description": "Hierarchical synthesis (Section V, docs/theory.md §8).",
+    },
     {
         "name": "topology",
         "description": "Graphs from eigenstructures (Theorem 2), eigenvalue choice and topology "
-        "design by convex optimisation (SPEC §4, §6).",
+        "design by convex optimisation (docs/theory.md §4, §6).",
     },
-    {"name": "repair", "description": "Removing forbidden edges from a gain (SPEC §5)."},
-    {"name": "simulate", "description": "Closed-loop trajectories (SPEC §9)."},
+    {"name": "repair", "description": "Removing forbidden edges from a gain (docs/theory.md §5)."},
+    {"name": "simulate", "description": "Closed-loop trajectories (docs/theory.md §9)."},
     {"name": "examples", "description": "The paper's worked examples as request bodies."},
     {"name": "health", "description": "Liveness."},
 ]

@@ -1,4 +1,4 @@
-"""The paper's worked examples as data (Motoyama & Cai; SPEC §11).  0-based indices."""
+"""The paper's worked examples as data (Motoyama & Cai; docs/theory.md §11).  0-based indices."""
 
 from __future__ import annotations
 

@@ -202,7 +202,7 @@ def assign(
     simulate: Mapping[str, Any] | None = None,
     render: Literal["svg"] | None = None,
 ) -> Call[t.Assignment]:
-    """``POST /v1/assign``: F with (A + B F) V = V J (SPEC §2).
+    """``POST /v1/assign``: F with (A + B F) V = V J (docs/theory.md §2).
 
     ``A`` (n×n), ``B`` (n×m), ``eigenvalues`` (n) and ``eigenvectors`` (n×n,
     columns) are array-likes, complex allowed (``B`` may be scipy.sparse).
@@ -269,7 +269,7 @@ def repair(
     ``agents`` is ``(a, b)`` (1-D, diagonal agents), ``(A, B)`` (matrices)
     or a mapping with those keys.  ``method="pseudoinverse"`` is the paper's
     Section III.B (it may fail: see ``verification.converges``);
-    ``"convex"`` a certified repair (SPEC §5).
+    ``"convex"`` a certified repair (docs/theory.md §5).
     """
     thr = opts.binary_threshold
     body: dict[str, Any] = {
@@ -356,7 +356,7 @@ def formation(
     """``POST /v1/formations``: Problem 1, the agents converge to c·f (Proposition 1).
 
     ``topology`` ``star`` (default), ``cycle``, ``line`` or ``tree`` (with
-    ``parent``) are O(n) closed forms answered sparse (SPEC §4); ``custom``
+    ``parent``) are O(n) closed forms answered sparse (docs/theory.md §4); ``custom``
     assigns the given ``eigenvalues`` / ``eigenvectors`` exactly.
     """
     body: dict[str, Any] = {
@@ -538,7 +538,7 @@ def choose_eigenvalues(
     output: Output | None = None,
     encoding: Encoding | None = None,
 ) -> Call[t.EigenvalueChoice]:
-    """``POST /v1/topology/eigenvalues``: eigenvalues for fixed eigenvectors (SPEC §6).
+    """``POST /v1/topology/eigenvalues``: eigenvalues for fixed eigenvectors (docs/theory.md §6).
 
     ``zero_edges`` are ``(source, target)`` entries of M that must vanish;
     infeasible requests raise :class:`~formation_client.InfeasibleDesignError`.
@@ -589,7 +589,7 @@ def design_topology(
     render: Literal["svg"] | None = None,
 ) -> Call[t.TopologyDesign]:
     """``POST /v1/topology/design``: a Problem 1 design inside ``allowed_edges``
-    (or avoiding ``forbidden_edges``), certified by convex optimisation (SPEC §6).
+    (or avoiding ``forbidden_edges``), certified by convex optimisation (docs/theory.md §6).
     """
     body: dict[str, Any] = {
         "agents": agents_body(agents, opts),
@@ -654,7 +654,7 @@ def simulate(
 
     ``design`` is the request that makes it: ``(endpoint, body)``,
     ``{"endpoint", "body"}`` or an :class:`~formation_client.Example`.  The
-    service recomputes the design and solves the closed loop exactly (SPEC §9).
+    service recomputes the design and solves the closed loop exactly (docs/theory.md §9).
     """
     ref = design_reference(design)
     body: dict[str, Any] = {

@@ -63,7 +63,7 @@ class Edge:
 
 @dataclass(frozen=True)
 class Graph:
-    """The communication graph read off the closed loop (SPEC §1, §4); agents 0-based."""
+    """The communication graph read off the closed loop (docs/theory.md §1, §4); agents 0-based."""
 
     n: int
     edges: tuple[Edge, ...]
@@ -267,7 +267,7 @@ class Trajectory:
 
     ``times[0] = 0``, so ``states[0]`` is the initial state.  ``target_distance``
     is the final distance to the problem's target set (relative), ``limit`` the
-    final state predicted from x(0) alone (SPEC §9).
+    final state predicted from x(0) alone (docs/theory.md §9).
     """
 
     times: np.ndarray
@@ -359,7 +359,10 @@ class FormationDesign:
 
 @dataclass(frozen=True, eq=False)
 class EigenvalueChoice:
-    """``POST /v1/topology/eigenvalues``: eigenvalues meeting the requested zeros (SPEC §6)."""
+    """``POST /v1/topology/eigenvalues``: eigenvalues meeting the requested zeros.
+
+    See docs/theory.md §6.
+    """
 
     eigenvalues: np.ndarray
     gain: Matrix
@@ -392,7 +395,10 @@ class EigenvalueChoice:
 
 @dataclass(frozen=True, eq=False)
 class TopologyDesign(FormationDesign):
-    """``POST /v1/topology/design``: a Problem 1 design inside an allowed edge set (SPEC §6)."""
+    """``POST /v1/topology/design``: a Problem 1 design inside an allowed edge set.
+
+    See docs/theory.md §6.
+    """
 
 
 @dataclass(frozen=True, eq=False)

@@ -29,7 +29,7 @@ AssignBody = Annotated[ParsedBody[AssignRequest], json_body(AssignRequest)]
     openapi_extra=request_body_doc(AssignRequest, media_examples(examples_for("/v1/assign"))),
 )
 async def assign(body: AssignBody, settings: SettingsDep) -> Response:
-    """Find F with (A + B F) V = V J (Moore 1976; Klein–Moore 1977; SPEC §2).
+    """Find F with (A + B F) V = V J (Moore 1976; Klein–Moore 1977; docs/theory.md §2).
 
     Non-achievable columns are a 422 `not_achievable` naming them, unless
     `project` is true; an ill-conditioned V is a 422 `ill_conditioned`.

@@ -29,7 +29,7 @@ RepairBody = Annotated[ParsedBody[RepairRequest], json_body(RepairRequest)]
     openapi_extra=request_body_doc(RepairRequest, media_examples(examples_for("/v1/repair"))),
 )
 async def repair(body: RepairBody, settings: SettingsDep) -> Response:
-    """The paper's pseudo-inverse repair, or a certified convex one (SPEC §5).
+    """The paper's pseudo-inverse repair, or a certified convex one (docs/theory.md §5).
 
     Whether Problem 1 still holds after the repair is reported in
     `verification.converges` (with notes), not raised: the paper's method

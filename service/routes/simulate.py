@@ -31,7 +31,7 @@ SimulateBody = Annotated[ParsedBody[SimulateRequest], json_body(SimulateRequest)
     openapi_extra=request_body_doc(SimulateRequest, media_examples(examples_for("/v1/simulate"))),
 )
 async def simulate(body: SimulateBody, settings: SettingsDep) -> Response:
-    """Exact trajectories for linear designs, an ODE for the rigid formation (SPEC §9)."""
+    """Exact trajectories for linear designs, an ODE for the rigid formation (docs/theory.md §9)."""
 
     def build(body: SimulateRequest) -> dict:
         model, design_call = DESIGNERS[body.design.endpoint]

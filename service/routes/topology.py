@@ -64,7 +64,7 @@ async def predict(body: PredictBody, settings: SettingsDep) -> Response:
     ),
 )
 async def choose_eigenvalues(body: EigenvaluesBody, settings: SettingsDep) -> Response:
-    """With V fixed, zeros of M are linear in λ: an LP/SOCP (cvxpy + Clarabel, SPEC §6).
+    """With V fixed, zeros of M are linear in λ: an LP/SOCP (cvxpy + Clarabel, docs/theory.md §6).
 
     Infeasible requests are a 422 `infeasible` naming the conflicting constraints.
     """
@@ -86,7 +86,9 @@ async def choose_eigenvalues(body: EigenvaluesBody, settings: SettingsDep) -> Re
     ),
 )
 async def design_topology(body: TopologyDesignBody, settings: SettingsDep) -> Response:
-    """A spanning tree of the allowed graph, improved by a certified convex model (SPEC §6).
+    """A spanning tree of the allowed graph, improved by a certified convex model.
+
+    See docs/theory.md §6.
 
     No spanning tree in the allowed graph is a 422 `infeasible`.
     """

@@ -1,4 +1,4 @@
-"""``POST /v1/assign``: exact eigenstructure assignment (SPEC §2)."""
+"""``POST /v1/assign``: exact eigenstructure assignment (docs/theory.md §2)."""
 
 from __future__ import annotations
 

@@ -342,7 +342,7 @@ class CommunicationEdge(ResponseModel):
 
 
 class GraphOut(ResponseModel):
-    """The communication graph read off the closed loop (SPEC §1, §4)."""
+    """The communication graph read off the closed loop (docs/theory.md §1, §4)."""
 
     n: int = Field(description="Number of agents.")
     edges: list[EdgeOut] = Field(description="Edges j → i for every M[i, j] ≠ 0, i ≠ j.")
@@ -461,7 +461,10 @@ class SimulateOptions(RequestModel):
 
 
 class TrajectoryOut(ResponseModel):
-    """A sampled closed-loop trajectory and how close it ends to the target set (SPEC §9)."""
+    """A sampled closed-loop trajectory and how close it ends to the target set.
+
+    See docs/theory.md §9.
+    """
 
     times: RealVectorOut = Field(description="Sample times.")
     states: MatrixOut = Field(description="states[k][i] = x_i(times[k]) (samples × agents).")

@@ -39,7 +39,8 @@ class FormationRequest(RequestModel):
     formation: Vector = Field(description="The formation f: one point of the plane per agent.")
     topology: Literal["star", "cycle", "line", "tree", "custom"] = Field(
         "star",
-        description="star, cycle, line, tree: O(n) closed forms answered sparse (SPEC §4); "
+        description="star, cycle, line, tree: O(n) closed forms answered sparse "
+        "(docs/theory.md §4); "
         "custom: the given eigenstructure, through exact assignment (O(n³)).",
     )
     eigenvalues: Vector | None = Field(

@@ -1,4 +1,4 @@
-"""``POST /v1/repair``: remove forbidden edges from a gain (paper Section III.B; SPEC §5)."""
+"""``POST /v1/repair``: remove forbidden edges from a gain (Section III.B; docs/theory.md §5)."""
 
 from __future__ import annotations
 
@@ -53,7 +53,7 @@ class RepairRequest(RequestModel):
     method: Literal["pseudoinverse", "convex"] = Field(
         "pseudoinverse",
         description="`pseudoinverse`: the paper's least-squares repair (may fail; reported). "
-        "`convex`: a certified repair by convex optimisation (SPEC §5).",
+        "`convex`: a certified repair by convex optimisation (docs/theory.md §5).",
     )
     tol: TolField = 1e-9
     encoding: EncodingField = "json"

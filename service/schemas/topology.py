@@ -70,7 +70,7 @@ class FixedEigenvalue(RequestModel):
 
 
 class EigenvaluesRequest(RequestModel):
-    """Choose eigenvalues for fixed eigenvectors by convex optimisation (SPEC §6)."""
+    """Choose eigenvalues for fixed eigenvectors by convex optimisation (docs/theory.md §6)."""
 
     model_config = ConfigDict(
         json_schema_extra={"examples": [first_example("/v1/topology/eigenvalues")]}
@@ -124,7 +124,7 @@ class EigenvaluesResponse(ResponseModel):
 
 
 class TopologyDesignRequest(RequestModel):
-    """Design a certified formation gain inside an allowed edge set (SPEC §6)."""
+    """Design a certified formation gain inside an allowed edge set (docs/theory.md §6)."""
 
     model_config = ConfigDict(
         json_schema_extra={"examples": [first_example("/v1/topology/design")]}

@@ -19,6 +19,7 @@ import formation_client as fc
 from formation_client import _endpoints as ep
 from formation_client import _wire
 from tests import paper_data as paper
+from tests.spectra import assert_same_spectrum
 
 PRINTED = 5e-5  # the paper prints four decimals
 
@@ -101,9 +102,7 @@ def test_assign_reproduces_the_papers_gains(client, name):
     M = A + B @ F
     np.testing.assert_allclose(result.closed_loop, M, atol=1e-12)
     assert np.linalg.norm(M @ V - V * lam) <= 1e-10 * np.linalg.norm(V)
-    np.testing.assert_allclose(
-        np.sort_complex(np.linalg.eigvals(M)), np.sort_complex(lam), atol=1e-6
-    )
+    assert_same_spectrum(np.linalg.eigvals(M), lam, atol=1e-6)
     assert set(result.graph.pairs) == _pattern(M)
     assert result.verification.residual < 1e-12
     assert result.verification.converges is None  # a bare assignment poses no formation
@@ -684,7 +683,7 @@ def test_choose_eigenvalues_meets_the_requested_zero(client):
     )
     assert isinstance(result, fc.EigenvalueChoice) and result.zero_edges == ((3, 1),)
     lam = result.eigenvalues
-    # SPEC §6: c_(1,3) = (0, −0.5, 0, 0, 0.5), so the zero forces λ₁ = λ₄
+    # docs/theory.md §6: c_(1,3) = (0, −0.5, 0, 0, 0.5), so the zero forces λ₁ = λ₄
     assert lam[0] == pytest.approx(0, abs=1e-9) and lam[1] == pytest.approx(lam[4], abs=1e-6)
     assert np.all(np.asarray(lam[1:]).real <= -1.0 + 1e-6)
     M = V @ np.diag(lam) @ np.linalg.inv(V)  # A = 0, B = I: F = M, recomputed here

@@ -1,4 +1,4 @@
-"""``docs/clients.md`` (the README's "Clients" section) runs exactly as printed.
+"""``docs/clients.md`` runs exactly as printed.
 
 Python blocks are executed and their output compared with the ``text`` block
 after them (the README's convention, ``tests/test_readme.py``); the
@@ -73,10 +73,3 @@ def test_javascript_lines_are_the_node_scripts():
     assert lines
     for line in filter(None, lines):
         assert any(line in text for text in source.values()), line
-
-
-def test_readme_clients_section_is_this_document():
-    readme = (ROOT / "README.md").read_text()
-    start = readme.index("## Clients\n")
-    section = readme[start : readme.index("\n## ", start + 1)]
-    assert section.strip() == TEXT.strip(), "README's Clients section differs from docs/clients.md"

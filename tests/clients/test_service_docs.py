@@ -1,4 +1,4 @@
-"""The settings table of ``docs/service.md`` (and its README copy) cannot drift from the code.
+"""The settings table of ``docs/service.md`` cannot drift from the code.
 
 Every field of ``service.settings.Settings`` must have a row
 ``| `FORMATION_<NAME>` | <default> | <meaning> |`` whose default is the
@@ -28,12 +28,7 @@ def _section(text: str, heading: str, end: str) -> str:
 
 def _tables() -> dict[str, str]:
     service = (ROOT / "docs/service.md").read_text()
-    readme = (ROOT / "README.md").read_text()
-    in_readme = _section(readme, "## The service", "## Clients")
-    return {
-        "docs/service.md": _section(service, "## Settings", "\n## "),
-        "README.md": _section(in_readme, "### Settings", "\n### "),
-    }
+    return {"docs/service.md": _section(service, "## Settings", "\n## ")}
 
 
 def _rows(section: str) -> dict[str, tuple[str, str]]:
@@ -65,7 +60,7 @@ def _coded(value: Any) -> Any:
     return float(value)
 
 
-@pytest.mark.parametrize("where", ["docs/service.md", "README.md"])
+@pytest.mark.parametrize("where", ["docs/service.md"])
 def test_every_setting_is_documented_with_its_default(where):
     rows = _rows(_tables()[where])
     fields = Settings.model_fields
@@ -78,11 +73,6 @@ def test_every_setting_is_documented_with_its_default(where):
         default, meaning = rows[variable]
         assert _documented(default) == _coded(fields[name].default), (where, variable, default)
         assert len(meaning) >= 10, (where, variable, "says what it does")
-
-
-def test_the_readme_table_is_the_docs_table():
-    tables = {where: _rows(section) for where, section in _tables().items()}
-    assert tables["README.md"] == tables["docs/service.md"]
 
 
 def test_the_check_reads_defaults_as_printed():

@@ -168,7 +168,7 @@ def check_verification_fields(design: FormationDesign) -> None:
 
 
 def check_graph(graph: Any, closed_loop: np.ndarray) -> None:
-    """The reported edges are exactly the entries above the SPEC §1 zero threshold."""
+    """The reported edges are exactly the entries above the docs/theory.md §1 zero threshold."""
     M = np.asarray(closed_loop)
     thr = graph.tolerance * max(1.0, float(np.abs(M).max()))
     mask = np.abs(M) > thr
@@ -238,7 +238,7 @@ def check_design(design: FormationDesign) -> np.ndarray:
     n = f.size
     with mpmath.workdps(DPS):
         Mf = M * fm
-        # SPEC §1's convention: relative to max(1, ‖M‖) (a closed loop that is all zeros,
+        # docs/theory.md §1's convention: relative to max(1, ‖M‖) (a closed loop that is all zeros,
         # like two leaders alone, has no meaningful relative residual)
         size = max(size, mpmath.mpf(1))
         denominator = size * mpmath.norm(fm)

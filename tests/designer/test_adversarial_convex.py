@@ -1,4 +1,4 @@
-"""Numerical honesty under adversarial input, continued: the convex models (SPEC §5, §6).
+"""Numerical honesty under adversarial input, continued: the convex models (docs/theory.md §5, §6).
 
 The contract of ``test_adversarial.py``: a ``DesignError`` that says why, or
 claims that are true on the returned numbers.  ``design_topology``,

@@ -225,7 +225,7 @@ def test_repair_is_honest(data, n):
 
 
 # ---------------------------------------------------------------------------
-# simulate (SPEC §9)
+# simulate (docs/theory.md §9)
 
 
 def mp_expm_times(M: mpmath.matrix, x0: np.ndarray, t: float) -> np.ndarray:

@@ -54,7 +54,7 @@ def _matched_spectrum(M, eigenvalues, cond):
 
 
 # ---------------------------------------------------------------------------
-# the paper's worked examples (SPEC §11), to the printed four digits
+# the paper's worked examples (docs/theory.md §11), to the printed four digits
 
 PAPER = [
     (
@@ -135,11 +135,12 @@ def test_encircling_target_is_the_root():
 
 
 # ---------------------------------------------------------------------------
-# Jordan blocks (standard chain convention, SPEC §2 and §10)
+# Jordan blocks (standard chain convention, docs/theory.md §2 and §10)
 
 
 def test_line_topology_through_a_jordan_block():
-    # SPEC §4: line closed loop, −1 diagonal, f_i/f_{i−1} on the subdiagonal, root row zero;
+    # docs/theory.md §4: line closed loop, −1 diagonal, f_i/f_{i−1} on the subdiagonal, root row
+    # zero;
     # eigenvalue −1 in one Jordan block of size n−1 (erratum 2: standard convention)
     rng = np.random.default_rng(7)
     n = 6

@@ -142,7 +142,8 @@ def test_section_iv_a_coupled_A():
 
 
 def test_line_topology_closed_loop_matches_the_papers_eigenstructure():
-    # formation(topology="line") = the closed loop that eq. (line eig) assigns (SPEC §4, §10)
+    # formation(topology="line") = the closed loop that eq. (line eig) assigns
+    # (docs/theory.md §4, §10)
     n = 5
     f = P.W5
     design = formation(A7, B7, f, topology="line")

@@ -15,6 +15,7 @@ from designer import (
     check_conditions,
     formation,
 )
+from tests.spectra import assert_same_spectrum
 
 # ---------------------------------------------------------------------------
 # Example 3: a directed line driven through its root only (Section IV.B)
@@ -82,8 +83,7 @@ def test_simo_formation_is_designed_and_converges():
     design = formation(A, B, f, topology="custom", eigenvalues=lam, eigenvectors=V)
     assert design.verification.converges
     M = A + B @ design.gain
-    got = np.sort_complex(np.linalg.eigvals(M))
-    np.testing.assert_allclose(got, np.sort_complex(lam), atol=1e-8)
+    assert_same_spectrum(np.linalg.eigvals(M), lam, atol=1e-8)
     np.testing.assert_allclose(M @ f, 0, atol=1e-10)
     assert design.gain.shape == (1, 4)  # one input: only the root is controlled
 
@@ -129,7 +129,8 @@ def test_condition_i_names_the_uncontrollable_modes():
 
 
 def test_jordan_chains_in_condition_iii():
-    # the line of SPEC §4 with B = I: every chain is achievable (Theorem 3), so (iii) holds;
+    # the line of docs/theory.md §4 with B = I: every chain is achievable (Theorem 3), so (iii)
+    # holds;
     # (ii) fails at λ = 0 because A = 0 is singular — the theorem's hypotheses are only
     # sufficient, and assign still succeeds
     n = 4

@@ -128,7 +128,8 @@ def test_predictor_ignores_the_agents():
 
 
 def test_edge_coefficients_of_example2():
-    # SPEC §6: c for the paper's entry (2,4) — source 3, target 1 — is (0, −0.5, 0, 0, 0.5)
+    # docs/theory.md §6: c for the paper's entry (2,4) — source 3, target 1 — is
+    # (0, −0.5, 0, 0, 0.5)
     c = edge_coefficients(P.EXAMPLE2_V, [(3, 1)])
     np.testing.assert_allclose(c[0], [0, -0.5, 0, 0, 0.5], atol=1e-14)
     # and M[i, j] = c_ij · λ for every pair

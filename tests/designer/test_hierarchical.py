@@ -1,4 +1,4 @@
-"""Hierarchical synthesis (paper Section V) with Erratum 1 fixed (SPEC §8)."""
+"""Hierarchical synthesis (paper Section V) with Erratum 1 fixed (docs/theory.md §8)."""
 
 from __future__ import annotations
 
@@ -12,6 +12,7 @@ from hypothesis import strategies as st
 
 from designer import IllConditionedError, InvalidInputError, assign, hierarchical, topologies
 from designer.hierarchical import balanced_groups, structural_verification
+from tests.spectra import assert_same_spectrum
 
 GROUPS_3x4 = [[0, 1, 2, 3], [4, 5, 6, 7], [8, 9, 10, 11]]
 
@@ -50,19 +51,17 @@ def _paper_assembly(a, b, f, groups, leader_drift: bool, margin=1.0, local_margi
     return F, np.diag(a) + np.diag(b) @ F
 
 
-def _sorted(values: np.ndarray) -> np.ndarray:
-    """Eigenvalues in a rounding-proof order (by real, then imaginary part, 8 digits)."""
-    values = np.asarray(values, dtype=complex)
-    return values[np.lexsort((np.round(values.imag, 8), np.round(values.real, 8)))]
+def _problem1(M: np.ndarray, f: np.ndarray, zero_tol: float = 1e-8, operands: float = 0.0):
+    """Independent check: (M f = 0, one eigenvalue at 0, max Re of the others).
 
-
-def _problem1(M: np.ndarray, f: np.ndarray, zero_tol: float = 1e-8):
-    """Independent check: (M f = 0, one eigenvalue at 0, max Re of the others)."""
+    ``operands`` is the size of the terms of A + B F: when they cancel (one agent,
+    M = a + b(−a/b) ≈ 2e−16), ‖M‖ is rounding noise and cannot be the scale of M f.
+    """
     lam = np.linalg.eigvals(M)
     near = np.abs(lam) < zero_tol
     others = lam[~near]
     Mf = np.linalg.norm(M @ f)
-    rel = Mf / (np.linalg.norm(M) * np.linalg.norm(f)) if Mf else 0.0
+    rel = Mf / (max(np.linalg.norm(M), operands) * np.linalg.norm(f)) if Mf else 0.0
     return rel, int(near.sum()), float(others.real.max()) if others.size else -np.inf
 
 
@@ -82,7 +81,7 @@ def test_unstable_heterogeneous_leaders_converge_where_the_paper_fails(seed):
     assert abs(abs(np.vdot(null, f)) / np.linalg.norm(f) - 1) < 1e-12
     assert design.verification.converges
     assert design.verification.margin == pytest.approx(1.0)
-    # the paper's literal step (ii) on (A₀, B₀) loses the zero eigenvalue (SPEC §8)
+    # the paper's literal step (ii) on (A₀, B₀) loses the zero eigenvalue (docs/theory.md §8)
     _, M_paper = _paper_assembly(a, b, f, GROUPS_3x4, leader_drift=True)
     rel_p, zeros_p, _ = _problem1(M_paper, f)
     assert rel_p > 1e-2 and zeros_p == 0
@@ -161,9 +160,7 @@ def test_custom_eigenstructures_per_level():
     assert design.verification.converges
     assert design.verification.margin == pytest.approx(-max_re, rel=1e-9)
     assert design.structure["local"] == "custom"
-    np.testing.assert_allclose(
-        _sorted(np.linalg.eigvals(M)), _sorted(design.eigenvalues), atol=1e-9
-    )
+    assert_same_spectrum(np.linalg.eigvals(M), design.eigenvalues, atol=1e-9)
     assert design.block_sizes == (1,) * 15
 
 
@@ -183,7 +180,8 @@ def test_random_hierarchies_converge(seed, n, local, leaders, group_count):
     groups = [g.tolist() for g in np.split(order, cuts)]
     design = hierarchical(a, b, f, groups=groups, local=local, leaders=leaders)
     M = design.closed_loop.toarray()
-    rel, zeros, max_re = _problem1(M, f, zero_tol=1e-6)
+    operands = max(np.abs(a).max(), np.abs(b).max() * np.abs(design.gain.toarray()).max())
+    rel, zeros, max_re = _problem1(M, f, zero_tol=1e-6, operands=operands)
     assert rel < 1e-12
     assert zeros == 1 and max_re < -0.5
     assert design.verification.converges
@@ -195,7 +193,7 @@ def test_random_hierarchies_converge(seed, n, local, leaders, group_count):
         parent = design.structure["parent"]
         rows, cols = np.nonzero(M - np.diag(np.diag(M)))
         assert all(parent[r] == c for r, c in zip(rows, cols, strict=True))
-        np.testing.assert_allclose(_sorted(np.diag(M)), _sorted(design.eigenvalues), atol=1e-14)
+        assert_same_spectrum(np.diag(M), design.eigenvalues, atol=1e-14)
     # F = B⁻¹ (M − A)
     np.testing.assert_allclose(design.gain.toarray(), (M - np.diag(a)) / b[:, None], atol=1e-12)
     w = design.verification.left_eigenvector
@@ -508,9 +506,8 @@ F9 = np.exp(2j * np.pi * np.arange(N9) / N9)
 GROUPS_3x3 = [[0, 1, 2], [3, 4, 5], [6, 7, 8]]
 
 
-def _sorted_spectrum(M):
-    lam = np.linalg.eigvals(M.toarray() if sp.issparse(M) else np.asarray(M))
-    return lam[np.lexsort((lam.imag.round(9), lam.real.round(9)))]
+def _spectrum(M):
+    return np.linalg.eigvals(M.toarray() if sp.issparse(M) else np.asarray(M))
 
 
 def test_custom_local_eigenstructure_with_g_in_any_column():
@@ -524,9 +521,8 @@ def test_custom_local_eigenstructure_with_g_in_any_column():
 
     design = hierarchical(np.zeros(N9), np.ones(N9), F9, groups=GROUPS_3x3, local=g_second)
     assert design.verification.converges
-    reported = np.sort_complex(np.asarray(design.eigenvalues))
-    true = np.sort_complex(_sorted_spectrum(design.closed_loop))
-    np.testing.assert_allclose(reported, true, atol=1e-9)
+    reported = np.asarray(design.eigenvalues)
+    assert_same_spectrum(reported, _spectrum(design.closed_loop), atol=1e-9)
     assert int(np.sum(np.abs(reported) < 1e-9)) == 1  # one zero, the leader level's
     # and the same gain as with g first
     first = hierarchical(
@@ -568,7 +564,7 @@ def test_entries_below_the_zero_threshold_but_above_rounding_are_refused():
     assert "Choose eigenvalues closer in magnitude, or a smaller tol" in str(err.value)
     # with a smaller tol the entry is kept and the spectrum is as reported
     design = hierarchical(np.zeros(N9), np.ones(N9), F9, groups=GROUPS_3x3, leaders=wide, tol=1e-12)
-    lam = _sorted_spectrum(design.closed_loop)
+    lam = _spectrum(design.closed_loop)
     assert np.sum(np.abs(lam) < 1e-9) == 1
     assert np.min(np.abs(lam + 1e-3)) < 1e-9
 
@@ -581,7 +577,7 @@ def test_slow_stable_leader_modes_are_not_zeros(leaders):
     design = hierarchical(
         np.zeros(6), np.ones(6), f, groups=[[0, 1], [2, 3], [4, 5]], leaders=leaders, margin=1e-6
     )
-    lam = _sorted_spectrum(design.closed_loop)
+    lam = _spectrum(design.closed_loop)
     others = lam[np.argsort(np.abs(lam))[1:]]
     v = design.verification
     assert v.converges, v.notes
@@ -627,3 +623,13 @@ def test_tol_that_is_not_a_number_is_refused(tol):
 def test_group_count_must_be_a_positive_integer(count, message):
     with pytest.raises(InvalidInputError, match=message):
         balanced_groups(10, group_count=count)
+
+
+def test_one_agent_with_drift_converges():
+    """The drift cancels to rounding (M = a + b(−a/b) ≈ 2e−16): M f measured against ‖M‖
+    alone was 1 and the design was reported not to converge."""
+    a, b, f = np.array([1.77222442]), np.array([1.26699133]), np.array([0.65914775 - 1.64139729j])
+    design = hierarchical(a, b, f, groups=[[0]])
+    assert abs(design.closed_loop.toarray()[0, 0]) < 1e-15
+    assert design.verification.converges, design.verification.notes
+    assert design.verification.formation_residual < 1e-15

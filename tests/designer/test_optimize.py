@@ -1,4 +1,5 @@
-"""Convex topology design (SPEC §5, §6): eigenvalue choice, certified repair, allowed-edge design.
+"""Convex topology design (docs/theory.md §5, §6): eigenvalue choice, certified repair, design
+from allowed edges.
 
 Every result is checked independently of the solver: the closed loop is
 recomputed from the returned gain, its spectrum by ``numpy.linalg.eigvals``,
@@ -62,7 +63,7 @@ def _example2():
 
 
 def test_spec_theorem2_coefficient_of_example2():
-    # SPEC §6: c_(1,3) (paper's entry (2,4): target 1, source 3) is (0, −0.5, 0, 0, 0.5)
+    # docs/theory.md §6: c_(1,3) (paper's entry (2,4): target 1, source 3) is (0, −0.5, 0, 0, 0.5)
     c = edge_coefficients(EXAMPLE2_V, [(3, 1)])[0]
     np.testing.assert_allclose(c, [0, -0.5, 0, 0, 0.5], atol=1e-15)
 
@@ -443,7 +444,7 @@ def test_example2_certified_repairs_beat_the_papers_pseudo_inverse():
         f"Lyapunov {lyap.change:.4f}, Gershgorin {gersh.change:.4f}"
     )
     assert round(paper.change, 2) == 1.82
-    # SPEC §5 prototype figures
+    # docs/theory.md §5 prototype figures
     assert round(lyap.change, 2) == 1.68
     assert round(gersh.change, 2) == 1.75
     assert lyap.change < paper.change and gersh.change < paper.change

@@ -1,4 +1,4 @@
-"""The paper's pseudo-inverse repair (Section III.B; SPEC §5): Example 2 and invariants."""
+"""The paper's pseudo-inverse repair (Section III.B; docs/theory.md §5): Example 2, invariants."""
 
 from __future__ import annotations
 
@@ -26,6 +26,7 @@ from tests.paper_data import (
     SEC7_A,
     SEC7_B,
 )
+from tests.spectra import assert_same_spectrum
 
 ZEROS5 = np.zeros(5)
 ONES5 = np.ones(5)
@@ -79,7 +80,7 @@ def test_example2_paper_numbers(agents):
     assert result.verification.margin == pytest.approx(10 / 7)
     assert np.linalg.norm(result.closed_loop @ ONES5) < 1e-12
     assert result.change == pytest.approx(np.linalg.norm(F_hat - EXAMPLE2_F))
-    assert round(result.change, 2) == 1.82  # SPEC §5: "1.82 for the paper's method"
+    assert round(result.change, 2) == 1.82  # docs/theory.md §5: "1.82 for the paper's method"
     assert result.verification.is_real
     assert F_hat.dtype == np.float64
     assert not result.graph.has_edge(3, 1)
@@ -151,15 +152,12 @@ def test_heterogeneous_unstable_agents_use_psi_with_A_and_B():
     np.testing.assert_allclose(result.closed_loop, SEC7_A + SEC7_B @ result.gain, atol=1e-12)
     f = PENTAGON_V[:, 0]
     assert result.verification.converges == _problem1_holds(result.closed_loop, f)
-    np.testing.assert_allclose(
-        np.sort_complex(result.eigenvalues),
-        np.sort_complex(np.linalg.eigvals(result.closed_loop)),
-        atol=1e-9,
-    )
+    assert_same_spectrum(result.eigenvalues, np.linalg.eigvals(result.closed_loop), atol=1e-9)
 
 
 def test_jordan_chain_design_keeps_the_chain_term_in_psi():
-    # the paper's line eigenstructure (eq. (line eig)), standard chain convention (SPEC §10)
+    # the paper's line eigenstructure (eq. (line eig)), standard chain convention
+    # (docs/theory.md §10)
     f = np.array([1.0, 2.0, -1.0, 0.5])
     n = f.size
     V = np.zeros((n, n))
@@ -377,7 +375,7 @@ def test_line_design_without_its_chain_is_refused_with_advice():
 
 
 def test_convex_method_through_the_switch_on_example2():
-    # SPEC §5: the certified Lyapunov repair changes the gain by 1.68 (paper's method: 1.82)
+    # docs/theory.md §5: the certified Lyapunov repair changes the gain by 1.68 (paper's: 1.82)
     result = repair(ZEROS5, ONES5, _example2(), [(3, 1)], method="convex", certificate="lyapunov")
     assert result.method == "convex"
     assert result.gain[1, 3] == 0

@@ -2,7 +2,7 @@
 
 References are never our own code: 40-digit mpmath ``expm`` (small n, a few
 times) or a tight ``solve_ivp`` (DOP853, rtol 1e-12) on the closed loop
-``M`` itself — not ``scipy.linalg.expm`` alone (SPEC §9).
+``M`` itself — not ``scipy.linalg.expm`` alone (docs/theory.md §9).
 """
 
 from __future__ import annotations
@@ -106,7 +106,7 @@ def formation_design(M, f, problem="scalable", *, V=None, eig=None, sizes=None, 
 
 
 def line_eigenvectors(f):
-    """Eq. (line eig): f, then the anti-triangular −f pattern (one Jordan chain, SPEC §10)."""
+    """Eq. (line eig): f, then the anti-triangular −f pattern (Jordan chain; docs/theory.md §10)."""
     n = len(f)
     V = np.zeros((n, n), complex)
     V[:, 0] = f
@@ -172,7 +172,8 @@ def test_expm_multiply_and_auto_match_a_tight_ode_solve(case):
 @pytest.mark.parametrize(("n", "growth"), [(8, 1.0), (12, 1.6), (20, 1.0)], ids=str)
 def test_long_line_jordan_block_matches_mpmath(n, growth):
     # strongly non-normal: one Jordan block of size n − 1 and edge weights f_i/f_{i−1} of
-    # modulus `growth` (SPEC §4 line), the case where scipy.linalg.expm was seen off by 3 %
+    # modulus `growth` (docs/theory.md §4, line), the case where scipy.linalg.expm was seen off
+    # by 3 %
     f = growth ** np.arange(n) * np.exp(2j * np.pi * np.arange(n) / n)
     design = assign(
         np.zeros((n, n)),
@@ -347,7 +348,7 @@ def test_auto_falls_back_to_expm_multiply_when_V_is_poorly_conditioned():
     [("star", "star"), ("line", "expm_multiply"), ("tree", "expm_multiply"), ("cycle", "cycle")],
 )
 def test_formation_layer_designs_against_mpmath(topology, method):
-    # heterogeneous agents (Section VII's), the structured closed forms of SPEC §4
+    # heterogeneous agents (Section VII's), the structured closed forms of docs/theory.md §4
     n = 5
     kw = {"parent": np.array([-1, 0, 0, 1, 1])} if topology == "tree" else {}
     design = formation(np.diag(P.SEC7_A), np.diag(P.SEC7_B), P.W5, topology=topology, **kw)

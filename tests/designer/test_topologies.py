@@ -1,4 +1,4 @@
-"""designer.topologies: closed forms of SPEC §4 checked against independent recomputation."""
+"""designer.topologies: the closed forms of docs/theory.md §4 against independent recomputation."""
 
 from __future__ import annotations
 
@@ -95,7 +95,7 @@ def _matched(got, want):
 
 
 # ---------------------------------------------------------------------------
-# closed forms against the paper and SPEC §4
+# closed forms against the paper and docs/theory.md §4
 
 
 def test_star_closed_form_and_parent():
@@ -132,7 +132,7 @@ def test_star_repeated_eigenvalues_stay_diagonalizable():
 
 
 def test_line_is_the_papers_closed_loop():
-    # Prop. 4 / SPEC §4 and §10: −1 on the diagonal, f_i / f_{i−1} below it, root row zero
+    # Prop. 4 / docs/theory.md §4 and §10: −1 on the diagonal, f_i / f_{i−1} below it, root row zero
     f = np.exp(2j * np.pi * np.arange(1, 6) / 5)
     loop = line(f)
     M, g = _check_loop(loop, "line")
@@ -164,7 +164,7 @@ def test_cycle_closed_form_and_spectrum():
     f = np.array([1, 1j, -1, -1j])
     loop = cycle(f)
     M, g = _check_loop(loop, "cycle")
-    # SPEC §4: M[i, i] = −1, M[i, i+1] = f_i / f_{i+1}, M[n−1, 0] = f_{n−1} / f_0
+    # docs/theory.md §4: M[i, i] = −1, M[i, i+1] = f_i / f_{i+1}, M[n−1, 0] = f_{n−1} / f_0
     want = -np.eye(4, dtype=complex)
     for i in range(4):
         want[i, (i + 1) % 4] = f[i] / f[(i + 1) % 4]

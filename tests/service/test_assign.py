@@ -7,6 +7,7 @@ import pytest
 
 from service.schemas.assign import AssignResponse
 from tests import paper_data as paper
+from tests.spectra import assert_same_spectrum
 
 from .helpers import as_binary, as_wire, decode
 
@@ -80,8 +81,7 @@ def test_paper_gain_to_four_digits(client, name):
     M = decode(data["closed_loop"])
     np.testing.assert_allclose(M, A + B @ F, atol=1e-12)
     # the spectrum, recomputed independently (numpy eig on small n)
-    got = np.sort_complex(np.round(np.linalg.eigvals(M), 6))
-    np.testing.assert_allclose(got, np.sort_complex(eig.astype(complex)), atol=1e-6)
+    assert_same_spectrum(np.linalg.eigvals(M), eig, atol=1e-6)
     assert data["verification"]["residual"] < 1e-12
     assert data["verification"]["converges"] is None  # no formation problem posed
     # the graph is the off-diagonal pattern of M
@@ -174,7 +174,7 @@ def test_dense_format_input_is_accepted(client):
 
 
 def test_jordan_line_topology(client):
-    """SPEC §4/§10: the line closed form is one Jordan block in the standard convention."""
+    """docs/theory.md §4, §10: the line closed form is a Jordan block in the standard convention."""
     f = np.array([1.0, 2.0, -1.0, 0.5])
     n = f.size
     M = np.diag(-np.ones(n))

@@ -130,7 +130,7 @@ def test_chosen_eigenvalues_respect_the_zero(client):
     )
     lam = decode(data["eigenvalues"])
     assert lam[0] == 0
-    assert abs(lam[1] - lam[4]) < 1e-6  # SPEC §6: the zero (3 → 1) forces λ₁ = λ₄
+    assert abs(lam[1] - lam[4]) < 1e-6  # docs/theory.md §6: the zero (3 → 1) forces λ₁ = λ₄
     assert lam.real[1:].max() <= -1 + 1e-6
     M = decode(data["closed_loop"])
     assert abs(M[1, 3]) < 1e-9 and (3, 1) not in _edges(data["graph"])

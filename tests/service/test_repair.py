@@ -67,5 +67,5 @@ def test_certified_convex_repair_of_example2(client):
     assert others.max() < 0
     assert data["verification"]["converges"] is True
     assert data["certificate"] is not None and data["solver"]["status"] == "optimal"
-    # SPEC §5: the certified change is below the paper's method's 1.82
+    # docs/theory.md §5: the certified change is below the paper's method's 1.82
     assert data["change"] < 1.82

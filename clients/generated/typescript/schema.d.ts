@@ -35,7 +35,7 @@ export interface paths {
         put?: never;
         /**
          * Exact eigenstructure assignment
-         * @description Find F with (A + B F) V = V J (Moore 1976; Klein–Moore 1977; SPEC §2).
+         * @description Find F with (A + B F) V = V J (Moore 1976; Klein–Moore 1977; docs/theory.md §2).
          *
          *     Non-achievable columns are a 422 `not_achievable` naming them, unless
          *     `project` is true; an ill-conditioned V is a 422 `ill_conditioned`.
@@ -178,7 +178,7 @@ export interface paths {
         put?: never;
         /**
          * Remove forbidden edges from a gain
-         * @description The paper's pseudo-inverse repair, or a certified convex one (SPEC §5).
+         * @description The paper's pseudo-inverse repair, or a certified convex one (docs/theory.md §5).
          *
          *     Whether Problem 1 still holds after the repair is reported in
          *     `verification.converges` (with notes), not raised: the paper's method
@@ -202,7 +202,7 @@ export interface paths {
         put?: never;
         /**
          * Simulate a design
-         * @description Exact trajectories for linear designs, an ODE for the rigid formation (SPEC §9).
+         * @description Exact trajectories for linear designs, an ODE for the rigid formation (docs/theory.md §9).
          */
         post: operations["simulate-simulate"];
         delete?: never;
@@ -222,7 +222,9 @@ export interface paths {
         put?: never;
         /**
          * Design a certified gain inside an allowed edge set
-         * @description A spanning tree of the allowed graph, improved by a certified convex model (SPEC §6).
+         * @description A spanning tree of the allowed graph, improved by a certified convex model.
+         *
+         *     See docs/theory.md §6.
          *
          *     No spanning tree in the allowed graph is a 422 `infeasible`.
          */
@@ -244,7 +246,7 @@ export interface paths {
         put?: never;
         /**
          * Choose eigenvalues for requested zeros (convex)
-         * @description With V fixed, zeros of M are linear in λ: an LP/SOCP (cvxpy + Clarabel, SPEC §6).
+         * @description With V fixed, zeros of M are linear in λ: an LP/SOCP (cvxpy + Clarabel, docs/theory.md §6).
          *
          *     Infeasible requests are a 422 `infeasible` naming the conflicting constraints.
          */
@@ -1084,7 +1086,7 @@ export interface components {
         };
         /**
          * EigenvaluesRequest
-         * @description Choose eigenvalues for fixed eigenvectors by convex optimisation (SPEC §6).
+         * @description Choose eigenvalues for fixed eigenvectors by convex optimisation (docs/theory.md §6).
          * @example {
          *       "agents": {
          *         "a": [
@@ -1549,7 +1551,7 @@ export interface components {
             tol?: number;
             /**
              * Topology
-             * @description star, cycle, line, tree: O(n) closed forms answered sparse (SPEC §4); custom: the given eigenstructure, through exact assignment (O(n³)).
+             * @description star, cycle, line, tree: O(n) closed forms answered sparse (docs/theory.md §4); custom: the given eigenstructure, through exact assignment (O(n³)).
              * @default star
              * @enum {string}
              */
@@ -1557,7 +1559,7 @@ export interface components {
         };
         /**
          * GraphOut
-         * @description The communication graph read off the closed loop (SPEC §1, §4).
+         * @description The communication graph read off the closed loop (docs/theory.md §1, §4).
          */
         GraphOut: {
             /**
@@ -2202,7 +2204,7 @@ export interface components {
             gain: components["schemas"]["MatrixInput"];
             /**
              * Method
-             * @description `pseudoinverse`: the paper's least-squares repair (may fail; reported). `convex`: a certified repair by convex optimisation (SPEC §5).
+             * @description `pseudoinverse`: the paper's least-squares repair (may fail; reported). `convex`: a certified repair by convex optimisation (docs/theory.md §5).
              * @default pseudoinverse
              * @enum {string}
              */
@@ -2710,7 +2712,7 @@ export interface components {
         };
         /**
          * TopologyDesignRequest
-         * @description Design a certified formation gain inside an allowed edge set (SPEC §6).
+         * @description Design a certified formation gain inside an allowed edge set (docs/theory.md §6).
          * @example {
          *       "agents": {
          *         "a": [
@@ -2836,7 +2838,9 @@ export interface components {
         };
         /**
          * TrajectoryOut
-         * @description A sampled closed-loop trajectory and how close it ends to the target set (SPEC §9).
+         * @description A sampled closed-loop trajectory and how close it ends to the target set.
+         *
+         *     See docs/theory.md §9.
          */
         TrajectoryOut: {
             /**

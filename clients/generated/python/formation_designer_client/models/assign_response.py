@@ -45,7 +45,7 @@ class AssignResponse:
                 complex128 binary (dense, base64).
             gain (BinaryArray | DenseMatrix | SparseMatrix): A complex matrix: {format: dense}, {format: coo}, or complex128
                 binary (dense, base64).
-            graph (GraphOut): The communication graph read off the closed loop (SPEC §1, §4).
+            graph (GraphOut): The communication graph read off the closed loop (docs/theory.md §1, §4).
             projected (list[ProjectedColumnOut]): Columns replaced by projection (empty unless project was true).
             verification (VerificationOut): What was checked on the returned numbers.
             svg (None | SvgOut | Unset): Pictures, when `render` was `svg`.

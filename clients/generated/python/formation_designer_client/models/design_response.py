@@ -50,7 +50,7 @@ class DesignResponse:
                 asked.
             gain (BinaryArray | DenseMatrix | SparseMatrix): A complex matrix: {format: dense}, {format: coo}, or complex128
                 binary (dense, base64).
-            graph (GraphOut): The communication graph read off the closed loop (SPEC §1, §4).
+            graph (GraphOut): The communication graph read off the closed loop (docs/theory.md §1, §4).
             problem (DesignResponseProblem): Problem 1, 2 or 3 of the paper.
             structure (DesignResponseStructure): Closed-form data of structured designs (kind, parent, root, groups, …).
             topology (str): star, cycle, line, tree, custom, hierarchical, …

@@ -35,7 +35,7 @@ T = TypeVar("T", bound="EigenvaluesRequest")
 
 @_attrs_define
 class EigenvaluesRequest:
-    """ Choose eigenvalues for fixed eigenvectors by convex optimisation (SPEC §6).
+    """ Choose eigenvalues for fixed eigenvectors by convex optimisation (docs/theory.md §6).
 
         Attributes:
             agents (DiagonalAgents | MatrixAgents): The agents: ``{a, b}`` (diagonal) or ``{A, B}`` (full matrices).

@@ -39,7 +39,7 @@ class EigenvaluesResponse:
                 asked.
             gain (BinaryArray | DenseMatrix | SparseMatrix): A complex matrix: {format: dense}, {format: coo}, or complex128
                 binary (dense, base64).
-            graph (GraphOut): The communication graph read off the closed loop (SPEC §1, §4).
+            graph (GraphOut): The communication graph read off the closed loop (docs/theory.md §1, §4).
             objective (str): The objective optimised.
             objective_value (float | None): Recomputed on the returned numbers: the margin, ‖F‖ or the edge count.
             solver (SolverStatsOut): What the convex solver reported.

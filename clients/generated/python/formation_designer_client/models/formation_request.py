@@ -58,8 +58,9 @@ class FormationRequest:
             root (int | None | Unset): star/line/tree: the root agent.
             simulate (None | SimulateOptions | Unset): Also simulate the design and return `trajectory`.
             tol (float | Unset): Relative zero tolerance: |M[i,j]| ≤ tol·max(1, max|M|) counts as no edge. Default: 1e-09.
-            topology (FormationRequestTopology | Unset): star, cycle, line, tree: O(n) closed forms answered sparse (SPEC
-                §4); custom: the given eigenstructure, through exact assignment (O(n³)). Default: FormationRequestTopology.STAR.
+            topology (FormationRequestTopology | Unset): star, cycle, line, tree: O(n) closed forms answered sparse
+                (docs/theory.md §4); custom: the given eigenstructure, through exact assignment (O(n³)). Default:
+                FormationRequestTopology.STAR.
      """
 
     agents: DiagonalAgents | MatrixAgents

@@ -25,7 +25,7 @@ T = TypeVar("T", bound="GraphOut")
 
 @_attrs_define
 class GraphOut:
-    """ The communication graph read off the closed loop (SPEC §1, §4).
+    """ The communication graph read off the closed loop (docs/theory.md §1, §4).
 
         Attributes:
             communication_edges (list[CommunicationEdge]): The gain's pattern F[i, j] ≠ 0: what each agent must receive

@@ -26,7 +26,7 @@ class PredictResponse:
     """ The graph every gain assigning this eigenstructure has, whatever the agents.
 
         Attributes:
-            graph (GraphOut): The communication graph read off the closed loop (SPEC §1, §4).
+            graph (GraphOut): The communication graph read off the closed loop (docs/theory.md §1, §4).
      """
 
     graph: GraphOut

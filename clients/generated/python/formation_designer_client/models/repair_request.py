@@ -51,7 +51,8 @@ class RepairRequest:
             formation (BinaryArray | ComplexVector | list[float] | None | Unset): Formation f for the Problem 1 check;
                 default the eigenvector of the eigenvalue 0.
             method (RepairRequestMethod | Unset): `pseudoinverse`: the paper's least-squares repair (may fail; reported).
-                `convex`: a certified repair by convex optimisation (SPEC §5). Default: RepairRequestMethod.PSEUDOINVERSE.
+                `convex`: a certified repair by convex optimisation (docs/theory.md §5). Default:
+                RepairRequestMethod.PSEUDOINVERSE.
             output (RepairRequestOutput | Unset): Matrix form of the answer: `auto` (dense for dense designs, coo for
                 structured ones), `dense` (refused above the dense agent limit) or `sparse` (coo). Default:
                 RepairRequestOutput.AUTO.

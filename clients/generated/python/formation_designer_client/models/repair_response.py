@@ -46,7 +46,7 @@ class RepairResponse:
             forbidden (list[EdgePairOut]): The forbidden edges, as applied.
             gain (BinaryArray | DenseMatrix | SparseMatrix): A complex matrix: {format: dense}, {format: coo}, or complex128
                 binary (dense, base64).
-            graph (GraphOut): The communication graph read off the closed loop (SPEC §1, §4).
+            graph (GraphOut): The communication graph read off the closed loop (docs/theory.md §1, §4).
             method (str): The repair method used.
             original_gain (BinaryArray | DenseMatrix | SparseMatrix): A complex matrix: {format: dense}, {format: coo}, or
                 complex128 binary (dense, base64).

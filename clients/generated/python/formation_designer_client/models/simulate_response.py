@@ -28,7 +28,9 @@ class SimulateResponse:
     """ The trajectory (and, with render, its picture).
 
         Attributes:
-            trajectory (TrajectoryOut): A sampled closed-loop trajectory and how close it ends to the target set (SPEC §9).
+            trajectory (TrajectoryOut): A sampled closed-loop trajectory and how close it ends to the target set.
+
+                See docs/theory.md §9.
             svg (None | SvgOut | Unset): Pictures, when `render` was `svg`.
      """
 

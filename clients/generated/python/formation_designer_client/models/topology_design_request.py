@@ -34,7 +34,7 @@ T = TypeVar("T", bound="TopologyDesignRequest")
 
 @_attrs_define
 class TopologyDesignRequest:
-    """ Design a certified formation gain inside an allowed edge set (SPEC §6).
+    """ Design a certified formation gain inside an allowed edge set (docs/theory.md §6).
 
         Attributes:
             agents (DiagonalAgents | MatrixAgents): The agents: ``{a, b}`` (diagonal) or ``{A, B}`` (full matrices).

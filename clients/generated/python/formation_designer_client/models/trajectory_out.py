@@ -27,7 +27,9 @@ T = TypeVar("T", bound="TrajectoryOut")
 
 @_attrs_define
 class TrajectoryOut:
-    """ A sampled closed-loop trajectory and how close it ends to the target set (SPEC §9).
+    """ A sampled closed-loop trajectory and how close it ends to the target set.
+
+    See docs/theory.md §9.
 
         Attributes:
             condition (float | None): cond(V) when the modal solution factored V.

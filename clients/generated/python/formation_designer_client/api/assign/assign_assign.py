@@ -118,7 +118,7 @@ def sync_detailed(
 ) -> Response[AssignResponse | HTTPValidationError | Problem | Problem]:
     """ Exact eigenstructure assignment
 
-     Find F with (A + B F) V = V J (Moore 1976; Klein–Moore 1977; SPEC §2).
+     Find F with (A + B F) V = V J (Moore 1976; Klein–Moore 1977; docs/theory.md §2).
 
     Non-achievable columns are a 422 `not_achievable` naming them, unless
     `project` is true; an ill-conditioned V is a 422 `ill_conditioned`.
@@ -155,7 +155,7 @@ def sync(
 ) -> AssignResponse | HTTPValidationError | Problem | Problem | None:
     """ Exact eigenstructure assignment
 
-     Find F with (A + B F) V = V J (Moore 1976; Klein–Moore 1977; SPEC §2).
+     Find F with (A + B F) V = V J (Moore 1976; Klein–Moore 1977; docs/theory.md §2).
 
     Non-achievable columns are a 422 `not_achievable` naming them, unless
     `project` is true; an ill-conditioned V is a 422 `ill_conditioned`.
@@ -187,7 +187,7 @@ async def asyncio_detailed(
 ) -> Response[AssignResponse | HTTPValidationError | Problem | Problem]:
     """ Exact eigenstructure assignment
 
-     Find F with (A + B F) V = V J (Moore 1976; Klein–Moore 1977; SPEC §2).
+     Find F with (A + B F) V = V J (Moore 1976; Klein–Moore 1977; docs/theory.md §2).
 
     Non-achievable columns are a 422 `not_achievable` naming them, unless
     `project` is true; an ill-conditioned V is a 422 `ill_conditioned`.
@@ -224,7 +224,7 @@ async def asyncio(
 ) -> AssignResponse | HTTPValidationError | Problem | Problem | None:
     """ Exact eigenstructure assignment
 
-     Find F with (A + B F) V = V J (Moore 1976; Klein–Moore 1977; SPEC §2).
+     Find F with (A + B F) V = V J (Moore 1976; Klein–Moore 1977; docs/theory.md §2).
 
     Non-achievable columns are a 422 `not_achievable` naming them, unless
     `project` is true; an ill-conditioned V is a 422 `ill_conditioned`.

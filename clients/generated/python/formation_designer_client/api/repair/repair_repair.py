@@ -118,7 +118,7 @@ def sync_detailed(
 ) -> Response[HTTPValidationError | Problem | Problem | RepairResponse]:
     """ Remove forbidden edges from a gain
 
-     The paper's pseudo-inverse repair, or a certified convex one (SPEC §5).
+     The paper's pseudo-inverse repair, or a certified convex one (docs/theory.md §5).
 
     Whether Problem 1 still holds after the repair is reported in
     `verification.converges` (with notes), not raised: the paper's method
@@ -156,7 +156,7 @@ def sync(
 ) -> HTTPValidationError | Problem | Problem | RepairResponse | None:
     """ Remove forbidden edges from a gain
 
-     The paper's pseudo-inverse repair, or a certified convex one (SPEC §5).
+     The paper's pseudo-inverse repair, or a certified convex one (docs/theory.md §5).
 
     Whether Problem 1 still holds after the repair is reported in
     `verification.converges` (with notes), not raised: the paper's method
@@ -189,7 +189,7 @@ async def asyncio_detailed(
 ) -> Response[HTTPValidationError | Problem | Problem | RepairResponse]:
     """ Remove forbidden edges from a gain
 
-     The paper's pseudo-inverse repair, or a certified convex one (SPEC §5).
+     The paper's pseudo-inverse repair, or a certified convex one (docs/theory.md §5).
 
     Whether Problem 1 still holds after the repair is reported in
     `verification.converges` (with notes), not raised: the paper's method
@@ -227,7 +227,7 @@ async def asyncio(
 ) -> HTTPValidationError | Problem | Problem | RepairResponse | None:
     """ Remove forbidden edges from a gain
 
-     The paper's pseudo-inverse repair, or a certified convex one (SPEC §5).
+     The paper's pseudo-inverse repair, or a certified convex one (docs/theory.md §5).
 
     Whether Problem 1 still holds after the repair is reported in
     `verification.converges` (with notes), not raised: the paper's method

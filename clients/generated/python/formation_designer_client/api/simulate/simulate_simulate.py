@@ -118,7 +118,7 @@ def sync_detailed(
 ) -> Response[HTTPValidationError | Problem | Problem | SimulateResponse]:
     """ Simulate a design
 
-     Exact trajectories for linear designs, an ODE for the rigid formation (SPEC §9).
+     Exact trajectories for linear designs, an ODE for the rigid formation (docs/theory.md §9).
 
     Args:
         body (SimulateRequest): A design (given by the request that makes it), an initial state
@@ -157,7 +157,7 @@ def sync(
 ) -> HTTPValidationError | Problem | Problem | SimulateResponse | None:
     """ Simulate a design
 
-     Exact trajectories for linear designs, an ODE for the rigid formation (SPEC §9).
+     Exact trajectories for linear designs, an ODE for the rigid formation (docs/theory.md §9).
 
     Args:
         body (SimulateRequest): A design (given by the request that makes it), an initial state
@@ -191,7 +191,7 @@ async def asyncio_detailed(
 ) -> Response[HTTPValidationError | Problem | Problem | SimulateResponse]:
     """ Simulate a design
 
-     Exact trajectories for linear designs, an ODE for the rigid formation (SPEC §9).
+     Exact trajectories for linear designs, an ODE for the rigid formation (docs/theory.md §9).
 
     Args:
         body (SimulateRequest): A design (given by the request that makes it), an initial state
@@ -230,7 +230,7 @@ async def asyncio(
 ) -> HTTPValidationError | Problem | Problem | SimulateResponse | None:
     """ Simulate a design
 
-     Exact trajectories for linear designs, an ODE for the rigid formation (SPEC §9).
+     Exact trajectories for linear designs, an ODE for the rigid formation (docs/theory.md §9).
 
     Args:
         body (SimulateRequest): A design (given by the request that makes it), an initial state

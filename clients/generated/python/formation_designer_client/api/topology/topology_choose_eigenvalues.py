@@ -118,13 +118,13 @@ def sync_detailed(
 ) -> Response[EigenvaluesResponse | HTTPValidationError | Problem | Problem]:
     """ Choose eigenvalues for requested zeros (convex)
 
-     With V fixed, zeros of M are linear in λ: an LP/SOCP (cvxpy + Clarabel, SPEC §6).
+     With V fixed, zeros of M are linear in λ: an LP/SOCP (cvxpy + Clarabel, docs/theory.md §6).
 
     Infeasible requests are a 422 `infeasible` naming the conflicting constraints.
 
     Args:
         body (EigenvaluesRequest): Choose eigenvalues for fixed eigenvectors by convex
-            optimisation (SPEC §6).
+            optimisation (docs/theory.md §6).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -154,13 +154,13 @@ def sync(
 ) -> EigenvaluesResponse | HTTPValidationError | Problem | Problem | None:
     """ Choose eigenvalues for requested zeros (convex)
 
-     With V fixed, zeros of M are linear in λ: an LP/SOCP (cvxpy + Clarabel, SPEC §6).
+     With V fixed, zeros of M are linear in λ: an LP/SOCP (cvxpy + Clarabel, docs/theory.md §6).
 
     Infeasible requests are a 422 `infeasible` naming the conflicting constraints.
 
     Args:
         body (EigenvaluesRequest): Choose eigenvalues for fixed eigenvectors by convex
-            optimisation (SPEC §6).
+            optimisation (docs/theory.md §6).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -185,13 +185,13 @@ async def asyncio_detailed(
 ) -> Response[EigenvaluesResponse | HTTPValidationError | Problem | Problem]:
     """ Choose eigenvalues for requested zeros (convex)
 
-     With V fixed, zeros of M are linear in λ: an LP/SOCP (cvxpy + Clarabel, SPEC §6).
+     With V fixed, zeros of M are linear in λ: an LP/SOCP (cvxpy + Clarabel, docs/theory.md §6).
 
     Infeasible requests are a 422 `infeasible` naming the conflicting constraints.
 
     Args:
         body (EigenvaluesRequest): Choose eigenvalues for fixed eigenvectors by convex
-            optimisation (SPEC §6).
+            optimisation (docs/theory.md §6).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -221,13 +221,13 @@ async def asyncio(
 ) -> EigenvaluesResponse | HTTPValidationError | Problem | Problem | None:
     """ Choose eigenvalues for requested zeros (convex)
 
-     With V fixed, zeros of M are linear in λ: an LP/SOCP (cvxpy + Clarabel, SPEC §6).
+     With V fixed, zeros of M are linear in λ: an LP/SOCP (cvxpy + Clarabel, docs/theory.md §6).
 
     Infeasible requests are a 422 `infeasible` naming the conflicting constraints.
 
     Args:
         body (EigenvaluesRequest): Choose eigenvalues for fixed eigenvectors by convex
-            optimisation (SPEC §6).
+            optimisation (docs/theory.md §6).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.

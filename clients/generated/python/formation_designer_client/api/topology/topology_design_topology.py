@@ -118,13 +118,15 @@ def sync_detailed(
 ) -> Response[DesignResponse | HTTPValidationError | Problem | Problem]:
     """ Design a certified gain inside an allowed edge set
 
-     A spanning tree of the allowed graph, improved by a certified convex model (SPEC §6).
+     A spanning tree of the allowed graph, improved by a certified convex model.
+
+    See docs/theory.md §6.
 
     No spanning tree in the allowed graph is a 422 `infeasible`.
 
     Args:
         body (TopologyDesignRequest): Design a certified formation gain inside an allowed edge set
-            (SPEC §6).
+            (docs/theory.md §6).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -154,13 +156,15 @@ def sync(
 ) -> DesignResponse | HTTPValidationError | Problem | Problem | None:
     """ Design a certified gain inside an allowed edge set
 
-     A spanning tree of the allowed graph, improved by a certified convex model (SPEC §6).
+     A spanning tree of the allowed graph, improved by a certified convex model.
+
+    See docs/theory.md §6.
 
     No spanning tree in the allowed graph is a 422 `infeasible`.
 
     Args:
         body (TopologyDesignRequest): Design a certified formation gain inside an allowed edge set
-            (SPEC §6).
+            (docs/theory.md §6).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -185,13 +189,15 @@ async def asyncio_detailed(
 ) -> Response[DesignResponse | HTTPValidationError | Problem | Problem]:
     """ Design a certified gain inside an allowed edge set
 
-     A spanning tree of the allowed graph, improved by a certified convex model (SPEC §6).
+     A spanning tree of the allowed graph, improved by a certified convex model.
+
+    See docs/theory.md §6.
 
     No spanning tree in the allowed graph is a 422 `infeasible`.
 
     Args:
         body (TopologyDesignRequest): Design a certified formation gain inside an allowed edge set
-            (SPEC §6).
+            (docs/theory.md §6).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -221,13 +227,15 @@ async def asyncio(
 ) -> DesignResponse | HTTPValidationError | Problem | Problem | None:
     """ Design a certified gain inside an allowed edge set
 
-     A spanning tree of the allowed graph, improved by a certified convex model (SPEC §6).
+     A spanning tree of the allowed graph, improved by a certified convex model.
+
+    See docs/theory.md §6.
 
     No spanning tree in the allowed graph is a 422 `infeasible`.
 
     Args:
         body (TopologyDesignRequest): Design a certified formation gain inside an allowed edge set
-            (SPEC §6).
+            (docs/theory.md §6).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
