@@ -52,11 +52,28 @@ from .optimize import EigenvalueChoice, choose_eigenvalues, convex_repair, desig
 # -- parallel (designer/parallel.py: serial, process pool or Dask) ---------------
 from .parallel import run_tasks
 
+# -- teams: agents with their own dynamics (docs/theory.md §12) ------------------
+from .realform import ControllerTable, RealForm, controller_table, real_form, real_matrix
+
 # -- repair (designer/repair.py) -------------------------------------------------
 from .repair import repair
 
 # -- simulate (designer/simulate.py; pictures: `from designer import plot`) -----
 from .simulate import Trajectory, simulate
+from .team import (
+    AgentModel,
+    Team,
+    agent_model,
+    as_team,
+    double_integrator,
+    first_order,
+    integrator_chain,
+)
+from .team_custom import predict_agent_graph, team_circular_motion, team_rigid_formation
+from .team_design import TeamDesign, team_formation, team_hierarchical
+from .team_graph import AgentGraph, agent_graph
+from .team_local import LocalGain
+from .team_simulate import TeamTrajectory, simulate_team
 
 # -- topologies (structured closed forms, docs/theory.md §4) ------------------------------
 from .topologies import (
@@ -125,6 +142,30 @@ __all__ = [
     "AffineMap",
     "AffineVerification",
     "AnchorPlan",
+    # teams
+    "AgentModel",
+    "Team",
+    "as_team",
+    "agent_model",
+    "first_order",
+    "double_integrator",
+    "integrator_chain",
+    "LocalGain",
+    "TeamDesign",
+    "team_formation",
+    "team_hierarchical",
+    "AgentGraph",
+    "agent_graph",
+    "predict_agent_graph",
+    "team_rigid_formation",
+    "team_circular_motion",
+    "TeamTrajectory",
+    "simulate_team",
+    "RealForm",
+    "real_form",
+    "real_matrix",
+    "ControllerTable",
+    "controller_table",
     # errors
     "DesignError",
     "InvalidInputError",
