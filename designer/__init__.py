@@ -58,6 +58,9 @@ from .realform import ControllerTable, RealForm, controller_table, real_form, re
 # -- repair (designer/repair.py) -------------------------------------------------
 from .repair import repair
 
+# -- robustness (designer/robustness.py: link failures, sweeps) -----------------
+from .robustness import LinkFailureStudy, link_failures
+
 # -- simulate (designer/simulate.py; pictures: `from designer import plot`) -----
 from .simulate import Trajectory, simulate
 from .team import (
@@ -132,6 +135,9 @@ __all__ = [
     "run_tasks",
     # repair
     "repair",
+    # robustness
+    "LinkFailureStudy",
+    "link_failures",
     # simulate
     "Trajectory",
     "simulate",

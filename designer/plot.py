@@ -29,9 +29,10 @@ from .assign import Assignment
 from .design import FormationDesign
 from .errors import InvalidInputError
 from .graph import Graph
+from .robustness import STATUSES, LinkFailureStudy
 from .simulate import Trajectory
 
-__all__ = ["trajectories", "topology", "subplots", "save", "FORMATS"]
+__all__ = ["trajectories", "topology", "robustness", "subplots", "save", "FORMATS"]
 
 #: File formats :func:`save` writes (from the file name's suffix).
 FORMATS = ("png", "svg", "pdf")
@@ -516,3 +517,86 @@ def _format_weight(w: complex) -> str:
     if re == 0:
         return f"{im:g}j"
     return f"{re:g}{im:+g}j"
+
+
+def robustness(
+    study: LinkFailureStudy,
+    formation: Any,
+    *,
+    path: str | Path | None = None,
+    dpi: float = 110,
+    title: str | None = None,
+) -> Figure:
+    """Two panels of a link-failure study (:func:`designer.robustness.link_failures`).
+
+    Left: the formation ``f`` in the plane with each link coloured by what its failure
+    alone does — the new limit's distance from ``f``, red where the team no longer
+    converges (links whose single failure was not studied are grey).  Right: the
+    distribution of the distance over the converging failure sets, by number of failed
+    links, with how many sets of each size did not converge.
+    """
+    from matplotlib import colormaps
+    from matplotlib.colors import Normalize
+
+    f = np.asarray(formation, dtype=complex).reshape(-1)
+    if f.size != study.n:
+        raise InvalidInputError(f"formation has {f.size} points for a study of {study.n} agents")
+    fig, axes = subplots(1, 2, figsize=(10.5, 4.6))
+    ax, hist = axes[0, 0], axes[0, 1]
+    sizes = study.sizes
+    converging = study.status == STATUSES.index("converges")
+    finite = study.distance[converging]
+    top = float(finite.max()) if finite.size else 1.0
+    norm = Normalize(0.0, max(top, 1e-12))
+    cmap = colormaps["viridis"]
+    single = {int(study.sets[i, 0]): i for i in np.flatnonzero(sizes == 1)}
+    for e, (s, t) in enumerate(study.links.tolist()):
+        i = single.get(e)
+        if i is None:
+            color, width = "#bbbbbb", 0.6
+        elif converging[i]:
+            color, width = cmap(norm(study.distance[i])), 1.4
+        else:
+            color, width = "#d62728", 2.0
+        ax.annotate(
+            "",
+            xy=(f[t].real, f[t].imag),
+            xytext=(f[s].real, f[s].imag),
+            arrowprops={
+                "arrowstyle": "-|>",
+                "color": color,
+                "lw": width,
+                "shrinkA": 3,
+                "shrinkB": 3,
+                "mutation_scale": 7,
+            },
+        )
+    ax.scatter(f.real, f.imag, s=12, color="black", zorder=3)
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_title("single link failures: distance of the new shape")
+    fig.colorbar(
+        _scalar_mappable(norm, cmap), ax=ax, shrink=0.8, label="distance from f (sin angle)"
+    )
+    bins = np.linspace(0.0, max(top, 1e-12), 31)
+    for size in np.unique(sizes):
+        mine = sizes == size
+        lost = int(np.count_nonzero(mine & ~converging))
+        hist.hist(
+            study.distance[mine & converging],
+            bins=bins,
+            alpha=0.6,
+            label=f"{size} failed: {int(mine.sum())} sets, {lost} do not converge",
+        )
+    hist.set_xlabel("distance of the new limit from f")
+    hist.set_ylabel("failure sets")
+    hist.legend(fontsize=8)
+    hist.set_title(title or f"{study.n} agents, {study.links.shape[0]} links")
+    return _finish(fig, path, dpi)
+
+
+def _scalar_mappable(norm: Any, cmap: Any) -> Any:
+    from matplotlib.cm import ScalarMappable
+
+    mappable = ScalarMappable(norm=norm, cmap=cmap)
+    mappable.set_array([])
+    return mappable
