@@ -10,29 +10,63 @@ TS_DIR := clients/generated/typescript
 NPM := $(shell command -v npm 2>/dev/null)
 TS_DEPS := $(if $(NPM),$(TS_DIR)/node_modules/.installed)
 
-.PHONY: serve test lint bench openapi clean clients fuzz load fault
+# the lock (issue 19): every package of .venv, pinned with hashes (runtime, the dev extra and
+# the build backend of the editable install); pyproject.toml keeps the ranges
+LOCK := requirements/dev.lock
+PROJECT := $(VENV)/.project
+# pip-tools lives in a venv of its own, so .venv holds the locked set and nothing else
+LOCK_VENV := .venv-lock
+PIP_TOOLS := pip-tools==7.7.0
+# --no-emit-index-url/--no-emit-find-links: no index or folder of the compiling machine goes
+# into the lock (pip's own configuration chooses where to download from); --allow-unsafe pins
+# setuptools too; --no-strip-extras keeps uvicorn[standard] visible; --build-deps-for editable
+# adds hatchling and what it needs, so `pip install -e .` builds with no download
+LOCK_FLAGS := --quiet --generate-hashes --allow-unsafe --no-strip-extras --extra dev \
+	--build-deps-for editable --no-emit-index-url --no-emit-find-links --no-emit-trusted-host \
+	$(if $(UPGRADE),--upgrade)
 
-$(STAMP): pyproject.toml
-	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e '.[dev]'
+.PHONY: serve test lint bench openapi clean clients fuzz load fault lock
+
+# .venv is made anew whenever the lock changes, so it holds exactly the locked files:
+# pip alone, hashes required, nothing resolved at install time
+$(STAMP): $(LOCK)
+	rm -rf $(VENV)
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --require-hashes --no-deps -r $(LOCK)
 	touch $(STAMP)
 
-serve: $(STAMP)
+# the project itself, editable, built by the locked hatchling
+$(PROJECT): $(STAMP) pyproject.toml
+	$(BIN)/python -m pip install --quiet --no-deps --no-build-isolation -e .
+	touch $(PROJECT)
+
+# `make lock` after changing pyproject.toml's dependencies: keeps every pin it can, adds what
+# is new; `make lock UPGRADE=1` moves every pin to the newest release the ranges allow
+lock: $(LOCK_VENV)/.installed
+	CUSTOM_COMPILE_COMMAND="make lock" $(LOCK_VENV)/bin/pip-compile $(LOCK_FLAGS) \
+		--output-file $(LOCK) pyproject.toml
+	$(LOCK_VENV)/bin/python scripts/lock.py stamp
+
+$(LOCK_VENV)/.installed:
+	$(PYTHON) -m venv $(LOCK_VENV)
+	$(LOCK_VENV)/bin/python -m pip install --quiet $(PIP_TOOLS)
+	touch $@
+
+serve: $(PROJECT)
 	$(BIN)/formation-designer serve --host $(HOST) --port $(PORT)
 
-lint: $(STAMP)
+lint: $(PROJECT)
 	$(BIN)/ruff check .
 	$(BIN)/mypy
 
-test: $(STAMP) lint $(TS_DEPS)
+test: $(PROJECT) lint $(TS_DEPS)
 	$(BIN)/python -m pytest
 
-bench: $(STAMP)
+bench: $(PROJECT)
 	$(BIN)/python benchmarks/run_all.py
 	$(BIN)/python benchmarks/publish.py
 
-openapi: $(STAMP)
+openapi: $(PROJECT)
 	$(BIN)/python -m service.export_openapi openapi/openapi.json
 
 # -- clients (issue 7): the generated Python and TypeScript clients ---------------
@@ -43,19 +77,19 @@ $(TS_DIR)/node_modules/.installed: $(TS_DIR)/package.json $(TS_DIR)/package-lock
 	cd $(TS_DIR) && npm ci --no-audit --no-fund --loglevel=error
 	touch $@
 
-clients: $(STAMP) $(TS_DEPS)
+clients: $(PROJECT) $(TS_DEPS)
 	$(BIN)/python clients/generate.py $(if $(NPM),,--python-only)
 
 # -- reliability (issue 8): live uvicorn on 127.0.0.1, bounded in requests and time --------
 # Each prints a Markdown table (also in scripts/results/) and exits non-zero on a failure.
-fuzz: $(STAMP)
+fuzz: $(PROJECT)
 	$(BIN)/python -m scripts.fuzz
 
-load: $(STAMP)
+load: $(PROJECT)
 	$(BIN)/python -m scripts.load
 
-fault: $(STAMP)
+fault: $(PROJECT)
 	$(BIN)/python -m scripts.fault
 
 clean:
-	rm -rf $(VENV) .pytest_cache .mypy_cache .ruff_cache
+	rm -rf $(VENV) $(LOCK_VENV) .pytest_cache .mypy_cache .ruff_cache
