@@ -20,7 +20,8 @@ from .body import BodyDecoder
 from .docs import install_docs
 from .errors import install_handlers
 from .openapi import DESCRIPTION, build_openapi
-from .routes import assign, examples, formations, health, hierarchical, repair, simulate, topology
+from .routes import examples, health
+from .routing import ROUTERS as DESIGN_ROUTERS
 from .security import install_security
 from .settings import Settings
 
@@ -47,17 +48,8 @@ TAGS = [
     {"name": "health", "description": "Liveness."},
 ]
 
-#: one router per resource, in the order of the document
-ROUTERS = (
-    assign.router,
-    formations.router,
-    hierarchical.router,
-    topology.router,
-    repair.router,
-    simulate.router,
-    examples.router,
-    health.router,
-)
+#: one router per resource, in the order of the document: the endpoint table's, then the GETs
+ROUTERS = (*DESIGN_ROUTERS, examples.router, health.router)
 
 
 def operation_id(route: APIRoute) -> str:

@@ -1,10 +1,11 @@
-"""Designer results → response bodies (translation only: no numerics here).
+"""Designer results → response bodies (translation only: no numerics, no designer calls).
 
-Each builder takes a designer result dataclass and the request's output
-options and returns a plain dict whose large arrays are pre-serialised
-fragments (see :mod:`service.wire`).  :func:`json_response` validates the
-request and runs a builder in one worker thread and wraps the bytes in a
-response.
+Each builder takes a designer result, the validated request (for its
+``encoding`` and ``output`` options) and the settings, and returns a plain dict
+whose large arrays are pre-serialised fragments (see :mod:`service.wire`); the
+endpoint table (:mod:`service.endpoints`) names one builder per endpoint.
+:func:`json_response` validates the request, runs the endpoint's work in one
+worker thread and wraps the bytes in a response.
 """
 
 from __future__ import annotations
@@ -28,11 +29,15 @@ from .settings import Settings
 __all__ = [
     "json_response",
     "assignment_body",
-    "graph_body",
-    "check_agents",
-    "verification_body",
+    "design_body",
+    "choice_body",
+    "prediction_body",
     "repair_body",
-    "agents_arguments",
+    "simulation_body",
+    "add_extras",
+    "graph_body",
+    "verification_body",
+    "trajectory_body",
 ]
 
 
@@ -81,39 +86,14 @@ def _coalesce(chunks: list[bytes], target: int = 1 << 18) -> Iterator[bytes]:
         yield b"".join(pending)
 
 
-def check_agents(n: int, settings: Settings, *, dense: bool) -> None:
-    """Refuse problems over the agent limits (422 ``limit_exceeded``)."""
-    from .errors import ServiceError
-
-    limit = settings.max_dense_agents if dense else settings.max_structured_agents
-    if n > limit:
-        kind = "dense" if dense else "structured"
-        raise ServiceError(
-            422,
-            "limit_exceeded",
-            f"{n} agents exceed the {kind} limit of {limit} "
-            f"(FORMATION_MAX_{kind.upper()}_AGENTS)"
-            + (
-                "; structured topologies (star, line, tree, cycle) scale further." if dense else "."
-            ),
-            agents=n,
-            limit=limit,
-        )
-
-
 def graph_body(graph: designer.Graph) -> dict[str, Any]:
     return wire.encode_graph(graph)
 
 
-def assignment_body(
-    result: designer.Assignment,
-    *,
-    encoding: wire.Encoding,
-    output: wire.Output,
-    settings: Settings,
-) -> dict[str, Any]:
+def assignment_body(result: designer.Assignment, body: Any, settings: Settings) -> dict[str, Any]:
     """``/v1/assign`` answer from a :class:`designer.Assignment`."""
     limit = settings.max_dense_agents
+    encoding, output = body.encoding, body.output
     return {
         "gain": wire.encode_matrix(result.gain, output=output, encoding=encoding, max_dense=limit),
         "closed_loop": wire.encode_matrix(
@@ -213,14 +193,11 @@ def solver_body(stats: Any) -> dict[str, Any] | None:
 
 
 def repair_body(
-    result: designer.design.RepairResult,
-    *,
-    encoding: wire.Encoding,
-    output: wire.Output,
-    settings: Settings,
+    result: designer.design.RepairResult, body: Any, settings: Settings
 ) -> dict[str, Any]:
     """``/v1/repair`` answer from a :class:`designer.design.RepairResult`."""
     limit = settings.max_dense_agents
+    encoding, output = body.encoding, body.output
 
     def matrix(m: Any) -> dict[str, Any]:
         return wire.encode_matrix(m, output=output, encoding=encoding, max_dense=limit)
@@ -241,14 +218,6 @@ def repair_body(
         "certificate": None if result.certificate is None else _plain(result.certificate, encoding),
         "solver": solver_body(result.solver),
     }
-
-
-def agents_arguments(agents: Any) -> tuple[np.ndarray, np.ndarray]:
-    """``(a, b)`` 1-D for diagonal agents or ``(A, B)`` matrices, as the designer takes them."""
-    inner = agents.root
-    if hasattr(inner, "a"):
-        return inner.a, inner.b
-    return inner.A, inner.B
 
 
 _ENCODABLE = (np.ndarray, np.generic, dict, list, tuple, str, int, float, complex, bool)
@@ -276,11 +245,10 @@ def _has_objects(items: Any) -> bool:
     return any(_drop_unencodable(v) for v in items)
 
 
-def design_body(
-    design: Any, *, encoding: wire.Encoding, output: wire.Output, settings: Settings
-) -> dict[str, Any]:
+def design_body(design: Any, body: Any, settings: Settings) -> dict[str, Any]:
     """A :class:`designer.design.FormationDesign` as the common design answer."""
     limit = settings.max_dense_agents
+    encoding, output = body.encoding, body.output
 
     def matrix(m: Any) -> dict[str, Any]:
         return wire.encode_matrix(m, output=output, encoding=encoding, max_dense=limit)
@@ -301,11 +269,10 @@ def design_body(
     }
 
 
-def choice_body(
-    choice: Any, *, encoding: wire.Encoding, output: wire.Output, settings: Settings
-) -> dict[str, Any]:
+def choice_body(choice: Any, body: Any, settings: Settings) -> dict[str, Any]:
     """``/v1/topology/eigenvalues`` answer from a :class:`designer.EigenvalueChoice`."""
     limit = settings.max_dense_agents
+    encoding, output = body.encoding, body.output
 
     def matrix(m: Any) -> dict[str, Any]:
         return wire.encode_matrix(m, output=output, encoding=encoding, max_dense=limit)
@@ -340,41 +307,23 @@ def trajectory_body(traj: Any, encoding: wire.Encoding) -> dict[str, Any]:
     }
 
 
-def svg_body(design: Any, traj: Any, settings: Settings) -> dict[str, Any]:
-    """``render: svg``: the graph (and the trajectory) drawn by :mod:`designer.plot`."""
-    from io import StringIO
-
-    import matplotlib
-
-    from designer import plot
-
-    from .calls import check_render_agents
-
-    # checked from the request before the design too (calls.check_extras)
-    check_render_agents(int(design.closed_loop.shape[0]), settings)
-
-    def svg(figure: Any) -> str:
-        out = StringIO()
-        # no creation date and a fixed id salt: the same design gives the same picture
-        with matplotlib.rc_context({"svg.hashsalt": "formation-designer"}):
-            figure.savefig(out, format="svg", metadata={"Date": None})
-        return out.getvalue()
-
-    return {
-        "graph": svg(plot.topology(design)),
-        "trajectory": None if traj is None else svg(plot.trajectories(traj)),
-    }
+def prediction_body(graph: designer.Graph, body: Any, settings: Settings) -> dict[str, Any]:
+    """``/v1/topology/predict`` answer: the predicted graph."""
+    return {"graph": graph_body(graph)}
 
 
-def with_extras(answer: dict[str, Any], design: Any, body: Any, settings: Settings) -> dict:
-    """Add ``trajectory`` (``simulate``) and ``svg`` (``render``) to a design answer."""
-    from .calls import run_simulation
-
-    traj = None
-    options = getattr(body, "simulate", None)
-    if options is not None:
-        traj = run_simulation(design, options, settings)
-        answer["trajectory"] = trajectory_body(traj, body.encoding)
-    if getattr(body, "render", None) == "svg":
-        answer["svg"] = svg_body(design, traj, settings)
+def add_extras(
+    answer: dict[str, Any], traj: Any, pictures: dict[str, Any] | None, encoding: wire.Encoding
+) -> dict[str, Any]:
+    """``trajectory`` (``simulate``) and ``svg`` (``render``) added to a design answer."""
+    if traj is not None:
+        answer["trajectory"] = trajectory_body(traj, encoding)
+    if pictures is not None:
+        answer["svg"] = pictures
     return answer
+
+
+def simulation_body(replayed: Any, body: Any, settings: Settings) -> dict[str, Any]:
+    """``/v1/simulate`` answer from ``(design, trajectory, pictures)``."""
+    _, traj, pictures = replayed
+    return add_extras({}, traj, pictures, body.encoding)

@@ -1,1 +1,2 @@
-"""One ``APIRouter`` per resource; each route validates, translates, calls the designer once."""
+"""The GET routes (examples, health); the POST routes are made from the endpoint table
+(:mod:`service.routing`)."""

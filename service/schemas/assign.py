@@ -54,6 +54,10 @@ class AssignRequest(RequestModel):
     simulate: SimulateField = None
     render: RenderField = None
 
+    def closed_loop_size(self) -> int:
+        """Agents of the closed loop this request designs (for the limits, before designing)."""
+        return int(self.A.shape[0])
+
 
 class ProjectedColumnOut(ResponseModel):
     """An eigenvector column replaced by its closest achievable vector."""

@@ -65,6 +65,10 @@ class FormationRequest(RequestModel):
     simulate: SimulateField = None
     render: RenderField = None
 
+    def closed_loop_size(self) -> int:
+        """Agents of the closed loop this request designs (for the limits, before designing)."""
+        return int(self.agents.n)
+
 
 class RigidRequest(RequestModel):
     """Problem 2: a rigid formation of size d, free in translation and rotation."""
@@ -85,6 +89,10 @@ class RigidRequest(RequestModel):
     output: OutputField = "auto"
     simulate: SimulateField = None
     render: RenderField = None
+
+    def closed_loop_size(self) -> int:
+        """Agents of the closed loop this request designs (for the limits, before designing)."""
+        return int(self.agents.n)
 
 
 class CircularRequest(RequestModel):
@@ -115,6 +123,10 @@ class CircularRequest(RequestModel):
     output: OutputField = "auto"
     simulate: SimulateField = None
     render: RenderField = None
+
+    def closed_loop_size(self) -> int:
+        """Agents of the closed loop this request designs (for the limits, before designing)."""
+        return int(self.agents.n) + int(self.target)  # the target is an agent
 
 
 class DesignResponse(ResponseModel):

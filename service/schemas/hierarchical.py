@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import ConfigDict, Field
+from pydantic import ConfigDict, Field, model_validator
 
 from ..examples import first_example
 from .common import (
@@ -52,3 +52,13 @@ class HierarchicalRequest(RequestModel):
     output: OutputField = "auto"
     simulate: SimulateField = None
     render: RenderField = None
+
+    def closed_loop_size(self) -> int:
+        """Agents of the closed loop this request designs (for the limits, before designing)."""
+        return int(self.agents.a.size)
+
+    @model_validator(mode="after")
+    def _groups_or_group_size(self) -> HierarchicalRequest:
+        if self.groups is not None and self.group_size is not None:
+            raise ValueError("give groups or group_size, not both.")
+        return self

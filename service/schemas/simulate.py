@@ -1,4 +1,9 @@
-"""``POST /v1/simulate``: simulate a design given by the request that makes it."""
+"""``POST /v1/simulate``: simulate a design given by the request that makes it.
+
+Which endpoints a simulation can replay is a column of the endpoint table
+(:mod:`service.endpoints`), so the request models are made from it by
+:func:`simulate_models` rather than listing the paths here again.
+"""
 
 from __future__ import annotations
 
@@ -17,57 +22,48 @@ from .common import (
     TrajectoryOut,
 )
 
-__all__ = ["DesignRequestRef", "SimulateRequest", "SimulateResponse", "DESIGN_ENDPOINTS"]
-
-DESIGN_ENDPOINTS = (
-    "/v1/assign",
-    "/v1/formations",
-    "/v1/formations/rigid",
-    "/v1/formations/circular",
-    "/v1/hierarchical",
-    "/v1/topology/design",
-)
+__all__ = ["simulate_models", "SimulateResponse"]
 
 
-class DesignRequestRef(RequestModel):
-    """A design request, as it would be posted to its endpoint."""
+def simulate_models(
+    replayable: tuple[str, ...],
+) -> tuple[type[RequestModel], type[SimulateOptions]]:
+    """``(DesignRequestRef, SimulateRequest)`` for the design endpoints in ``replayable``."""
+    endpoint_path: Any = Literal.__getitem__(replayable)
 
-    model_config = ConfigDict(
-        json_schema_extra={"examples": [first_example("/v1/simulate").get("design", {})]}
-    )
+    class DesignRequestRef(RequestModel):
+        """A design request, as it would be posted to its endpoint."""
 
-    endpoint: Literal[
-        "/v1/assign",
-        "/v1/formations",
-        "/v1/formations/rigid",
-        "/v1/formations/circular",
-        "/v1/hierarchical",
-        "/v1/topology/design",
-    ] = Field(description="The design endpoint the body is for.")
-    body: dict[str, Any] = Field(
-        description="Its request body (validated by that endpoint's schema; its own "
-        "simulate and render are ignored)."
-    )
+        model_config = ConfigDict(
+            json_schema_extra={"examples": [first_example("/v1/simulate").get("design", {})]}
+        )
 
+        endpoint: endpoint_path = Field(description="The design endpoint the body is for.")
+        body: dict[str, Any] = Field(
+            description="Its request body (validated by that endpoint's schema; its own "
+            "simulate and render are ignored)."
+        )
 
-class SimulateRequest(SimulateOptions):
-    """A design (given by the request that makes it), an initial state and a time grid.
+    class SimulateRequest(SimulateOptions):
+        """A design (given by the request that makes it), an initial state and a time grid.
 
-    Simulation uses what the designer knows about the design — its
-    eigenstructure or closed form — so the design is recomputed from its
-    request rather than taken as a bare gain (a design is cheap next to a
-    trustworthy trajectory of a non-normal closed loop).
-    """
+        Simulation uses what the designer knows about the design — its
+        eigenstructure or closed form — so the design is recomputed from its
+        request rather than taken as a bare gain (a design is cheap next to a
+        trustworthy trajectory of a non-normal closed loop).
+        """
 
-    model_config = ConfigDict(
-        extra="forbid",
-        arbitrary_types_allowed=True,
-        json_schema_extra={"examples": [first_example("/v1/simulate")]},
-    )
+        model_config = ConfigDict(
+            extra="forbid",
+            arbitrary_types_allowed=True,
+            json_schema_extra={"examples": [first_example("/v1/simulate")]},
+        )
 
-    design: DesignRequestRef = Field(description="The request that makes the design.")
-    encoding: EncodingField = "json"
-    render: RenderField = None
+        design: DesignRequestRef = Field(description="The request that makes the design.")
+        encoding: EncodingField = "json"
+        render: RenderField = None
+
+    return DesignRequestRef, SimulateRequest
 
 
 class SimulateResponse(ResponseModel):

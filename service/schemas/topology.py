@@ -156,3 +156,7 @@ class TopologyDesignRequest(RequestModel):
     output: OutputField = "auto"
     simulate: SimulateField = None
     render: RenderField = None
+
+    def closed_loop_size(self) -> int:
+        """Agents of the closed loop this request designs (for the limits, before designing)."""
+        return int(self.agents.n)

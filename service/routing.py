@@ -1,0 +1,56 @@
+"""The ``POST`` routes, made from the endpoint table (:data:`service.endpoints.ENDPOINTS`).
+
+One ``APIRouter`` per resource (tag), in the table's order; each route reads
+its body raw (:func:`service.body.json_body`), documents its request model
+and the paper's examples for its path, and answers through
+:meth:`service.endpoints.Endpoint.answer` in one worker thread.
+"""
+
+from typing import Annotated, Any
+
+from fastapi import APIRouter
+from fastapi.responses import Response
+
+from .body import ParsedBody, json_body, request_body_doc
+from .endpoints import ENDPOINTS, Endpoint
+from .errors import PROBLEM_RESPONSES
+from .openapi import media_examples
+from .responses import json_response
+from .settings import Settings, SettingsDep
+
+__all__ = ["ROUTERS", "route"]
+
+
+def route(endpoint: Endpoint) -> Any:
+    """The route function of ``endpoint``: ``(body, settings) -> Response``."""
+    body_type = Annotated[ParsedBody[endpoint.request], json_body(endpoint.request)]  # type: ignore[name-defined]
+
+    async def serve(body: Any, settings: Settings) -> Response:
+        return await json_response(body, lambda request: endpoint.answer(request, settings))
+
+    serve.__annotations__ = {"body": body_type, "settings": SettingsDep, "return": Response}
+    serve.__name__ = serve.__qualname__ = endpoint.name
+    serve.__doc__ = endpoint.description
+    return serve
+
+
+def _routers() -> tuple[APIRouter, ...]:
+    routers: dict[str, APIRouter] = {}
+    for e in ENDPOINTS:
+        router = routers.setdefault(e.tag, APIRouter(tags=[e.tag]))
+        router.add_api_route(
+            e.path,
+            route(e),
+            methods=["POST"],
+            response_model=e.response,
+            responses=PROBLEM_RESPONSES,
+            summary=e.summary,
+            description=e.description,
+            name=e.name,
+            openapi_extra=request_body_doc(e.request, media_examples(e.examples)),
+        )
+    return tuple(routers.values())
+
+
+#: one router per resource, in the order of the endpoint table
+ROUTERS: tuple[APIRouter, ...] = _routers()

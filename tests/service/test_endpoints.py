@@ -1,0 +1,53 @@
+"""The endpoint table is the one list of POST endpoints: routes, document and clients follow it."""
+
+from __future__ import annotations
+
+import typing
+
+from formation_client import _endpoints as client_endpoints
+from formation_client.cli import ENDPOINT_NAMES
+from service.endpoints import ENDPOINTS, REPLAYABLE, SimulateRequest, endpoint
+from service.main import create_app
+from service.settings import Settings
+
+
+def _document():
+    return create_app(Settings()).openapi()
+
+
+def test_every_post_route_is_a_row_of_the_table_in_its_order():
+    posts = [path for path, item in _document()["paths"].items() if "post" in item]
+    assert posts == [e.path for e in ENDPOINTS]
+
+
+def test_each_row_documents_its_models_operation_id_and_examples():
+    doc = _document()
+    for e in ENDPOINTS:
+        op = doc["paths"][e.path]["post"]
+        assert op["operationId"] == f"{e.tag}-{e.name}"
+        assert op["summary"] == e.summary and op["description"] == e.description
+        media = op["requestBody"]["content"]["application/json"]
+        assert media["schema"]["$ref"].endswith("/" + e.request.__name__)
+        assert set(media["examples"]) == {x.name for x in e.examples}
+        assert e.examples, f"{e.path} has no worked example"
+        ok = op["responses"]["200"]["content"]["application/json"]["schema"]["$ref"]
+        assert ok.endswith("/" + e.response.__name__)
+
+
+def test_simulate_replays_exactly_the_replayable_rows():
+    field = SimulateRequest.model_fields["design"].annotation
+    assert field is not None
+    literal = field.model_fields["endpoint"].annotation
+    assert typing.get_args(literal) == REPLAYABLE
+    enum = _document()["components"]["schemas"]["DesignRequestRef"]["properties"]["endpoint"]
+    assert tuple(enum["enum"]) == REPLAYABLE
+    for path in REPLAYABLE:
+        fields = endpoint(path).request.model_fields
+        assert {"simulate", "render", "encoding", "output"} <= set(fields), path
+        assert callable(getattr(endpoint(path).request, "closed_loop_size", None)), path
+
+
+def test_the_clients_know_every_endpoint():
+    paths = {e.path for e in ENDPOINTS}
+    assert set(client_endpoints._PARSERS) == paths
+    assert set(ENDPOINT_NAMES.values()) == paths
