@@ -333,31 +333,29 @@ def _block_deviation(
     Returns ``(deviation per gain, indices of agents with an entry outside the
     tree's blocks)``.  O(nnz), vectorised.
     """
-    coo = M.tocoo()
-    r, c, v = coo.row.astype(np.int64), coo.col.astype(np.int64), coo.data
+    M = sp.csr_array(M)
+    r = np.repeat(np.arange(M.shape[0], dtype=np.int64), np.diff(M.indptr))
+    c, v = M.indices.astype(np.int64), M.data
     ar, ac = team.state_agent[r], team.state_agent[c]
     same = ar == ac
     off = ~same
-    allowed = np.zeros(off.sum(), dtype=bool)
     ao, co = ar[off], ac[off]
-    allowed = parent[ao] == co
-    bad_agents = np.unique(ao[~allowed])
+    bad_agents = np.unique(ao[parent[ao] != co])
     # diagonal blocks: every stored entry against D, and D's nonzeros that are missing
     a = ar[same]
-    lr = r[same] - team.state_offsets[a]
-    lc = c[same] - team.state_offsets[a]
+    base = team.state_offsets[a]
     g = gain_of[a]
+    orders = np.array([lg.closed_loop.shape[0] for lg in gains], dtype=np.int64)
+    starts = np.concatenate([[0], np.cumsum(orders**2)[:-1]]).astype(np.int64)
+    flat = np.concatenate([lg.closed_loop.ravel() for lg in gains])
+    expected = flat[starts[g] + (r[same] - base) * orders[g] + (c[same] - base)]
+    diff = np.abs(v[same] - expected)
     deviation = np.zeros(len(gains))
-    stored_nonzero = np.zeros(team.size, dtype=np.int64)
     for k, lg in enumerate(gains):
-        sel = np.flatnonzero(g == k)
-        if sel.size == 0:
-            continue
-        D = lg.closed_loop
-        expected = D[lr[sel], lc[sel]]
-        diff = np.abs(v[same][sel] - expected)
-        deviation[k] = float(diff.max()) * D.shape[0] if diff.size else 0.0
-        np.add.at(stored_nonzero, a[sel], (expected != 0).astype(np.int64))
+        sel = g == k
+        if np.any(sel):
+            deviation[k] = float(diff[sel].max()) * lg.closed_loop.shape[0]
+    stored_nonzero = np.bincount(a[expected != 0], minlength=team.size)
     need = np.array([np.count_nonzero(lg.closed_loop) for lg in gains], dtype=np.int64)
     missing = np.flatnonzero(stored_nonzero != need[gain_of])
     for k in np.unique(gain_of[missing]).tolist():

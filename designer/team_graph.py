@@ -79,6 +79,14 @@ class AgentGraph:
         ]
 
 
+def _row_major(major: np.ndarray, minor: np.ndarray) -> bool:
+    """True when entries are sorted by ``major``, then ``minor`` (no sort needed)."""
+    if major.size < 2:
+        return True
+    dm = np.diff(major)
+    return bool(np.all(dm >= 0) and np.all((dm > 0) | (np.diff(minor) >= 0)))
+
+
 def position_rows(
     team: Team, rows: np.ndarray, cols: np.ndarray, vals: np.ndarray, tol: float
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -91,8 +99,11 @@ def position_rows(
     ``tol`` relative to the row block's norm.
     """
     src = team.state_agent[cols]
-    order = np.lexsort((cols, src, rows))
-    r, s, c, v = rows[order], src[order], cols[order], vals[order]
+    if _row_major(rows, cols):  # canonical CSR order: (row, source) groups are contiguous
+        r, s, c, v = rows, src, cols, vals
+    else:
+        order = np.lexsort((cols, src, rows))
+        r, s, c, v = rows[order], src[order], cols[order], vals[order]
     start = np.flatnonzero(np.r_[True, (r[1:] != r[:-1]) | (s[1:] != s[:-1])])
     kinds = team.kind_array[s]
     lc = c - team.state_offsets[s]
@@ -148,8 +159,11 @@ def agent_graph(
     tgt, src = tgt_all[off], src_all[off]
     N = team.size
     pair = tgt * N + src
-    order = np.lexsort((c, pair))
-    pair_s, c_s, v_s = pair[order], c[order], v[order]
+    if _row_major(pair, c):
+        pair_s, c_s, v_s = pair, c, v
+    else:
+        order = np.lexsort((c, pair))
+        pair_s, c_s, v_s = pair[order], c[order], v[order]
     first = (
         np.flatnonzero(np.r_[True, pair_s[1:] != pair_s[:-1]])
         if pair_s.size
