@@ -1,4 +1,4 @@
-"""Teams of double integrators: Problem 1 designed and verified at 10⁴, 10⁵ and 10⁶ agents (issue 14).
+"""Teams of double integrators: Problem 1 designed and verified at 10⁴–10⁶ agents (issue 14).
 
 Each size runs in its own fresh subprocess (no size inherits another's heap):
 a homogeneous team of double integrators (damping 0.2) in a pentagon-like

@@ -58,6 +58,13 @@ SECTIONS: tuple[tuple[str, str, str], ...] = (
         "with dense group designs and (d) hierarchical with closed-form star groups, beside "
         "the paper's published seconds (Matlab R2014b, i7-4510U laptop):",
     ),
+    (
+        "team",
+        "Teams of double integrators",
+        "`benchmarks/bench_team.py`: Problem 1 for 10⁴–10⁶ double integrators designed and "
+        "verified by `team_formation` (docs/teams.md), beside the scalar `formation` star of the "
+        "same run:",
+    ),
     ("simulate", "Simulation", ""),
     ("optimize", "Convex models", ""),
     ("peers", "Against peers: one LAPACK solve, the paper, `place_poles`, `control.place`", ""),

@@ -1,4 +1,4 @@
-"""The README and ``docs/library.md`` run as printed; the README's tables are the measured ones.
+"""The README, ``docs/library.md`` and ``docs/teams.md`` run as printed; tables as measured.
 
 Python blocks are executed and compared with the ``text`` block after them; the
 command-line block is run through ``formation_client.cli.main``; the ``curl``
@@ -21,7 +21,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 README = ROOT / "README.md"
-PAGES = (README, ROOT / "docs" / "library.md")
+PAGES = (README, ROOT / "docs" / "library.md", ROOT / "docs" / "teams.md")
 BLOCK = re.compile(r"```python\n(.*?)```(?:\s*```text\n(.*?)```)?", re.S)
 SHELL = re.compile(r"```sh\n(.*?)```(?:\s*```text\n(.*?)```)?", re.S)
 CURL = re.compile(r"curl -s -X POST http://127\.0\.0\.1:8000(/\S+) .*?-d '(.*?)'", re.S)
