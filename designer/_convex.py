@@ -40,6 +40,7 @@ __all__ = [
     "real_rows",
     "deletion_filter",
     "inaccurate",
+    "solve_status",
 ]
 
 T = TypeVar("T")
@@ -99,6 +100,35 @@ def solve(problem: cp.Problem, *, time_limit: float, context: str) -> SolverStat
             status=str(problem.status),
         )
     return stats
+
+
+def solve_status(
+    problem: cp.Problem, *, time_limit: float, context: str, max_iter: int | None = None
+) -> tuple[SolverStats, bool]:
+    """Solve with Clarabel and never raise for the solver's outcome: ``(stats, usable)``.
+
+    ``usable`` is True only for status ``"optimal"`` (cvxpy's
+    ``SOLUTION_PRESENT`` without the inaccurate variants): an inaccurate,
+    time-limited or iteration-limited answer, an infeasible model and a
+    numerical failure (status ``"solver_error"``) come back as ``False`` with
+    the status, for the caller to report (docs/theory.md §6: never a silent
+    fallback).
+    """
+    options: dict[str, Any] = {"time_limit": float(time_limit)}
+    if max_iter is not None:
+        options["max_iter"] = int(max_iter)
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            problem.solve(solver=cp.CLARABEL, **options)
+    except cp.error.SolverError:
+        return (
+            SolverStats(status="solver_error", solve_time=0.0, compile_time=0.0, iterations=None),
+            False,
+        )
+    stats = _stats(problem)
+    usable = problem.status in cp.settings.SOLUTION_PRESENT and not inaccurate(stats)
+    return stats, bool(usable)
 
 
 def inaccurate(stats: SolverStats) -> bool:

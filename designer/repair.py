@@ -21,7 +21,6 @@ from collections.abc import Iterable, Sequence
 from typing import Any
 
 import numpy as np
-import scipy.linalg as sla
 import scipy.sparse as sp
 
 from ._checks import as_block_sizes, as_matrix, as_vector
@@ -33,11 +32,12 @@ from ._linalg import (
     safe_norm,
 )
 from .assign import Assignment
-from .design import Agents, FormationDesign, RepairResult, Verification
+from .design import Agents, FormationDesign, RepairResult
 from .errors import IllConditionedError, InvalidInputError
 from .formations import as_agents
 from .graph import DEFAULT_TOL, graph_of
 from .jordan import times_jordan
+from .verification import problem1_verification, rounding_bound
 
 __all__ = ["repair", "repair_rows", "problem1_verification", "rounding_bound"]
 
@@ -84,26 +84,6 @@ def _change(F_hat: np.ndarray, F: np.ndarray) -> float:
             "that the gains are smaller."
         )
     return change
-
-
-def rounding_bound(
-    agents: Agents, A: np.ndarray, B: np.ndarray, F: np.ndarray, M: np.ndarray
-) -> np.ndarray:
-    """Entrywise bound on ``|fl(A + B F) − (A + B F)|`` (Higham, *Accuracy and Stability*, §3).
-
-    ``M`` is the computed ``A + B F``.  Diagonal agents: one product and one sum
-    per entry (the other terms of ``B @ F`` are exact zeros), so
-    ``u (|bᵢ| |Fᵢⱼ| + |Mᵢⱼ|)`` with ``u = eps/2``; ``m`` inputs:
-    ``γ_{m+1} (|A| + |B| |F|)``.  O(n² m).
-    """
-    u = 0.5 * float(np.finfo(float).eps) * 1.01
-    with np.errstate(over="ignore"):
-        if agents.is_diagonal:
-            b = np.abs(np.asarray(agents.b))
-            return u * (b[:, None] * np.abs(F) + np.abs(M))  # type: ignore[no-any-return]
-        m = B.shape[1]
-        gamma = (m + 1) * u / (1.0 - (m + 1) * u)
-        return gamma * (np.abs(A) + np.abs(B) @ np.abs(F))  # type: ignore[no-any-return]
 
 
 def _forbidden_pairs(forbidden: Any, m: int, n: int) -> tuple[tuple[int, int], ...]:
@@ -258,181 +238,6 @@ def repair_rows(
         F[row] = 0.0
         F[row, keep] = solution
     return F
-
-
-# -- Problem 1 on a dense closed loop -------------------------------------------------------
-
-
-def problem1_verification(
-    closed_loop: np.ndarray,
-    formation: np.ndarray | None,
-    *,
-    is_real: bool,
-    tol: float = DEFAULT_TOL,
-    notes: Sequence[str] = (),
-    rounding: np.ndarray | None = None,
-) -> tuple[Verification, np.ndarray, np.ndarray]:
-    """Check Problem 1 on a dense closed loop by eigen-solves (small n).
-
-    Problem 1 holds iff ``M f = 0``, 0 is a simple eigenvalue and every other
-    eigenvalue has ``Re < 0`` (Proposition 1).  With ``U = [f/‖f‖, Q]``
-    unitary, ``M f = 0`` makes ``Uᴴ M U`` block upper triangular, so the
-    spectrum is ``{0} ∪ spec(G)`` with ``G = (Uᴴ M U)[1:, 1:]``: the verdict
-    uses the eigenvalues of the deflated ``G``, never a guess of which computed
-    eigenvalue of ``M`` "is" the zero one.
-
-    Parameters
-    ----------
-    closed_loop : (n, n) ndarray
-        ``M``, as computed.
-    formation : (n,) ndarray or None
-        ``f``.
-    is_real : bool
-        Whether the gain is real (a real left eigenvector is then returned real).
-    tol : float
-        Relative tolerance of ``‖M f‖ / (‖M‖ ‖f‖)`` and of the eigenvalue 0.
-    notes : sequence of str
-        Notes to carry into the verification.
-    rounding : (n, n) ndarray, optional
-        Entrywise bound ``E`` on how far the exact closed loop (``A + B F`` of the
-        returned gain) may be from ``closed_loop`` (:func:`rounding_bound`).
-        Convergence is then certified only if it survives ``E``: the formation
-        residual plus ``‖E |f|‖ / (‖M‖ ‖f‖)`` within ``tol``, and the eigenvalue
-        shift allowed by Bauer–Fike, ``cond(V̂) ‖E‖_F``, below half the margin.
-
-    Returns
-    -------
-    verification : Verification
-        ``method="eigensolve"``; ``residual`` is that of the eigen-decomposition
-        ``‖M V̂ − V̂ Λ̂‖ / (‖M‖ ‖V̂‖)``; ``condition`` is cond(V̂) of the computed
-        eigenvectors, or None when they are numerically dependent (a defective
-        loop: cond(V̂) = ∞, said in the notes).
-    eigenvalues : (n,) ndarray
-        Eigenvalues of ``M`` sorted by decreasing real part.
-    eigenvectors : (n, n) ndarray
-        The matching eigenvectors (columns).
-
-    Notes
-    -----
-    Two dense eigen-solves and one SVD: O(n³).  Norms and residuals are taken
-    on ``M`` and ``f`` scaled exactly by powers of two, so entries from
-    1e-300 to 1e300 neither overflow nor underflow.
-    """
-    M = np.asarray(closed_loop, dtype=np.complex128)
-    n = M.shape[0]
-    scale = max(1.0, float(np.abs(M).max()) if M.size else 0.0)
-    lam, vecs = np.linalg.eig(M)
-    order = np.lexsort((lam.imag, -lam.real))
-    lam, vecs = lam[order], vecs[:, order]
-    # residuals on M scaled exactly by a power of two (‖M‖ of entries above 1e154 overflows)
-    s_M = power_of_two_scale(M)
-    M_unit = divide_exactly(M, s_M)
-    M_norm = safe_norm(M_unit)
-    eig_residual = safe_norm(M_unit @ vecs - vecs * divide_exactly(lam, s_M)) / max(
-        M_norm * safe_norm(vecs), 1e-300
-    )
-    with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
-        condition = float(np.linalg.cond(vecs)) if n else 1.0
-    messages = list(notes)
-    reported_condition: float | None = condition
-    if not np.isfinite(condition):
-        # a defective loop: the computed eigenvectors are numerically dependent, no finite
-        # cond(V̂) exists to report (and Bauer–Fike certifies nothing below)
-        reported_condition = None
-        condition = float("inf")
-        messages.append(
-            "the computed eigenvectors of the closed loop are numerically dependent (a "
-            "defective or nearly defective M): cond(V̂) is not reported"
-        )
-    if formation is None:
-        messages.append(
-            "no formation vector was given and no eigenvalue is exactly 0: Problem 1 not checked."
-        )
-        verification = Verification(
-            converges=False,
-            margin=float(-lam.real.max()),
-            residual=eig_residual,
-            formation_residual=float("nan"),
-            condition=reported_condition,
-            is_real=is_real,
-            tolerance=tol,
-            method="eigensolve",
-            notes=tuple(messages),
-        )
-        return verification, lam, vecs
-    f = np.asarray(formation, dtype=np.complex128)
-    s_f = power_of_two_scale(f)
-    f_unit = divide_exactly(f, s_f)
-    f_norm = safe_norm(f_unit)
-    formation_residual = safe_norm(M_unit @ f_unit) / max(M_norm * f_norm, 1e-300)
-    U = sla.qr(f_unit[:, None] / f_norm)[0]
-    G = (U.conj().T @ M @ U)[1:, 1:]
-    others = np.linalg.eigvals(G) if n > 1 else np.zeros(0, dtype=np.complex128)
-    margin = float(-others.real.max()) if others.size else float("inf")
-    holds_formation = formation_residual <= tol
-    stable = margin > tol * scale
-    certified = True
-    if rounding is not None:
-        # the exact loop is M + Δ with |Δ| ≤ E entrywise: ‖Δ f‖ ≤ ‖E |f|‖, and its
-        # eigenvalues are within cond(V̂) ‖Δ‖₂ ≤ cond(V̂) ‖E‖_F of M's (Bauer–Fike)
-        with np.errstate(over="ignore", invalid="ignore"):
-            E_unit = divide_exactly(np.asarray(rounding, dtype=np.float64), s_M)
-            f_spread = safe_norm(E_unit @ np.abs(f_unit)) / max(M_norm * f_norm, 1e-300)
-            shift = condition * safe_norm(E_unit) * s_M
-        certified = bool(formation_residual + f_spread <= tol and shift < margin / 2)
-        if not certified and holds_formation and stable:  # noted when it changes the verdict
-            messages.append(
-                f"the closed loop A + B F of the returned gain is only known to "
-                f"±{shift:.2e} in its eigenvalues and ±{f_spread:.2e} in the relative "
-                "‖M f‖ in double precision (margin "
-                f"{margin:.3g}) — some |aᵢ| or |bᵢ Fᵢⱼ| is far above the eigenvalues, or "
-                "the eigenvectors are nearly dependent — so convergence is not "
-                "certified; rescale time (divide A, B and the eigenvalues by a common "
-                "factor) or the states"
-            )
-    converges = bool(holds_formation and stable and certified)
-    left: np.ndarray | None = None
-    if not holds_formation:
-        messages.append(
-            f"‖M f‖/(‖M‖‖f‖) = {formation_residual:.3g} > {tol:.0e}: f is no longer an "
-            "eigenvector for eigenvalue 0, so the agents do not converge to the formation."
-        )
-    if holds_formation and not stable:
-        bad = others[others.real >= -tol * scale]
-        shown = ", ".join(f"{z:.4g}" for z in bad[:5])
-        messages.append(
-            f"besides the formation's 0, eigenvalue(s) {shown} have Re ≥ 0: 0 is not simple "
-            "or some mode does not decay, so Problem 1 fails."
-        )
-    if converges:
-        # wᵀ M = 0, wᵀ f = 1: the left singular vector of the smallest singular value,
-        # normalised against f of unit size, then divided by f's scale (may overflow)
-        u = sla.svd(M_unit)[0][:, -1]
-        w_unit = np.conj(u)
-        w_unit = w_unit / (w_unit @ f_unit)
-        with np.errstate(over="ignore", invalid="ignore"):
-            w = divide_exactly(w_unit, s_f)
-        if np.all(np.isfinite(w)):
-            real = is_real and bool(np.all(np.abs(w.imag) <= 1e-12 * float(np.abs(w).max())))
-            left = w.real.copy() if real else w
-        else:
-            messages.append(
-                "the left eigenvector (wᵀ f = 1, entries about 1/|f|) overflows double "
-                "precision for this scale of f: not reported; multiply f by a constant."
-            )
-    verification = Verification(
-        converges=converges,
-        margin=margin,
-        residual=eig_residual,
-        formation_residual=formation_residual,
-        condition=reported_condition,
-        is_real=is_real,
-        tolerance=tol,
-        method="eigensolve",
-        left_eigenvector=left,
-        notes=tuple(messages),
-    )
-    return verification, lam, vecs
 
 
 # -- the public function --------------------------------------------------------------------

@@ -330,7 +330,7 @@ def test_inaccurate_or_time_limited_answers_are_rechecked():
 def test_an_inaccurate_answer_that_passes_the_recheck_is_labelled(monkeypatch):
     import dataclasses
 
-    import designer.optimize as optimize
+    import designer.optimize.eigenvalues as optimize
 
     real_solve = optimize.solve
 
@@ -346,7 +346,7 @@ def test_an_inaccurate_answer_that_passes_the_recheck_is_labelled(monkeypatch):
 
 
 def test_zero_violation_after_recomputation_is_reported(monkeypatch):
-    import designer.optimize as optimize
+    import designer.optimize.eigenvalues as optimize
 
     real_affine = optimize._affine
     monkeypatch.setattr(

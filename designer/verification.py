@@ -1,0 +1,416 @@
+"""Checks recomputed on the returned numbers, shared by every design family (docs/theory.md §3, §5).
+
+- :func:`rounding_bound` — how far the exact ``A + B F`` of a returned gain may
+  be from its computed image (Higham, *Accuracy and Stability*, §3).
+- :func:`problem1_verification` — Problem 1 (Proposition 1) on a dense closed
+  loop by a deflated eigen-solve (small n).
+
+Used by :mod:`designer.repair` and :mod:`designer.optimize` (neither imports
+the other for these checks).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+import scipy.linalg as sla
+import scipy.sparse as sp
+
+from ._linalg import divide_exactly, power_of_two_scale, safe_norm
+from .design import Agents, Verification
+from .graph import DEFAULT_TOL
+
+__all__ = [
+    "problem1_verification",
+    "rounding_bound",
+    "sparse_problem1_verification",
+    "certified_disc_rate",
+    "rightmost_eigenvalues",
+    "diagonal_closed_loop",
+    "sparse_rounding_bound",
+]
+
+
+def rounding_bound(
+    agents: Agents, A: np.ndarray, B: np.ndarray, F: np.ndarray, M: np.ndarray
+) -> np.ndarray:
+    """Entrywise bound on ``|fl(A + B F) − (A + B F)|`` (Higham, *Accuracy and Stability*, §3).
+
+    ``M`` is the computed ``A + B F``.  Diagonal agents: one product and one sum
+    per entry (the other terms of ``B @ F`` are exact zeros), so
+    ``u (|bᵢ| |Fᵢⱼ| + |Mᵢⱼ|)`` with ``u = eps/2``; ``m`` inputs:
+    ``γ_{m+1} (|A| + |B| |F|)``.  O(n² m).
+    """
+    u = 0.5 * float(np.finfo(float).eps) * 1.01
+    with np.errstate(over="ignore"):
+        if agents.is_diagonal:
+            b = np.abs(np.asarray(agents.b))
+            return u * (b[:, None] * np.abs(F) + np.abs(M))  # type: ignore[no-any-return]
+        m = B.shape[1]
+        gamma = (m + 1) * u / (1.0 - (m + 1) * u)
+        return gamma * (np.abs(A) + np.abs(B) @ np.abs(F))  # type: ignore[no-any-return]
+
+
+# -- Problem 1 on a dense closed loop -------------------------------------------------------
+
+
+def problem1_verification(
+    closed_loop: np.ndarray,
+    formation: np.ndarray | None,
+    *,
+    is_real: bool,
+    tol: float = DEFAULT_TOL,
+    notes: Sequence[str] = (),
+    rounding: np.ndarray | None = None,
+) -> tuple[Verification, np.ndarray, np.ndarray]:
+    """Check Problem 1 on a dense closed loop by eigen-solves (small n).
+
+    Problem 1 holds iff ``M f = 0``, 0 is a simple eigenvalue and every other
+    eigenvalue has ``Re < 0`` (Proposition 1).  With ``U = [f/‖f‖, Q]``
+    unitary, ``M f = 0`` makes ``Uᴴ M U`` block upper triangular, so the
+    spectrum is ``{0} ∪ spec(G)`` with ``G = (Uᴴ M U)[1:, 1:]``: the verdict
+    uses the eigenvalues of the deflated ``G``, never a guess of which computed
+    eigenvalue of ``M`` "is" the zero one.
+
+    Parameters
+    ----------
+    closed_loop : (n, n) ndarray
+        ``M``, as computed.
+    formation : (n,) ndarray or None
+        ``f``.
+    is_real : bool
+        Whether the gain is real (a real left eigenvector is then returned real).
+    tol : float
+        Relative tolerance of ``‖M f‖ / (‖M‖ ‖f‖)`` and of the eigenvalue 0.
+    notes : sequence of str
+        Notes to carry into the verification.
+    rounding : (n, n) ndarray, optional
+        Entrywise bound ``E`` on how far the exact closed loop (``A + B F`` of the
+        returned gain) may be from ``closed_loop`` (:func:`rounding_bound`).
+        Convergence is then certified only if it survives ``E``: the formation
+        residual plus ``‖E |f|‖ / (‖M‖ ‖f‖)`` within ``tol``, and the eigenvalue
+        shift allowed by Bauer–Fike, ``cond(V̂) ‖E‖_F``, below half the margin.
+
+    Returns
+    -------
+    verification : Verification
+        ``method="eigensolve"``; ``residual`` is that of the eigen-decomposition
+        ``‖M V̂ − V̂ Λ̂‖ / (‖M‖ ‖V̂‖)``; ``condition`` is cond(V̂) of the computed
+        eigenvectors, or None when they are numerically dependent (a defective
+        loop: cond(V̂) = ∞, said in the notes).
+    eigenvalues : (n,) ndarray
+        Eigenvalues of ``M`` sorted by decreasing real part.
+    eigenvectors : (n, n) ndarray
+        The matching eigenvectors (columns).
+
+    Notes
+    -----
+    Two dense eigen-solves and one SVD: O(n³).  Norms and residuals are taken
+    on ``M`` and ``f`` scaled exactly by powers of two, so entries from
+    1e-300 to 1e300 neither overflow nor underflow.
+    """
+    M = np.asarray(closed_loop, dtype=np.complex128)
+    n = M.shape[0]
+    scale = max(1.0, float(np.abs(M).max()) if M.size else 0.0)
+    lam, vecs = np.linalg.eig(M)
+    order = np.lexsort((lam.imag, -lam.real))
+    lam, vecs = lam[order], vecs[:, order]
+    # residuals on M scaled exactly by a power of two (‖M‖ of entries above 1e154 overflows)
+    s_M = power_of_two_scale(M)
+    M_unit = divide_exactly(M, s_M)
+    M_norm = safe_norm(M_unit)
+    eig_residual = safe_norm(M_unit @ vecs - vecs * divide_exactly(lam, s_M)) / max(
+        M_norm * safe_norm(vecs), 1e-300
+    )
+    with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
+        condition = float(np.linalg.cond(vecs)) if n else 1.0
+    messages = list(notes)
+    reported_condition: float | None = condition
+    if not np.isfinite(condition):
+        # a defective loop: the computed eigenvectors are numerically dependent, no finite
+        # cond(V̂) exists to report (and Bauer–Fike certifies nothing below)
+        reported_condition = None
+        condition = float("inf")
+        messages.append(
+            "the computed eigenvectors of the closed loop are numerically dependent (a "
+            "defective or nearly defective M): cond(V̂) is not reported"
+        )
+    if formation is None:
+        messages.append(
+            "no formation vector was given and no eigenvalue is exactly 0: Problem 1 not checked."
+        )
+        verification = Verification(
+            converges=False,
+            margin=float(-lam.real.max()),
+            residual=eig_residual,
+            formation_residual=float("nan"),
+            condition=reported_condition,
+            is_real=is_real,
+            tolerance=tol,
+            method="eigensolve",
+            notes=tuple(messages),
+        )
+        return verification, lam, vecs
+    f = np.asarray(formation, dtype=np.complex128)
+    s_f = power_of_two_scale(f)
+    f_unit = divide_exactly(f, s_f)
+    f_norm = safe_norm(f_unit)
+    formation_residual = safe_norm(M_unit @ f_unit) / max(M_norm * f_norm, 1e-300)
+    U = sla.qr(f_unit[:, None] / f_norm)[0]
+    G = (U.conj().T @ M @ U)[1:, 1:]
+    others = np.linalg.eigvals(G) if n > 1 else np.zeros(0, dtype=np.complex128)
+    margin = float(-others.real.max()) if others.size else float("inf")
+    holds_formation = formation_residual <= tol
+    stable = margin > tol * scale
+    certified = True
+    if rounding is not None:
+        # the exact loop is M + Δ with |Δ| ≤ E entrywise: ‖Δ f‖ ≤ ‖E |f|‖, and its
+        # eigenvalues are within cond(V̂) ‖Δ‖₂ ≤ cond(V̂) ‖E‖_F of M's (Bauer–Fike)
+        with np.errstate(over="ignore", invalid="ignore"):
+            E_unit = divide_exactly(np.asarray(rounding, dtype=np.float64), s_M)
+            f_spread = safe_norm(E_unit @ np.abs(f_unit)) / max(M_norm * f_norm, 1e-300)
+            shift = condition * safe_norm(E_unit) * s_M
+        certified = bool(formation_residual + f_spread <= tol and shift < margin / 2)
+        if not certified and holds_formation and stable:  # noted when it changes the verdict
+            messages.append(
+                f"the closed loop A + B F of the returned gain is only known to "
+                f"±{shift:.2e} in its eigenvalues and ±{f_spread:.2e} in the relative "
+                "‖M f‖ in double precision (margin "
+                f"{margin:.3g}) — some |aᵢ| or |bᵢ Fᵢⱼ| is far above the eigenvalues, or "
+                "the eigenvectors are nearly dependent — so convergence is not "
+                "certified; rescale time (divide A, B and the eigenvalues by a common "
+                "factor) or the states"
+            )
+    converges = bool(holds_formation and stable and certified)
+    left: np.ndarray | None = None
+    if not holds_formation:
+        messages.append(
+            f"‖M f‖/(‖M‖‖f‖) = {formation_residual:.3g} > {tol:.0e}: f is no longer an "
+            "eigenvector for eigenvalue 0, so the agents do not converge to the formation."
+        )
+    if holds_formation and not stable:
+        bad = others[others.real >= -tol * scale]
+        shown = ", ".join(f"{z:.4g}" for z in bad[:5])
+        messages.append(
+            f"besides the formation's 0, eigenvalue(s) {shown} have Re ≥ 0: 0 is not simple "
+            "or some mode does not decay, so Problem 1 fails."
+        )
+    if converges:
+        # wᵀ M = 0, wᵀ f = 1: the left singular vector of the smallest singular value,
+        # normalised against f of unit size, then divided by f's scale (may overflow)
+        u = sla.svd(M_unit)[0][:, -1]
+        w_unit = np.conj(u)
+        w_unit = w_unit / (w_unit @ f_unit)
+        with np.errstate(over="ignore", invalid="ignore"):
+            w = divide_exactly(w_unit, s_f)
+        if np.all(np.isfinite(w)):
+            real = is_real and bool(np.all(np.abs(w.imag) <= 1e-12 * float(np.abs(w).max())))
+            left = w.real.copy() if real else w
+        else:
+            messages.append(
+                "the left eigenvector (wᵀ f = 1, entries about 1/|f|) overflows double "
+                "precision for this scale of f: not reported; multiply f by a constant."
+            )
+    verification = Verification(
+        converges=converges,
+        margin=margin,
+        residual=eig_residual,
+        formation_residual=formation_residual,
+        condition=reported_condition,
+        is_real=is_real,
+        tolerance=tol,
+        method="eigensolve",
+        left_eigenvector=left,
+        notes=tuple(messages),
+    )
+    return verification, lam, vecs
+
+
+# -- Problem 1 on a sparse closed loop with a zero root row (large n) -----------------------
+
+#: the largest n whose sparse designs also get the dense eigen-solve check
+DENSE_CHECK_AGENTS = 300
+#: the largest n for which the rightmost eigenvalues are checked by shift-invert Arnoldi
+SPARSE_EIGS_AGENTS = 100_000
+
+#: relative slack of the eigen-check: Ritz values of a clustered, non-normal G are accurate
+#: to about 1e-5 relative (measured: n = 1000, ARPACK tol 1e-10), so a found eigenvalue
+#: contradicts the certificate only beyond this
+EIGEN_CHECK_SLACK = 1e-4
+
+_U = 0.5 * float(np.finfo(float).eps) * 1.01
+
+
+def diagonal_closed_loop(a: np.ndarray, b: np.ndarray, F: sp.csr_array) -> sp.csr_array:
+    """``M = diag(a) + diag(b) F`` computed entrywise on ``F``'s pattern plus the diagonal."""
+    F = sp.csr_array(F)
+    n = F.shape[0]
+    M = sp.csr_array(sp.diags_array(b) @ F + sp.diags_array(a.astype(np.result_type(a, F.dtype))))
+    M.sum_duplicates()
+    assert M.shape == (n, n)
+    return M
+
+
+def sparse_rounding_bound(b: np.ndarray, F: sp.csr_array, M: sp.csr_array) -> sp.csr_array:
+    """Entrywise bound ``u (|bᵢ| |Fᵢⱼ| + |Mᵢⱼ|)`` on ``|fl(aᵢδᵢⱼ + bᵢFᵢⱼ) − (aᵢδᵢⱼ + bᵢFᵢⱼ)|``.
+
+    The sparse form of :func:`rounding_bound` for diagonal agents (one product
+    and one sum per entry; Higham, §3).  Complex products get ``√2 γ₂``.
+    """
+    u = _U * (4.0 if np.iscomplexobj(F) or np.iscomplexobj(b) else 1.0)
+    bF = sp.csr_array(sp.diags_array(np.abs(b)) @ abs(sp.csr_array(F)))
+    return sp.csr_array(u * (bF + abs(sp.csr_array(M))))
+
+
+def certified_disc_rate(
+    M: sp.csr_array, rounding: sp.csr_array, root: int, scale: np.ndarray
+) -> tuple[float, np.ndarray]:
+    """A lower bound on the rate the scaled Gershgorin discs prove for the *exact* loop.
+
+    The exact loop is ``M + Δ`` with ``|Δ| ≤ rounding``; each disc sum of ``k``
+    terms is bounded above with the floating-point error of the sum itself
+    (``γ_{k+2}`` relative).  Returns ``(rate, per-row bound)``; the rate is
+    ``−max`` over the followers, ``−inf`` when the root's row has a nonzero
+    off-diagonal entry (the block structure ``{0} ∪ spec(G)`` would not hold).
+    """
+    M = sp.csr_array(M)
+    n = M.shape[0]
+    E = sp.csr_array(rounding)
+    root_row = M[[root]]
+    if np.any((root_row.indices != root) & (root_row.data != 0)):
+        return float("-inf"), np.full(n - 1, np.inf)
+    keep = np.flatnonzero(np.arange(n) != root)
+    G = sp.coo_array(M[keep][:, keep])
+    EG = sp.csr_array(E[keep][:, keep])
+    d = np.asarray(scale, dtype=np.float64)[keep]
+    off = G.row != G.col
+    radius = np.zeros(keep.size)
+    # |M_ij| + E_ij, times d_j / d_i (each factor rounded: (1 + u) per operation)
+    err = np.asarray(EG[G.row[off], G.col[off]]).ravel()
+    term = (np.abs(G.data[off]) * (1 + 2 * _U) + err) * (d[G.col[off]] / d[G.row[off]])
+    np.add.at(radius, G.row[off], term * (1 + 2 * _U))
+    degree = np.bincount(G.row[off], minlength=keep.size)
+    gamma = (degree + 2) * _U / (1 - (degree + 2) * _U)
+    centre = np.asarray(M[keep, keep]).ravel().real
+    centre_err = np.asarray(EG.diagonal()).ravel()
+    upper = centre + centre_err + radius
+    upper = upper + gamma * (np.abs(centre) + centre_err + radius)
+    rate = float(-upper.max()) if upper.size else float("inf")
+    return rate, upper
+
+
+def rightmost_eigenvalues(M: sp.csr_array, root: int, k: int = 6) -> np.ndarray | None:
+    """The ``k`` eigenvalues of ``G = M[followers, followers]`` nearest 0 (shift-invert Arnoldi).
+
+    For a Hurwitz ``G`` these include the rightmost ones in practice (an
+    independent check of the certificate, not a proof); None when ARPACK does
+    not converge.  Dense ``eigvals`` below 50 followers.
+    """
+    M = sp.csr_array(M)
+    n = M.shape[0]
+    keep = np.flatnonzero(np.arange(n) != root)
+    G = sp.csc_array(M[keep][:, keep]).astype(np.complex128)
+    if keep.size <= 50:
+        lam = np.linalg.eigvals(G.toarray())
+        return np.asarray(lam[np.argsort(-lam.real)])
+    import scipy.sparse.linalg as spla
+    from threadpoolctl import threadpool_limits
+
+    try:
+        # ARPACK's small dense steps only lose to BLAS threads (measured 27 ms per step with
+        # threads on a loaded machine, under 1 ms with one)
+        with threadpool_limits(1):
+            lam = spla.eigs(
+                G,
+                k=min(k, keep.size - 2),
+                sigma=0.0,
+                which="LM",
+                ncv=min(keep.size - 1, 60),
+                tol=1e-10,
+                maxiter=1000,
+                return_eigenvectors=False,
+            )
+    except (spla.ArpackNoConvergence, RuntimeError):
+        return None
+    return np.asarray(lam[np.argsort(-lam.real)])
+
+
+def sparse_problem1_verification(
+    a: np.ndarray,
+    b: np.ndarray,
+    F: sp.csr_array,
+    formation: np.ndarray,
+    root: int,
+    scale: np.ndarray,
+    *,
+    is_real: bool,
+    tol: float = DEFAULT_TOL,
+    notes: Sequence[str] = (),
+    arnoldi: bool = True,
+) -> tuple[Verification, sp.csr_array, float, np.ndarray | None]:
+    """Problem 1 on ``M = diag(a) + diag(b) F`` without a dense object (docs/theory.md §3, §5).
+
+    ``converges`` is proved, not estimated: ``M f = 0`` to ``tol`` (relative,
+    with the rounding of ``M``), the root's row without off-diagonal entries
+    (so ``spec(M) = {0} ∪ spec(G)``), and the scaled Gershgorin discs of ``G``
+    in ``Re λ < 0`` after the rounding bounds (:func:`certified_disc_rate`).
+    The rightmost eigenvalues found by shift-invert Arnoldi
+    (:func:`rightmost_eigenvalues`, n ≤ :data:`SPARSE_EIGS_AGENTS`) are an
+    independent check: they must lie left of ``−rate``.
+
+    Returns ``(verification, M, certified rate, eigenvalues found or None)``;
+    ``verification.margin`` is the certified rate (a lower bound of the true
+    margin), ``method="certificate"``.
+    """
+    F = sp.csr_array(F)
+    M = diagonal_closed_loop(a, b, F)
+    n = M.shape[0]
+    E = sparse_rounding_bound(b, F, M)
+    f = np.asarray(formation, dtype=np.complex128)
+    s_M = power_of_two_scale(M.data) if M.nnz else 1.0
+    s_f = power_of_two_scale(f)
+    f_unit = divide_exactly(f, s_f)
+    M_unit = sp.csr_array(M / s_M)
+    M_norm = safe_norm(M_unit.data)
+    denominator = max(M_norm * safe_norm(f_unit), 1e-300)
+    formation_residual = safe_norm(M_unit @ f_unit) / denominator
+    spread = safe_norm(sp.csr_array(E / s_M) @ np.abs(f_unit)) / denominator
+    rate, _ = certified_disc_rate(M, E, root, scale)
+    messages = list(notes)
+    holds_formation = formation_residual + spread <= tol
+    if not holds_formation:
+        messages.append(
+            f"‖M f‖/(‖M‖‖f‖) = {formation_residual:.3g} (+{spread:.1e} rounding) > {tol:.0e}: "
+            "f is not an eigenvector for eigenvalue 0."
+        )
+    if not rate > 0:
+        messages.append(
+            f"the scaled Gershgorin discs prove no decay (rate {rate:.3g} after rounding "
+            "bounds): convergence is not certified."
+        )
+    lam: np.ndarray | None = None
+    contradicted = False
+    if arnoldi and n <= SPARSE_EIGS_AGENTS:
+        lam = rightmost_eigenvalues(M, root)
+        if lam is None:
+            messages.append("shift-invert Arnoldi did not converge: no independent eigen-check")
+        elif lam.size and rate > 0 and lam.real.max() > -rate * (1 - EIGEN_CHECK_SLACK):
+            messages.append(
+                f"an eigenvalue {lam[0]:.6g} lies right of the certified −{rate:.6g}: the "
+                "certificate is contradicted, convergence not certified"
+            )
+            contradicted = True
+    converges = bool(holds_formation and rate > 0 and not contradicted)
+    verification = Verification(
+        converges=converges,
+        margin=rate,
+        residual=formation_residual,
+        formation_residual=formation_residual,
+        condition=None,
+        is_real=is_real,
+        tolerance=tol,
+        method="certificate",
+        notes=tuple(messages),
+    )
+    return verification, M, rate, lam

@@ -1,0 +1,178 @@
+"""The sparse scaled-Gershgorin certificate of design_topology (docs/theory.md §5, §6).
+
+Every claim is recomputed here without the library's checks: ``M = diag(a) +
+diag(b) F`` from the returned gain, ``M f`` by a product, the pattern against the
+allowed edges, the spectrum by ``numpy.linalg.eigvals`` and, for small n, by
+mpmath at 40 digits.
+"""
+
+from __future__ import annotations
+
+import mpmath
+import numpy as np
+import pytest
+import scipy.sparse as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from scipy.spatial import cKDTree
+
+from designer import InvalidInputError, design_topology
+from designer.optimize.certificates import (
+    AUTO,
+    CERTIFICATE_NAMES,
+    CERTIFICATES,
+    DENSE_MODEL_AGENTS,
+    choose,
+)
+from designer.verification import DENSE_CHECK_AGENTS, certified_disc_rate
+
+
+def geometric(n: int, seed: int, degree: float = 6.0):
+    """A connected random geometric graph (both directions), heterogeneous agents, f = positions."""
+    rng = np.random.default_rng(seed)
+    while True:
+        pos = rng.uniform(0, 1, (n, 2))
+        pairs = cKDTree(pos).query_pairs(np.sqrt(degree / (np.pi * n)), output_type="ndarray")
+        edges = np.concatenate([pairs, pairs[:, ::-1]])
+        adjacency = sp.csr_array((np.ones(len(edges)), (edges[:, 0], edges[:, 1])), shape=(n, n))
+        if sp.csgraph.connected_components(adjacency, directed=False)[0] == 1:
+            break
+    a, b = rng.uniform(-1, 1, n), rng.uniform(0.5, 2, n)
+    return a, b, pos[:, 0] + 1j * pos[:, 1], [tuple(e) for e in edges.tolist()]
+
+
+def dense(X):
+    return X.toarray() if sp.issparse(X) else np.asarray(X)
+
+
+def recomputed_margin(a, b, F, f, allowed) -> float:
+    """``M f = 0``, pattern ⊆ allowed, and ``−max Re λ`` of the non-formation eigenvalues."""
+    F = dense(F)
+    M = np.diag(a) + np.diag(b) @ F
+    n = M.shape[0]
+    assert np.linalg.norm(M @ f) <= 1e-9 * np.linalg.norm(M) * np.linalg.norm(f)
+    rows, cols = np.nonzero(F - np.diag(np.diag(F)))
+    assert set(zip(cols.tolist(), rows.tolist(), strict=True)) <= set(allowed)
+    lam = np.linalg.eigvals(M)
+    zero = int(np.argmin(np.abs(lam)))
+    assert abs(lam[zero]) <= 1e-8 * np.abs(lam).max()
+    assert n == lam.size
+    return float(-np.delete(lam, zero).real.max())
+
+
+def test_registry_names_and_auto_choice():
+    assert CERTIFICATE_NAMES[0] == AUTO
+    assert set(CERTIFICATE_NAMES[1:]) == set(CERTIFICATES) == {
+        "sparse_gershgorin",
+        "gershgorin",
+        "lyapunov",
+    }
+    assert choose(AUTO, DENSE_MODEL_AGENTS + 1, True).name == "sparse_gershgorin"
+    assert choose(AUTO, DENSE_MODEL_AGENTS, True).name == "gershgorin"
+    assert choose(AUTO, 1000, False).name == "gershgorin"  # coupled agents: dense only
+    for c in CERTIFICATES.values():
+        report = c.describe()
+        assert report["kind"] == c.name and report["size"] and report["summary"]
+    assert CERTIFICATES["sparse_gershgorin"].sparse
+    assert not CERTIFICATES["lyapunov"].sparse
+
+
+@settings(max_examples=4, deadline=None)
+@given(seed=st.integers(0, 2**31 - 1), n=st.integers(35, 70))
+def test_random_sparse_designs_hold_on_the_returned_numbers(seed, n):
+    a, b, f, allowed = geometric(n, seed)
+    d = design_topology(a, b, f, allowed_edges=allowed, certificate="sparse_gershgorin")
+    cert = d.extras["certificate"]
+    assert cert["kind"] == "sparse_gershgorin"
+    assert d.extras["improved"] and d.verification.converges
+    margin = recomputed_margin(a, b, d.gain, f, allowed)
+    assert cert["certified_rate"] >= 0.5 * (1 - 1e-6)
+    # the certificate is a lower bound of the true rate
+    assert margin >= cert["certified_rate"] * (1 - 1e-6)
+    # the certified rate recomputed here from the returned numbers and the reported scaling
+    M = sp.csr_array(np.diag(a) + np.diag(b) @ dense(d.gain))
+    rate, _ = certified_disc_rate(M, sp.csr_array(M.shape), cert["root"], cert["scale"])
+    assert rate >= 0.5 * (1 - 1e-6)
+    # the tree start is feasible: the optimum is no larger
+    assert d.extras["gain_norm"] <= d.extras["start"]["gain_norm"] * (1 + 1e-9)
+    assert d.extras["gain_norm"] == pytest.approx(np.linalg.norm(dense(d.gain)))
+
+
+def test_small_sparse_design_against_40_digit_eigenvalues():
+    a, b, f, allowed = geometric(12, 7, degree=5)
+    d = design_topology(a, b, f, allowed_edges=allowed, certificate="sparse_gershgorin")
+    assert d.verification.converges
+    mpmath.mp.dps = 40
+    F = dense(d.gain)
+    M = mpmath.matrix(12, 12)
+    for i in range(12):
+        for j in range(12):
+            # the exact A + B F of the returned double-precision numbers
+            M[i, j] = mpmath.mpc(b[i]) * mpmath.mpc(complex(F[i, j])) + (a[i] if i == j else 0)
+    lam = mpmath.eig(M, left=False, right=False)
+    lam = sorted(lam, key=lambda z: -float(mpmath.re(z)))
+    assert abs(lam[0]) < mpmath.mpf("1e-14")  # the formation's 0 (root row: a_r + b_r F_rr)
+    assert float(-mpmath.re(lam[1])) >= d.extras["certificate"]["certified_rate"] * (1 - 1e-9)
+
+
+def test_rounds_re_centre_the_scaling_and_report_each_rate():
+    a, b, f, allowed = geometric(60, 3)
+    d = design_topology(a, b, f, allowed_edges=allowed, certificate="sparse_gershgorin", rounds=3)
+    rounds = d.extras["certificate"]["rounds"]
+    assert [r["round"] for r in rounds] == [1, 2, 3]
+    assert all(r["certified_rate"] >= 0.5 * (1 - 1e-6) for r in rounds)
+    assert "Perron" in rounds[1]["scaling"]
+    # every round is feasible for the next (the Perron scaling certifies the previous answer)
+    norms = [r["gain_norm"] for r in rounds]
+    assert all(later <= earlier * (1 + 1e-6) for earlier, later in zip(norms, norms[1:]))
+    assert d.extras["gain_norm"] == pytest.approx(min(norms))
+    assert recomputed_margin(a, b, d.gain, f, allowed) >= 0.5 * (1 - 1e-6)
+
+
+def test_margin_objective_under_the_start_gain():
+    a, b, f, allowed = geometric(50, 11)
+    d = design_topology(
+        a, b, f, allowed_edges=allowed, certificate="sparse_gershgorin", objective="margin"
+    )
+    assert d.extras["improved"]
+    start = d.extras["start"]
+    assert np.linalg.norm(dense(d.gain)) <= start["gain_norm"] * (1 + 1e-6)
+    rate = d.extras["certificate"]["certified_rate"]
+    assert rate >= start["certified_rate"] * (1 - 1e-6)
+    assert recomputed_margin(a, b, d.gain, f, allowed) >= rate * (1 - 1e-6)
+
+
+def test_a_stopped_solver_is_reported_never_passed_off_as_optimised():
+    a, b, f, allowed = geometric(60, 5)
+    d = design_topology(
+        a, b, f, allowed_edges=allowed, certificate="sparse_gershgorin", time_limit=1e-6
+    )
+    assert d.extras["improved"] is False
+    status = d.extras["solver"].status
+    assert status not in ("optimal",)
+    assert any(status in note and "improved: False" in note for note in d.verification.notes)
+    # what is returned is the certified tree start, and it does converge
+    assert d.extras["gain_norm"] == pytest.approx(d.extras["start"]["gain_norm"])
+    assert d.verification.converges
+    assert recomputed_margin(a, b, d.gain, f, allowed) >= 0.5 * (1 - 1e-6)
+
+
+def test_large_design_is_sparse_and_checked_by_the_certificate_and_arnoldi():
+    n = DENSE_CHECK_AGENTS + 50
+    a, b, f, allowed = geometric(n, 2)
+    d = design_topology(a, b, f, allowed_edges=allowed)  # auto: sparse at this size
+    assert sp.issparse(d.gain) and sp.issparse(d.closed_loop)
+    assert d.structure["kind"] == "sparse" and d.verification.method == "certificate"
+    assert d.verification.converges and d.extras["improved"]
+    cert = d.extras["certificate"]
+    found = cert["eigen_check"]
+    assert found is not None and found >= cert["certified_rate"] * (1 - 1e-4)
+    # an independent dense check of the sparse answer
+    assert recomputed_margin(a, b, d.gain, f, allowed) >= cert["certified_rate"] * (1 - 1e-6)
+    assert d.extras["links"] <= len(allowed)
+
+
+def test_sparse_certificate_needs_scalar_agents():
+    A = np.array([[0.0, 1.0], [0.0, 0.0]])
+    with pytest.raises(InvalidInputError, match="own scalar inputs"):
+        design_topology(A, np.eye(2), np.ones(2), certificate="sparse_gershgorin")
