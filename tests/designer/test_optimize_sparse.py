@@ -62,11 +62,15 @@ def recomputed_margin(a, b, F, f, allowed) -> float:
 
 def test_registry_names_and_auto_choice():
     assert CERTIFICATE_NAMES[0] == AUTO
-    assert set(CERTIFICATE_NAMES[1:]) == set(CERTIFICATES) == {
-        "sparse_gershgorin",
-        "gershgorin",
-        "lyapunov",
-    }
+    assert (
+        set(CERTIFICATE_NAMES[1:])
+        == set(CERTIFICATES)
+        == {
+            "sparse_gershgorin",
+            "gershgorin",
+            "lyapunov",
+        }
+    )
     assert choose(AUTO, DENSE_MODEL_AGENTS + 1, True).name == "sparse_gershgorin"
     assert choose(AUTO, DENSE_MODEL_AGENTS, True).name == "gershgorin"
     assert choose(AUTO, 1000, False).name == "gershgorin"  # coupled agents: dense only
@@ -124,7 +128,9 @@ def test_rounds_re_centre_the_scaling_and_report_each_rate():
     assert "Perron" in rounds[1]["scaling"]
     # every round is feasible for the next (the Perron scaling certifies the previous answer)
     norms = [r["gain_norm"] for r in rounds]
-    assert all(later <= earlier * (1 + 1e-6) for earlier, later in zip(norms, norms[1:]))
+    assert all(
+        later <= earlier * (1 + 1e-6) for earlier, later in zip(norms, norms[1:], strict=False)
+    )
     assert d.extras["gain_norm"] == pytest.approx(min(norms))
     assert recomputed_margin(a, b, d.gain, f, allowed) >= 0.5 * (1 - 1e-6)
 
