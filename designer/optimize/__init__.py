@@ -50,6 +50,9 @@ _WHERE = {
     "design_topology": "design",
     "OBJECTIVES": "_common",
     "CERTIFICATES": "certificates",
+    # shared helpers that tests outside this package reach as designer.optimize._name
+    "_tolerance": "_common",
+    "_input_inverse": "_common",
 }
 
 
