@@ -66,6 +66,7 @@ SECTIONS: tuple[tuple[str, str, str], ...] = (
         "same run:",
     ),
     ("simulate", "Simulation", ""),
+    ("affine", "Affine formations in 3-D", ""),
     ("optimize", "Convex models", ""),
     ("peers", "Against peers: one LAPACK solve, the paper, `place_poles`, `control.place`", ""),
     ("wire", "The service's boolean check of numeric lists", ""),

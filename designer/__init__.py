@@ -10,6 +10,7 @@ from __future__ import annotations
 
 # -- affine formations in d dimensions (designer/affine.py, anchors.py) ----------
 from .affine import AffineDesign, AffineMap, AffineVerification, affine_formation, similar_copy
+from .affine_simulate import AffineTrajectory, simulate_affine
 from .anchors import AnchorPlan
 
 # -- core (assign, graph) ------------------------------------------------------
@@ -148,6 +149,8 @@ __all__ = [
     "AffineMap",
     "AffineVerification",
     "AnchorPlan",
+    "simulate_affine",
+    "AffineTrajectory",
     # teams
     "AgentModel",
     "Team",

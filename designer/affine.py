@@ -36,7 +36,7 @@ import scipy.sparse as sp
 from ._checks import as_matrix, as_positive, as_tolerance, as_vector
 from .allowed_anchors import anchors_from_allowed
 from .anchors import AnchorPlan, automatic_anchors, given_anchors
-from .errors import InvalidInputError
+from .errors import IllConditionedError, InvalidInputError
 
 __all__ = [
     "AffineMap",
@@ -45,10 +45,15 @@ __all__ = [
     "affine_formation",
     "similar_copy",
     "DENSE_CHECK_MAX",
+    "MAX_AMPLIFICATION",
 ]
 
 #: up to this many agents the verification also runs a dense eigen-solve and SVD
 DENSE_CHECK_MAX = 400
+#: an amplification above this is refused: rounding alone would move followers by g·ε
+MAX_AMPLIFICATION = 1e12
+#: an amplification above this is reported in the verification notes
+NOTE_AMPLIFICATION = 1e6
 #: relative tolerance for "this linear map is a similarity" (equal singular values)
 _SIMILARITY_TOL = 1e-9
 
@@ -109,10 +114,12 @@ class AffineMap:
     def describe(self) -> str:
         """One sentence: a similar copy (scale, reflection) or an affine image (stretches)."""
         if self.is_similarity:
+            assert self.rotation is not None
+            turned = not np.allclose(self.rotation, np.eye(self.rotation.shape[0]), atol=1e-12)
+            how = ", reflected" if self.reflection else ", rotated" if turned else ""
             return (
-                f"a similar copy of P (scale {self.scale:.6g}"
-                + (", reflected" if self.reflection else ", rotated")
-                + f", translated by {np.array2string(self.translation, precision=4)})"
+                f"a similar copy of P (scale {self.scale:.6g}{how}, translated by "
+                f"{np.array2string(self.translation, precision=4)})"
             )
         return (
             "an affine image of P that is not a similar copy (singular values of G "
@@ -369,11 +376,12 @@ def _verify(
     # 1. kernel residual against a rounding bound, row by row
     R = M @ ext
     scale_m = float(np.sqrt((M.data**2).sum())) or 1.0
-    kernel_residual = float(np.linalg.norm(R) / (scale_m * np.linalg.norm(ext)))
+    fol = plan.followers
+    # pinned leaders' rows are −kₗ eₗ by design: the kernel is the followers' rows
+    kernel_residual = float(np.linalg.norm(R[fol]) / (scale_m * np.linalg.norm(ext)))
     row_norm = np.abs(ext).max(axis=1)
     absM = abs(M)
     bound = 8 * (d + 2) * eps * (absM @ row_norm)
-    fol = plan.followers
     ratio = np.zeros(n)
     resid = np.abs(R).max(axis=1)
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -438,6 +446,15 @@ def _verify(
         W = np.linalg.inv(leader_sys)
         left_residual = float(np.abs(W @ leader_sys - np.eye(d + 1)).max())
         # W M = W · (leaders' rows of M), which the structure check found zero
+    amplification = float(plan.amplification.max())
+    if amplification > NOTE_AMPLIFICATION:
+        worst = int(np.argmax(plan.amplification))
+        notes.append(
+            f"agent {worst}'s limit moves by up to {amplification:.3g} times a leader's "
+            f"displacement (amplification; rounding alone moves it by about "
+            f"{amplification * eps:.3g} relative): the anchors extrapolate; spread the leaders "
+            "across the formation or allow longer links."
+        )
     dense = None
     method = "structure"
     if n <= DENSE_CHECK_MAX:
@@ -536,6 +553,9 @@ def affine_formation(
         bad shapes or anchors; the message says what to change.
     InfeasibleDesignError
         Allowed links leave some agents without ``d + 1`` usable anchors (named).
+    IllConditionedError
+        The anchors' amplification (see :mod:`designer.anchors`) exceeds
+        :data:`MAX_AMPLIFICATION`: the agents are named.
 
     Notes
     -----
@@ -559,6 +579,18 @@ def affine_formation(
     margin_value = as_positive("margin", margin)
     assert margin_value is not None
     plan = _anchor_plan(P, leaders=leaders, anchors=anchors, allowed=allowed)
+    amplification = float(plan.amplification.max())
+    if not amplification <= MAX_AMPLIFICATION:
+        worst = np.flatnonzero(plan.amplification > MAX_AMPLIFICATION)
+        raise IllConditionedError(
+            f"the anchors extrapolate too far: agent(s) {worst[:20].tolist()} would move by up "
+            f"to {amplification:.3g} times a leader's displacement (rounding alone by "
+            f"{amplification * np.finfo(float).eps:.3g} relative), so their limit is not "
+            "determined in floating point; choose leaders spread across the formation, allow "
+            "longer links (each follower's anchors around it), or give anchors.",
+            condition=amplification,
+            agents=worst.tolist(),
+        )
     Parr = as_matrix("P", P)
     n, d = Parr.shape
     a_vec = np.zeros(n) if a is None else as_vector("a", a, length=n)

@@ -32,7 +32,16 @@ from .graph import Graph
 from .robustness import STATUSES, LinkFailureStudy
 from .simulate import Trajectory
 
-__all__ = ["trajectories", "topology", "robustness", "subplots", "save", "FORMATS"]
+__all__ = [
+    "trajectories",
+    "topology",
+    "robustness",
+    "formation3d",
+    "subplots",
+    "save",
+    "FORMATS",
+    "PROJECTIONS",
+]
 
 #: File formats :func:`save` writes (from the file name's suffix).
 FORMATS = ("png", "svg", "pdf")
@@ -600,3 +609,7 @@ def _scalar_mappable(norm: Any, cmap: Any) -> Any:
     mappable = ScalarMappable(norm=norm, cmap=cmap)
     mappable.set_array([])
     return mappable
+
+
+# d-dimensional affine formations (designer/plot_affine.py, docs/theory.md §13)
+from .plot_affine import PROJECTIONS, formation3d  # noqa: E402

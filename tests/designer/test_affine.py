@@ -262,3 +262,29 @@ def test_pose_pins_the_automatic_leaders_and_the_examples_run() -> None:
     with pytest.raises(InvalidInputError, match="pose"):
         affine_formation(P, pose={"angle": 1.0})
     assert doctest.testmod(designer.affine, raise_on_error=False).failed == 0
+
+
+def test_extrapolating_anchors_are_refused_or_reported() -> None:
+    from designer import IllConditionedError
+
+    t = np.arange(40.0)
+    P = np.c_[np.cos(t), np.sin(t), 0.3 * t]  # a helix, each point anchored to the 4 before it
+    anchors = np.full((40, 4), -1)
+    for i in range(4, 40):
+        anchors[i] = [i - 4, i - 3, i - 2, i - 1]
+    with pytest.raises(IllConditionedError) as err:
+        affine_formation(P, anchors=anchors)
+    # the amplification Σ|α| g recomputed independently along the chain
+    g = np.ones(40)
+    for i in range(4, 40):
+        ext = np.c_[P[anchors[i]], np.ones(4)].T
+        alpha = np.linalg.solve(ext, np.r_[P[i], 1.0])
+        g[i] = np.abs(alpha) @ g[anchors[i]]
+    assert err.value.details["agents"] == np.flatnonzero(g > 1e12).tolist()
+    # a shorter chain passes, with the amplification stated in the notes
+    short = affine_formation(P[:16], anchors=anchors[:16])
+    assert short.verification.converges
+    assert np.isclose(short.plan.amplification.max(), g[:16].max(), rtol=1e-6)
+    assert any("amplification" in note for note in short.verification.notes) == (
+        g[:16].max() > 1e6
+    )
