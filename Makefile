@@ -9,6 +9,8 @@ PORT ?= 8000
 TS_DIR := clients/generated/typescript
 NPM := $(shell command -v npm 2>/dev/null)
 TS_DEPS := $(if $(NPM),$(TS_DIR)/node_modules/.installed)
+# the page at / (issue 16): esbuild and axe-core for web/, when npm exists
+WEB_DEPS := $(if $(NPM),web/node_modules/.installed)
 
 # the lock (issue 19): every package of .venv, pinned with hashes (runtime, the dev extra and
 # the build backend of the editable install); pyproject.toml keeps the ranges
@@ -25,7 +27,7 @@ LOCK_FLAGS := --quiet --generate-hashes --allow-unsafe --no-strip-extras --extra
 	--build-deps-for editable --no-emit-index-url --no-emit-find-links --no-emit-trusted-host \
 	$(if $(UPGRADE),--upgrade)
 
-.PHONY: serve test lint bench openapi clean clients fuzz load fault lock
+.PHONY: serve test lint bench openapi clean clients fuzz load fault lock web
 
 # .venv is made anew whenever the lock changes, so it holds exactly the locked files:
 # pip alone, hashes required, nothing resolved at install time
@@ -59,7 +61,7 @@ lint: $(PROJECT)
 	$(BIN)/ruff check .
 	$(BIN)/mypy
 
-test: $(PROJECT) lint $(TS_DEPS)
+test: $(PROJECT) lint $(TS_DEPS) $(WEB_DEPS)
 	$(BIN)/python -m pytest
 
 bench: $(PROJECT)
@@ -79,6 +81,15 @@ $(TS_DIR)/node_modules/.installed: $(TS_DIR)/package.json $(TS_DIR)/package-lock
 
 clients: $(PROJECT) $(TS_DEPS)
 	$(BIN)/python clients/generate.py $(if $(NPM),,--python-only)
+
+# -- the page (issue 16): web/src built into service/static/web (committed; `make serve`
+# needs no node). tests/web/test_build.py rebuilds it and fails on drift when npm exists.
+web/node_modules/.installed: web/package.json web/package-lock.json
+	cd web && npm ci --no-audit --no-fund --loglevel=error
+	touch $@
+
+web: $(TS_DEPS) $(WEB_DEPS)
+	cd web && node_modules/.bin/tsc --noEmit -p tsconfig.json && node build.mjs
 
 # -- reliability (issue 8): live uvicorn on 127.0.0.1, bounded in requests and time --------
 # Each prints a Markdown table (also in scripts/results/) and exits non-zero on a failure.

@@ -24,6 +24,7 @@ from .routes import examples, health
 from .routing import ROUTERS as DESIGN_ROUTERS
 from .security import install_security
 from .settings import Settings
+from .web import install_web
 
 __all__ = ["create_app", "app", "operation_id", "ROUTERS", "limit_blas_threads"]
 
@@ -98,6 +99,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     for router in ROUTERS:
         app.include_router(router)
     install_docs(app)
+    install_web(app)
     app.openapi = lambda: build_openapi(app)  # type: ignore[method-assign]
     install_security(app, settings)
     return app

@@ -15,7 +15,8 @@ first):
   sent, so browsers refuse cross-origin calls).
 * :class:`ApiKeyMiddleware`, only when ``Settings.api_keys`` is set: every
   path except ``/health`` and the documentation (:func:`is_open`: ``/docs``,
-  ``/redoc``, their assets under ``/static/docs/`` and ``/openapi.json``,
+  ``/redoc``, their assets under ``/static/docs/``, ``/openapi.json``, and the page at ``/``
+  with its assets under ``/static/web/``,
   which carry no secrets and which a browser loads without a key) needs
   ``Authorization: Bearer <key>`` — 401 without it, 403 with a key that is
   not one of the configured ones.  The check runs before the body is read.
@@ -51,6 +52,7 @@ from starlette.types import ASGIApp, Message, Receive, Scope, Send
 from .docs import STATIC_URL
 from .errors import PROBLEM_CONTENT, problem_response
 from .settings import Settings, split_keys
+from .web import WEB_URL
 
 __all__ = [
     "install_security",
@@ -68,9 +70,12 @@ __all__ = [
 REQUEST_ID_HEADER = "X-Request-ID"
 #: paths answered without a key: the liveness probe, and the documentation pages and the
 #: document they load (no secrets; a browser sends no Authorization header for them)
-OPEN_PATHS = frozenset({"/health", "/docs", "/redoc", "/openapi.json"})
+OPEN_PATHS = frozenset({"/health", "/docs", "/redoc", "/openapi.json", "/"})
 #: path prefix of the documentation pages' assets (service.docs.STATIC_URL), open too
 OPEN_PREFIX = STATIC_URL + "/"
+#: path prefix of the interactive page's assets (service.web.WEB_URL), open too: the page
+#: holds no secret, and its API calls carry the key typed into it
+WEB_PREFIX = WEB_URL + "/"
 #: name of the security scheme in the OpenAPI document
 SECURITY_SCHEME = "bearerAuth"
 
@@ -155,7 +160,7 @@ def is_open(path: str) -> bool:
     A path under the assets prefix is routed to the static files only (the
     router matches the raw path; ``..`` never leaves the mount).
     """
-    return path in OPEN_PATHS or path.startswith(OPEN_PREFIX)
+    return path in OPEN_PATHS or path.startswith((OPEN_PREFIX, WEB_PREFIX))
 
 
 class ApiKeyMiddleware:
