@@ -122,6 +122,13 @@ export function drawFormation(canvas: HTMLCanvasElement, view: View, pic: Format
   for (const [s, t] of pic.forbidden) {
     if (s >= n || t >= n) continue;
     arrow(ctx, P[s], P[t], r + 2, 9);
+    // a cross at the middle: this link may not be used
+    const mx = (P[s].x + P[t].x) / 2, my = (P[s].y + P[t].y) / 2;
+    ctx.setLineDash([]);
+    ctx.beginPath();
+    ctx.moveTo(mx - 5, my - 5); ctx.lineTo(mx + 5, my + 5); ctx.moveTo(mx + 5, my - 5); ctx.lineTo(mx - 5, my + 5);
+    ctx.stroke();
+    ctx.setLineDash([3, 3]);
   }
   ctx.setLineDash([]);
   // starting points

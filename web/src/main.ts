@@ -557,6 +557,7 @@ function install(): void {
   window.addEventListener("resize", () => { fitView(); redraw(); renderResults(); player.draw(); });
   installCanvas();
   installAgentsTable();
+  player.clear();
 }
 
 function figureTitle(): string {

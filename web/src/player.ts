@@ -67,6 +67,9 @@ export class Player {
     this.times = new Float64Array(0);
     const { ctx, w, h } = prepare(this.canvas);
     ctx.clearRect(0, 0, w, h);
+    ctx.fillStyle = "#4a5560";
+    ctx.font = "14px system-ui, sans-serif";
+    ctx.fillText("Press “Simulate” to see the agents move.", 12, 24);
     this.scrub.value = "0";
     this.out.textContent = "t = 0";
   }
