@@ -9,6 +9,7 @@ No numerics here, and no response encoding (:mod:`service.responses`).
 
 from __future__ import annotations
 
+import dataclasses
 from io import StringIO
 from typing import Any
 
@@ -17,6 +18,7 @@ import numpy as np
 
 import designer
 from designer import plot
+from designer.hierarchical import balanced_groups
 
 from .limits import (
     check_agents,
@@ -32,6 +34,7 @@ from .schemas.common import DiagonalAgents, SimulateOptions
 from .schemas.formations import CircularRequest, FormationRequest, RigidRequest
 from .schemas.hierarchical import HierarchicalRequest
 from .schemas.repair import RepairRequest
+from .schemas.teams import TeamAgents
 from .schemas.topology import EigenvaluesRequest, PredictRequest, TopologyDesignRequest
 from .settings import Settings
 
@@ -83,6 +86,8 @@ def assign_design(body: AssignRequest, settings: Settings) -> designer.Assignmen
 
 
 def formation_design(body: FormationRequest, settings: Settings) -> Any:
+    if isinstance(body.agents, TeamAgents):
+        return team_formation_design(body, settings)
     dense = body.topology == "custom" or not _structured(body.agents)
     check_agents(body.agents.n, settings, dense=dense)
     check_extras(body, settings)
@@ -127,6 +132,8 @@ def circular_design(body: CircularRequest, settings: Settings) -> Any:
 
 
 def hierarchical_design(body: HierarchicalRequest, settings: Settings) -> Any:
+    if isinstance(body.agents, TeamAgents):
+        return team_hierarchical_design(body, settings)
     check_agents(int(body.agents.a.size), settings, dense=False)
     check_hierarchical_groups(body, settings)
     check_extras(body, settings)
@@ -231,6 +238,20 @@ def run_simulation(design: Any, options: SimulateOptions, settings: Settings) ->
     n = int(design.closed_loop.shape[0])
     check_simulation_limits(options.samples, n, settings)
     times = np.linspace(0.0, options.t_final, options.samples)  # the time grid, not maths
+    if isinstance(design, designer.TeamDesign):
+        if options.method not in ("auto", "expm_multiply"):
+            raise designer.InvalidInputError(
+                f"method={options.method!r} does not apply to a team design: its positions "
+                "are computed by expm_multiply on the sparse closed loop ('auto')."
+            )
+        team_traj = designer.simulate_team(
+            design,
+            options.x0,
+            times,
+            max_samples=settings.max_samples,
+            max_work=settings.max_simulation_work,
+        )
+        return team_traj.as_trajectory()  # positions y = C x, one per agent
     return designer.simulate(
         design,
         options.x0,
@@ -253,8 +274,12 @@ def render_svg(design: Any, traj: Any, settings: Settings) -> dict[str, Any]:
             figure.savefig(out, format="svg", metadata={"Date": None})
         return out.getvalue()
 
+    if isinstance(design, designer.TeamDesign):
+        graph_figure = plot.topology(design.graph.graph, design.formation)
+    else:
+        graph_figure = plot.topology(design)
     return {
-        "graph": svg(plot.topology(design)),
+        "graph": svg(graph_figure),
         "trajectory": None if traj is None else svg(plot.trajectories(traj)),
     }
 
@@ -266,3 +291,96 @@ def design_extras(design: Any, body: Any, settings: Settings) -> tuple[Any, dict
     render = getattr(body, "render", None) == "svg"
     pictures = render_svg(design, traj, settings) if render else None
     return traj, pictures
+
+
+# --------------------------------------------------------------------------- teams
+
+
+def team_of(agents: TeamAgents) -> designer.Team:
+    """The designer's :class:`~designer.Team` from the team form (translation, no maths)."""
+    models = []
+    for k, m in enumerate(agents.models):
+        try:
+            if m.kind == "first_order":
+                model = designer.first_order(
+                    0.0 if m.a is None else m.a, 1.0 if m.b is None else m.b
+                )
+            elif m.kind == "double_integrator":
+                model = designer.double_integrator(
+                    0.0 if m.damping is None else m.damping, 1.0 if m.gain is None else m.gain
+                )
+            elif m.kind == "integrator_chain":
+                assert m.order is not None
+                model = designer.integrator_chain(m.order, 0.0 if m.damping is None else m.damping)
+            else:
+                model = designer.agent_model(m.A, m.B, m.C, name=m.name or "custom")
+        except designer.DesignError as err:
+            raise type(err)(f"agents.models[{k}]: {err.message}", **err.details) from None
+        if m.name is not None and model.name != m.name:
+            model = dataclasses.replace(model, name=m.name)
+        models.append(model)
+    if agents.count is not None:
+        return designer.Team.homogeneous(models[0], agents.count)
+    return designer.Team.from_kinds(models, np.asarray(agents.kinds, dtype=np.int64))
+
+
+def _team_eigenvalues(values: Any) -> Any:
+    """A flat eigenvalue list is one per agent (first-order agents), as for the scalar form."""
+    return None if values is None else list(np.asarray(values))
+
+
+def team_formation_design(body: FormationRequest, settings: Settings) -> Any:
+    assert isinstance(body.agents, TeamAgents)
+    check_agents(body.agents.n, settings, dense=body.topology == "custom")
+    check_extras(body, settings)
+    if body.block_sizes is not None:
+        raise designer.InvalidInputError(
+            "block_sizes does not apply to the team form (its custom eigenstructures are "
+            "diagonalizable: give distinct eigenvalues)."
+        )
+    team = team_of(body.agents)
+    if body.topology == "custom":
+        check_agents(team.states, settings, dense=True)
+    return designer.team_formation(
+        team,
+        body.formation,
+        topology=body.topology,
+        eigenvalues=(
+            body.eigenvalues if body.topology == "custom" else _team_eigenvalues(body.eigenvalues)
+        ),
+        eigenvectors=body.eigenvectors,
+        margin=body.margin,
+        parent=None if body.parent is None else np.asarray(body.parent, dtype=np.int64),
+        root=body.root,
+        tol=body.tol,
+    )
+
+
+def team_hierarchical_design(body: HierarchicalRequest, settings: Settings) -> Any:
+    assert isinstance(body.agents, TeamAgents)
+    n = body.agents.n
+    check_agents(n, settings, dense=False)
+    check_extras(body, settings)
+    for name, value in (("local", body.local), ("leaders", body.leaders)):
+        if value not in ("star", "line"):
+            raise designer.InvalidInputError(
+                f"{name}={value!r}: the team form of /v1/hierarchical builds one tree of trees, "
+                "with 'star' or 'line' groups and leaders.",
+            )
+    if body.local_margin is not None:
+        raise designer.InvalidInputError(
+            "local_margin does not apply to the team form: every agent's own loop has rate margin.",
+        )
+    if body.groups is not None:
+        groups = [list(g) for g in body.groups]
+    else:
+        groups = [g.tolist() for g in balanced_groups(n, group_size=body.group_size)]
+    return designer.team_hierarchical(
+        team_of(body.agents),
+        body.formation,
+        groups,
+        group_topology=body.local,
+        leader_topology=body.leaders,
+        margin=body.margin,
+        tol=body.tol,
+    )

@@ -279,6 +279,51 @@ EXAMPLES: list[Example] = [
         },
     ),
     Example(
+        "team_pentagon",
+        "/v1/formations",
+        "Five double integrators (position and velocity, drag 0.2) brought into the regular "
+        "pentagon by a star: each follower uses only the leader's position (docs/teams.md).",
+        {
+            "agents": {"models": [{"kind": "double_integrator", "damping": 0.2}], "count": 5},
+            "formation": _cplx(W5),
+            "topology": "star",
+        },
+    ),
+    Example(
+        "mixed_team",
+        "/v1/formations",
+        "A mixed team on a tree: two of the paper's first-order agents (one unstable), three "
+        "double integrators and a jerk-controlled triple integrator; followers use their "
+        "parent's position only.",
+        {
+            "agents": {
+                "models": [
+                    {"kind": "first_order", "name": "scalar", "a": 1.6, "b": 0.2},
+                    {"kind": "double_integrator", "name": "drone"},
+                    {"kind": "double_integrator", "name": "rover", "damping": 0.5},
+                    {"kind": "integrator_chain", "name": "arm", "order": 3, "damping": 0.3},
+                    {"kind": "first_order", "name": "scalar2", "a": -0.7, "b": -3.3},
+                ],
+                "kinds": [0, 1, 2, 3, 4, 1],
+            },
+            "formation": _cplx([*W5, 0.5j]),
+            "topology": "tree",
+            "parent": [-1, 0, 0, 1, 2, 4],
+        },
+    ),
+    Example(
+        "team_hierarchical",
+        "/v1/hierarchical",
+        "Nine double integrators in three groups: members follow their group's leader, leaders "
+        "the first leader, one tree of trees (docs/teams.md).",
+        {
+            "agents": {"models": [{"kind": "double_integrator", "damping": 0.2}], "count": 9},
+            "formation": _cplx([cmath.exp(2j * cmath.pi * k / 9) * (1 + k / 9) for k in range(9)]),
+            "groups": [[0, 1, 2], [3, 4, 5], [6, 7, 8]],
+            "local": "line",
+        },
+    ),
+    Example(
         "predict_square",
         "/v1/topology/predict",
         "Theorem 2: the graph of Example 1(i) predicted from its eigenstructure alone, "

@@ -247,6 +247,8 @@ def _has_objects(items: Any) -> bool:
 
 def design_body(design: Any, body: Any, settings: Settings) -> dict[str, Any]:
     """A :class:`designer.design.FormationDesign` as the common design answer."""
+    if isinstance(design, designer.TeamDesign):
+        return team_design_body(design, body, settings)
     limit = settings.max_dense_agents
     encoding, output = body.encoding, body.output
 
@@ -327,3 +329,54 @@ def simulation_body(replayed: Any, body: Any, settings: Settings) -> dict[str, A
     """``/v1/simulate`` answer from ``(design, trajectory, pictures)``."""
     _, traj, pictures = replayed
     return add_extras({}, traj, pictures, body.encoding)
+
+
+#: the controller table is answered for teams up to this many agents (it has a row per term)
+TEAM_TABLE_MAX = 1000
+
+
+def team_design_body(design: Any, body: Any, settings: Settings) -> dict[str, Any]:
+    """A :class:`designer.TeamDesign` as the common design answer (docs/teams.md).
+
+    ``gain``/``closed_loop`` are over the stacked states (``structure.state_offsets``);
+    ``graph`` is between agents; ``structure.agent_edges`` says what each edge uses;
+    ``block_sizes`` is empty (the spectrum is the union of the agents' own spectra);
+    ``extras.controller_table`` lists what every input computes from which signal.
+    """
+    limit = settings.max_dense_agents
+    encoding, output = body.encoding, body.output
+
+    def matrix(m: Any) -> dict[str, Any]:
+        return wire.encode_matrix(m, output=output, encoding=encoding, max_dense=limit)
+
+    team = design.team
+    structure: dict[str, Any] = {
+        "kind": "team",
+        "shape": design.topology,
+        "parent": design.parent,
+        "root": design.root,
+        "state_offsets": team.state_offsets,
+        "input_offsets": team.input_offsets,
+        "target_state": design.target_state,
+        "agent_edges": design.graph.to_dict(limit=TEAM_TABLE_MAX),
+        "team": team.describe(),
+        **{k: v for k, v in design.structure.items() if k in ("groups", "leaders")},
+    }
+    extras: dict[str, Any] = {}
+    if team.size <= TEAM_TABLE_MAX:
+        extras["controller_table"] = designer.controller_table(design).rows()
+    eigenvectors = design.structure.get("eigenvectors")
+    return {
+        "problem": "scalable",
+        "topology": str(design.topology),
+        "gain": matrix(design.gain),
+        "closed_loop": matrix(design.closed_loop),
+        "eigenvalues": wire.encode_complex(design.eigenvalues(), encoding),
+        "eigenvectors": None if eigenvectors is None else matrix(eigenvectors),
+        "block_sizes": [],
+        "formation": wire.encode_complex(design.formation, encoding),
+        "graph": graph_body(design.graph.graph),
+        "verification": verification_body(design.verification, encoding),
+        "structure": free_form(structure, encoding),
+        "extras": free_form(extras, encoding),
+    }

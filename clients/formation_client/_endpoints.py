@@ -80,6 +80,8 @@ def agents_body(agents: Any, opts: Options) -> dict[str, Any]:
     matrices) full matrices.
     """
     thr = opts.binary_threshold
+    if isinstance(agents, Mapping) and "models" in agents:
+        return team_body(agents, opts)
     if isinstance(agents, Mapping):
         keys = set(agents)
         if keys == {"a", "b"}:
@@ -105,6 +107,35 @@ def agents_body(agents: Any, opts: Options) -> dict[str, Any]:
         "agents: give a pair (a, b) of 1-D arrays (diagonal agents), a pair (A, B) of "
         "matrices, or a mapping with those keys."
     )
+
+
+def team_body(agents: Mapping[str, Any], opts: Options) -> dict[str, Any]:
+    """The team form ``{"models": [...], "count": N}`` or ``{"models": [...], "kinds": [...]}``.
+
+    Each model is a mapping with ``kind`` (``first_order``, ``double_integrator``,
+    ``integrator_chain``, ``matrices``) and its parameters (docs/teams.md).
+    """
+    keys = set(agents)
+    if not keys <= {"models", "count", "kinds"}:
+        raise ValueError(
+            f"agents (team form): unknown keys {sorted(keys - {'models', 'count', 'kinds'})}."
+        )
+    thr = opts.binary_threshold
+    models = []
+    for m in agents["models"]:
+        model = dict(m)
+        for key in ("A", "B"):
+            if key in model:
+                model[key] = encode_matrix(model[key], key, threshold=thr)
+        if "C" in model:
+            model["C"] = encode_array(model["C"], "C", threshold=thr)
+        models.append(model)
+    out: dict[str, Any] = {"models": models}
+    if "count" in agents:
+        out["count"] = int(agents["count"])
+    if "kinds" in agents:
+        out["kinds"] = encode_ints(agents["kinds"], "kinds")
+    return out
 
 
 def edges_body(edges: Iterable[Any], name: str) -> list[dict[str, int]]:
@@ -489,12 +520,16 @@ def hierarchical(
 ) -> Call[t.FormationDesign]:
     """``POST /v1/hierarchical``: hierarchical synthesis (Section V, Erratum 1 fixed).
 
-    ``agents`` are diagonal ``(a, b)``; ``groups`` (each led by its first member)
-    or ``group_size`` partition them.  The answer is sparse, O(n).
+    ``agents`` are diagonal ``(a, b)`` or the team form ``{"models": …}`` (docs/teams.md);
+    ``groups`` (each led by its first member) or ``group_size`` partition them.  The
+    answer is sparse, O(n).
     """
     agents_wire = agents_body(agents, opts)
-    if set(agents_wire) != {"a", "b"}:
-        raise ValueError("hierarchical: agents must be diagonal, (a, b) or {'a': ..., 'b': ...}.")
+    if set(agents_wire) != {"a", "b"} and "models" not in agents_wire:
+        raise ValueError(
+            "hierarchical: agents must be diagonal, (a, b) or {'a': ..., 'b': ...}, or the team "
+            "form {'models': ..., 'count' | 'kinds': ...}."
+        )
     body: dict[str, Any] = {
         "agents": agents_wire,
         "formation": encode_array(formation, "formation", threshold=opts.binary_threshold),

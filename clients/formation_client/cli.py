@@ -416,9 +416,10 @@ def _drawn_graph(graph: t.Graph, closed_loop: Any) -> Any:
     import designer
 
     tolerance = graph.tolerance or 1e-9
-    if closed_loop is not None:
+    if closed_loop is not None and closed_loop.shape[0] == graph.n:
         return designer.graph_of(closed_loop, tol=tolerance)
-    # a prediction: the graph's own edges are the closed loop's pattern
+    # a prediction, or a team (the closed loop is over states, the graph between agents):
+    # the graph's own edges
     M = sp.coo_array(
         (
             graph.weights if graph.edges else np.zeros(0),

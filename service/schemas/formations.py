@@ -26,6 +26,7 @@ from .common import (
     Vector,
     VectorOut,
 )
+from .teams import TeamAgents
 
 __all__ = ["FormationRequest", "RigidRequest", "CircularRequest", "DesignResponse"]
 
@@ -35,7 +36,11 @@ class FormationRequest(RequestModel):
 
     model_config = ConfigDict(json_schema_extra={"examples": [first_example("/v1/formations")]})
 
-    agents: AgentsInput = Field(description="The agents' dynamics.")
+    agents: AgentsInput | TeamAgents = Field(
+        description="The agents' dynamics: {a, b}, {A, B}, or the team form {models, count | "
+        "kinds} of agents with their own dynamics (docs/teams.md: star, line, tree, custom; "
+        "followers use only their parent's position)."
+    )
     formation: Vector = Field(description="The formation f: one point of the plane per agent.")
     topology: Literal["star", "cycle", "line", "tree", "custom"] = Field(
         "star",

@@ -18,6 +18,7 @@ from .common import (
     TolField,
     Vector,
 )
+from .teams import TeamAgents
 
 __all__ = ["HierarchicalRequest"]
 
@@ -27,7 +28,10 @@ class HierarchicalRequest(RequestModel):
 
     model_config = ConfigDict(json_schema_extra={"examples": [first_example("/v1/hierarchical")]})
 
-    agents: DiagonalAgents = Field(description="Decoupled agents {a, b} (every b nonzero).")
+    agents: DiagonalAgents | TeamAgents = Field(
+        description="Decoupled agents {a, b} (every b nonzero), or the team form {models, "
+        "count | kinds} (docs/teams.md): one tree of trees, local and leaders 'star' or 'line'."
+    )
     formation: Vector = Field(description="The formation f; nonzero on every leader.")
     groups: IntLists | None = Field(
         None,
@@ -55,6 +59,8 @@ class HierarchicalRequest(RequestModel):
 
     def closed_loop_size(self) -> int:
         """Agents of the closed loop this request designs (for the limits, before designing)."""
+        if isinstance(self.agents, TeamAgents):
+            return self.agents.n
         return int(self.agents.a.size)
 
     @model_validator(mode="after")

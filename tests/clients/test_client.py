@@ -177,6 +177,17 @@ RESULT_TYPES = {
 }
 
 
+def _agent_blocks(M: np.ndarray, offsets: np.ndarray) -> np.ndarray:
+    """The largest |entry| of every agent block M[i, j] (the team graph's edge test)."""
+    N = offsets.size - 1
+    out = np.zeros((N, N))
+    for i in range(N):
+        for j in range(N):
+            block = M[offsets[i] : offsets[i + 1], offsets[j] : offsets[j + 1]]
+            out[i, j] = np.abs(block).max()
+    return out
+
+
 def test_every_example_posts_back_to_its_endpoint(client):
     examples = client.examples()
     assert {e.endpoint for e in examples} == set(RESULT_TYPES)
@@ -185,6 +196,9 @@ def test_every_example_posts_back_to_its_endpoint(client):
         assert isinstance(result, RESULT_TYPES[example.endpoint]), example.name
         if hasattr(result, "closed_loop"):
             M = _dense(result.closed_loop)
+            offsets = (getattr(result, "structure", None) or {}).get("state_offsets")
+            if offsets is not None:  # a team: the graph is between agents, M over their states
+                M = _agent_blocks(M, np.asarray(offsets))
             assert set(result.graph.pairs) == _pattern(M, result.graph.tolerance), example.name
             assert result.verification.residual < 1e-8, example.name
         if isinstance(result, fc.FormationDesign):

@@ -1475,8 +1475,11 @@ export interface components {
          *     }
          */
         FormationRequest: {
-            /** @description The agents' dynamics. */
-            agents: components["schemas"]["AgentsInput"];
+            /**
+             * Agents
+             * @description The agents' dynamics: {a, b}, {A, B}, or the team form {models, count | kinds} of agents with their own dynamics (docs/teams.md: star, line, tree, custom; followers use only their parent's position).
+             */
+            agents: components["schemas"]["AgentsInput"] | components["schemas"]["TeamAgents"];
             /**
              * Block Sizes
              * @description custom only: Jordan block sizes.
@@ -1707,8 +1710,11 @@ export interface components {
          *     }
          */
         HierarchicalRequest: {
-            /** @description Decoupled agents {a, b} (every b nonzero). */
-            agents: components["schemas"]["DiagonalAgents"];
+            /**
+             * Agents
+             * @description Decoupled agents {a, b} (every b nonzero), or the team form {models, count | kinds} (docs/teams.md): one tree of trees, local and leaders 'star' or 'line'.
+             */
+            agents: components["schemas"]["DiagonalAgents"] | components["schemas"]["TeamAgents"];
             /**
              * Encoding
              * @description `json` (default): arrays as JSON numbers, complex ones as {re, im}. `base64`: arrays in the binary form {dtype, shape, base64}.
@@ -2709,6 +2715,108 @@ export interface components {
              * @description The agents' paths in the plane, when the request also simulated.
              */
             trajectory: string | null;
+        };
+        /**
+         * TeamAgents
+         * @description Agents with their own dynamics: distinct models, and which one each agent is.
+         * @example {
+         *       "count": 5,
+         *       "models": [
+         *         {
+         *           "damping": 0.2,
+         *           "kind": "double_integrator"
+         *         }
+         *       ]
+         *     }
+         */
+        TeamAgents: {
+            /**
+             * Count
+             * @description A homogeneous team: this many agents, all of models[0].
+             * @default null
+             */
+            count?: number | null;
+            /**
+             * Kinds
+             * @description kinds[i]: the index in models of agent i's model.
+             * @default null
+             */
+            kinds?: number[] | null;
+            /**
+             * Models
+             * @description The distinct agent models.
+             */
+            models: components["schemas"]["TeamModel"][];
+        };
+        /**
+         * TeamModel
+         * @description One agent model: ``ẋ = A x + B u``, position ``y = C x``.
+         * @example {
+         *       "damping": 0.2,
+         *       "kind": "double_integrator"
+         *     }
+         */
+        TeamModel: {
+            /**
+             * A
+             * @description matrices: the state matrix (n×n).
+             * @default null
+             */
+            A?: components["schemas"]["MatrixInput"] | null;
+            /**
+             * B
+             * @description matrices: the input matrix (n×m).
+             * @default null
+             */
+            B?: components["schemas"]["MatrixInput"] | null;
+            /**
+             * C
+             * @description matrices: the position row (n).
+             * @default null
+             */
+            C?: components["schemas"]["VectorInput"] | null;
+            /**
+             * A
+             * @description first_order: the drift a.
+             * @default null
+             */
+            a?: number | null;
+            /**
+             * B
+             * @description first_order: the input gain b ≠ 0.
+             * @default null
+             */
+            b?: number | null;
+            /**
+             * Damping
+             * @description Linear drag d ≥ 0.
+             * @default null
+             */
+            damping?: number | null;
+            /**
+             * Gain
+             * @description double_integrator: the input gain (1/mass).
+             * @default null
+             */
+            gain?: number | null;
+            /**
+             * Kind
+             * @description first_order: the paper's ẋ = a x + b u; double_integrator: ṗ = v, v̇ = −damping·v + gain·u; integrator_chain: `order` integrators in series, the last damped; matrices: any (A, B, C).
+             * @enum {string}
+             */
+            kind: "first_order" | "double_integrator" | "integrator_chain" | "matrices";
+            /**
+             * Name
+             * @description What the agent is (tables, errors).
+             * @default null
+             */
+            name?: string | null;
+            /**
+             * Order
+             * @description integrator_chain: the order.
+             * @default null
+             */
+            order?: number | null;
         };
         /**
          * TopologyDesignRequest

@@ -72,6 +72,9 @@ from .simulate_response import SimulateResponse
 from .solver_stats_out import SolverStatsOut
 from .sparse_matrix import SparseMatrix
 from .svg_out import SvgOut
+from .team_agents import TeamAgents
+from .team_model import TeamModel
+from .team_model_kind import TeamModelKind
 from .topology_design_request import TopologyDesignRequest
 from .topology_design_request_certificate import TopologyDesignRequestCertificate
 from .topology_design_request_encoding import TopologyDesignRequestEncoding
@@ -156,6 +159,9 @@ __all__ = (
     "SolverStatsOut",
     "SparseMatrix",
     "SvgOut",
+    "TeamAgents",
+    "TeamModel",
+    "TeamModelKind",
     "TopologyDesignRequest",
     "TopologyDesignRequestCertificate",
     "TopologyDesignRequestEncoding",

@@ -24,6 +24,7 @@ if TYPE_CHECKING:
   from ..models.matrix_agents import MatrixAgents
   from ..models.simulate_options import SimulateOptions
   from ..models.sparse_matrix import SparseMatrix
+  from ..models.team_agents import TeamAgents
 
 
 
@@ -38,7 +39,9 @@ class FormationRequest:
     """ Problem 1: drive the agents to c·f for any initial state (Proposition 1).
 
         Attributes:
-            agents (DiagonalAgents | MatrixAgents): The agents: ``{a, b}`` (diagonal) or ``{A, B}`` (full matrices).
+            agents (DiagonalAgents | MatrixAgents | TeamAgents): The agents' dynamics: {a, b}, {A, B}, or the team form
+                {models, count | kinds} of agents with their own dynamics (docs/teams.md: star, line, tree, custom; followers
+                use only their parent's position).
             formation (BinaryArray | ComplexVector | list[float]): A vector: {re, im}, a plain array of real numbers, or the
                 binary form.
             block_sizes (list[int] | None | Unset): custom only: Jordan block sizes.
@@ -63,7 +66,7 @@ class FormationRequest:
                 FormationRequestTopology.STAR.
      """
 
-    agents: DiagonalAgents | MatrixAgents
+    agents: DiagonalAgents | MatrixAgents | TeamAgents
     formation: BinaryArray | ComplexVector | list[float]
     block_sizes: list[int] | None | Unset = UNSET
     eigenvalues: BinaryArray | ComplexVector | list[float] | None | Unset = UNSET
@@ -91,8 +94,11 @@ class FormationRequest:
         from ..models.matrix_agents import MatrixAgents # noqa: PLC0415
         from ..models.simulate_options import SimulateOptions # noqa: PLC0415
         from ..models.sparse_matrix import SparseMatrix # noqa: PLC0415
+        from ..models.team_agents import TeamAgents # noqa: PLC0415
         agents: dict[str, Any]
         if isinstance(self.agents, DiagonalAgents):
+            agents = self.agents.to_dict()
+        elif isinstance(self.agents, MatrixAgents):
             agents = self.agents.to_dict()
         else:
             agents = self.agents.to_dict()
@@ -251,8 +257,9 @@ class FormationRequest:
         from ..models.matrix_agents import MatrixAgents # noqa: PLC0415
         from ..models.simulate_options import SimulateOptions # noqa: PLC0415
         from ..models.sparse_matrix import SparseMatrix # noqa: PLC0415
+        from ..models.team_agents import TeamAgents # noqa: PLC0415
         d = dict(src_dict)
-        def _parse_agents(data: object) -> DiagonalAgents | MatrixAgents:
+        def _parse_agents(data: object) -> DiagonalAgents | MatrixAgents | TeamAgents:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
@@ -263,13 +270,23 @@ class FormationRequest:
                 return componentsschemas_agents_input_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_agents_input_type_1 = MatrixAgents.from_dict(data)
+
+
+
+                return componentsschemas_agents_input_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
             if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_agents_input_type_1 = MatrixAgents.from_dict(data)
+            agents_type_1 = TeamAgents.from_dict(data)
 
 
 
-            return componentsschemas_agents_input_type_1
+            return agents_type_1
 
         agents = _parse_agents(d.pop("agents"))
 

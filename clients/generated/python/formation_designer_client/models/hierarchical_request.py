@@ -21,6 +21,7 @@ if TYPE_CHECKING:
   from ..models.complex_vector import ComplexVector
   from ..models.diagonal_agents import DiagonalAgents
   from ..models.simulate_options import SimulateOptions
+  from ..models.team_agents import TeamAgents
 
 
 
@@ -35,7 +36,8 @@ class HierarchicalRequest:
     """ Groups with leaders: each group converges to its local shape, leaders to theirs.
 
         Attributes:
-            agents (DiagonalAgents): Uncoupled agents ``ẋᵢ = aᵢ xᵢ + bᵢ uᵢ`` (A and B diagonal).
+            agents (DiagonalAgents | TeamAgents): Decoupled agents {a, b} (every b nonzero), or the team form {models, count
+                | kinds} (docs/teams.md): one tree of trees, local and leaders 'star' or 'line'.
             formation (BinaryArray | ComplexVector | list[float]): A vector: {re, im}, a plain array of real numbers, or the
                 binary form.
             encoding (HierarchicalRequestEncoding | Unset): `json` (default): arrays as JSON numbers, complex ones as {re,
@@ -58,7 +60,7 @@ class HierarchicalRequest:
             tol (float | Unset): Relative zero tolerance: |M[i,j]| ≤ tol·max(1, max|M|) counts as no edge. Default: 1e-09.
      """
 
-    agents: DiagonalAgents
+    agents: DiagonalAgents | TeamAgents
     formation: BinaryArray | ComplexVector | list[float]
     encoding: HierarchicalRequestEncoding | Unset = HierarchicalRequestEncoding.JSON
     group_size: int | None | Unset = UNSET
@@ -81,7 +83,13 @@ class HierarchicalRequest:
         from ..models.complex_vector import ComplexVector # noqa: PLC0415
         from ..models.diagonal_agents import DiagonalAgents # noqa: PLC0415
         from ..models.simulate_options import SimulateOptions # noqa: PLC0415
-        agents = self.agents.to_dict()
+        from ..models.team_agents import TeamAgents # noqa: PLC0415
+        agents: dict[str, Any]
+        if isinstance(self.agents, DiagonalAgents):
+            agents = self.agents.to_dict()
+        else:
+            agents = self.agents.to_dict()
+
 
         formation: dict[str, Any] | list[float]
         if isinstance(self.formation, ComplexVector):
@@ -199,10 +207,28 @@ class HierarchicalRequest:
         from ..models.complex_vector import ComplexVector # noqa: PLC0415
         from ..models.diagonal_agents import DiagonalAgents # noqa: PLC0415
         from ..models.simulate_options import SimulateOptions # noqa: PLC0415
+        from ..models.team_agents import TeamAgents # noqa: PLC0415
         d = dict(src_dict)
-        agents = DiagonalAgents.from_dict(d.pop("agents"))
+        def _parse_agents(data: object) -> DiagonalAgents | TeamAgents:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                agents_type_0 = DiagonalAgents.from_dict(data)
 
 
+
+                return agents_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            agents_type_1 = TeamAgents.from_dict(data)
+
+
+
+            return agents_type_1
+
+        agents = _parse_agents(d.pop("agents"))
 
 
         def _parse_formation(data: object) -> BinaryArray | ComplexVector | list[float]:
