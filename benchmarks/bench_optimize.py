@@ -46,7 +46,7 @@ from designer import (  # noqa: E402
     spanning_tree,
     tree,
 )
-from designer.design import Agents  # noqa: E402
+from designer.agents import Agents  # noqa: E402
 
 
 def _timed(fn, repeats: int = 3):

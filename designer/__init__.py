@@ -11,10 +11,14 @@ from __future__ import annotations
 # -- affine formations in d dimensions (designer/affine.py, anchors.py) ----------
 from .affine import AffineDesign, AffineMap, AffineVerification, affine_formation, similar_copy
 from .affine_simulate import AffineTrajectory, simulate_affine
+
+# -- formations (Problems 1–3) and general agents (Section IV) -----------------
+from .agents import Agents, as_agents
 from .anchors import AnchorPlan
 
 # -- core (assign, graph) ------------------------------------------------------
 from .assign import Assignment, ProjectedColumn, achievable_basis, assign, is_controllable
+from .closed_forms import CLOSED_FORMS, TOPOLOGIES, ClosedForm
 from .errors import (
     DesignError,
     IllConditionedError,
@@ -23,17 +27,7 @@ from .errors import (
     NotAchievableError,
     SolverError,
 )
-
-# -- formations (Problems 1–3) and general agents (Section IV) -----------------
-from .formations import (
-    TOPOLOGIES,
-    RigidControl,
-    as_agents,
-    circular_motion,
-    formation,
-    rigid_formation,
-    rigid_vector_field,
-)
+from .formations import formation
 from .general_agents import (
     ConditionCheck,
     ConditionsReport,
@@ -89,6 +83,7 @@ from .topologies import (
     star,
     tree,
 )
+from .two_leaders import RigidControl, circular_motion, rigid_formation, rigid_vector_field
 
 __version__ = "0.1.0"
 
@@ -115,6 +110,9 @@ __all__ = [
     "gain_from_closed_loop",
     # formations and general agents
     "TOPOLOGIES",
+    "CLOSED_FORMS",
+    "ClosedForm",
+    "Agents",
     "as_agents",
     "formation",
     "rigid_formation",

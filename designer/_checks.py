@@ -11,6 +11,9 @@ import scipy.sparse as sp
 from .errors import InvalidInputError
 
 __all__ = [
+    "dense",
+    "is_integer",
+    "as_count",
     "as_matrix",
     "as_vector",
     "as_block_sizes",
@@ -162,3 +165,21 @@ def as_eigenvalue(name: str, value: Any) -> complex:
     if not (np.isfinite(out.real) and np.isfinite(out.imag)):
         raise InvalidInputError(f"{name} must be a finite (complex) number, got {value!r}.")
     return out
+
+
+def is_integer(value: Any) -> bool:
+    """A Python or numpy integer, and not a boolean (``True`` is an ``int`` in Python).  O(1)."""
+    return not isinstance(value, bool | np.bool_) and isinstance(value, int | np.integer)
+
+
+def as_count(name: str, value: Any, *, minimum: int = 1) -> int:
+    """An integer ``≥ minimum`` (booleans refused): sizes, counts, limits.  O(1)."""
+    what = "a positive integer" if minimum == 1 else f"an integer ≥ {minimum}"
+    if not is_integer(value) or value < minimum:
+        raise InvalidInputError(f"{name} must be {what}, got {value!r}.")
+    return int(value)
+
+
+def dense(matrix: Any) -> np.ndarray:
+    """A dense ndarray of a dense or ``scipy.sparse`` matrix (sparse ones densified).  O(n²)."""
+    return matrix.toarray() if sp.issparse(matrix) else np.asarray(matrix)  # type: ignore[no-any-return]

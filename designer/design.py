@@ -13,41 +13,12 @@ from typing import Any, Literal
 import numpy as np
 import scipy.sparse as sp
 
+from .agents import Agents
 from .graph import Graph
 
-__all__ = ["Agents", "Verification", "FormationDesign", "Problem", "RepairResult", "SolverStats"]
+__all__ = ["Verification", "FormationDesign", "Problem", "RepairResult", "SolverStats"]
 
 Problem = Literal["scalable", "rigid", "circular"]
-
-
-@dataclass(frozen=True, eq=False)
-class Agents:
-    """The agents' dynamics ``ẋ = A x + B u``.
-
-    Either diagonal (``a``, ``b`` 1-D: ``ẋᵢ = aᵢ xᵢ + bᵢ uᵢ``, never expanded to
-    dense matrices on structured paths) or full matrices ``A`` (n×n) and
-    ``B`` (n×m).  Exactly one of the two forms is set.
-    """
-
-    a: np.ndarray | None = None
-    b: np.ndarray | None = None
-    A: np.ndarray | None = None
-    B: np.ndarray | None = None
-
-    @property
-    def n(self) -> int:
-        return int(self.a.size if self.a is not None else self.A.shape[0])  # type: ignore[union-attr]
-
-    @property
-    def is_diagonal(self) -> bool:
-        return self.a is not None
-
-    def dense(self) -> tuple[np.ndarray, np.ndarray]:
-        """``(A, B)`` as dense matrices (O(n²) memory: small problems only)."""
-        if self.a is not None and self.b is not None:
-            return np.diag(self.a), np.diag(self.b)
-        assert self.A is not None and self.B is not None
-        return self.A, self.B
 
 
 @dataclass(frozen=True, eq=False)

@@ -19,8 +19,8 @@ import scipy.linalg as sla
 
 from ._checks import as_block_sizes, as_matrix, as_tolerance, as_vector
 from ._linalg import divide_exactly, power_of_two_scale, safe_norm
+from .agents import as_agents
 from .assign import achievable_basis, uncontrollable_modes
-from .formations import as_agents
 from .jordan import chain_mask, times_jordan
 
 __all__ = ["ConditionCheck", "ConditionsReport", "check_conditions", "achievable_formations"]

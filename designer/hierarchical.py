@@ -34,21 +34,23 @@ import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components
 
 from . import topologies
-from ._checks import as_block_sizes, as_matrix, as_positive, as_vector
+from ._checks import as_block_sizes, as_count, as_matrix, as_positive, as_tolerance, as_vector
 from ._linalg import divide_exactly, power_of_two_scale, safe_norm
+from .agents import Agents, as_agents
 from .assign import assign
-from .design import Agents, FormationDesign, Verification
+from .closed_forms import CLOSED_FORMS, TREES
+from .design import FormationDesign, Verification
 from .errors import DesignError, InvalidInputError
-from .formations import _tolerance, as_agents, parallel_eigenvector
+from .formations import parallel_eigenvector
 from .graph import DEFAULT_TOL, graph_of
 from .topologies import ZERO_FORMATION  # |f_i| at or below this fraction of max |f| is zero
 
 __all__ = ["hierarchical", "balanced_groups", "structural_verification"]
 
 #: the local (group) topologies; a cycle cannot be local: its leader would not be the root
-LOCAL_TOPOLOGIES = ("star", "line", "tree", "dense", "custom")
+LOCAL_TOPOLOGIES = (*TREES, "dense", "custom")
 #: the leader-level topologies
-LEADER_TOPOLOGIES = ("star", "line", "tree", "cycle", "dense", "custom")
+LEADER_TOPOLOGIES = (*TREES, *(t for t in CLOSED_FORMS if t not in TREES), "dense", "custom")
 #: strongly connected blocks up to this size get a dense eigen-solve in the verification
 MAX_DENSE_BLOCK = 4000
 #: above this many agents the residual ‖(A + BF) − M_designed‖ is estimated by a random probe
@@ -79,17 +81,9 @@ def balanced_group_sizes(
     if group_count is not None and group_size is not None:
         raise InvalidInputError("give group_count or group_size, not both.")
     if group_size is not None:
-        if isinstance(group_size, bool) or not isinstance(group_size, int | np.integer):
-            raise InvalidInputError(f"group_size must be a positive integer, got {group_size!r}.")
-        if group_size < 1:
-            raise InvalidInputError(f"group_size must be at least 1, got {group_size}.")
-        count = -(-n // int(group_size))
+        count = -(-n // as_count("group_size", group_size))
     elif group_count is not None:
-        if isinstance(group_count, bool) or not isinstance(group_count, int | np.integer):
-            raise InvalidInputError(f"group_count must be a positive integer, got {group_count!r}.")
-        if group_count < 1:
-            raise InvalidInputError(f"group_count must be at least 1, got {group_count}.")
-        count = int(group_count)
+        count = as_count("group_count", group_count)
     else:
         count = max(1, int(round(np.sqrt(n))))
     count = max(1, min(count, n))
@@ -413,14 +407,8 @@ def _structured_leaders(
             (1,),
             1.0 / g0,
         )
-    if kind == "star":
-        loop = topologies.star(g0, margin=margin)
-    elif kind == "line":
-        loop = topologies.line(g0, margin=margin)
-    elif kind == "tree":
-        loop = topologies.tree(g0, _heap_parent(l), margin=margin)
-    else:
-        loop = topologies.cycle(g0, margin=margin)
+    parent = _heap_parent(l) if kind == "tree" else None  # the default tree: a binary heap
+    loop = CLOSED_FORMS[kind].build(g0, None, margin, parent, None)
     return (
         sp.csr_array(loop.closed_loop),
         np.asarray(loop.eigenvalues),
@@ -914,7 +902,7 @@ def hierarchical(
     local_margin_ = (
         2.0 * margin_ if local_margin is None else _positive("local_margin", local_margin)
     )
-    tol = _tolerance(tol)
+    tol = as_tolerance(tol)
     if groups is not None and group_size is not None:
         raise InvalidInputError("give groups or group_size, not both.")
     if groups is not None:
@@ -933,7 +921,7 @@ def hierarchical(
 
     # step (i): the groups, leader rows zero
     parent: np.ndarray | None = None
-    if isinstance(local_choice, str) and local_choice in ("star", "line", "tree"):
+    if isinstance(local_choice, str) and local_choice in TREES:
         follower_entries, follower_lam, follower_blocks, parent = _structured_followers(
             local_choice, fv, members, starts, local_margin_
         )
@@ -977,7 +965,7 @@ def hierarchical(
     # step (ii): the leader level for zero drift (0, B₀) — Erratum 1
     g0 = fv[leader_idx]
     left0: np.ndarray | None
-    if isinstance(leader_choice, str) and leader_choice in ("star", "line", "tree", "cycle"):
+    if isinstance(leader_choice, str) and leader_choice in CLOSED_FORMS:
         M0, lam0, blocks0, left0 = _structured_leaders(leader_choice, g0, margin_)
     elif l == 1:
         M0, lam0, blocks0, left0 = _structured_leaders("star", g0, margin_)
@@ -1015,7 +1003,7 @@ def hierarchical(
     # distinct follower values: one per structured level, few for dense ones (no O(n log n) sort)
     follower_values = (
         np.array([-local_margin_], dtype=np.complex128)
-        if isinstance(local_choice, str) and local_choice in ("star", "line", "tree")
+        if isinstance(local_choice, str) and local_choice in TREES
         else np.unique(follower_lam)
     )
     overlap = bool(follower_lam.size) and bool(
@@ -1073,7 +1061,7 @@ def hierarchical(
         "local": local_name,
         "leader_topology": leader_name,
     }
-    if parent is not None and leader_name in ("star", "line", "tree"):
+    if parent is not None and leader_name in TREES:
         # the whole graph is one tree: the group level's parents plus the leader level's
         if leader_name == "star":
             leader_parent = np.zeros(l, dtype=np.int64)

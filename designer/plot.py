@@ -25,6 +25,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Circle, FancyArrowPatch
 
+from ._checks import as_count
 from .assign import Assignment
 from .design import FormationDesign
 from .errors import InvalidInputError
@@ -69,8 +70,7 @@ def subplots(
     anywhere and is freed with its last reference.
     """
     for name, value in (("nrows", nrows), ("ncols", ncols)):
-        if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < 1:
-            raise InvalidInputError(f"{name} must be a positive integer, got {value!r}.")
+        as_count(name, value)
     if figsize is None:
         figsize = (4.8 * ncols, 4.6 * nrows)
     fig = Figure(figsize=figsize, layout="constrained")

@@ -37,7 +37,7 @@ from scipy.integrate import solve_ivp
 from scipy.sparse.linalg import aslinearoperator, expm_multiply, onenormest, splu
 from scipy.special import gammaln
 
-from ._checks import as_vector
+from ._checks import as_count, as_vector
 from ._linalg import (
     column_scales,
     divide_exactly,
@@ -46,10 +46,11 @@ from ._linalg import (
     safe_norm,
 )
 from .assign import Assignment
+from .closed_forms import CLOSED_FORMS
 from .design import FormationDesign
 from .errors import IllConditionedError, InvalidInputError, SolverError
-from .formations import rigid_vector_field
 from .topologies import StructuredLoop
+from .two_leaders import rigid_vector_field
 
 __all__ = [
     "Trajectory",
@@ -60,8 +61,13 @@ __all__ = [
     "DEFAULT_MAX_SAMPLES",
 ]
 
+#: the closed-form trajectory methods, from the topology registry (star, cycle)
+FAST_PATHS: tuple[str, ...] = tuple(
+    c.trajectory for c in CLOSED_FORMS.values() if c.trajectory is not None
+)
+
 #: Values accepted by ``simulate(..., method=...)``.
-METHODS = ("auto", "modal", "star", "cycle", "expm_multiply", "ode")
+METHODS = ("auto", "modal", *FAST_PATHS, "expm_multiply", "ode")
 
 #: ``method="auto"`` uses the modal solution only up to this cond(V): its
 #: rounding error grows like cond(V)·eps, so 1e6 keeps about 1e-10.
@@ -269,10 +275,7 @@ def _plan(design: Any) -> _Plan:
 
 
 def _check_times(t: Any, max_samples: int) -> np.ndarray:
-    if isinstance(max_samples, bool) or not isinstance(max_samples, int | np.integer):
-        raise InvalidInputError(f"max_samples must be a positive integer, got {max_samples!r}.")
-    if max_samples < 1:
-        raise InvalidInputError(f"max_samples must be a positive integer, got {max_samples}.")
+    as_count("max_samples", max_samples)
     times = as_vector("t", t)
     if np.iscomplexobj(times):
         raise InvalidInputError("t must be real sample times, got complex numbers.")
@@ -1061,6 +1064,30 @@ def _assignment_formation(plan: _Plan, marginal: np.ndarray) -> np.ndarray | Non
 # the entry point
 
 
+def _detect_star(plan: _Plan) -> tuple[int, None] | None:
+    """``(root, None)`` when the closed loop is a star out of a root (O(nnz))."""
+    root = _star_root(plan.closed_loop)
+    return None if root is None else (root, None)
+
+
+def _detect_cycle(plan: _Plan) -> tuple[None, float] | None:
+    """``(None, s)`` for the designed cycle ``s·diag(f)(P − I)diag(f)⁻¹`` (O(nnz))."""
+    if plan.formation is None or plan.structure.get("kind") not in ("cycle", "dense", None):
+        return None
+    s = _cycle_parameters(plan.closed_loop, plan.formation)
+    return None if s is None else (None, s)
+
+
+#: each fast path of the registry: its detector, and the refusal when it was asked for
+_FAST_DETECTORS = {"star": _detect_star, "cycle": _detect_cycle}
+_FAST_REFUSALS = {
+    "star": "method='star' needs a closed loop whose only off-diagonal entries are in one "
+    "column (a star out of a root); this one is not: use 'auto'.",
+    "cycle": "method='cycle' needs the designed cycle s·diag(f)(P − I)diag(f)⁻¹ "
+    "(docs/theory.md §4) with every f_i ≠ 0; this closed loop is not one: use 'auto'.",
+}
+
+
 def _choose(
     plan: _Plan, method: str, notes: list[str]
 ) -> tuple[str, int | None, float | None, float | None]:
@@ -1083,29 +1110,13 @@ def _choose(
             "linear and has an exact solution: use 'auto'.",
             method=method,
         )
-    M = plan.closed_loop
-    if method in ("auto", "star"):
-        root = _star_root(M)
-        if root is not None:
-            return "star", root, None, None
-        if method == "star":
-            raise InvalidInputError(
-                "method='star' needs a closed loop whose only off-diagonal entries are in one "
-                "column (a star out of a root); this one is not: use 'auto'.",
-                method=method,
-            )
-    if method in ("auto", "cycle"):
-        s = None
-        if plan.formation is not None and plan.structure.get("kind") in ("cycle", "dense", None):
-            s = _cycle_parameters(M, plan.formation)
-        if s is not None:
-            return "cycle", None, s, None
-        if method == "cycle":
-            raise InvalidInputError(
-                "method='cycle' needs the designed cycle s·diag(f)(P − I)diag(f)⁻¹ "
-                "(docs/theory.md §4) with every f_i ≠ 0; this closed loop is not one: use 'auto'.",
-                method=method,
-            )
+    for fast in FAST_PATHS:
+        if method in ("auto", fast):
+            found = _FAST_DETECTORS[fast](plan)
+            if found is not None:
+                return fast, *found, None  # type: ignore[return-value]
+            if method == fast:
+                raise InvalidInputError(_FAST_REFUSALS[fast], method=method)
     if method in ("auto", "modal"):
         if plan.eigenvectors is None:
             if method == "modal":
@@ -1276,14 +1287,7 @@ def simulate(
             raise InvalidInputError(
                 f"ode_method must be one of {', '.join(_ODE_METHODS)}, got {ode_method!r}."
             )
-        if (
-            isinstance(ode_max_evaluations, bool)
-            or not isinstance(ode_max_evaluations, int | np.integer)
-            or ode_max_evaluations < 1
-        ):
-            raise InvalidInputError(
-                f"ode_max_evaluations must be a positive integer, got {ode_max_evaluations!r}."
-            )
+        as_count("ode_max_evaluations", ode_max_evaluations)
         states, info = _ode_states(
             plan, x0_, times, float(rtol), atol_, ode_method, int(ode_max_evaluations)
         )

@@ -28,11 +28,12 @@ from ._linalg import column_scales, factor_eigenvectors, safe_norm, solve
 from .assign import assign
 from .design import FormationDesign, Verification
 from .errors import InvalidInputError
-from .formations import _perturbation_bound, circular_motion, rigid_formation
+from .formations import _perturbation_bound
 from .graph import DEFAULT_TOL
 from .jordan import times_jordan
 from .team import Team, as_team
 from .team_graph import AgentGraph, agent_graph
+from .two_leaders import circular_motion, rigid_formation
 
 __all__ = [
     "custom_team_design",

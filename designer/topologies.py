@@ -30,9 +30,9 @@ import scipy.linalg as sla
 import scipy.sparse as sp
 from scipy.sparse.csgraph import breadth_first_order, connected_components
 
-from ._checks import as_vector
+from ._checks import as_count, as_vector, is_integer
 from ._linalg import divide_exactly, power_of_two_scale
-from .design import Agents
+from .agents import Agents
 from .errors import InfeasibleDesignError, InvalidInputError
 
 __all__ = [
@@ -188,7 +188,7 @@ def _margin(margin: Any) -> float:
 
 
 def _node(name: str, value: Any, n: int) -> int:
-    if isinstance(value, bool) or not isinstance(value, int | np.integer):
+    if not is_integer(value):
         raise InvalidInputError(f"{name} must be an integer node index, got {value!r}.")
     if not 0 <= int(value) < n:
         raise InvalidInputError(f"{name} must lie in 0..{n - 1}, got {int(value)}.", nodes=[value])
@@ -827,9 +827,7 @@ def spanning_tree(
     -----
     O(n + |E|): strongly connected components to find the roots, one BFS.
     """
-    if isinstance(n, bool) or not isinstance(n, int | np.integer) or n < 1:
-        raise InvalidInputError(f"n must be a positive integer, got {n!r}.")
-    n = int(n)
+    n = as_count("n", n)
     try:
         pairs = np.asarray(list(edges), dtype=np.int64).reshape(-1, 2)
     except (TypeError, ValueError) as err:

@@ -23,8 +23,7 @@ from pathlib import Path
 import numpy as np
 from matplotlib.figure import Figure
 
-from designer import Trajectory, assign, plot, simulate
-from designer.formations import circular_motion, formation, rigid_formation
+from designer import Trajectory, assign, circular_motion, formation, plot, rigid_formation, simulate
 
 W5 = np.exp(2j * np.pi * np.arange(1, 6) / 5)  # agent k at e^{2πjk/5}, k = 1..5
 A = np.array([1.6, 4.7, 3.0, -0.7, -4.2])

@@ -53,6 +53,13 @@ class Call(Generic[T]):
         return self.method == "GET"
 
 
+#: the topologies of ``designer.formation`` (its closed-form registry, then custom) and of
+#: ``designer.hierarchical``; tests/designer/test_closed_forms.py pins them to the designer
+Topology = Literal["star", "cycle", "line", "tree", "custom"]
+LocalTopology = Literal["star", "line", "tree", "dense"]
+LeaderTopology = Literal["star", "line", "tree", "cycle", "dense"]
+
+
 def _size(x: Any) -> int:
     if x is None:
         return 0
@@ -371,7 +378,7 @@ def formation(
     agents: Any,
     formation: Any,
     *,
-    topology: Literal["star", "cycle", "line", "tree", "custom"] | None = None,
+    topology: Topology | None = None,
     eigenvalues: Any = None,
     eigenvectors: Any = None,
     block_sizes: Sequence[int] | None = None,
@@ -508,8 +515,8 @@ def hierarchical(
     *,
     groups: Sequence[Sequence[int]] | None = None,
     group_size: int | None = None,
-    local: Literal["star", "line", "tree", "dense"] | None = None,
-    leaders: Literal["star", "line", "tree", "cycle", "dense"] | None = None,
+    local: LocalTopology | None = None,
+    leaders: LeaderTopology | None = None,
     margin: float | None = None,
     local_margin: float | None = None,
     tol: float | None = None,

@@ -6,6 +6,8 @@ from typing import Any, Literal
 
 from pydantic import ConfigDict, Field
 
+from designer.closed_forms import TOPOLOGIES
+
 from ..examples import first_example
 from .common import (
     AgentsInput,
@@ -30,6 +32,9 @@ from .teams import TeamAgents
 
 __all__ = ["FormationRequest", "RigidRequest", "CircularRequest", "DesignResponse"]
 
+#: designer.formation's topologies (the closed-form registry, then custom)
+Topology: Any = Literal.__getitem__(TOPOLOGIES)
+
 
 class FormationRequest(RequestModel):
     """Problem 1: drive the agents to c·f for any initial state (Proposition 1)."""
@@ -42,7 +47,7 @@ class FormationRequest(RequestModel):
         "followers use only their parent's position)."
     )
     formation: Vector = Field(description="The formation f: one point of the plane per agent.")
-    topology: Literal["star", "cycle", "line", "tree", "custom"] = Field(
+    topology: Topology = Field(
         "star",
         description="star, cycle, line, tree: O(n) closed forms answered sparse "
         "(docs/theory.md §4); "

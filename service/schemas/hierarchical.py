@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Any, Literal
 
 from pydantic import ConfigDict, Field, model_validator
+
+from designer.hierarchical import LEADER_TOPOLOGIES, LOCAL_TOPOLOGIES
 
 from ..examples import first_example
 from .common import (
@@ -21,6 +23,10 @@ from .common import (
 from .teams import TeamAgents
 
 __all__ = ["HierarchicalRequest"]
+
+#: designer.hierarchical's named topologies (custom eigenstructures are library-only callables)
+LocalTopology: Any = Literal.__getitem__(tuple(t for t in LOCAL_TOPOLOGIES if t != "custom"))
+LeaderTopology: Any = Literal.__getitem__(tuple(t for t in LEADER_TOPOLOGIES if t != "custom"))
 
 
 class HierarchicalRequest(RequestModel):
@@ -41,10 +47,10 @@ class HierarchicalRequest(RequestModel):
     group_size: int | None = Field(
         None, ge=1, description="Instead of groups: consecutive groups of at most this size."
     )
-    local: Literal["star", "line", "tree", "dense"] = Field(
+    local: LocalTopology = Field(
         "star", description="Each group's topology, rooted at its leader."
     )
-    leaders: Literal["star", "line", "tree", "cycle", "dense"] = Field(
+    leaders: LeaderTopology = Field(
         "star", description="The leader level's topology (designed for zero drift, Erratum 1)."
     )
     margin: float = Field(1.0, gt=0, le=1e6, description="Convergence rate of the leader level.")

@@ -22,7 +22,7 @@ from designer import (
     rigid_formation,
     rigid_vector_field,
 )
-from designer.design import Agents
+from designer.agents import Agents
 from tests import paper_data as P
 
 A7 = np.diag(P.SEC7_A).copy()

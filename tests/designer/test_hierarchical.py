@@ -344,7 +344,7 @@ A12, B12, F12 = _agents(12, 0)
             "give groups or group_size, not both",
             None,
         ),
-        ({"group_size": 0}, "group_size must be at least 1", None),
+        ({"group_size": 0}, "group_size must be a positive integer, got 0", None),
         ({"local": "cycle"}, "a cycle has no unique root", ("local", "'cycle'")),
         ({"leaders": "ring"}, "leaders must be one of star, line, tree, cycle", None),
         ({"margin": -1.0}, "margin must be a positive finite number", None),
@@ -613,8 +613,8 @@ def test_tol_that_is_not_a_number_is_refused(tol):
 @pytest.mark.parametrize(
     ("count", "message"),
     [
-        (0, "group_count must be at least 1, got 0"),
-        (-2, "group_count must be at least 1, got -2"),
+        (0, "group_count must be a positive integer, got 0"),
+        (-2, "group_count must be a positive integer, got -2"),
         ("a", "group_count must be a positive integer, got 'a'"),
         (2.5, "group_count must be a positive integer, got 2.5"),
         (True, "group_count must be a positive integer, got True"),

@@ -25,8 +25,10 @@ from designer import (
     graph_of,
     simulate,
 )
-from designer.design import Agents, FormationDesign, Verification
-from designer.formations import circular_motion, formation, rigid_formation
+from designer.agents import Agents
+from designer.design import FormationDesign, Verification
+from designer.formations import formation
+from designer.two_leaders import circular_motion, rigid_formation
 from tests import paper_data as P
 
 X0_PAPER = np.array([1 + 1j, 1 - 0.5j, 1, 1j, -1 + 1j])  # Section VII

@@ -23,12 +23,12 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from designer import assign, formation, graph_of, predict_edges, rigid_formation
-from designer.design import Agents
+from designer.agents import Agents
 from designer.topologies import gain_from_closed_loop, scaled_plus_diagonal
 
 graph_module = importlib.import_module("designer.graph")
 linalg_module = importlib.import_module("designer._linalg")
-formations_module = importlib.import_module("designer.formations")
+formations_module = importlib.import_module("designer.structural_checks")
 checks_module = importlib.import_module("designer._checks")
 
 

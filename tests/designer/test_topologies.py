@@ -23,7 +23,7 @@ from designer import (
     star,
     tree,
 )
-from designer.design import Agents
+from designer.agents import Agents
 
 # ---------------------------------------------------------------------------
 # independent helpers
