@@ -375,6 +375,23 @@ def predict_edges(
     gain assigning this eigenstructure has this closed loop, so its graph is
     known before the gain is.
 
+    Parameters
+    ----------
+    eigenvalues : (n,) array_like
+        One eigenvalue per column of ``eigenvectors`` (equal inside a Jordan block).
+    eigenvectors : (n, n) array_like
+        The eigenvectors as columns, generalized ones after their eigenvector
+        (``(M − λI) v_j = v_{j−1}``, docs/theory.md §2).
+    block_sizes : sequence of int, optional
+        Jordan block sizes summing to ``n`` (default all 1).
+    tol : float
+        Relative zero tolerance of the graph (docs/theory.md §1).
+
+    Returns
+    -------
+    Graph
+        The graph of ``M = V J V⁻¹``.
+
     Raises
     ------
     IllConditionedError
@@ -433,9 +450,25 @@ def edge_coefficients(eigenvectors: Any, pairs: Iterable[Sequence[int]]) -> np.n
     that ``M[i, j] = c_ij · λ`` for diagonalizable ``M = V Λ V⁻¹``; the edge is
     absent iff ``c_ij · λ = 0`` (a linear constraint on the eigenvalues).
 
+    Parameters
+    ----------
+    eigenvectors : (n, n) array_like
+        The eigenvector matrix ``V`` (invertible).
+    pairs : iterable of (int, int)
+        The edges ``(source j, target i)``, 0-based.
+
     Returns
     -------
     ndarray, shape (len(pairs), n), complex
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from designer import edge_coefficients
+    >>> V = np.array([[1, 0, 0, 0, 0], [1, 1, 0, 0, 1], [1, 0, 1, 1, -1],
+    ...               [1, 0, 0, 1, 0], [1, 0, 1, 0, 1]])  # the paper's Example 2
+    >>> (edge_coefficients(V, [(3, 1)]).real.round(3) + 0).tolist()  # entry (2,4)
+    [[0.0, -0.5, 0.0, 0.0, 0.5]]
 
     Notes
     -----
@@ -463,6 +496,19 @@ def edge_offsets(
     With Jordan blocks ``M = V J V⁻¹`` is affine in the eigenvalues:
     ``M[i, j] = c_ij · λ + d_ij`` with ``d_ij = Σ_k V[i, k-1] (V⁻¹)[k, j]`` over
     the columns ``k`` that continue a chain.
+
+    Parameters
+    ----------
+    eigenvectors : (n, n) array_like
+        The eigenvector matrix ``V`` (invertible), chains after their eigenvector.
+    pairs : iterable of (int, int)
+        The edges ``(source j, target i)``, 0-based.
+    block_sizes : sequence of int
+        Jordan block sizes summing to ``n``.
+
+    Returns
+    -------
+    ndarray, shape (len(pairs),), complex
     """
     V = as_matrix("eigenvectors", eigenvectors).astype(np.complex128)
     n = V.shape[0]

@@ -38,7 +38,7 @@ from typing import Any
 import numpy as np
 import scipy.sparse as sp
 
-from . import topologies
+from . import topologies, tree_structure
 from ._checks import as_tolerance, as_vector
 from ._linalg import divide_exactly, power_of_two_scale, safe_norm
 from .design import Verification
@@ -166,7 +166,7 @@ def _parent_for(
             "topology='tree' needs parent= (parent[i] is the agent i listens to, −1 for the "
             "root); designer.spanning_tree builds one from allowed edges."
         )
-    p = topologies._parent_array(parent, N)
+    p = tree_structure._parent_array(parent, N)
     roots = np.flatnonzero(p < 0)
     if roots.size != 1:
         raise InvalidInputError(
@@ -473,7 +473,7 @@ def _tree_design(
     structure: dict[str, Any],
 ) -> TeamDesign:
     N = team.size
-    topologies._topological_order(parent, root)  # refuses cycles, names stray agents
+    tree_structure._topological_order(parent, root)  # refuses cycles, names stray agents
     internal = np.unique(parent[parent >= 0])
     topologies._require_nonzero(f, internal, "the tree closed form (f_i / f_parent)")
     if N == 1:

@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections import Counter
 from typing import Any
 
-from designer.hierarchical import balanced_group_sizes
+from designer.groups import balanced_group_sizes
 
 from .errors import ServiceError
 from .schemas.hierarchical import HierarchicalRequest

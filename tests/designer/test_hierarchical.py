@@ -11,7 +11,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from designer import IllConditionedError, InvalidInputError, assign, hierarchical, topologies
-from designer.hierarchical import balanced_groups, structural_verification
+from designer.groups import balanced_groups
+from designer.hierarchical_checks import structural_verification
 from tests.spectra import assert_same_spectrum
 
 GROUPS_3x4 = [[0, 1, 2, 3], [4, 5, 6, 7], [8, 9, 10, 11]]

@@ -821,7 +821,7 @@ def _counted_products(M, x0, times):
 def test_expm_work_bounds_the_products_expm_multiply_takes(margin, t_final, samples):
     """The estimate is an upper bound of the products counted on scipy's own run."""
     from designer.hierarchical import hierarchical
-    from designer.simulate import expm_work
+    from designer.trajectory_solutions import expm_work
 
     n = 10
     f = np.exp(2j * np.pi * np.arange(n) / n)
@@ -839,7 +839,7 @@ def test_a_simulation_over_its_work_budget_is_refused_before_it_runs():
     """The service's 460 s request (the decagon with margin 1e3 to t = 1000): refused at
     once with what to do; a budget it fits in changes nothing."""
     from designer.hierarchical import hierarchical
-    from designer.simulate import expm_work
+    from designer.trajectory_solutions import expm_work
 
     a, b = np.tile(np.diag(P.SEC7_A), 2), np.tile(np.diag(P.SEC7_B), 2)
     n = a.size

@@ -19,7 +19,7 @@ import httpx
 import numpy as np
 import pytest
 
-from designer.hierarchical import balanced_group_sizes, balanced_groups
+from designer.groups import balanced_group_sizes, balanced_groups
 from service import calls
 from service.examples import EXAMPLES
 from service.main import create_app

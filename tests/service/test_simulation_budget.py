@@ -13,7 +13,7 @@ from typing import Any
 import numpy as np
 
 from designer import hierarchical
-from designer.simulate import expm_work
+from designer.trajectory_solutions import expm_work
 from service.examples import EXAMPLES
 from service.settings import Settings
 
