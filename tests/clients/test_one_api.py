@@ -1,0 +1,87 @@
+"""The client's methods and the library's functions name their arguments alike, per endpoint.
+
+For every endpoint of the service's table the client method and the designer
+function it serves take the same parameters, in the same order, except the
+differences listed in ``RENAMED`` (the wire's agents/formation pair for the
+library's two or three positionals, and a time grid given by its end and sample
+count) and the wire-only options (``output``, ``encoding``, ``simulate``,
+``render``) and library-only ones (``time_limit`` is the service's setting).
+A new difference fails here until it is listed, with its reason.
+"""
+
+from __future__ import annotations
+
+import inspect
+
+import pytest
+
+import designer
+from formation_client import DesignerClient
+from service.endpoints import ENDPOINTS
+
+#: endpoint path → (designer function, client method)
+SERVED = {
+    "/v1/assign": ("assign", "assign"),
+    "/v1/formations": ("formation", "formation"),
+    "/v1/formations/rigid": ("rigid_formation", "rigid_formation"),
+    "/v1/formations/circular": ("circular_motion", "circular_motion"),
+    "/v1/hierarchical": ("hierarchical", "hierarchical"),
+    "/v1/topology/predict": ("predict_edges", "predict_edges"),
+    "/v1/topology/eigenvalues": ("choose_eigenvalues", "choose_eigenvalues"),
+    "/v1/topology/design": ("design_topology", "design_topology"),
+    "/v1/repair": ("repair", "repair"),
+    "/v1/simulate": ("simulate", "simulate"),
+}
+#: library parameters → the client's, where they differ (and why)
+AGENTS_AND_F = {("a_or_A", "b_or_B"): ("agents",), ("a", "b"): ("agents",), ("f",): ("formation",)}
+RENAMED = {
+    "formation": AGENTS_AND_F,
+    "rigid_formation": {**AGENTS_AND_F, ("d",): ("size",)},
+    "circular_motion": AGENTS_AND_F,
+    "hierarchical": AGENTS_AND_F,
+    "choose_eigenvalues": AGENTS_AND_F,
+    "design_topology": AGENTS_AND_F,
+    # the client posts a gain; a design object lives in the library only
+    "repair": {("A", "B"): ("agents",), ("design_or_gain",): ("gain",)},
+    # the wire carries linspace(0, t_final, samples), not a time array
+    "simulate": {("t",): ("t_final", "samples")},
+}
+WIRE_ONLY = {"self", "output", "encoding", "simulate", "render"}
+LIBRARY_ONLY = {"time_limit", "options", "max_samples", "max_work", "rtol", "atol"}
+LIBRARY_ONLY |= {"ode_method", "ode_max_evaluations"}
+
+
+def _client_names(lib: str, names: list[str]) -> list[str]:
+    out, i = [], 0
+    renamed = RENAMED.get(lib, {})
+    while i < len(names):
+        for old, new in renamed.items():
+            if tuple(names[i : i + len(old)]) == old:
+                out.extend(new)
+                i += len(old)
+                break
+        else:
+            out.append(names[i])
+            i += 1
+    return out
+
+
+def test_every_endpoint_is_served_by_a_library_function_and_a_client_method():
+    assert set(SERVED) == {e.path for e in ENDPOINTS}
+
+
+@pytest.mark.parametrize("path", sorted(SERVED))
+def test_client_signature_follows_the_library(path):
+    lib, method = SERVED[path]
+    library = list(inspect.signature(getattr(designer, lib)).parameters)
+    client = list(inspect.signature(getattr(DesignerClient, method)).parameters)
+    expected = [p for p in _client_names(lib, library) if p not in LIBRARY_ONLY]
+    got = [p for p in client if p not in WIRE_ONLY]
+    assert sorted(got) == sorted(expected), (path, got, expected)
+    # the positional part (the data) comes in the same order
+    positional = [
+        p.name
+        for p in inspect.signature(getattr(DesignerClient, method)).parameters.values()
+        if p.kind is p.POSITIONAL_OR_KEYWORD and p.name != "self"
+    ]
+    assert positional == [p for p in expected if p in positional], (path, positional)
