@@ -268,7 +268,7 @@ def test_tree_jordan_blocks_match_exact_ranks(data):
 def test_tree_jordan_blocks_many_repeated_values_and_deep_paths(monkeypatch):
     # the plain-loop fallbacks (many repeated values, very deep forests) agree with the
     # vectorised paths
-    import designer.topologies as T
+    import designer.tree_structure as T
 
     rng = np.random.default_rng(4)
     n = 40
