@@ -307,6 +307,8 @@ def test_2000_agent_hierarchical_design_animates(run: PageRun) -> None:
     place_preset(page, "ngon", 2000)
     page.select_option("#problem", "hierarchical")
     assert design(page) == "yes", message(page)
+    # a preset's team travels in the address as its name and size, not 2000 points
+    assert len(page.url) < 1000, len(page.url)
     page.click("#simulate")
     page.wait_for_function("() => window.formationDesigner.player.framesDrawn > 0", timeout=WAIT_MS)
     page.select_option("#speed", "0.25")

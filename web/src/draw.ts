@@ -193,6 +193,20 @@ export function drawEigenvalues(canvas: HTMLCanvasElement, re: Float64Array, im:
     ctx.fillStyle = COLORS.root;
     ctx.fillText(`Re = −${formatReal(margin)} (margin)`, Math.min(m.x + 4, w - 130), h - 8);
   }
+  // the leftmost and the highest eigenvalue's coordinates as the scale
+  let left = 0, top = 0;
+  for (let k = 0; k < re.length; k++) { left = Math.min(left, re[k]); top = Math.max(top, Math.abs(im[k])); }
+  ctx.fillStyle = COLORS.text;
+  if (left < 0) {
+    const q = view.px({ x: left, y: 0 });
+    ctx.strokeStyle = COLORS.axis; ctx.lineWidth = 1;
+    ctx.beginPath(); ctx.moveTo(q.x, o.y - 4); ctx.lineTo(q.x, o.y + 4); ctx.stroke();
+    ctx.fillText(formatReal(left, 3), Math.max(2, q.x - 10), o.y + 16);
+  }
+  if (top > 0) {
+    const q = view.px({ x: 0, y: top });
+    ctx.fillText(`${formatReal(top, 3)}j`, o.x + 6, Math.max(12, q.y + 4));
+  }
   ctx.fillStyle = COLORS.point;
   const r = re.length > 300 ? 2 : 4;
   for (let k = 0; k < re.length; k++) {

@@ -243,9 +243,11 @@ export function designRequest(st: State): Request {
 
 /** The state as a compact URL fragment (base64url of JSON). */
 export function encodeState(st: State): string {
+  const preset = presetOf(st);
   const compact = {
     v: 1,
-    f: st.agents.map((x) => [x.f.re, x.f.im]),
+    f: preset ? undefined : st.agents.map((x) => [x.f.re, x.f.im]),
+    pre: preset ?? undefined,
     ab: st.agents.every((x) => x.a === 0 && x.b === 1) ? undefined : st.agents.map((x) => [x.a, x.b]),
     x0: st.starts ? st.starts.map((c) => [c.re, c.im]) : undefined,
     seed: st.seed, p: st.problem, t: st.topology, m: st.margin, s: st.size, r: st.rate, tg: st.target,
@@ -258,6 +260,19 @@ export function encodeState(st: State): string {
   return btoa(bin).replace(/\+/g, "-").replace(/\//g, "_").replace(/=+$/, "");
 }
 
+const PRESETS: Record<string, (n: number) => C[]> = { ngon: regularPolygon, line, grid };
+
+/** The preset [kind, n] whose points the team's targets are exactly, if any (a short URL). */
+function presetOf(st: State): [string, number] | null {
+  const n = st.agents.length;
+  if (n < 2) return null;
+  for (const [kind, make] of Object.entries(PRESETS)) {
+    const f = make(n);
+    if (f.every((p, i) => p.re === st.agents[i].f.re && p.im === st.agents[i].f.im)) return [kind, n];
+  }
+  return null;
+}
+
 export function decodeState(text: string): State {
   const bin = atob(text.replace(/-/g, "+").replace(/_/g, "/"));
   const bytes = Uint8Array.from(bin, (ch) => ch.charCodeAt(0));
@@ -265,7 +280,11 @@ export function decodeState(text: string): State {
   const d = defaultState();
   const pairs = (x: unknown): [number, number][] =>
     Array.isArray(x) ? x.filter((p) => Array.isArray(p) && p.length === 2).map((p) => [Number(p[0]), Number(p[1])]) : [];
-  const f = pairs(c.f);
+  const make = Array.isArray(c.pre) ? PRESETS[String(c.pre[0])] : undefined;
+  const count = Array.isArray(c.pre) ? Math.round(Number(c.pre[1])) : 0;
+  const f: [number, number][] = make && count >= 2 && count <= 5000
+    ? make(count).map((p) => [p.re, p.im])
+    : pairs(c.f);
   const ab = pairs(c.ab);
   const x0 = pairs(c.x0);
   return {
