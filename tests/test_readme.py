@@ -14,7 +14,6 @@ import io
 import json
 import re
 import shlex
-import warnings
 from pathlib import Path
 
 import pytest
@@ -73,9 +72,8 @@ def test_command_line_block_prints_what_the_readme_says(tmp_path, monkeypatch):
 
 
 def test_curl_request_is_answered_with_a_converging_design():
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # starlette's test client prefers httpx2
-        from fastapi.testclient import TestClient
+    from fastapi.testclient import TestClient
+
     from service.main import create_app
 
     requests = CURL.findall(README.read_text())

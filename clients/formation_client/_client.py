@@ -145,9 +145,11 @@ class _Base:
         self.retry_backoff = retry_backoff
         self._opts = ep.Options(binary_threshold=binary_threshold)
         self._relative = http_client is not None and bool(str(http_client.base_url))
-        # an injected client keeps its own timeout unless one is given explicitly
-        self._request_timeout: Any = (
-            timeout if http_client is not None and timeout is not None else httpx.USE_CLIENT_DEFAULT
+        # an injected client keeps its own timeout unless one is given explicitly: then no
+        # timeout is passed per request (not even httpx's USE_CLIENT_DEFAULT, which a client
+        # of another httpx line, such as starlette's TestClient on httpx2, takes for a value)
+        self._request_timeout: dict[str, Any] = (
+            {"timeout": timeout} if http_client is not None and timeout is not None else {}
         )
 
     def _url(self, path: str) -> str:
@@ -174,7 +176,7 @@ class _Base:
             "url": self._url(call.path),
             "content": content,
             "headers": self._headers(content is not None),
-            "timeout": self._request_timeout,
+            **self._request_timeout,
         }
 
     def _retry_exception(self, call: ep.Call[Any], exc: httpx.TransportError) -> bool:

@@ -13,17 +13,12 @@ import socket
 import subprocess
 import sys
 import time
-import warnings
 from collections.abc import Iterator
 from pathlib import Path
 
 import httpx
 import pytest
-
-with warnings.catch_warnings():
-    # starlette's test client prefers httpx2; the project uses httpx
-    warnings.simplefilter("ignore")
-    from fastapi.testclient import TestClient
+from fastapi.testclient import TestClient
 
 from formation_client import DesignerClient
 from service.main import create_app

@@ -17,12 +17,12 @@ import json
 import os
 import subprocess
 import sys
-import warnings
 from pathlib import Path
 
 import httpx
 import numpy as np
 import pytest
+from fastapi.testclient import TestClient
 
 import formation_client as fc
 from formation_client import cli
@@ -30,10 +30,6 @@ from tests import paper_data as paper
 from tests.clients.conftest import API_KEYS
 from tests.clients.test_cli import run
 from tests.clients.test_client import assert_printed
-
-with warnings.catch_warnings():
-    warnings.simplefilter("ignore")  # starlette's test client prefers httpx2
-    from fastapi.testclient import TestClient
 
 ROOT = Path(__file__).resolve().parents[2]
 RIGHT, OTHER = API_KEYS

@@ -2,16 +2,11 @@
 
 from __future__ import annotations
 
-import warnings
 from collections.abc import Iterator
 from typing import Any
 
 import pytest
-
-with warnings.catch_warnings():
-    # starlette's test client prefers httpx2; the project uses httpx
-    warnings.simplefilter("ignore")
-    from fastapi.testclient import TestClient
+from fastapi.testclient import TestClient
 
 from service.main import create_app
 from service.settings import Settings

@@ -22,11 +22,7 @@ import numpy as np
 import pytest
 import schemathesis
 import scipy.linalg
-
-with warnings.catch_warnings():
-    warnings.simplefilter("ignore")  # starlette's test client prefers httpx2
-    from fastapi.testclient import TestClient
-
+from fastapi.testclient import TestClient
 from schemathesis.specs.openapi.checks import positive_data_acceptance
 
 from scripts.fuzz_checks import CHECKS

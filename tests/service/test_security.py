@@ -6,16 +6,12 @@ from __future__ import annotations
 import logging
 import re
 import sys
-import warnings
 from pathlib import Path
 
 import anyio.to_thread
 import pytest
+from fastapi.testclient import TestClient
 from pydantic import SecretStr, ValidationError
-
-with warnings.catch_warnings():
-    warnings.simplefilter("ignore")  # starlette's test client prefers httpx2
-    from fastapi.testclient import TestClient
 from starlette.applications import Starlette
 from starlette.requests import Request
 from starlette.responses import PlainTextResponse

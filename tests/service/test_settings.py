@@ -34,11 +34,8 @@ def test_invalid_settings_are_refused(monkeypatch):
 
 
 def test_dependency_override_reaches_the_routes():
-    import warnings
 
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        from fastapi.testclient import TestClient
+    from fastapi.testclient import TestClient
 
     app = create_app(Settings())
     app.dependency_overrides[get_settings] = lambda: Settings(max_dense_agents=2)
