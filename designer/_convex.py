@@ -81,8 +81,11 @@ def solve(problem: cp.Problem, *, time_limit: float, context: str) -> SolverStat
     """
     try:
         with warnings.catch_warnings():
-            # cvxpy warns about inaccurate solutions; the status says it and callers re-check
-            warnings.simplefilter("ignore")
+            # cvxpy warns about inaccurate solutions; the status says it and callers re-check.
+            # Only user and runtime warnings are silenced: a deprecation (DeprecationWarning,
+            # FutureWarning) of cvxpy, Clarabel or scipy reaches the caller and the tests.
+            warnings.simplefilter("ignore", UserWarning)
+            warnings.simplefilter("ignore", RuntimeWarning)
             problem.solve(solver=cp.CLARABEL, time_limit=float(time_limit))
     except cp.error.SolverError as err:
         raise SolverError(
