@@ -122,7 +122,9 @@ def solve_status(
         options["max_iter"] = int(max_iter)
     try:
         with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
+            # as in solve(): cvxpy's user and runtime warnings only, deprecations pass
+            warnings.simplefilter("ignore", UserWarning)
+            warnings.simplefilter("ignore", RuntimeWarning)
             problem.solve(solver=cp.CLARABEL, **options)
     except cp.error.SolverError:
         return (

@@ -2,12 +2,7 @@
 
 from __future__ import annotations
 
-import warnings
-
-with warnings.catch_warnings():
-    # starlette's test client prefers httpx2; the project uses httpx (as tests/service does)
-    warnings.simplefilter("ignore")
-    from fastapi.testclient import TestClient
+from fastapi.testclient import TestClient
 
 from service.main import create_app
 from service.settings import Settings
