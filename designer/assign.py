@@ -19,6 +19,7 @@ from typing import Any
 import numpy as np
 import scipy.linalg as sla
 
+from ._accurate import ROUNDING_UNIT, accurate_closed_loop, gamma
 from ._checks import (
     as_block_sizes,
     as_eigenvalue,
@@ -69,10 +70,16 @@ class Assignment:
     block_sizes : tuple of int
         Jordan block sizes (all ones for a diagonalizable design).
     residual : float
-        ``‖M V − V J‖_F / ((‖A‖_F + ‖B‖_F ‖F‖_F) ‖V‖_F)`` on the returned numbers,
-        with each Jordan block's columns of ``V`` scaled by a power of two to unit
-        magnitude (eigenvectors are defined up to scale; this way a column much
-        larger than the others cannot hide the residual of the others).
+        ``(‖M V − V J‖_F + ρ ‖V‖_F) / ((‖M‖_F + max|λ|) ‖V‖_F)`` on the returned
+        closed loop ``M``, where ``ρ`` bounds how far the exact ``A + B F`` of the
+        returned gain is from ``M`` (rounding; see docs/theory.md §2).  Each Jordan
+        block's columns of ``V`` are scaled by a power of two to unit magnitude
+        (eigenvectors are defined up to scale; this way a column much larger than
+        the others cannot hide the residual of the others).  Measured against the
+        closed loop's own scale, not ``A``'s: a gain that cancels a large ``A``
+        and erases the eigenvalues shows here.  For a diagonalizable design every
+        eigenvalue of ``A + B F`` lies within ``κ₂(V) · residual · (‖M‖_F + max|λ|)``
+        of a claimed one (Bauer–Fike).
     residual_method : str
         ``"exact"`` (dense product, n ≤ 512) or ``"probed (8 random vectors)"``
         (an unbiased O(n²) estimate of the same norm for larger n).
@@ -92,6 +99,9 @@ class Assignment:
         Communication graph of the closed loop (and the gain's pattern).
     tolerance : float
         Relative tolerance used for zeros and achievability.
+    notes : tuple of str
+        Anything the verification found: a residual above ``tolerance`` says the
+        returned closed loop does not have the requested eigenstructure, and why.
     """
 
     gain: np.ndarray
@@ -107,6 +117,7 @@ class Assignment:
     controllable: bool
     graph: Graph
     tolerance: float
+    notes: tuple[str, ...] = ()
 
     @property
     def n(self) -> int:
@@ -254,52 +265,113 @@ RESIDUAL_PROBES = 8
 
 
 def _relative_residual(
-    F: np.ndarray,
-    V: np.ndarray,
-    T: np.ndarray,
-    B: np.ndarray,
-    diag_B: bool,
-    A_norm: float,
-    B_norm: float,
+    M: np.ndarray, V: np.ndarray, lam: np.ndarray, sizes: np.ndarray, rounding: float
 ) -> tuple[float, str]:
-    """``‖M V − V J‖_F / ((‖A‖_F + ‖B‖_F ‖F‖_F) ‖V‖_F)`` on the returned gain.
+    """``(‖M V − V J‖_F + ρ ‖V‖_F) / ((‖M‖_F + max|λ|) ‖V‖_F)`` on the returned closed loop.
 
-    ``M V − V J = B (F V) − T`` with ``T = V J − A V``.  Up to
-    ``EXACT_RESIDUAL_MAX_N`` agents the product is formed; above, ``‖·‖_F`` is
-    estimated from ``RESIDUAL_PROBES`` complex Gaussian probes ``x``
-    (``E‖R x‖² = ‖R‖_F²``), O(n²) instead of a second O(n³) product.  With 8
-    probes the estimate is below a tenth of the true value with probability
-    < 1e-15 (a χ² variable with 16 degrees of freedom).
+    ``M`` is the returned closed loop and ``ρ`` bounds ``‖(A + B F) − M‖_F``, how
+    far the exact closed loop of the returned gain can be from it, so the claim
+    holds for both.  The scale is that of ``M`` and of the eigenvalues, not of
+    ``A`` and ``B F``: when the gain cancels a large ``A`` the rounding left in
+    ``M`` is measured against the eigenvalues it may have erased.  This is what
+    certifies the eigenvalues: ``V⁻¹ M V = J + V⁻¹ R``, so for a diagonal ``J``
+    every eigenvalue of ``M`` lies within ``κ₂(V) · residual · (‖M‖_F + max|λ|)``
+    of a claimed one (Bauer–Fike).  Up to ``EXACT_RESIDUAL_MAX_N`` agents the
+    product is formed; above, ``‖R‖_F`` is estimated from ``RESIDUAL_PROBES``
+    complex Gaussian probes ``x`` (``E‖R x‖² = ‖R‖_F²``), O(n²) instead of an
+    O(n³) product.  With 8 probes the estimate is below a tenth of the true
+    value with probability < 1e-15 (a χ² variable with 16 degrees of freedom).
     """
     n = V.shape[0]
-
-    def apply_b(X: np.ndarray) -> np.ndarray:
-        return B[:, None] * X if diag_B else B @ X
-
-    # F scaled by a power of two inside the products: no intermediate overflow when the
-    # gain is huge (tiny B), and the scale is restored exactly afterwards
-    s = power_of_two_scale(F)
-    Fs = divide_exactly(F, s)
+    # M and V J scaled by one power of two inside the products (restored exactly
+    # afterwards): no intermediate overflow for a closed loop near 1e308
+    VJ = times_jordan(V, lam, sizes)
+    s = power_of_two_scale(np.array([_peak(M), _peak(VJ)]))
+    Ms, VJs = divide_exactly(M, s), divide_exactly(VJ, s)
     with np.errstate(over="ignore", invalid="ignore"):
         if n <= EXACT_RESIDUAL_MAX_N:
-            R = apply_b(Fs @ V) * s - T
-            norm, method = safe_norm(R), "exact"
+            norm, method = safe_norm(Ms @ V - VJs) * s, "exact"
         else:
             rng = np.random.default_rng(0x5EED)
             k = RESIDUAL_PROBES
             X = (rng.standard_normal((n, k)) + 1j * rng.standard_normal((n, k))) / np.sqrt(2)
-            RX = apply_b(Fs @ (V @ X)) * s - T @ X
-            norm = safe_norm(RX) / float(np.sqrt(k))
+            norm = safe_norm(Ms @ (V @ X) - VJs @ X) * s / float(np.sqrt(k))
             method = f"probed ({k} random vectors)"
-    # Python floats: a product beyond 1e308 becomes inf (residual 0 against it), no warning
-    denom = (A_norm + B_norm * safe_norm(F)) * safe_norm(V)
     if not np.isfinite(norm):
         raise InvalidInputError(
             "the residual of the assignment overflows double precision: the data are too "
             "badly scaled to verify the gain; rescale the inputs or the states.",
             quantity="overflow",
         )
-    return (norm / denom if denom > 0 else 0.0), method
+    # Python floats: a product beyond 1e308 becomes inf (residual 0 against it), no warning
+    V_norm = safe_norm(V)
+    denom = (safe_norm(M) + _peak(lam)) * V_norm
+    numerator = norm + rounding * V_norm
+    return (numerator / denom if denom > 0 else numerator), method
+
+
+#: the plain closed loop is kept when its rounding bound is at most this many ε of its scale
+CANCELLATION_SHARE = 64.0
+
+
+def _closed_loop(
+    A: np.ndarray, B: np.ndarray, F: np.ndarray, diag_A: bool, diag_B: bool, lam: np.ndarray
+) -> tuple[np.ndarray, float]:
+    """``M = A + B F`` and a bound on ``‖(A + B F) − M‖_F`` (exact arithmetic on the left).
+
+    ``fl(A + B F)`` is within ``γₘ₊₁ (‖A‖_F + ‖B‖_F ‖F‖_F)`` (Higham §3.5).  When
+    that is not negligible next to ``‖M‖_F + max|λ|`` — the gain cancels a large
+    ``A`` — the closed loop is recomputed by compensated arithmetic
+    (:mod:`designer._accurate`), to ``u ‖M‖_F + γ²ₘ₊₁ (‖A‖_F + ‖B‖_F ‖F‖_F)``.
+    """
+    n, m = B.shape
+    with np.errstate(over="ignore", invalid="ignore"):
+        if diag_A and diag_B:
+            M = np.diag(B)[:, None] * F
+            M[np.diag_indices(n)] += np.diag(A)
+        else:
+            M = A + (np.diag(B)[:, None] * F if diag_B else B @ F)
+    _require_finite(
+        M,
+        lambda: (
+            "the closed loop A + B F overflows double precision; rescale the inputs or the states."
+        ),
+    )
+    terms = 1 if diag_B else m
+    size = safe_norm(A) + safe_norm(B) * safe_norm(F)  # ≥ ‖ |A| + |B| |F| ‖_F
+    # complex entries: each real part is a sum of twice as many products
+    g = gamma(2 * terms + 1 if np.iscomplexobj(M) else terms + 1)
+    bound = g * size
+    scale = safe_norm(M) + _peak(lam)
+    if bound <= CANCELLATION_SHARE * np.finfo(float).eps * scale:
+        return M, bound
+    accurate = accurate_closed_loop(A, B, F, diag_A=diag_A, diag_B=diag_B)
+    if accurate is None or not np.isfinite(accurate).all():
+        return M, bound
+    return accurate, ROUNDING_UNIT * safe_norm(accurate) + g * g * size
+
+
+def _missed_note(residual: float, rounding: float, M: np.ndarray, lam: np.ndarray) -> str:
+    """Why the returned closed loop misses the requested eigenstructure."""
+    scale = safe_norm(M) + _peak(lam)
+    if rounding > 1e-3 * residual * scale:
+        why = (
+            "the gain cancels A in double precision (A + B F is only known to "
+            f"±{rounding:.2e} next to ‖M‖ + max|λ| = {scale:.3g}): some |Aᵢⱼ| or |B F| is many "
+            "orders of magnitude above the eigenvalues; rescale time (divide A, B and the "
+            "eigenvalues by a common factor) or the states"
+        )
+    else:
+        why = (
+            "V J − A V cancels in double precision (some |Aᵢⱼ| is many orders of magnitude "
+            "above the eigenvalues), or V is ill-conditioned; rescale time (divide A, B and the "
+            "eigenvalues by a common factor) or the states, or choose better conditioned "
+            "eigenvectors"
+        )
+    return (
+        f"the returned closed loop misses (A + B F) V = V J by a relative {residual:.2e} "
+        f"(above the tolerance): its eigenvalues are not certified to be the requested ones; {why}"
+    )
 
 
 def assign(
@@ -440,7 +512,6 @@ def assign(
             return W[inv_perm], miss
 
     A_norm = safe_norm(A_)
-    B_norm = safe_norm(B_)
     mask = chain_mask(sizes)
 
     def column_scale(j: int) -> float:
@@ -509,18 +580,7 @@ def assign(
         ),
     )
 
-    with np.errstate(over="ignore", invalid="ignore"):
-        if diag_A and diag_B:
-            M = np.diag(B_)[:, None] * F
-            M[np.diag_indices(n)] += np.diag(A_)
-        else:
-            M = A_ + (np.diag(B_)[:, None] * F if diag_B else B_ @ F)
-    _require_finite(
-        M,
-        lambda: (
-            "the closed loop A + B F overflows double precision; rescale the inputs or the states."
-        ),
-    )
+    M, rounding = _closed_loop(A_, B_, F, diag_A, diag_B, lam)
 
     # a real gain when the data are real, the eigenstructure self-conjugate, and dropping
     # Im F moves the closed loop by rounding only: |B Im F| (bounded row by row, O(nm + n²))
@@ -541,9 +601,8 @@ def assign(
                 M = np.ascontiguousarray(M.real)  # A, B real: the real part is A + B Re F
                 is_real = True
 
-    residual, residual_method = _relative_residual(
-        F, V, T, B_ if not diag_B else np.diag(B_), diag_B, A_norm, B_norm
-    )
+    residual, residual_method = _relative_residual(M, V, lam, sizes, rounding)
+    notes = [_missed_note(residual, rounding, M, lam)] if residual > tol else []
 
     # the caller's eigenvectors, with the projected columns replaced (back in their scale)
     eigenvectors = np.array(V_user, dtype=np.complex128)
@@ -566,6 +625,7 @@ def assign(
         controllable=controllable,
         graph=graph,
         tolerance=float(tol),
+        notes=tuple(notes),
     )
 
 

@@ -39,7 +39,8 @@ class Verification:
         a zero that is not simple) — see ``converges`` and ``notes``.
     residual : float
         Relative residual of the assigned structure on the returned numbers
-        (``‖M V − V J‖ / ((‖A‖ + ‖B‖‖F‖)‖V‖)``, or the structured analogue).
+        (for an assignment ``(‖M V − V J‖ + ρ‖V‖) / ((‖M‖ + max|λ|)‖V‖)`` on the returned
+        closed loop, see :class:`designer.Assignment`; or the structured analogue).
     formation_residual : float
         ``‖M f‖ / (‖M‖ ‖f‖)`` (and the analogue for Problems 2 and 3).
     condition : float or None

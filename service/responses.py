@@ -115,7 +115,7 @@ def assignment_body(result: designer.Assignment, body: Any, settings: Settings) 
             "tolerance": float(result.tolerance),
             "formation_residual": None,
             "method": "residual",
-            "notes": [],
+            "notes": [str(note) for note in result.notes],
         },
         "projected": [
             {"column": int(p.column), "distance": float(p.distance)} for p in result.projected

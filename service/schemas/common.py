@@ -366,7 +366,10 @@ class VerificationOut(ResponseModel):
     """What was checked on the returned numbers."""
 
     residual: float = Field(
-        description="Relative residual ‖M V − V J‖ / ((‖A‖ + ‖B‖‖F‖)‖V‖) on the returned gain."
+        description="Relative residual on the returned closed loop M = A + B F: for "
+        "/v1/assign (‖M V − V J‖ + ρ‖V‖) / ((‖M‖ + max|λ|)‖V‖), ρ bounding the rounding of M, "
+        "so a gain that cancels a large A shows here; above `tolerance` the eigenvalues are not "
+        "certified and `notes` says why."
     )
     condition_number: float | None = Field(
         description="cond(V) of the eigenvector matrix, when one was inverted."

@@ -390,8 +390,7 @@ def test_probed_residual_estimates_the_exact_one(monkeypatch):
     assert exact.residual_method == "exact"
     # a wrong gain: the probed estimate must see the error, within a small factor
     F_bad = exact.gain + 1e-6 * rng.normal(size=(n, n))
-    T = V * eig - A @ V
-    args = (F_bad, V, T, np.diag(B), True, np.linalg.norm(A), np.linalg.norm(B))
+    args = (A + B @ F_bad, V, eig.astype(complex), np.ones(n, int), 0.0)
     r_exact, _ = module._relative_residual(*args)
     monkeypatch.setattr(module, "EXACT_RESIDUAL_MAX_N", 0)
     r_probed, method = module._relative_residual(*args)

@@ -230,3 +230,23 @@ def test_projection_reports_the_projected_columns(client):
     got = np.sort(np.linalg.eigvals(M).real)
     np.testing.assert_allclose(got, [-6, -5, -4], atol=1e-8)
     assert data["gain"]["re"] and len(data["gain"]["re"]) == 1  # m×n with m = 1
+
+
+def test_cancelled_closed_loop_is_not_certified(client):
+    """A = diag(0, 1e16): the gain cancels A and the closed loop rounds to zero (issue 18).
+
+    The answer's residual is recomputed on the closed loop it returns, so it exceeds the
+    tolerance and a note says the eigenvalues are not certified; at 1e15 they are.
+    """
+    V = np.array([[1.0, 0.0], [1.0, 1.0]])
+    eig = np.array([0.0, -1.0])
+    for big, certified in ((1e16, False), (1e15, True)):
+        body = _body(np.diag([0.0, big]), np.eye(2), eig, V)
+        data = client.post("/v1/assign", json=body).json()
+        M = decode(data["closed_loop"])
+        true_eig = np.sort(np.linalg.eigvals(M).real)
+        verification = data["verification"]
+        holds = np.allclose(true_eig, [-1.0, 0.0], atol=1e-9)
+        assert holds is certified
+        assert (verification["residual"] <= verification["tolerance"]) is certified
+        assert bool(verification["notes"]) is not certified

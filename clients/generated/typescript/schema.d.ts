@@ -989,7 +989,7 @@ export interface components {
             notes?: string[];
             /**
              * Residual
-             * @description Relative residual ‖M V − V J‖ / ((‖A‖ + ‖B‖‖F‖)‖V‖) on the returned gain.
+             * @description Relative residual on the returned closed loop M = A + B F: for /v1/assign (‖M V − V J‖ + ρ‖V‖) / ((‖M‖ + max|λ|)‖V‖), ρ bounding the rounding of M, so a gain that cancels a large A shows here; above `tolerance` the eigenvalues are not certified and `notes` says why.
              */
             residual: number;
             /**
@@ -3070,7 +3070,7 @@ export interface components {
             notes?: string[];
             /**
              * Residual
-             * @description Relative residual ‖M V − V J‖ / ((‖A‖ + ‖B‖‖F‖)‖V‖) on the returned gain.
+             * @description Relative residual on the returned closed loop M = A + B F: for /v1/assign (‖M V − V J‖ + ρ‖V‖) / ((‖M‖ + max|λ|)‖V‖), ρ bounding the rounding of M, so a gain that cancels a large A shows here; above `tolerance` the eigenvalues are not certified and `notes` says why.
              */
             residual: number;
             /**

@@ -30,7 +30,9 @@ class VerificationOut:
                 request poses no formation problem (plain /v1/assign).
             is_real (bool): The gain is real.
             margin (float | None): Convergence rate −max Re λ over the non-formation eigenvalues; null when not applicable.
-            residual (float): Relative residual ‖M V − V J‖ / ((‖A‖ + ‖B‖‖F‖)‖V‖) on the returned gain.
+            residual (float): Relative residual on the returned closed loop M = A + B F: for /v1/assign (‖M V − V J‖ + ρ‖V‖)
+                / ((‖M‖ + max|λ|)‖V‖), ρ bounding the rounding of M, so a gain that cancels a large A shows here; above
+                `tolerance` the eigenvalues are not certified and `notes` says why.
             tolerance (float): Relative tolerance used for zeros and achievability.
             formation_residual (float | None | Unset): ‖M f‖ / (‖M‖ ‖f‖) (and the analogue for Problems 2, 3).
             method (None | str | Unset): How convergence was checked: structure, residual or eigensolve.
