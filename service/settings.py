@@ -171,8 +171,12 @@ def split_keys(text: str) -> list[str]:
 _KEY_SEPARATORS = re.compile(r"[,\s]+", re.ASCII)
 
 
-def get_settings(request: Request) -> Settings:
-    """The settings the running application was built with (a FastAPI dependency)."""
+async def get_settings(request: Request) -> Settings:
+    """The settings the running application was built with (a FastAPI dependency).
+
+    ``async``: FastAPI runs a plain ``def`` dependency in a worker thread, and
+    each such hand-over costs more CPU than an n = 5 design's validation.
+    """
     return request.app.state.settings  # type: ignore[no-any-return]
 
 
