@@ -27,6 +27,13 @@ numpy's eigenvalues of the leader block and of two groups' follower blocks
 have one zero (the leaders') and otherwise real parts at most ``−margin``.
 
 Reported per endpoint and phase: requests, throughput, p50/p95/p99 latency.
+When ``wrk`` (a load generator in C) is on PATH, the same server is then
+measured with it — 16 connections, 2 threads: ``/health``, each small design,
+``/health`` again (:mod:`scripts.wrk`) — because this Python generator
+saturates at a few hundred requests per second on ``/health``, so its ratio
+measures the client; the issue-18 targets (the 5-agent star ≥ 50 % of
+``/health``, p99 < 25 ms) are judged on wrk's figures.  Without ``wrk`` the
+report says so and states the generator's own ceiling.
 The issue's targets (small designs ≥ 50 % of ``/health``'s throughput; p99
 of small designs < 100 ms while large ones run) are the point of the run: a
 missed target exits 2 (``FAIL``), unless ``--lenient`` is given for a machine
@@ -56,6 +63,7 @@ import numpy as np
 import orjson
 import scipy.sparse as sp
 
+from scripts import wrk
 from scripts.server import ROOT, LiveServer, binary, decode_array, decode_matrix, write_result
 from service.examples import EXAMPLES
 
@@ -303,6 +311,92 @@ def server_cpu(base_url: str, workers: list[int], repeat: int = 40) -> dict[str,
     return out
 
 
+#: the design the wrk targets are stated for (issue 18): the paper's 5-agent star
+WRK_TARGET = "formation star (n=5)"
+WRK_CONNECTIONS = 16
+
+
+@dataclass
+class WrkPhases:
+    """wrk's figures: /health before and after, and each small design, on one server."""
+
+    health: list[wrk.WrkResult]
+    small: dict[str, wrk.WrkResult]
+
+    @property
+    def health_rate(self) -> float:
+        return float(np.mean([h.throughput for h in self.health]))
+
+
+def wrk_phases(base_url: str, seconds: float) -> WrkPhases:
+    """``wrk`` with 16 connections and 2 threads: /health, each small design, /health again."""
+    bodies = []
+    for label, endpoint, name in SMALL:
+        example = next(e for e in EXAMPLES if e.name == name)
+        body = {k: v for k, v in example.body.items() if k not in ("simulate", "render")}
+        bodies.append((label, endpoint, orjson.dumps(body)))
+    wrk.run(base_url, "/health", connections=WRK_CONNECTIONS, seconds=1)  # warm-up
+    health = [wrk.run(base_url, "/health", connections=WRK_CONNECTIONS, seconds=seconds)]
+    small = {
+        label: wrk.run(base_url, endpoint, body, connections=WRK_CONNECTIONS, seconds=seconds)
+        for label, endpoint, body in bodies
+    }
+    health.append(wrk.run(base_url, "/health", connections=WRK_CONNECTIONS, seconds=seconds))
+    return WrkPhases(health, small)
+
+
+def wrk_report(
+    phases: WrkPhases | None, python_health_rate: float, seconds: float
+) -> tuple[list[str], list[str], list[str]]:
+    """(Markdown lines, missed targets, errors) of the wrk phases."""
+    if phases is None:
+        return (
+            [
+                "",
+                "`wrk` is not on PATH, so the throughput ratio above is the Python generator's: "
+                f"one httpx client reached {python_health_rate:.0f} /health requests per second "
+                "here, its own ceiling rather than the server's (install `wrk` for the server's "
+                "figures).",
+            ],
+            [],
+            [],
+        )
+    lines = [
+        "",
+        f"### wrk ({WRK_CONNECTIONS} connections, 2 threads, {seconds:g} s per row, same server)",
+        "",
+        "| endpoint | requests | throughput (1/s) | of /health | p50 (ms) | p90 (ms) | p99 (ms) |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    rate = phases.health_rate
+    rows = [("GET /health (before)", phases.health[0])]
+    rows += list(phases.small.items())
+    rows.append(("GET /health (after)", phases.health[1]))
+    errors = []
+    for label, r in rows:
+        lines.append(
+            f"| {label} | {r.requests} | {r.throughput:.0f} | {r.throughput / rate:.2f} | "
+            f"{r.p50:.1f} | {r.p90:.1f} | {r.p99:.1f} |"
+        )
+        if r.non_2xx or r.socket_errors:
+            errors.append(
+                f"wrk {label}: {r.non_2xx} non-2xx answers, {r.socket_errors} socket errors"
+            )
+    target = phases.small[WRK_TARGET]
+    ratio = target.throughput / rate
+    missed = []
+    lines += ["", "| target (wrk) | measured | |", "|---|---|---|"]
+    for name, ok, value in (
+        (f"{WRK_TARGET} ≥ 50 % of /health's throughput", ratio >= 0.5, f"{100 * ratio:.0f} %"),
+        (f"{WRK_TARGET}: p99 < 25 ms at {WRK_CONNECTIONS} connections", target.p99 < 25.0,
+         f"{target.p99:.1f} ms"),
+    ):  # fmt: skip
+        lines.append(f"| {name} | {value} | {'met' if ok else '**missed**'} |")
+        if not ok:
+            missed.append(name)
+    return lines, missed, errors
+
+
 def _ms(values: np.ndarray, q: float) -> str:
     return f"{1e3 * float(np.percentile(values, q)):.1f}"
 
@@ -389,13 +483,20 @@ def main(argv: list[str] | None = None) -> int:
         help="report missed targets without failing (for a machine known to be loaded); "
         "errors, wrong answers and a mixed phase without a large design still fail",
     )
+    parser.add_argument(
+        "--wrk-seconds", type=float, default=5.0, help="length of each wrk row (when on PATH)"
+    )
+    parser.add_argument("--no-wrk", action="store_true", help="skip the wrk phases")
     args = parser.parse_args(argv)
     larges = large_requests()
+    phases = None
     with LiveServer(workers=2) as server:
         cpu = server_cpu(server.base_url, server.worker_pids())
         stats = asyncio.run(
             drive(server.base_url, args.seconds, args.concurrency, args.mixed_concurrency, larges)
         )
+        if wrk.available() and not args.no_wrk:
+            phases = wrk_phases(server.base_url, args.wrk_seconds)
     problems = []
     for item in larges:
         if item.label not in stats.kept:
@@ -404,6 +505,11 @@ def main(argv: list[str] | None = None) -> int:
         if message:
             problems.append(f"{item.label}: wrong answer: {message}")
     text, missed, problems = report(stats, args, problems, cpu)
+    python_rate = len(stats.latencies[("health", "GET /health")]) / stats.durations["health"]
+    wrk_lines, wrk_missed, wrk_errors = wrk_report(phases, python_rate, args.wrk_seconds)
+    text += "\n".join(wrk_lines) + "\n"
+    missed += wrk_missed
+    problems += wrk_errors
     print(text)
     path = write_result("load", text)
     print(f"written to {path.relative_to(ROOT)}")

@@ -20,6 +20,7 @@ import httpx
 
 # the wire forms as the project's own client writes and reads them
 from formation_client._wire import decode_array, decode_matrix, encode_matrix
+from service.connections import PROTOCOL
 
 __all__ = [
     "ROOT",
@@ -120,7 +121,10 @@ class LiveServer:
 
     # -- lifetime
     def start(self) -> LiveServer:
+        # the service's own protocol: read deadlines, keep-alive timeout and caps from the
+        # FORMATION_* settings of the environment (service.connections)
         args = [sys.executable, "-m", "uvicorn", "service.main:app", "--host", HOST]
+        args += ["--http", PROTOCOL]
         args += ["--port", str(self.port), "--log-level", "warning", "--no-access-log"]
         if self.workers > 1:
             args += ["--workers", str(self.workers)]

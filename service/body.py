@@ -38,6 +38,7 @@ from pydantic import BaseModel, ValidationError
 from .decoding import HEADER, JsonBodyError, parse
 from .errors import ServiceError
 from .settings import Settings, SettingsDep
+from .wire import wire_loc
 
 __all__ = [
     "BodyDecoder",
@@ -253,13 +254,15 @@ def _too_large(size: int, limit: int) -> ServiceError:
     )
 
 
-def clean_errors(err: ValidationError) -> list[dict[str, Any]]:
-    """pydantic errors as FastAPI reports them (loc starts with "body"), JSON-safe and short."""
+def clean_errors(err: ValidationError, document: Any = None) -> list[dict[str, Any]]:
+    """pydantic errors as FastAPI reports them (loc starts with "body"), JSON-safe and short;
+    with the ``document``, locations name only what is in the body (:func:`wire.wire_loc`)."""
     cleaned = []
     for item in err.errors(include_url=False, include_input=False):
+        loc = item["loc"] if document is None else wire_loc(document, item["loc"])
         entry: dict[str, Any] = {
             "type": item["type"],
-            "loc": ["body", *item["loc"]],
+            "loc": ["body", *loc],
             "msg": item["msg"],
         }
         if "ctx" in item:
@@ -290,7 +293,7 @@ class ParsedBody(Generic[ModelT]):
             # the settings reach validators that need limits (e.g. densifying a coo matrix)
             return self.model.model_validate(self.document, context={"settings": self.settings})
         except ValidationError as err:
-            raise RequestValidationError(clean_errors(err)) from None
+            raise RequestValidationError(clean_errors(err, self.document)) from None
 
 
 def json_body(model: type[ModelT]) -> Callable[..., Any]:

@@ -16,8 +16,10 @@ and orjson only, no web framework).
 from __future__ import annotations
 
 import binascii
+import json
 import math
 import pickle
+import re
 import struct
 import sys
 from collections.abc import Iterable
@@ -46,12 +48,91 @@ class JsonBodyError(ValueError):
         self.position = position
 
 
-def parse(raw: bytes) -> Any:
-    """``orjson.loads`` with a picklable error carrying the position."""
+#: a JSON string token, and whether a colon follows it (an object key); strings are found
+#: left to right, so quotes inside strings never start a token
+_STRING = re.compile(rb'"[^"\\]*(?:\\.[^"\\]*)*"(\s*:)?')
+
+
+def _key_count(text: bytes) -> int:
+    """How many object keys the JSON ``text`` spells out (duplicates included)."""
+    if b'"' not in text:
+        return 0
+    return sum(1 for m in _STRING.finditer(text) if m.group(1) is not None)
+
+
+def _refuse_duplicate_keys(raw: bytes, document: Any) -> None:
+    """Raise :class:`JsonBodyError` when an object of ``raw`` repeats a key.
+
+    orjson (like ``json``) keeps the last value of a repeated key without a
+    word, so ``{"A": x, "A": y}`` would be designed with ``y``.  The keys the
+    text spells out are counted and compared with those of the parsed
+    document (counted the same way on its re-serialisation): equal means no
+    object repeats a key.  Two scans at C speed; only when they differ is the
+    body parsed again (``json`` with ``object_pairs_hook``) to name the key.
+    """
+    if b'"' not in raw or _key_count(raw) == _document_key_count(document):
+        return
+
+    def pairs(items: list[tuple[str, Any]]) -> dict[str, Any]:
+        seen: dict[str, Any] = {}
+        for key, value in items:
+            if key in seen:
+                raise _Duplicate(key)
+            seen[key] = value
+        return seen
+
     try:
-        return orjson.loads(raw)
+        json.loads(raw, object_pairs_hook=pairs)
+    except _Duplicate as dup:
+        token = re.compile(re.escape(json.dumps(dup.key)).encode() + rb"\s*:")
+        hits = [m.start() for m in token.finditer(raw)]
+        position = hits[1] if len(hits) > 1 else 0
+        raise JsonBodyError(
+            f"duplicate key {dup.key!r} in an object: each member may appear once "
+            "(a repeated key would silently keep only its last value)",
+            position,
+        ) from None
+    except RecursionError:  # too deep for json to name it; the counts differ all the same
+        raise JsonBodyError(
+            "an object repeats a key: each member may appear once (a repeated key would "
+            "silently keep only its last value)",
+            0,
+        ) from None
+    except ValueError:  # json and orjson disagree on this text: keep orjson's reading
+        return
+
+
+def _document_key_count(document: Any) -> int:
+    """The number of keys of all objects of a parsed document."""
+    try:
+        return _key_count(orjson.dumps(document))
+    except orjson.JSONEncodeError:  # deeper than orjson writes (255 levels): walk it
+        count = 0
+        stack = [document]
+        while stack:
+            item = stack.pop()
+            if isinstance(item, dict):
+                count += len(item)
+                stack.extend(item.values())
+            elif isinstance(item, list):
+                stack.extend(item)
+        return count
+
+
+class _Duplicate(Exception):
+    def __init__(self, key: str) -> None:
+        super().__init__(key)
+        self.key = key
+
+
+def parse(raw: bytes) -> Any:
+    """``orjson.loads`` with a picklable error carrying the position; repeated keys refused."""
+    try:
+        document = orjson.loads(raw)
     except orjson.JSONDecodeError as err:
         raise JsonBodyError(err.msg, int(err.pos)) from None
+    _refuse_duplicate_keys(raw, document)
+    return document
 
 
 def _pack_binary(value: dict[str, Any]) -> Any:
@@ -141,6 +222,10 @@ def parse_and_pack(raw: bytes) -> tuple[str, Any]:
         document = orjson.loads(raw)
     except orjson.JSONDecodeError as err:
         return "json_error", (str(err.msg), int(err.pos))
+    try:
+        _refuse_duplicate_keys(raw, document)
+    except JsonBodyError as err:
+        return "json_error", (str(err), err.position)
     return "ok", _pack(document)
 
 

@@ -42,6 +42,10 @@ _TITLES = {
     "solver_failed": "Convex solver failed",
     "limit_exceeded": "Limit exceeded",
     "body_too_large": "Request body too large",
+    "unsupported_media_type": "Unsupported media type",
+    # service.connections (written by the protocol, before the application)
+    "request_timeout": "Request timeout",
+    "busy": "Too many large requests in flight",
     "not_found": "Not found",
     # service.security
     "unauthorized": "API key required",
@@ -162,6 +166,12 @@ PROBLEM_CONTENT = {PROBLEM_MEDIA_TYPE: {"schema": {"$ref": "#/components/schemas
 #: ``responses=`` for design routes: the problem+json answers they can give
 PROBLEM_RESPONSES: dict[int | str, dict[str, Any]] = {
     413: {"description": "Request body too large (body_too_large).", "content": PROBLEM_CONTENT},
+    415: {
+        "description": "The body is not declared as uncompressed UTF-8 JSON: a Content-Type "
+        "other than application/json (or application/*+json), a charset other than UTF-8, or a "
+        "Content-Encoding (unsupported_media_type).",
+        "content": PROBLEM_CONTENT,
+    },
     422: {
         "description": "Schema violation (FastAPI's validation body, application/json) or a "
         "request that cannot be designed (application/problem+json with a `code`).",

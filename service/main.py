@@ -19,6 +19,7 @@ import designer
 from .body import BodyDecoder
 from .docs import install_docs
 from .errors import install_handlers
+from .media import JsonBodyOnly
 from .openapi import DESCRIPTION, build_openapi
 from .routes import examples, health
 from .routing import ROUTERS as DESIGN_ROUTERS
@@ -101,6 +102,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     install_docs(app)
     install_web(app)
     app.openapi = lambda: build_openapi(app)  # type: ignore[method-assign]
+    app.add_middleware(JsonBodyOnly)  # 415 before a body is read (inside the key check)
     install_security(app, settings)
     return app
 

@@ -116,6 +116,44 @@ class Settings(BaseSettings):
         "suits several workers on a few cores: multithreaded OpenBLAS made the 4×4 solves of "
         "small designs a hundred times slower there. Env FORMATION_BLAS_THREADS.",
     )
+    # connections (service.connections: uvicorn's protocol with read deadlines and caps)
+    header_timeout: float = Field(
+        10.0,
+        gt=0,
+        description="Seconds a connection may take to send its request line and headers (from "
+        "the connection's opening, and from the first byte of each later request); then 408 "
+        "and the connection is closed. Env FORMATION_HEADER_TIMEOUT.",
+    )
+    body_timeout: float = Field(
+        20.0,
+        gt=0,
+        description="Seconds a request body may take to arrive after its headers; then 408 and "
+        "the connection is closed. Env FORMATION_BODY_TIMEOUT.",
+    )
+    keep_alive_timeout: float = Field(
+        5.0,
+        gt=0,
+        description="Seconds an idle keep-alive connection is kept open between requests. "
+        "Env FORMATION_KEEP_ALIVE_TIMEOUT.",
+    )
+    max_connections: int = Field(
+        1000,
+        ge=1,
+        description="Open connections (or requests in progress) per process beyond which a "
+        "request is answered 503 (uvicorn's limit_concurrency). Env FORMATION_MAX_CONNECTIONS.",
+    )
+    large_body_bytes: int = Field(
+        2**20,
+        ge=0,
+        description="A body declared larger than this (or sent chunked) counts as large. "
+        "Env FORMATION_LARGE_BODY_BYTES.",
+    )
+    max_large_bodies: int = Field(
+        4,
+        ge=1,
+        description="Requests with a large body served at a time per process; another is "
+        "answered 503 with Retry-After before its body is read. Env FORMATION_MAX_LARGE_BODIES.",
+    )
     # access control (service.security)
     api_keys: SecretStr | None = Field(
         None,

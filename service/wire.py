@@ -384,6 +384,34 @@ def decode_matrix(
     return decode_array(value, name, ndim=2)
 
 
+def wire_loc(document: Any, loc: Sequence[str | int]) -> list[str | int]:
+    """An error location as a path through the request body (wire names only).
+
+    pydantic's locations name the union member that was tried (``["agents",
+    "diagonal", "a"]`` for the body ``{"agents": {"a": ...}}``) and validator
+    steps; a client cannot find those in what it sent.  Segments are kept
+    while they lead through the document; a segment that is not there is
+    dropped, except the last one (a missing member is named by its key).
+    """
+    out: list[str | int] = []
+    current: Any = document
+    for i, segment in enumerate(loc):
+        if isinstance(current, dict) and isinstance(segment, str) and segment in current:
+            current = current[segment]
+        elif (
+            isinstance(current, list | np.ndarray)
+            and isinstance(segment, int)
+            and 0 <= segment < len(current)
+        ):
+            current = current[segment]
+        elif i == len(loc) - 1:
+            current = None  # a missing member, named by its key
+        else:
+            continue  # a union member or validator step: not part of the body
+        out.append(segment)
+    return out
+
+
 # --------------------------------------------------------------------------- encoding
 
 

@@ -489,12 +489,17 @@ def draw(
 def _cmd_serve(args: argparse.Namespace) -> int:
     import uvicorn
 
+    from service.connections import uvicorn_options
+    from service.settings import Settings
+
+    # read deadlines, keep-alive timeout and connection caps from the FORMATION_* settings
     uvicorn.run(
         "service.main:app",
         host=args.host,
         port=args.port,
         workers=args.workers,
         log_level=args.log_level,
+        **uvicorn_options(Settings()),
     )
     return 0
 
