@@ -5,7 +5,9 @@ it is, so a ``text/plain`` or form-encoded body was designed as if it were
 JSON, and a gzip body answered "str is not valid UTF-8".  :class:`JsonBodyOnly`
 (a pure ASGI middleware) answers ``415 Unsupported Media Type`` — a problem
 document with the code ``unsupported_media_type`` — before the body is read,
-when a request with a body (POST, PUT, PATCH)
+when a request that declares a body (POST, PUT or PATCH with a nonzero
+``Content-Length`` or a ``Transfer-Encoding``; without one the route answers
+as before: 405 on a GET-only path, 422 "body required" on a design)
 
 * has no ``Content-Type``, or one that is not ``application/json`` or an
   ``application/*+json`` type, or a ``charset`` other than UTF-8 (JSON is
@@ -53,6 +55,11 @@ def media_problem(content_type: str | None, content_encoding: str | None) -> str
     return None
 
 
+def _declares_body(headers: Headers) -> bool:
+    length = headers.get("content-length")
+    return "transfer-encoding" in headers or (length is not None and length.strip() != "0")
+
+
 class JsonBodyOnly:
     """415 for a request body that is not declared as uncompressed UTF-8 JSON."""
 
@@ -62,6 +69,9 @@ class JsonBodyOnly:
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] == "http" and scope["method"] in _BODY_METHODS:
             headers = Headers(scope=scope)
+            if not _declares_body(headers):  # no body: the route says what is missing
+                await self.app(scope, receive, send)
+                return
             detail = media_problem(headers.get("content-type"), headers.get("content-encoding"))
             if detail is not None:
                 response = problem_response(415, "unsupported_media_type", detail)

@@ -33,8 +33,18 @@ def server():
         "FORMATION_HEADER_TIMEOUT": str(HEADER_TIMEOUT),
         "FORMATION_BODY_TIMEOUT": str(BODY_TIMEOUT),
         "FORMATION_KEEP_ALIVE_TIMEOUT": str(KEEP_ALIVE),
+    }
+    with LiveServer(workers=1, env=env) as live:
+        yield live
+
+
+@pytest.fixture(scope="module")
+def capped_server():
+    """One large body at a time, and deadlines long enough not to release it meanwhile."""
+    env = {
         "FORMATION_MAX_LARGE_BODIES": "1",
         "FORMATION_LARGE_BODY_BYTES": "1000",
+        "FORMATION_BODY_TIMEOUT": "60",
     }
     with LiveServer(workers=1, env=env) as live:
         yield live
@@ -134,28 +144,29 @@ def test_idle_keep_alive_connection_is_closed(server):
     sock.close()
 
 
-def test_large_bodies_beyond_the_cap_are_refused_before_reading(server):
+def test_large_bodies_beyond_the_cap_are_refused_before_reading(capped_server):
     """FORMATION_MAX_LARGE_BODIES=1: a second large body in flight is a 503 with Retry-After."""
-    head = b"POST /v1/assign HTTP/1.1\r\nhost: x\r\ncontent-length: 5000\r\n\r\n"
-    first = _open(server.port, head)
+    head = b"POST /v1/assign HTTP/1.1\r\nhost: x\r\ncontent-type: application/json\r\n"
+    head += b"content-length: 5000\r\n\r\n"
+    first = _open(capped_server.port, head)
     try:
-        time.sleep(0.3)
+        time.sleep(1.0)  # the server has read the first one's headers
         r = httpx.post(
-            server.base_url + "/v1/assign", content=b"x" * 5000, timeout=5,
+            capped_server.base_url + "/v1/assign", content=b"x" * 5000, timeout=5,
             headers={"content-type": "application/json"},
         )  # fmt: skip
         assert r.status_code == 503
         assert r.headers["retry-after"] == "1"
         assert r.headers["content-type"] == "application/problem+json"
         # a small body is still served
-        assert httpx.get(server.base_url + "/health", timeout=5).status_code == 200
+        assert httpx.get(capped_server.base_url + "/health", timeout=5).status_code == 200
     finally:
         first.close()
     # once the first is gone, a large body is read again (and judged on its content)
     deadline = time.monotonic() + 10
     while time.monotonic() < deadline:
         r = httpx.post(
-            server.base_url + "/v1/assign", content=b"x" * 5000, timeout=5,
+            capped_server.base_url + "/v1/assign", content=b"x" * 5000, timeout=5,
             headers={"content-type": "application/json"},
         )  # fmt: skip
         if r.status_code != 503:

@@ -229,7 +229,7 @@ def test_the_documentation_pages_open_without_a_key(keyed):
     assert {a.rsplit("/", 1)[-1] for a in assets} >= {
         "swagger-ui-bundle.js",
         "swagger-ui.css",
-        "redoc.standalone.js",
+        "redoc.offline.js",  # ReDoc without its CDN logo (service.docs)
     }
     for asset in assets:
         r = keyed.get(asset)

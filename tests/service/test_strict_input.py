@@ -57,6 +57,12 @@ def test_get_needs_no_content_type(client):
     assert client.get("/health").status_code == 200
 
 
+def test_a_request_without_a_body_is_answered_by_the_route(client):
+    assert client.post("/health").status_code == 405  # not 415: no body was sent
+    r = client.post("/v1/assign", content=b"", headers={"content-type": "text/plain"})
+    assert r.status_code == 422 and r.json()["detail"][0]["loc"] == ["body"]
+
+
 def test_a_repeated_key_is_refused(client):
     text = BODY[:-1] + b',"A":[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]}'
     assert orjson.loads(text)["A"][0][0] == 1  # orjson alone keeps the last one, silently
