@@ -489,8 +489,7 @@ def draw(
 def _cmd_serve(args: argparse.Namespace) -> int:
     import uvicorn
 
-    from service.connections import uvicorn_options
-    from service.settings import Settings
+    from service.connections import connection_settings, uvicorn_options
 
     # read deadlines, keep-alive timeout and connection caps from the FORMATION_* settings
     uvicorn.run(
@@ -499,7 +498,7 @@ def _cmd_serve(args: argparse.Namespace) -> int:
         port=args.port,
         workers=args.workers,
         log_level=args.log_level,
-        **uvicorn_options(Settings()),
+        **uvicorn_options(connection_settings()),
     )
     return 0
 

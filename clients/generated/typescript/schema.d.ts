@@ -1980,7 +1980,7 @@ export interface components {
         Problem: {
             /**
              * Code
-             * @description Stable machine-readable name, one of: `design_error`, `invalid_input`, `not_achievable`, `ill_conditioned`, `infeasible`, `solver_failed`, `limit_exceeded`, `body_too_large`, `not_found`, `unauthorized`, `forbidden`, `internal_error`, `method_not_allowed`, `http_error`.
+             * @description Stable machine-readable name, one of: `design_error`, `invalid_input`, `not_achievable`, `ill_conditioned`, `infeasible`, `solver_failed`, `limit_exceeded`, `body_too_large`, `unsupported_media_type`, `request_timeout`, `busy`, `not_found`, `unauthorized`, `forbidden`, `internal_error`, `method_not_allowed`, `http_error`.
              */
             code: string;
             /**
@@ -3157,6 +3157,15 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
+            /** @description The body is not declared as uncompressed UTF-8 JSON: a Content-Type other than application/json (or application/*+json), a charset other than UTF-8, or a Content-Encoding (unsupported_media_type). */
+            415: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
             /** @description Schema violation (FastAPI's validation body, application/json) or a request that cannot be designed (application/problem+json with a `code`). */
             422: {
                 headers: {
@@ -3314,6 +3323,15 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
+            /** @description The body is not declared as uncompressed UTF-8 JSON: a Content-Type other than application/json (or application/*+json), a charset other than UTF-8, or a Content-Encoding (unsupported_media_type). */
+            415: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
             /** @description Schema violation (FastAPI's validation body, application/json) or a request that cannot be designed (application/problem+json with a `code`). */
             422: {
                 headers: {
@@ -3368,6 +3386,15 @@ export interface operations {
             };
             /** @description Request body too large (body_too_large). */
             413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The body is not declared as uncompressed UTF-8 JSON: a Content-Type other than application/json (or application/*+json), a charset other than UTF-8, or a Content-Encoding (unsupported_media_type). */
+            415: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -3436,6 +3463,15 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
+            /** @description The body is not declared as uncompressed UTF-8 JSON: a Content-Type other than application/json (or application/*+json), a charset other than UTF-8, or a Content-Encoding (unsupported_media_type). */
+            415: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
             /** @description Schema violation (FastAPI's validation body, application/json) or a request that cannot be designed (application/problem+json with a `code`). */
             422: {
                 headers: {
@@ -3490,6 +3526,15 @@ export interface operations {
             };
             /** @description Request body too large (body_too_large). */
             413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The body is not declared as uncompressed UTF-8 JSON: a Content-Type other than application/json (or application/*+json), a charset other than UTF-8, or a Content-Encoding (unsupported_media_type). */
+            415: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -3558,6 +3603,15 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
+            /** @description The body is not declared as uncompressed UTF-8 JSON: a Content-Type other than application/json (or application/*+json), a charset other than UTF-8, or a Content-Encoding (unsupported_media_type). */
+            415: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
             /** @description Schema violation (FastAPI's validation body, application/json) or a request that cannot be designed (application/problem+json with a `code`). */
             422: {
                 headers: {
@@ -3612,6 +3666,15 @@ export interface operations {
             };
             /** @description Request body too large (body_too_large). */
             413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The body is not declared as uncompressed UTF-8 JSON: a Content-Type other than application/json (or application/*+json), a charset other than UTF-8, or a Content-Encoding (unsupported_media_type). */
+            415: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -3680,6 +3743,15 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
+            /** @description The body is not declared as uncompressed UTF-8 JSON: a Content-Type other than application/json (or application/*+json), a charset other than UTF-8, or a Content-Encoding (unsupported_media_type). */
+            415: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
             /** @description Schema violation (FastAPI's validation body, application/json) or a request that cannot be designed (application/problem+json with a `code`). */
             422: {
                 headers: {
@@ -3741,6 +3813,15 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
+            /** @description The body is not declared as uncompressed UTF-8 JSON: a Content-Type other than application/json (or application/*+json), a charset other than UTF-8, or a Content-Encoding (unsupported_media_type). */
+            415: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
             /** @description Schema violation (FastAPI's validation body, application/json) or a request that cannot be designed (application/problem+json with a `code`). */
             422: {
                 headers: {
@@ -3795,6 +3876,15 @@ export interface operations {
             };
             /** @description Request body too large (body_too_large). */
             413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The body is not declared as uncompressed UTF-8 JSON: a Content-Type other than application/json (or application/*+json), a charset other than UTF-8, or a Content-Encoding (unsupported_media_type). */
+            415: {
                 headers: {
                     [name: string]: unknown;
                 };
