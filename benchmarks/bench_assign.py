@@ -1,8 +1,9 @@
 """`designer.assign` against one bare LAPACK solve and scipy's `place_poles` (issue 2).
 
 Diagonal A, B (every agent with its own input) and generic complex eigenvectors.
-The baseline is one `numpy.linalg.solve(V, W)` of the same size and type — the
-unavoidable core of `F = W V⁻¹` — measured in the same process.  `place_poles`
+The baselines are one `numpy.linalg.solve(V, W)` and one `scipy.linalg.solve(V, W)`
+of the same size and type — the unavoidable core of `F = W V⁻¹` — measured in the
+same process, interleaved with the assignments.  `place_poles`
 places eigenvalues only (no eigenvectors) and needs a real self-conjugate set,
 so it gets the same agents with real distinct poles.
 """
@@ -14,17 +15,31 @@ import time
 from pathlib import Path
 
 import numpy as np
+import scipy.linalg as sla
 from scipy.signal import place_poles
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from _common import median_time, report, table  # noqa: E402
+from _common import report, table  # noqa: E402
 
 from designer import assign  # noqa: E402
 
 SIZES = (100, 500, 1000, 2000)
 PLACE_POLES_BUDGET = 60.0  # seconds: skip larger sizes once one run took this long
+
+
+def interleaved_medians(fns: list, repeats: int) -> list[float]:
+    """Median wall time of each of ``fns``, timed in turn ``repeats`` times after a warm-up."""
+    for fn in fns:
+        fn()
+    times: list[list[float]] = [[] for _ in fns]
+    for _ in range(repeats):
+        for k, fn in enumerate(fns):
+            start = time.perf_counter()
+            fn()
+            times[k].append(time.perf_counter() - start)
+    return [float(np.median(t)) for t in times]
 
 
 def main() -> None:
@@ -41,8 +56,15 @@ def main() -> None:
         eig = np.r_[0.0, -np.linspace(1, 3, n - 1)].astype(complex)
         W = rng.normal(size=(n, n)) + 1j * rng.normal(size=(n, n))
         repeats = 5 if n <= 1000 else 3
-        t_solve = median_time(lambda: np.linalg.solve(V, W), repeats)  # noqa: B023
-        t_assign = median_time(lambda: assign(A, B, eig, V), repeats)  # noqa: B023
+        # interleaved, so that a change of the machine's load hits all three alike
+        t_solve, t_scipy, t_assign = interleaved_medians(
+            [
+                lambda: np.linalg.solve(V, W),  # noqa: B023
+                lambda: sla.solve(V, W, check_finite=False),  # noqa: B023
+                lambda: assign(A, B, eig, V),  # noqa: B023
+            ],
+            repeats,
+        )
         result = assign(A, B, eig, V)
         t_pp = float("nan")
         if not place_poles_too_slow:
@@ -55,8 +77,10 @@ def main() -> None:
             [
                 n,
                 t_solve,
+                t_scipy,
                 t_assign,
                 t_assign / t_solve,
+                t_assign / t_scipy,
                 t_pp,
                 t_pp / t_solve,
                 f"{result.residual:.1e}",
@@ -66,8 +90,10 @@ def main() -> None:
         [
             "n",
             "numpy solve (s)",
+            "scipy solve (s)",
             "assign (s)",
             "assign / solve",
+            "assign / scipy solve",
             "place_poles (s)",
             "place_poles / solve",
             "assign residual",
