@@ -524,14 +524,28 @@ def encode_index(arr: Any, encoding: Encoding = "json") -> Any:
     return encode_binary(a, "int64") if encoding == "base64" else _json_numbers(a)
 
 
-def _as_coo(matrix: np.ndarray | sp.sparray | sp.spmatrix) -> sp.coo_array:
+def _coo_parts(
+    matrix: np.ndarray | sp.sparray | sp.spmatrix,
+) -> tuple[tuple[int, int], np.ndarray, np.ndarray, np.ndarray]:
+    """(shape, rows, cols, values) of the stored entries, sorted by row then column.
+
+    A sparse matrix in canonical CSR form (no duplicates, sorted columns) is
+    read off its index arrays directly — scipy's CSR → COO conversion checks
+    and copies them again, a sixth of a five-agent design's answer; other
+    sparse forms are summed into canonical CSR first; a dense array gives
+    its nonzeros.
+    """
     if sp.issparse(matrix):
-        coo = sp.coo_array(sp.csr_array(matrix))  # canonical: duplicates summed, sorted
-    else:
-        dense = np.asarray(matrix)
-        rows, cols = np.nonzero(dense)
-        coo = sp.coo_array((dense[rows, cols], (rows, cols)), shape=dense.shape)
-    return coo
+        csr = matrix if isinstance(matrix, sp.csr_array | sp.csr_matrix) else sp.csr_array(matrix)
+        if not csr.has_canonical_format:
+            csr = sp.csr_array(csr, copy=True)
+            csr.sum_duplicates()
+        counts = np.diff(csr.indptr)
+        rows = np.repeat(np.arange(csr.shape[0], dtype=np.int64), counts)
+        return (int(csr.shape[0]), int(csr.shape[1])), rows, csr.indices, np.asarray(csr.data)
+    dense = np.asarray(matrix)
+    rows, cols = np.nonzero(dense)
+    return (int(dense.shape[0]), int(dense.shape[1])), rows, cols, dense[rows, cols]
 
 
 def encode_matrix(
@@ -566,15 +580,14 @@ def encode_matrix(
         if encoding == "base64":
             return encode_binary(dense, "complex128")
         return {"format": "dense", **encode_complex(dense)}
-    coo = _as_coo(matrix)
-    data = np.asarray(coo.data)
+    shape, rows, cols, data = _coo_parts(matrix)
     re = data.real if np.iscomplexobj(data) else data
     im = data.imag if np.iscomplexobj(data) else np.zeros_like(re, dtype=np.float64)
     return {
         "format": "coo",
-        "shape": [int(coo.shape[0]), int(coo.shape[1])],
-        "row": encode_index(coo.row, encoding),
-        "col": encode_index(coo.col, encoding),
+        "shape": [shape[0], shape[1]],
+        "row": encode_index(rows, encoding),
+        "col": encode_index(cols, encoding),
         "re": encode_real(re, encoding),
         "im": encode_real(im, encoding),
     }
