@@ -37,6 +37,7 @@ __all__ = [
     "ComplexMatrix",
     "DenseMatrix",
     "SparseMatrix",
+    "SparseMatrixInput",
     "IndexArray",
     "RealArray",
     "VectorInput",
@@ -146,7 +147,24 @@ class SparseMatrix(BaseModel):
     row: IndexArray = Field(description="0-based row of each stored entry.")
     col: IndexArray = Field(description="0-based column of each stored entry.")
     re: RealArray = Field(description="Real part of each stored entry.")
-    im: RealArray = Field(description="Imaginary part of each stored entry (optional on input).")
+    im: RealArray = Field(description="Imaginary part of each stored entry.")
+
+
+class SparseMatrixInput(BaseModel):
+    """A sparse matrix in coordinate form, as a request gives it: ``im`` may be left out
+    (a real matrix; duplicates are summed)."""
+
+    format: Literal["coo"] = Field(description="Always `coo`.")
+    shape: list[int] = Field(description="[rows, cols].")
+    row: IndexArray = Field(description="0-based row of each stored entry.")
+    col: IndexArray = Field(description="0-based column of each stored entry.")
+    re: RealArray = Field(description="Real part of each stored entry.")
+    # optional, not nullable: the server takes a coo without `im`, not `"im": null`
+    im: RealArray = Field(
+        None,  # type: ignore[assignment]  # a schema-only model: never instantiated
+        description="Imaginary part of each stored entry; left out for a real matrix.",
+        json_schema_extra=lambda schema: schema.pop("default", None),  # type: ignore[arg-type,misc,return-value]
+    )
 
 
 class VectorInput(RootModel[ComplexVector | BinaryArray | list[float]]):
@@ -158,7 +176,7 @@ class RealVectorInput(RootModel[list[float] | BinaryArray]):
 
 
 class MatrixInput(
-    RootModel[ComplexMatrix | DenseMatrix | SparseMatrix | BinaryArray | list[list[float]]]
+    RootModel[ComplexMatrix | DenseMatrix | SparseMatrixInput | BinaryArray | list[list[float]]]
 ):
     """A matrix: {re, im}, {format: dense}, {format: coo}, binary, or a plain nested array."""
 

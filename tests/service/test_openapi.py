@@ -77,6 +77,7 @@ def test_every_request_object_has_an_example():
         "ComplexMatrix",
         "DenseMatrix",
         "SparseMatrix",
+        "SparseMatrixInput",
     }  # documented by the conventions, not examples
     seen: set[str] = set()
 

@@ -103,3 +103,17 @@ def test_duplicates_are_found_at_any_depth(text):
 def test_distinct_keys_are_accepted(text):
     assert parse(text) == orjson.loads(text)
     assert parse_and_pack(text)[0] == "ok"
+
+
+def test_coo_without_im_is_accepted_and_documented_as_optional(client):
+    """The schema states what the server takes: a real coo matrix may leave out ``im``."""
+    schema = client.get("/openapi.json").json()["components"]["schemas"]["SparseMatrixInput"]
+    assert "im" not in schema["required"] and "re" in schema["required"]
+    body = dict(SQUARE)
+    body["B"] = {"format": "coo", "shape": [4, 4], "row": [0, 1, 2, 3], "col": [0, 1, 2, 3],
+                 "re": [1, 1, 1, 1]}  # fmt: skip
+    r = client.post("/v1/assign", json=body)
+    assert r.status_code == 200, r.text
+    # answers always carry im (the response form keeps it required)
+    out = client.get("/openapi.json").json()["components"]["schemas"]["SparseMatrix"]
+    assert "im" in out["required"]
