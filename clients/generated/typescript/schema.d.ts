@@ -1869,7 +1869,7 @@ export interface components {
          * MatrixInput
          * @description A matrix: {re, im}, {format: dense}, {format: coo}, binary, or a plain nested array.
          */
-        MatrixInput: components["schemas"]["ComplexMatrix"] | components["schemas"]["DenseMatrix"] | components["schemas"]["SparseMatrix"] | components["schemas"]["BinaryArray"] | number[][];
+        MatrixInput: components["schemas"]["ComplexMatrix"] | components["schemas"]["DenseMatrix"] | components["schemas"]["SparseMatrixInput"] | components["schemas"]["BinaryArray"] | number[][];
         /**
          * MatrixOut
          * @description A complex matrix: {format: dense}, {format: coo}, or complex128 binary (dense, base64).
@@ -2688,8 +2688,34 @@ export interface components {
              * @constant
              */
             format: "coo";
-            /** @description Imaginary part of each stored entry (optional on input). */
+            /** @description Imaginary part of each stored entry. */
             im: components["schemas"]["RealArray"];
+            /** @description Real part of each stored entry. */
+            re: components["schemas"]["RealArray"];
+            /** @description 0-based row of each stored entry. */
+            row: components["schemas"]["IndexArray"];
+            /**
+             * Shape
+             * @description [rows, cols].
+             */
+            shape: number[];
+        };
+        /**
+         * SparseMatrixInput
+         * @description A sparse matrix in coordinate form, as a request gives it: ``im`` may be left out
+         *     (a real matrix; duplicates are summed).
+         */
+        SparseMatrixInput: {
+            /** @description 0-based column of each stored entry. */
+            col: components["schemas"]["IndexArray"];
+            /**
+             * Format
+             * @description Always `coo`.
+             * @constant
+             */
+            format: "coo";
+            /** @description Imaginary part of each stored entry; left out for a real matrix. */
+            im?: components["schemas"]["RealArray"];
             /** @description Real part of each stored entry. */
             re: components["schemas"]["RealArray"];
             /** @description 0-based row of each stored entry. */

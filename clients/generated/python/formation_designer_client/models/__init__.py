@@ -71,6 +71,7 @@ from .simulate_request_method import SimulateRequestMethod
 from .simulate_response import SimulateResponse
 from .solver_stats_out import SolverStatsOut
 from .sparse_matrix import SparseMatrix
+from .sparse_matrix_input import SparseMatrixInput
 from .svg_out import SvgOut
 from .team_agents import TeamAgents
 from .team_model import TeamModel
@@ -158,6 +159,7 @@ __all__ = (
     "SimulateResponse",
     "SolverStatsOut",
     "SparseMatrix",
+    "SparseMatrixInput",
     "SvgOut",
     "TeamAgents",
     "TeamModel",

@@ -20,7 +20,7 @@ if TYPE_CHECKING:
   from ..models.complex_vector import ComplexVector
   from ..models.dense_matrix import DenseMatrix
   from ..models.simulate_options import SimulateOptions
-  from ..models.sparse_matrix import SparseMatrix
+  from ..models.sparse_matrix_input import SparseMatrixInput
 
 
 
@@ -35,14 +35,14 @@ class AssignRequest:
     """ Find F with (A + B F) V = V J for the given eigenvalues, eigenvectors and Jordan blocks.
 
         Attributes:
-            a (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix): A matrix: {re, im}, {format:
-                dense}, {format: coo}, binary, or a plain nested array.
-            b (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix): A matrix: {re, im}, {format:
-                dense}, {format: coo}, binary, or a plain nested array.
+            a (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput): A matrix: {re, im},
+                {format: dense}, {format: coo}, binary, or a plain nested array.
+            b (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput): A matrix: {re, im},
+                {format: dense}, {format: coo}, binary, or a plain nested array.
             eigenvalues (BinaryArray | ComplexVector | list[float]): A vector: {re, im}, a plain array of real numbers, or
                 the binary form.
-            eigenvectors (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix): A matrix: {re, im},
-                {format: dense}, {format: coo}, binary, or a plain nested array.
+            eigenvectors (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput): A matrix: {re,
+                im}, {format: dense}, {format: coo}, binary, or a plain nested array.
             block_sizes (list[int] | None | Unset): Jordan block sizes summing to n (default all 1); inside a block the
                 columns form a chain (M − λI) v_j = v_{j−1}.
             encoding (AssignRequestEncoding | Unset): `json` (default): arrays as JSON numbers, complex ones as {re, im}.
@@ -58,10 +58,10 @@ class AssignRequest:
             tol (float | Unset): Relative zero tolerance: |M[i,j]| ≤ tol·max(1, max|M|) counts as no edge. Default: 1e-09.
      """
 
-    a: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix
-    b: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix
+    a: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput
+    b: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput
     eigenvalues: BinaryArray | ComplexVector | list[float]
-    eigenvectors: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix
+    eigenvectors: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput
     block_sizes: list[int] | None | Unset = UNSET
     encoding: AssignRequestEncoding | Unset = AssignRequestEncoding.JSON
     output: AssignRequestOutput | Unset = AssignRequestOutput.AUTO
@@ -80,13 +80,13 @@ class AssignRequest:
         from ..models.complex_vector import ComplexVector # noqa: PLC0415
         from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
         from ..models.simulate_options import SimulateOptions # noqa: PLC0415
-        from ..models.sparse_matrix import SparseMatrix # noqa: PLC0415
+        from ..models.sparse_matrix_input import SparseMatrixInput # noqa: PLC0415
         a: dict[str, Any] | list[list[float]]
         if isinstance(self.a, ComplexMatrix):
             a = self.a.to_dict()
         elif isinstance(self.a, DenseMatrix):
             a = self.a.to_dict()
-        elif isinstance(self.a, SparseMatrix):
+        elif isinstance(self.a, SparseMatrixInput):
             a = self.a.to_dict()
         elif isinstance(self.a, BinaryArray):
             a = self.a.to_dict()
@@ -106,7 +106,7 @@ class AssignRequest:
             b = self.b.to_dict()
         elif isinstance(self.b, DenseMatrix):
             b = self.b.to_dict()
-        elif isinstance(self.b, SparseMatrix):
+        elif isinstance(self.b, SparseMatrixInput):
             b = self.b.to_dict()
         elif isinstance(self.b, BinaryArray):
             b = self.b.to_dict()
@@ -137,7 +137,7 @@ class AssignRequest:
             eigenvectors = self.eigenvectors.to_dict()
         elif isinstance(self.eigenvectors, DenseMatrix):
             eigenvectors = self.eigenvectors.to_dict()
-        elif isinstance(self.eigenvectors, SparseMatrix):
+        elif isinstance(self.eigenvectors, SparseMatrixInput):
             eigenvectors = self.eigenvectors.to_dict()
         elif isinstance(self.eigenvectors, BinaryArray):
             eigenvectors = self.eigenvectors.to_dict()
@@ -225,9 +225,9 @@ class AssignRequest:
         from ..models.complex_vector import ComplexVector # noqa: PLC0415
         from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
         from ..models.simulate_options import SimulateOptions # noqa: PLC0415
-        from ..models.sparse_matrix import SparseMatrix # noqa: PLC0415
+        from ..models.sparse_matrix_input import SparseMatrixInput # noqa: PLC0415
         d = dict(src_dict)
-        def _parse_a(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix:
+        def _parse_a(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
@@ -251,7 +251,7 @@ class AssignRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_2 = SparseMatrix.from_dict(data)
+                componentsschemas_matrix_input_type_2 = SparseMatrixInput.from_dict(data)
 
 
 
@@ -282,7 +282,7 @@ class AssignRequest:
         a = _parse_a(d.pop("A"))
 
 
-        def _parse_b(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix:
+        def _parse_b(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
@@ -306,7 +306,7 @@ class AssignRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_2 = SparseMatrix.from_dict(data)
+                componentsschemas_matrix_input_type_2 = SparseMatrixInput.from_dict(data)
 
 
 
@@ -367,7 +367,7 @@ class AssignRequest:
         eigenvalues = _parse_eigenvalues(d.pop("eigenvalues"))
 
 
-        def _parse_eigenvectors(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix:
+        def _parse_eigenvectors(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
@@ -391,7 +391,7 @@ class AssignRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_2 = SparseMatrix.from_dict(data)
+                componentsschemas_matrix_input_type_2 = SparseMatrixInput.from_dict(data)
 
 
 

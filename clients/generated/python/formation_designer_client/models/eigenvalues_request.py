@@ -23,7 +23,7 @@ if TYPE_CHECKING:
   from ..models.edge_ref import EdgeRef
   from ..models.fixed_eigenvalue import FixedEigenvalue
   from ..models.matrix_agents import MatrixAgents
-  from ..models.sparse_matrix import SparseMatrix
+  from ..models.sparse_matrix_input import SparseMatrixInput
 
 
 
@@ -39,8 +39,8 @@ class EigenvaluesRequest:
 
         Attributes:
             agents (DiagonalAgents | MatrixAgents): The agents: ``{a, b}`` (diagonal) or ``{A, B}`` (full matrices).
-            eigenvectors (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix): A matrix: {re, im},
-                {format: dense}, {format: coo}, binary, or a plain nested array.
+            eigenvectors (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput): A matrix: {re,
+                im}, {format: dense}, {format: coo}, binary, or a plain nested array.
             encoding (EigenvaluesRequestEncoding | Unset): `json` (default): arrays as JSON numbers, complex ones as {re,
                 im}. `base64`: arrays in the binary form {dtype, shape, base64}. Default: EigenvaluesRequestEncoding.JSON.
             fixed (list[FixedEigenvalue] | Unset): Eigenvalues to keep as given.
@@ -61,7 +61,7 @@ class EigenvaluesRequest:
      """
 
     agents: DiagonalAgents | MatrixAgents
-    eigenvectors: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix
+    eigenvectors: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput
     encoding: EigenvaluesRequestEncoding | Unset = EigenvaluesRequestEncoding.JSON
     fixed: list[FixedEigenvalue] | Unset = UNSET
     formation_index: int | Unset = 0
@@ -88,7 +88,7 @@ class EigenvaluesRequest:
         from ..models.edge_ref import EdgeRef # noqa: PLC0415
         from ..models.fixed_eigenvalue import FixedEigenvalue # noqa: PLC0415
         from ..models.matrix_agents import MatrixAgents # noqa: PLC0415
-        from ..models.sparse_matrix import SparseMatrix # noqa: PLC0415
+        from ..models.sparse_matrix_input import SparseMatrixInput # noqa: PLC0415
         agents: dict[str, Any]
         if isinstance(self.agents, DiagonalAgents):
             agents = self.agents.to_dict()
@@ -101,7 +101,7 @@ class EigenvaluesRequest:
             eigenvectors = self.eigenvectors.to_dict()
         elif isinstance(self.eigenvectors, DenseMatrix):
             eigenvectors = self.eigenvectors.to_dict()
-        elif isinstance(self.eigenvectors, SparseMatrix):
+        elif isinstance(self.eigenvectors, SparseMatrixInput):
             eigenvectors = self.eigenvectors.to_dict()
         elif isinstance(self.eigenvectors, BinaryArray):
             eigenvectors = self.eigenvectors.to_dict()
@@ -231,7 +231,7 @@ class EigenvaluesRequest:
         from ..models.edge_ref import EdgeRef # noqa: PLC0415
         from ..models.fixed_eigenvalue import FixedEigenvalue # noqa: PLC0415
         from ..models.matrix_agents import MatrixAgents # noqa: PLC0415
-        from ..models.sparse_matrix import SparseMatrix # noqa: PLC0415
+        from ..models.sparse_matrix_input import SparseMatrixInput # noqa: PLC0415
         d = dict(src_dict)
         def _parse_agents(data: object) -> DiagonalAgents | MatrixAgents:
             try:
@@ -255,7 +255,7 @@ class EigenvaluesRequest:
         agents = _parse_agents(d.pop("agents"))
 
 
-        def _parse_eigenvectors(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix:
+        def _parse_eigenvectors(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
@@ -279,7 +279,7 @@ class EigenvaluesRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_2 = SparseMatrix.from_dict(data)
+                componentsschemas_matrix_input_type_2 = SparseMatrixInput.from_dict(data)
 
 
 

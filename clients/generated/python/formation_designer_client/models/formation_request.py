@@ -23,7 +23,7 @@ if TYPE_CHECKING:
   from ..models.diagonal_agents import DiagonalAgents
   from ..models.matrix_agents import MatrixAgents
   from ..models.simulate_options import SimulateOptions
-  from ..models.sparse_matrix import SparseMatrix
+  from ..models.sparse_matrix_input import SparseMatrixInput
   from ..models.team_agents import TeamAgents
 
 
@@ -47,7 +47,7 @@ class FormationRequest:
             block_sizes (list[int] | None | Unset): custom only: Jordan block sizes.
             eigenvalues (BinaryArray | ComplexVector | list[float] | None | Unset): star/tree: per agent (0 at the root) or
                 for the n − 1 others; custom: one per eigenvector column. Default −margin.
-            eigenvectors (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrix | Unset):
+            eigenvectors (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrixInput | Unset):
                 custom only: n×n eigenvectors as columns, f the column of 0.
             encoding (FormationRequestEncoding | Unset): `json` (default): arrays as JSON numbers, complex ones as {re, im}.
                 `base64`: arrays in the binary form {dtype, shape, base64}. Default: FormationRequestEncoding.JSON.
@@ -70,7 +70,7 @@ class FormationRequest:
     formation: BinaryArray | ComplexVector | list[float]
     block_sizes: list[int] | None | Unset = UNSET
     eigenvalues: BinaryArray | ComplexVector | list[float] | None | Unset = UNSET
-    eigenvectors: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrix | Unset = UNSET
+    eigenvectors: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrixInput | Unset = UNSET
     encoding: FormationRequestEncoding | Unset = FormationRequestEncoding.JSON
     margin: float | Unset = 1.0
     output: FormationRequestOutput | Unset = FormationRequestOutput.AUTO
@@ -93,7 +93,7 @@ class FormationRequest:
         from ..models.diagonal_agents import DiagonalAgents # noqa: PLC0415
         from ..models.matrix_agents import MatrixAgents # noqa: PLC0415
         from ..models.simulate_options import SimulateOptions # noqa: PLC0415
-        from ..models.sparse_matrix import SparseMatrix # noqa: PLC0415
+        from ..models.sparse_matrix_input import SparseMatrixInput # noqa: PLC0415
         from ..models.team_agents import TeamAgents # noqa: PLC0415
         agents: dict[str, Any]
         if isinstance(self.agents, DiagonalAgents):
@@ -146,7 +146,7 @@ class FormationRequest:
             eigenvectors = self.eigenvectors.to_dict()
         elif isinstance(self.eigenvectors, DenseMatrix):
             eigenvectors = self.eigenvectors.to_dict()
-        elif isinstance(self.eigenvectors, SparseMatrix):
+        elif isinstance(self.eigenvectors, SparseMatrixInput):
             eigenvectors = self.eigenvectors.to_dict()
         elif isinstance(self.eigenvectors, BinaryArray):
             eigenvectors = self.eigenvectors.to_dict()
@@ -256,7 +256,7 @@ class FormationRequest:
         from ..models.diagonal_agents import DiagonalAgents # noqa: PLC0415
         from ..models.matrix_agents import MatrixAgents # noqa: PLC0415
         from ..models.simulate_options import SimulateOptions # noqa: PLC0415
-        from ..models.sparse_matrix import SparseMatrix # noqa: PLC0415
+        from ..models.sparse_matrix_input import SparseMatrixInput # noqa: PLC0415
         from ..models.team_agents import TeamAgents # noqa: PLC0415
         d = dict(src_dict)
         def _parse_agents(data: object) -> DiagonalAgents | MatrixAgents | TeamAgents:
@@ -377,7 +377,7 @@ class FormationRequest:
         eigenvalues = _parse_eigenvalues(d.pop("eigenvalues", UNSET))
 
 
-        def _parse_eigenvectors(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrix | Unset:
+        def _parse_eigenvectors(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrixInput | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -405,7 +405,7 @@ class FormationRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_2 = SparseMatrix.from_dict(data)
+                componentsschemas_matrix_input_type_2 = SparseMatrixInput.from_dict(data)
 
 
 
@@ -435,7 +435,7 @@ class FormationRequest:
                 return componentsschemas_matrix_input_type_4
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrix | Unset, data)
+            return cast(BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrixInput | Unset, data)
 
         eigenvectors = _parse_eigenvectors(d.pop("eigenvectors", UNSET))
 

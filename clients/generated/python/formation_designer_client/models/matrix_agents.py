@@ -14,7 +14,7 @@ if TYPE_CHECKING:
   from ..models.binary_array import BinaryArray
   from ..models.complex_matrix import ComplexMatrix
   from ..models.dense_matrix import DenseMatrix
-  from ..models.sparse_matrix import SparseMatrix
+  from ..models.sparse_matrix_input import SparseMatrixInput
 
 
 
@@ -29,14 +29,14 @@ class MatrixAgents:
     """ Agents with general dynamics ``ẋ = A x + B u``.
 
         Attributes:
-            a (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix): A matrix: {re, im}, {format:
-                dense}, {format: coo}, binary, or a plain nested array.
-            b (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix): A matrix: {re, im}, {format:
-                dense}, {format: coo}, binary, or a plain nested array.
+            a (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput): A matrix: {re, im},
+                {format: dense}, {format: coo}, binary, or a plain nested array.
+            b (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput): A matrix: {re, im},
+                {format: dense}, {format: coo}, binary, or a plain nested array.
      """
 
-    a: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix
-    b: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix
+    a: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput
+    b: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput
 
 
 
@@ -46,13 +46,13 @@ class MatrixAgents:
         from ..models.binary_array import BinaryArray # noqa: PLC0415
         from ..models.complex_matrix import ComplexMatrix # noqa: PLC0415
         from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
-        from ..models.sparse_matrix import SparseMatrix # noqa: PLC0415
+        from ..models.sparse_matrix_input import SparseMatrixInput # noqa: PLC0415
         a: dict[str, Any] | list[list[float]]
         if isinstance(self.a, ComplexMatrix):
             a = self.a.to_dict()
         elif isinstance(self.a, DenseMatrix):
             a = self.a.to_dict()
-        elif isinstance(self.a, SparseMatrix):
+        elif isinstance(self.a, SparseMatrixInput):
             a = self.a.to_dict()
         elif isinstance(self.a, BinaryArray):
             a = self.a.to_dict()
@@ -72,7 +72,7 @@ class MatrixAgents:
             b = self.b.to_dict()
         elif isinstance(self.b, DenseMatrix):
             b = self.b.to_dict()
-        elif isinstance(self.b, SparseMatrix):
+        elif isinstance(self.b, SparseMatrixInput):
             b = self.b.to_dict()
         elif isinstance(self.b, BinaryArray):
             b = self.b.to_dict()
@@ -104,9 +104,9 @@ class MatrixAgents:
         from ..models.binary_array import BinaryArray # noqa: PLC0415
         from ..models.complex_matrix import ComplexMatrix # noqa: PLC0415
         from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
-        from ..models.sparse_matrix import SparseMatrix # noqa: PLC0415
+        from ..models.sparse_matrix_input import SparseMatrixInput # noqa: PLC0415
         d = dict(src_dict)
-        def _parse_a(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix:
+        def _parse_a(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
@@ -130,7 +130,7 @@ class MatrixAgents:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_2 = SparseMatrix.from_dict(data)
+                componentsschemas_matrix_input_type_2 = SparseMatrixInput.from_dict(data)
 
 
 
@@ -161,7 +161,7 @@ class MatrixAgents:
         a = _parse_a(d.pop("A"))
 
 
-        def _parse_b(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix:
+        def _parse_b(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
@@ -185,7 +185,7 @@ class MatrixAgents:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_2 = SparseMatrix.from_dict(data)
+                componentsschemas_matrix_input_type_2 = SparseMatrixInput.from_dict(data)
 
 
 

@@ -16,7 +16,7 @@ if TYPE_CHECKING:
   from ..models.complex_matrix import ComplexMatrix
   from ..models.complex_vector import ComplexVector
   from ..models.dense_matrix import DenseMatrix
-  from ..models.sparse_matrix import SparseMatrix
+  from ..models.sparse_matrix_input import SparseMatrixInput
 
 
 
@@ -33,14 +33,14 @@ class PredictRequest:
         Attributes:
             eigenvalues (BinaryArray | ComplexVector | list[float]): A vector: {re, im}, a plain array of real numbers, or
                 the binary form.
-            eigenvectors (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix): A matrix: {re, im},
-                {format: dense}, {format: coo}, binary, or a plain nested array.
+            eigenvectors (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput): A matrix: {re,
+                im}, {format: dense}, {format: coo}, binary, or a plain nested array.
             block_sizes (list[int] | None | Unset): Jordan block sizes summing to n (default all 1).
             tol (float | Unset): Relative zero tolerance: |M[i,j]| ≤ tol·max(1, max|M|) counts as no edge. Default: 1e-09.
      """
 
     eigenvalues: BinaryArray | ComplexVector | list[float]
-    eigenvectors: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix
+    eigenvectors: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput
     block_sizes: list[int] | None | Unset = UNSET
     tol: float | Unset = 1e-09
 
@@ -53,7 +53,7 @@ class PredictRequest:
         from ..models.complex_matrix import ComplexMatrix # noqa: PLC0415
         from ..models.complex_vector import ComplexVector # noqa: PLC0415
         from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
-        from ..models.sparse_matrix import SparseMatrix # noqa: PLC0415
+        from ..models.sparse_matrix_input import SparseMatrixInput # noqa: PLC0415
         eigenvalues: dict[str, Any] | list[float]
         if isinstance(self.eigenvalues, ComplexVector):
             eigenvalues = self.eigenvalues.to_dict()
@@ -70,7 +70,7 @@ class PredictRequest:
             eigenvectors = self.eigenvectors.to_dict()
         elif isinstance(self.eigenvectors, DenseMatrix):
             eigenvectors = self.eigenvectors.to_dict()
-        elif isinstance(self.eigenvectors, SparseMatrix):
+        elif isinstance(self.eigenvectors, SparseMatrixInput):
             eigenvectors = self.eigenvectors.to_dict()
         elif isinstance(self.eigenvectors, BinaryArray):
             eigenvectors = self.eigenvectors.to_dict()
@@ -119,7 +119,7 @@ class PredictRequest:
         from ..models.complex_matrix import ComplexMatrix # noqa: PLC0415
         from ..models.complex_vector import ComplexVector # noqa: PLC0415
         from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
-        from ..models.sparse_matrix import SparseMatrix # noqa: PLC0415
+        from ..models.sparse_matrix_input import SparseMatrixInput # noqa: PLC0415
         d = dict(src_dict)
         def _parse_eigenvalues(data: object) -> BinaryArray | ComplexVector | list[float]:
             try:
@@ -151,7 +151,7 @@ class PredictRequest:
         eigenvalues = _parse_eigenvalues(d.pop("eigenvalues"))
 
 
-        def _parse_eigenvectors(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix:
+        def _parse_eigenvectors(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
@@ -175,7 +175,7 @@ class PredictRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_2 = SparseMatrix.from_dict(data)
+                componentsschemas_matrix_input_type_2 = SparseMatrixInput.from_dict(data)
 
 
 

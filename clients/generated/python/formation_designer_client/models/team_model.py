@@ -17,7 +17,7 @@ if TYPE_CHECKING:
   from ..models.complex_matrix import ComplexMatrix
   from ..models.complex_vector import ComplexVector
   from ..models.dense_matrix import DenseMatrix
-  from ..models.sparse_matrix import SparseMatrix
+  from ..models.sparse_matrix_input import SparseMatrixInput
 
 
 
@@ -34,10 +34,10 @@ class TeamModel:
         Attributes:
             kind (TeamModelKind): first_order: the paper's ẋ = a x + b u; double_integrator: ṗ = v, v̇ = −damping·v +
                 gain·u; integrator_chain: `order` integrators in series, the last damped; matrices: any (A, B, C).
-            A (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrix | Unset): matrices: the
-                state matrix (n×n).
-            B (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrix | Unset): matrices: the
-                input matrix (n×m).
+            A (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrixInput | Unset): matrices:
+                the state matrix (n×n).
+            B (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrixInput | Unset): matrices:
+                the input matrix (n×m).
             c (BinaryArray | ComplexVector | list[float] | None | Unset): matrices: the position row (n).
             a (float | None | Unset): first_order: the drift a.
             b (float | None | Unset): first_order: the input gain b ≠ 0.
@@ -48,8 +48,8 @@ class TeamModel:
      """
 
     kind: TeamModelKind
-    A: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrix | Unset = UNSET
-    B: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrix | Unset = UNSET
+    A: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrixInput | Unset = UNSET
+    B: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrixInput | Unset = UNSET
     c: BinaryArray | ComplexVector | list[float] | None | Unset = UNSET
     a: float | None | Unset = UNSET
     b: float | None | Unset = UNSET
@@ -67,7 +67,7 @@ class TeamModel:
         from ..models.complex_matrix import ComplexMatrix # noqa: PLC0415
         from ..models.complex_vector import ComplexVector # noqa: PLC0415
         from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
-        from ..models.sparse_matrix import SparseMatrix # noqa: PLC0415
+        from ..models.sparse_matrix_input import SparseMatrixInput # noqa: PLC0415
         kind = self.kind.value
 
         A: dict[str, Any] | list[list[float]] | None | Unset
@@ -77,7 +77,7 @@ class TeamModel:
             A = self.A.to_dict()
         elif isinstance(self.A, DenseMatrix):
             A = self.A.to_dict()
-        elif isinstance(self.A, SparseMatrix):
+        elif isinstance(self.A, SparseMatrixInput):
             A = self.A.to_dict()
         elif isinstance(self.A, BinaryArray):
             A = self.A.to_dict()
@@ -100,7 +100,7 @@ class TeamModel:
             B = self.B.to_dict()
         elif isinstance(self.B, DenseMatrix):
             B = self.B.to_dict()
-        elif isinstance(self.B, SparseMatrix):
+        elif isinstance(self.B, SparseMatrixInput):
             B = self.B.to_dict()
         elif isinstance(self.B, BinaryArray):
             B = self.B.to_dict()
@@ -201,14 +201,14 @@ class TeamModel:
         from ..models.complex_matrix import ComplexMatrix # noqa: PLC0415
         from ..models.complex_vector import ComplexVector # noqa: PLC0415
         from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
-        from ..models.sparse_matrix import SparseMatrix # noqa: PLC0415
+        from ..models.sparse_matrix_input import SparseMatrixInput # noqa: PLC0415
         d = dict(src_dict)
         kind = TeamModelKind(d.pop("kind"))
 
 
 
 
-        def _parse_A(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrix | Unset:
+        def _parse_A(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrixInput | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -236,7 +236,7 @@ class TeamModel:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_2 = SparseMatrix.from_dict(data)
+                componentsschemas_matrix_input_type_2 = SparseMatrixInput.from_dict(data)
 
 
 
@@ -266,12 +266,12 @@ class TeamModel:
                 return componentsschemas_matrix_input_type_4
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrix | Unset, data)
+            return cast(BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrixInput | Unset, data)
 
         A = _parse_A(d.pop("A", UNSET))
 
 
-        def _parse_B(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrix | Unset:
+        def _parse_B(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrixInput | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -299,7 +299,7 @@ class TeamModel:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_2 = SparseMatrix.from_dict(data)
+                componentsschemas_matrix_input_type_2 = SparseMatrixInput.from_dict(data)
 
 
 
@@ -329,7 +329,7 @@ class TeamModel:
                 return componentsschemas_matrix_input_type_4
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrix | Unset, data)
+            return cast(BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrixInput | Unset, data)
 
         B = _parse_B(d.pop("B", UNSET))
 
