@@ -1,4 +1,4 @@
-"""Private building blocks of the convex models in :mod:`designer.optimize` (SPEC §5, §6).
+"""Private building blocks of the convex models in :mod:`designer.optimize` (docs/theory.md §5, §6).
 
 - :func:`solve` runs cvxpy with Clarabel named explicitly, passes the time
   limit, and turns the status into :class:`SolverStats` or an error

@@ -1,4 +1,4 @@
-"""Repairing a gain so that forbidden edges disappear (paper Section III.B; SPEC §5).
+"""Repairing a gain so that forbidden edges disappear (paper Section III.B; docs/theory.md §5).
 
 The paper's method ("topology constrained eigenstructure assignment", inspired
 by the constrained feedback of Andry, Shapiro & Chung 1983): the assigned
@@ -257,7 +257,7 @@ def repair(
     tol: float = DEFAULT_TOL,
     **options: Any,
 ) -> RepairResult:
-    """Remove forbidden edges from a formation gain (paper Section III.B; SPEC §5).
+    """Remove forbidden edges from a formation gain (paper Section III.B; docs/theory.md §5).
 
     Parameters
     ----------
@@ -315,7 +315,7 @@ def repair(
     must leave ``M f = 0`` within ``tol`` and move no eigenvalue by half the
     margin (Bauer–Fike), else a note says so.  With a non-diagonal ``A`` the
     forbidden entries are those of the gain (what agent ``target`` must
-    receive, SPEC §1); physical coupling in ``A`` stays in the closed loop.
+    receive, docs/theory.md §1); physical coupling in ``A`` stays in the closed loop.
 
     Examples
     --------
@@ -347,7 +347,7 @@ def repair(
             "whose convergence conditions are different (rigid: M 1 = 0, M f = 0 and two "
             "roots; circular: M 1 = 0, M f = jb f), so neither the pseudo-inverse repair's "
             "check nor the convex certificate applies. To avoid an edge, design the formation "
-            "again with eigenvectors whose coefficient for that edge is zero (SPEC §6, "
+            "again with eigenvectors whose coefficient for that edge is zero (docs/theory.md §6, "
             "designer.edge_coefficients), and check the new design's verification.",
             problem=str(design_or_gain.problem),
         )

@@ -41,7 +41,7 @@ class _Certificate:
 
 
 def _gershgorin_coordinates(V: np.ndarray, f: np.ndarray) -> _Certificate:
-    """Eigen-coordinates with ``f`` first: ``G' = (V⁻¹ M V)[1:, 1:]`` (SPEC §5, SOCP)."""
+    """Eigen-coordinates with ``f`` first: ``G' = (V⁻¹ M V)[1:, 1:]`` (docs/theory.md §5, SOCP)."""
     n = V.shape[0]
     fn = f / np.linalg.norm(f)
     norms = np.maximum(np.linalg.norm(V, axis=0), 1e-300)
@@ -72,7 +72,7 @@ def _gershgorin_coordinates(V: np.ndarray, f: np.ndarray) -> _Certificate:
 
 
 def _lyapunov_coordinates(M: np.ndarray, f: np.ndarray, alpha: float) -> _Certificate:
-    """``T = [f, Q]``, ``G = Qᴴ M Q``; ``P`` from ``(G₀+sI)ᴴ P + P (G₀+sI) = −I`` (SPEC §5)."""
+    """``T = [f, Q]``, ``G = Qᴴ M Q``; ``P`` from ``(G₀+sI)ᴴ P + P (G₀+sI) = −I`` (theory §5)."""
     if _is_real(M, f):
         # real data: real coordinates, a real LMI of size n − 1 (not 2(n − 1))
         Q = sla.null_space(np.real(f)[None, :])

@@ -49,7 +49,7 @@ from .repair import _certificate_dict
 
 
 def _tree_eigenvectors(f: np.ndarray, parent: np.ndarray, root: int, lam: np.ndarray) -> np.ndarray:
-    """Eigenvectors of the tree closed form (SPEC §4), in closed form.
+    """Eigenvectors of the tree closed form (docs/theory.md §4), in closed form.
 
     Column ``root`` is ``f``; column ``i`` (eigenvalue ``λ_i``) is supported on
     the subtree of ``i``: ``v[i] = 1`` and, parents first,
@@ -104,12 +104,12 @@ def design_topology(
     tol: float = DEFAULT_TOL,
     time_limit: float = 30.0,
 ) -> FormationDesign:
-    """A formation gain whose graph uses only allowed edges (SPEC §6; the paper's open problem).
+    """A formation gain whose graph uses only allowed edges (docs/theory.md §6).
 
     1. A breadth-first spanning tree of the allowed graph from a root that
        reaches every node (:func:`designer.topologies.spanning_tree`); none
        means no design exists.
-    2. The tree closed form (SPEC §4) with eigenvalue ``−alpha (1 + depth)`` at
+    2. The tree closed form (docs/theory.md §4) with eigenvalue ``−alpha (1 + depth)`` at
        each node: distinct along every root path, so the start is
        diagonalizable, its eigenvectors are known in closed form, and it
        certifiably decays at twice the rate ``alpha``.
@@ -173,7 +173,7 @@ def design_topology(
     (real ``f``).  Re-centring rounds rebuild the model (see
     :func:`convex_repair`).  The allowed edges constrain the gain's pattern —
     what the agents exchange; with a coupled ``A`` the closed loop also shows
-    the physical coupling (SPEC §1).
+    the physical coupling (docs/theory.md §1).
 
     Examples
     --------

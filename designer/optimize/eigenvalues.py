@@ -384,7 +384,7 @@ def choose_eigenvalues(
     tol: float = DEFAULT_TOL,
     time_limit: float = 30.0,
 ) -> EigenvalueChoice:
-    """Choose eigenvalues for fixed eigenvectors so that requested edges are absent (SPEC §6).
+    """Choose eigenvalues for fixed eigenvectors so that requested edges are absent (theory §6).
 
     With ``V`` fixed and invertible, ``M = V Λ V⁻¹`` is diagonalizable for
     every ``λ`` and each entry ``M[i, j] = c_ij · λ`` is linear in the
@@ -432,7 +432,7 @@ def choose_eigenvalues(
     rounds : int
         Reweighting rounds for ``"sparsity"``.
     tol : float
-        Relative zero tolerance (SPEC §1).
+        Relative zero tolerance (docs/theory.md §1).
     time_limit : float
         Seconds, passed to Clarabel for each solve.
 
@@ -469,7 +469,7 @@ def choose_eigenvalues(
     Examples
     --------
     The paper's Example 2 eigenvectors: forbidding edge 3 → 1 (paper's entry
-    (2, 4)) forces ``λ₁ = λ₄`` (SPEC §6).
+    (2, 4)) forces ``λ₁ = λ₄`` (docs/theory.md §6).
 
     >>> import numpy as np
     >>> from designer import choose_eigenvalues

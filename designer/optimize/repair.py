@@ -62,7 +62,7 @@ def convex_repair(
     tol: float = DEFAULT_TOL,
     time_limit: float = 30.0,
 ) -> RepairResult:
-    """Certified repair: the smallest gain change that removes forbidden edges (SPEC §5).
+    """Certified repair: the smallest gain change that removes forbidden edges (docs/theory.md §5).
 
     Minimise ``‖F̂ − F‖_F`` over the free entries of ``F̂`` (the original
     pattern and the diagonal, minus the forbidden entries; every off-diagonal
