@@ -11,6 +11,7 @@ from __future__ import annotations
 # -- affine formations in d dimensions (designer/affine.py, anchors.py) ----------
 from .affine import AffineDesign, AffineMap, AffineVerification, affine_formation, similar_copy
 from .affine_simulate import AffineTrajectory, simulate_affine
+from .affine_team import AffineTeamDesign, affine_team_formation
 
 # -- formations (Problems 1–3) and general agents (Section IV) -----------------
 from .agents import Agents, as_agents
@@ -149,6 +150,8 @@ __all__ = [
     "AnchorPlan",
     "simulate_affine",
     "AffineTrajectory",
+    "affine_team_formation",
+    "AffineTeamDesign",
     # teams
     "AgentModel",
     "Team",

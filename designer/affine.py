@@ -46,6 +46,7 @@ __all__ = [
     "similar_copy",
     "DENSE_CHECK_MAX",
     "MAX_AMPLIFICATION",
+    "checked_plan",
 ]
 
 #: up to this many agents the verification also runs a dense eigen-solve and SVD
@@ -309,6 +310,34 @@ def _anchor_plan(
     if allowed is not None:
         return anchors_from_allowed(P, allowed, leaders=leaders)
     return automatic_anchors(P, leaders=leaders)
+
+
+def checked_plan(
+    P: Any, *, leaders: Any = None, anchors: Any = None, allowed: Any = None
+) -> tuple[np.ndarray, AnchorPlan]:
+    """``P`` checked and its anchor plan, refused when its amplification is too large.
+
+    Shared by :func:`affine_formation` and :func:`designer.affine_team.affine_team_formation`.
+
+    Raises
+    ------
+    IllConditionedError
+        Amplification above :data:`MAX_AMPLIFICATION` (the agents are named).
+    """
+    plan = _anchor_plan(P, leaders=leaders, anchors=anchors, allowed=allowed)
+    amplification = float(plan.amplification.max())
+    if not amplification <= MAX_AMPLIFICATION:
+        worst = np.flatnonzero(plan.amplification > MAX_AMPLIFICATION)
+        raise IllConditionedError(
+            f"the anchors extrapolate too far: agent(s) {worst[:20].tolist()} would move by up "
+            f"to {amplification:.3g} times a leader's displacement (rounding alone by "
+            f"{amplification * np.finfo(float).eps:.3g} relative), so their limit is not "
+            "determined in floating point; choose leaders spread across the formation, allow "
+            "longer links (each follower's anchors around it), or give anchors.",
+            condition=amplification,
+            agents=worst.tolist(),
+        )
+    return as_matrix("P", P), plan
 
 
 def _follower_eigenvalues(eigenvalues: Any, margin: float, plan: AnchorPlan) -> np.ndarray:
@@ -578,20 +607,7 @@ def affine_formation(
     tol = as_tolerance(tol)
     margin_value = as_positive("margin", margin)
     assert margin_value is not None
-    plan = _anchor_plan(P, leaders=leaders, anchors=anchors, allowed=allowed)
-    amplification = float(plan.amplification.max())
-    if not amplification <= MAX_AMPLIFICATION:
-        worst = np.flatnonzero(plan.amplification > MAX_AMPLIFICATION)
-        raise IllConditionedError(
-            f"the anchors extrapolate too far: agent(s) {worst[:20].tolist()} would move by up "
-            f"to {amplification:.3g} times a leader's displacement (rounding alone by "
-            f"{amplification * np.finfo(float).eps:.3g} relative), so their limit is not "
-            "determined in floating point; choose leaders spread across the formation, allow "
-            "longer links (each follower's anchors around it), or give anchors.",
-            condition=amplification,
-            agents=worst.tolist(),
-        )
-    Parr = as_matrix("P", P)
+    Parr, plan = checked_plan(P, leaders=leaders, anchors=anchors, allowed=allowed)
     n, d = Parr.shape
     a_vec = np.zeros(n) if a is None else as_vector("a", a, length=n)
     b_vec = np.ones(n) if b is None else as_vector("b", b, length=n)

@@ -23,6 +23,7 @@ from scipy.sparse.linalg import expm_multiply
 
 from ._checks import as_matrix, as_positive
 from .affine import AffineDesign, AffineMap
+from .affine_team import AffineTeamDesign
 from .errors import InvalidInputError
 
 __all__ = ["AffineTrajectory", "simulate_affine", "MAX_SAMPLES"]
@@ -39,7 +40,7 @@ class AffineTrajectory:
     ----------
     times : ndarray, shape (T,)
     states : ndarray, shape (T, N, d)
-        ``X(t)``; ``states[0]`` is ``X(0)``.
+        The positions ``X(t)`` (for teams ``C X(t)``); ``states[0]`` is the start.
     limit : ndarray, shape (N, d)
         ``X* = P G + 1 tᵀ`` predicted before simulating.
     predicted_map : AffineMap
@@ -47,7 +48,9 @@ class AffineTrajectory:
     final_distance : float
         ``max_i ‖Xᵢ(T) − X*ᵢ‖`` at the final time.
     leader_error : float
-        Largest difference between the computed leaders' rows and their closed form.
+        Largest difference between the computed leaders' rows and their closed form
+        (first-order agents; nan for teams, whose ``metrics["state_trajectory"]``
+        holds the full states).
     formation : ndarray, shape (N, d)
         ``P``.
     method : str
@@ -69,17 +72,22 @@ class AffineTrajectory:
     def final(self) -> np.ndarray:
         return np.asarray(self.states[-1])
 
+    @property
+    def target_distance(self) -> float:
+        """``final_distance / max(1, max_i ‖X*ᵢ‖)``: relative to the formation's size."""
+        return self.final_distance / max(1.0, float(np.linalg.norm(self.limit, axis=1).max()))
+
 
 def simulate_affine(
-    design: AffineDesign, X0: Any, *, t_end: float = 10.0, samples: int = 101
+    design: Any, X0: Any, *, t_end: float = 10.0, samples: int = 101
 ) -> AffineTrajectory:
     """Exact ``X(t) = X* + e^{M t} (X(0) − X*)`` on ``samples`` times in ``[0, t_end]``.
 
     Parameters
     ----------
-    design : AffineDesign
-    X0 : array_like, shape (N, d)
-        Initial positions.
+    design : AffineDesign or AffineTeamDesign
+    X0 : array_like, shape (N, d) or (Σnᵢ, d)
+        Initial positions (first-order agents) or the team's stacked states.
     t_end : float
         Final time (positive).
     samples : int
@@ -100,24 +108,53 @@ def simulate_affine(
     -----
     O(N · steps) with ``steps`` chosen by ``expm_multiply`` from ``‖M‖ t_end``.
     """
-    if not isinstance(design, AffineDesign):
-        raise InvalidInputError("design must be the AffineDesign of designer.affine_formation.")
+    if not isinstance(design, AffineDesign | AffineTeamDesign):
+        raise InvalidInputError(
+            "design must be the AffineDesign of designer.affine_formation or the "
+            "AffineTeamDesign of designer.affine_team_formation."
+        )
     n, d = design.formation.shape
-    x0 = as_matrix("X0", X0, rows=n, cols=d)
+    rows = design.states if isinstance(design, AffineTeamDesign) else n
+    x0 = as_matrix("X0", X0, rows=rows, cols=d)
     if np.iscomplexobj(x0):
-        raise InvalidInputError("X0 must be real positions (N × d).")
+        raise InvalidInputError("X0 must be real (states × d).")
     stop = as_positive("t_end", t_end)
     assert stop is not None
     if isinstance(samples, bool) or not isinstance(samples, int | np.integer) or samples < 2:
         raise InvalidInputError(f"samples must be an integer ≥ 2, got {samples!r}.")
-    if samples * n * d > MAX_SAMPLES:
+    if samples * rows * d > MAX_SAMPLES:
         raise InvalidInputError(
-            f"{samples} samples of {n} × {d} positions exceed {MAX_SAMPLES:.0e} stored numbers; "
+            f"{samples} samples of {rows} × {d} states exceed {MAX_SAMPLES:.0e} stored numbers; "
             "ask for fewer samples."
         )
     predicted = design.predicted_map(x0)
     limit = predicted.apply(design.formation)
     times = np.linspace(0.0, stop, int(samples))
+    if isinstance(design, AffineTeamDesign):
+        limit_states = design.limit_states(x0)
+        deviation = expm_multiply(
+            design.closed_loop,
+            x0 - limit_states,
+            start=0.0,
+            stop=stop,
+            num=int(samples),
+            endpoint=True,
+        )
+        full = limit_states[None] + np.asarray(deviation).reshape(int(samples), rows, d)
+        C = design.team.C
+        states = np.stack([np.asarray(C @ full[k]) for k in range(full.shape[0])])
+        final_distance = float(np.linalg.norm(states[-1] - limit, axis=1).max())
+        return AffineTrajectory(
+            times=times,
+            states=states,
+            limit=limit,
+            predicted_map=predicted,
+            final_distance=final_distance,
+            leader_error=float("nan"),
+            formation=design.formation,
+            method="expm_multiply",
+            metrics={"margin": design.verification.margin, "state_trajectory": full},
+        )
     deviation = expm_multiply(
         design.closed_loop, x0 - limit, start=0.0, stop=stop, num=int(samples), endpoint=True
     )

@@ -10,6 +10,7 @@ No numerics here, and no response encoding (:mod:`service.responses`).
 from __future__ import annotations
 
 import dataclasses
+from dataclasses import dataclass
 from io import StringIO
 from typing import Any
 
@@ -20,6 +21,7 @@ import designer
 from designer import plot
 from designer.hierarchical import balanced_groups
 
+from .errors import ServiceError
 from .limits import (
     check_agents,
     check_convex_agents,
@@ -29,6 +31,7 @@ from .limits import (
     check_render_agents,
     check_simulation_limits,
 )
+from .schemas.affine import AffineRequest
 from .schemas.assign import AssignRequest
 from .schemas.common import DiagonalAgents, SimulateOptions
 from .schemas.formations import CircularRequest, FormationRequest, RigidRequest
@@ -52,6 +55,8 @@ __all__ = [
     "run_simulation",
     "render_svg",
     "design_extras",
+    "AffineResult",
+    "affine_design",
 ]
 
 
@@ -384,3 +389,72 @@ def team_hierarchical_design(body: HierarchicalRequest, settings: Settings) -> A
         margin=body.margin,
         tol=body.tol,
     )
+
+
+# --------------------------------------------------------------------------- affine formations
+
+
+@dataclass(frozen=True)
+class AffineResult:
+    """An affine design, the predicted map for the request's start (if any) and the trajectory."""
+
+    design: Any
+    predicted: Any
+    trajectory: Any
+
+
+def affine_design(body: AffineRequest, settings: Settings) -> AffineResult:
+    """``/v1/formations/affine``: one call of :func:`designer.affine_formation`.
+
+    With ``initial_positions`` the limit is predicted, and with ``simulate`` the
+    exact trajectories come from :func:`designer.simulate_affine`.
+    """
+    n, d = (int(s) for s in body.positions.shape)
+    check_agents(n, settings, dense=False)
+    if body.simulate is not None:
+        if body.initial_positions is None:
+            raise ServiceError(
+                422,
+                "invalid_input",
+                "simulate needs initial_positions (N × d): the trajectories start there.",
+            )
+        check_simulation_limits(body.simulate.samples, n * d, settings)
+    a = b = None
+    if body.agents is not None:
+        a, b = body.agents.a, body.agents.b
+    pose = None
+    if body.pose is not None:
+        pose = {"scale": body.pose.scale}
+        if body.pose.rotation is not None:
+            pose["rotation"] = body.pose.rotation
+        if body.pose.translation is not None:
+            pose["translation"] = body.pose.translation
+    allowed = None
+    if body.allowed_links is not None:
+        allowed = [(e.source, e.target) for e in body.allowed_links]
+    design = designer.affine_formation(
+        body.positions,
+        a=a,
+        b=b,
+        leaders=body.leaders,
+        anchors=body.anchors,
+        allowed=allowed,
+        eigenvalues=body.eigenvalues,
+        margin=body.margin,
+        targets=body.targets,
+        pose=pose,
+        leader_gain=body.leader_gain,
+        tol=body.tol,
+    )
+    predicted = design.target_map
+    if predicted is None and body.initial_positions is not None:
+        predicted = design.predicted_map(body.initial_positions)
+    trajectory = None
+    if body.simulate is not None:
+        trajectory = designer.simulate_affine(
+            design,
+            body.initial_positions,
+            t_end=body.simulate.t_final,
+            samples=body.simulate.samples,
+        )
+    return AffineResult(design=design, predicted=predicted, trajectory=trajectory)

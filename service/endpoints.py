@@ -28,6 +28,7 @@ from . import calls, responses
 from .body import ParsedBody
 from .examples import Example, examples_for
 from .limits import check_extras
+from .schemas.affine import AffineRequest, AffineResponse
 from .schemas.assign import AssignRequest, AssignResponse
 from .schemas.formations import CircularRequest, DesignResponse, FormationRequest, RigidRequest
 from .schemas.hierarchical import HierarchicalRequest
@@ -135,6 +136,21 @@ _DESIGNS = (
         design=calls.circular_design,
         build=responses.design_body,
         replayable=True,
+    ),
+    Endpoint(
+        path="/v1/formations/affine",
+        tag="formations",
+        name="affine",
+        summary="Formations in 2-D and 3-D: barycentric anchors, pinned leaders",
+        description="Real points P (N × 2 or N × 3): d + 1 leaders, each follower listening to "
+        "d + 1 anchors with barycentric weights (docs/theory.md §13).\n\nPinned leaders "
+        "(`targets` or `pose`) give the formation at the pose asked for, free ones an affine "
+        "image of it; degenerate P (coplanar, coincident points) is a 422 `invalid_input`, "
+        "allowed links that leave agents without anchors a 422 `infeasible` naming them.",
+        request=AffineRequest,
+        response=AffineResponse,
+        design=calls.affine_design,
+        build=responses.affine_body,
     ),
     Endpoint(
         path="/v1/hierarchical",

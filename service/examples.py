@@ -79,6 +79,22 @@ ENCIRCLE_X0 = [1 - 0.5j, -2 + 2j, -2 + 1j, -1 + 1j, -1j, 1 + 1j]
 SEC7_AGENTS = {"a": SEC7_A, "b": SEC7_B}
 DECAGON = [cmath.exp(2j * cmath.pi * k / 10) for k in range(10)]
 
+
+# formations in 3-D (docs/theory.md §13): drones with pinned leaders
+TETRAHEDRON = [[1.0, 1.0, 1.0], [1.0, -1.0, -1.0], [-1.0, 1.0, -1.0], [-1.0, -1.0, 1.0]]
+TETRAHEDRON_10 = TETRAHEDRON + [
+    [(p[k] + q[k]) / 2 for k in range(3)]
+    for i, p in enumerate(TETRAHEDRON)
+    for q in TETRAHEDRON[i + 1 :]
+]  # the 4 vertices and the 6 edge midpoints
+OCTAHEDRON_14 = [
+    [2.0, 0.0, 0.0], [-2.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, -2.0, 0.0], [0.0, 0.0, 2.0],
+    [0.0, 0.0, -2.0],
+] + [
+    [2 * sx / 3, 2 * sy / 3, 2 * sz / 3] for sx in (1, -1) for sy in (1, -1) for sz in (1, -1)
+]  # the 6 vertices and the 8 face centres
+QUARTER_TURN_Z = [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]
+
 EXAMPLES: list[Example] = [
     Example(
         "square",
@@ -337,6 +353,32 @@ EXAMPLES: list[Example] = [
         {
             "eigenvalues": [0.0, -1.0, -2.0, -3.0, -4.0],
             "eigenvectors": [[float(v) for v in row] for row in EXAMPLE2_V],
+        },
+    ),
+    Example(
+        "tetrahedron_drones",
+        "/v1/formations/affine",
+        "Ten drones (a tetrahedron's vertices and edge midpoints) in 3-D: four leaders pinned "
+        "at the tetrahedron scaled by 3 and lifted 10 m, so the whole team reaches that copy.",
+        {
+            "positions": TETRAHEDRON_10,
+            "leaders": [0, 1, 2, 3],
+            "pose": {"scale": 3.0, "translation": [0.0, 0.0, 10.0]},
+            "leader_gain": 2.0,
+            "initial_positions": [[float(i % 5), float(i // 5), 0.0] for i in range(10)],
+        },
+    ),
+    Example(
+        "octahedron_drones",
+        "/v1/formations/affine",
+        "Fourteen drones (an octahedron's vertices and face centres) in 3-D, anchors chosen "
+        "automatically, leaders pinned at the octahedron turned a quarter about z, doubled "
+        "and lifted 20 m.",
+        {
+            "positions": OCTAHEDRON_14,
+            "pose": {"scale": 2.0, "rotation": QUARTER_TURN_Z, "translation": [0.0, 0.0, 20.0]},
+            "initial_positions": [[float(i % 7), float(i // 7), 0.0] for i in range(14)],
+            "simulate": {"t_final": 30.0, "samples": 31},
         },
     ),
 ]

@@ -38,6 +38,7 @@ __all__ = [
     "graph_body",
     "verification_body",
     "trajectory_body",
+    "affine_body",
 ]
 
 
@@ -379,4 +380,72 @@ def team_design_body(design: Any, body: Any, settings: Settings) -> dict[str, An
         "verification": verification_body(design.verification, encoding),
         "structure": free_form(structure, encoding),
         "extras": free_form(extras, encoding),
+    }
+
+
+# --------------------------------------------------------------------------- affine formations
+
+
+def _affine_map_body(m: Any, encoding: wire.Encoding) -> dict[str, Any] | None:
+    if m is None:
+        return None
+    return {
+        "linear": wire.encode_real(m.linear, encoding),
+        "translation": wire.encode_real(m.translation, encoding),
+        "singular_values": wire.encode_real(m.singular_values, encoding),
+        "is_similarity": m.is_similarity,
+        "scale": m.scale,
+        "reflection": m.reflection,
+        "description": m.describe(),
+    }
+
+
+def affine_body(result: Any, body: Any, settings: Settings) -> dict[str, Any]:
+    """``AffineResponse`` of a :class:`service.calls.AffineResult`."""
+    design, enc = result.design, body.encoding
+    v = design.verification
+    summary = design.plan.summary()
+    limit = None if result.predicted is None else result.predicted.apply(design.formation)
+    trajectory = None
+    if result.trajectory is not None:
+        tr = result.trajectory
+        trajectory = {
+            "times": wire.encode_real(tr.times, enc),
+            "positions": wire.encode_real(tr.states, enc),
+            "final_distance": tr.final_distance,
+            "target_distance": tr.target_distance,
+            "method": tr.method,
+        }
+    matrix = {"output": body.output, "encoding": enc, "max_dense": settings.max_dense_agents}
+    return {
+        "dimension": design.dimension,
+        "leaders": design.plan.leaders.tolist(),
+        "order": design.plan.order.tolist(),
+        "anchors": wire.encode_index(design.plan.anchors, enc),
+        "weights": wire.encode_real(design.plan.weights, enc),
+        "eigenvalues": wire.encode_real(design.eigenvalues, enc),
+        "closed_loop": wire.encode_matrix(design.closed_loop, **matrix),
+        "gain": wire.encode_matrix(design.gain, **matrix),
+        "offset": wire.encode_real(design.offset, enc),
+        "targets": None if design.targets is None else wire.encode_real(design.targets, enc),
+        "target_map": _affine_map_body(design.target_map, enc),
+        "predicted_map": _affine_map_body(result.predicted, enc),
+        "limit": None if limit is None else wire.encode_real(limit, enc),
+        "verification": {
+            "converges": v.converges,
+            "kernel_residual": v.kernel_residual,
+            "kernel_bound_ratio": v.kernel_bound_ratio,
+            "zero_multiplicity": v.zero_multiplicity,
+            "semisimple": v.semisimple,
+            "margin": v.margin,
+            "left_residual": v.left_residual,
+            "equilibrium_residual": v.equilibrium_residual,
+            "dense": v.dense,
+            "method": v.method,
+            "tolerance": v.tolerance,
+            "max_amplification": float(summary["max_amplification"]),
+            "max_depth": int(summary["max_depth"]),
+            "notes": list(v.notes),
+        },
+        "trajectory": trajectory,
     }

@@ -13,6 +13,7 @@ The command line ``formation-designer`` lives in :mod:`formation_client.cli`.
 
 from __future__ import annotations
 
+from ._affine import AffineFormation, AffineMap
 from ._client import DEFAULT_BASE_URL, DEFAULT_TIMEOUT, AsyncDesignerClient, DesignerClient
 from ._local import InProcessTransport, local_app
 from ._wire import DEFAULT_BINARY_THRESHOLD
@@ -76,6 +77,8 @@ __all__ = [
     "EigenvalueChoice",
     "Example",
     "FormationDesign",
+    "AffineFormation",
+    "AffineMap",
     "Graph",
     "Health",
     "Prediction",

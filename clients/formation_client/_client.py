@@ -32,6 +32,7 @@ from typing import Any, Concatenate, Literal, ParamSpec, TypeVar
 import httpx
 import orjson
 
+from . import _affine as affine
 from . import _endpoints as ep
 from . import types as t
 from ._local import InProcessTransport, local_app
@@ -372,6 +373,7 @@ class DesignerClient(_Base):
     rigid_formation = _sync(ep.rigid_formation)
     circular_motion = _sync(ep.circular_motion)
     hierarchical = _sync(ep.hierarchical)
+    affine_formation = _sync(affine.affine_formation)
     choose_eigenvalues = _sync(ep.choose_eigenvalues)
     design_topology = _sync(ep.design_topology)
     simulate = _sync(ep.simulate)
@@ -484,6 +486,7 @@ class AsyncDesignerClient(_Base):
     rigid_formation = _async(ep.rigid_formation)
     circular_motion = _async(ep.circular_motion)
     hierarchical = _async(ep.hierarchical)
+    affine_formation = _async(affine.affine_formation)
     choose_eigenvalues = _async(ep.choose_eigenvalues)
     design_topology = _async(ep.design_topology)
     simulate = _async(ep.simulate)

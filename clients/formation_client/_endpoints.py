@@ -744,12 +744,18 @@ def post(opts: Options, endpoint: str, body: Mapping[str, Any]) -> Call[Any]:
     return Call("POST", endpoint, encoded, parse_for(endpoint))
 
 
+# the affine endpoint's builder and result type live in their own module (it imports this one)
+from . import _affine  # noqa: E402
+
+_PARSERS[_affine.PATH] = _affine.AffineFormation.from_wire
+
 ENDPOINTS = {
     "assign": assign,
     "formation": formation,
     "rigid_formation": rigid_formation,
     "circular_motion": circular_motion,
     "hierarchical": hierarchical,
+    "affine_formation": _affine.affine_formation,
     "choose_eigenvalues": choose_eigenvalues,
     "design_topology": design_topology,
     "simulate": simulate,

@@ -39,6 +39,8 @@ import scipy.sparse as sp
 
 from . import __version__
 from . import types as t
+from ._affine import PATH as AFFINE_PATH
+from ._affine import summary_lines as affine_summary
 from ._client import DEFAULT_BASE_URL, DesignerClient
 from ._endpoints import Call, parse_for
 from .errors import APIStatusError, FormationClientError, RequestValidationError
@@ -54,6 +56,7 @@ ENDPOINT_NAMES = {
     "formation": "/v1/formations",
     "rigid": "/v1/formations/rigid",
     "circular": "/v1/formations/circular",
+    "affine": AFFINE_PATH,
     "hierarchical": "/v1/hierarchical",
     "predict": "/v1/topology/predict",
     "eigenvalues": "/v1/topology/eigenvalues",
@@ -171,6 +174,8 @@ def _endpoint_path(name: str) -> str:
 def infer_endpoint(body: Mapping[str, Any]) -> str | None:
     """The endpoint a bare request body is for, when its fields say so unambiguously."""
     keys = set(body)
+    if "positions" in keys:
+        return AFFINE_PATH
     if "forbidden" in keys and "gain" in keys:
         return "/v1/repair"
     if {"A", "B", "eigenvalues", "eigenvectors"} <= keys:
@@ -311,7 +316,9 @@ def _verification_lines(v: t.Verification | None) -> list[str]:
 def summarize(endpoint: str, result: Any) -> str:
     """A few lines saying what came back."""
     lines = [f"{endpoint}"]
-    if isinstance(result, t.Prediction):
+    if endpoint == AFFINE_PATH:
+        lines += affine_summary(result if isinstance(result, Mapping) else result.raw)
+    elif isinstance(result, t.Prediction):
         lines += _graph_lines(result.graph)
     elif isinstance(result, t.Trajectory):
         lines += _trajectory_lines(result)
@@ -579,6 +586,11 @@ def _cmd_plot(args: argparse.Namespace, out: IO[str], err: IO[str]) -> int:
     if suffix not in ("svg", "png", "pdf"):
         raise CommandError(f"-o {args.output}: the picture must end in .svg, .png or .pdf.")
     endpoint, body = load_request(args.file, args.endpoint)
+    if endpoint == AFFINE_PATH:
+        raise CommandError(
+            "plot draws planar designs; for a 2-D/3-D affine formation use "
+            "designer.plot.formation3d (docs/affine.md), or `design` for a summary."
+        )
     stages = ["read request", "design", "decode answer", "simulate", "draw"]
     with Progress(stages, err, enabled=not args.no_progress) as progress:
         result, _ = run_request(

@@ -174,6 +174,7 @@ RESULT_TYPES = {
     "/v1/topology/design": fc.TopologyDesign,
     "/v1/repair": fc.Repair,
     "/v1/simulate": fc.Simulation,
+    "/v1/formations/affine": fc.AffineFormation,
 }
 
 
@@ -194,7 +195,9 @@ def test_every_example_posts_back_to_its_endpoint(client):
     for example in examples:
         result = client.run_example(example)
         assert isinstance(result, RESULT_TYPES[example.endpoint]), example.name
-        if hasattr(result, "closed_loop"):
+        if isinstance(result, fc.AffineFormation):
+            assert result.converges and result.verification["kernel_bound_ratio"] <= 1
+        elif hasattr(result, "closed_loop"):
             M = _dense(result.closed_loop)
             offsets = (getattr(result, "structure", None) or {}).get("state_offsets")
             if offsets is not None:  # a team: the graph is between agents, M over their states

@@ -109,7 +109,11 @@ def _complex(m: dict[str, Any]) -> np.ndarray:
 
 def _check_answer(name: str, answer: dict[str, Any]) -> None:
     """Paper numbers where the paper prints them; the server's verification otherwise."""
-    if "verification" in answer:
+    if "verification" in answer and "kernel_bound_ratio" in answer["verification"]:
+        # an affine formation: its kernel within the rounding bound, converging
+        assert answer["verification"]["kernel_bound_ratio"] <= 1, name
+        assert answer["verification"]["converges"] is True, name
+    elif "verification" in answer:
         assert answer["verification"]["residual"] < 1e-8, name
     if name == "square":
         F = _complex(answer["gain"])

@@ -5,6 +5,7 @@ from __future__ import annotations
 import pytest
 
 from service.examples import EXAMPLES
+from service.schemas.affine import AffineResponse
 from service.schemas.assign import AssignResponse
 from service.schemas.formations import DesignResponse
 from service.schemas.repair import RepairResponse
@@ -16,6 +17,7 @@ RESPONSES = {
     "/v1/formations": DesignResponse,
     "/v1/formations/rigid": DesignResponse,
     "/v1/formations/circular": DesignResponse,
+    "/v1/formations/affine": AffineResponse,
     "/v1/hierarchical": DesignResponse,
     "/v1/topology/predict": PredictResponse,
     "/v1/topology/eigenvalues": EigenvaluesResponse,

@@ -107,6 +107,28 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/v1/formations/affine": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Formations in 2-D and 3-D: barycentric anchors, pinned leaders
+         * @description Real points P (N × 2 or N × 3): d + 1 leaders, each follower listening to d + 1 anchors with barycentric weights (docs/theory.md §13).
+         *
+         *     Pinned leaders (`targets` or `pose`) give the formation at the pose asked for, free ones an affine image of it; degenerate P (coplanar, coincident points) is a 422 `invalid_input`, allowed links that leave agents without anchors a 422 `infeasible` naming them.
+         */
+        post: operations["formations-affine"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/v1/formations/circular": {
         parameters: {
             query?: never;
@@ -281,6 +303,471 @@ export interface paths {
 export type webhooks = Record<string, never>;
 export interface components {
     schemas: {
+        /**
+         * AffineMapOut
+         * @description ``X = P G + 1 tᵀ``: an affine image of the formation.
+         */
+        AffineMapOut: {
+            /**
+             * Description
+             * @description What the image is, in words.
+             */
+            description: string;
+            /**
+             * Is Similarity
+             * @description A rotated (or reflected), scaled, translated copy.
+             */
+            is_similarity: boolean;
+            /** @description G (d × d). */
+            linear: components["schemas"]["RealMatrixOut"];
+            /**
+             * Reflection
+             * @description det G < 0.
+             */
+            reflection: boolean;
+            /**
+             * Scale
+             * @description Mean singular value of G (s for a similarity).
+             */
+            scale: number;
+            /** @description Of G; all equal iff a similar copy. */
+            singular_values: components["schemas"]["RealVectorOut"];
+            /** @description t (d). */
+            translation: components["schemas"]["RealVectorOut"];
+        };
+        /**
+         * AffinePose
+         * @description Pin the leaders at a similar copy of their points: ``s · P Rᵀ + τ`` for everyone.
+         * @example {
+         *       "rotation": [
+         *         [
+         *           0,
+         *           -1,
+         *           0
+         *         ],
+         *         [
+         *           1,
+         *           0,
+         *           0
+         *         ],
+         *         [
+         *           0,
+         *           0,
+         *           1
+         *         ]
+         *       ],
+         *       "scale": 2,
+         *       "translation": [
+         *         0,
+         *         0,
+         *         20
+         *       ]
+         *     }
+         */
+        AffinePose: {
+            /**
+             * Rotation
+             * @description R (d × d, orthogonal: R Rᵀ = I); default the identity.
+             * @default null
+             */
+            rotation?: components["schemas"]["RealMatrixInput"] | null;
+            /**
+             * Scale
+             * @description s > 0.
+             * @default 1
+             */
+            scale?: number;
+            /**
+             * Translation
+             * @description τ (d numbers); default 0.
+             * @default null
+             */
+            translation?: number[] | null;
+        };
+        /**
+         * AffineRequest
+         * @description A formation of real points in 2-D or 3-D: d + 1 leaders, barycentric anchors.
+         * @example {
+         *       "initial_positions": [
+         *         [
+         *           0,
+         *           0,
+         *           0
+         *         ],
+         *         [
+         *           1,
+         *           0,
+         *           0
+         *         ],
+         *         [
+         *           2,
+         *           0,
+         *           0
+         *         ],
+         *         [
+         *           3,
+         *           0,
+         *           0
+         *         ],
+         *         [
+         *           4,
+         *           0,
+         *           0
+         *         ],
+         *         [
+         *           0,
+         *           1,
+         *           0
+         *         ],
+         *         [
+         *           1,
+         *           1,
+         *           0
+         *         ],
+         *         [
+         *           2,
+         *           1,
+         *           0
+         *         ],
+         *         [
+         *           3,
+         *           1,
+         *           0
+         *         ],
+         *         [
+         *           4,
+         *           1,
+         *           0
+         *         ]
+         *       ],
+         *       "leader_gain": 2,
+         *       "leaders": [
+         *         0,
+         *         1,
+         *         2,
+         *         3
+         *       ],
+         *       "pose": {
+         *         "scale": 3,
+         *         "translation": [
+         *           0,
+         *           0,
+         *           10
+         *         ]
+         *       },
+         *       "positions": [
+         *         [
+         *           1,
+         *           1,
+         *           1
+         *         ],
+         *         [
+         *           1,
+         *           -1,
+         *           -1
+         *         ],
+         *         [
+         *           -1,
+         *           1,
+         *           -1
+         *         ],
+         *         [
+         *           -1,
+         *           -1,
+         *           1
+         *         ],
+         *         [
+         *           1,
+         *           0,
+         *           0
+         *         ],
+         *         [
+         *           0,
+         *           1,
+         *           0
+         *         ],
+         *         [
+         *           0,
+         *           0,
+         *           1
+         *         ],
+         *         [
+         *           0,
+         *           0,
+         *           -1
+         *         ],
+         *         [
+         *           0,
+         *           -1,
+         *           0
+         *         ],
+         *         [
+         *           -1,
+         *           0,
+         *           0
+         *         ]
+         *       ]
+         *     }
+         */
+        AffineRequest: {
+            /**
+             * @description First-order agents per axis ẋᵢ = aᵢ xᵢ + bᵢ uᵢ (real); default a = 0, b = 1.
+             * @default null
+             */
+            agents?: components["schemas"]["DiagonalAgents"] | null;
+            /**
+             * Allowed Links
+             * @description Anchors only among these links (target may listen to source).
+             * @default null
+             */
+            allowed_links?: components["schemas"]["EdgeRef"][] | null;
+            /**
+             * Anchors
+             * @description Given anchors: N rows of d + 1 agents, rows of −1 for the d + 1 leaders.
+             * @default null
+             */
+            anchors?: number[][] | null;
+            /**
+             * Eigenvalues
+             * @description One real eigenvalue per agent (negative at followers; leaders' ignored).
+             * @default null
+             */
+            eigenvalues?: components["schemas"]["RealVectorInput"] | null;
+            /**
+             * Encoding
+             * @description `json` (default): arrays as JSON numbers, complex ones as {re, im}. `base64`: arrays in the binary form {dtype, shape, base64}.
+             * @default json
+             * @enum {string}
+             */
+            encoding?: "json" | "base64";
+            /**
+             * Initial Positions
+             * @description X(0) (N × d): predict the limit, and simulate with `simulate`.
+             * @default null
+             */
+            initial_positions?: components["schemas"]["RealMatrixInput"] | null;
+            /**
+             * Leader Gain
+             * @description kₗ of the pinned leaders' ẋₗ = −kₗ (xₗ − Tₗ).
+             * @default 1
+             */
+            leader_gain?: number;
+            /**
+             * Leaders
+             * @description d + 1 affinely independent leaders (0-based); default chosen.
+             * @default null
+             */
+            leaders?: number[] | null;
+            /**
+             * Margin
+             * @description Default follower eigenvalue −margin.
+             * @default 1
+             */
+            margin?: number;
+            /**
+             * Output
+             * @description Matrix form of the answer: `auto` (dense for dense designs, coo for structured ones), `dense` (refused above the dense agent limit) or `sparse` (coo).
+             * @default auto
+             * @enum {string}
+             */
+            output?: "auto" | "dense" | "sparse";
+            /**
+             * @description Pin the leaders at a similar copy of their points (instead of targets).
+             * @default null
+             */
+            pose?: components["schemas"]["AffinePose"] | null;
+            /**
+             * Positions
+             * @description The formation P: one row (x, y) or (x, y, z) per agent (N × 2 or N × 3).
+             */
+            positions: components["schemas"]["RealMatrixInput"];
+            /**
+             * @description Also return exact trajectories from `initial_positions`.
+             * @default null
+             */
+            simulate?: components["schemas"]["AffineSimulate"] | null;
+            /**
+             * Targets
+             * @description Pin the leaders: (d + 1) × d targets, in the order of `leaders` (or of the chosen leaders in the answer). Omitted with `pose`: free leaders.
+             * @default null
+             */
+            targets?: components["schemas"]["RealMatrixInput"] | null;
+            /**
+             * Tol
+             * @description Relative zero tolerance: |M[i,j]| ≤ tol·max(1, max|M|) counts as no edge.
+             * @default 1e-9
+             */
+            tol?: number;
+        };
+        /**
+         * AffineResponse
+         * @description An affine formation design: anchors, closed loop, affine control, verification.
+         */
+        AffineResponse: {
+            /** @description N × (d + 1) anchors, −1 rows for leaders. */
+            anchors: components["schemas"]["IndexMatrixOut"];
+            /** @description M (the same on every axis): Ẋ = M X + C. */
+            closed_loop: components["schemas"]["MatrixOut"];
+            /**
+             * Dimension
+             * @description d (2 or 3).
+             */
+            dimension: number;
+            /** @description The diagonal of M (its spectrum). */
+            eigenvalues: components["schemas"]["RealVectorOut"];
+            /** @description F = B⁻¹ (M − A): u = F x + g on every axis. */
+            gain: components["schemas"]["MatrixOut"];
+            /**
+             * Leaders
+             * @description The d + 1 leaders (sorted).
+             */
+            leaders: number[];
+            /** @description X(∞) (N × d), when it can be predicted. */
+            limit: components["schemas"]["RealMatrixOut"] | null;
+            /** @description g (N × d), nonzero on pinned leaders only. */
+            offset: components["schemas"]["RealMatrixOut"];
+            /**
+             * Order
+             * @description Leaders first; every follower after its anchors.
+             */
+            order: number[];
+            /** @description The limit's map from P for `initial_positions` (pinned: target_map). */
+            predicted_map: components["schemas"]["AffineMapOut"] | null;
+            /** @description Pinned: the limit's map from P. */
+            target_map: components["schemas"]["AffineMapOut"] | null;
+            /** @description Pinned leaders' targets, leaders' order. */
+            targets: components["schemas"]["RealMatrixOut"] | null;
+            /** @description With `simulate`. */
+            trajectory: components["schemas"]["AffineTrajectoryOut"] | null;
+            /** @description Checks on the returned numbers. */
+            verification: components["schemas"]["AffineVerificationOut"];
+            /** @description Barycentric weights αᵢ (rows sum to 1). */
+            weights: components["schemas"]["RealMatrixOut"];
+        };
+        /**
+         * AffineSimulate
+         * @description Exact trajectories from ``initial_positions`` on ``linspace(0, t_final, samples)``.
+         * @example {
+         *       "samples": 31,
+         *       "t_final": 30
+         *     }
+         */
+        AffineSimulate: {
+            /**
+             * Samples
+             * @description Sample times, end points included (samples × agents × d at most the server's FORMATION_MAX_TRAJECTORY_VALUES).
+             * @default 51
+             */
+            samples?: number;
+            /**
+             * T Final
+             * @description Final time (the grid starts at 0).
+             */
+            t_final: number;
+        };
+        /**
+         * AffineTrajectoryOut
+         * @description Exact positions over time (``X* + e^{Mt}(X(0) − X*)``).
+         */
+        AffineTrajectoryOut: {
+            /**
+             * Final Distance
+             * @description max_i ‖Xᵢ(T) − X*ᵢ‖ (absolute).
+             */
+            final_distance: number;
+            /**
+             * Method
+             * @description expm_multiply.
+             */
+            method: string;
+            /** @description positions[k][i] = agent i at times[k] (T × N × d). */
+            positions: components["schemas"]["RealArrayOut"];
+            /**
+             * Target Distance
+             * @description final_distance / max(1, max_i ‖X*ᵢ‖): relative to the formation's size.
+             */
+            target_distance: number;
+            /** @description Sample times. */
+            times: components["schemas"]["RealVectorOut"];
+        };
+        /**
+         * AffineVerificationOut
+         * @description What was checked on the returned closed loop (docs/affine.md).
+         */
+        AffineVerificationOut: {
+            /**
+             * Converges
+             * @description Every check below holds.
+             */
+            converges: boolean;
+            /**
+             * Dense
+             * @description Dense eigvals/rank check (small N).
+             */
+            dense: {
+                [key: string]: number;
+            } | null;
+            /**
+             * Equilibrium Residual
+             * @description At the predicted limit (pinned leaders).
+             */
+            equilibrium_residual: number;
+            /**
+             * Kernel Bound Ratio
+             * @description Largest row residual over its rounding bound.
+             */
+            kernel_bound_ratio: number;
+            /**
+             * Kernel Residual
+             * @description ‖M [P 1]‖_F / (‖M‖_F ‖[P 1]‖_F), followers' rows.
+             */
+            kernel_residual: number;
+            /**
+             * Left Residual
+             * @description ‖W [P 1] − I‖ (free leaders).
+             */
+            left_residual: number;
+            /**
+             * Margin
+             * @description −max Re of the other eigenvalues (by structure).
+             */
+            margin: number;
+            /**
+             * Max Amplification
+             * @description Largest gᵢ = Σ|αᵢₖ| g(anchor): a leader displacement δ moves agent i by ≤ gᵢδ.
+             */
+            max_amplification: number;
+            /**
+             * Max Depth
+             * @description Longest anchor chain from a leader.
+             */
+            max_depth: number;
+            /**
+             * Method
+             * @description structure or structure+dense.
+             */
+            method: string;
+            /**
+             * Notes
+             * @description Anything worth knowing.
+             */
+            notes: string[];
+            /**
+             * Semisimple
+             * @description The zero eigenvalue has d + 1 eigenvectors.
+             */
+            semisimple: boolean;
+            /**
+             * Tolerance
+             * @description Relative tolerance used.
+             */
+            tolerance: number;
+            /**
+             * Zero Multiplicity
+             * @description Zero eigenvalues by structure (d + 1 free, 0 pinned).
+             */
+            zero_multiplicity: number;
+        };
         /**
          * AgentsInput
          * @description The agents: ``{a, b}`` (diagonal) or ``{A, B}`` (full matrices).
@@ -1796,6 +2283,11 @@ export interface components {
          */
         IndexArray: number[] | components["schemas"]["BinaryArray"];
         /**
+         * IndexMatrixOut
+         * @description An integer matrix: rows of integers, or the int64 binary form.
+         */
+        IndexMatrixOut: number[][] | components["schemas"]["BinaryArray"];
+        /**
          * MatrixAgents
          * @description Agents with general dynamics ``ẋ = A x + B u``.
          * @example {
@@ -2051,6 +2543,26 @@ export interface components {
          * @description Real numbers: a JSON list or the float64 binary form.
          */
         RealArray: number[] | components["schemas"]["BinaryArray"];
+        /**
+         * RealArrayOut
+         * @description A real array of any rank: nested lists of numbers, or the float64 binary form.
+         */
+        RealArrayOut: unknown[] | components["schemas"]["BinaryArray"];
+        /**
+         * RealMatrixInput
+         * @description A real matrix: rows of numbers, or the float64 binary form.
+         */
+        RealMatrixInput: number[][] | components["schemas"]["BinaryArray"];
+        /**
+         * RealMatrixOut
+         * @description A real matrix: rows of numbers, or the float64 binary form.
+         */
+        RealMatrixOut: number[][] | components["schemas"]["BinaryArray"];
+        /**
+         * RealVectorInput
+         * @description A real vector: a plain array of numbers or the float64 binary form.
+         */
+        RealVectorInput: number[] | components["schemas"]["BinaryArray"];
         /**
          * RealVectorOut
          * @description A real vector: a JSON list, or float64 binary when asked.
@@ -3351,6 +3863,67 @@ export interface operations {
             };
             /** @description The body is not declared as uncompressed UTF-8 JSON: a Content-Type other than application/json (or application/*+json), a charset other than UTF-8, or a Content-Encoding (unsupported_media_type). */
             415: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Schema violation (FastAPI's validation body, application/json) or a request that cannot be designed (application/problem+json with a `code`). */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["UnprocessableEntity"];
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    "formations-affine": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["AffineRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["AffineResponse"];
+                };
+            };
+            /** @description No API key, when the service needs one (unauthorized). */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description An API key that is not one of the service's (forbidden). */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Request body too large (body_too_large). */
+            413: {
                 headers: {
                     [name: string]: unknown;
                 };

@@ -1,5 +1,15 @@
 """ Contains all the data models used in inputs/outputs """
 
+from .affine_map_out import AffineMapOut
+from .affine_pose import AffinePose
+from .affine_request import AffineRequest
+from .affine_request_encoding import AffineRequestEncoding
+from .affine_request_output import AffineRequestOutput
+from .affine_response import AffineResponse
+from .affine_simulate import AffineSimulate
+from .affine_trajectory_out import AffineTrajectoryOut
+from .affine_verification_out import AffineVerificationOut
+from .affine_verification_out_dense_type_0 import AffineVerificationOutDenseType0
 from .assign_request import AssignRequest
 from .assign_request_encoding import AssignRequestEncoding
 from .assign_request_output import AssignRequestOutput
@@ -88,6 +98,16 @@ from .validation_error_context import ValidationErrorContext
 from .verification_out import VerificationOut
 
 __all__ = (
+    "AffineMapOut",
+    "AffinePose",
+    "AffineRequest",
+    "AffineRequestEncoding",
+    "AffineRequestOutput",
+    "AffineResponse",
+    "AffineSimulate",
+    "AffineTrajectoryOut",
+    "AffineVerificationOut",
+    "AffineVerificationOutDenseType0",
     "AssignRequest",
     "AssignRequestEncoding",
     "AssignRequestOutput",

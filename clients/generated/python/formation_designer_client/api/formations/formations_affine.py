@@ -1,0 +1,257 @@
+from http import HTTPStatus
+from typing import Any, cast
+from urllib.parse import quote
+
+import httpx
+
+from ...client import AuthenticatedClient, Client
+from ...types import Response, UNSET
+from ... import errors
+
+from ...models.affine_request import AffineRequest
+from ...models.affine_response import AffineResponse
+from ...models.http_validation_error import HTTPValidationError
+from ...models.problem import Problem
+from typing import cast
+
+
+
+def _get_kwargs(
+    *,
+    body: AffineRequest,
+
+) -> dict[str, Any]:
+    headers: dict[str, Any] = {}
+
+
+    
+
+    
+
+    _kwargs: dict[str, Any] = {
+        "method": "post",
+        "url": "/v1/formations/affine",
+    }
+
+    _kwargs["json"] = body.to_dict()
+
+    headers["Content-Type"] = "application/json"
+
+    _kwargs["headers"] = headers
+    return _kwargs
+
+
+
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> AffineResponse | HTTPValidationError | Problem | Problem | None:
+    if response.status_code == 200:
+        response_200 = AffineResponse.from_dict(response.json())
+
+
+
+        return response_200
+
+    if response.status_code == 401:
+        response_401 = Problem.from_dict(response.json())
+
+
+
+        return response_401
+
+    if response.status_code == 403:
+        response_403 = Problem.from_dict(response.json())
+
+
+
+        return response_403
+
+    if response.status_code == 413:
+        response_413 = Problem.from_dict(response.json())
+
+
+
+        return response_413
+
+    if response.status_code == 422:
+        def _parse_response_422(data: object) -> HTTPValidationError | Problem:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_unprocessable_entity_type_0 = HTTPValidationError.from_dict(data)
+
+
+
+                return componentsschemas_unprocessable_entity_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            componentsschemas_unprocessable_entity_type_1 = Problem.from_dict(data)
+
+
+
+            return componentsschemas_unprocessable_entity_type_1
+
+        response_422 = _parse_response_422(response.json())
+
+        return response_422
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[AffineResponse | HTTPValidationError | Problem | Problem]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    *,
+    client: AuthenticatedClient,
+    body: AffineRequest,
+
+) -> Response[AffineResponse | HTTPValidationError | Problem | Problem]:
+    """ Formations in 2-D and 3-D: barycentric anchors, pinned leaders
+
+     Real points P (N × 2 or N × 3): d + 1 leaders, each follower listening to d + 1 anchors with
+    barycentric weights (docs/theory.md §13).
+
+    Pinned leaders (`targets` or `pose`) give the formation at the pose asked for, free ones an affine
+    image of it; degenerate P (coplanar, coincident points) is a 422 `invalid_input`, allowed links that
+    leave agents without anchors a 422 `infeasible` naming them.
+
+    Args:
+        body (AffineRequest): A formation of real points in 2-D or 3-D: d + 1 leaders, barycentric
+            anchors.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[AffineResponse | HTTPValidationError | Problem | Problem]
+     """
+
+
+    kwargs = _get_kwargs(
+        body=body,
+
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+def sync(
+    *,
+    client: AuthenticatedClient,
+    body: AffineRequest,
+
+) -> AffineResponse | HTTPValidationError | Problem | Problem | None:
+    """ Formations in 2-D and 3-D: barycentric anchors, pinned leaders
+
+     Real points P (N × 2 or N × 3): d + 1 leaders, each follower listening to d + 1 anchors with
+    barycentric weights (docs/theory.md §13).
+
+    Pinned leaders (`targets` or `pose`) give the formation at the pose asked for, free ones an affine
+    image of it; degenerate P (coplanar, coincident points) is a 422 `invalid_input`, allowed links that
+    leave agents without anchors a 422 `infeasible` naming them.
+
+    Args:
+        body (AffineRequest): A formation of real points in 2-D or 3-D: d + 1 leaders, barycentric
+            anchors.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        AffineResponse | HTTPValidationError | Problem | Problem
+     """
+
+
+    return sync_detailed(
+        client=client,
+body=body,
+
+    ).parsed
+
+async def asyncio_detailed(
+    *,
+    client: AuthenticatedClient,
+    body: AffineRequest,
+
+) -> Response[AffineResponse | HTTPValidationError | Problem | Problem]:
+    """ Formations in 2-D and 3-D: barycentric anchors, pinned leaders
+
+     Real points P (N × 2 or N × 3): d + 1 leaders, each follower listening to d + 1 anchors with
+    barycentric weights (docs/theory.md §13).
+
+    Pinned leaders (`targets` or `pose`) give the formation at the pose asked for, free ones an affine
+    image of it; degenerate P (coplanar, coincident points) is a 422 `invalid_input`, allowed links that
+    leave agents without anchors a 422 `infeasible` naming them.
+
+    Args:
+        body (AffineRequest): A formation of real points in 2-D or 3-D: d + 1 leaders, barycentric
+            anchors.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[AffineResponse | HTTPValidationError | Problem | Problem]
+     """
+
+
+    kwargs = _get_kwargs(
+        body=body,
+
+    )
+
+    response = await client.get_async_httpx_client().request(
+        **kwargs
+    )
+
+    return _build_response(client=client, response=response)
+
+async def asyncio(
+    *,
+    client: AuthenticatedClient,
+    body: AffineRequest,
+
+) -> AffineResponse | HTTPValidationError | Problem | Problem | None:
+    """ Formations in 2-D and 3-D: barycentric anchors, pinned leaders
+
+     Real points P (N × 2 or N × 3): d + 1 leaders, each follower listening to d + 1 anchors with
+    barycentric weights (docs/theory.md §13).
+
+    Pinned leaders (`targets` or `pose`) give the formation at the pose asked for, free ones an affine
+    image of it; degenerate P (coplanar, coincident points) is a 422 `invalid_input`, allowed links that
+    leave agents without anchors a 422 `infeasible` naming them.
+
+    Args:
+        body (AffineRequest): A formation of real points in 2-D or 3-D: d + 1 leaders, barycentric
+            anchors.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        AffineResponse | HTTPValidationError | Problem | Problem
+     """
+
+
+    return (await asyncio_detailed(
+        client=client,
+body=body,
+
+    )).parsed
