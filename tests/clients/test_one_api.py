@@ -31,6 +31,7 @@ SERVED = {
     "/v1/topology/design": ("design_topology", "design_topology"),
     "/v1/repair": ("repair", "repair"),
     "/v1/simulate": ("simulate", "simulate"),
+    "/v1/formations/affine": ("affine_formation", "affine_formation"),
 }
 #: library parameters → the client's, where they differ (and why)
 AGENTS_AND_F = {("a_or_A", "b_or_B"): ("agents",), ("a", "b"): ("agents",), ("f",): ("formation",)}
@@ -45,8 +46,15 @@ RENAMED = {
     "repair": {("A", "B"): ("agents",), ("design_or_gain",): ("gain",)},
     # the wire carries linspace(0, t_final, samples), not a time array
     "simulate": {("t",): ("t_final", "samples")},
+    # the wire names the formation matrix and the links as its other endpoints do
+    "affine_formation": {
+        ("P",): ("positions",),
+        ("a", "b"): ("agents",),
+        ("allowed",): ("allowed_links",),
+    },
 }
-WIRE_ONLY = {"self", "output", "encoding", "simulate", "render"}
+# initial_positions: the start of the trajectory the affine answer carries with simulate
+WIRE_ONLY = {"self", "output", "encoding", "simulate", "render", "initial_positions"}
 LIBRARY_ONLY = {"time_limit", "options", "max_samples", "max_work", "rtol", "atol"}
 LIBRARY_ONLY |= {"ode_method", "ode_max_evaluations"}
 
