@@ -3931,6 +3931,15 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
+            /** @description The body is not declared as uncompressed UTF-8 JSON: a Content-Type other than application/json (or application/*+json), a charset other than UTF-8, or a Content-Encoding (unsupported_media_type). */
+            415: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
             /** @description Schema violation (FastAPI's validation body, application/json) or a request that cannot be designed (application/problem+json with a `code`). */
             422: {
                 headers: {
