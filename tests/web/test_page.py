@@ -16,6 +16,8 @@ import sys
 import numpy as np
 import pytest
 
+from tests.spectra import assert_same_spectrum
+
 from .conftest import RESULTS, WAIT_MS, PageRun
 from .helpers import (
     click_agent,
@@ -99,9 +101,8 @@ def test_design_each_problem(
     slow = lam[lam.real > -1e-6 * scale]
     # exactly the problem's marginal eigenvalues, every other one in the open left half plane
     assert len(slow) == len(marginal), lam
-    assert np.allclose(
-        np.sort_complex(slow), np.sort_complex(np.array(marginal, dtype=complex)), atol=1e-6 * scale
-    )
+    # matched pair by pair, not sorted: the sign of a rounding-noise real part must not decide order
+    assert_same_spectrum(slow, np.array(marginal, dtype=complex), atol=1e-6 * scale, rtol=1e-5)
     # and the formation is the closed loop's motion: M f = λ f for the formation's eigenvalue
     rate = marginal[0]
     assert np.linalg.norm(M @ f - rate * f) <= 1e-8 * scale * np.linalg.norm(f)
