@@ -25,7 +25,13 @@ def test_every_double_failure_of_200_agents_same_on_dask_and_process_pool():
     )
     with (
         distributed.LocalCluster(
-            n_workers=2, threads_per_worker=1, processes=False, dashboard_address=None
+            n_workers=2,
+            threads_per_worker=1,
+            processes=False,
+            dashboard_address=None,
+            # the scheduler's HTTP server (health, metrics) binds 8787 even without a
+            # dashboard, and warns (an error here) when another run holds it
+            scheduler_kwargs={"dashboard_address": ":0"},
         ) as cluster,
         distributed.Client(cluster) as client,
     ):
