@@ -360,12 +360,16 @@ def repair(
         agents = design_or_gain.agents
     else:
         agents = as_agents(A, B)
-    if isinstance(design_or_gain, Assignment | FormationDesign):
-        gain = _dense(design_or_gain.gain)
+    raw = design_or_gain.gain if isinstance(design_or_gain, Assignment | FormationDesign) else None
+    if method == "convex" and sp.issparse(raw if raw is not None else design_or_gain):
+        # a large sparse design: the convex repair reads it sparse (no dense copy)
+        gain: Any = sp.csr_array(raw if raw is not None else design_or_gain)
+    elif raw is not None:
+        gain = _dense(raw)
     else:
         gain = as_matrix("gain", _dense(design_or_gain))
-    A_, B_ = _agents_matrices(agents)
-    n, m = B_.shape
+    n = agents.n
+    m = n if agents.is_diagonal else int(np.asarray(agents.B).shape[1])
     if gain.shape != (m, n):
         raise InvalidInputError(
             f"the gain must be m×n = {m}×{n} for these agents, got shape {gain.shape}."
@@ -380,10 +384,19 @@ def repair(
         carried = isinstance(design_or_gain, Assignment | FormationDesign) and (
             design_or_gain.eigenvectors is not None
         )
+        structure = None
         if eigenvectors is not None or carried:
-            lam_c, V_c, _ = _eigenstructure_of(
-                design_or_gain, eigenvalues, eigenvectors, block_sizes, n
-            )
+            try:
+                structure = _eigenstructure_of(
+                    design_or_gain, eigenvalues, eigenvectors, block_sizes, n
+                )
+            except IllConditionedError:
+                if eigenvectors is not None:
+                    raise
+                # a carried V that is numerically dependent (a clustered optimum): only the
+                # dense eigen-coordinate certificate would use it, and it reports its own
+        if structure is not None:
+            lam_c, V_c, _ = structure
             options.setdefault("eigenvalues", lam_c)
             options.setdefault("eigenvectors", V_c)
             f_c = _formation_of(design_or_gain, formation, lam_c, V_c)
@@ -397,6 +410,7 @@ def repair(
         agents_or_A, B_arg = (agents, None) if A is None and B is None else (A, B)
         return convex_repair(agents_or_A, B_arg, gain, f_c, list(pairs), **options)  # type: ignore[no-any-return]
 
+    A_, B_ = _agents_matrices(agents)
     lam, V, sizes = _eigenstructure_of(design_or_gain, eigenvalues, eigenvectors, block_sizes, n)
     f = _formation_of(design_or_gain, formation, lam, V)
     if options:

@@ -12,6 +12,7 @@ from scipy.sparse.csgraph import breadth_first_order, connected_components
 
 from .._checks import as_positive, as_tolerance, as_vector
 from .._linalg import input_qr
+from ..design import Agents
 from ..errors import InfeasibleDesignError, InvalidInputError
 
 #: objectives of :func:`choose_eigenvalues`
@@ -169,3 +170,13 @@ def _formation(formation: Any, n: int) -> np.ndarray:
 
 def _is_real(*arrays: np.ndarray) -> bool:
     return not any(np.iscomplexobj(a) and np.any(np.asarray(a).imag) for a in arrays)
+
+
+def _diagonal_if_possible(agents: Agents) -> Agents:
+    """Agents given as diagonal matrices as ``a``, ``b`` vectors (the sparse models need them)."""
+    if agents.is_diagonal:
+        return agents
+    A, B = np.asarray(agents.A), np.asarray(agents.B)
+    if A.shape != B.shape or np.any(A - np.diag(np.diag(A))) or np.any(B - np.diag(np.diag(B))):
+        return agents
+    return Agents(a=np.diag(A).copy(), b=np.diag(B).copy())

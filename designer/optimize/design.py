@@ -21,13 +21,14 @@ from .._convex import (
     inaccurate,
 )
 from .._linalg import power_of_two_scale
-from ..design import Agents, FormationDesign, SolverStats
+from ..design import FormationDesign, SolverStats
 from ..errors import IllConditionedError, InvalidInputError
 from ..graph import DEFAULT_TOL, graph_of
 from ..verification import problem1_verification, rounding_bound
 from ._common import (
     _choice,
     _dense,
+    _diagonal_if_possible,
     _formation,
     _input_inverse,
     _is_real,
@@ -76,16 +77,6 @@ def _tree_eigenvectors(f: np.ndarray, parent: np.ndarray, root: int, lam: np.nda
             if V[p, i] != 0:
                 V[c, i] = lam[c] * f[c] * V[p, i] / (f[p] * (lam[c] - lam[i]))
     return V
-
-
-def _diagonal_if_possible(agents: Agents) -> Agents:
-    """Agents given as diagonal matrices as ``a``, ``b`` vectors (the sparse models need them)."""
-    if agents.is_diagonal:
-        return agents
-    A, B = np.asarray(agents.A), np.asarray(agents.B)
-    if A.shape != B.shape or np.any(A - np.diag(np.diag(A))) or np.any(B - np.diag(np.diag(B))):
-        return agents
-    return Agents(a=np.diag(A).copy(), b=np.diag(B).copy())
 
 
 def design_topology(

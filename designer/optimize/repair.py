@@ -7,6 +7,7 @@ from dataclasses import replace
 from typing import Any
 
 import numpy as np
+import scipy.sparse as sp
 
 from .._checks import as_matrix
 from .._convex import (
@@ -27,6 +28,7 @@ from ._common import (
     _FILTER_BUDGET,
     _choice,
     _dense,
+    _diagonal_if_possible,
     _disconnection_error,
     _formation,
     _input_inverse,
@@ -36,6 +38,7 @@ from ._common import (
     _representable,
     _tolerance,
 )
+from .certificates import CERTIFICATE_NAMES, choose
 from .dense import (
     _Certificate,
     _certificate_rate,
@@ -52,13 +55,14 @@ def convex_repair(
     formation: Any,
     forbidden: Any,
     *,
-    certificate: str = "gershgorin",
+    certificate: str = "auto",
     alpha: float = 0.5,
     allow_new_edges: bool = False,
     eigenvalues: Any = None,
     eigenvectors: Any = None,
     discs: str = "rows",
     max_recentre: int = 3,
+    hops: int = 1,
     tol: float = DEFAULT_TOL,
     time_limit: float = 30.0,
 ) -> RepairResult:
@@ -154,7 +158,7 @@ def convex_repair(
     """
     tol = _tolerance(tol)
     time_limit = check_time_limit(time_limit)
-    certificate = _choice("certificate", certificate, ("gershgorin", "lyapunov"))
+    certificate = _choice("certificate", certificate, CERTIFICATE_NAMES)
     discs = _choice("discs", discs, ("rows", "columns"))
     alpha_ = _positive("alpha", alpha)
     assert alpha_ is not None
@@ -162,7 +166,17 @@ def convex_repair(
         raise InvalidInputError(
             f"max_recentre must be a non-negative integer, got {max_recentre!r}."
         )
+    if isinstance(hops, bool) or not isinstance(hops, int) or hops < 0:
+        raise InvalidInputError(f"hops must be a non-negative integer, got {hops!r}.")
     agents = as_agents(a_or_A, b_or_B)
+    sparse_answer = _sparse_if_chosen(
+        certificate, agents, gain, formation, forbidden, alpha_, hops, allow_new_edges, tol,
+        time_limit,
+    )  # fmt: skip
+    if sparse_answer is not None:
+        return sparse_answer
+    if certificate == "auto":
+        certificate = "gershgorin"
     A, B = (np.asarray(x) for x in agents.dense())
     n, m = B.shape
     F = as_matrix("gain", _dense(gain), rows=m, cols=n)
@@ -282,6 +296,55 @@ def convex_repair(
         solver=stats,
         eigenvectors=vecs,
     )
+
+
+def _sparse_if_chosen(
+    certificate: str,
+    agents: Any,
+    gain: Any,
+    formation: Any,
+    forbidden: Any,
+    alpha: float,
+    hops: int,
+    allow_new_edges: bool,
+    tol: float,
+    time_limit: float,
+) -> RepairResult | None:
+    """The sparse repair when the certificate (or ``"auto"``) picks it, else None.
+
+    ``"auto"`` takes it for scalar agents above ``DENSE_MODEL_AGENTS`` whose
+    nominal closed loop has a root (a zero row); otherwise the dense
+    eigen-coordinate certificate.
+    """
+    n = agents.n
+    diagonal = _diagonal_if_possible(agents)
+    kind = choose(certificate, n, diagonal.is_diagonal)
+    if not kind.sparse:
+        return None
+    if not diagonal.is_diagonal:
+        raise InvalidInputError(
+            "certificate 'sparse_gershgorin' needs agents with their own scalar inputs (a, b "
+            "vectors, or diagonal A and B); use certificate='gershgorin' or 'lyapunov'."
+        )
+    from .sparse_repair import repair_sparse, zero_row_root
+
+    F = sp.csr_array(gain) if sp.issparse(gain) else sp.csr_array(as_matrix("gain", gain))
+    if F.shape != (n, n):
+        raise InvalidInputError(f"the gain must be n×n = {n}×{n}, got shape {F.shape}.")
+    if not np.all(np.isfinite(F.data)):
+        raise InvalidInputError("the gain has non-finite entries.")
+    f = _formation(formation, n)
+    pairs = as_pairs("forbidden", forbidden, n)
+    from ..verification import diagonal_closed_loop
+
+    assert diagonal.a is not None and diagonal.b is not None
+    M0 = diagonal_closed_loop(np.asarray(diagonal.a), np.asarray(diagonal.b), F)
+    if certificate == "auto" and zero_row_root(M0) is None:
+        return None  # no root: the dense certificate (small n) decides
+    return repair_sparse(
+        diagonal, F, f, pairs, alpha=alpha, hops=hops, allow_new_edges=allow_new_edges,
+        tol=tol, time_limit=time_limit,
+    )  # fmt: skip
 
 
 def _certificate_dict(

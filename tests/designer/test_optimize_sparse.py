@@ -182,3 +182,59 @@ def test_sparse_certificate_needs_scalar_agents():
     A = np.array([[0.0, 1.0], [0.0, 0.0]])
     with pytest.raises(InvalidInputError, match="own scalar inputs"):
         design_topology(A, np.eye(2), np.ones(2), certificate="sparse_gershgorin")
+
+
+# -- the sparse repair ----------------------------------------------------------------------
+
+
+def _heavy_in_edges(d, count: int):
+    """The largest-weight in-edge of the ``count`` agents with the most used in-edges."""
+    F = sp.coo_array(sp.csr_array(dense(d.gain)))
+    off = F.row != F.col
+    root = d.extras["certificate"]["root"]
+    indeg = np.bincount(F.row[off], minlength=F.shape[0])
+    chosen = []
+    for i in np.argsort(-indeg, kind="stable"):
+        if i == root or len(chosen) == count:
+            continue
+        here = off & (F.row == i)
+        j = F.col[here][np.argmax(np.abs(F.data[here]))]
+        chosen.append((int(j), int(i)))
+    return chosen
+
+
+@pytest.mark.parametrize("hops", [0, 1, 2])
+def test_sparse_repair_removes_the_edges_and_holds_on_the_returned_numbers(hops):
+    from designer import repair
+
+    a, b, f, allowed = geometric(80, 21)
+    d = design_topology(a, b, f, allowed_edges=allowed)
+    root = d.extras["certificate"]["root"]
+    forbidden = _heavy_in_edges(d, 3)
+    # one of them from the root: that agent has to move one level down
+    F = dense(d.gain)
+    from_root = [i for i in np.flatnonzero(F[:, root]) if i != root and np.count_nonzero(F[i]) > 2]
+    forbidden.append((root, int(from_root[0])))
+    r = repair(a, b, d, forbidden, method="convex", hops=hops)
+    cert = r.certificate
+    assert cert["kind"] == "sparse_gershgorin" and r.verification.converges
+    G = dense(r.gain)
+    for s, t in forbidden:
+        assert G[t, s] == 0
+    # only the nominal's edges (no new ones), rows outside the variable set untouched
+    nominal_edges = {(int(j), int(i)) for i, j in zip(*np.nonzero(F), strict=True) if i != j}
+    assert recomputed_margin(a, b, G, f, nominal_edges) >= 0.5 * (1 - 1e-6)
+    fixed = np.setdiff1d(np.arange(80), cert["variable_rows"])
+    np.testing.assert_array_equal(G[fixed], F[fixed])
+    assert {t for _, t in forbidden} <= set(cert["variable_rows"].tolist())
+    assert r.change == pytest.approx(np.linalg.norm(G - F)) and r.change > 0
+
+
+def test_a_stopped_repair_is_an_error_with_the_status():
+    from designer import SolverError, repair
+
+    a, b, f, allowed = geometric(60, 4)
+    d = design_topology(a, b, f, allowed_edges=allowed)
+    with pytest.raises(SolverError, match="not done") as err:
+        repair(a, b, d, _heavy_in_edges(d, 2), method="convex", time_limit=1e-6)
+    assert err.value.details["status"] != "optimal"
