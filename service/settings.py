@@ -83,6 +83,13 @@ class Settings(BaseSettings):
         "the model's set-up, which grows fast with n (about 20 s at n = 40 and 2 minutes at "
         "n = 60 on a loaded 2-core machine). Env FORMATION_MAX_CONVEX_AGENTS.",
     )
+    max_sparse_convex_agents: int = Field(
+        20_000,
+        ge=1,
+        description="Most agents for the sparse convex models (certificate sparse_gershgorin, "
+        "or auto with scalar agents above 30): O(edges + n), about 10 s at n = 10⁴ with mean "
+        "degree 6 (docs/convex.md). Env FORMATION_MAX_SPARSE_CONVEX_AGENTS.",
+    )
     max_eigenvalue_agents: int = Field(
         200,
         ge=1,

@@ -7,6 +7,7 @@ from typing import Any, Literal
 from pydantic import ConfigDict, Field
 
 from ..examples import first_example
+from .topology import CertificateName
 from .common import (
     AgentsInput,
     DesignVerificationOut,
@@ -54,6 +55,26 @@ class RepairRequest(RequestModel):
         "pseudoinverse",
         description="`pseudoinverse`: the paper's least-squares repair (may fail; reported). "
         "`convex`: a certified repair by convex optimisation (docs/theory.md §5).",
+    )
+    certificate: CertificateName = Field(
+        "auto",
+        description="method convex: the stability certificate (as in /v1/topology/design; "
+        "sparse_gershgorin needs a nominal design with a root).",
+    )
+    alpha: float = Field(0.5, gt=0, le=1e6, description="method convex: decay rate to certify.")
+    hops: int = Field(
+        1,
+        ge=0,
+        le=20,
+        description="method convex, sparse_gershgorin: the rows that change are those losing "
+        "an edge and their neighbourhood of this many hops.",
+    )
+    time_limit: float | None = Field(
+        None,
+        gt=0,
+        le=3600,
+        description="method convex: seconds for the solve (at most the server's "
+        "FORMATION_CONVEX_TIME_LIMIT, its default).",
     )
     tol: TolField = 1e-9
     encoding: EncodingField = "json"

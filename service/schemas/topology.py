@@ -29,6 +29,10 @@ from .common import (
     VectorOut,
 )
 
+#: the certificates a request may name: designer.optimize.certificates.CERTIFICATE_NAMES
+#: (tests/service check that the two agree)
+CertificateName = Literal["auto", "sparse_gershgorin", "gershgorin", "lyapunov"]
+
 __all__ = [
     "PredictRequest",
     "PredictResponse",
@@ -142,15 +146,26 @@ class TopologyDesignRequest(RequestModel):
     objective: Literal["gain", "margin"] = Field(
         "gain", description="gain: smallest ‖F‖ at rate alpha; margin: fastest with max_gain."
     )
-    certificate: Literal["gershgorin", "lyapunov"] = Field(
-        "gershgorin",
-        description="gershgorin: second-order cones (fast, scales); lyapunov: an LMI (tighter).",
+    certificate: CertificateName = Field(
+        "auto",
+        description="auto: sparse_gershgorin for scalar agents above 30, else gershgorin; "
+        "sparse_gershgorin: scaled discs, one cone per allowed edge (O(edges + n), large "
+        "teams); gershgorin: discs in the nominal eigen-coordinates (dense, small n); "
+        "lyapunov: an LMI (tighter, small n). docs/convex.md.",
     )
     max_gain: float | None = Field(
         None, gt=0, le=1e12, description="objective margin: bound on ‖F‖_F."
     )
     root: int | None = Field(None, ge=0, description="Preferred root of the start tree.")
     rounds: int = Field(1, ge=1, le=10, description="Certificate re-centring rounds.")
+    time_limit: float | None = Field(
+        None,
+        gt=0,
+        le=3600,
+        description="Seconds for each solve (at most the server's FORMATION_CONVEX_TIME_LIMIT, "
+        "its default). A solver stopped by it is reported (extras.improved false, the status "
+        "in the notes), never passed off as optimised.",
+    )
     tol: TolField = 1e-9
     encoding: EncodingField = "json"
     output: OutputField = "auto"

@@ -1,0 +1,63 @@
+"""The convex options of /v1/topology/design and /v1/repair (docs/convex.md)."""
+
+from __future__ import annotations
+
+import typing
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from designer.optimize.certificates import CERTIFICATE_NAMES
+from service.schemas.topology import CertificateName
+
+from .helpers import decode
+
+
+def test_the_schema_offers_the_registry_of_certificates():
+    assert typing.get_args(CertificateName) == CERTIFICATE_NAMES
+
+
+def _geometric_body(n: int, seed: int = 1, **extra):
+    rng = np.random.default_rng(seed)
+    pos = rng.uniform(0, 1, (n, 2))
+    pairs = cKDTree(pos).query_pairs(np.sqrt(9.0 / (np.pi * n)), output_type="ndarray")
+    edges = np.concatenate([pairs, pairs[:, ::-1]]).tolist()
+    return {
+        "agents": {"a": rng.uniform(-1, 1, n).tolist(), "b": rng.uniform(0.5, 2, n).tolist()},
+        "formation": {"re": pos[:, 0].tolist(), "im": pos[:, 1].tolist()},
+        "allowed_edges": [{"source": s, "target": t} for s, t in edges],
+        **extra,
+    }
+
+
+def test_sparse_design_beyond_the_dense_convex_limit(make_client):
+    n = 60
+    c = make_client(max_convex_agents=40)
+    r = c.post("/v1/topology/design", json=_geometric_body(n))
+    assert r.status_code == 200, r.text
+    data = r.json()
+    assert data["extras"]["certificate"]["kind"] == "sparse_gershgorin"
+    assert data["extras"]["improved"] is True and data["verification"]["converges"] is True
+    body = _geometric_body(n)
+    a, b = np.array(body["agents"]["a"]), np.array(body["agents"]["b"])
+    f = np.array(body["formation"]["re"]) + 1j * np.array(body["formation"]["im"])
+    F = decode(data["gain"])
+    M = np.diag(a) + np.diag(b) @ F
+    assert np.linalg.norm(M @ f) <= 1e-9 * np.linalg.norm(M) * np.linalg.norm(f)
+    lam = np.linalg.eigvals(M)
+    lam = np.delete(lam, np.argmin(np.abs(lam)))
+    assert -lam.real.max() >= 0.5 * (1 - 1e-6)
+    # the dense certificate keeps its limit
+    r = c.post("/v1/topology/design", json=_geometric_body(n, certificate="gershgorin"))
+    assert r.status_code == 422 and r.json()["code"] == "limit_exceeded"
+
+
+def test_a_caller_time_limit_that_stops_the_solver_is_reported(client):
+    r = client.post("/v1/topology/design", json=_geometric_body(60, time_limit=1e-6))
+    assert r.status_code == 200, r.text
+    data = r.json()
+    assert data["extras"]["improved"] is False
+    assert data["extras"]["time_limit"] == 1e-6
+    status = data["extras"]["solver"]["status"]
+    assert status != "optimal"
+    assert any(status in note for note in data["verification"]["notes"])
