@@ -155,10 +155,24 @@ def main() -> None:
     body += (
         f"\n\nGrowth t(10⁴)/t(10³) = {growth:.1f}× (target ≤ 12×).\n\n"
         + table(
-            ["repair (n = 1000, 3 forbidden edges)", "seconds", "variable rows",
-             "‖F̂ − F‖", "certified rate", "converges"],
-            [["sparse_gershgorin, hops = 1", rep["seconds"], rep["variable_rows"],
-              rep["change"], rep["certified"], rep["converges"]]],
+            [
+                "repair (n = 1000, 3 forbidden edges)",
+                "seconds",
+                "variable rows",
+                "‖F̂ − F‖",
+                "certified rate",
+                "converges",
+            ],
+            [
+                [
+                    "sparse_gershgorin, hops = 1",
+                    rep["seconds"],
+                    rep["variable_rows"],
+                    rep["change"],
+                    rep["certified"],
+                    rep["converges"],
+                ]
+            ],
         )  # fmt: skip
     )
     report("convex_scale", "Convex design at scale (random geometric graphs, α = 0.5)", body)

@@ -25,6 +25,7 @@ from .errors import ServiceError
 from .limits import (
     check_agents,
     check_convex_agents,
+    check_convex_model,
     check_eigenvalue_agents,
     check_extras,
     check_hierarchical_groups,
@@ -188,31 +189,6 @@ def eigenvalue_choice(body: EigenvaluesRequest, settings: Settings) -> Any:
     )
 
 
-def _sparse_convex(certificate: str, A: Any, n: int) -> bool:
-    """Whether the convex model is the sparse one (designer.optimize.certificates.choose)."""
-    from designer.optimize.certificates import choose
-
-    return choose(certificate, n, np.ndim(A) == 1).sparse
-
-
-def _convex_limits(certificate: str, A: Any, n: int, settings: Settings) -> None:
-    """The sparse model is O(edges + n); the dense ones keep FORMATION_MAX_CONVEX_AGENTS."""
-    if not _sparse_convex(certificate, A, n):
-        check_agents(n, settings, dense=True)
-        check_convex_agents(n, settings)
-        return
-    limit = settings.max_sparse_convex_agents
-    if n > limit:
-        raise ServiceError(
-            422,
-            "limit_exceeded",
-            f"{n} agents exceed the limit of {limit} for the sparse convex model "
-            "(FORMATION_MAX_SPARSE_CONVEX_AGENTS).",
-            agents=n,
-            limit=limit,
-        )
-
-
 def _time_limit(requested: float | None, settings: Settings) -> float:
     limit = settings.convex_time_limit
     return limit if requested is None else min(float(requested), limit)
@@ -220,7 +196,7 @@ def _time_limit(requested: float | None, settings: Settings) -> float:
 
 def topology_design(body: TopologyDesignRequest, settings: Settings) -> Any:
     A, B = agents_arguments(body.agents)
-    _convex_limits(body.certificate, A, body.agents.n, settings)
+    check_convex_model(body.certificate, A, body.agents.n, settings)
     check_extras(body, settings)
     return designer.design_topology(
         A,
@@ -250,7 +226,7 @@ def gain_repair(body: RepairRequest, settings: Settings) -> Any:
     A, B = agents_arguments(body.agents)
     options: dict[str, Any] = {}
     if body.method == "convex":
-        _convex_limits(body.certificate, A, body.agents.n, settings)
+        check_convex_model(body.certificate, A, body.agents.n, settings)
         options = {
             "time_limit": _time_limit(body.time_limit, settings),
             "certificate": body.certificate,

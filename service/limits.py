@@ -10,6 +10,8 @@ from __future__ import annotations
 from collections import Counter
 from typing import Any
 
+import numpy as np
+
 from designer.groups import balanced_group_sizes
 
 from .errors import ServiceError
@@ -19,6 +21,7 @@ from .settings import Settings
 __all__ = [
     "check_agents",
     "check_convex_agents",
+    "check_convex_model",
     "check_eigenvalue_agents",
     "check_simulation_limits",
     "check_render_agents",
@@ -201,5 +204,32 @@ def check_hierarchical_groups(body: HierarchicalRequest, settings: Settings) -> 
             f"the dense limit ({limit}³ = {limit**3:.3g}, FORMATION_MAX_DENSE_AGENTS); use star, "
             "line or tree groups, or fewer agents.",
             work=work,
+            limit=limit,
+        )
+
+
+def _sparse_convex(certificate: str, A: Any, n: int) -> bool:
+    """Whether the convex model is the sparse one (designer.optimize.certificates.choose)."""
+    from designer.optimize.certificates import choose
+
+    return choose(certificate, n, np.ndim(A) == 1).sparse
+
+
+def check_convex_model(certificate: str, A: Any, n: int, settings: Settings) -> None:
+    """The limits of a certified convex model: the sparse one is O(edges + n) and has its own
+    (FORMATION_MAX_SPARSE_CONVEX_AGENTS); the dense ones keep the dense agent limit and
+    FORMATION_MAX_CONVEX_AGENTS."""
+    if not _sparse_convex(certificate, A, n):
+        check_agents(n, settings, dense=True)
+        check_convex_agents(n, settings)
+        return
+    limit = settings.max_sparse_convex_agents
+    if n > limit:
+        raise ServiceError(
+            422,
+            "limit_exceeded",
+            f"{n} agents exceed the limit of {limit} for the sparse convex model "
+            "(FORMATION_MAX_SPARSE_CONVEX_AGENTS).",
+            agents=n,
             limit=limit,
         )

@@ -7,7 +7,6 @@ from typing import Any, Literal
 from pydantic import ConfigDict, Field
 
 from ..examples import first_example
-from .topology import CertificateName
 from .common import (
     AgentsInput,
     DesignVerificationOut,
@@ -26,6 +25,7 @@ from .common import (
     Vector,
     VectorOut,
 )
+from .topology import CertificateName
 
 __all__ = ["RepairRequest", "RepairResponse"]
 
