@@ -2682,11 +2682,24 @@ export interface components {
             /** @description The agents the gain was designed for. */
             agents: components["schemas"]["AgentsInput"];
             /**
+             * Alpha
+             * @description method convex: decay rate to certify.
+             * @default 0.5
+             */
+            alpha?: number;
+            /**
              * Block Sizes
              * @description Jordan block sizes of the assigned structure (default all 1).
              * @default null
              */
             block_sizes?: number[] | null;
+            /**
+             * Certificate
+             * @description method convex: the stability certificate (as in /v1/topology/design; sparse_gershgorin needs a nominal design with a root).
+             * @default auto
+             * @enum {string}
+             */
+            certificate?: "auto" | "sparse_gershgorin" | "gershgorin" | "lyapunov";
             /**
              * Eigenvalues
              * @description The eigenvalues the gain assigned.
@@ -2721,6 +2734,12 @@ export interface components {
              */
             gain: components["schemas"]["MatrixInput"];
             /**
+             * Hops
+             * @description method convex, sparse_gershgorin: the rows that change are those losing an edge and their neighbourhood of this many hops.
+             * @default 1
+             */
+            hops?: number;
+            /**
              * Method
              * @description `pseudoinverse`: the paper's least-squares repair (may fail; reported). `convex`: a certified repair by convex optimisation (docs/theory.md §5).
              * @default pseudoinverse
@@ -2734,6 +2753,12 @@ export interface components {
              * @enum {string}
              */
             output?: "auto" | "dense" | "sparse";
+            /**
+             * Time Limit
+             * @description method convex: seconds for the solve (at most the server's FORMATION_CONVEX_TIME_LIMIT, its default).
+             * @default null
+             */
+            time_limit?: number | null;
             /**
              * Tol
              * @description Relative zero tolerance: |M[i,j]| ≤ tol·max(1, max|M|) counts as no edge.
@@ -3409,11 +3434,11 @@ export interface components {
             alpha?: number;
             /**
              * Certificate
-             * @description gershgorin: second-order cones (fast, scales); lyapunov: an LMI (tighter).
-             * @default gershgorin
+             * @description auto: sparse_gershgorin for scalar agents above 30, else gershgorin; sparse_gershgorin: scaled discs, one cone per allowed edge (O(edges + n), large teams); gershgorin: discs in the nominal eigen-coordinates (dense, small n); lyapunov: an LMI (tighter, small n). docs/convex.md.
+             * @default auto
              * @enum {string}
              */
-            certificate?: "gershgorin" | "lyapunov";
+            certificate?: "auto" | "sparse_gershgorin" | "gershgorin" | "lyapunov";
             /**
              * Encoding
              * @description `json` (default): arrays as JSON numbers, complex ones as {re, im}. `base64`: arrays in the binary form {dtype, shape, base64}.
@@ -3475,6 +3500,12 @@ export interface components {
              * @default null
              */
             simulate?: components["schemas"]["SimulateOptions"] | null;
+            /**
+             * Time Limit
+             * @description Seconds for each solve (at most the server's FORMATION_CONVEX_TIME_LIMIT, its default). A solver stopped by it is reported (extras.improved false, the status in the notes), never passed off as optimised.
+             * @default null
+             */
+            time_limit?: number | null;
             /**
              * Tol
              * @description Relative zero tolerance: |M[i,j]| ≤ tol·max(1, max|M|) counts as no edge.

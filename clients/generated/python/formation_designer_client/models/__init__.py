@@ -65,6 +65,7 @@ from .predict_response import PredictResponse
 from .problem import Problem
 from .projected_column_out import ProjectedColumnOut
 from .repair_request import RepairRequest
+from .repair_request_certificate import RepairRequestCertificate
 from .repair_request_encoding import RepairRequestEncoding
 from .repair_request_method import RepairRequestMethod
 from .repair_request_output import RepairRequestOutput
@@ -163,6 +164,7 @@ __all__ = (
     "Problem",
     "ProjectedColumnOut",
     "RepairRequest",
+    "RepairRequestCertificate",
     "RepairRequestEncoding",
     "RepairRequestMethod",
     "RepairRequestOutput",

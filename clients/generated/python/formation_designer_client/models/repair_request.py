@@ -8,6 +8,7 @@ from attrs import field as _attrs_field
 
 from ..types import UNSET, Unset
 
+from ..models.repair_request_certificate import RepairRequestCertificate
 from ..models.repair_request_encoding import RepairRequestEncoding
 from ..models.repair_request_method import RepairRequestMethod
 from ..models.repair_request_output import RepairRequestOutput
@@ -22,7 +23,7 @@ if TYPE_CHECKING:
   from ..models.diagonal_agents import DiagonalAgents
   from ..models.edge_ref import EdgeRef
   from ..models.matrix_agents import MatrixAgents
-  from ..models.sparse_matrix_input import SparseMatrixInput
+  from ..models.sparse_matrix import SparseMatrix
 
 
 
@@ -40,35 +41,47 @@ class RepairRequest:
             agents (DiagonalAgents | MatrixAgents): The agents: ``{a, b}`` (diagonal) or ``{A, B}`` (full matrices).
             eigenvalues (BinaryArray | ComplexVector | list[float]): A vector: {re, im}, a plain array of real numbers, or
                 the binary form.
-            eigenvectors (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput): A matrix: {re,
-                im}, {format: dense}, {format: coo}, binary, or a plain nested array.
-            forbidden (list[EdgeRef]): Edges source → target that must disappear: F[target, source] becomes 0.
-            gain (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput): A matrix: {re, im},
+            eigenvectors (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix): A matrix: {re, im},
                 {format: dense}, {format: coo}, binary, or a plain nested array.
+            forbidden (list[EdgeRef]): Edges source → target that must disappear: F[target, source] becomes 0.
+            gain (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix): A matrix: {re, im},
+                {format: dense}, {format: coo}, binary, or a plain nested array.
+            alpha (float | Unset): method convex: decay rate to certify. Default: 0.5.
             block_sizes (list[int] | None | Unset): Jordan block sizes of the assigned structure (default all 1).
+            certificate (RepairRequestCertificate | Unset): method convex: the stability certificate (as in
+                /v1/topology/design; sparse_gershgorin needs a nominal design with a root). Default:
+                RepairRequestCertificate.AUTO.
             encoding (RepairRequestEncoding | Unset): `json` (default): arrays as JSON numbers, complex ones as {re, im}.
                 `base64`: arrays in the binary form {dtype, shape, base64}. Default: RepairRequestEncoding.JSON.
             formation (BinaryArray | ComplexVector | list[float] | None | Unset): Formation f for the Problem 1 check;
                 default the eigenvector of the eigenvalue 0.
+            hops (int | Unset): method convex, sparse_gershgorin: the rows that change are those losing an edge and their
+                neighbourhood of this many hops. Default: 1.
             method (RepairRequestMethod | Unset): `pseudoinverse`: the paper's least-squares repair (may fail; reported).
                 `convex`: a certified repair by convex optimisation (docs/theory.md §5). Default:
                 RepairRequestMethod.PSEUDOINVERSE.
             output (RepairRequestOutput | Unset): Matrix form of the answer: `auto` (dense for dense designs, coo for
                 structured ones), `dense` (refused above the dense agent limit) or `sparse` (coo). Default:
                 RepairRequestOutput.AUTO.
+            time_limit (float | None | Unset): method convex: seconds for the solve (at most the server's
+                FORMATION_CONVEX_TIME_LIMIT, its default).
             tol (float | Unset): Relative zero tolerance: |M[i,j]| ≤ tol·max(1, max|M|) counts as no edge. Default: 1e-09.
      """
 
     agents: DiagonalAgents | MatrixAgents
     eigenvalues: BinaryArray | ComplexVector | list[float]
-    eigenvectors: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput
+    eigenvectors: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix
     forbidden: list[EdgeRef]
-    gain: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput
+    gain: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix
+    alpha: float | Unset = 0.5
     block_sizes: list[int] | None | Unset = UNSET
+    certificate: RepairRequestCertificate | Unset = RepairRequestCertificate.AUTO
     encoding: RepairRequestEncoding | Unset = RepairRequestEncoding.JSON
     formation: BinaryArray | ComplexVector | list[float] | None | Unset = UNSET
+    hops: int | Unset = 1
     method: RepairRequestMethod | Unset = RepairRequestMethod.PSEUDOINVERSE
     output: RepairRequestOutput | Unset = RepairRequestOutput.AUTO
+    time_limit: float | None | Unset = UNSET
     tol: float | Unset = 1e-09
 
 
@@ -83,7 +96,7 @@ class RepairRequest:
         from ..models.diagonal_agents import DiagonalAgents # noqa: PLC0415
         from ..models.edge_ref import EdgeRef # noqa: PLC0415
         from ..models.matrix_agents import MatrixAgents # noqa: PLC0415
-        from ..models.sparse_matrix_input import SparseMatrixInput # noqa: PLC0415
+        from ..models.sparse_matrix import SparseMatrix # noqa: PLC0415
         agents: dict[str, Any]
         if isinstance(self.agents, DiagonalAgents):
             agents = self.agents.to_dict()
@@ -107,7 +120,7 @@ class RepairRequest:
             eigenvectors = self.eigenvectors.to_dict()
         elif isinstance(self.eigenvectors, DenseMatrix):
             eigenvectors = self.eigenvectors.to_dict()
-        elif isinstance(self.eigenvectors, SparseMatrixInput):
+        elif isinstance(self.eigenvectors, SparseMatrix):
             eigenvectors = self.eigenvectors.to_dict()
         elif isinstance(self.eigenvectors, BinaryArray):
             eigenvectors = self.eigenvectors.to_dict()
@@ -134,7 +147,7 @@ class RepairRequest:
             gain = self.gain.to_dict()
         elif isinstance(self.gain, DenseMatrix):
             gain = self.gain.to_dict()
-        elif isinstance(self.gain, SparseMatrixInput):
+        elif isinstance(self.gain, SparseMatrix):
             gain = self.gain.to_dict()
         elif isinstance(self.gain, BinaryArray):
             gain = self.gain.to_dict()
@@ -149,6 +162,8 @@ class RepairRequest:
 
 
 
+        alpha = self.alpha
+
         block_sizes: list[int] | None | Unset
         if isinstance(self.block_sizes, Unset):
             block_sizes = UNSET
@@ -158,6 +173,11 @@ class RepairRequest:
 
         else:
             block_sizes = self.block_sizes
+
+        certificate: str | Unset = UNSET
+        if not isinstance(self.certificate, Unset):
+            certificate = self.certificate.value
+
 
         encoding: str | Unset = UNSET
         if not isinstance(self.encoding, Unset):
@@ -178,6 +198,8 @@ class RepairRequest:
         else:
             formation = self.formation
 
+        hops = self.hops
+
         method: str | Unset = UNSET
         if not isinstance(self.method, Unset):
             method = self.method.value
@@ -187,6 +209,12 @@ class RepairRequest:
         if not isinstance(self.output, Unset):
             output = self.output.value
 
+
+        time_limit: float | None | Unset
+        if isinstance(self.time_limit, Unset):
+            time_limit = UNSET
+        else:
+            time_limit = self.time_limit
 
         tol = self.tol
 
@@ -200,16 +228,24 @@ class RepairRequest:
             "forbidden": forbidden,
             "gain": gain,
         })
+        if alpha is not UNSET:
+            field_dict["alpha"] = alpha
         if block_sizes is not UNSET:
             field_dict["block_sizes"] = block_sizes
+        if certificate is not UNSET:
+            field_dict["certificate"] = certificate
         if encoding is not UNSET:
             field_dict["encoding"] = encoding
         if formation is not UNSET:
             field_dict["formation"] = formation
+        if hops is not UNSET:
+            field_dict["hops"] = hops
         if method is not UNSET:
             field_dict["method"] = method
         if output is not UNSET:
             field_dict["output"] = output
+        if time_limit is not UNSET:
+            field_dict["time_limit"] = time_limit
         if tol is not UNSET:
             field_dict["tol"] = tol
 
@@ -226,7 +262,7 @@ class RepairRequest:
         from ..models.diagonal_agents import DiagonalAgents # noqa: PLC0415
         from ..models.edge_ref import EdgeRef # noqa: PLC0415
         from ..models.matrix_agents import MatrixAgents # noqa: PLC0415
-        from ..models.sparse_matrix_input import SparseMatrixInput # noqa: PLC0415
+        from ..models.sparse_matrix import SparseMatrix # noqa: PLC0415
         d = dict(src_dict)
         def _parse_agents(data: object) -> DiagonalAgents | MatrixAgents:
             try:
@@ -280,7 +316,7 @@ class RepairRequest:
         eigenvalues = _parse_eigenvalues(d.pop("eigenvalues"))
 
 
-        def _parse_eigenvectors(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput:
+        def _parse_eigenvectors(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
@@ -304,7 +340,7 @@ class RepairRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_2 = SparseMatrixInput.from_dict(data)
+                componentsschemas_matrix_input_type_2 = SparseMatrix.from_dict(data)
 
 
 
@@ -345,7 +381,7 @@ class RepairRequest:
             forbidden.append(forbidden_item)
 
 
-        def _parse_gain(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput:
+        def _parse_gain(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
@@ -369,7 +405,7 @@ class RepairRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_2 = SparseMatrixInput.from_dict(data)
+                componentsschemas_matrix_input_type_2 = SparseMatrix.from_dict(data)
 
 
 
@@ -400,6 +436,8 @@ class RepairRequest:
         gain = _parse_gain(d.pop("gain"))
 
 
+        alpha = d.pop("alpha", UNSET)
+
         def _parse_block_sizes(data: object) -> list[int] | None | Unset:
             if data is None:
                 return data
@@ -416,6 +454,16 @@ class RepairRequest:
             return cast(list[int] | None | Unset, data)
 
         block_sizes = _parse_block_sizes(d.pop("block_sizes", UNSET))
+
+
+        _certificate = d.pop("certificate", UNSET)
+        certificate: RepairRequestCertificate | Unset
+        if isinstance(_certificate,  Unset):
+            certificate = UNSET
+        else:
+            certificate = RepairRequestCertificate(_certificate)
+
+
 
 
         _encoding = d.pop("encoding", UNSET)
@@ -466,6 +514,8 @@ class RepairRequest:
         formation = _parse_formation(d.pop("formation", UNSET))
 
 
+        hops = d.pop("hops", UNSET)
+
         _method = d.pop("method", UNSET)
         method: RepairRequestMethod | Unset
         if isinstance(_method,  Unset):
@@ -486,6 +536,16 @@ class RepairRequest:
 
 
 
+        def _parse_time_limit(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        time_limit = _parse_time_limit(d.pop("time_limit", UNSET))
+
+
         tol = d.pop("tol", UNSET)
 
         repair_request = cls(
@@ -494,11 +554,15 @@ class RepairRequest:
             eigenvectors=eigenvectors,
             forbidden=forbidden,
             gain=gain,
+            alpha=alpha,
             block_sizes=block_sizes,
+            certificate=certificate,
             encoding=encoding,
             formation=formation,
+            hops=hops,
             method=method,
             output=output,
+            time_limit=time_limit,
             tol=tol,
         )
 

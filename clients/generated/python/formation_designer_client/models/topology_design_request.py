@@ -42,8 +42,10 @@ class TopologyDesignRequest:
                 binary form.
             allowed_edges (list[EdgeRef] | None | Unset): Edges the design may use (default: every pair).
             alpha (float | Unset): Decay rate to certify. Default: 0.5.
-            certificate (TopologyDesignRequestCertificate | Unset): gershgorin: second-order cones (fast, scales); lyapunov:
-                an LMI (tighter). Default: TopologyDesignRequestCertificate.GERSHGORIN.
+            certificate (TopologyDesignRequestCertificate | Unset): auto: sparse_gershgorin for scalar agents above 30, else
+                gershgorin; sparse_gershgorin: scaled discs, one cone per allowed edge (O(edges + n), large teams); gershgorin:
+                discs in the nominal eigen-coordinates (dense, small n); lyapunov: an LMI (tighter, small n). docs/convex.md.
+                Default: TopologyDesignRequestCertificate.AUTO.
             encoding (TopologyDesignRequestEncoding | Unset): `json` (default): arrays as JSON numbers, complex ones as {re,
                 im}. `base64`: arrays in the binary form {dtype, shape, base64}. Default: TopologyDesignRequestEncoding.JSON.
             forbidden_edges (list[EdgeRef] | None | Unset): Edges removed from the allowed set.
@@ -58,6 +60,9 @@ class TopologyDesignRequest:
             root (int | None | Unset): Preferred root of the start tree.
             rounds (int | Unset): Certificate re-centring rounds. Default: 1.
             simulate (None | SimulateOptions | Unset): Also simulate the design and return `trajectory`.
+            time_limit (float | None | Unset): Seconds for each solve (at most the server's FORMATION_CONVEX_TIME_LIMIT, its
+                default). A solver stopped by it is reported (extras.improved false, the status in the notes), never passed off
+                as optimised.
             tol (float | Unset): Relative zero tolerance: |M[i,j]| ≤ tol·max(1, max|M|) counts as no edge. Default: 1e-09.
      """
 
@@ -65,7 +70,7 @@ class TopologyDesignRequest:
     formation: BinaryArray | ComplexVector | list[float]
     allowed_edges: list[EdgeRef] | None | Unset = UNSET
     alpha: float | Unset = 0.5
-    certificate: TopologyDesignRequestCertificate | Unset = TopologyDesignRequestCertificate.GERSHGORIN
+    certificate: TopologyDesignRequestCertificate | Unset = TopologyDesignRequestCertificate.AUTO
     encoding: TopologyDesignRequestEncoding | Unset = TopologyDesignRequestEncoding.JSON
     forbidden_edges: list[EdgeRef] | None | Unset = UNSET
     max_gain: float | None | Unset = UNSET
@@ -75,6 +80,7 @@ class TopologyDesignRequest:
     root: int | None | Unset = UNSET
     rounds: int | Unset = 1
     simulate: None | SimulateOptions | Unset = UNSET
+    time_limit: float | None | Unset = UNSET
     tol: float | Unset = 1e-09
 
 
@@ -182,6 +188,12 @@ class TopologyDesignRequest:
         else:
             simulate = self.simulate
 
+        time_limit: float | None | Unset
+        if isinstance(self.time_limit, Unset):
+            time_limit = UNSET
+        else:
+            time_limit = self.time_limit
+
         tol = self.tol
 
 
@@ -215,6 +227,8 @@ class TopologyDesignRequest:
             field_dict["rounds"] = rounds
         if simulate is not UNSET:
             field_dict["simulate"] = simulate
+        if time_limit is not UNSET:
+            field_dict["time_limit"] = time_limit
         if tol is not UNSET:
             field_dict["tol"] = tol
 
@@ -431,6 +445,16 @@ class TopologyDesignRequest:
         simulate = _parse_simulate(d.pop("simulate", UNSET))
 
 
+        def _parse_time_limit(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        time_limit = _parse_time_limit(d.pop("time_limit", UNSET))
+
+
         tol = d.pop("tol", UNSET)
 
         topology_design_request = cls(
@@ -448,6 +472,7 @@ class TopologyDesignRequest:
             root=root,
             rounds=rounds,
             simulate=simulate,
+            time_limit=time_limit,
             tol=tol,
         )
 
