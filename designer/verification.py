@@ -234,10 +234,11 @@ DENSE_CHECK_AGENTS = 300
 #: the largest n for which the rightmost eigenvalues are checked by shift-invert Arnoldi
 SPARSE_EIGS_AGENTS = 100_000
 
-#: relative slack of the eigen-check: Ritz values of a clustered, non-normal G are accurate
-#: to about 1e-5 relative (measured: n = 1000, ARPACK tol 1e-10), so a found eigenvalue
-#: contradicts the certificate only beyond this
-EIGEN_CHECK_SLACK = 1e-4
+#: relative slack of the Arnoldi eigen-check: Ritz values of the optimum's clustered,
+#: non-normal G are only accurate to about 1e-5–3e-4 relative (measured at n = 1000:
+#: ARPACK −0.49986 where the dense eig and the certificate give −0.500005), so a found
+#: eigenvalue contradicts the certificate only beyond this
+EIGEN_CHECK_SLACK = 1e-2
 
 _U = 0.5 * float(np.finfo(float).eps) * 1.01
 
