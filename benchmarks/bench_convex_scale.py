@@ -1,8 +1,9 @@
 """Convex design at the size of real teams: the sparse scaled-Gershgorin certificate.
 
 Instances (issue 12): random geometric communication graphs (n points uniform in
-the unit square, radius for a mean degree of 6, both directions allowed,
-redrawn until connected), heterogeneous agents ``a ~ U(−1, 1)``,
+the unit square, radius for a mean degree of 6, both directions allowed; the few
+components the radius leaves apart, about n e⁻⁶ isolated points, are joined by
+the edges of a Euclidean minimum spanning tree), heterogeneous agents ``a ~ U(−1, 1)``,
 ``b ~ U(0.5, 2)``, ``f`` = the positions (complex), ``α = 0.5``.
 
 Each size runs in its own process (peak resident memory is that process's
@@ -47,13 +48,20 @@ import designer
 
 n, runs, certificate, mode = int(sys.argv[1]), int(sys.argv[2]), sys.argv[3], sys.argv[4]
 rng = np.random.default_rng(n)
-while True:
-    pos = rng.uniform(0, 1, (n, 2))
-    pairs = cKDTree(pos).query_pairs(np.sqrt(6.0 / (np.pi * n)), output_type="ndarray")
-    edges = np.concatenate([pairs, pairs[:, ::-1]])
-    adj = sp.csr_array((np.ones(len(edges)), (edges[:, 0], edges[:, 1])), shape=(n, n))
-    if sp.csgraph.connected_components(adj, directed=False)[0] == 1:
-        break
+pos = rng.uniform(0, 1, (n, 2))
+tree_ = cKDTree(pos)
+pairs = tree_.query_pairs(np.sqrt(6.0 / (np.pi * n)), output_type="ndarray")
+# at mean degree 6 about n e^-6 points are isolated: join the components by the edges of a
+# Euclidean minimum spanning tree (of the 8-nearest-neighbour graph) that the radius misses
+dist, nbr = tree_.query(pos, k=9)
+knn = sp.csr_array((dist[:, 1:].ravel() + 1e-12, (np.repeat(np.arange(n), 8), nbr[:, 1:].ravel())),
+                   shape=(n, n))
+mst = sp.coo_array(sp.csgraph.minimum_spanning_tree(knn))
+pairs = np.unique(np.sort(np.concatenate([pairs, np.column_stack([mst.row, mst.col])]), axis=1),
+                  axis=0)
+edges = np.concatenate([pairs, pairs[:, ::-1]])
+adj = sp.csr_array((np.ones(len(edges)), (edges[:, 0], edges[:, 1])), shape=(n, n))
+assert sp.csgraph.connected_components(adj, directed=False)[0] == 1
 a, b = rng.uniform(-1, 1, n), rng.uniform(0.5, 2, n)
 f = pos[:, 0] + 1j * pos[:, 1]
 allowed = [tuple(e) for e in edges.tolist()]
