@@ -134,6 +134,7 @@ def main() -> None:
     for n in SIZES:
         r = run(n, RUNS[n], "sparse_gershgorin", "repair" if n == 1000 else "design")
         results[n] = r
+        print(json.dumps(r), flush=True)
         rows.append(
             [
                 n, r["edges"], "sparse_gershgorin", r["seconds"], r["rss_mb"], r["certified"],
@@ -141,16 +142,19 @@ def main() -> None:
                 "yes" if r["improved"] else f"no ({r['status']})",
             ]
         )  # fmt: skip
-    dense = run(100, 1, "gershgorin")
-    rows.insert(
-        1,
-        [
+    try:
+        dense = run(100, 1, "gershgorin")
+        dense_row = [
             100, dense["edges"], "gershgorin (dense, previous)", dense["seconds"],
             dense["rss_mb"], dense["certified"], dense["eigen_check"], dense["gain"],
             dense["start"], dense["links"],
             "yes" if dense["improved"] else f"no ({dense['status']})",
-        ],
-    )  # fmt: skip
+        ]  # fmt: skip
+    except RuntimeError as err:  # the previous model may fail outright: say how
+        last = str(err).strip().splitlines()[-1][:90]
+        dense_row = [100, results[100]["edges"], "gershgorin (dense, previous)"]
+        dense_row += [float("nan")] * 7 + [f"failed: {last}"]
+    rows.insert(1, dense_row)
     growth = results[10_000]["seconds"] / results[1000]["seconds"]
     body = table(
         [
