@@ -23,7 +23,7 @@ if TYPE_CHECKING:
   from ..models.diagonal_agents import DiagonalAgents
   from ..models.edge_ref import EdgeRef
   from ..models.matrix_agents import MatrixAgents
-  from ..models.sparse_matrix import SparseMatrix
+  from ..models.sparse_matrix_input import SparseMatrixInput
 
 
 
@@ -41,10 +41,10 @@ class RepairRequest:
             agents (DiagonalAgents | MatrixAgents): The agents: ``{a, b}`` (diagonal) or ``{A, B}`` (full matrices).
             eigenvalues (BinaryArray | ComplexVector | list[float]): A vector: {re, im}, a plain array of real numbers, or
                 the binary form.
-            eigenvectors (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix): A matrix: {re, im},
-                {format: dense}, {format: coo}, binary, or a plain nested array.
+            eigenvectors (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput): A matrix: {re,
+                im}, {format: dense}, {format: coo}, binary, or a plain nested array.
             forbidden (list[EdgeRef]): Edges source → target that must disappear: F[target, source] becomes 0.
-            gain (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix): A matrix: {re, im},
+            gain (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput): A matrix: {re, im},
                 {format: dense}, {format: coo}, binary, or a plain nested array.
             alpha (float | Unset): method convex: decay rate to certify. Default: 0.5.
             block_sizes (list[int] | None | Unset): Jordan block sizes of the assigned structure (default all 1).
@@ -70,9 +70,9 @@ class RepairRequest:
 
     agents: DiagonalAgents | MatrixAgents
     eigenvalues: BinaryArray | ComplexVector | list[float]
-    eigenvectors: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix
+    eigenvectors: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput
     forbidden: list[EdgeRef]
-    gain: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix
+    gain: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput
     alpha: float | Unset = 0.5
     block_sizes: list[int] | None | Unset = UNSET
     certificate: RepairRequestCertificate | Unset = RepairRequestCertificate.AUTO
@@ -96,7 +96,7 @@ class RepairRequest:
         from ..models.diagonal_agents import DiagonalAgents # noqa: PLC0415
         from ..models.edge_ref import EdgeRef # noqa: PLC0415
         from ..models.matrix_agents import MatrixAgents # noqa: PLC0415
-        from ..models.sparse_matrix import SparseMatrix # noqa: PLC0415
+        from ..models.sparse_matrix_input import SparseMatrixInput # noqa: PLC0415
         agents: dict[str, Any]
         if isinstance(self.agents, DiagonalAgents):
             agents = self.agents.to_dict()
@@ -120,7 +120,7 @@ class RepairRequest:
             eigenvectors = self.eigenvectors.to_dict()
         elif isinstance(self.eigenvectors, DenseMatrix):
             eigenvectors = self.eigenvectors.to_dict()
-        elif isinstance(self.eigenvectors, SparseMatrix):
+        elif isinstance(self.eigenvectors, SparseMatrixInput):
             eigenvectors = self.eigenvectors.to_dict()
         elif isinstance(self.eigenvectors, BinaryArray):
             eigenvectors = self.eigenvectors.to_dict()
@@ -147,7 +147,7 @@ class RepairRequest:
             gain = self.gain.to_dict()
         elif isinstance(self.gain, DenseMatrix):
             gain = self.gain.to_dict()
-        elif isinstance(self.gain, SparseMatrix):
+        elif isinstance(self.gain, SparseMatrixInput):
             gain = self.gain.to_dict()
         elif isinstance(self.gain, BinaryArray):
             gain = self.gain.to_dict()
@@ -262,7 +262,7 @@ class RepairRequest:
         from ..models.diagonal_agents import DiagonalAgents # noqa: PLC0415
         from ..models.edge_ref import EdgeRef # noqa: PLC0415
         from ..models.matrix_agents import MatrixAgents # noqa: PLC0415
-        from ..models.sparse_matrix import SparseMatrix # noqa: PLC0415
+        from ..models.sparse_matrix_input import SparseMatrixInput # noqa: PLC0415
         d = dict(src_dict)
         def _parse_agents(data: object) -> DiagonalAgents | MatrixAgents:
             try:
@@ -316,7 +316,7 @@ class RepairRequest:
         eigenvalues = _parse_eigenvalues(d.pop("eigenvalues"))
 
 
-        def _parse_eigenvectors(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix:
+        def _parse_eigenvectors(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
@@ -340,7 +340,7 @@ class RepairRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_2 = SparseMatrix.from_dict(data)
+                componentsschemas_matrix_input_type_2 = SparseMatrixInput.from_dict(data)
 
 
 
@@ -381,7 +381,7 @@ class RepairRequest:
             forbidden.append(forbidden_item)
 
 
-        def _parse_gain(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrix:
+        def _parse_gain(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
@@ -405,7 +405,7 @@ class RepairRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_2 = SparseMatrix.from_dict(data)
+                componentsschemas_matrix_input_type_2 = SparseMatrixInput.from_dict(data)
 
 
 
