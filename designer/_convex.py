@@ -26,9 +26,9 @@ import cvxpy as cp
 import numpy as np
 import scipy.sparse as sp
 
+from .agents import as_agents
 from .design import SolverStats
 from .errors import InfeasibleDesignError, InvalidInputError, SolverError
-from .formations import as_agents
 
 __all__ = [
     "Infeasible",

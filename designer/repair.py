@@ -31,10 +31,10 @@ from ._linalg import (
     power_of_two_scale,
     safe_norm,
 )
+from .agents import as_agents
 from .assign import Assignment
 from .design import Agents, FormationDesign, RepairResult
 from .errors import IllConditionedError, InvalidInputError
-from .formations import as_agents
 from .graph import DEFAULT_TOL, graph_of
 from .jordan import times_jordan
 from .verification import problem1_verification, rounding_bound

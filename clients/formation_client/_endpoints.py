@@ -56,6 +56,8 @@ class Call(Generic[T]):
 #: the topologies of ``designer.formation`` (its closed-form registry, then custom) and of
 #: ``designer.hierarchical``; tests/designer/test_closed_forms.py pins them to the designer
 Topology = Literal["star", "cycle", "line", "tree", "custom"]
+#: the convex certificates (designer.optimize.certificates.CERTIFICATE_NAMES)
+Certificate = Literal["auto", "sparse_gershgorin", "gershgorin", "lyapunov"]
 LocalTopology = Literal["star", "line", "tree", "dense"]
 LeaderTopology = Literal["star", "line", "tree", "cycle", "dense"]
 
@@ -298,7 +300,11 @@ def repair(
     block_sizes: Sequence[int] | None = None,
     formation: Any = None,
     method: Literal["pseudoinverse", "convex"] | None = None,
+    certificate: Certificate | None = None,
+    alpha: float | None = None,
+    hops: int | None = None,
     tol: float | None = None,
+    time_limit: float | None = None,
     output: Output | None = None,
     encoding: Encoding | None = None,
 ) -> Call[t.Repair]:
@@ -307,7 +313,8 @@ def repair(
     ``agents`` is ``(a, b)`` (1-D, diagonal agents), ``(A, B)`` (matrices)
     or a mapping with those keys.  ``method="pseudoinverse"`` is the paper's
     Section III.B (it may fail: see ``verification.converges``);
-    ``"convex"`` a certified repair (docs/theory.md §5).
+    ``"convex"`` a certified repair (docs/theory.md §5), with ``certificate``,
+    ``alpha``, ``hops`` and ``time_limit`` as in ``designer.convex_repair``.
     """
     thr = opts.binary_threshold
     body: dict[str, Any] = {
@@ -320,7 +327,11 @@ def repair(
     _put(body, "block_sizes", None if block_sizes is None else encode_ints(block_sizes))
     _put(body, "formation", None if formation is None else encode_array(formation, threshold=thr))
     _put(body, "method", method)
+    _put(body, "certificate", certificate)
+    _put(body, "alpha", alpha)
+    _put(body, "hops", hops)
     _put(body, "tol", tol)
+    _put(body, "time_limit", time_limit)
     _put(body, "output", output)
     _put(body, "encoding", _encoding(encoding, 4 * _size(eigenvectors), opts))
     return Call("POST", "/v1/repair", body, t.Repair.from_wire)
@@ -620,11 +631,12 @@ def design_topology(
     forbidden_edges: Iterable[Any] | None = None,
     alpha: float | None = None,
     objective: Literal["gain", "margin"] | None = None,
-    certificate: Literal["gershgorin", "lyapunov"] | None = None,
+    certificate: Certificate | None = None,
     max_gain: float | None = None,
     root: int | None = None,
     rounds: int | None = None,
     tol: float | None = None,
+    time_limit: float | None = None,
     output: Output | None = None,
     encoding: Encoding | None = None,
     simulate: Mapping[str, Any] | None = None,
@@ -653,6 +665,7 @@ def design_topology(
     _put(body, "max_gain", max_gain)
     _put(body, "root", root)
     _put(body, "rounds", rounds)
+    _put(body, "time_limit", time_limit)
     _design_options(
         body,
         opts,

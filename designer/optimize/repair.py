@@ -94,7 +94,10 @@ def convex_repair(
         ``f``.
     forbidden : iterable of (source, target)
         ``F̂[target, source]`` becomes an exact zero.
-    certificate : {"gershgorin", "lyapunov"}
+    certificate : {"auto", "sparse_gershgorin", "gershgorin", "lyapunov"}
+        The certificate (``designer.optimize.certificates``); ``"auto"`` is
+        the sparse scaled Gershgorin model above 30 scalar agents with a
+        rooted nominal gain, ``"gershgorin"`` below.
     alpha : float
         Certified decay rate (> 0).
     allow_new_edges : bool
@@ -106,6 +109,9 @@ def convex_repair(
         eigenvectors the gain was designed with when you have them.
     discs : {"rows", "columns"}
     max_recentre : int
+    hops : int
+        Sparse model only: how many hops around the rows that lose an edge
+        become variables too (0: only the affected rows and their listeners).
     tol : float
     time_limit : float
         Seconds, passed to Clarabel for each solve.

@@ -163,6 +163,29 @@ def test_repair_reproduces_example_2(client):
     np.testing.assert_allclose(again.gain, result.gain, atol=1e-12)
 
 
+def test_convex_repair_takes_the_certificate_options(client):
+    result = client.repair(
+        (np.zeros(5), np.ones(5)),
+        paper.EXAMPLE2_F,
+        [(3, 1)],
+        eigenvalues=paper.EXAMPLE2_EIG,
+        eigenvectors=paper.EXAMPLE2_V,
+        formation=np.ones(5),
+        method="convex",
+        certificate="lyapunov",
+        alpha=0.25,
+        time_limit=20.0,
+    )
+    assert result.method == "convex" and result.certificate is not None
+    assert result.certificate["kind"] == "lyapunov"
+    assert result.certificate["alpha"] == pytest.approx(0.25)
+    F = _dense(result.gain)  # A = 0, B = I: M = F̂, recomputed here
+    assert F[1, 3] == 0
+    np.testing.assert_allclose(F @ np.ones(5), 0, atol=1e-9)
+    lam = np.sort(np.linalg.eigvals(F).real)
+    assert lam[-1] == pytest.approx(0, abs=1e-8) and lam[-2] <= -0.25 + 1e-6
+
+
 RESULT_TYPES = {
     "/v1/assign": fc.Assignment,
     "/v1/formations": fc.FormationDesign,

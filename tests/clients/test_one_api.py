@@ -5,7 +5,8 @@ function it serves take the same parameters, in the same order, except the
 differences listed in ``RENAMED`` (the wire's agents/formation pair for the
 library's two or three positionals, and a time grid given by its end and sample
 count) and the wire-only options (``output``, ``encoding``, ``simulate``,
-``render``) and library-only ones (``time_limit`` is the service's setting).
+``render``) and library-only ones (``time_limit`` is the service's setting, except on the
+convex endpoints, which take a caller's limit; repair's ``**options`` are the convex ones).
 A new difference fails here until it is listed, with its reason.
 """
 
@@ -57,6 +58,10 @@ RENAMED = {
 WIRE_ONLY = {"self", "output", "encoding", "simulate", "render", "initial_positions"}
 LIBRARY_ONLY = {"time_limit", "options", "max_samples", "max_work", "rtol", "atol"}
 LIBRARY_ONLY |= {"ode_method", "ode_max_evaluations"}
+#: the convex endpoints take a caller's time limit (at most the server's)
+CALLER_TIME_LIMIT = {"design_topology", "repair"}
+#: repair(**options) passes these to designer.convex_repair (method="convex")
+OPTIONS = {"repair": ["certificate", "alpha", "hops", "time_limit"]}
 
 
 def _client_names(lib: str, names: list[str]) -> list[str]:
@@ -83,7 +88,9 @@ def test_client_signature_follows_the_library(path):
     lib, method = SERVED[path]
     library = list(inspect.signature(getattr(designer, lib)).parameters)
     client = list(inspect.signature(getattr(DesignerClient, method)).parameters)
-    expected = [p for p in _client_names(lib, library) if p not in LIBRARY_ONLY]
+    keep = {"time_limit"} if lib in CALLER_TIME_LIMIT else set()
+    names = _client_names(lib, library) + OPTIONS.get(lib, [])
+    expected = [p for p in names if p not in LIBRARY_ONLY - keep]
     got = [p for p in client if p not in WIRE_ONLY]
     assert sorted(got) == sorted(expected), (path, got, expected)
     # the positional part (the data) comes in the same order
