@@ -8,6 +8,8 @@ Motoyama & Cai, "Top-Down Synthesis of Multi-Agent Formation Control".
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Any
+
 # -- affine formations in d dimensions (designer/affine.py, anchors.py) ----------
 from .affine import AffineDesign, AffineMap, AffineVerification, affine_formation, similar_copy
 from .affine_simulate import AffineTrajectory, simulate_affine
@@ -42,9 +44,6 @@ from .graph import Graph, edge_coefficients, edge_offsets, graph_of, predict_edg
 # -- hierarchical (designer/hierarchical.py) -------------------------------------
 from .hierarchical import hierarchical
 
-# -- optimize (designer/optimize.py: cvxpy + Clarabel, docs/theory.md §5, §6) ------------
-from .optimize import EigenvalueChoice, choose_eigenvalues, convex_repair, design_topology
-
 # -- parallel (designer/parallel.py: serial, process pool or Dask) ---------------
 from .parallel import run_tasks
 
@@ -58,6 +57,7 @@ from .repair import repair
 from .robustness import LinkFailureStudy, link_failures
 
 # -- simulate (designer/simulate.py; pictures: `from designer import plot`) -----
+# (scipy.integrate is imported by the ODE path only)
 from .simulate import Trajectory, simulate
 from .team import (
     AgentModel,
@@ -85,6 +85,36 @@ from .topologies import (
     tree,
 )
 from .two_leaders import RigidControl, circular_motion, rigid_formation, rigid_vector_field
+
+# -- imported on first use (module __getattr__, PEP 562) ------------------------
+# optimize builds convex models with cvxpy (seconds to import): `import designer` and
+# every worker start do not pay for it until a name below is used.
+_LAZY = {
+    # optimize (designer/optimize: cvxpy + Clarabel, docs/theory.md §5, §6)
+    "EigenvalueChoice": "optimize",
+    "choose_eigenvalues": "optimize",
+    "convex_repair": "optimize",
+    "design_topology": "optimize",
+}
+
+if TYPE_CHECKING:
+    from .optimize import EigenvalueChoice, choose_eigenvalues, convex_repair, design_topology
+
+
+def __getattr__(name: str) -> Any:
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f"module 'designer' has no attribute {name!r}")
+    import importlib
+
+    value = getattr(importlib.import_module(f".{module}", __name__), name)
+    globals()[name] = value  # later look-ups skip this function
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_LAZY))
+
 
 __version__ = "0.1.0"
 

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Any
 
 import numpy as np
@@ -96,7 +97,8 @@ class Assignment:
     controllable : bool
         PBH test ``rank [λI − A, B] = n`` at every eigenvalue of ``A``.
     graph : Graph
-        Communication graph of the closed loop (and the gain's pattern).
+        Communication graph of the closed loop (and the gain's pattern), built
+        on first use.
     tolerance : float
         Relative tolerance used for zeros and achievability.
     notes : tuple of str
@@ -115,9 +117,17 @@ class Assignment:
     is_real: bool
     projected: tuple[ProjectedColumn, ...]
     controllable: bool
-    graph: Graph
     tolerance: float
     notes: tuple[str, ...] = ()
+
+    @cached_property
+    def graph(self) -> Graph:
+        """Communication graph of the closed loop (and the gain's pattern).
+
+        Built on first use (O(n²) for a dense closed loop: a quarter of a dense
+        assignment's time at n = 1000, for a graph that is not always wanted).
+        """
+        return graph_of(self.closed_loop, self.gain, tol=self.tolerance)
 
     @property
     def n(self) -> int:
@@ -284,18 +294,27 @@ def _relative_residual(
     """
     n = V.shape[0]
     # M and V J scaled by one power of two inside the products (restored exactly
-    # afterwards): no intermediate overflow for a closed loop near 1e308
-    VJ = times_jordan(V, lam, sizes)
-    s = power_of_two_scale(np.array([_peak(M), _peak(VJ)]))
-    Ms, VJs = divide_exactly(M, s), divide_exactly(VJ, s)
+    # afterwards) when they are near the ends of the floating-point range
+    peak = max(_peak(M), _peak(lam))
+    s = 1.0 if 1e-100 < peak < 1e100 else power_of_two_scale(np.array([peak]))
+    Ms = M if s == 1.0 else divide_exactly(M, s)
+    lam_s = lam if s == 1.0 else lam / s
     with np.errstate(over="ignore", invalid="ignore"):
         if n <= EXACT_RESIDUAL_MAX_N:
-            norm, method = safe_norm(Ms @ V - VJs) * s, "exact"
+            VJ = times_jordan(V, lam_s, sizes)
+            if s != 1.0:  # the chain's ones scale too
+                mask = chain_mask(sizes)
+                VJ[:, mask] -= V[:, np.flatnonzero(mask) - 1] * (1.0 - 1.0 / s)
+            norm, method = safe_norm(Ms @ V - VJ) * s, "exact"
         else:
             rng = np.random.default_rng(0x5EED)
             k = RESIDUAL_PROBES
             X = (rng.standard_normal((n, k)) + 1j * rng.standard_normal((n, k))) / np.sqrt(2)
-            norm = safe_norm(Ms @ (V @ X) - VJs @ X) * s / float(np.sqrt(k))
+            # (V J) X = V (J X): J X in O(n k), no n × n copy of V
+            JX = lam_s[:, None] * X
+            chain = np.flatnonzero(chain_mask(sizes))
+            JX[chain - 1] += X[chain] / s
+            norm = safe_norm(Ms @ (V @ X) - V @ JX) * s / float(np.sqrt(k))
             method = f"probed ({k} random vectors)"
     if not np.isfinite(norm):
         raise InvalidInputError(
@@ -610,7 +629,6 @@ def assign(
         eigenvectors[:, column.column] = V[:, column.column] / d[column.column]
 
     controllable = True if (m == n) else is_controllable(A_, B_)
-    graph = graph_of(M, F, tol=tol)
     return Assignment(
         gain=F,
         closed_loop=M,
@@ -623,7 +641,6 @@ def assign(
         is_real=is_real,
         projected=tuple(projected),
         controllable=controllable,
-        graph=graph,
         tolerance=float(tol),
         notes=tuple(notes),
     )

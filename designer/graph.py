@@ -13,9 +13,8 @@ from __future__ import annotations
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
-import networkx as nx
 import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components
@@ -24,6 +23,9 @@ from ._checks import as_block_sizes, as_matrix, as_tolerance, as_vector
 from ._linalg import column_scales, factor_eigenvectors, solve
 from .errors import InvalidInputError
 from .jordan import chain_mask, times_jordan
+
+if TYPE_CHECKING:
+    import networkx as nx
 
 __all__ = [
     "Graph",
@@ -155,6 +157,8 @@ class Graph:
 
     def to_networkx(self) -> nx.DiGraph:
         """The graph as a :class:`networkx.DiGraph` with a complex ``weight`` per edge."""
+        import networkx as nx  # imported here: a second of start-up nobody else needs
+
         g = nx.DiGraph()
         g.add_nodes_from(range(self.n))
         g.add_weighted_edges_from(

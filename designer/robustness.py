@@ -45,7 +45,6 @@ from dataclasses import dataclass, field
 from functools import partial
 from typing import Any
 
-import networkx as nx
 import numpy as np
 import scipy.linalg as sla
 import scipy.sparse as sp
@@ -267,6 +266,8 @@ DENSE_N = 1500
 def _blocks(
     M: sp.csr_array, f: np.ndarray, positions: np.ndarray, fallback: np.ndarray, zero: float
 ) -> _Blocks:
+    import networkx as nx  # here: `import designer` does not load networkx (issue 18)
+
     n = M.shape[0]
     pattern = sp.csr_array((np.ones(M.nnz), M.indices, M.indptr), shape=M.shape)
     n_comp, labels = connected_components(pattern, directed=True, connection="strong")

@@ -12,9 +12,7 @@ from typing import Any
 import numpy as np
 import scipy.linalg as sla
 import scipy.sparse as sp
-from scipy.integrate import solve_ivp
 from scipy.sparse.linalg import aslinearoperator, expm_multiply, onenormest
-from scipy.special import gammaln
 
 from ._linalg import (
     divide_exactly,
@@ -33,6 +31,8 @@ def _jordan_weights(lam: complex, times: np.ndarray, size: int) -> np.ndarray:
     Computed as one exponential of ``λt + m log t − log m!`` so that neither
     ``t^m`` nor ``m!`` overflows on their own.
     """
+    from scipy.special import gammaln  # here: `import designer` stays light (issue 18)
+
     m = np.arange(size)
     W = np.zeros((times.size, size), dtype=np.complex128)
     positive = times > 0
@@ -411,6 +411,8 @@ def _ode_states(
     ode_method: str,
     max_evaluations: int,
 ) -> tuple[np.ndarray, dict[str, Any]]:
+    from scipy.integrate import solve_ivp  # here: `import designer` stays light (issue 18)
+
     n = plan.n
     vector_field = rigid_vector_field(plan.design)
     calls = [0]

@@ -397,3 +397,14 @@ def test_probed_residual_estimates_the_exact_one(monkeypatch):
     assert method.startswith("probed")
     assert r_exact / 3 < r_probed < 3 * r_exact
     assert assign(A, B, eig, V).residual < 1e-14
+
+
+def test_graph_is_built_only_when_asked():
+    """A dense assignment does not pay for its graph unless it is read (issue 18)."""
+    result = assign(np.zeros((3, 3)), np.eye(3), [0, -1, -2], np.eye(3) + np.triu(np.ones((3, 3))))
+    assert "graph" not in vars(result)
+    graph = result.graph
+    assert "graph" in vars(result) and result.graph is graph
+    M = result.closed_loop
+    expected = {(j, i) for i in range(3) for j in range(3) if i != j and M[i, j] != 0}
+    assert set(graph.edges) == expected
