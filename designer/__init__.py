@@ -10,14 +10,8 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
-# -- affine formations in d dimensions (designer/affine.py, anchors.py) ----------
-from .affine import AffineDesign, AffineMap, AffineVerification, affine_formation, similar_copy
-from .affine_simulate import AffineTrajectory, simulate_affine
-from .affine_team import AffineTeamDesign, affine_team_formation
-
 # -- formations (Problems 1–3) and general agents (Section IV) -----------------
 from .agents import Agents, as_agents
-from .anchors import AnchorPlan
 
 # -- core (assign, graph) ------------------------------------------------------
 from .assign import Assignment, ProjectedColumn, achievable_basis, assign, is_controllable
@@ -87,9 +81,21 @@ from .topologies import (
 from .two_leaders import RigidControl, circular_motion, rigid_formation, rigid_vector_field
 
 # -- imported on first use (module __getattr__, PEP 562) ------------------------
-# optimize builds convex models with cvxpy (seconds to import): `import designer` and
-# every worker start do not pay for it until a name below is used.
+# optimize builds convex models with cvxpy (seconds to import), the affine designs use
+# scipy.spatial (half of `import designer`): `import designer` and every worker start do
+# not pay for them until a name below is used.
 _LAZY = {
+    # affine formations in d dimensions (designer/affine.py, anchors.py: scipy.spatial)
+    "AffineDesign": "affine",
+    "AffineMap": "affine",
+    "AffineVerification": "affine",
+    "affine_formation": "affine",
+    "similar_copy": "affine",
+    "AnchorPlan": "anchors",
+    "AffineTrajectory": "affine_simulate",
+    "simulate_affine": "affine_simulate",
+    "AffineTeamDesign": "affine_team",
+    "affine_team_formation": "affine_team",
     # optimize (designer/optimize: cvxpy + Clarabel, docs/theory.md §5, §6)
     "EigenvalueChoice": "optimize",
     "choose_eigenvalues": "optimize",
@@ -98,6 +104,10 @@ _LAZY = {
 }
 
 if TYPE_CHECKING:
+    from .affine import AffineDesign, AffineMap, AffineVerification, affine_formation, similar_copy
+    from .affine_simulate import AffineTrajectory, simulate_affine
+    from .affine_team import AffineTeamDesign, affine_team_formation
+    from .anchors import AnchorPlan
     from .optimize import EigenvalueChoice, choose_eigenvalues, convex_repair, design_topology
 
 

@@ -14,7 +14,7 @@ import sys
 
 import pytest
 
-HEAVY = ("cvxpy", "networkx", "matplotlib", "scipy.integrate")
+HEAVY = ("cvxpy", "networkx", "matplotlib", "scipy.integrate", "scipy.spatial")
 
 
 def _loaded_after(code: str) -> dict[str, bool]:
@@ -47,6 +47,8 @@ def test_a_small_design_loads_no_convex_solver():
         ("convex_repair", "cvxpy"),
         ("choose_eigenvalues", "cvxpy"),
         ("EigenvalueChoice", "cvxpy"),
+        ("affine_formation", "scipy.spatial"),
+        ("AnchorPlan", "scipy.spatial"),
     ],
 )
 def test_lazy_names_resolve_on_first_use(name, module):
