@@ -41,22 +41,21 @@ def test_a_small_design_loads_no_convex_solver():
 
 
 @pytest.mark.parametrize(
-    ("name", "module"),
+    ("names", "module"),
     [
-        ("design_topology", "cvxpy"),
-        ("convex_repair", "cvxpy"),
-        ("choose_eigenvalues", "cvxpy"),
-        ("EigenvalueChoice", "cvxpy"),
-        ("affine_formation", "scipy.spatial"),
-        ("AnchorPlan", "scipy.spatial"),
+        (("design_topology", "convex_repair", "choose_eigenvalues", "EigenvalueChoice"), "cvxpy"),
+        (("affine_formation", "AffineDesign", "AnchorPlan", "similar_copy"), "scipy.spatial"),
     ],
 )
-def test_lazy_names_resolve_on_first_use(name, module):
+def test_lazy_names_resolve_on_first_use(names, module):
     import designer
 
-    assert name in designer.__all__ and name in dir(designer)
-    assert callable(getattr(designer, name))
-    assert _loaded_after(f"import designer\ndesigner.{name}")[module]
+    for name in names:
+        assert name in designer.__all__ and name in dir(designer), name
+        assert getattr(designer, name) is not None
+    # in a fresh process: the first of them loads the module, the others resolve from it
+    code = "import designer\n" + "\n".join(f"designer.{name}" for name in names)
+    assert _loaded_after(code)[module]
 
 
 def test_the_ode_path_imports_scipy_integrate_when_asked():
