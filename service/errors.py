@@ -51,6 +51,13 @@ _TITLES = {
     "unauthorized": "API key required",
     "forbidden": "API key not accepted",
     "internal_error": "Internal server error",
+    # service.jobs
+    "idempotency_conflict": "Idempotency key reused",
+    "job_not_finished": "Job not finished",
+    "job_cancelled": "Job cancelled",
+    "job_time_limit": "Job time limit",
+    "worker_crashed": "Job worker crashed",
+    "worker_lost": "Job worker lost",
     "method_not_allowed": "Method not allowed",
     "http_error": "HTTP error",
 }

@@ -19,9 +19,10 @@ import designer
 from .body import BodyDecoder
 from .docs import install_docs
 from .errors import install_handlers
+from .jobs.manager import close_jobs, jobs_of, store_exists
 from .media import JsonBodyOnly
 from .openapi import DESCRIPTION, build_openapi
-from .routes import examples, health
+from .routes import examples, health, jobs
 from .routing import ROUTERS as DESIGN_ROUTERS
 from .security import install_security
 from .settings import Settings
@@ -46,12 +47,18 @@ TAGS = [
     },
     {"name": "repair", "description": "Removing forbidden edges from a gain (docs/theory.md §5)."},
     {"name": "simulate", "description": "Closed-loop trajectories (docs/theory.md §9)."},
+    {
+        "name": "jobs",
+        "description": "Any POST request answered in the background: durable, with progress "
+        "and cancellation (docs/jobs.md).",
+    },
     {"name": "examples", "description": "The paper's worked examples as request bodies."},
     {"name": "health", "description": "Liveness."},
 ]
 
-#: one router per resource, in the order of the document: the endpoint table's, then the GETs
-ROUTERS = (*DESIGN_ROUTERS, examples.router, health.router)
+#: one router per resource, in the order of the document: the endpoint table's, the jobs, then
+#: the GETs
+ROUTERS = (*DESIGN_ROUTERS, jobs.router, examples.router, health.router)
 
 
 def operation_id(route: APIRoute) -> str:
@@ -81,7 +88,11 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
+        # jobs kept before: recover what a dead server left running, and run the queue
+        if store_exists(app.state.settings):
+            jobs_of(app)
         yield
+        close_jobs(app)
         app.state.decoder.close()
 
     app = FastAPI(
@@ -96,6 +107,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     )
     app.state.settings = settings
     app.state.decoder = BodyDecoder(settings)
+    app.state.jobs = None
     install_handlers(app)
     for router in ROUTERS:
         app.include_router(router)

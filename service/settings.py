@@ -161,6 +161,60 @@ class Settings(BaseSettings):
         description="Requests with a large body served at a time per process; another is "
         "answered 503 with Retry-After before its body is read. Env FORMATION_MAX_LARGE_BODIES.",
     )
+    # jobs (service.jobs, docs/jobs.md)
+    data_dir: str = Field(
+        "formation-data",
+        description="Folder of the service's files: the SQLite job store `jobs.sqlite3` "
+        "(created on first use). Env FORMATION_DATA_DIR.",
+    )
+    database_url: str | None = Field(
+        None,
+        description="Where jobs are stored: unset for SQLite under FORMATION_DATA_DIR, "
+        "`sqlite:///<path>` for another SQLite file, `postgresql://user@host/db` for Postgres "
+        "(needs psycopg: the `postgres` extra). Env FORMATION_DATABASE_URL.",
+    )
+    job_workers: int = Field(
+        1,
+        ge=1,
+        description="Jobs run at once by each server process, each in a fresh worker process "
+        "that ends with its job. Env FORMATION_JOB_WORKERS.",
+    )
+    job_warm_worker: bool = Field(
+        True,
+        description="Keep one worker process started ahead, its imports done (a few seconds), "
+        "so that a job starts at once; it takes the next job and ends with it. "
+        "Env FORMATION_JOB_WARM_WORKER.",
+    )
+    job_time_limit: float = Field(
+        3600.0,
+        gt=0,
+        description="Seconds a job may run before its worker is stopped (failed, "
+        "job_time_limit). Env FORMATION_JOB_TIME_LIMIT.",
+    )
+    job_ttl: float = Field(
+        7 * 24 * 3600.0,
+        gt=0,
+        description="Seconds a finished job and its answer are kept. Env FORMATION_JOB_TTL.",
+    )
+    job_stale_after: float = Field(
+        20.0,
+        gt=0,
+        description="A running job whose server has not beaten for this many seconds (killed "
+        "or crashed) is re-queued, or failed after FORMATION_JOB_MAX_ATTEMPTS. "
+        "Env FORMATION_JOB_STALE_AFTER.",
+    )
+    job_max_attempts: int = Field(
+        2,
+        ge=1,
+        description="Attempts of a job whose server died under it before it is failed. "
+        "Env FORMATION_JOB_MAX_ATTEMPTS.",
+    )
+    dask_address: str | None = Field(
+        None,
+        description="Address of an existing Dask scheduler (`tcp://host:8786`) for studies; "
+        "unset, studies run on a process pool in the job's worker. "
+        "Env FORMATION_DASK_ADDRESS.",
+    )
     # access control (service.security)
     api_keys: SecretStr | None = Field(
         None,
