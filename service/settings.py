@@ -209,12 +209,6 @@ class Settings(BaseSettings):
         description="Attempts of a job whose server died under it before it is failed. "
         "Env FORMATION_JOB_MAX_ATTEMPTS.",
     )
-    dask_address: str | None = Field(
-        None,
-        description="Address of an existing Dask scheduler (`tcp://host:8786`) for studies; "
-        "unset, studies run on a process pool in the job's worker. "
-        "Env FORMATION_DASK_ADDRESS.",
-    )
     # access control (service.security)
     api_keys: SecretStr | None = Field(
         None,

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import multiprocessing
+import os
 
 import pytest
 
@@ -147,3 +148,23 @@ def test_concurrent_writers_from_several_processes(tmp_path):
     everything = [i for ids in claimed for i in ids]
     assert len(everything) == len(set(everything)) == 75
     assert all(j.status == "succeeded" and j.attempt == 1 for j in store.page(limit=200))
+
+
+def test_postgres_through_the_same_interface():
+    url = os.environ.get("FORMATION_TEST_DATABASE_URL", "")
+    if not url.startswith("postgresql://"):
+        pytest.skip("set FORMATION_TEST_DATABASE_URL=postgresql://… to test the Postgres store")
+    pytest.importorskip("psycopg")
+    store = open_store(url, ".")
+    assert store.kind == "postgres"
+    job, created = store.submit(
+        "/v1/assign", b"{}", time_limit=60, idempotency_key=os.urandom(8).hex()
+    )
+    assert created
+    claimed = store.claim("pg-owner")
+    assert claimed is not None
+    assert store.progress(claimed.id, claimed.attempt, 0.5, "running")
+    assert store.finish(
+        claimed.id, claimed.attempt, status=200, media_type="application/json", answer=b"{}"
+    )
+    assert store.result(claimed.id) == (200, "application/json", b"{}")
