@@ -189,6 +189,76 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/v1/jobs": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * List jobs
+         * @description Jobs newest first, `limit` per page; follow `next` for the following page.
+         */
+        get: operations["jobs-list_jobs"];
+        put?: never;
+        /**
+         * Submit a job
+         * @description Queue `body` for `endpoint`; answers 202 at once with the job's id and links.
+         */
+        post: operations["jobs-submit_job"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/jobs/{job_id}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * A job's status
+         * @description Status, progress, timing and (when failed) the error as problem+json.
+         */
+        get: operations["jobs-get_job"];
+        put?: never;
+        post?: never;
+        /**
+         * Cancel a job
+         * @description A queued job is cancelled at once; a running one's worker is stopped within a second.
+         *     Finished jobs are left as they are.
+         */
+        delete: operations["jobs-cancel_job"];
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/jobs/{job_id}/result": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * A job's answer
+         * @description The same body (and status) the synchronous endpoint answers; a failed job gives its
+         *     problem+json with its status.
+         */
+        get: operations["jobs-get_job_result"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/v1/repair": {
         parameters: {
             query?: never;
@@ -2283,10 +2353,142 @@ export interface components {
          */
         IndexArray: number[] | components["schemas"]["BinaryArray"];
         /**
+<<<<<<< HEAD
          * IndexMatrixOut
          * @description An integer matrix: rows of integers, or the int64 binary form.
          */
         IndexMatrixOut: number[][] | components["schemas"]["BinaryArray"];
+=======
+         * JobLinks
+         * @description Where to go next.
+         */
+        JobLinks: {
+            /**
+             * Result
+             * @description The answer, once the job succeeded.
+             */
+            result: string;
+            /**
+             * Self
+             * @description This job's status.
+             */
+            self: string;
+        };
+        /**
+         * JobList
+         * @description A page of jobs, newest first.
+         */
+        JobList: {
+            /** Jobs */
+            jobs: components["schemas"]["JobOut"][];
+            /**
+             * Next
+             * @description Link to the next page (absent on the last).
+             */
+            next: string | null;
+        };
+        /**
+         * JobOut
+         * @description A job's status.
+         */
+        JobOut: {
+            /**
+             * Attempts
+             * @description Attempts started (a server that died mid-job re-queues).
+             */
+            attempts: number;
+            /**
+             * Created At
+             * @description Submission time, seconds since the Unix epoch.
+             */
+            created_at: number;
+            /**
+             * Elapsed Seconds
+             * @description Run time of the latest attempt (so far, while running).
+             */
+            elapsed_seconds: number | null;
+            /**
+             * Endpoint
+             * @description The endpoint that answers the job.
+             */
+            endpoint: string;
+            /**
+             * Error
+             * @description Why the job failed, a problem document (RFC 9457, like `Problem`): the endpoint's own problem+json answer, or the job's (job_time_limit, worker_crashed, worker_lost).
+             */
+            error: {
+                [key: string]: unknown;
+            } | null;
+            /**
+             * Finished At
+             * @description When it succeeded, failed or was cancelled.
+             */
+            finished_at: number | null;
+            /**
+             * Id
+             * @description Job id (32 hex digits).
+             */
+            id: string;
+            links: components["schemas"]["JobLinks"];
+            progress: components["schemas"]["JobProgress"];
+            /**
+             * Result Bytes
+             * @description Size of the stored answer.
+             */
+            result_bytes: number | null;
+            /**
+             * Started At
+             * @description Start of the latest attempt.
+             */
+            started_at: number | null;
+            /**
+             * Status
+             * @description Where the job is.
+             * @enum {string}
+             */
+            status: "queued" | "running" | "succeeded" | "failed" | "cancelled";
+        };
+        /**
+         * JobProgress
+         * @description How far a job is.
+         */
+        JobProgress: {
+            /**
+             * Fraction
+             * @description 0 to 1; never goes back; 1 when succeeded.
+             */
+            fraction: number;
+            /**
+             * Message
+             * @description Human-readable detail (tasks done, attempt, …).
+             */
+            message: string;
+            /**
+             * Stage
+             * @description queued, starting, running, done, failed or cancelled, or a step named by the endpoint (a study's tasks).
+             */
+            stage: string;
+        };
+        /**
+         * JobRequest
+         * @description A request of any POST endpoint, to be answered in the background.
+         */
+        JobRequest: {
+            /**
+             * Body
+             * @description The request body exactly as the endpoint takes it synchronously.
+             */
+            body: {
+                [key: string]: unknown;
+            };
+            /**
+             * Endpoint
+             * @description Path of the endpoint that answers `body`, e.g. `/v1/formations` or `/v1/simulate` (any POST endpoint under /v1 except /v1/jobs).
+             * @example /v1/formations
+             */
+            endpoint: string;
+        };
+>>>>>>> db89c3d (regenerate openapi and clients (jobs endpoints))
         /**
          * MatrixAgents
          * @description Agents with general dynamics ``ẋ = A x + B u``.
@@ -2472,7 +2674,11 @@ export interface components {
         Problem: {
             /**
              * Code
+<<<<<<< HEAD
              * @description Stable machine-readable name, one of: `design_error`, `invalid_input`, `not_achievable`, `ill_conditioned`, `infeasible`, `solver_failed`, `limit_exceeded`, `body_too_large`, `unsupported_media_type`, `request_timeout`, `busy`, `not_found`, `unauthorized`, `forbidden`, `internal_error`, `method_not_allowed`, `http_error`.
+=======
+             * @description Stable machine-readable name, one of: `design_error`, `invalid_input`, `not_achievable`, `ill_conditioned`, `infeasible`, `solver_failed`, `limit_exceeded`, `body_too_large`, `not_found`, `unauthorized`, `forbidden`, `internal_error`, `idempotency_conflict`, `job_not_finished`, `job_cancelled`, `job_time_limit`, `worker_crashed`, `worker_lost`, `method_not_allowed`, `http_error`.
+>>>>>>> db89c3d (regenerate openapi and clients (jobs endpoints))
              */
             code: string;
             /**
@@ -4189,6 +4395,306 @@ export interface operations {
                 content: {
                     "application/json": components["schemas"]["UnprocessableEntity"];
                     "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    "jobs-list_jobs": {
+        parameters: {
+            query?: {
+                /** @description Jobs per page. */
+                limit?: number;
+                /** @description From a previous page's `next`. */
+                cursor?: string | null;
+                /** @description Only jobs in this state. */
+                status?: string | null;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["JobList"];
+                };
+            };
+            /** @description No API key, when the service needs one (unauthorized). */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description An API key that is not one of the service's (forbidden). */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    "jobs-submit_job": {
+        parameters: {
+            query?: never;
+            header?: {
+                /** @description A key of your choice: the same key with the same request gives the same job instead of a second one (409 with a different request). */
+                "Idempotency-Key"?: string | null;
+            };
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["JobRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            202: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["JobOut"];
+                };
+            };
+            /** @description No API key, when the service needs one (unauthorized). */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description An API key that is not one of the service's (forbidden). */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Idempotency key reused for another request (idempotency_conflict). */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Unknown endpoint, or a body that is not an object. */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    "jobs-get_job": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                job_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["JobOut"];
+                };
+            };
+            /** @description No API key, when the service needs one (unauthorized). */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description An API key that is not one of the service's (forbidden). */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description No such job (not_found). */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    "jobs-cancel_job": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                job_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["JobOut"];
+                };
+            };
+            /** @description No API key, when the service needs one (unauthorized). */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description An API key that is not one of the service's (forbidden). */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description No such job (not_found). */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    "jobs-get_job_result": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                job_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description The endpoint's answer, as the synchronous call gives it. */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": unknown;
+                };
+            };
+            /** @description No API key, when the service needs one (unauthorized). */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description An API key that is not one of the service's (forbidden). */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description No such job (not_found). */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Not finished (job_not_finished) or cancelled (job_cancelled). */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
                 };
             };
         };

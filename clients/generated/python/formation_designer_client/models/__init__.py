@@ -59,6 +59,14 @@ from .hierarchical_request_leaders import HierarchicalRequestLeaders
 from .hierarchical_request_local import HierarchicalRequestLocal
 from .hierarchical_request_output import HierarchicalRequestOutput
 from .http_validation_error import HTTPValidationError
+from .job_links import JobLinks
+from .job_list import JobList
+from .job_out import JobOut
+from .job_out_error_type_0 import JobOutErrorType0
+from .job_out_status import JobOutStatus
+from .job_progress import JobProgress
+from .job_request import JobRequest
+from .job_request_body import JobRequestBody
 from .matrix_agents import MatrixAgents
 from .predict_request import PredictRequest
 from .predict_response import PredictResponse
@@ -158,6 +166,14 @@ __all__ = (
     "HierarchicalRequestLocal",
     "HierarchicalRequestOutput",
     "HTTPValidationError",
+    "JobLinks",
+    "JobList",
+    "JobOut",
+    "JobOutErrorType0",
+    "JobOutStatus",
+    "JobProgress",
+    "JobRequest",
+    "JobRequestBody",
     "MatrixAgents",
     "PredictRequest",
     "PredictResponse",
