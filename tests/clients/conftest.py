@@ -12,6 +12,7 @@ import os
 import socket
 import subprocess
 import sys
+import tempfile
 import time
 from collections.abc import Iterator
 from pathlib import Path
@@ -76,6 +77,9 @@ def _uvicorn(**env_overrides: str) -> Iterator[str]:
     sock.listen(64)
     port = sock.getsockname()[1]
     env = {k: v for k, v in os.environ.items() if not k.startswith("FORMATION_")}
+    # jobs kept in a folder of this run, never in the work tree
+    data = tempfile.TemporaryDirectory()
+    env["FORMATION_DATA_DIR"] = data.name
     env.update(env_overrides)
     proc = subprocess.Popen(
         [
@@ -113,6 +117,7 @@ def _uvicorn(**env_overrides: str) -> Iterator[str]:
             proc.kill()
             proc.wait()
         sock.close()
+        data.cleanup()
 
 
 @pytest.fixture(scope="session")

@@ -23,6 +23,7 @@ import pkgutil
 import shutil
 import subprocess
 import sys
+import time
 from pathlib import Path
 from typing import Any
 
@@ -148,7 +149,13 @@ def _call_every_operation(generated, client) -> None:
     listed = examples_op.sync(client=client)
     examples = [e.to_dict() for e in listed.examples]
     called: dict[str, int] = {}
+    jobs = {op: m for op, m in operations.items() if _route(m)[1].startswith("/v1/jobs")}
+    if jobs:
+        _call_job_operations(jobs, client, examples)
+        called.update(dict.fromkeys(jobs, 1))
     for op_name, module in sorted(operations.items()):
+        if op_name in jobs:
+            continue
         method, path, body_model = _route(module)
         if method == "GET" and "{name}" in path:
             response = module.sync_detailed(client=client, name="square")
@@ -174,6 +181,31 @@ def _call_every_operation(generated, client) -> None:
                 _check_answer(example["name"], response.parsed.to_dict())
             called[op_name] = len(mine)
     assert set(called) == set(operations)
+
+
+def _call_job_operations(jobs, client, examples) -> None:
+    """The jobs flow through the generated operations: submit, status, result, list, cancel."""
+    ops = {(_route(m)[0], _route(m)[1]): m for m in jobs.values()}
+    square = next(e for e in examples if e["endpoint"] == "/v1/formations")
+    submit = ops[("POST", "/v1/jobs")]
+    request = _route(submit)[2].from_dict({"endpoint": square["endpoint"], "body": square["body"]})
+    submitted = submit.sync_detailed(client=client, body=request)
+    assert submitted.status_code == 202, submitted.content[:300]
+    job_id = submitted.parsed.id
+    status = ops[("GET", "/v1/jobs/{job_id}")]
+    deadline = time.monotonic() + 180
+    while (state := status.sync(client=client, job_id=job_id)).status.value != "succeeded":
+        assert state.status.value in ("queued", "running"), state.to_dict()
+        assert time.monotonic() < deadline, "the job did not finish"
+        time.sleep(0.2)
+    assert state.progress.fraction == 1.0
+    result = ops[("GET", "/v1/jobs/{job_id}/result")].sync_detailed(client=client, job_id=job_id)
+    assert result.status_code == 200
+    _check_answer(square["name"], json.loads(result.content))
+    listed = ops[("GET", "/v1/jobs")].sync(client=client)
+    assert job_id in [j.id for j in listed.jobs]
+    cancelled = ops[("DELETE", "/v1/jobs/{job_id}")].sync(client=client, job_id=job_id)
+    assert cancelled.status.value == "succeeded"  # a finished job stays as it is
 
 
 @pytest.mark.live
