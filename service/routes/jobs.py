@@ -16,6 +16,7 @@ from fastapi import APIRouter, Header, Query, Request
 from fastapi.responses import Response
 
 from ..body import ParsedBody, json_body, request_body_doc
+from ..endpoints import ENDPOINTS
 from ..errors import PROBLEM_CONTENT, PROBLEM_MEDIA_TYPE, ServiceError
 from ..jobs.manager import jobs_of
 from ..jobs.store import IdempotencyConflict, Job
@@ -81,17 +82,9 @@ def _json(body: Any, status: int = 200, headers: dict[str, str] | None = None) -
     return Response(dumps(body), status_code=status, media_type="application/json", headers=headers)
 
 
-def _endpoints(request: Request) -> list[str]:
-    """The POST endpoints a job may name: those of the OpenAPI document, except /v1/jobs."""
-    paths = request.app.openapi().get("paths", {})
-    return sorted(
-        path
-        for path, operations in paths.items()
-        if "post" in operations
-        and path.startswith("/v1/")
-        and not path.startswith("/v1/jobs")
-        and "{" not in path
-    )
+def _endpoints() -> list[str]:
+    """The POST endpoints a job may name: every row of the endpoint table."""
+    return [e.path for e in ENDPOINTS]
 
 
 def _job(request: Request, job_id: str) -> Job:
@@ -133,7 +126,7 @@ async def submit_job(
 ) -> Response:
     """Queue `body` for `endpoint`; answers 202 at once with the job's id and links."""
     parsed = await anyio.to_thread.run_sync(body.validate)
-    endpoints = _endpoints(request)
+    endpoints = _endpoints()
     if parsed.endpoint not in endpoints:
         raise ServiceError(
             422,
