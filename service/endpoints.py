@@ -24,7 +24,7 @@ from typing import Any
 from fastapi.exceptions import RequestValidationError
 from pydantic import BaseModel
 
-from . import calls, responses
+from . import calls, responses, studies
 from .body import ParsedBody
 from .examples import Example, examples_for
 from .limits import check_extras
@@ -34,6 +34,7 @@ from .schemas.formations import CircularRequest, DesignResponse, FormationReques
 from .schemas.hierarchical import HierarchicalRequest
 from .schemas.repair import RepairRequest, RepairResponse
 from .schemas.simulate import SimulateResponse, simulate_models
+from .schemas.studies import LinkFailureResponse, link_failure_model
 from .schemas.topology import (
     EigenvaluesRequest,
     EigenvaluesResponse,
@@ -222,6 +223,7 @@ _DESIGNS = (
 REPLAYABLE: tuple[str, ...] = tuple(e.path for e in _DESIGNS if e.replayable)
 
 DesignRequestRef, SimulateRequest = simulate_models(REPLAYABLE)
+LinkFailureRequest = link_failure_model(DesignRequestRef)
 
 
 def replay(body: Any, settings: Settings) -> tuple[Any, Any, dict[str, Any] | None]:
@@ -234,6 +236,12 @@ def replay(body: Any, settings: Settings) -> tuple[Any, Any, dict[str, Any] | No
     traj = calls.run_simulation(design, body, settings)
     pictures = calls.render_svg(design, traj, settings) if body.render == "svg" else None
     return design, traj, pictures
+
+
+def design_of(body: Any, settings: Settings) -> Any:
+    """A study's design: what its ``design`` request makes (no trajectory, no pictures)."""
+    target = endpoint(body.design.endpoint)
+    return target.design(_design_request(target.request, body, settings), settings)
 
 
 def _design_request(model: type[BaseModel], body: Any, settings: Settings) -> Any:
@@ -261,6 +269,21 @@ ENDPOINTS: tuple[Endpoint, ...] = (
         response=SimulateResponse,
         design=replay,
         build=responses.simulation_body,
+    ),
+    Endpoint(
+        path="/v1/studies/link-failures",
+        tag="studies",
+        name="link_failures",
+        summary="Link-failure robustness of a design",
+        description="For every set of up to `k` failed links (or a random `sample`), does the "
+        "team still converge, to which shape, with what margin (Problem 1 recomputed on the "
+        "perturbed closed loop, docs/theory.md §3). Large studies belong in a job "
+        "(`POST /v1/jobs`): they report progress and run on a process pool, or on the Dask "
+        "cluster FORMATION_DASK_ADDRESS names.",
+        request=LinkFailureRequest,
+        response=LinkFailureResponse,
+        design=studies.link_failure_study,
+        build=responses.link_failure_body,
     ),
 )
 

@@ -189,6 +189,20 @@ EXAMPLES: list[Example] = [
         {"agents": SEC7_AGENTS, "formation": _cplx(W5), "topology": "star", "margin": 1.0},
     ),
     Example(
+        "pentagon_star_link_failures",
+        "/v1/studies/link-failures",
+        "Section III.A's star for the pentagon: what every single and double link failure "
+        "does (an agent cut from the root goes to 0; the rest keep their places).",
+        {
+            "design": {
+                "endpoint": "/v1/formations",
+                "body": {"agents": SEC7_AGENTS, "formation": _cplx(W5), "topology": "star"},
+            },
+            "k": 2,
+            "worst": 3,
+        },
+    ),
+    Example(
         "rigid_pentagon",
         "/v1/formations/rigid",
         "Section VII: the rigid pentagon of size d = 5 (eigenvalues 0, 0, −1, −2, −3; "

@@ -449,3 +449,21 @@ def affine_body(result: Any, body: Any, settings: Settings) -> dict[str, Any]:
         },
         "trajectory": trajectory,
     }
+
+
+def link_failure_body(study: Any, request: Any, settings: Any) -> dict[str, Any]:
+    """``/v1/studies/link-failures``: the study's summary and its worst cases."""
+    worst = study.worst(request.worst)
+    for case in worst:
+        case["links"] = [list(pair) for pair in case["links"]]
+    return {
+        "agents": study.n,
+        "links": int(study.links.shape[0]),
+        "sets": int(study.sets.shape[0]),
+        "total_sets": study.total_sets,
+        "sampled": study.sampled,
+        "nominal": study.nominal,
+        "summary": study.summary(),
+        "worst": worst,
+        "notes": list(study.notes),
+    }

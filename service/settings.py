@@ -209,6 +209,18 @@ class Settings(BaseSettings):
         description="Attempts of a job whose server died under it before it is failed. "
         "Env FORMATION_JOB_MAX_ATTEMPTS.",
     )
+    dask_address: str | None = Field(
+        None,
+        description="Address of an existing Dask scheduler (`tcp://host:8786`) on which studies "
+        "run their tasks; unset, a study runs on a process pool in its job's worker (in the "
+        "request's thread when synchronous). Env FORMATION_DASK_ADDRESS.",
+    )
+    max_study_sets: int = Field(
+        200_000,
+        ge=1,
+        description="Most failure sets of one link-failure study (all of them, or a sample). "
+        "Env FORMATION_MAX_STUDY_SETS.",
+    )
     # access control (service.security)
     api_keys: SecretStr | None = Field(
         None,

@@ -14,9 +14,7 @@ SQUARE_CLOSED_LOOP = np.array(
     [[-1, 0, 0, 1j], [1, -2, 0, -2 - 1j], [-1, 1, -3, 1 - 2j], [0, 0, 0, 0]]
 )
 COUPLED_A = np.array([[0, 0.5, 0, 0], [0, 0, 0, 0], [-0.5, 0, 0, 0], [0, 0, 2, 0]])
-COUPLED_F = np.array(
-    [[-1, -0.5, 0, 1j], [1, -2, 0, -2 - 1j], [-0.5, 1, -3, 1 - 2j], [0, 0, -2, 0]]
-)
+COUPLED_F = np.array([[-1, -0.5, 0, 1j], [1, -2, 0, -2 - 1j], [-0.5, 1, -3, 1 - 2j], [0, 0, -2, 0]])
 
 CONSENSUS_V = np.array([[1, 1, 1, 1], [1, 1, 0, 1], [1, 0, 0, 1], [0, 0, 1, -1]], float).T
 CONSENSUS_EIG = np.array([0, -1, -3, -4])
@@ -72,9 +70,7 @@ RIGID_F = np.array(
 
 ENCIRCLE_A = np.diag([1.6, 4.7, 3.0, -0.7, -4.2, 0])
 ENCIRCLE_B = np.diag([0.2, 1.5, -0.5, -3.3, -3.7, 1])
-ENCIRCLE_V = np.column_stack(
-    [np.ones(6), np.append(W5, 0), np.eye(6)[:, 1:5]]
-).astype(complex)
+ENCIRCLE_V = np.column_stack([np.ones(6), np.append(W5, 0), np.eye(6)[:, 1:5]]).astype(complex)
 ENCIRCLE_EIG = np.array([0, 1j, -1, -2, -3, -4])
 ENCIRCLE_F = np.array(
     [

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-__all__ = ["report", "set_reporter", "task_progress"]
+__all__ = ["report", "set_reporter", "task_progress", "in_job"]
 
 _reporter: Callable[[float, str, str], None] | None = None
 
@@ -17,6 +17,11 @@ _reporter: Callable[[float, str, str], None] | None = None
 def set_reporter(reporter: Callable[[float, str, str], None] | None) -> None:
     global _reporter
     _reporter = reporter
+
+
+def in_job() -> bool:
+    """Whether this process is running a job (a job worker's reporter is set)."""
+    return _reporter is not None
 
 
 def report(fraction: float, stage: str = "running", message: str = "") -> None:

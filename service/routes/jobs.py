@@ -17,7 +17,7 @@ from fastapi.responses import Response
 
 from ..body import ParsedBody, json_body, request_body_doc
 from ..endpoints import ENDPOINTS
-from ..errors import PROBLEM_CONTENT, PROBLEM_MEDIA_TYPE, ServiceError
+from ..errors import PROBLEM_CONTENT, PROBLEM_MEDIA_TYPE, PROBLEM_RESPONSES, ServiceError
 from ..jobs.manager import jobs_of
 from ..jobs.store import IdempotencyConflict, Job
 from ..schemas.jobs import JobList, JobOut, JobRequest
@@ -99,12 +99,9 @@ def _job(request: Request, job_id: str) -> Job:
     status_code=202,
     response_model=JobOut,
     responses={
+        **PROBLEM_RESPONSES,
         409: {
             "description": "Idempotency key reused for another request (idempotency_conflict).",
-            "content": PROBLEM_CONTENT,
-        },
-        422: {
-            "description": "Unknown endpoint, or a body that is not an object.",
             "content": PROBLEM_CONTENT,
         },
     },
@@ -166,7 +163,9 @@ async def submit_job(
     return _json(job_document(job), 202, headers)
 
 
-@router.get("", response_model=JobList, summary="List jobs")
+@router.get(
+    "", response_model=JobList, responses={422: PROBLEM_RESPONSES[422]}, summary="List jobs"
+)
 async def list_jobs(
     request: Request,
     limit: Annotated[int, Query(ge=1, le=200, description="Jobs per page.")] = 50,

@@ -10,6 +10,7 @@ from service.schemas.assign import AssignResponse
 from service.schemas.formations import DesignResponse
 from service.schemas.repair import RepairResponse
 from service.schemas.simulate import SimulateResponse
+from service.schemas.studies import LinkFailureResponse
 from service.schemas.topology import EigenvaluesResponse, PredictResponse
 
 RESPONSES = {
@@ -24,11 +25,14 @@ RESPONSES = {
     "/v1/topology/design": DesignResponse,
     "/v1/repair": RepairResponse,
     "/v1/simulate": SimulateResponse,
+    "/v1/studies/link-failures": LinkFailureResponse,
 }
 
 
 def test_every_post_endpoint_has_an_example(client):
     posts = {p for p, item in client.get("/openapi.json").json()["paths"].items() if "post" in item}
+    # /v1/jobs takes any other endpoint's body (and its examples)
+    posts.discard("/v1/jobs")
     assert posts == set(RESPONSES)
     assert {e.endpoint for e in EXAMPLES} == posts
 
