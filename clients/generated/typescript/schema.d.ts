@@ -303,6 +303,26 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/v1/studies/link-failures": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Link-failure robustness of a design
+         * @description For every set of up to `k` failed links (or a random `sample`), does the team still converge, to which shape, with what margin (Problem 1 recomputed on the perturbed closed loop, docs/theory.md §3). Large studies belong in a job (`POST /v1/jobs`): they report progress and run on a process pool, or on the Dask cluster FORMATION_DASK_ADDRESS names.
+         */
+        post: operations["studies-link_failures"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/v1/topology/design": {
         parameters: {
             query?: never;
@@ -1870,6 +1890,42 @@ export interface components {
             name: string;
         };
         /**
+         * FailureCase
+         * @description One failure set and what it does.
+         */
+        FailureCase: {
+            /**
+             * Distance
+             * @description Converging sets: the new limit's distance from f (sine of the angle between the new right null vector and f; 0 keeps the shape).
+             */
+            distance: number | null;
+            /**
+             * Index
+             * @description Position of the set in the study.
+             */
+            index: number;
+            /**
+             * Links
+             * @description The failed links as [source, target] pairs.
+             */
+            links: number[][];
+            /**
+             * Margin
+             * @description −max Re λ over the other eigenvalues.
+             */
+            margin: number | null;
+            /**
+             * Residual
+             * @description ‖M′r‖ / (‖M‖_F ‖r‖) of the new null vector.
+             */
+            residual: number | null;
+            /**
+             * Status
+             * @description converges, to_origin (no zero eigenvalue: every agent goes to 0), zero_not_simple (the limit depends on x(0)) or not_stable.
+             */
+            status: string;
+        };
+        /**
          * FixedEigenvalue
          * @description An eigenvalue kept as given by :func:`choose_eigenvalues`.
          * @example {
@@ -2489,6 +2545,135 @@ export interface components {
             endpoint: string;
         };
 >>>>>>> db89c3d (regenerate openapi and clients (jobs endpoints))
+        /**
+         * LinkFailureRequest
+         * @description A Problem 1 design (the request that makes it) and which failure sets to study.
+         * @example {
+         *       "design": {
+         *         "body": {
+         *           "agents": {
+         *             "a": [
+         *               1.6,
+         *               4.7,
+         *               3,
+         *               -0.7,
+         *               -4.2
+         *             ],
+         *             "b": [
+         *               0.2,
+         *               1.5,
+         *               -0.5,
+         *               -3.3,
+         *               -3.7
+         *             ]
+         *           },
+         *           "formation": {
+         *             "im": [
+         *               0.9510565162951535,
+         *               0.5877852522924732,
+         *               -0.587785252292473,
+         *               -0.9510565162951536,
+         *               -2.4492935982947064e-16
+         *             ],
+         *             "re": [
+         *               0.30901699437494745,
+         *               -0.8090169943749473,
+         *               -0.8090169943749476,
+         *               0.30901699437494723,
+         *               1
+         *             ]
+         *           },
+         *           "topology": "star"
+         *         },
+         *         "endpoint": "/v1/formations"
+         *       },
+         *       "k": 2,
+         *       "worst": 3
+         *     }
+         */
+        LinkFailureRequest: {
+            /** @description The request that makes the design (a Problem 1 design: /v1/formations, /v1/hierarchical, /v1/assign of a formation, …). */
+            design: components["schemas"]["DesignRequestRef"];
+            /**
+             * K
+             * @description Largest number of links failing together.
+             * @default 1
+             */
+            k?: number;
+            /**
+             * Sample
+             * @description Study this many random failure sets (uniform over all sets of up to k links) instead of every one; needed above FORMATION_MAX_STUDY_SETS.
+             * @default null
+             */
+            sample?: number | null;
+            /**
+             * Seed
+             * @description Seed of the sample.
+             * @default 0
+             */
+            seed?: number;
+            /**
+             * Worst
+             * @description How many worst cases to list.
+             * @default 10
+             */
+            worst?: number;
+        };
+        /**
+         * LinkFailureResponse
+         * @description Summary statistics and the worst cases of a link-failure study.
+         */
+        LinkFailureResponse: {
+            /**
+             * Agents
+             * @description Number of agents.
+             */
+            agents: number;
+            /**
+             * Links
+             * @description Links of the design (each can fail).
+             */
+            links: number;
+            /**
+             * Nominal
+             * @description The design without failures (status, distance, margin, residual).
+             */
+            nominal: {
+                [key: string]: unknown;
+            };
+            /**
+             * Notes
+             * @description What the reader should know.
+             */
+            notes: string[];
+            /**
+             * Sampled
+             * @description Whether the sets are a random sample.
+             */
+            sampled: boolean;
+            /**
+             * Sets
+             * @description Failure sets studied.
+             */
+            sets: number;
+            /**
+             * Summary
+             * @description counts per status, converging_fraction, distance (max, median, mean) and margin (min, median) over the converging sets, and the same by set size (by_size).
+             */
+            summary: {
+                [key: string]: unknown;
+            };
+            /**
+             * Total Sets
+             * @description Failure sets of up to k links there are.
+             */
+            total_sets: number;
+            /**
+             * Worst
+             * @description The worst sets: not converging first, then farthest, then slowest.
+             */
+            worst: components["schemas"]["FailureCase"][];
+        };
         /**
          * MatrixAgents
          * @description Agents with general dynamics ``ẋ = A x + B u``.
@@ -4442,13 +4627,14 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Schema violation (FastAPI's validation body, application/json) or a request that cannot be designed (application/problem+json with a `code`). */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["UnprocessableEntity"];
+                    "application/problem+json": components["schemas"]["Problem"];
                 };
             };
         };
@@ -4505,12 +4691,22 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description Unknown endpoint, or a body that is not an object. */
+            /** @description Request body too large (body_too_large). */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Schema violation (FastAPI's validation body, application/json) or a request that cannot be designed (application/problem+json with a `code`). */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
+                    "application/json": components["schemas"]["UnprocessableEntity"];
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
@@ -4820,6 +5016,67 @@ export interface operations {
             };
             /** @description The body is not declared as uncompressed UTF-8 JSON: a Content-Type other than application/json (or application/*+json), a charset other than UTF-8, or a Content-Encoding (unsupported_media_type). */
             415: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Schema violation (FastAPI's validation body, application/json) or a request that cannot be designed (application/problem+json with a `code`). */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["UnprocessableEntity"];
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    "studies-link_failures": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["LinkFailureRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["LinkFailureResponse"];
+                };
+            };
+            /** @description No API key, when the service needs one (unauthorized). */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description An API key that is not one of the service's (forbidden). */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Request body too large (body_too_large). */
+            413: {
                 headers: {
                     [name: string]: unknown;
                 };

@@ -45,6 +45,7 @@ from .eigenvalues_response import EigenvaluesResponse
 from .example_list import ExampleList
 from .example_out import ExampleOut
 from .example_out_body import ExampleOutBody
+from .failure_case import FailureCase
 from .fixed_eigenvalue import FixedEigenvalue
 from .formation_request import FormationRequest
 from .formation_request_encoding import FormationRequestEncoding
@@ -67,6 +68,10 @@ from .job_out_status import JobOutStatus
 from .job_progress import JobProgress
 from .job_request import JobRequest
 from .job_request_body import JobRequestBody
+from .link_failure_request import LinkFailureRequest
+from .link_failure_response import LinkFailureResponse
+from .link_failure_response_nominal import LinkFailureResponseNominal
+from .link_failure_response_summary import LinkFailureResponseSummary
 from .matrix_agents import MatrixAgents
 from .predict_request import PredictRequest
 from .predict_response import PredictResponse
@@ -152,6 +157,7 @@ __all__ = (
     "ExampleList",
     "ExampleOut",
     "ExampleOutBody",
+    "FailureCase",
     "FixedEigenvalue",
     "FormationRequest",
     "FormationRequestEncoding",
@@ -174,6 +180,10 @@ __all__ = (
     "JobProgress",
     "JobRequest",
     "JobRequestBody",
+    "LinkFailureRequest",
+    "LinkFailureResponse",
+    "LinkFailureResponseNominal",
+    "LinkFailureResponseSummary",
     "MatrixAgents",
     "PredictRequest",
     "PredictResponse",

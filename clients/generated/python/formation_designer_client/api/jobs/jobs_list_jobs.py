@@ -60,7 +60,7 @@ def _get_kwargs(
 
 
 
-def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> HTTPValidationError | JobList | Problem | None:
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> HTTPValidationError | Problem | JobList | Problem | None:
     if response.status_code == 200:
         response_200 = JobList.from_dict(response.json())
 
@@ -83,9 +83,26 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
         return response_403
 
     if response.status_code == 422:
-        response_422 = HTTPValidationError.from_dict(response.json())
+        def _parse_response_422(data: object) -> HTTPValidationError | Problem:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_unprocessable_entity_type_0 = HTTPValidationError.from_dict(data)
 
 
+
+                return componentsschemas_unprocessable_entity_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            componentsschemas_unprocessable_entity_type_1 = Problem.from_dict(data)
+
+
+
+            return componentsschemas_unprocessable_entity_type_1
+
+        response_422 = _parse_response_422(response.json())
 
         return response_422
 
@@ -95,7 +112,7 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
         return None
 
 
-def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[HTTPValidationError | JobList | Problem]:
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[HTTPValidationError | Problem | JobList | Problem]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -111,7 +128,7 @@ def sync_detailed(
     cursor: None | str | Unset = UNSET,
     status: None | str | Unset = UNSET,
 
-) -> Response[HTTPValidationError | JobList | Problem]:
+) -> Response[HTTPValidationError | Problem | JobList | Problem]:
     """ List jobs
 
      Jobs newest first, `limit` per page; follow `next` for the following page.
@@ -126,7 +143,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[HTTPValidationError | JobList | Problem]
+        Response[HTTPValidationError | Problem | JobList | Problem]
      """
 
 
@@ -150,7 +167,7 @@ def sync(
     cursor: None | str | Unset = UNSET,
     status: None | str | Unset = UNSET,
 
-) -> HTTPValidationError | JobList | Problem | None:
+) -> HTTPValidationError | Problem | JobList | Problem | None:
     """ List jobs
 
      Jobs newest first, `limit` per page; follow `next` for the following page.
@@ -165,7 +182,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        HTTPValidationError | JobList | Problem
+        HTTPValidationError | Problem | JobList | Problem
      """
 
 
@@ -184,7 +201,7 @@ async def asyncio_detailed(
     cursor: None | str | Unset = UNSET,
     status: None | str | Unset = UNSET,
 
-) -> Response[HTTPValidationError | JobList | Problem]:
+) -> Response[HTTPValidationError | Problem | JobList | Problem]:
     """ List jobs
 
      Jobs newest first, `limit` per page; follow `next` for the following page.
@@ -199,7 +216,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[HTTPValidationError | JobList | Problem]
+        Response[HTTPValidationError | Problem | JobList | Problem]
      """
 
 
@@ -223,7 +240,7 @@ async def asyncio(
     cursor: None | str | Unset = UNSET,
     status: None | str | Unset = UNSET,
 
-) -> HTTPValidationError | JobList | Problem | None:
+) -> HTTPValidationError | Problem | JobList | Problem | None:
     """ List jobs
 
      Jobs newest first, `limit` per page; follow `next` for the following page.
@@ -238,7 +255,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        HTTPValidationError | JobList | Problem
+        HTTPValidationError | Problem | JobList | Problem
      """
 
 

@@ -8,6 +8,7 @@ from ...client import AuthenticatedClient, Client
 from ...types import Response, UNSET
 from ... import errors
 
+from ...models.http_validation_error import HTTPValidationError
 from ...models.job_out import JobOut
 from ...models.job_request import JobRequest
 from ...models.problem import Problem
@@ -46,7 +47,7 @@ def _get_kwargs(
 
 
 
-def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> JobOut | Problem | None:
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> HTTPValidationError | Problem | JobOut | Problem | None:
     if response.status_code == 202:
         response_202 = JobOut.from_dict(response.json())
 
@@ -75,10 +76,34 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
         return response_409
 
+    if response.status_code == 413:
+        response_413 = Problem.from_dict(response.json())
+
+
+
+        return response_413
+
     if response.status_code == 422:
-        response_422 = Problem.from_dict(response.json())
+        def _parse_response_422(data: object) -> HTTPValidationError | Problem:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_unprocessable_entity_type_0 = HTTPValidationError.from_dict(data)
 
 
+
+                return componentsschemas_unprocessable_entity_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            componentsschemas_unprocessable_entity_type_1 = Problem.from_dict(data)
+
+
+
+            return componentsschemas_unprocessable_entity_type_1
+
+        response_422 = _parse_response_422(response.json())
 
         return response_422
 
@@ -88,7 +113,7 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
         return None
 
 
-def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[JobOut | Problem]:
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[HTTPValidationError | Problem | JobOut | Problem]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -103,7 +128,7 @@ def sync_detailed(
     body: JobRequest,
     idempotency_key: None | str | Unset = UNSET,
 
-) -> Response[JobOut | Problem]:
+) -> Response[HTTPValidationError | Problem | JobOut | Problem]:
     """ Submit a job
 
      Queue `body` for `endpoint`; answers 202 at once with the job's id and links.
@@ -118,7 +143,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[JobOut | Problem]
+        Response[HTTPValidationError | Problem | JobOut | Problem]
      """
 
 
@@ -140,7 +165,7 @@ def sync(
     body: JobRequest,
     idempotency_key: None | str | Unset = UNSET,
 
-) -> JobOut | Problem | None:
+) -> HTTPValidationError | Problem | JobOut | Problem | None:
     """ Submit a job
 
      Queue `body` for `endpoint`; answers 202 at once with the job's id and links.
@@ -155,7 +180,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        JobOut | Problem
+        HTTPValidationError | Problem | JobOut | Problem
      """
 
 
@@ -172,7 +197,7 @@ async def asyncio_detailed(
     body: JobRequest,
     idempotency_key: None | str | Unset = UNSET,
 
-) -> Response[JobOut | Problem]:
+) -> Response[HTTPValidationError | Problem | JobOut | Problem]:
     """ Submit a job
 
      Queue `body` for `endpoint`; answers 202 at once with the job's id and links.
@@ -187,7 +212,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[JobOut | Problem]
+        Response[HTTPValidationError | Problem | JobOut | Problem]
      """
 
 
@@ -209,7 +234,7 @@ async def asyncio(
     body: JobRequest,
     idempotency_key: None | str | Unset = UNSET,
 
-) -> JobOut | Problem | None:
+) -> HTTPValidationError | Problem | JobOut | Problem | None:
     """ Submit a job
 
      Queue `body` for `endpoint`; answers 202 at once with the job's id and links.
@@ -224,7 +249,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        JobOut | Problem
+        HTTPValidationError | Problem | JobOut | Problem
      """
 
 

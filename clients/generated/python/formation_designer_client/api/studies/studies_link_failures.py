@@ -1,0 +1,249 @@
+from http import HTTPStatus
+from typing import Any, cast
+from urllib.parse import quote
+
+import httpx
+
+from ...client import AuthenticatedClient, Client
+from ...types import Response, UNSET
+from ... import errors
+
+from ...models.http_validation_error import HTTPValidationError
+from ...models.link_failure_request import LinkFailureRequest
+from ...models.link_failure_response import LinkFailureResponse
+from ...models.problem import Problem
+from typing import cast
+
+
+
+def _get_kwargs(
+    *,
+    body: LinkFailureRequest,
+
+) -> dict[str, Any]:
+    headers: dict[str, Any] = {}
+
+
+    
+
+    
+
+    _kwargs: dict[str, Any] = {
+        "method": "post",
+        "url": "/v1/studies/link-failures",
+    }
+
+    _kwargs["json"] = body.to_dict()
+
+    headers["Content-Type"] = "application/json"
+
+    _kwargs["headers"] = headers
+    return _kwargs
+
+
+
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> HTTPValidationError | Problem | LinkFailureResponse | Problem | None:
+    if response.status_code == 200:
+        response_200 = LinkFailureResponse.from_dict(response.json())
+
+
+
+        return response_200
+
+    if response.status_code == 401:
+        response_401 = Problem.from_dict(response.json())
+
+
+
+        return response_401
+
+    if response.status_code == 403:
+        response_403 = Problem.from_dict(response.json())
+
+
+
+        return response_403
+
+    if response.status_code == 413:
+        response_413 = Problem.from_dict(response.json())
+
+
+
+        return response_413
+
+    if response.status_code == 422:
+        def _parse_response_422(data: object) -> HTTPValidationError | Problem:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_unprocessable_entity_type_0 = HTTPValidationError.from_dict(data)
+
+
+
+                return componentsschemas_unprocessable_entity_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            componentsschemas_unprocessable_entity_type_1 = Problem.from_dict(data)
+
+
+
+            return componentsschemas_unprocessable_entity_type_1
+
+        response_422 = _parse_response_422(response.json())
+
+        return response_422
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[HTTPValidationError | Problem | LinkFailureResponse | Problem]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    *,
+    client: AuthenticatedClient,
+    body: LinkFailureRequest,
+
+) -> Response[HTTPValidationError | Problem | LinkFailureResponse | Problem]:
+    """ Link-failure robustness of a design
+
+     For every set of up to `k` failed links (or a random `sample`), does the team still converge, to
+    which shape, with what margin (Problem 1 recomputed on the perturbed closed loop, docs/theory.md
+    §3). Large studies belong in a job (`POST /v1/jobs`): they report progress and run on a process
+    pool, or on the Dask cluster FORMATION_DASK_ADDRESS names.
+
+    Args:
+        body (LinkFailureRequest): A Problem 1 design (the request that makes it) and which
+            failure sets to study.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[HTTPValidationError | Problem | LinkFailureResponse | Problem]
+     """
+
+
+    kwargs = _get_kwargs(
+        body=body,
+
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+def sync(
+    *,
+    client: AuthenticatedClient,
+    body: LinkFailureRequest,
+
+) -> HTTPValidationError | Problem | LinkFailureResponse | Problem | None:
+    """ Link-failure robustness of a design
+
+     For every set of up to `k` failed links (or a random `sample`), does the team still converge, to
+    which shape, with what margin (Problem 1 recomputed on the perturbed closed loop, docs/theory.md
+    §3). Large studies belong in a job (`POST /v1/jobs`): they report progress and run on a process
+    pool, or on the Dask cluster FORMATION_DASK_ADDRESS names.
+
+    Args:
+        body (LinkFailureRequest): A Problem 1 design (the request that makes it) and which
+            failure sets to study.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        HTTPValidationError | Problem | LinkFailureResponse | Problem
+     """
+
+
+    return sync_detailed(
+        client=client,
+body=body,
+
+    ).parsed
+
+async def asyncio_detailed(
+    *,
+    client: AuthenticatedClient,
+    body: LinkFailureRequest,
+
+) -> Response[HTTPValidationError | Problem | LinkFailureResponse | Problem]:
+    """ Link-failure robustness of a design
+
+     For every set of up to `k` failed links (or a random `sample`), does the team still converge, to
+    which shape, with what margin (Problem 1 recomputed on the perturbed closed loop, docs/theory.md
+    §3). Large studies belong in a job (`POST /v1/jobs`): they report progress and run on a process
+    pool, or on the Dask cluster FORMATION_DASK_ADDRESS names.
+
+    Args:
+        body (LinkFailureRequest): A Problem 1 design (the request that makes it) and which
+            failure sets to study.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[HTTPValidationError | Problem | LinkFailureResponse | Problem]
+     """
+
+
+    kwargs = _get_kwargs(
+        body=body,
+
+    )
+
+    response = await client.get_async_httpx_client().request(
+        **kwargs
+    )
+
+    return _build_response(client=client, response=response)
+
+async def asyncio(
+    *,
+    client: AuthenticatedClient,
+    body: LinkFailureRequest,
+
+) -> HTTPValidationError | Problem | LinkFailureResponse | Problem | None:
+    """ Link-failure robustness of a design
+
+     For every set of up to `k` failed links (or a random `sample`), does the team still converge, to
+    which shape, with what margin (Problem 1 recomputed on the perturbed closed loop, docs/theory.md
+    §3). Large studies belong in a job (`POST /v1/jobs`): they report progress and run on a process
+    pool, or on the Dask cluster FORMATION_DASK_ADDRESS names.
+
+    Args:
+        body (LinkFailureRequest): A Problem 1 design (the request that makes it) and which
+            failure sets to study.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        HTTPValidationError | Problem | LinkFailureResponse | Problem
+     """
+
+
+    return (await asyncio_detailed(
+        client=client,
+body=body,
+
+    )).parsed
