@@ -221,6 +221,7 @@ _PARSERS: dict[str, Callable[[Any], Any]] = {
     "/v1/topology/eigenvalues": t.EigenvalueChoice.from_wire,
     "/v1/topology/design": t.TopologyDesign.from_wire,
     "/v1/simulate": t.Simulation.from_wire,
+    "/v1/studies/link-failures": t.LinkFailureStudy.from_wire,
 }
 
 

@@ -31,6 +31,7 @@ __all__ = [
     "EigenvalueChoice",
     "TopologyDesign",
     "Simulation",
+    "LinkFailureStudy",
     "SolverStats",
     "Example",
     "Health",
@@ -415,6 +416,47 @@ class Simulation:
             trajectory=Trajectory.from_wire(data["trajectory"]),
             svg=_opt_svg(data.get("svg")),
             raw=decode_tree(dict(data)),
+        )
+
+
+@dataclass(frozen=True, eq=False)
+class LinkFailureStudy:
+    """``POST /v1/studies/link-failures``: what failed links do to a design.
+
+    ``summary`` holds the counts per status (``converges``, ``to_origin``,
+    ``zero_not_simple``, ``not_stable``), the converging fraction, distance and margin
+    statistics, and the same by number of failed links; ``worst`` the worst failure sets.
+    """
+
+    agents: int
+    links: int
+    sets: int
+    total_sets: int
+    sampled: bool
+    nominal: dict[str, Any]
+    summary: dict[str, Any]
+    worst: list[dict[str, Any]]
+    notes: list[str]
+    raw: dict[str, Any] = field(repr=False, default_factory=dict)
+
+    @property
+    def counts(self) -> dict[str, int]:
+        """How many failure sets ended in each status."""
+        return dict(self.summary["counts"])
+
+    @classmethod
+    def from_wire(cls, data: Mapping[str, Any]) -> LinkFailureStudy:
+        return cls(
+            agents=int(data["agents"]),
+            links=int(data["links"]),
+            sets=int(data["sets"]),
+            total_sets=int(data["total_sets"]),
+            sampled=bool(data["sampled"]),
+            nominal=dict(data["nominal"]),
+            summary=dict(data["summary"]),
+            worst=[dict(case) for case in data["worst"]],
+            notes=[str(note) for note in data["notes"]],
+            raw=dict(data),
         )
 
 

@@ -20,7 +20,8 @@ from ..endpoints import ENDPOINTS
 from ..errors import PROBLEM_CONTENT, PROBLEM_MEDIA_TYPE, PROBLEM_RESPONSES, ServiceError
 from ..jobs.manager import jobs_of
 from ..jobs.store import IdempotencyConflict, Job
-from ..schemas.jobs import JobList, JobOut, JobRequest
+from ..openapi import media_examples
+from ..schemas.jobs import JOB_EXAMPLES, JobList, JobOut, JobRequest
 from ..wire import dumps
 
 router = APIRouter(prefix="/v1/jobs", tags=["jobs"])
@@ -106,7 +107,7 @@ def _job(request: Request, job_id: str) -> Job:
         },
     },
     summary="Submit a job",
-    openapi_extra=request_body_doc(JobRequest, {}),
+    openapi_extra=request_body_doc(JobRequest, media_examples(JOB_EXAMPLES)),
 )
 async def submit_job(
     request: Request,

@@ -4,17 +4,40 @@ from __future__ import annotations
 
 from typing import Any, Literal
 
-from pydantic import Field
+from pydantic import ConfigDict, Field
 
+from ..examples import EXAMPLES, Example
 from .common import RequestModel, ResponseModel
 
-__all__ = ["JobRequest", "JobOut", "JobProgress", "JobLinks", "JobList", "JobStatus"]
+#: every worked example, as a job (the bodies of POST /v1/jobs)
+JOB_EXAMPLES = [
+    Example(
+        f"{e.name}_job",
+        "/v1/jobs",
+        f"As a job: {e.description}",
+        {"endpoint": e.endpoint, "body": e.body},
+    )
+    for e in EXAMPLES
+    if e.name in ("pentagon_star", "pentagon_star_link_failures")
+]
+
+__all__ = [
+    "JOB_EXAMPLES",
+    "JobRequest",
+    "JobOut",
+    "JobProgress",
+    "JobLinks",
+    "JobList",
+    "JobStatus",
+]
 
 JobStatus = Literal["queued", "running", "succeeded", "failed", "cancelled"]
 
 
 class JobRequest(RequestModel):
     """A request of any POST endpoint, to be answered in the background."""
+
+    model_config = ConfigDict(json_schema_extra={"examples": [JOB_EXAMPLES[0].body]})
 
     endpoint: str = Field(
         description="Path of the endpoint that answers `body`, e.g. `/v1/formations` or "
@@ -50,7 +73,7 @@ class JobOut(ResponseModel):
     id: str = Field(description="Job id (32 hex digits).")
     endpoint: str = Field(description="The endpoint that answers the job.")
     status: JobStatus = Field(description="Where the job is.")
-    progress: JobProgress
+    progress: JobProgress = Field(description="How far the job is.")
     created_at: float = Field(description="Submission time, seconds since the Unix epoch.")
     started_at: float | None = Field(description="Start of the latest attempt.")
     finished_at: float | None = Field(description="When it succeeded, failed or was cancelled.")
@@ -64,11 +87,11 @@ class JobOut(ResponseModel):
         "endpoint's own problem+json answer, or the job's "
         "(job_time_limit, worker_crashed, worker_lost)."
     )
-    links: JobLinks
+    links: JobLinks = Field(description="This job's status and answer.")
 
 
 class JobList(ResponseModel):
     """A page of jobs, newest first."""
 
-    jobs: list[JobOut]
+    jobs: list[JobOut] = Field(description="The jobs of this page, newest first.")
     next: str | None = Field(description="Link to the next page (absent on the last).")

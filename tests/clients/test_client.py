@@ -198,6 +198,7 @@ RESULT_TYPES = {
     "/v1/repair": fc.Repair,
     "/v1/simulate": fc.Simulation,
     "/v1/formations/affine": fc.AffineFormation,
+    "/v1/studies/link-failures": fc.LinkFailureStudy,
 }
 
 
@@ -229,6 +230,9 @@ def test_every_example_posts_back_to_its_endpoint(client):
             assert result.verification.residual < 1e-8, example.name
         if isinstance(result, fc.FormationDesign):
             assert result.verification.converges is True, example.name
+        if isinstance(result, fc.LinkFailureStudy):
+            assert sum(result.counts.values()) == result.sets == result.total_sets
+            assert result.nominal["status"] == "converges", example.name
         if isinstance(result, fc.Simulation):
             x0 = example.body["x0"]
             assert result.trajectory.times[0] == 0

@@ -45,6 +45,8 @@ def _documented(default: str) -> Any:
         return None
     if default == "empty":
         return ""
+    if default in ("true", "false"):
+        return default == "true"
     first = default.split()[0]
     try:
         return float(first)

@@ -131,8 +131,11 @@ def test_request_and_response_models_are_separate():
             if "requestBody" in op:
                 ref = op["requestBody"]["content"]["application/json"]["schema"]["$ref"]
                 requests.add(ref.rsplit("/", 1)[1])
-            schema = op["responses"]["200"]["content"]["application/json"]["schema"]
-            responses.add(schema["$ref"].rsplit("/", 1)[1])
+            # the success answer (202 for a submitted job; a job's result is any endpoint's)
+            ok = next(r for code, r in op["responses"].items() if code.startswith("2"))
+            schema = ok.get("content", {}).get("application/json", {}).get("schema", {})
+            if "$ref" in schema:
+                responses.add(schema["$ref"].rsplit("/", 1)[1])
     assert not requests & responses
     # complex numbers are explicit {re, im} objects, never pydantic's complex (a string)
     schemas = doc["components"]["schemas"]
@@ -162,6 +165,12 @@ def test_request_and_response_models_are_separate():
         "objective",
         "topology",
         "graph",
+        # jobs: the id, the progress stage and message, the links
+        "id",
+        "stage",
+        "message",
+        "self",
+        "result",
     }
     assert {s.split(".")[1] for s in strings} <= allowed, strings
 

@@ -2435,7 +2435,10 @@ export interface components {
          * @description A page of jobs, newest first.
          */
         JobList: {
-            /** Jobs */
+            /**
+             * Jobs
+             * @description The jobs of this page, newest first.
+             */
             jobs: components["schemas"]["JobOut"][];
             /**
              * Next
@@ -2485,7 +2488,9 @@ export interface components {
              * @description Job id (32 hex digits).
              */
             id: string;
+            /** @description This job's status and answer. */
             links: components["schemas"]["JobLinks"];
+            /** @description How far the job is. */
             progress: components["schemas"]["JobProgress"];
             /**
              * Result Bytes
@@ -2528,6 +2533,45 @@ export interface components {
         /**
          * JobRequest
          * @description A request of any POST endpoint, to be answered in the background.
+         * @example {
+         *       "body": {
+         *         "agents": {
+         *           "a": [
+         *             1.6,
+         *             4.7,
+         *             3,
+         *             -0.7,
+         *             -4.2
+         *           ],
+         *           "b": [
+         *             0.2,
+         *             1.5,
+         *             -0.5,
+         *             -3.3,
+         *             -3.7
+         *           ]
+         *         },
+         *         "formation": {
+         *           "im": [
+         *             0.9510565162951535,
+         *             0.5877852522924732,
+         *             -0.587785252292473,
+         *             -0.9510565162951536,
+         *             -2.4492935982947064e-16
+         *           ],
+         *           "re": [
+         *             0.30901699437494745,
+         *             -0.8090169943749473,
+         *             -0.8090169943749476,
+         *             0.30901699437494723,
+         *             1
+         *           ]
+         *         },
+         *         "margin": 1,
+         *         "topology": "star"
+         *       },
+         *       "endpoint": "/v1/formations"
+         *     }
          */
         JobRequest: {
             /**

@@ -26,7 +26,7 @@ class JobList:
     """ A page of jobs, newest first.
 
         Attributes:
-            jobs (list[JobOut]):
+            jobs (list[JobOut]): The jobs of this page, newest first.
             next_ (None | str): Link to the next page (absent on the last).
      """
 
