@@ -2409,12 +2409,11 @@ export interface components {
          */
         IndexArray: number[] | components["schemas"]["BinaryArray"];
         /**
-<<<<<<< HEAD
          * IndexMatrixOut
          * @description An integer matrix: rows of integers, or the int64 binary form.
          */
         IndexMatrixOut: number[][] | components["schemas"]["BinaryArray"];
-=======
+        /**
          * JobLinks
          * @description Where to go next.
          */
@@ -2588,7 +2587,6 @@ export interface components {
              */
             endpoint: string;
         };
->>>>>>> db89c3d (regenerate openapi and clients (jobs endpoints))
         /**
          * LinkFailureRequest
          * @description A Problem 1 design (the request that makes it) and which failure sets to study.
@@ -2903,11 +2901,7 @@ export interface components {
         Problem: {
             /**
              * Code
-<<<<<<< HEAD
-             * @description Stable machine-readable name, one of: `design_error`, `invalid_input`, `not_achievable`, `ill_conditioned`, `infeasible`, `solver_failed`, `limit_exceeded`, `body_too_large`, `unsupported_media_type`, `request_timeout`, `busy`, `not_found`, `unauthorized`, `forbidden`, `internal_error`, `method_not_allowed`, `http_error`.
-=======
-             * @description Stable machine-readable name, one of: `design_error`, `invalid_input`, `not_achievable`, `ill_conditioned`, `infeasible`, `solver_failed`, `limit_exceeded`, `body_too_large`, `not_found`, `unauthorized`, `forbidden`, `internal_error`, `idempotency_conflict`, `job_not_finished`, `job_cancelled`, `job_time_limit`, `worker_crashed`, `worker_lost`, `method_not_allowed`, `http_error`.
->>>>>>> db89c3d (regenerate openapi and clients (jobs endpoints))
+             * @description Stable machine-readable name, one of: `design_error`, `invalid_input`, `not_achievable`, `ill_conditioned`, `infeasible`, `solver_failed`, `limit_exceeded`, `body_too_large`, `unsupported_media_type`, `request_timeout`, `busy`, `not_found`, `unauthorized`, `forbidden`, `internal_error`, `idempotency_conflict`, `job_not_finished`, `job_cancelled`, `job_time_limit`, `worker_crashed`, `worker_lost`, `method_not_allowed`, `http_error`.
              */
             code: string;
             /**
@@ -4744,6 +4738,15 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
+            /** @description The body is not declared as uncompressed UTF-8 JSON: a Content-Type other than application/json (or application/*+json), a charset other than UTF-8, or a Content-Encoding (unsupported_media_type). */
+            415: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
             /** @description Schema violation (FastAPI's validation body, application/json) or a request that cannot be designed (application/problem+json with a `code`). */
             422: {
                 headers: {
@@ -5121,6 +5124,15 @@ export interface operations {
             };
             /** @description Request body too large (body_too_large). */
             413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The body is not declared as uncompressed UTF-8 JSON: a Content-Type other than application/json (or application/*+json), a charset other than UTF-8, or a Content-Encoding (unsupported_media_type). */
+            415: {
                 headers: {
                     [name: string]: unknown;
                 };

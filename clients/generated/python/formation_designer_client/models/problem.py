@@ -26,15 +26,10 @@ class Problem:
 
         Attributes:
             code (str): Stable machine-readable name, one of: `design_error`, `invalid_input`, `not_achievable`,
-<<<<<<< HEAD
                 `ill_conditioned`, `infeasible`, `solver_failed`, `limit_exceeded`, `body_too_large`, `unsupported_media_type`,
-                `request_timeout`, `busy`, `not_found`, `unauthorized`, `forbidden`, `internal_error`, `method_not_allowed`,
+                `request_timeout`, `busy`, `not_found`, `unauthorized`, `forbidden`, `internal_error`, `idempotency_conflict`,
+                `job_not_finished`, `job_cancelled`, `job_time_limit`, `worker_crashed`, `worker_lost`, `method_not_allowed`,
                 `http_error`.
-=======
-                `ill_conditioned`, `infeasible`, `solver_failed`, `limit_exceeded`, `body_too_large`, `not_found`,
-                `unauthorized`, `forbidden`, `internal_error`, `idempotency_conflict`, `job_not_finished`, `job_cancelled`,
-                `job_time_limit`, `worker_crashed`, `worker_lost`, `method_not_allowed`, `http_error`.
->>>>>>> db89c3d (regenerate openapi and clients (jobs endpoints))
             detail (str): What was wrong with this request, and what to do.
             status (int): The HTTP status code.
             title (str): Short human-readable summary of the problem type.
