@@ -244,6 +244,11 @@ def design_of(body: Any, settings: Settings) -> Any:
     return target.design(_design_request(target.request, body, settings), settings)
 
 
+def study_link_failures(body: Any, settings: Settings) -> Any:
+    """``/v1/studies/link-failures``: the design its request makes, then the study."""
+    return studies.link_failure_study(body, settings, design_of(body, settings))
+
+
 def _design_request(model: type[BaseModel], body: Any, settings: Settings) -> Any:
     """The request that made the design, validated (errors located under body.design.body)."""
     inner = {k: v for k, v in body.design.body.items() if k not in ("simulate", "render")}
@@ -282,7 +287,7 @@ ENDPOINTS: tuple[Endpoint, ...] = (
         "cluster FORMATION_DASK_ADDRESS names.",
         request=LinkFailureRequest,
         response=LinkFailureResponse,
-        design=studies.link_failure_study,
+        design=study_link_failures,
         build=responses.link_failure_body,
     ),
 )

@@ -33,11 +33,12 @@ def study_engine(settings: Settings, sets: int) -> Any:
     return None if progress.in_job() and sets >= PARALLEL_SETS else "serial"
 
 
-def link_failure_study(request: Any, settings: Settings) -> LinkFailureStudy:
-    """Design what ``request.design`` asks for, then study its link failures."""
-    from .endpoints import design_of
+def link_failure_study(request: Any, settings: Settings, design: Any) -> LinkFailureStudy:
+    """Study the link failures of ``design``, what ``request.design`` made.
 
-    design = design_of(request, settings)
+    The endpoint table makes the design (:func:`service.endpoints.design_of`) and passes it
+    in, so this module does not look endpoints up.
+    """
     if not isinstance(design, FormationDesign) or design.problem != "scalable":
         raise ServiceError(
             422,

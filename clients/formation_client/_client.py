@@ -34,6 +34,7 @@ import orjson
 
 from . import _affine as affine
 from . import _endpoints as ep
+from . import _studies as studies
 from . import types as t
 from ._local import InProcessTransport, local_app
 from ._wire import DEFAULT_BINARY_THRESHOLD
@@ -44,7 +45,13 @@ from .errors import (
     error_from_response,
 )
 
-__all__ = ["DesignerClient", "AsyncDesignerClient", "DEFAULT_BASE_URL", "DEFAULT_TIMEOUT"]
+__all__ = [
+    "DesignerClient",
+    "AsyncDesignerClient",
+    "DEFAULT_BASE_URL",
+    "DEFAULT_TIMEOUT",
+    "BUILDERS",
+]
 
 T = TypeVar("T")
 P = ParamSpec("P")
@@ -59,6 +66,9 @@ Encoding = Literal["json", "base64"]
 Output = Literal["auto", "dense", "sparse"]
 
 Builder = Callable[Concatenate[ep.Options, P], ep.Call[T]]
+
+#: every builder a client method is made from, by method name
+BUILDERS: dict[str, Callable[..., ep.Call[Any]]] = {**ep.ENDPOINTS, **studies.BUILDERS}
 
 
 # --------------------------------------------------------------------------- methods
@@ -377,6 +387,7 @@ class DesignerClient(_Base):
     choose_eigenvalues = _sync(ep.choose_eigenvalues)
     design_topology = _sync(ep.design_topology)
     simulate = _sync(ep.simulate)
+    link_failures = _sync(studies.link_failures)
     examples = _sync(ep.examples)
     example = _sync(ep.example)
     health = _sync(ep.health)
@@ -490,6 +501,7 @@ class AsyncDesignerClient(_Base):
     choose_eigenvalues = _async(ep.choose_eigenvalues)
     design_topology = _async(ep.design_topology)
     simulate = _async(ep.simulate)
+    link_failures = _async(studies.link_failures)
     examples = _async(ep.examples)
     example = _async(ep.example)
     health = _async(ep.health)

@@ -695,6 +695,14 @@ def design_reference(design: Any) -> dict[str, Any]:
     )
 
 
+def design_field(design: Any, opts: Options) -> dict[str, Any]:
+    """``{"design": {"endpoint", "body"}}``: the request that makes ``design``."""
+    ref = design_reference(design)
+    return {
+        "design": {"endpoint": ref["endpoint"], "body": value_body(ref["body"], "design", opts)}
+    }
+
+
 def simulate(
     opts: Options,
     design: Any,
@@ -712,9 +720,8 @@ def simulate(
     ``{"endpoint", "body"}`` or an :class:`~formation_client.Example`.  The
     service recomputes the design and solves the closed loop exactly (docs/theory.md §9).
     """
-    ref = design_reference(design)
     body: dict[str, Any] = {
-        "design": {"endpoint": ref["endpoint"], "body": value_body(ref["body"], "design", opts)},
+        **design_field(design, opts),
         "x0": encode_array(np.asarray(x0, dtype=complex), "x0", threshold=opts.binary_threshold),
         "t_final": float(t_final),
     }
@@ -763,7 +770,7 @@ from . import _affine  # noqa: E402
 
 _PARSERS[_affine.PATH] = _affine.AffineFormation.from_wire
 
-ENDPOINTS = {
+ENDPOINTS: dict[str, Callable[..., Call[Any]]] = {
     "assign": assign,
     "formation": formation,
     "rigid_formation": rigid_formation,

@@ -63,6 +63,7 @@ ENDPOINT_NAMES = {
     "topology": "/v1/topology/design",
     "repair": "/v1/repair",
     "simulate": "/v1/simulate",
+    "link-failures": "/v1/studies/link-failures",
 }
 
 _FORMATIONS = ("/v1/formations", "/v1/formations/rigid", "/v1/formations/circular")

@@ -1,7 +1,8 @@
 """Answer ``POST <endpoint>`` with a body by calling the ASGI application in this process.
 
 A job's answer is, by construction, the synchronous endpoint's: the worker builds the same
-application (:func:`service.main.create_app`) and hands it one HTTP request, with no
+application (:func:`service.jobs.worker.job_app`, the routes of
+:func:`service.main.create_app`) and hands it one HTTP request, with no
 network and no server.  Whatever declares the routes, validates the body, checks the
 limits and encodes the answer is exactly what a synchronous request goes through.
 """

@@ -34,7 +34,19 @@ def watch_parent(parent: int) -> None:
 
 def prepare() -> None:
     """Import what a job needs (the application and the designer), ahead of the job."""
-    from .. import main  # noqa: F401
+    from .. import app, routing  # noqa: F401
+
+
+def job_app(settings: Any) -> Any:
+    """The application a job is answered by: the endpoint table's routes, as the server's.
+
+    Built by :func:`service.app.build_app` like :func:`service.main.create_app`'s, without
+    the jobs router and the pages (so this module does not import the server's).
+    """
+    from ..app import build_app
+    from ..routing import ROUTERS
+
+    return build_app(settings, ROUTERS, pages=False)
 
 
 def run_job(
@@ -48,7 +60,7 @@ def run_job(
     """Answer job ``job_id`` (attempt ``attempt``) and store the answer."""
     if not watching:
         watch_parent(parent)
-    from ..main import create_app, limit_blas_threads
+    from ..app import limit_blas_threads
     from ..settings import Settings
     from . import progress
     from .store import open_store
@@ -72,6 +84,6 @@ def run_job(
     progress.set_reporter(reporter)
     from .invoke import call_app
 
-    status, media_type, answer = call_app(create_app(settings), job.endpoint, store.body(job_id))
+    status, media_type, answer = call_app(job_app(settings), job.endpoint, store.body(job_id))
     progress.set_reporter(None)
     store.finish(job_id, attempt, status=status, media_type=media_type, answer=answer)

@@ -30,8 +30,9 @@ def _public(cls) -> dict[str, object]:
 
 def test_both_clients_have_one_method_per_endpoint_with_the_builders_signature():
     sync, asyn = _public(fc.DesignerClient), _public(fc.AsyncDesignerClient)
-    assert set(sync) - {"close"} == set(asyn) - {"aclose"} == set(ep.ENDPOINTS) | {"run_example"}
-    for name, builder in ep.ENDPOINTS.items():
+    builders = fc._client.BUILDERS
+    assert set(sync) - {"close"} == set(asyn) - {"aclose"} == set(builders) | {"run_example"}
+    for name, builder in builders.items():
         expected = list(inspect.signature(builder).parameters.values())[1:]
         for method in (sync[name], asyn[name]):
             params = list(inspect.signature(method).parameters.values())

@@ -33,6 +33,7 @@ SERVED = {
     "/v1/repair": ("repair", "repair"),
     "/v1/simulate": ("simulate", "simulate"),
     "/v1/formations/affine": ("affine_formation", "affine_formation"),
+    "/v1/studies/link-failures": ("link_failures", "link_failures"),
 }
 #: library parameters → the client's, where they differ (and why)
 AGENTS_AND_F = {("a_or_A", "b_or_B"): ("agents",), ("a", "b"): ("agents",), ("f",): ("formation",)}
@@ -53,15 +54,22 @@ RENAMED = {
         ("a", "b"): ("agents",),
         ("allowed",): ("allowed_links",),
     },
+    # the client gives the request that makes the design (its closed loop, f and A come
+    # with it); the study's tolerance is the library's default on the wire
+    "link_failures": {("design", "f", "A"): ("design",), ("tol",): ()},
 }
 # initial_positions: the start of the trajectory the affine answer carries with simulate
 WIRE_ONLY = {"self", "output", "encoding", "simulate", "render", "initial_positions"}
+# worst: how many of a study's worst failure sets the answer lists
+WIRE_ONLY |= {"worst"}
 LIBRARY_ONLY = {"time_limit", "options", "max_samples", "max_work", "rtol", "atol"}
 LIBRARY_ONLY |= {"ode_method", "ode_max_evaluations"}
 #: the convex endpoints take a caller's time limit (at most the server's)
 CALLER_TIME_LIMIT = {"design_topology", "repair"}
 #: repair(**options) passes these to designer.convex_repair (method="convex")
 OPTIONS = {"repair": ["certificate", "alpha", "hops", "time_limit"]}
+# where a study's tasks run is the service's choice (FORMATION_DASK_ADDRESS, a job's pool)
+LIBRARY_ONLY |= {"engine", "workers", "chunk_size", "progress"}
 
 
 def _client_names(lib: str, names: list[str]) -> list[str]:

@@ -17,7 +17,8 @@ def _document():
 
 def test_every_post_route_is_a_row_of_the_table_in_its_order():
     posts = [path for path, item in _document()["paths"].items() if "post" in item]
-    assert posts == [e.path for e in ENDPOINTS]
+    # then /v1/jobs, which takes a request of any row
+    assert posts == [e.path for e in ENDPOINTS] + ["/v1/jobs"]
 
 
 def test_each_row_documents_its_models_operation_id_and_examples():

@@ -1,0 +1,46 @@
+"""``POST /v1/studies/…``: studies of a design — request builders.
+
+Each builder has the signature and docstring of the client method of the same name
+(``DesignerClient`` and ``AsyncDesignerClient`` make it, as for every builder of
+:mod:`formation_client._endpoints`, whose helpers this module uses; that module does not
+import this one).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+from . import types as t
+from ._endpoints import Call, Options, _put, design_field
+
+__all__ = ["link_failures", "BUILDERS"]
+
+
+def link_failures(
+    opts: Options,
+    design: Any,
+    *,
+    k: int | None = None,
+    sample: int | None = None,
+    seed: int | None = None,
+    worst: int | None = None,
+) -> Call[t.LinkFailureStudy]:
+    """``POST /v1/studies/link-failures``: does the team still converge when up to ``k``
+    links fail, to which shape, with what margin (docs/theory.md §3)?
+
+    ``design`` is the request that makes a Problem 1 design — ``(endpoint, body)``,
+    ``{"endpoint", "body"}`` or an :class:`~formation_client.Example`.  ``sample`` studies
+    that many random failure sets instead of all of them; ``worst`` is how many of the
+    worst sets the answer lists.  Large studies belong in a job (``POST /v1/jobs``).
+    """
+    body: dict[str, Any] = design_field(design, opts)
+    _put(body, "k", k)
+    _put(body, "sample", sample)
+    _put(body, "seed", seed)
+    _put(body, "worst", worst)
+    return Call("POST", "/v1/studies/link-failures", body, t.LinkFailureStudy.from_wire)
+
+
+#: the builders of this module, by client method name
+BUILDERS: dict[str, Callable[..., Call[Any]]] = {"link_failures": link_failures}
