@@ -1,8 +1,15 @@
-"""Shared test configuration: a deterministic Hypothesis profile (as numpy and scipy use)."""
+"""Shared test configuration: a deterministic Hypothesis profile (as numpy and scipy use).
+
+Jobs and kept designs of every application a test builds go to a temporary folder, never to
+the checkout's ``formation-data`` (tests that look at the store give their own folder).
+"""
 
 from __future__ import annotations
 
+import atexit
 import os
+import shutil
+import tempfile
 
 from hypothesis import HealthCheck, settings
 
@@ -16,3 +23,8 @@ settings.register_profile(
 )
 settings.register_profile("dev", deadline=None, max_examples=200)
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "deterministic"))
+
+if "FORMATION_DATA_DIR" not in os.environ:
+    _data = tempfile.mkdtemp(prefix="formation-test-data-")
+    os.environ["FORMATION_DATA_DIR"] = _data
+    atexit.register(shutil.rmtree, _data, ignore_errors=True)
