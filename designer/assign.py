@@ -186,11 +186,53 @@ def _validate_inputs(
 
 
 def _self_conjugate_eigenvalues(lam: np.ndarray) -> bool:
-    """True when the multiset of eigenvalues equals its conjugate (O(n log n))."""
-    a = np.sort_complex(lam)
-    b = np.sort_complex(np.conj(lam))
-    atol = 1e-12 * max(1.0, float(np.abs(lam).max()))
-    return bool((np.abs(a - b) <= atol + 1e-12 * np.abs(b)).all())  # np.allclose's test
+    """True when the multiset of eigenvalues equals its conjugate, up to rounding.
+
+    Each ``λᵢ`` must be paired with a distinct ``λⱼ`` with ``|λᵢ − conj λⱼ| ≤ atol +
+    1e-12·|λⱼ|`` (``atol = 1e-12·max(1, max|λ|)``, ``np.allclose``'s test): a perfect
+    matching in the bipartite graph of such pairs.  Sorting both lists instead
+    (``np.sort_complex``) is discontinuous — ``−1 + 2j`` next to ``−1.0000000000000002 − 2j``
+    sorts the pair's members apart, and a self-conjugate set is declared complex.
+    Exactly real values and exact conjugate pairs are removed first by hashing (so
+    repeated eigenvalues do not make the candidate graph quadratic); the rest are
+    matched with a k-d tree for the candidate pairs and a maximum bipartite matching
+    (Hopcroft–Karp).  O(n log n) for well separated eigenvalues.
+    """
+    lam = np.asarray(lam, dtype=complex).ravel()
+    if lam.size == 0:
+        return True
+    peak = float(np.abs(lam).max())
+    if not np.isfinite(peak):
+        return False
+    atol = 1e-12 * max(1.0, peak)
+    # exact conjugate pairs (and exactly real values) need no tolerance
+    pending: dict[complex, int] = {}
+    for value in lam[lam.imag != 0].tolist():
+        partner = value.conjugate()
+        if pending.get(partner, 0):
+            pending[partner] -= 1
+        else:
+            pending[value] = pending.get(value, 0) + 1
+    rest = np.array([v for v, c in pending.items() for _ in range(c)], dtype=complex)
+    if rest.size == 0:
+        return True
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import maximum_bipartite_matching
+    from scipy.spatial import cKDTree
+
+    radius = atol + 1e-12 * peak
+    points = np.column_stack([rest.real, rest.imag])
+    mirrored = np.column_stack([rest.real, -rest.imag])
+    pairs = cKDTree(points).sparse_distance_matrix(cKDTree(mirrored), radius, output_type="ndarray")
+    i, j, distance = pairs["i"], pairs["j"], pairs["v"]
+    keep = distance <= atol + 1e-12 * np.abs(rest[j])
+    if not keep.any():
+        return False
+    graph = coo_matrix(
+        (np.ones(int(keep.sum())), (i[keep], j[keep])), shape=(rest.size, rest.size)
+    ).tocsr()
+    match = maximum_bipartite_matching(graph, perm_type="column")
+    return bool((match >= 0).all())
 
 
 def is_controllable(A: Any, B: Any, *, tol: float = 1e-10) -> bool:

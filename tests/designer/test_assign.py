@@ -408,3 +408,54 @@ def test_graph_is_built_only_when_asked():
     M = result.closed_loop
     expected = {(j, i) for i in range(3) for j in range(3) if i != j and M[i, j] != 0}
     assert set(graph.edges) == expected
+
+
+def test_real_gain_when_a_conjugate_pair_differs_by_rounding_in_its_real_part():
+    # −1 + 2j beside −1.0000000000000002 − 2j (one ulp apart, as an eigen-solver returns them):
+    # sorting (np.sort_complex) puts the pair's members in the wrong order and used to declare
+    # the set not self-conjugate, hence a complex gain; matching pairs them whatever the noise
+    lam = np.array([-1 + 2j, np.nextafter(-1.0, -2.0) - 2j, -3.0])
+    a, b = np.sort_complex(lam), np.sort_complex(lam.conj())
+    assert not np.allclose(a, b)  # the old test's failure mode is present in this instance
+    rng = np.random.default_rng(7)
+    v = rng.normal(size=3) + 1j * rng.normal(size=3)
+    V = np.column_stack([v, v.conj(), rng.normal(size=3)])
+    A, B = rng.normal(size=(3, 3)), np.eye(3)
+    result = assign(A, B, lam, V)
+    assert result.is_real and result.gain.dtype == np.float64
+    _check(result, A, B, lam, V)
+
+
+@pytest.mark.parametrize(
+    ("values", "expected"),
+    [
+        ([], True),
+        ([-1.0, -2.0], True),
+        ([-1 + 2j, -1 - 2j], True),
+        ([-1 + 2j, -1 + 2j, -1 - 2j], False),  # multiplicities must agree
+        ([-1 + 2j, -1 - 2j, -1 + 2j, -1 - 2j], True),
+        ([1 + 1e-14j], True),  # real up to rounding
+        ([1 + 1e-3j], False),
+        ([-1 + 2j, -1 - 2.000001j], False),
+        ([np.nan + 0j], False),
+    ],
+)
+def test_self_conjugate_test_is_a_matching(values, expected):
+    from designer.assign import _self_conjugate_eigenvalues
+
+    assert _self_conjugate_eigenvalues(np.array(values, dtype=complex)) is expected
+
+
+@settings(max_examples=30)
+@given(st.integers(1, 40), st.integers(0, 2**32 - 1))
+def test_self_conjugate_test_ignores_rounding_noise_and_order(pairs, seed):
+    from designer.assign import _self_conjugate_eigenvalues
+
+    rng = np.random.default_rng(seed)
+    z = rng.normal(size=pairs) + 1j * rng.normal(size=pairs)
+    z[: pairs // 3] = z[0]  # repeated eigenvalues
+    noisy = z.conj() * (1 + 4e-16 * rng.standard_normal(pairs))  # a few ulps on each part
+    values = rng.permutation(np.concatenate([z, noisy, rng.normal(size=3)]))
+    assert _self_conjugate_eigenvalues(values)
+    values[0] += 1e-6j if values[0].imag >= 0 else -1e-6j  # one member moved off its partner
+    assert not _self_conjugate_eigenvalues(values)
