@@ -68,6 +68,12 @@ SECTIONS: tuple[tuple[str, str, str], ...] = (
     ("simulate", "Simulation", ""),
     ("affine", "Affine formations in 3-D", ""),
     ("optimize", "Convex models", ""),
+    (
+        "eigenvalues",
+        "Choosing eigenvalues at scale",
+        "`benchmarks/bench_eigenvalues.py`: `choose_eigenvalues` with 3n requested zeros "
+        "(docs/theory.md §6), beside one LAPACK solve of the same size measured in the same run.",
+    ),
     ("peers", "Against peers: one LAPACK solve, the paper, `place_poles`, `control.place`", ""),
     ("wire", "The service's boolean check of numeric lists", ""),
 )

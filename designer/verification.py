@@ -21,8 +21,12 @@ from ._linalg import divide_exactly, power_of_two_scale, safe_norm
 from .design import Agents, Verification
 from .graph import DEFAULT_TOL
 
+#: unit roundoff (with 1 % to spare for the bounds' own rounding)
+_U = 0.5 * float(np.finfo(float).eps) * 1.01
+
 __all__ = [
     "problem1_verification",
+    "assigned_problem1_verification",
     "rounding_bound",
     "sparse_problem1_verification",
     "certified_disc_rate",
@@ -227,6 +231,176 @@ def problem1_verification(
     return verification, lam, vecs
 
 
+# -- Problem 1 on a closed loop with a known eigen-decomposition (large dense n) -------------
+
+
+def _real_part_if_real(X: np.ndarray) -> np.ndarray:
+    return X.real if np.iscomplexobj(X) and not np.any(X.imag) else X
+
+
+#: below this share of nonzero entries, products with the eigenvectors are sparse products
+SPARSE_PRODUCT_DENSITY = 0.05
+
+
+def _times(X: np.ndarray, V: np.ndarray) -> np.ndarray:
+    """``X @ V``; a sparse product when ``V`` is mostly zeros (the same sums, fewer terms)."""
+    if V.size and np.count_nonzero(V) <= SPARSE_PRODUCT_DENSITY * V.size:
+        return np.asarray(X @ sp.csc_array(V))
+    return np.asarray(X @ V)
+
+
+def assigned_problem1_verification(
+    closed_loop: np.ndarray,
+    eigenvectors: np.ndarray,
+    inverse: np.ndarray,
+    eigenvalues: np.ndarray,
+    formation_index: int,
+    *,
+    is_real: bool,
+    tol: float = DEFAULT_TOL,
+    notes: Sequence[str] = (),
+    rounding: np.ndarray | None = None,
+) -> Verification:
+    """Problem 1 for ``M`` built as ``V Λ V⁻¹``, proved by Bauer–Fike without an eigen-solve.
+
+    ``V⁻¹ M̃ V = Λ + K`` for the exact closed loop ``M̃ = M + Δ`` (``|Δ| ≤ rounding``)
+    with ``K = V⁻¹ (M V − V Λ + Δ V)``, so every eigenvalue of ``M̃`` lies within
+    ``s = ‖K‖₂`` of a claimed ``λ_k`` (``Λ`` diagonal, Bauer–Fike), and — by continuity
+    in ``Λ + tK`` — a disc disjoint from the others holds exactly one eigenvalue.
+    ``s`` is bounded on the returned numbers: ``‖V⁻¹‖₂ ≤ ‖X‖_F / (1 − δ)`` for the
+    computed inverse ``X`` with ``δ = ‖I − X V‖_F`` (plus the rounding of that
+    product) below 1/2, and ``‖M V − V Λ‖_F`` plus its own rounding
+    (``γ_{n+1}``, Higham §3.5).  Problem 1 holds when ``‖M f‖`` (with the spread of
+    ``Δ``) is within ``tol``, 0 is assigned once (column ``formation_index``) and
+    every other ``Re λ_k ≤ −margin`` with ``s < margin / 2``: then the disc around 0
+    holds one eigenvalue and all others have ``Re ≤ −(margin − s)``.
+
+    Parameters
+    ----------
+    closed_loop : (n, n) ndarray
+        ``M``, as computed.
+    eigenvectors : (n, n) ndarray
+        ``V``.
+    inverse : (n, n) ndarray
+        The computed ``X ≈ V⁻¹`` (its accuracy is measured here, not assumed).
+    eigenvalues : (n,) ndarray
+        ``λ``, one per column of ``V``; the formation's is 0.
+    formation_index : int
+        The column of ``V`` that is the formation ``f`` (eigenvalue 0).
+    is_real : bool
+        Whether the gain is real (the left eigenvector is then returned real).
+    tol : float
+        Relative tolerance of ``‖M f‖ / (‖M‖ ‖f‖)``.
+    notes : sequence of str
+        Notes to carry into the verification.
+    rounding : (n, n) ndarray, optional
+        Entrywise bound on ``|Δ|`` (:func:`rounding_bound`).
+
+    Returns
+    -------
+    Verification
+        ``method="residual"``; ``margin`` is the certified ``margin − s`` (a lower
+        bound on the true rate); ``residual`` is ``‖K‖₂``'s bound ``s`` relative to
+        ``‖M‖_F + max|λ|``; ``condition`` is ``‖V‖_F ‖X‖_F``; the left eigenvector
+        is row ``formation_index`` of ``X`` scaled to ``wᵀ f = 1``, reported when
+        ``wᵀ M = 0`` holds to ``√tol``.
+
+    Notes
+    -----
+    Two matrix products (``M V`` and ``X V``; real arithmetic for real data, sparse
+    products for a sparse ``V``): at most O(n³) with the constant of a product,
+    against the dense eigen-solves of :func:`problem1_verification` — about 20
+    times cheaper at n = 2000 for a dense ``V``.
+    """
+    n = closed_loop.shape[0]
+    k0 = int(formation_index)
+    lam = np.asarray(eigenvalues, dtype=np.complex128)
+    s_M = power_of_two_scale(np.array([np.abs(closed_loop).max(), np.abs(lam).max()]))
+    M = _real_part_if_real(divide_exactly(np.asarray(closed_loop), s_M))
+    lam_s = divide_exactly(lam, s_M)
+    s_V = power_of_two_scale(eigenvectors)
+    V = _real_part_if_real(divide_exactly(np.asarray(eigenvectors), s_V))
+    X = _real_part_if_real(np.asarray(inverse) * s_V)  # (V / s)⁻¹ = s V⁻¹
+    u = _U * (4.0 if np.iscomplexobj(M) or np.iscomplexobj(V) else 1.0)
+    g = (n + 2) * u / (1.0 - (n + 2) * u)
+    M_norm, V_norm, X_norm = safe_norm(M), safe_norm(V), safe_norm(X)
+    lam_peak = float(np.abs(lam_s).max()) if n else 0.0
+    with np.errstate(over="ignore", invalid="ignore"):
+        R = _times(M, V) - V * lam_s[np.newaxis, :]
+        R_norm = safe_norm(R) + g * (M_norm * V_norm + V_norm * lam_peak)
+        D = _times(X, V)
+        D[np.diag_indices(n)] -= 1.0
+        delta = safe_norm(D) + g * X_norm * V_norm
+        E_norm = 0.0
+        if rounding is not None:
+            E_norm = safe_norm(divide_exactly(np.asarray(rounding, dtype=np.float64), s_M))
+        inverse_norm = X_norm / (1.0 - delta) if delta < 0.5 else float("inf")
+        shift = inverse_norm * (R_norm + E_norm * V_norm) * (1 + 4 * u)
+    messages = list(notes)
+    others = np.delete(lam_s, k0)
+    margin_s = float(-others.real.max()) if others.size else float("inf")
+    scale = max(M_norm + lam_peak, 1e-300)
+    zero_assigned = lam_s[k0] == 0
+    if not zero_assigned:
+        messages.append(f"column {k0} is assigned {lam[k0]:.3g}, not 0: Problem 1 not checked.")
+    if not margin_s > 0:
+        worst = int(np.delete(np.arange(n), k0)[int(np.argmax(others.real))])
+        messages.append(
+            f"eigenvalue {lam[worst]:.6g} (column {worst}) has Re ≥ 0: 0 is not simple or "
+            "some mode does not decay, so Problem 1 fails."
+        )
+    certified = bool(np.isfinite(shift) and shift < margin_s / 2)
+    if margin_s > 0 and not certified:
+        messages.append(
+            f"the residual allows the eigenvalues to move by up to {shift * s_M:.2e} "
+            f"(‖I − V⁻¹V‖ ≈ {delta:.1e}), comparable with the margin {margin_s * s_M:.3g}: "
+            "convergence is not certified"
+        )
+    f_unit = V[:, k0]
+    f_norm = safe_norm(f_unit)
+    denominator = max(M_norm * f_norm, 1e-300)
+    formation_residual = safe_norm(M @ f_unit) / denominator
+    spread = 0.0
+    if rounding is not None:
+        E = divide_exactly(np.asarray(rounding, dtype=np.float64), s_M)
+        spread = safe_norm(E @ np.abs(f_unit)) / denominator
+    holds_formation = formation_residual + spread <= tol
+    if not holds_formation:
+        messages.append(
+            f"‖M f‖/(‖M‖‖f‖) = {formation_residual:.3g} (+{spread:.1e} rounding) > {tol:.0e}: "
+            "f is no longer an eigenvector for eigenvalue 0."
+        )
+    converges = bool(zero_assigned and margin_s > 0 and certified and holds_formation)
+    left: np.ndarray | None = None
+    if converges:
+        w = np.asarray(X[k0], dtype=np.complex128)
+        w = w / (w @ f_unit)  # wᵀ f_unit = 1, f_unit = f / s_V
+        miss = safe_norm(w @ M) / max(M_norm * safe_norm(w), 1e-300)
+        if miss <= np.sqrt(tol):
+            with np.errstate(over="ignore", invalid="ignore"):
+                w = w / s_V  # wᵀ f = 1 for the caller's f
+            if np.all(np.isfinite(w)):
+                real = is_real and bool(np.all(np.abs(w.imag) <= 1e-12 * float(np.abs(w).max())))
+                left = w.real.copy() if real else w
+        else:
+            messages.append(
+                f"the left eigenvector from V⁻¹ misses wᵀ M = 0 by a relative {miss:.1e}: "
+                "not reported"
+            )
+    return Verification(
+        converges=converges,
+        margin=float((margin_s - shift) * s_M) if certified else float(margin_s * s_M),
+        residual=float(shift / scale) if np.isfinite(shift) else float("inf"),
+        formation_residual=formation_residual,
+        condition=float(V_norm * X_norm),
+        is_real=is_real,
+        tolerance=tol,
+        method="residual",
+        left_eigenvector=left,
+        notes=tuple(messages),
+    )
+
+
 # -- Problem 1 on a sparse closed loop with a zero root row (large n) -----------------------
 
 #: the largest n whose sparse designs also get the dense eigen-solve check
@@ -239,8 +413,6 @@ SPARSE_EIGS_AGENTS = 100_000
 #: ARPACK −0.49986 where the dense eig and the certificate give −0.500005), so a found
 #: eigenvalue contradicts the certificate only beyond this
 EIGEN_CHECK_SLACK = 1e-2
-
-_U = 0.5 * float(np.finfo(float).eps) * 1.01
 
 
 def diagonal_closed_loop(a: np.ndarray, b: np.ndarray, F: sp.csr_array) -> sp.csr_array:

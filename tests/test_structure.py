@@ -33,9 +33,6 @@ KNOWN_CYCLES = {
     frozenset({"designer.plot", "designer.plot_affine"}): "plot re-exports formation3d from "
     "plot_affine at its end, and plot_affine uses plot's private axes helpers; the helpers in "
     "their own module remove it",
-    frozenset({"designer.optimize.eigenvalues", "designer.optimize.sparsity"}): "sparsity's "
-    "lazy import of eigenvalues' _EigenSetup (a type annotation); a shared setup module "
-    "removes it",
     frozenset({"formation_client._affine", "formation_client._endpoints"}): "_endpoints "
     "registers the affine builder from _affine, whose builder imports _endpoints' Call and "
     "body helpers at call time; those helpers in their own module remove it",

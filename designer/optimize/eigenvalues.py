@@ -6,13 +6,12 @@ linear equalities, ``Re λ ≤ −margin`` linear inequalities: an LP/SOCP solve
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
 import cvxpy as cp
 import numpy as np
-import scipy.linalg as sla
 
 from .._checks import as_matrix
 from .._convex import (
@@ -24,23 +23,26 @@ from .._convex import (
     inaccurate,
     solve,
 )
-from .._linalg import factor_eigenvectors
 from ..assign import Assignment, assign
 from ..design import SolverStats, Verification
 from ..errors import InfeasibleDesignError, InvalidInputError, SolverError
-from ..graph import DEFAULT_TOL, Graph, edge_coefficients, zero_threshold
-from ..verification import problem1_verification, rounding_bound
+from ..graph import DEFAULT_TOL, Graph, zero_threshold
+from ..verification import (
+    DENSE_CHECK_AGENTS,
+    assigned_problem1_verification,
+    problem1_verification,
+    rounding_bound,
+)
 from ._common import (
     _BACKOFF,
     _FILTER_BUDGET,
     OBJECTIVES,
     _choice,
-    _input_inverse,
-    _is_real,
     _moderate,
     _positive,
     _tolerance,
 )
+from .eigen_setup import _affine, _entry_map, _gain_quadratic, _real_if_real, _setup_eigen
 from .sparsity import (
     _polish_sparsity,
     _sparsity_problem,
@@ -67,8 +69,12 @@ class EigenvalueChoice:
     graph : Graph
         The closed loop's graph; every requested zero is below the tolerance.
     verification : Verification
-        Problem 1 checked by a deflated eigen-solve of the returned closed
-        loop; ``residual`` is the assignment residual ``‖M V − V Λ‖``-relative.
+        Problem 1 checked on the returned closed loop: by a deflated
+        eigen-solve up to :data:`designer.verification.DENSE_CHECK_AGENTS` agents
+        (``method="eigensolve"``), above by the Bauer–Fike bound on the
+        residual of ``M = V Λ V⁻¹`` with the inverse's accuracy measured
+        (``method="residual"``, :func:`designer.verification.assigned_problem1_verification`);
+        ``residual`` is the assignment residual ``‖M V − V Λ‖``-relative.
     solver : SolverStats
         Of the final solve (``status="not_needed"`` when the constraints fix
         every eigenvalue).
@@ -98,272 +104,6 @@ class EigenvalueChoice:
     formation_index: int
     assignment: Assignment
     solves: tuple[SolverStats, ...] = ()
-
-
-def _conjugate_partners(V: np.ndarray) -> np.ndarray | None:
-    """``partner[k]``: ``k`` (real column) or ``l`` with ``v_l = conj(v_k)``; None if impossible."""
-    n = V.shape[1]
-    norms = np.linalg.norm(V, axis=0)
-    scale = 1e-10 * np.maximum(norms, 1e-300)
-    partner = np.full(n, -1, dtype=np.int64)
-    real_col = np.linalg.norm(V.imag, axis=0) <= scale
-    partner[real_col] = np.flatnonzero(real_col)
-    for k in np.flatnonzero(~real_col):
-        if partner[k] >= 0:
-            continue
-        dist = np.linalg.norm(V - np.conj(V[:, [k]]), axis=0)
-        dist[partner >= 0] = np.inf
-        dist[k] = np.inf
-        candidate = int(np.argmin(dist))
-        if not dist[candidate] <= scale[k]:
-            return None
-        partner[k], partner[candidate] = candidate, k
-    return partner
-
-
-@dataclass
-class _EigenSetup:
-    """Everything about the eigenvalue model that does not depend on the requested zeros."""
-
-    n: int
-    V: np.ndarray
-    f_index: int
-    L: np.ndarray  # λ = L z + l0, z real
-    l0: np.ndarray
-    fixed_columns: dict[int, complex]  # user-fixed (after conjugate completion)
-    coef: np.ndarray  # c_ij rows of every requested zero (E × n)
-    zeros: tuple[tuple[int, int], ...]
-    real_gain: bool
-    partner: np.ndarray | None  # conjugate partner of each column (real gains only)
-    gram: np.ndarray  # ‖F‖² = λᴴ gram λ − 2 Re(hᴴ λ) + a0_norm2
-    h: np.ndarray
-    a0_norm2: float
-    Bv: np.ndarray  # B⁺ V
-    a0: np.ndarray  # B⁺ A
-    W: np.ndarray  # V⁻¹
-
-
-def _affine(setup: _EigenSetup, zero_idx: Sequence[int], fixed: Mapping[int, complex]) -> Any:
-    """``λ = Lc y + lc`` on the requested zeros ``zero_idx`` with ``fixed`` columns, or None.
-
-    None when the zeros and the fixed values are inconsistent (no λ at all).
-    The zeros are *eliminated* (null space of the real constraint matrix), so
-    every λ of the family satisfies them to rounding.
-    """
-    L = setup.L.copy()
-    l0 = setup.l0.copy()
-    for k, value in fixed.items():
-        cols = np.flatnonzero(L[k] != 0)
-        L[:, cols] = 0.0
-        l0[k] = value
-        if setup.partner is not None and setup.partner[k] != k:
-            l0[setup.partner[k]] = np.conj(value)
-    keep = np.flatnonzero(np.any(L != 0, axis=0))
-    L = L[:, keep]
-    C = setup.coef[list(zero_idx)]
-    if C.shape[0] == 0:
-        return L, l0
-    CL = C @ L
-    R = np.concatenate([CL.real, CL.imag])
-    rhs = -np.concatenate([(C @ l0).real, (C @ l0).imag])
-    if L.shape[1] == 0:
-        ok = np.linalg.norm(rhs) <= 1e-10 * max(1.0, float(np.abs(l0).max()))
-        return (L, l0) if ok else None
-    U, s, Vt = np.linalg.svd(R, full_matrices=R.shape[0] < R.shape[1])
-    thr = 1e-10 * max(1.0, float(s[0]) if s.size else 0.0)
-    r = int(np.count_nonzero(s > thr))
-    coeffs = U[:, :r].T @ rhs
-    z0 = Vt[:r].T @ (coeffs / s[:r])
-    if np.linalg.norm(R @ z0 - rhs) > 1e-9 * max(1.0, float(np.linalg.norm(rhs))):
-        return None
-    N = Vt[r:].T
-    return L @ N, L @ z0 + l0
-
-
-def _gain_quadratic(setup: _EigenSetup, Lc: np.ndarray, lc: np.ndarray) -> tuple[Any, Any, float]:
-    """``‖F(y)‖_F² = ‖R y + d‖² + c`` with ``λ = Lc y + lc``: returns ``(R, d, c)``."""
-    G = setup.gram
-    H = (Lc.conj().T @ G @ Lc).real
-    H = 0.5 * (H + H.T)
-    g = (Lc.conj().T @ (G @ lc - setup.h)).real
-    c = float((lc.conj() @ G @ lc).real - 2.0 * (setup.h.conj() @ lc).real + setup.a0_norm2)
-    w, U = np.linalg.eigh(H)
-    keep = w > 1e-12 * max(1.0, float(w.max()) if w.size else 0.0)
-    sq = np.sqrt(w[keep])
-    R = (U[:, keep] * sq).T
-    d = (U[:, keep].T @ g) / sq
-    return R, d, max(c - float(d @ d), 0.0)
-
-
-def _entry_map(setup: _EigenSetup, Lc: np.ndarray, lc: np.ndarray) -> tuple[Any, Any]:
-    """Every gain entry ``F[i, j](y) = K y + k`` (complex), for the entrywise bound."""
-    coeffs = np.einsum("ik,kj->ijk", setup.Bv, setup.W).reshape(-1, setup.n)
-    return coeffs @ Lc, coeffs @ lc - setup.a0.reshape(-1)
-
-
-def _setup_eigen(
-    A: np.ndarray,
-    B: np.ndarray,
-    V: np.ndarray,
-    zeros: tuple[tuple[int, int], ...],
-    f_index: int,
-    real_gain: Any,
-    fixed: Any,
-    tol: float,
-) -> _EigenSetup:
-    n = V.shape[0]
-    solve_b, miss_b = _input_inverse(B)
-    (lu, piv), _ = factor_eigenvectors(V)
-    W = sla.lu_solve((lu, piv), np.eye(n, dtype=np.complex128))
-
-    real_data = _is_real(A, B)
-    partner = _conjugate_partners(V) if real_data else None
-    if real_gain is None:
-        real_gain = partner is not None
-    elif real_gain and partner is None:
-        raise InvalidInputError(
-            "real_gain=True needs real A, B and self-conjugate eigenvectors (every column real "
-            "or with its conjugate among the columns); pass real_gain=False for a complex gain."
-        )
-    real_gain = bool(real_gain)
-
-    # fixed eigenvalues: the formation's 0, the user's, and those forced by Im B (m < n)
-    fixed_values: dict[int, complex] = {}
-    if fixed is not None:
-        if not isinstance(fixed, Mapping):
-            raise InvalidInputError(
-                "fixed must be a mapping {column index: eigenvalue}, e.g. {1: -2.0}."
-            )
-        for key, value in fixed.items():
-            if isinstance(key, bool) or not isinstance(key, int | np.integer) or not 0 <= key < n:
-                raise InvalidInputError(
-                    f"fixed has key {key!r}: keys are eigenvector column indices 0..{n - 1}.",
-                    columns=[repr(key)],
-                )
-            val = complex(value)
-            if not np.isfinite(val):
-                raise InvalidInputError(f"fixed eigenvalue {key} is not finite: {value!r}.")
-            fixed_values[int(key)] = val
-    if f_index in fixed_values and fixed_values[f_index] != 0:
-        raise InvalidInputError(
-            f"column {f_index} is the formation's: its eigenvalue is 0 and cannot be fixed to "
-            f"{fixed_values[f_index]}.",
-            columns=[f_index],
-        )
-    if real_gain:
-        assert partner is not None
-        for k, val in list(fixed_values.items()):
-            p = int(partner[k])
-            if p == k and val.imag != 0:
-                raise InvalidInputError(
-                    f"fixed eigenvalue {k} = {val} is complex but column {k} is real; a real gain "
-                    "needs a real eigenvalue there (or pass real_gain=False).",
-                    columns=[k],
-                )
-            if p != k and p in fixed_values and fixed_values[p] != np.conj(val):
-                raise InvalidInputError(
-                    f"fixed eigenvalues {k} and {p} belong to conjugate columns and must be "
-                    "conjugate for a real gain (or pass real_gain=False).",
-                    columns=[k, p],
-                )
-
-    forced: dict[int, complex] = {f_index: 0.0}
-    if B.shape[1] < n:
-        # column k is achievable iff (I − Π)(λ v_k − A v_k) = 0: affine in λ (Moore's Lemma 1)
-        pv = miss_b(V)
-        qv = miss_b(A @ V)
-        bad: list[int] = []
-        for k in range(n):
-            scale = max(float(np.linalg.norm(V[:, k])) * (1.0 + float(np.abs(A).max())), 1e-300)
-            pn = float(np.linalg.norm(pv[:, k]))
-            if pn <= tol * scale:
-                if np.linalg.norm(qv[:, k]) > tol * scale:
-                    bad.append(k)
-                continue
-            lam_k = complex(pv[:, k].conj() @ qv[:, k]) / pn**2
-            if np.linalg.norm(lam_k * pv[:, k] - qv[:, k]) > tol * scale * (1 + abs(lam_k)):
-                bad.append(k)
-            elif k == f_index and abs(lam_k) > tol * (1 + float(np.abs(A).max())):
-                bad.append(k)
-            elif k != f_index:
-                forced[k] = lam_k
-        if bad:
-            from ..errors import NotAchievableError
-
-            raise NotAchievableError(
-                f"eigenvector column(s) {bad[:10]} are not achievable with any eigenvalue for "
-                "this B (v ∉ Im N₁(λ) for every λ, Moore's Lemma 1); choose eigenvectors in "
-                "designer.achievable_basis.",
-                columns=bad,
-                residuals=[float(np.linalg.norm(qv[:, k])) for k in bad],
-            )
-        for k in forced:
-            if k in fixed_values and abs(fixed_values[k] - forced[k]) > 1e-9 * (1 + abs(forced[k])):
-                raise InvalidInputError(
-                    f"column {k} is only achievable with eigenvalue {forced[k]:.6g} for this B, "
-                    f"but fixed asks for {fixed_values[k]}.",
-                    columns=[k],
-                )
-
-    # parametrise λ = L z + l0 with z real
-    L_cols: list[np.ndarray] = []
-    l0 = np.zeros(n, dtype=np.complex128)
-    done = np.zeros(n, dtype=bool)
-    for k, val in forced.items():
-        l0[k] = val
-        done[k] = True
-    for k in range(n):
-        if done[k]:
-            continue
-        if real_gain:
-            assert partner is not None
-            p = int(partner[k])
-            if p == k:
-                col = np.zeros(n, dtype=np.complex128)
-                col[k] = 1.0
-                L_cols.append(col)
-            else:
-                re = np.zeros(n, dtype=np.complex128)
-                im = np.zeros(n, dtype=np.complex128)
-                re[k] = re[p] = 1.0
-                im[k], im[p] = 1j, -1j
-                L_cols += [re, im]
-                done[p] = True
-        else:
-            re = np.zeros(n, dtype=np.complex128)
-            im = np.zeros(n, dtype=np.complex128)
-            re[k], im[k] = 1.0, 1j
-            L_cols += [re, im]
-        done[k] = True
-    L = np.column_stack(L_cols) if L_cols else np.zeros((n, 0), dtype=np.complex128)
-
-    coef = edge_coefficients(V, zeros) if zeros else np.zeros((0, n), dtype=np.complex128)
-
-    # ‖F‖² with F = B⁺(V Λ V⁻¹ − A): Gram of the columns vec(b_k w_kᵀ)
-    Bv = solve_b(V)
-    a0 = solve_b(A.astype(np.complex128))
-    for what, X in (("B⁺ V", Bv), ("B⁺ A", a0), ("V⁻¹", W)):
-        _moderate(what, X)
-    gram = (Bv.conj().T @ Bv) * (W.conj() @ W.T)
-    h = np.einsum("ik,ij,kj->k", Bv.conj(), a0, W.conj())
-    return _EigenSetup(
-        n=n,
-        V=V,
-        f_index=f_index,
-        L=L,
-        l0=l0,
-        fixed_columns=fixed_values,
-        coef=coef,
-        zeros=zeros,
-        real_gain=real_gain,
-        partner=partner if real_gain else None,
-        gram=gram,
-        h=h,
-        a0_norm2=float(np.linalg.norm(a0) ** 2),
-        Bv=Bv,
-        a0=a0,
-        W=W,
-    )
 
 
 def choose_eigenvalues(
@@ -458,9 +198,12 @@ def choose_eigenvalues(
 
     Notes
     -----
-    One LU of ``V`` and the Theorem 2 coefficients, O(n³ + |Z| n); the
-    requested zeros are eliminated through an SVD of their real constraint
-    matrix (O(|Z| n²)), so the zeros hold to rounding for any solver output;
+    One LU of ``V`` (sparse for a sparse ``V``) and the Theorem 2 coefficients,
+    O(n³ + |Z| n); the requested zeros are eliminated exactly (null space of
+    their real constraint matrix, block by block over the connected components
+    of the constraint–eigenvalue incidence: :mod:`designer.optimize.elimination`,
+    the same family as one dense SVD), so the zeros hold to rounding for any
+    solver output;
     the Frobenius gain is one cone of size ``≈ n`` built from an ``n × n`` Gram
     matrix.  ``"sparsity"`` and ``gain_norm="max"`` need dense ``n² × n``
     maps: small and medium ``n``.  The final gain is :func:`designer.assign`'s
@@ -707,7 +450,7 @@ def choose_eigenvalues(
         assert partner is not None
         real_cols = partner == np.arange(n)
         lam[real_cols] = lam[real_cols].real
-    result = assign(A, B, lam, V, tol=tol)
+    result = assign(A, B, _real_if_real(lam), _real_if_real(V), tol=tol)
     M = result.closed_loop
     thr = zero_threshold(M, tol)
     violated = [z for z in zeros if abs(M[z[1], z[0]]) > thr]
@@ -721,14 +464,17 @@ def choose_eigenvalues(
             zero_edges=[list(z) for z in violated],
         )
     f = V[:, f_index]
-    verification, _, _ = problem1_verification(
-        M,
-        f,
-        is_real=result.is_real,
-        tol=tol,
-        notes=(f"eigenvalues chosen by {objective}",),
-        rounding=rounding_bound(agents, A, B, np.asarray(result.gain), M),
-    )
+    rounding = rounding_bound(agents, A, B, np.asarray(result.gain), M)
+    chosen = (f"eigenvalues chosen by {objective}",)
+    if n <= DENSE_CHECK_AGENTS:
+        verification, _, _ = problem1_verification(
+            M, f, is_real=result.is_real, tol=tol, notes=chosen, rounding=rounding
+        )
+    else:  # M = V Λ V⁻¹ by construction: Bauer–Fike on the residual, no dense eigen-solve
+        verification = assigned_problem1_verification(
+            M, V, setup.W, result.eigenvalues, f_index,
+            is_real=result.is_real, tol=tol, notes=chosen, rounding=rounding,
+        )  # fmt: skip
     if margin_req is not None and verification.margin < margin_req * (1 - 1e-6):
         notes.append(
             f"achieved margin {verification.margin:.6g} is below the requested {margin_req:g}"
@@ -758,7 +504,7 @@ def choose_eigenvalues(
         condition=result.condition,
         is_real=result.is_real,
         tolerance=tol,
-        method="eigensolve",
+        method=verification.method,
         left_eigenvector=verification.left_eigenvector,
         notes=verification.notes + tuple(notes),
     )

@@ -15,7 +15,7 @@ from ..design import SolverStats
 from ..errors import SolverError
 
 if TYPE_CHECKING:
-    from .eigenvalues import _EigenSetup
+    from .eigen_setup import _EigenSetup
 
 
 def _offdiagonal_rows(
