@@ -27,6 +27,7 @@ import statistics
 import sys
 import time
 import tracemalloc
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -94,15 +95,7 @@ def bench(sizes=SIZES) -> str:
             captured["system"] = (R, rhs)
             return out
 
-        def call():
-            return choose_eigenvalues(  # noqa: B023
-                a,
-                b,
-                V,
-                zero_edges=zeros,
-                objective="gain",
-                margin=0.5,  # noqa: B023
-            )
+        call = partial(choose_eigenvalues, a, b, V, zero_edges=zeros, objective="gain", margin=0.5)
 
         eigen_setup.eliminate = recording
         try:

@@ -26,6 +26,9 @@ from .elimination import eliminate
 def _conjugate_partners(V: np.ndarray) -> np.ndarray | None:
     """``partner[k]``: ``k`` (real column) or ``l`` with ``v_l = conj(v_k)``; None if impossible."""
     n = V.shape[1]
+    # columns scaled by powers of two first (conjugate columns get the same factor): no
+    # overflow in the norms of columns near 1e300
+    V = V * column_scales(V)[np.newaxis, :]
     norms = np.linalg.norm(V, axis=0)
     scale = 1e-10 * np.maximum(norms, 1e-300)
     partner = np.full(n, -1, dtype=np.int64)

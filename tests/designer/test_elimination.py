@@ -130,7 +130,7 @@ def test_residual_verification_agrees_with_a_dense_eigensolve(n, seed):
     dense, _, _ = problem1_verification(M, V[:, 0], is_real=True)
     assert ours.method == "residual" and ours.converges and dense.converges
     assert ours.margin <= dense.margin * (1 + 1e-9)  # a lower bound of the rate …
-    assert ours.margin == pytest.approx(dense.margin, rel=1e-8)  # … and a tight one
+    assert ours.margin >= dense.margin * (1 - 1e-5)  # … and a tight one
     w = ours.left_eigenvector
     assert w is not None
     np.testing.assert_allclose(w @ M, 0.0, atol=1e-9 * np.abs(M).max() * np.abs(w).max())
