@@ -23,6 +23,7 @@ __all__ = [
     "solve_triangular",
     "SMALL_SOLVE_N",
     "input_qr",
+    "csr_from_parts",
 ]
 
 #: cond(V) above this is an error (docs/theory.md §2).
@@ -33,6 +34,9 @@ MAX_CONDITION = 1e12
 #: pool whatever the size, and the woken thread then spins for milliseconds of CPU after a
 #: solve of a few microseconds (``?gesv`` and ``?getrf`` stay on one thread below 10⁴ entries)
 SMALL_SOLVE_N = 64
+
+#: up to this many real numbers a norm is taken by ``math.hypot`` (a few microseconds)
+_HYPOT_MAX = 2048
 
 #: inside this range the sum of squares of a norm neither overflows nor loses the small entries
 _PLAIN_NORM_RANGE = (1e-140, 1e140)
@@ -58,6 +62,16 @@ def safe_norm(x: Any) -> float:
         data = np.ascontiguousarray(data).view(f"f{data.itemsize // 2}")
     elif kind != "f":
         data = data.astype(np.float64)
+    if data.size <= _HYPOT_MAX:
+        # math.hypot scales internally and sums with compensation (correctly rounded in all
+        # but rare cases): no overflow or underflow, no error-state switching, and exact zeros
+        # leave it unchanged, so a matrix and its stored nonzeros get the same norm
+        try:
+            value = math.hypot(*data.tolist())
+        except OverflowError:  # the norm itself is beyond double precision
+            return math.inf
+        if math.isfinite(value):
+            return value
     with np.errstate(over="ignore", under="ignore"):
         plain = math.sqrt(float(np.dot(data, data)))  # what np.linalg.norm computes
     lo, hi = _PLAIN_NORM_RANGE
@@ -70,6 +84,42 @@ def safe_norm(x: Any) -> float:
         scaled = float(np.linalg.norm((data / peak).ravel()))
     with np.errstate(over="ignore"):
         return peak * scaled
+
+
+def _csr_layout() -> frozenset[str] | None:
+    """The attributes a ``csr_array`` built from ``(data, indices, indptr)`` holds, if plain."""
+    probe = sp.csr_array(
+        (np.ones(1), np.zeros(1, dtype=np.int32), np.array([0, 1], dtype=np.int32)), shape=(1, 1)
+    )
+    keys = frozenset(vars(probe))
+    return keys if keys == {"_shape", "maxprint", "indices", "indptr", "data"} else None
+
+
+#: scipy's csr_array layout when it is the one :func:`csr_from_parts` fills in (else None)
+_CSR_LAYOUT = _csr_layout()
+_MAXPRINT = sp.csr_array((1, 1)).maxprint
+
+
+def csr_from_parts(
+    data: np.ndarray, indices: np.ndarray, indptr: np.ndarray, shape: tuple[int, int]
+) -> sp.csr_array:
+    """A ``csr_array`` of index arrays the caller built canonical (sorted, no duplicates).
+
+    ``scipy.sparse.csr_array((data, indices, indptr))`` re-checks and may
+    convert the index arrays — tens of microseconds, a tenth of a five-agent
+    design.  Here they are int32 and trusted; when this scipy's ``csr_array``
+    holds other attributes than the five filled in (checked once at import),
+    the constructor is used instead.
+    """
+    indices = np.ascontiguousarray(indices, dtype=np.int32)
+    indptr = np.ascontiguousarray(indptr, dtype=np.int32)
+    if _CSR_LAYOUT is None or max(shape) >= 2**31 - 1:
+        return sp.csr_array((data, indices, indptr), shape=shape)
+    out = sp.csr_array.__new__(sp.csr_array)
+    out._shape = (int(shape[0]), int(shape[1]))
+    out.maxprint = _MAXPRINT
+    out.indices, out.indptr, out.data = indices, indptr, np.ascontiguousarray(data)
+    return out
 
 
 def power_of_two_scale(x: np.ndarray) -> float:

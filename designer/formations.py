@@ -35,9 +35,9 @@ from .assign import assign
 from .closed_forms import TOPOLOGIES, closed_form
 from .design import FormationDesign, Verification
 from .errors import InvalidInputError
-from .graph import DEFAULT_TOL, graph_of
+from .graph import DEFAULT_TOL
 from .jordan import times_jordan
-from .structural_checks import _finite_left, _formation_check, _realize, _relative
+from .structural_checks import _finite_left, _formation_check, _relative, realize_checked
 
 __all__ = ["formation", "TOPOLOGIES"]
 
@@ -366,20 +366,21 @@ def formation(
             "fixes its own eigenvectors."
         )
     loop = kind.build(f_vec, eigenvalues, margin, parent, root)
-    F, M, real, rounding = _realize(agents, loop.closed_loop)
-    verification = kind.verify(M, loop.closed_loop, loop, tol, real, rounding)
+    # dense arrays for the checks of a small design, the sparse ones above (the same numbers)
+    r = realize_checked(agents, loop.closed_loop)
+    verification = kind.verify(r.M, r.M0, loop, tol, r.real, r.rounding)
     structure = kind.structure(loop)
     return FormationDesign(
         problem="scalable",
         topology=loop.kind,
         agents=agents,
         formation=f_vec,
-        gain=F,
-        closed_loop=M,
+        gain=r.gain,
+        closed_loop=r.closed_loop,
         eigenvalues=loop.eigenvalues,
         eigenvectors=None,
         block_sizes=loop.block_sizes,
-        graph=graph_of(M, F, tol=tol),
+        graph=r.graph(tol),
         verification=verification,
         structure=structure,
         extras={},

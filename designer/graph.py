@@ -246,10 +246,12 @@ def _source_components(
     key = labels[nodes]
     order = np.argsort(key, kind="stable")
     nodes, key = nodes[order], key[order]
-    cuts = np.flatnonzero(np.diff(key)) + 1
-    count = int(cuts.size) + 1 if nodes.size else 0
-    groups = np.split(nodes, cuts)[:MAX_LISTED_COMPONENTS]
-    return tuple(tuple(g.tolist()) for g in groups), count
+    cuts = (np.flatnonzero(np.diff(key)) + 1).tolist()
+    count = len(cuts) + 1 if nodes.size else 0
+    members = nodes.tolist()
+    bounds = [0, *cuts, len(members)][: MAX_LISTED_COMPONENTS + 1]
+    groups = (members[lo:hi] for lo, hi in zip(bounds[:-1], bounds[1:], strict=True))
+    return tuple(tuple(g) for g in groups), count
 
 
 def _kind(n: int, sources: np.ndarray, targets: np.ndarray, roots: tuple[int, ...]) -> GraphKind:
@@ -321,6 +323,25 @@ def graph_of(
         raise InvalidInputError(
             f"closed_loop must be a square matrix, got shape {closed_loop.shape}."
         )
+    if gain is not None:
+        gain = _graph_matrix("gain", gain)
+        if gain.shape[1] != closed_loop.shape[0]:
+            raise InvalidInputError(
+                f"gain must be m×n with n = {closed_loop.shape[0]} columns (one per agent of "
+                f"the closed loop), got shape {gain.shape}."
+            )
+    return checked_graph(closed_loop, gain, tol)
+
+
+def checked_graph(
+    closed_loop: np.ndarray | sp.sparray, gain: np.ndarray | sp.sparray | None, tol: float
+) -> Graph:
+    """:func:`graph_of` of a closed loop and gain the caller has already checked.
+
+    For the designer's own results (finite float64/complex128 arrays of
+    matching shapes, ``tol`` a valid tolerance): the same graph without
+    validating the arrays again.
+    """
     n = int(closed_loop.shape[0])
     rows, cols, vals = _off_diagonal_pattern(closed_loop, tol)
     sources, targets = cols, rows
@@ -329,12 +350,6 @@ def graph_of(
     kind = _kind(n, sources, targets, roots)
     comm_s = comm_t = np.zeros(0, dtype=np.int64)
     if gain is not None:
-        gain = _graph_matrix("gain", gain)
-        if gain.shape[1] != n:
-            raise InvalidInputError(
-                f"gain must be m×n with n = {n} columns (one per agent of the closed loop), "
-                f"got shape {gain.shape}."
-            )
         g_rows, g_cols, _ = _off_diagonal_pattern(gain, tol)
         comm_s, comm_t = g_cols, g_rows
     return Graph(

@@ -10,12 +10,14 @@ verdict is certain.  No dense eigen-solve for structured designs.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sp
 
 from ._checks import dense
 from ._linalg import (
+    csr_from_parts,
     divide_exactly,
     power_of_two_scale,
     safe_norm,
@@ -23,7 +25,7 @@ from ._linalg import (
 from .agents import Agents
 from .design import Verification
 from .errors import InvalidInputError
-from .graph import SMALL_GRAPH_N, zero_threshold
+from .graph import SMALL_GRAPH_N, Graph, checked_graph, graph_of, zero_threshold
 from .topologies import (
     StructuredLoop,
     _canonical_csr,
@@ -69,6 +71,124 @@ def _realize(
         assert agents.A is not None and agents.B is not None
         M = agents.A + agents.B @ F
     return F, M, real, _rounding_bound(agents, F, M)
+
+
+#: up to this many agents with diagonal ``a``, ``b`` a structured closed loop is realised and
+#: checked on dense arrays (:func:`realize_checked`): the same entrywise formulas as the sparse
+#: path, without the set-up of a dozen ``scipy.sparse`` arrays — most of a five-agent design
+SMALL_DESIGN_N = 32
+
+
+@dataclass(frozen=True, slots=True)
+class Realization:
+    """A structured closed loop realised by a gain, with what its checks read.
+
+    ``gain`` and ``closed_loop`` are what the design returns (``scipy.sparse``
+    for diagonal agents, as :func:`_realize`); ``F``, ``M``, ``M0`` and
+    ``rounding`` are the same numbers as the verifiers and :func:`designer.graph_of`
+    read them — dense arrays up to :data:`SMALL_DESIGN_N` agents (entry for
+    entry the values of the sparse arrays: the same operations in the same
+    order), the sparse arrays themselves above.
+    """
+
+    gain: sp.csr_array | np.ndarray
+    closed_loop: sp.csr_array | np.ndarray
+    real: bool
+    F: sp.csr_array | np.ndarray
+    M: sp.csr_array | np.ndarray
+    M0: sp.csr_array | np.ndarray
+    rounding: sp.csr_array | np.ndarray
+    #: ``F`` and ``M`` checked finite here (the small path): the graph need not check them
+    checked: bool = False
+
+    def graph(self, tol: float) -> Graph:
+        """The communication graph of the realised closed loop and gain."""
+        if self.checked:
+            return checked_graph(self.M, self.F, tol)
+        return graph_of(self.M, self.F, tol=tol)
+
+
+def realize_checked(agents: Agents, M0: sp.csr_array | np.ndarray) -> Realization:
+    """:func:`_realize`, on dense arrays for small diagonal agents (:data:`SMALL_DESIGN_N`)."""
+    n = agents.n
+    if not (agents.is_diagonal and sp.issparse(M0) and 0 < n <= SMALL_DESIGN_N):
+        return _general(agents, M0)
+    return _realize_dense(agents, M0)
+
+
+def _general(agents: Agents, M0: sp.csr_array | np.ndarray) -> Realization:
+    F, M, real, E = _realize(agents, M0)
+    return Realization(F, M, real, F, M, M0, E)
+
+
+def _realize_dense(agents: Agents, M0_sparse: sp.csr_array) -> Realization:
+    """The small-n :func:`_realize` for diagonal agents, entry for entry the sparse one.
+
+    ``F = diag(1/b) M₀ + diag(−a/b)`` on the pattern of ``M₀`` plus the diagonal
+    (exact zeros dropped, as ``eliminate_zeros``), ``M = diag(b) F + diag(a)``
+    on the pattern of ``F`` plus the diagonal, and the rounding bound
+    ``u (|b| |F| + |M|)``: each entry by the same floating-point operations as
+    :func:`~designer.topologies.scaled_plus_diagonal` and :func:`_rounding_bound`,
+    so the returned sparse gain and closed loop hold the same numbers.
+    """
+    a, b = agents.a, agents.b
+    assert a is not None and b is not None
+    n = a.size
+    if np.any(b == 0):
+        return _general(agents, M0_sparse)  # which names the agents without input
+    M0 = M0_sparse.toarray()  # duplicates summed, as the canonical form of the sparse path
+    diag = np.eye(n, dtype=bool)
+    # M₀'s stored entries plus the diagonal; a stored zero off the diagonal gives F = 0 there,
+    # which the sparse path drops again, so the nonzeros of M₀ are the pattern that matters
+    pattern = (M0 != 0) | diag
+    dtype = np.result_type(M0.dtype, a.dtype, b.dtype)
+    with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
+        inv_b = 1.0 / b
+        F = M0.astype(dtype, copy=True)
+        if np.all(np.isfinite(inv_b)):
+            F *= inv_b[:, None]
+            F[diag] += -a / b
+        else:  # a subnormal bᵢ: (M − aᵢ)/bᵢ
+            F[diag] += -a
+            F /= b[:, None]
+    F[~pattern] = 0.0
+    bad = ~np.isfinite(F)
+    if bad.any():
+        return _general(agents, M0_sparse)  # which names the agents whose gain overflowed
+    f_pattern = pattern & (F != 0)  # eliminate_zeros
+    real = False
+    if not (np.iscomplexobj(a) or np.iscomplexobj(b)) and not np.any(F.imag):
+        F = np.ascontiguousarray(F.real)
+        real = True
+    m_pattern = f_pattern | diag
+    M = F.astype(np.result_type(F.dtype, b.dtype, a.dtype), copy=True)
+    M *= b[:, None]
+    M[diag] += a
+    M[~m_pattern] = 0.0
+    if not np.isfinite(M).all():
+        return _general(agents, M0_sparse)  # b F overflowed: as the sparse path answers
+    u = 0.5 * float(np.finfo(float).eps) * 1.01
+    with np.errstate(over="ignore"):
+        E = (np.abs(b)[:, None] * np.abs(F) + np.abs(M)) * u
+    return Realization(
+        gain=_csr_of(F, f_pattern),
+        closed_loop=_csr_of(M, m_pattern),
+        real=real,
+        F=F,
+        M=M,
+        M0=M0,
+        rounding=E,
+        checked=True,
+    )
+
+
+def _csr_of(values: np.ndarray, pattern: np.ndarray) -> sp.csr_array:
+    """The canonical CSR array storing ``values`` on ``pattern`` (row-major, zeros kept)."""
+    n_rows, n_cols = values.shape
+    indptr = np.zeros(n_rows + 1, dtype=np.int32)
+    np.cumsum(pattern.sum(axis=1), out=indptr[1:])
+    indices = np.nonzero(pattern)[1].astype(np.int32)  # row-major: sorted, no duplicates
+    return csr_from_parts(values[pattern], indices, indptr, (n_rows, n_cols))
 
 
 def _rounding_bound(

@@ -31,7 +31,7 @@ import scipy.sparse as sp
 from scipy.sparse.csgraph import breadth_first_order, connected_components
 
 from ._checks import as_count, as_vector, is_integer
-from ._linalg import divide_exactly, power_of_two_scale
+from ._linalg import csr_from_parts, divide_exactly, power_of_two_scale
 from .agents import Agents
 from .errors import InfeasibleDesignError, InvalidInputError
 from .tree_structure import _jordan_blocks, _parent_array, _topological_order
@@ -241,8 +241,9 @@ def _tree_matrix(
     indices[1::2] = np.where(first, nonroot, p)
     data[0::2] = np.where(first, off, diag)
     data[1::2] = np.where(first, diag, off)
-    M = sp.csr_array((data, indices, indptr), shape=(n, n))
-    M.eliminate_zeros()
+    M = csr_from_parts(data, indices, indptr, (n, n))  # canonical by construction
+    if not data.all():  # a zero eigenvalue or weight: not stored
+        M.eliminate_zeros()
     return M
 
 
@@ -499,11 +500,18 @@ def cycle(f: Any, *, margin: float | None = None) -> StructuredLoop:
     s = 1.0 if margin is None else _margin(margin) / gap
     nodes = np.arange(n)
     nxt = (nodes + 1) % n
-    rows = np.concatenate([nodes, nodes])
-    cols = np.concatenate([nodes, nxt])
     fs = divide_exactly(vec, power_of_two_scale(vec))  # exact: only ratios of f matter
-    vals = np.concatenate([np.full(n, -s, dtype=np.complex128), s * fs / fs[nxt]])
-    M = sp.csr_array((vals, (rows, cols)), shape=(n, n), dtype=np.complex128)
+    # row i stores (i, i) = −s and (i, i+1 mod n) = s fᵢ/f_{i+1}, columns ascending
+    diag_first = nodes < nxt
+    indices = np.empty(2 * n, dtype=np.int64)
+    indices[0::2] = np.where(diag_first, nodes, nxt)
+    indices[1::2] = np.where(diag_first, nxt, nodes)
+    off = (s * fs / fs[nxt]).astype(np.complex128)
+    diag = np.full(n, -s, dtype=np.complex128)
+    data = np.empty(2 * n, dtype=np.complex128)
+    data[0::2] = np.where(diag_first, diag, off)
+    data[1::2] = np.where(diag_first, off, diag)
+    M = csr_from_parts(data, indices, np.arange(0, 2 * n + 1, 2), (n, n))
     eigenvalues = s * (np.exp(2j * np.pi * np.arange(n) / n) - 1.0)
     eigenvalues[0] = 0.0
     return StructuredLoop(

@@ -38,6 +38,7 @@ def general_paths() -> Iterator[None]:
     with (
         mock.patch.object(graph_module, "SMALL_GRAPH_N", 0),
         mock.patch.object(formations_module, "SMALL_GRAPH_N", 0),
+        mock.patch.object(formations_module, "SMALL_DESIGN_N", 0),
         mock.patch.object(linalg_module, "SMALL_SOLVE_N", 0),
     ):
         yield
@@ -198,8 +199,22 @@ def test_structured_designs_small_path_equals_general_path(agents, topology):
     assert v.method == w.method
     assert v.notes == w.notes
     assert v.margin == w.margin
-    assert v.formation_residual == w.formation_residual
+    # M f is summed in another order on the dense array (BLAS): equal to a few roundings
+    eps = float(np.finfo(float).eps)
+    assert abs(v.formation_residual - w.formation_residual) <= 4 * n * eps
     assert abs(v.residual - w.residual) <= 1e-15 * max(1.0, w.residual)
+    assert (v.left_eigenvector is None) == (w.left_eigenvector is None)
+    if v.left_eigenvector is not None:
+        np.testing.assert_array_equal(v.left_eigenvector, w.left_eigenvector)
+    # the returned sparse arrays: the same stored pattern and dtype as the general path's
+    for x, y in ((fast.gain, general.gain), (fast.closed_loop, general.closed_loop)):
+        assert sp.issparse(x) and sp.issparse(y) and x.dtype == y.dtype
+        xs, ys = sp.csr_array(x), sp.csr_array(y)
+        xs.sort_indices()
+        ys.sort_indices()
+        np.testing.assert_array_equal(xs.indptr, ys.indptr)
+        np.testing.assert_array_equal(xs.indices, ys.indices)
+        np.testing.assert_array_equal(xs.data, ys.data)
 
 
 @settings(max_examples=30)
@@ -315,3 +330,30 @@ def test_numeric_kinds_are_numpys_numbers_and_booleans():
         dtype = np.dtype(t)
         numeric = np.issubdtype(dtype, np.number) or np.issubdtype(dtype, np.bool_)
         assert (dtype.kind in checks_module._NUMERIC_KINDS) == numeric, dtype
+
+
+@settings(max_examples=60)
+@given(csr_inputs())
+def test_csr_from_parts_is_scipys_csr_array(M):
+    # canonical index arrays (as the closed forms build them): the same array as scipy's
+    # constructor gives, usable by every scipy operation
+    canonical = sp.csr_array(M)
+    canonical.sum_duplicates()
+    fast = linalg_module.csr_from_parts(
+        canonical.data, canonical.indices, canonical.indptr, canonical.shape
+    )
+    reference = sp.csr_array((canonical.data, canonical.indices, canonical.indptr), canonical.shape)
+    assert isinstance(fast, sp.csr_array) and fast.shape == reference.shape
+    assert fast.dtype == reference.dtype and fast.nnz == reference.nnz
+    assert fast.has_canonical_format
+    np.testing.assert_array_equal(fast.toarray(), reference.toarray())
+    x = np.arange(1, M.shape[0] + 1, dtype=float)
+    np.testing.assert_array_equal(fast @ x, reference @ x)
+    np.testing.assert_array_equal((fast + fast).toarray(), (reference + reference).toarray())
+    np.testing.assert_array_equal(fast.T.toarray(), reference.T.toarray())
+    copy = fast.copy()
+    copy.eliminate_zeros()
+    expected = reference.copy()
+    expected.eliminate_zeros()
+    np.testing.assert_array_equal(copy.toarray(), expected.toarray())
+    assert copy.nnz == expected.nnz
