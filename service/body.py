@@ -286,6 +286,8 @@ class ParsedBody(Generic[ModelT]):
     model: type[ModelT]
     document: Any
     settings: Settings
+    #: bytes of the raw body (0 when the document did not come from a request body)
+    size: int = 0
 
     def validate(self) -> ModelT:
         """The request model, or FastAPI's 422 ``{"detail": [...]}`` (loc starts with "body")."""
@@ -321,7 +323,7 @@ def json_body(model: type[ModelT]) -> Callable[..., Any]:
                     }
                 ]
             ) from None
-        return ParsedBody(model, document, settings)
+        return ParsedBody(model, document, settings, sum(len(c) for c in raw))
 
     dependency.__name__ = f"{model.__name__}_body"
     return Depends(dependency)  # type: ignore[no-any-return]

@@ -47,6 +47,27 @@ from .settings import Settings
 __all__ = ["Endpoint", "ENDPOINTS", "REPLAYABLE", "endpoint", "SimulateRequest", "DesignRequestRef"]
 
 
+#: up to this many agents a ``small_inline`` design is answered on the event loop
+INLINE_AGENTS = 16
+
+
+def _small_shapes(document: Any, depth: int = 0) -> bool:
+    """No ``shape`` in ``document`` (a parsed JSON body) has an entry above INLINE_AGENTS."""
+    if depth > 32:
+        return False
+    if isinstance(document, dict):
+        shape = document.get("shape")
+        if shape is not None and not (
+            isinstance(shape, list)
+            and all(isinstance(k, int) and k <= INLINE_AGENTS for k in shape)
+        ):
+            return False
+        return all(_small_shapes(v, depth + 1) for v in document.values())
+    if isinstance(document, list) and document and isinstance(document[0], dict | list):
+        return all(_small_shapes(v, depth + 1) for v in document)
+    return True
+
+
 @dataclass(frozen=True)
 class Endpoint:
     """One ``POST`` endpoint: what it accepts, which designer call it makes, what it answers."""
@@ -71,11 +92,37 @@ class Endpoint:
     build: Callable[[Any, Any, Settings], dict[str, Any]]
     #: a design ``/v1/simulate`` can replay (its request has ``simulate`` and ``render``)
     replayable: bool = False
+    #: closed-form or one-solve designs: answered on the event loop when small (runs_inline)
+    small_inline: bool = False
 
     @property
     def examples(self) -> list[Example]:
         """The paper's worked examples posted to this endpoint."""
         return examples_for(self.path)
+
+    def inline_candidate(self, document: Any) -> bool:
+        """Whether the parsed body may be validated on the event loop (before :meth:`runs_inline`).
+
+        Only rows marked ``small_inline``, and only when no array of the body
+        declares a ``shape`` beyond :data:`INLINE_AGENTS`: validation densifies
+        coo matrices, and a short body can declare a large one.
+        """
+        return self.small_inline and _small_shapes(document)
+
+    def runs_inline(self, request: Any) -> bool:
+        """Whether ``request`` is small enough to answer on the event loop.
+
+        A row marked ``small_inline`` whose closed loop has at most
+        :data:`INLINE_AGENTS` agents and that asks for no trajectory or
+        picture: a closed form or one small solve, well under a millisecond —
+        less than handing it to a worker thread (docs/reliability.md).
+        """
+        if not self.small_inline or getattr(request, "simulate", None) is not None:
+            return False
+        if getattr(request, "render", None) is not None:
+            return False
+        size = getattr(request, "closed_loop_size", None)
+        return size is not None and size() <= INLINE_AGENTS
 
     def answer(self, request: Any, settings: Settings) -> dict[str, Any]:
         """The answer to a validated request (in the request's worker thread)."""
@@ -101,6 +148,7 @@ _DESIGNS = (
         design=calls.assign_design,
         build=responses.assignment_body,
         replayable=True,
+        small_inline=True,
     ),
     Endpoint(
         path="/v1/formations",
@@ -113,6 +161,7 @@ _DESIGNS = (
         design=calls.formation_design,
         build=responses.design_body,
         replayable=True,
+        small_inline=True,
     ),
     Endpoint(
         path="/v1/formations/rigid",
@@ -125,6 +174,7 @@ _DESIGNS = (
         design=calls.rigid_design,
         build=responses.design_body,
         replayable=True,
+        small_inline=True,
     ),
     Endpoint(
         path="/v1/formations/circular",
@@ -137,6 +187,7 @@ _DESIGNS = (
         design=calls.circular_design,
         build=responses.design_body,
         replayable=True,
+        small_inline=True,
     ),
     Endpoint(
         path="/v1/formations/affine",

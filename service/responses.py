@@ -44,22 +44,40 @@ __all__ = [
 
 #: answers larger than this are streamed piece by piece instead of joined
 _STREAM_BYTES = 1 << 20
+#: a body up to this size is validated on the event loop (tens of microseconds), so that a
+#: small design can be answered there too (see ``inline``)
+INLINE_BODY_BYTES = 16 * 1024
 
 
-async def json_response(body: ParsedBody[Any], build: Callable[[Any], Any]) -> Response:
+def _encode(answer: Any) -> tuple[int, list[bytes]]:
+    chunks = wire.to_chunks(answer)
+    size = sum(len(c) for c in chunks)
+    return size, [b"".join(chunks)] if size <= _STREAM_BYTES else chunks
+
+
+async def json_response(
+    body: ParsedBody[Any],
+    build: Callable[[Any], Any],
+    inline: Callable[[Any], bool] | None = None,
+) -> Response:
     """Validate ``body`` and run ``build`` on the request model (designer call + encoding)
     in one worker thread; answer its JSON.
 
-    One hand-over to a thread per request: each costs about 0.3 ms of CPU here,
-    a fifth of the designer call of one of the paper's n = 5 examples.
+    One hand-over to a thread per request costs about 0.3 ms of CPU here, and
+    under load the threads of concurrent requests contend for the interpreter
+    lock with the event loop.  So a small body is validated on the loop, and
+    when ``inline(request)`` says its design is small (a few agents, no
+    trajectory: well under a millisecond, see :meth:`Endpoint.runs_inline`)
+    it is answered there as well; everything else goes to one worker thread.
     """
-
-    def work() -> tuple[int, list[bytes]]:
-        chunks = wire.to_chunks(build(body.validate()))
-        size = sum(len(c) for c in chunks)
-        return size, [b"".join(chunks)] if size <= _STREAM_BYTES else chunks
-
-    size, chunks = await anyio.to_thread.run_sync(work)
+    if inline is not None and 0 < body.size <= INLINE_BODY_BYTES:
+        request = body.validate()
+        if inline(request):
+            size, chunks = _encode(build(request))
+        else:
+            size, chunks = await anyio.to_thread.run_sync(lambda: _encode(build(request)))
+    else:
+        size, chunks = await anyio.to_thread.run_sync(lambda: _encode(build(body.validate())))
     if len(chunks) == 1:
         return Response(chunks[0], media_type="application/json")
     return StreamingResponse(

@@ -26,7 +26,12 @@ def route(endpoint: Endpoint) -> Any:
     body_type = Annotated[ParsedBody[endpoint.request], json_body(endpoint.request)]  # type: ignore[name-defined]
 
     async def serve(body: Any, settings: Settings) -> Response:
-        return await json_response(body, lambda request: endpoint.answer(request, settings))
+        small = endpoint.inline_candidate(body.document)
+        return await json_response(
+            body,
+            lambda request: endpoint.answer(request, settings),
+            endpoint.runs_inline if small else None,
+        )
 
     serve.__annotations__ = {"body": body_type, "settings": SettingsDep, "return": Response}
     serve.__name__ = serve.__qualname__ = endpoint.name

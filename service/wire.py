@@ -423,12 +423,63 @@ class RawParts(list[bytes]):
     """Pre-serialised JSON text in several pieces (never joined into one large copy)."""
 
 
+#: an answer whose pre-serialised pieces total at most this many bytes is written by one
+#: ``orjson.dumps`` (the pieces as :class:`orjson.Fragment`), not piece by piece
+_ONE_CALL_BYTES = 256 * 1024
+
+
+class _TooLarge(Exception):
+    """Raised inside ``orjson.dumps`` when the pieces exceed ``_ONE_CALL_BYTES``."""
+
+
+def _one_call(obj: Any) -> bytes | None:
+    """``obj`` as JSON in one ``orjson.dumps`` call, or None when its pieces are large.
+
+    ``orjson`` hands :class:`Raw` and :class:`RawParts` (and subclasses of
+    ``str``/``int``/``dict``/``list``, with ``OPT_PASSTHROUGH_SUBCLASS``) to
+    ``default``, which returns the pre-serialised text as a fragment: the same
+    bytes as :func:`to_chunks`'s walk, without a Python call per key.
+    """
+    budget = [_ONE_CALL_BYTES]
+
+    def default(value: Any) -> Any:
+        if isinstance(value, Raw | RawParts):
+            text = bytes(value) if isinstance(value, Raw) else b"".join(value)
+            budget[0] -= len(text)
+            if budget[0] < 0:
+                raise _TooLarge
+            return orjson.Fragment(text)
+        if isinstance(value, str):
+            return str(value)
+        if isinstance(value, bool | int):
+            return int(value)
+        if isinstance(value, dict):
+            return {str(k): v for k, v in value.items()}
+        if isinstance(value, list):
+            return list(value)
+        return _default(value)
+
+    try:
+        return orjson.dumps(obj, default=default, option=_ONE_CALL_OPTS)
+    except orjson.JSONEncodeError as err:
+        if isinstance(err.__cause__, _TooLarge):
+            return None
+        raise
+
+
+_ONE_CALL_OPTS = _NUMPY_OPTS | orjson.OPT_PASSTHROUGH_SUBCLASS | orjson.OPT_NON_STR_KEYS
+
+
 def to_chunks(obj: Any) -> list[bytes]:
     """Serialise a response body into a list of byte pieces (no giant single copy).
 
     :class:`Raw` leaves (large arrays, edge lists, base64 strings) are passed
-    through; everything else is small and goes through ``orjson``.
+    through; everything else is small and goes through ``orjson``.  An answer
+    whose pieces are small (the common case) is written by one ``orjson`` call.
     """
+    whole = _one_call(obj)
+    if whole is not None:
+        return [whole]
     out: list[bytes] = []
 
     def walk(value: Any) -> None:
