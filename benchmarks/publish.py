@@ -50,6 +50,13 @@ SECTIONS: tuple[tuple[str, str, str], ...] = (
         "solve of the same size.",
     ),
     (
+        "small_paths",
+        "The n ≤ 16 paths against `place_poles`",
+        "`benchmarks/bench_small_paths.py`: `formation` (star, cycle, line) and `assign` at "
+        "n = 5, 8 and 16, each timed alternately with `scipy.signal.place_poles` on the same "
+        "system in the same run (issue 18's target: at most 2×).",
+    ),
+    (
         "hierarchical",
         "Hierarchical synthesis beside the paper's Table",
         "`make bench` (`benchmarks/bench_hierarchical.py`) measures, on random heterogeneous "

@@ -35,6 +35,7 @@ from .schemas.hierarchical import HierarchicalRequest
 from .schemas.repair import RepairRequest, RepairResponse
 from .schemas.simulate import SimulateResponse, simulate_models
 from .schemas.studies import LinkFailureResponse, link_failure_model
+from .schemas.teams import TeamAgents
 from .schemas.topology import (
     EigenvaluesRequest,
     EigenvaluesResponse,
@@ -113,11 +114,15 @@ class Endpoint:
         """Whether ``request`` is small enough to answer on the event loop.
 
         A row marked ``small_inline`` whose closed loop has at most
-        :data:`INLINE_AGENTS` agents and that asks for no trajectory or
-        picture: a closed form or one small solve, well under a millisecond —
-        less than handing it to a worker thread (docs/reliability.md).
+        :data:`INLINE_AGENTS` agents of scalar dynamics (not a team: each team
+        agent is a local design of its own, milliseconds in all) and that asks
+        for no trajectory or picture: a closed form or one small solve, well
+        under a millisecond — less than handing it to a worker thread
+        (docs/reliability.md).
         """
         if not self.small_inline or getattr(request, "simulate", None) is not None:
+            return False
+        if isinstance(getattr(request, "agents", None), TeamAgents):
             return False
         if getattr(request, "render", None) is not None:
             return False

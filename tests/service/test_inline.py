@@ -17,6 +17,7 @@ import pytest
 from service import endpoints, responses
 from service.endpoints import ENDPOINTS, INLINE_AGENTS, endpoint
 from service.examples import EXAMPLES
+from service.schemas.teams import TeamAgents
 
 INLINE_PATHS = [e.path for e in ENDPOINTS if e.small_inline]
 
@@ -60,6 +61,7 @@ def test_inline_answers_equal_threaded_answers(client, example):
     request = endpoint(example.endpoint).request.model_validate(example.body)
     small = (
         request.closed_loop_size() <= INLINE_AGENTS
+        and not isinstance(getattr(request, "agents", None), TeamAgents)
         and getattr(request, "simulate", None) is None
         and getattr(request, "render", None) is None
     )
