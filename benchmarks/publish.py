@@ -76,6 +76,12 @@ SECTIONS: tuple[tuple[str, str, str], ...] = (
     ("affine", "Affine formations in 3-D", ""),
     ("optimize", "Convex models", ""),
     (
+        "lyapunov",
+        "Diagonal Lyapunov beside scaled Gershgorin",
+        "`benchmarks/bench_lyapunov.py`: `design_topology` with `certificate=\"lyapunov_diagonal\"` "
+        "and `\"sparse_gershgorin\"` on the same random geometric teams (docs/theory.md §5).",
+    ),
+    (
         "eigenvalues",
         "Choosing eigenvalues at scale",
         "`benchmarks/bench_eigenvalues.py`: `choose_eigenvalues` with 3n requested zeros "

@@ -42,7 +42,6 @@ from .structural_checks import _finite_left, _formation_check, _relative, realiz
 __all__ = ["formation", "TOPOLOGIES"]
 
 
-
 def _formation_vector(f: Any, n: int) -> np.ndarray:
     vec = as_vector("f", f, length=n).astype(np.complex128)
     if not np.any(vec):

@@ -13,8 +13,8 @@ formation's simple eigenvalue 0, only eigenvalues with ``Re λ ≤ −rate``
 
 :data:`CERTIFICATES` is the registry the library, the service's request schemas
 and the generated clients read; ``"auto"`` (:func:`choose`) picks one by size.
-This module imports no solver: the models live in :mod:`.sparse_gershgorin` and
-:mod:`.dense`, loaded when a certificate is used.
+This module imports no solver: the models live in :mod:`.sparse_gershgorin`,
+:mod:`.lyapunov_diagonal` and :mod:`.dense`, loaded when a certificate is used.
 """
 
 from __future__ import annotations
@@ -27,8 +27,11 @@ __all__ = [
     "SparseGershgorin",
     "EigenGershgorin",
     "Lyapunov",
+    "LyapunovDiagonal",
     "CERTIFICATES",
     "CERTIFICATE_NAMES",
+    "DESIGN_CERTIFICATE_NAMES",
+    "DESIGN_ONLY",
     "AUTO",
     "DENSE_MODEL_AGENTS",
     "choose",
@@ -185,12 +188,62 @@ class Lyapunov(Certificate):
         return _lyapunov_from(Q, Q.conj().T @ closed_loop @ Q, alpha)
 
 
+@dataclass(frozen=True)
+class LyapunovDiagonal(Certificate):
+    """``Gᴴ P + P G ⪯ −2 rate P`` with a diagonal ``P`` on ``G = M[followers, followers]``.
+
+    docs/theory.md §5.  In the exactly sparse coordinates of
+    :class:`SparseGershgorin` (the root's row zero, ``M f = 0`` eliminated row by
+    row), with ``S = −(Gᴴ P + P G) − 2 rate P`` kept scaled diagonally dominant:
+    one rotated cone per allowed pair of agents, one row per agent.  Bilinear in
+    ``(G, P)``: a gain step (``P`` fixed) and a P step (the gain fixed, the most
+    interior ``P``) alternate for ``rounds``; every round's rate is certified
+    on its numbers by ``eigvalsh`` of ``P^{-1/2}(Gᴴ P + P G)P^{-1/2}`` with
+    rounding margins (:mod:`.lyapunov_diagonal`).  Design only (``design_topology``).
+    """
+
+    name: ClassVar[str] = "lyapunov_diagonal"
+    summary: ClassVar[str] = (
+        "diagonal Lyapunov P on the followers' block, kept scaled diagonally dominant "
+        "(one cone per allowed pair), alternating with P: O(edges + n), large teams"
+    )
+    model: ClassVar[str] = "socp"
+    size: ClassVar[str] = "O(edges + n)"
+    sparse: ClassVar[bool] = True
+    needs_diagonal_agents: ClassVar[bool] = True
+
+    def coordinates(self, **data: Any) -> Any:
+        from .lyapunov_diagonal import pair_structure
+
+        return pair_structure(data["entries"], data["root"])
+
+    def rate(self, state: Any, closed_loop: Any) -> float:
+        """The rate ``state.p`` proves for ``closed_loop`` (no rounding bound; eigvalsh)."""
+        import scipy.sparse as sp
+
+        from .lyapunov_diagonal import lyapunov_rate
+
+        M = sp.csr_array(closed_loop)
+        return lyapunov_rate(M, state.root, state.p, sp.csr_array(M.shape))
+
+    def recentre(self, state: Any, closed_loop: Any, alpha: float) -> Any:
+        """The P step; ``state`` is ``(pairs, entries, LyapunovState)``."""
+        from .lyapunov_diagonal import solve_p_step
+
+        pairs, entries, lyapunov = state
+        return solve_p_step(closed_loop, pairs, entries, lyapunov, alpha, time_limit=30.0)[0]
+
+
 #: name → certificate, in the order offered to users
 CERTIFICATES: dict[str, Certificate] = {
-    c.name: c for c in (SparseGershgorin(), EigenGershgorin(), Lyapunov())
+    c.name: c for c in (SparseGershgorin(), EigenGershgorin(), Lyapunov(), LyapunovDiagonal())
 }
-#: what a caller may pass (the registry's names and "auto")
-CERTIFICATE_NAMES: tuple[str, ...] = (AUTO, *CERTIFICATES)
+#: certificates of design_topology only (convex_repair does not offer them yet)
+DESIGN_ONLY: tuple[str, ...] = (LyapunovDiagonal.name,)
+#: what convex_repair accepts (the registry's names but the design-only ones, and "auto")
+CERTIFICATE_NAMES: tuple[str, ...] = (AUTO, *(c for c in CERTIFICATES if c not in DESIGN_ONLY))
+#: what design_topology accepts
+DESIGN_CERTIFICATE_NAMES: tuple[str, ...] = (AUTO, *CERTIFICATES)
 
 
 def choose(name: str, n: int, diagonal_agents: bool) -> Certificate:

@@ -37,7 +37,7 @@ from ._common import (
     _representable,
     _tolerance,
 )
-from .certificates import CERTIFICATE_NAMES, choose
+from .certificates import DESIGN_CERTIFICATE_NAMES, choose
 from .dense import (
     _Certificate,
     _certificate_rate,
@@ -125,7 +125,10 @@ def design_topology(
     alpha : float
         Decay rate to certify (``"gain"``), or the floor of the start's rate.
     objective : {"gain", "margin"}
-    certificate : {"gershgorin", "lyapunov"}
+    certificate : {"auto", "sparse_gershgorin", "gershgorin", "lyapunov", "lyapunov_diagonal"}
+        The certificate (``designer.optimize.certificates``): ``"lyapunov_diagonal"``
+        is a diagonal Lyapunov ``P`` in the sparse coordinates, alternated with the
+        gain for ``rounds`` (O(edges + n), scalar agents; docs/theory.md §5).
     max_gain : float, optional
         ``"margin"`` only: bound on ``‖F‖_F``.
     root : int, optional
@@ -180,7 +183,7 @@ def design_topology(
     tol = _tolerance(tol)
     time_limit = check_time_limit(time_limit)
     objective = _choice("objective", objective, ("gain", "margin"))
-    certificate = _choice("certificate", certificate, CERTIFICATE_NAMES)
+    certificate = _choice("certificate", certificate, DESIGN_CERTIFICATE_NAMES)
     alpha_ = _positive("alpha", alpha)
     assert alpha_ is not None
     bound = _positive("max_gain", max_gain, allow_none=True)
@@ -229,6 +232,16 @@ def design_topology(
     lam0 = (-alpha_ * (1.0 + depth)).astype(np.complex128)
     lam0[tree_root] = 0.0
     start = tree(formation, parent, lam0, root=tree_root)
+    if kind.name == "lyapunov_diagonal":
+        from .lyapunov_design import design_lyapunov_diagonal
+
+        pairs = np.asarray(edges, dtype=np.int64).reshape(-1, 2)
+        return design_lyapunov_diagonal(
+            agents, formation, formation / power_of_two_scale(formation),
+            pairs[:, 0], pairs[:, 1], parent, tree_root, lam0, start.closed_loop,
+            alpha=alpha_, objective=objective, max_gain=bound, rounds=rounds, tol=tol,
+            time_limit=time_limit,
+        )  # fmt: skip
     if kind.sparse:
         from .sparse_design import design_sparse
 

@@ -22,6 +22,8 @@ from designer.optimize.certificates import (
     CERTIFICATE_NAMES,
     CERTIFICATES,
     DENSE_MODEL_AGENTS,
+    DESIGN_CERTIFICATE_NAMES,
+    DESIGN_ONLY,
     choose,
 )
 from designer.verification import DENSE_CHECK_AGENTS, certified_disc_rate
@@ -62,15 +64,15 @@ def recomputed_margin(a, b, F, f, allowed) -> float:
 
 def test_registry_names_and_auto_choice():
     assert CERTIFICATE_NAMES[0] == AUTO
-    assert (
-        set(CERTIFICATE_NAMES[1:])
-        == set(CERTIFICATES)
-        == {
-            "sparse_gershgorin",
-            "gershgorin",
-            "lyapunov",
-        }
-    )
+    assert set(CERTIFICATES) == {
+        "sparse_gershgorin",
+        "gershgorin",
+        "lyapunov",
+        "lyapunov_diagonal",
+    }
+    # convex_repair offers the registry but the design-only certificates; design_topology all
+    assert set(CERTIFICATE_NAMES[1:]) == set(CERTIFICATES) - set(DESIGN_ONLY)
+    assert DESIGN_CERTIFICATE_NAMES == (AUTO, *CERTIFICATES)
     assert choose(AUTO, DENSE_MODEL_AGENTS + 1, True).name == "sparse_gershgorin"
     assert choose(AUTO, DENSE_MODEL_AGENTS, True).name == "gershgorin"
     assert choose(AUTO, 1000, False).name == "gershgorin"  # coupled agents: dense only
