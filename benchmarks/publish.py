@@ -78,8 +78,9 @@ SECTIONS: tuple[tuple[str, str, str], ...] = (
     (
         "lyapunov",
         "Diagonal Lyapunov beside scaled Gershgorin",
-        "`benchmarks/bench_lyapunov.py`: `design_topology` with `certificate=\"lyapunov_diagonal\"` "
-        "and `\"sparse_gershgorin\"` on the same random geometric teams (docs/theory.md §5).",
+        "`benchmarks/bench_lyapunov.py`: `design_topology` with the certificates "
+        "`lyapunov_diagonal` and `sparse_gershgorin` on the same random geometric teams "
+        "(docs/theory.md §5).",
     ),
     (
         "eigenvalues",

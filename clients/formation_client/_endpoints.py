@@ -58,6 +58,10 @@ class Call(Generic[T]):
 Topology = Literal["star", "cycle", "line", "tree", "custom"]
 #: the convex certificates (designer.optimize.certificates.CERTIFICATE_NAMES)
 Certificate = Literal["auto", "sparse_gershgorin", "gershgorin", "lyapunov"]
+#: the certificates of a design (…DESIGN_CERTIFICATE_NAMES)
+DesignCertificate = Literal[
+    "auto", "sparse_gershgorin", "gershgorin", "lyapunov", "lyapunov_diagonal"
+]
 LocalTopology = Literal["star", "line", "tree", "dense"]
 LeaderTopology = Literal["star", "line", "tree", "cycle", "dense"]
 
@@ -632,7 +636,7 @@ def design_topology(
     forbidden_edges: Iterable[Any] | None = None,
     alpha: float | None = None,
     objective: Literal["gain", "margin"] | None = None,
-    certificate: Certificate | None = None,
+    certificate: DesignCertificate | None = None,
     max_gain: float | None = None,
     root: int | None = None,
     rounds: int | None = None,

@@ -32,6 +32,10 @@ from .common import (
 #: the certificates a request may name: designer.optimize.certificates.CERTIFICATE_NAMES
 #: (tests/service check that the two agree)
 CertificateName = Literal["auto", "sparse_gershgorin", "gershgorin", "lyapunov"]
+#: the certificates of a design (…DESIGN_CERTIFICATE_NAMES: the repair's and the design-only ones)
+DesignCertificateName = Literal[
+    "auto", "sparse_gershgorin", "gershgorin", "lyapunov", "lyapunov_diagonal"
+]
 
 __all__ = [
     "PredictRequest",
@@ -146,12 +150,14 @@ class TopologyDesignRequest(RequestModel):
     objective: Literal["gain", "margin"] = Field(
         "gain", description="gain: smallest ‖F‖ at rate alpha; margin: fastest with max_gain."
     )
-    certificate: CertificateName = Field(
+    certificate: DesignCertificateName = Field(
         "auto",
         description="auto: sparse_gershgorin for scalar agents above 30, else gershgorin; "
         "sparse_gershgorin: scaled discs, one cone per allowed edge (O(edges + n), large "
         "teams); gershgorin: discs in the nominal eigen-coordinates (dense, small n); "
-        "lyapunov: an LMI (tighter, small n). docs/convex.md.",
+        "lyapunov: an LMI (tighter, small n); lyapunov_diagonal: a diagonal Lyapunov P kept "
+        "scaled diagonally dominant, one cone per allowed pair, alternated with P over the "
+        "rounds (O(edges + n), scalar agents). docs/convex.md.",
     )
     max_gain: float | None = Field(
         None, gt=0, le=1e12, description="objective margin: bound on ‖F‖_F."

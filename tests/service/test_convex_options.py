@@ -7,14 +7,18 @@ import typing
 import numpy as np
 from scipy.spatial import cKDTree
 
-from designer.optimize.certificates import CERTIFICATE_NAMES
-from service.schemas.topology import CertificateName
+from designer.optimize.certificates import CERTIFICATE_NAMES, DESIGN_CERTIFICATE_NAMES
+from formation_client import _endpoints
+from service.schemas.topology import CertificateName, DesignCertificateName
 
 from .helpers import decode
 
 
 def test_the_schema_offers_the_registry_of_certificates():
     assert typing.get_args(CertificateName) == CERTIFICATE_NAMES
+    assert typing.get_args(DesignCertificateName) == DESIGN_CERTIFICATE_NAMES
+    assert typing.get_args(_endpoints.Certificate) == CERTIFICATE_NAMES
+    assert typing.get_args(_endpoints.DesignCertificate) == DESIGN_CERTIFICATE_NAMES
 
 
 def _geometric_body(n: int, seed: int = 1, **extra):
@@ -50,6 +54,26 @@ def test_sparse_design_beyond_the_dense_convex_limit(make_client):
     # the dense certificate keeps its limit
     r = c.post("/v1/topology/design", json=_geometric_body(n, certificate="gershgorin"))
     assert r.status_code == 422 and r.json()["code"] == "limit_exceeded"
+
+
+def test_a_diagonal_lyapunov_design_through_the_service(make_client):
+    n = 40
+    c = make_client(max_convex_agents=30)  # a sparse model: not held to the dense limit
+    body = _geometric_body(n, certificate="lyapunov_diagonal", rounds=2)
+    r = c.post("/v1/topology/design", json=body)
+    assert r.status_code == 200, r.text
+    data = r.json()
+    assert data["extras"]["certificate"]["kind"] == "lyapunov_diagonal"
+    assert data["extras"]["improved"] is True and data["verification"]["converges"] is True
+    a, b = np.array(body["agents"]["a"]), np.array(body["agents"]["b"])
+    f = np.array(body["formation"]["re"]) + 1j * np.array(body["formation"]["im"])
+    M = np.diag(a) + np.diag(b) @ decode(data["gain"])
+    assert np.linalg.norm(M @ f) <= 1e-9 * np.linalg.norm(M) * np.linalg.norm(f)
+    lam = np.delete(np.linalg.eigvals(M), np.argmin(np.abs(np.linalg.eigvals(M))))
+    assert -lam.real.max() >= 0.5 * (1 - 1e-6)
+    # repair does not offer it: a validation error, not another certificate
+    r = c.post("/v1/repair", json={"certificate": "lyapunov_diagonal"})
+    assert r.status_code == 422
 
 
 def test_a_caller_time_limit_that_stops_the_solver_is_reported(client):

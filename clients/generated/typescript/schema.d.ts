@@ -3863,11 +3863,11 @@ export interface components {
             alpha?: number;
             /**
              * Certificate
-             * @description auto: sparse_gershgorin for scalar agents above 30, else gershgorin; sparse_gershgorin: scaled discs, one cone per allowed edge (O(edges + n), large teams); gershgorin: discs in the nominal eigen-coordinates (dense, small n); lyapunov: an LMI (tighter, small n). docs/convex.md.
+             * @description auto: sparse_gershgorin for scalar agents above 30, else gershgorin; sparse_gershgorin: scaled discs, one cone per allowed edge (O(edges + n), large teams); gershgorin: discs in the nominal eigen-coordinates (dense, small n); lyapunov: an LMI (tighter, small n); lyapunov_diagonal: a diagonal Lyapunov P kept scaled diagonally dominant, one cone per allowed pair, alternated with P over the rounds (O(edges + n), scalar agents). docs/convex.md.
              * @default auto
              * @enum {string}
              */
-            certificate?: "auto" | "sparse_gershgorin" | "gershgorin" | "lyapunov";
+            certificate?: "auto" | "sparse_gershgorin" | "gershgorin" | "lyapunov" | "lyapunov_diagonal";
             /**
              * Encoding
              * @description `json` (default): arrays as JSON numbers, complex ones as {re, im}. `base64`: arrays in the binary form {dtype, shape, base64}.

@@ -44,8 +44,9 @@ class TopologyDesignRequest:
             alpha (float | Unset): Decay rate to certify. Default: 0.5.
             certificate (TopologyDesignRequestCertificate | Unset): auto: sparse_gershgorin for scalar agents above 30, else
                 gershgorin; sparse_gershgorin: scaled discs, one cone per allowed edge (O(edges + n), large teams); gershgorin:
-                discs in the nominal eigen-coordinates (dense, small n); lyapunov: an LMI (tighter, small n). docs/convex.md.
-                Default: TopologyDesignRequestCertificate.AUTO.
+                discs in the nominal eigen-coordinates (dense, small n); lyapunov: an LMI (tighter, small n); lyapunov_diagonal:
+                a diagonal Lyapunov P kept scaled diagonally dominant, one cone per allowed pair, alternated with P over the
+                rounds (O(edges + n), scalar agents). docs/convex.md. Default: TopologyDesignRequestCertificate.AUTO.
             encoding (TopologyDesignRequestEncoding | Unset): `json` (default): arrays as JSON numbers, complex ones as {re,
                 im}. `base64`: arrays in the binary form {dtype, shape, base64}. Default: TopologyDesignRequestEncoding.JSON.
             forbidden_edges (list[EdgeRef] | None | Unset): Edges removed from the allowed set.
