@@ -111,9 +111,11 @@ def csr_from_parts(
     holds other attributes than the five filled in (checked once at import),
     the constructor is used instead.
     """
+    if max(shape) >= 2**31 - 1 or np.size(indices) >= 2**31 - 1:  # int64 indices needed
+        return sp.csr_array((data, indices, indptr), shape=shape)
     indices = np.ascontiguousarray(indices, dtype=np.int32)
     indptr = np.ascontiguousarray(indptr, dtype=np.int32)
-    if _CSR_LAYOUT is None or max(shape) >= 2**31 - 1:
+    if _CSR_LAYOUT is None:
         return sp.csr_array((data, indices, indptr), shape=shape)
     out = sp.csr_array.__new__(sp.csr_array)
     out._shape = (int(shape[0]), int(shape[1]))

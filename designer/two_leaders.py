@@ -34,7 +34,7 @@ from .agents import Agents, as_agents
 from .design import FormationDesign, Problem, Verification
 from .errors import InvalidInputError
 from .formations import _formation_vector
-from .graph import DEFAULT_TOL, Graph, graph_of, zero_threshold
+from .graph import DEFAULT_TOL, Graph, zero_threshold
 from .structural_checks import (
     _diagonal,
     _eigensolve_guard,
@@ -43,8 +43,8 @@ from .structural_checks import (
     _formation_check,
     _mismatch,
     _realization_note,
-    _realize,
     _rounding_note,
+    realize_checked,
 )
 from .topologies import (
     ZERO_FORMATION,
@@ -420,10 +420,10 @@ def rigid_formation(
     lam = _follower_eigenvalues(eigenvalues, n, 0.0, "rigid formation")
     leaders = (0, 1)
     M0, followers = _two_leader_loop(f_vec, leaders, 0.0, lam)
-    F, M, real, rounding = _realize(agents, M0)
-    graph = graph_of(M, F, tol=tol)
+    r = realize_checked(agents, M0)  # dense checks for a small design, as formation()
+    F, M, graph = r.gain, r.closed_loop, r.graph(tol)
     verification, _ = _verify_two_leaders(
-        M, M0, graph, f_vec, leaders, 0.0, tol, real, "rigid", rounding
+        r.M, r.M0, graph, f_vec, leaders, 0.0, tol, r.real, "rigid", r.rounding
     )
     control = RigidControl(
         gain=F, closed_loop=M, agents=agents, formation=f_vec, size=size, leaders=leaders
@@ -584,10 +584,10 @@ def circular_motion(
     N = f_vec.size
     lam = _follower_eigenvalues(eigenvalues, N, mu, "circular motion")
     M0, followers = _two_leader_loop(f_vec, leaders, mu, lam)
-    F, M, real, rounding = _realize(agents, M0)
-    graph = graph_of(M, F, tol=tol)
+    r = realize_checked(agents, M0)
+    F, M, graph = r.gain, r.closed_loop, r.graph(tol)
     verification, left = _verify_two_leaders(
-        M, M0, graph, f_vec, leaders, mu, tol, real, "circular", rounding
+        r.M, r.M0, graph, f_vec, leaders, mu, tol, r.real, "circular", r.rounding
     )
     eigen = np.concatenate([[0.0, mu], lam]).astype(np.complex128)
     return FormationDesign(

@@ -22,7 +22,14 @@ import scipy.sparse as sp
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
-from designer import assign, formation, graph_of, predict_edges, rigid_formation
+from designer import (
+    assign,
+    circular_motion,
+    formation,
+    graph_of,
+    predict_edges,
+    rigid_formation,
+)
 from designer.agents import Agents
 from designer.topologies import gain_from_closed_loop, scaled_plus_diagonal
 
@@ -223,14 +230,27 @@ def test_rigid_small_path_equals_general_path(agents):
     a, b, f, _ = agents
     if abs(f[0] - f[1]) < 1e-3:
         f[1] += 1.0
-    fast = rigid_formation(a, b, f, 2.0)
-    with general_paths():
-        general = rigid_formation(a, b, f, 2.0)
-    same_graph(fast.graph, general.graph)
-    assert fast.graph.is_k_rooted([0, 1])
-    np.testing.assert_array_equal(fast.gain.toarray(), general.gain.toarray())
-    assert fast.verification.converges == general.verification.converges
-    assert fast.verification.notes == general.verification.notes
+    designs = {
+        "rigid": lambda: rigid_formation(a, b, f, 2.0),
+        "circular": lambda: circular_motion(a, b, f, 0.7),
+    }
+    for problem, design in designs.items():
+        fast = design()
+        with general_paths():
+            general = design()
+        same_graph(fast.graph, general.graph)
+        if problem == "rigid":
+            assert fast.graph.is_k_rooted([0, 1])
+        for x, y in ((fast.gain, general.gain), (fast.closed_loop, general.closed_loop)):
+            assert sp.issparse(x) and sp.issparse(y) and x.dtype == y.dtype
+            np.testing.assert_array_equal(x.toarray(), y.toarray())
+            np.testing.assert_array_equal(sp.csr_array(x).indices, sp.csr_array(y).indices)
+        v, w = fast.verification, general.verification
+        assert v.converges == w.converges
+        assert v.notes == w.notes
+        assert v.margin == w.margin
+        eps = float(np.finfo(float).eps)
+        assert abs(v.formation_residual - w.formation_residual) <= 4 * a.size * eps
 
 
 @st.composite
