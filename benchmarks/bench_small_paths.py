@@ -3,7 +3,8 @@
 For n = 5, 8 and 16, in the same run and timed interleaved (one call of each in
 turn, medians over many rounds, after a warm-up):
 
-- ``formation`` (Problem 1, closed-form star / cycle / line) on diagonal agents
+- ``formation`` (Problem 1, closed-form star / cycle / line), ``rigid_formation``
+  and ``circular_motion`` (Problems 2 and 3, two leaders) on diagonal agents
   ``ẋᵢ = aᵢxᵢ + bᵢuᵢ``, against ``place_poles(diag(a), diag(b), poles)`` with
   ``n`` real distinct poles (``place_poles`` places eigenvalues only: the
   formation designs also fix the eigenvectors, verify and build the graph);
@@ -76,6 +77,12 @@ def _cases(n: int) -> list[tuple[str, Callable[[], object], Callable[[], object]
             return designer.formation(a, b, f, topology=topology)
 
         cases.append((f"formation {topology}", run, lambda: place_poles(A_diag, B_diag, poles)))
+    for label, two_leaders in (
+        ("rigid", lambda: designer.rigid_formation(a, b, f, 2.0)),
+        ("circular", lambda: designer.circular_motion(a, b, f, 0.5)),
+    ):
+        assert two_leaders().verification.converges
+        cases.append((label, two_leaders, lambda: place_poles(A_diag, B_diag, poles)))
     for label, A, B in (("assign", A_diag, B_diag),):
         placed = place_poles(A, B, poles)
         closed = A - B @ placed.gain_matrix
@@ -102,7 +109,8 @@ def main() -> None:
         "`scipy.signal.place_poles` on the same system (after a warm-up).  formation: diagonal "
         "agents, place_poles with n real distinct poles on diag(a), diag(b); assign: the "
         "poles and the eigenvectors of place_poles's own closed loop.  The designer's calls "
-        "include their verification and the graph.  Target (issue 18): at most 2."
+        "include their verification and the graph; rigid and circular are Problems 2 and 3 (two "
+        "leaders) on the same agents.  Target (issue 18): at most 2."
         "\n\n" + table(headers, rows)
     )
     report("small_paths", "The n ≤ 16 paths against place_poles, same system, same run", body)

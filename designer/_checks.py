@@ -12,6 +12,7 @@ from .errors import InvalidInputError
 
 __all__ = [
     "dense",
+    "is_sparse",
     "is_integer",
     "as_count",
     "as_matrix",
@@ -23,12 +24,22 @@ __all__ = [
     "as_eigenvalue",
 ]
 
+def is_sparse(x: Any) -> bool:
+    """``scipy.sparse.issparse(x)``, answered at once for an ndarray.
+
+    ``issparse`` is an ``isinstance`` check against an abstract base class (about
+    a microsecond); the verifiers of a small design ask it dozens of times, mostly
+    of dense arrays.
+    """
+    return type(x) is not np.ndarray and sp.issparse(x)
+
+
 #: dtype kinds of numpy's numbers and booleans (np.number ∪ np.bool_; "m" is timedelta64)
 _NUMERIC_KINDS = frozenset("biufcm")
 
 
 def _as_array(name: str, value: Any) -> np.ndarray:
-    if sp.issparse(value):
+    if is_sparse(value):
         # np.asarray of a sparse matrix is a 0-d object array; the functions that take
         # array_like work on dense data, so densifying silently could allocate n² memory
         raise InvalidInputError(
@@ -182,4 +193,4 @@ def as_count(name: str, value: Any, *, minimum: int = 1) -> int:
 
 def dense(matrix: Any) -> np.ndarray:
     """A dense ndarray of a dense or ``scipy.sparse`` matrix (sparse ones densified).  O(n²)."""
-    return matrix.toarray() if sp.issparse(matrix) else np.asarray(matrix)  # type: ignore[no-any-return]
+    return matrix.toarray() if is_sparse(matrix) else np.asarray(matrix)  # type: ignore[no-any-return]

@@ -51,7 +51,8 @@ def safe_norm(x: Any) -> float:
     plain norm is used when its value is safely inside the range; otherwise
     the data are scaled by their largest magnitude first.  O(size).
     """
-    data = np.asarray(x.data if sp.issparse(x) else x).reshape(-1)
+    data = np.asarray(x if type(x) is np.ndarray else x.data if sp.issparse(x) else x)
+    data = data.reshape(-1)
     if data.size == 0:
         return 0.0
     kind = data.dtype.kind

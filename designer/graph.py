@@ -19,7 +19,7 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components
 
-from ._checks import as_block_sizes, as_matrix, as_tolerance, as_vector
+from ._checks import as_block_sizes, as_matrix, as_tolerance, as_vector, is_sparse
 from ._linalg import column_scales, factor_eigenvectors, solve
 from .errors import InvalidInputError
 from .jordan import chain_mask, times_jordan
@@ -52,7 +52,7 @@ def zero_threshold(
     matrix: np.ndarray | sp.sparray | sp.spmatrix, tol: float = DEFAULT_TOL
 ) -> float:
     """The absolute threshold below which an entry of ``matrix`` counts as zero."""
-    if sp.issparse(matrix):
+    if is_sparse(matrix):
         data = np.abs(matrix.data) if matrix.nnz else np.zeros(1)  # type: ignore[union-attr]
     else:
         data = np.abs(np.asarray(matrix))
@@ -175,9 +175,9 @@ def _off_diagonal_pattern(
     Row-major order.  A small sparse matrix is read densely (the same entries,
     duplicates summed, without the set-up cost of a COO copy).
     """
-    if sp.issparse(matrix) and max(matrix.shape) <= SMALL_GRAPH_N:
+    if is_sparse(matrix) and max(matrix.shape) <= SMALL_GRAPH_N:
         matrix = matrix.toarray()  # type: ignore[union-attr]
-    if sp.issparse(matrix):
+    if is_sparse(matrix):
         thr = zero_threshold(matrix, tol)
         coo = sp.coo_array(matrix)
         coo.sum_duplicates()
@@ -277,7 +277,7 @@ def _kind(n: int, sources: np.ndarray, targets: np.ndarray, roots: tuple[int, ..
 
 def _graph_matrix(name: str, value: Any) -> Any:
     """A finite, non-empty 2-D matrix, dense or scipy.sparse (kept sparse)."""
-    if not sp.issparse(value):
+    if not is_sparse(value):
         return as_matrix(name, value)
     if value.ndim != 2 or 0 in value.shape:
         raise InvalidInputError(f"{name} is empty (shape {value.shape}); give at least one agent.")

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
-from ._checks import dense
+from ._checks import dense, is_sparse
 from ._linalg import (
     csr_from_parts,
     divide_exactly,
@@ -57,7 +57,7 @@ def _realize(
     F = gain_from_closed_loop(agents, M0)
     real = False
     if _is_real_data(agents):
-        imag = F.imag if not sp.issparse(F) else F.data.imag  # type: ignore[union-attr]
+        imag = F.imag if not is_sparse(F) else F.data.imag  # type: ignore[union-attr]
         if not np.any(imag):
             if isinstance(F, np.ndarray):
                 F = np.ascontiguousarray(F.real)
@@ -111,7 +111,7 @@ class Realization:
 def realize_checked(agents: Agents, M0: sp.csr_array | np.ndarray) -> Realization:
     """:func:`_realize`, on dense arrays for small diagonal agents (:data:`SMALL_DESIGN_N`)."""
     n = agents.n
-    if not (agents.is_diagonal and sp.issparse(M0) and 0 < n <= SMALL_DESIGN_N):
+    if not (agents.is_diagonal and is_sparse(M0) and 0 < n <= SMALL_DESIGN_N):
         return _general(agents, M0)
     return _realize_dense(agents, M0)
 
@@ -221,7 +221,7 @@ def _rounding_bound(
             return E
         assert agents.A is not None and agents.B is not None
         m = agents.B.shape[1]
-        dense_F = F.toarray() if sp.issparse(F) else np.asarray(F)  # type: ignore[union-attr]
+        dense_F = F.toarray() if is_sparse(F) else np.asarray(F)  # type: ignore[union-attr]
         gamma = (m + 1) * u / (1.0 - (m + 1) * u)
         return gamma * (np.abs(agents.A) + np.abs(agents.B) @ np.abs(dense_F))
 
@@ -237,7 +237,7 @@ def _rounding_note(uncertainty: float, what: str, notes: list[str]) -> None:
 
 def _entries(M: sp.csr_array | np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(rows, cols, values) of the stored / nonzero entries of ``M``."""
-    if sp.issparse(M):
+    if is_sparse(M):
         csr = _canonical_csr(M)
         rows = np.repeat(np.arange(csr.shape[0], dtype=np.int64), np.diff(csr.indptr))
         return rows, csr.indices.astype(np.int64), csr.data
@@ -311,9 +311,9 @@ def _realization_note(mismatch: float, tol: float, notes: list[str]) -> None:
 
 def _mismatch(M: sp.csr_array | np.ndarray, M0: sp.csr_array | np.ndarray) -> float:
     """‖M − M₀‖_F / ‖M₀‖_F: how exactly the returned gain realises the closed form."""
-    if (sp.issparse(M) or sp.issparse(M0)) and M.shape[0] <= SMALL_GRAPH_N:
+    if (is_sparse(M) or is_sparse(M0)) and M.shape[0] <= SMALL_GRAPH_N:
         diff = dense(M) - dense(M0)  # the same differences, without a sparse subtraction
-    elif sp.issparse(M) or sp.issparse(M0):
+    elif is_sparse(M) or is_sparse(M0):
         diff = sp.csr_array(M) - sp.csr_array(M0)
     else:
         diff = np.asarray(M) - np.asarray(M0)
@@ -393,7 +393,7 @@ def _verify_tree(
         )
     if root_row.any():
         notes.append(f"the root row (agent {root}) is not zero: the formation drifts")
-    if tiny.any() and not sp.issparse(M):
+    if tiny.any() and not is_sparse(M):
         guard, note = _eigensolve_guard(np.asarray(M), [0.0])
         margin = min(margin, guard)
         method = "structure+eigensolve"

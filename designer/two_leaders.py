@@ -24,7 +24,7 @@ from typing import Any
 import numpy as np
 import scipy.sparse as sp
 
-from ._checks import as_tolerance, as_vector, dense
+from ._checks import as_tolerance, as_vector, dense, is_sparse
 from ._linalg import (
     divide_exactly,
     power_of_two_scale,
@@ -180,7 +180,7 @@ def _verify_two_leaders(
     # review F1's pattern); the exact K of the returned gain is within K_spread of eig_K
     K0 = (
         dense(M0[[l0, l1]][:, [l0, l1]])
-        if sp.issparse(M0)
+        if is_sparse(M0)
         else np.asarray(M0)[np.ix_([l0, l1], [l0, l1])]
     )
     thr_K = tol * max(1.0, abs(mu), float(np.abs(K0).max()))
@@ -193,7 +193,7 @@ def _verify_two_leaders(
     margin = float(-follower_diag.real.max()) if follower_diag.size else float("inf")
     notes: list[str] = []
     method = "structure"
-    if tiny.any() and not sp.issparse(M):
+    if tiny.any() and not is_sparse(M):
         guard, note = _eigensolve_guard(np.asarray(M), [0.0, mu])
         margin = min(margin, guard)
         method = "structure+eigensolve"
