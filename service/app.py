@@ -50,6 +50,11 @@ TAGS = [
         "description": "Any POST request answered in the background: durable, with progress "
         "and cancellation (docs/jobs.md).",
     },
+    {
+        "name": "designs",
+        "description": "Answers kept with `?keep=true` (or a job's), referred to by "
+        "`design_id` (docs/jobs.md).",
+    },
     {"name": "examples", "description": "The paper's worked examples as request bodies."},
     {"name": "health", "description": "Liveness."},
 ]

@@ -19,6 +19,7 @@ import numpy as np
 
 import designer
 from designer import plot
+from designer.design import FormationDesign
 from designer.hierarchical import balanced_groups
 
 from .errors import ServiceError
@@ -222,11 +223,26 @@ def edge_prediction(body: PredictRequest, settings: Settings) -> designer.Graph:
     )
 
 
-def gain_repair(body: RepairRequest, settings: Settings) -> Any:
-    A, B = agents_arguments(body.agents)
+def gain_repair(body: RepairRequest, settings: Settings, design: Any = None) -> Any:
+    """``/v1/repair``: the request's gain, or ``design``'s (a kept design, ``design_id``)."""
+    if design is not None:
+        if not isinstance(design, FormationDesign):
+            raise ServiceError(
+                422,
+                "invalid_input",
+                "design_id names an assignment (/v1/assign), which does not keep its agents; "
+                "repair its gain with agents, gain, eigenvalues and eigenvectors.",
+            )
+        agents = design.agents
+        A, B = (agents.a, agents.b) if agents.is_diagonal else (agents.A, agents.B)
+        n = int(agents.n)
+        gain: Any = design
+    else:
+        A, B = agents_arguments(body.agents)
+        n, gain = body.agents.n, body.gain
     options: dict[str, Any] = {}
     if body.method == "convex":
-        check_convex_model(body.certificate, A, body.agents.n, settings)
+        check_convex_model(body.certificate, A, n, settings)
         options = {
             "time_limit": _time_limit(body.time_limit, settings),
             "certificate": body.certificate,
@@ -234,11 +250,11 @@ def gain_repair(body: RepairRequest, settings: Settings) -> Any:
             "hops": body.hops,
         }
     else:
-        check_agents(body.agents.n, settings, dense=True)
+        check_agents(n, settings, dense=True)
     return designer.repair(
         A,
         B,
-        body.gain,
+        gain,
         [(e.source, e.target) for e in body.forbidden],
         method=body.method,
         eigenvalues=body.eigenvalues,

@@ -24,7 +24,7 @@ from typing import Any
 from fastapi.exceptions import RequestValidationError
 from pydantic import BaseModel
 
-from . import calls, responses, studies
+from . import calls, designs, responses, studies
 from .body import ParsedBody
 from .examples import Example, examples_for
 from .limits import check_extras
@@ -137,6 +137,13 @@ class Endpoint:
             traj, pictures = calls.design_extras(result, request, settings)
             responses.add_extras(body, traj, pictures, request.encoding)
         return body
+
+
+def repair_gain(body: Any, settings: Settings) -> Any:
+    """``/v1/repair``: the gain of the request, or of the kept design ``design_id``."""
+    if body.design_id is None:
+        return calls.gain_repair(body, settings)
+    return calls.gain_repair(body, settings, design=design_of(body, settings))
 
 
 _DESIGNS = (
@@ -270,7 +277,7 @@ _DESIGNS = (
         "guarantee.",
         request=RepairRequest,
         response=RepairResponse,
-        design=calls.gain_repair,
+        design=repair_gain,
         build=responses.repair_body,
     ),
 )
@@ -284,8 +291,7 @@ LinkFailureRequest = link_failure_model(DesignRequestRef)
 
 def replay(body: Any, settings: Settings) -> tuple[Any, Any, dict[str, Any] | None]:
     """``/v1/simulate``: the design its request makes, its trajectory and pictures."""
-    target = endpoint(body.design.endpoint)
-    request = _design_request(target.request, body, settings)
+    target, request = _design_request(body, settings)
     # the trajectory and render limits, from the request, before the design runs
     check_extras(request, settings, simulate=body, render=body.render)
     design = target.design(request, settings)
@@ -295,9 +301,10 @@ def replay(body: Any, settings: Settings) -> tuple[Any, Any, dict[str, Any] | No
 
 
 def design_of(body: Any, settings: Settings) -> Any:
-    """A study's design: what its ``design`` request makes (no trajectory, no pictures)."""
-    target = endpoint(body.design.endpoint)
-    return target.design(_design_request(target.request, body, settings), settings)
+    """A study's design: what its ``design`` (or ``design_id``) makes (no trajectory, no
+    pictures)."""
+    target, request = _design_request(body, settings)
+    return target.design(request, settings)
 
 
 def study_link_failures(body: Any, settings: Settings) -> Any:
@@ -305,14 +312,22 @@ def study_link_failures(body: Any, settings: Settings) -> Any:
     return studies.link_failure_study(body, settings, design_of(body, settings))
 
 
-def _design_request(model: type[BaseModel], body: Any, settings: Settings) -> Any:
-    """The request that made the design, validated (errors located under body.design.body)."""
-    inner = {k: v for k, v in body.design.body.items() if k not in ("simulate", "render")}
+def _design_request(body: Any, settings: Settings) -> tuple[Endpoint, Any]:
+    """The row and validated request that made the design ``body`` refers to (``design``, or
+    ``design_id`` of a kept one); errors located under body.design.body or body.design_id."""
+    if body.design_id is not None:
+        path, inner = designs.reference(settings, body.design_id, REPLAYABLE)
+        where = ["body", "design_id"]
+    else:
+        path, inner = body.design.endpoint, body.design.body
+        where = ["body", "design", "body"]
+    target = endpoint(path)
+    inner = {k: v for k, v in inner.items() if k not in ("simulate", "render")}
     try:
-        return ParsedBody(model, inner, settings).validate()
+        return target, ParsedBody(target.request, inner, settings).validate()
     except RequestValidationError as err:
         raise RequestValidationError(
-            [{**e, "loc": ["body", "design", "body", *e["loc"][1:]]} for e in err.errors()]
+            [{**e, "loc": [*where, *e["loc"][1:]]} for e in err.errors()]
         ) from None
 
 

@@ -15,15 +15,15 @@ from fastapi import FastAPI
 
 from .app import build_app, limit_blas_threads, operation_id
 from .jobs.manager import close_jobs, jobs_of, store_exists
-from .routes import examples, health, jobs
+from .routes import designs, examples, health, jobs
 from .routing import ROUTERS as DESIGN_ROUTERS
 from .settings import Settings
 
 __all__ = ["create_app", "app", "operation_id", "ROUTERS", "limit_blas_threads"]
 
 #: one router per resource, in the order of the document: the endpoint table's, the jobs, then
-#: the GETs
-ROUTERS = (*DESIGN_ROUTERS, jobs.router, examples.router, health.router)
+#: kept designs, then the GETs
+ROUTERS = (*DESIGN_ROUTERS, jobs.router, designs.router, examples.router, health.router)
 
 
 def create_app(settings: Settings | None = None) -> FastAPI:

@@ -8,9 +8,11 @@ and the paper's examples for its path, and answers through
 
 from typing import Annotated, Any
 
-from fastapi import APIRouter
+import anyio.to_thread
+from fastapi import APIRouter, Query
 from fastapi.responses import Response
 
+from . import designs, wire
 from .body import ParsedBody, json_body, request_body_doc
 from .endpoints import ENDPOINTS, Endpoint
 from .errors import PROBLEM_RESPONSES
@@ -18,14 +20,16 @@ from .openapi import media_examples
 from .responses import json_response
 from .settings import Settings, SettingsDep
 
-__all__ = ["ROUTERS", "route"]
+__all__ = ["ROUTERS", "route", "kept_response"]
 
 
 def route(endpoint: Endpoint) -> Any:
     """The route function of ``endpoint``: ``(body, settings) -> Response``."""
     body_type = Annotated[ParsedBody[endpoint.request], json_body(endpoint.request)]  # type: ignore[name-defined]
 
-    async def serve(body: Any, settings: Settings) -> Response:
+    async def serve(body: Any, settings: Settings, keep: bool = False) -> Response:
+        if keep:
+            return await kept_response(endpoint, body, settings)
         small = endpoint.inline_candidate(body.document)
         return await json_response(
             body,
@@ -33,10 +37,37 @@ def route(endpoint: Endpoint) -> Any:
             endpoint.runs_inline if small else None,
         )
 
-    serve.__annotations__ = {"body": body_type, "settings": SettingsDep, "return": Response}
+    serve.__annotations__ = {
+        "body": body_type,
+        "settings": SettingsDep,
+        "keep": KeepQuery,
+        "return": Response,
+    }
     serve.__name__ = serve.__qualname__ = endpoint.name
     serve.__doc__ = endpoint.description
     return serve
+
+
+KeepQuery = Annotated[
+    bool,
+    Query(
+        description="Keep the answer and its request in the job store: the answer carries "
+        "`Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the "
+        "studies take `design_id` instead of the request (docs/jobs.md)."
+    ),
+]
+
+
+async def kept_response(endpoint: Endpoint, body: ParsedBody[Any], settings: Settings) -> Response:
+    """The answer of ``endpoint``, kept (``?keep=true``): the same body, with its id."""
+
+    def work() -> tuple[bytes, str]:
+        answer = b"".join(wire.to_chunks(endpoint.answer(body.validate(), settings)))
+        return answer, designs.keep(settings, endpoint.path, body.document, answer)
+
+    answer, design_id = await anyio.to_thread.run_sync(work)
+    headers = {"Design-Id": design_id, "Location": f"/v1/designs/{design_id}"}
+    return Response(answer, media_type="application/json", headers=headers)
 
 
 def _routers() -> tuple[APIRouter, ...]:

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 from ._affine import AffineFormation, AffineMap
 from ._client import DEFAULT_BASE_URL, DEFAULT_TIMEOUT, AsyncDesignerClient, DesignerClient
+from ._jobs import AsyncJob, Job, JobStatus
 from ._local import InProcessTransport, local_app
 from ._wire import DEFAULT_BINARY_THRESHOLD
 from .errors import (
@@ -72,6 +73,10 @@ __all__ = [
     "DEFAULT_BINARY_THRESHOLD",
     "InProcessTransport",
     "local_app",
+    # jobs
+    "Job",
+    "AsyncJob",
+    "JobStatus",
     # results
     "Assignment",
     "Edge",

@@ -34,6 +34,7 @@ import orjson
 
 from . import _affine as affine
 from . import _endpoints as ep
+from . import _jobs as jobs
 from . import _studies as studies
 from . import types as t
 from ._local import InProcessTransport, local_app
@@ -182,11 +183,14 @@ class _Base:
             if call.body is None
             else orjson.dumps(call.body, option=orjson.OPT_SERIALIZE_NUMPY)
         )
+        headers = self._headers(content is not None)
+        if call.headers:
+            headers.update(call.headers)
         return {
             "method": call.method,
             "url": self._url(call.path),
             "content": content,
-            "headers": self._headers(content is not None),
+            "headers": headers,
             **self._request_timeout,
         }
 
@@ -399,6 +403,30 @@ class DesignerClient(_Base):
             example = self.example(example)
         return self.post(example.endpoint, example.body)
 
+    # -- jobs (formation_client._jobs) ----------------------------------------
+
+    def submit(
+        self, endpoint: str, /, *args: Any, idempotency_key: str | None = None, **kwargs: Any
+    ) -> jobs.Job:
+        """Send a request as a job (``POST /v1/jobs``) instead of waiting for its answer.
+
+        ``endpoint`` is a client method's name (``"formation"``, ``"link_failures"``, …) and
+        ``args``/``kwargs`` its arguments, or a path and its request body
+        (``submit("/v1/formations", body)``).  The :class:`~formation_client.Job` gives
+        ``status()``, ``wait(progress=True)``, ``cancel()`` and ``result()`` — the method's
+        own typed answer.  ``idempotency_key`` (default: a new one) makes a retried submit
+        return the same job instead of running it twice.
+        """
+        call = jobs.job_request(self._opts, BUILDERS, endpoint, args, kwargs)
+        status = self._send(jobs.submit_call(call, idempotency_key))
+        return jobs.Job(self, status, call.parse)
+
+    def job(self, job_id: str) -> jobs.Job:
+        """The job ``job_id`` (submitted earlier, by any client), its answer parsed by
+        endpoint."""
+        status = self._send(jobs.status_call(job_id))
+        return jobs.Job(self, status, ep.parse_for(status.endpoint))
+
 
 # --------------------------------------------------------------------------- async
 
@@ -512,3 +540,16 @@ class AsyncDesignerClient(_Base):
         if isinstance(example, str):
             example = await self.example(example)
         return await self.post(example.endpoint, example.body)
+
+    async def submit(
+        self, endpoint: str, /, *args: Any, idempotency_key: str | None = None, **kwargs: Any
+    ) -> jobs.AsyncJob:
+        """See :meth:`DesignerClient.submit`."""
+        call = jobs.job_request(self._opts, BUILDERS, endpoint, args, kwargs)
+        status = await self._send(jobs.submit_call(call, idempotency_key))
+        return jobs.AsyncJob(self, status, call.parse)
+
+    async def job(self, job_id: str) -> jobs.AsyncJob:
+        """See :meth:`DesignerClient.job`."""
+        status = await self._send(jobs.status_call(job_id))
+        return jobs.AsyncJob(self, status, ep.parse_for(status.endpoint))

@@ -43,14 +43,18 @@ class Options:
 class Call(Generic[T]):
     """One HTTP exchange: ``method path`` with ``body``, answered through ``parse``."""
 
-    method: Literal["GET", "POST"]
+    method: Literal["GET", "POST", "DELETE"]
     path: str
     body: dict[str, Any] | None
     parse: Callable[[Any], T]
+    #: headers of this call (a job's Idempotency-Key)
+    headers: Mapping[str, str] | None = None
 
     @property
     def idempotent(self) -> bool:
-        return self.method == "GET"
+        """Whether sending it twice does nothing twice (then it may be retried)."""
+        keyed = self.headers is not None and "Idempotency-Key" in self.headers
+        return self.method in ("GET", "DELETE") or keyed
 
 
 #: the topologies of ``designer.formation`` (its closed-form registry, then custom) and of
@@ -700,7 +704,10 @@ def design_reference(design: Any) -> dict[str, Any]:
 
 
 def design_field(design: Any, opts: Options) -> dict[str, Any]:
-    """``{"design": {"endpoint", "body"}}``: the request that makes ``design``."""
+    """``{"design": {"endpoint", "body"}}`` of the request that makes ``design``, or
+    ``{"design_id": design}`` for a ``str``: a kept design's id (``?keep=true``, or a job's)."""
+    if isinstance(design, str):
+        return {"design_id": design}
     ref = design_reference(design)
     return {
         "design": {"endpoint": ref["endpoint"], "body": value_body(ref["body"], "design", opts)}
@@ -721,7 +728,8 @@ def simulate(
     """``POST /v1/simulate``: simulate the design made by ``design`` from ``x0`` to ``t_final``.
 
     ``design`` is the request that makes it: ``(endpoint, body)``,
-    ``{"endpoint", "body"}`` or an :class:`~formation_client.Example`.  The
+    ``{"endpoint", "body"}`` or an :class:`~formation_client.Example`, or the id of a
+    kept design (a ``str``: a succeeded job's id, or ``Design-Id`` of ``?keep=true``).  The
     service recomputes the design and solves the closed loop exactly (docs/theory.md §9).
     """
     body: dict[str, Any] = {

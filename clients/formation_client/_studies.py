@@ -30,9 +30,10 @@ def link_failures(
     links fail, to which shape, with what margin (docs/theory.md §3)?
 
     ``design`` is the request that makes a Problem 1 design — ``(endpoint, body)``,
-    ``{"endpoint", "body"}`` or an :class:`~formation_client.Example`.  ``sample`` studies
-    that many random failure sets instead of all of them; ``worst`` is how many of the
-    worst sets the answer lists.  Large studies belong in a job (``POST /v1/jobs``).
+    ``{"endpoint", "body"}`` or an :class:`~formation_client.Example` — or the id of a
+    kept design (a ``str``).  ``sample`` studies that many random failure sets instead of
+    all of them; ``worst`` is how many of the worst sets the answer lists.  Large studies
+    belong in a job: ``client.submit("link_failures", design, k=2).wait(progress=True)``.
     """
     body: dict[str, Any] = design_field(design, opts)
     _put(body, "k", k)

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-__all__ = ["Job", "JobStore", "STATES", "FINISHED", "open_store", "body_digest"]
+__all__ = ["Job", "Kept", "JobStore", "STATES", "FINISHED", "open_store", "body_digest"]
 
 #: every state a job can be in
 STATES = ("queued", "running", "succeeded", "failed", "cancelled")
@@ -70,7 +70,29 @@ CREATE TABLE IF NOT EXISTS jobs (
 );
 CREATE INDEX IF NOT EXISTS jobs_status_created ON jobs (status, created);
 CREATE INDEX IF NOT EXISTS jobs_created ON jobs (created, id);
+CREATE TABLE IF NOT EXISTS designs (
+    id TEXT PRIMARY KEY,
+    endpoint TEXT NOT NULL,
+    body {blob} NOT NULL,
+    result {blob} NOT NULL,
+    result_type TEXT NOT NULL,
+    result_size INTEGER NOT NULL,
+    created {real} NOT NULL
+);
+CREATE INDEX IF NOT EXISTS designs_created ON designs (created);
 """
+
+
+@dataclass(frozen=True)
+class Kept:
+    """A kept answer: the request that made it and the answer itself (decompressed)."""
+
+    id: str
+    endpoint: str
+    body: bytes
+    answer: bytes
+    media_type: str
+    created: float
 
 
 @dataclass(frozen=True)
@@ -506,12 +528,64 @@ class JobStore:
         return changed
 
     def expire(self, ttl: float, now: float | None = None) -> int:
-        """Delete finished jobs older than ``ttl`` seconds; how many went."""
+        """Delete finished jobs and kept answers older than ``ttl`` seconds; how many went."""
         stamp = time.time() if now is None else now
-        return self._run(
+        jobs = self._run(
             "DELETE FROM jobs WHERE status IN ('succeeded', 'failed', 'cancelled') AND "
             "finished < ?",
             (stamp - ttl,),
+        )
+        return jobs + self._run("DELETE FROM designs WHERE created < ?", (stamp - ttl,))
+
+    # -- kept answers (designs by id) ------------------------------------------------------
+
+    def keep(
+        self,
+        endpoint: str,
+        body: bytes,
+        answer: bytes,
+        media_type: str = "application/json",
+        now: float | None = None,
+    ) -> str:
+        """Keep a synchronous answer and the request that made it; its new id."""
+        kept_id = uuid.uuid4().hex
+        stamp = time.time() if now is None else now
+        self._run(
+            "INSERT INTO designs (id, endpoint, body, result, result_type, result_size, created) "
+            "VALUES (?, ?, ?, ?, ?, ?, ?)",
+            (
+                kept_id,
+                endpoint,
+                zlib.compress(body, 6),
+                zlib.compress(answer, 6),
+                media_type,
+                len(answer),
+                stamp,
+            ),
+        )
+        return kept_id
+
+    def kept(self, kept_id: str) -> Kept | None:
+        """A kept answer by id: a synchronous answer kept, or a job that succeeded."""
+        row = self._one(
+            "SELECT id, endpoint, body, result, result_type, created FROM designs WHERE id = ?",
+            (kept_id,),
+        )
+        if row is None:
+            row = self._one(
+                "SELECT id, endpoint, body, result, result_type, created FROM jobs WHERE id = ? "
+                "AND status = 'succeeded' AND result IS NOT NULL",
+                (kept_id,),
+            )
+        if row is None:
+            return None
+        return Kept(
+            id=str(row[0]),
+            endpoint=str(row[1]),
+            body=zlib.decompress(bytes(row[2])),
+            answer=zlib.decompress(bytes(row[3])),
+            media_type=str(row[4]),
+            created=float(row[5]),
         )
 
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any, Literal
 
-from pydantic import ConfigDict, Field
+from pydantic import ConfigDict, Field, model_validator
 
 from ..examples import first_example
 from .common import (
@@ -35,10 +35,21 @@ class RepairRequest(RequestModel):
 
     model_config = ConfigDict(json_schema_extra={"examples": [first_example("/v1/repair")]})
 
-    agents: AgentsInput = Field(description="The agents the gain was designed for.")
-    gain: Matrix = Field(description="The gain F to repair (m×n).")
-    eigenvalues: Vector = Field(description="The eigenvalues the gain assigned.")
-    eigenvectors: Matrix = Field(description="The eigenvectors the gain assigned (columns).")
+    agents: AgentsInput | None = Field(
+        None, description="The agents the gain was designed for (not with `design_id`)."
+    )
+    gain: Matrix | None = Field(None, description="The gain F to repair (m×n).")
+    eigenvalues: Vector | None = Field(None, description="The eigenvalues the gain assigned.")
+    eigenvectors: Matrix | None = Field(
+        None, description="The eigenvectors the gain assigned (columns)."
+    )
+    design_id: str | None = Field(
+        None,
+        description="Instead of agents, gain, eigenvalues and eigenvectors: the id of a kept "
+        "design (an answer kept with `?keep=true`, or a succeeded job's id) whose gain is "
+        "repaired (its request is made again, docs/jobs.md).",
+        pattern="^[0-9a-f]{32}$",
+    )
     block_sizes: IntList | None = Field(
         None, description="Jordan block sizes of the assigned structure (default all 1)."
     )
@@ -79,6 +90,22 @@ class RepairRequest(RequestModel):
     tol: TolField = 1e-9
     encoding: EncodingField = "json"
     output: OutputField = "auto"
+
+    @model_validator(mode="after")
+    def _gain_or_design(self) -> Any:
+        given = [k for k in _GAIN_FIELDS if getattr(self, k) is not None]
+        if self.design_id is not None and given:
+            raise ValueError(f"design_id gives the gain: leave out {', '.join(given)}.")
+        missing = [k for k in _GAIN_FIELDS if getattr(self, k) is None]
+        if self.design_id is None and missing:
+            raise ValueError(
+                f"give {', '.join(missing)} (the gain and what it assigned), or design_id."
+            )
+        return self
+
+
+#: what design_id stands for in a repair request
+_GAIN_FIELDS = ("agents", "gain", "eigenvalues", "eigenvectors")
 
 
 class RepairResponse(ResponseModel):

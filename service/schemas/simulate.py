@@ -7,9 +7,9 @@ Which endpoints a simulation can replay is a column of the endpoint table
 
 from __future__ import annotations
 
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
-from pydantic import ConfigDict, Field
+from pydantic import ConfigDict, Field, model_validator
 
 from ..examples import first_example
 from .common import (
@@ -22,7 +22,27 @@ from .common import (
     TrajectoryOut,
 )
 
-__all__ = ["simulate_models", "SimulateResponse"]
+__all__ = ["simulate_models", "SimulateResponse", "DesignIdField", "one_design"]
+
+#: ``design_id``: a kept answer's id (``?keep=true``, or a succeeded job), instead of the
+#: request that makes the design (service.designs)
+DesignIdField = Annotated[
+    str | None,
+    Field(
+        description="Id of a kept design (an answer kept with `?keep=true`, or a succeeded "
+        "job's id) instead of `design`: its request is made again (docs/jobs.md).",
+        pattern="^[0-9a-f]{32}$",
+    ),
+]
+
+
+def one_design(request: Any) -> None:
+    """Exactly one of ``design`` and ``design_id``."""
+    if (request.design is None) == (request.design_id is None):
+        raise ValueError(
+            "give the design either as design (the request that makes it) or "
+            "as design_id (a kept design's id), not both or neither."
+        )
 
 
 def simulate_models(
@@ -59,9 +79,17 @@ def simulate_models(
             json_schema_extra={"examples": [first_example("/v1/simulate")]},
         )
 
-        design: DesignRequestRef = Field(description="The request that makes the design.")
+        design: DesignRequestRef | None = Field(
+            None, description="The request that makes the design (or give `design_id`)."
+        )
+        design_id: DesignIdField = None
         encoding: EncodingField = "json"
         render: RenderField = None
+
+        @model_validator(mode="after")
+        def _one_design(self) -> Any:
+            one_design(self)
+            return self
 
     return DesignRequestRef, SimulateRequest
 

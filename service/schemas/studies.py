@@ -4,10 +4,11 @@ from __future__ import annotations
 
 from typing import Any
 
-from pydantic import ConfigDict, Field
+from pydantic import ConfigDict, Field, model_validator
 
 from ..examples import first_example
 from .common import RequestModel, ResponseModel
+from .simulate import DesignIdField, one_design
 
 __all__ = ["link_failure_model", "LinkFailureResponse", "FailureCase"]
 
@@ -25,10 +26,13 @@ def link_failure_model(design_ref: type[RequestModel]) -> type[RequestModel]:
             json_schema_extra={"examples": [first_example("/v1/studies/link-failures")]},
         )
 
-        design: design_ref = Field(  # type: ignore[valid-type]
+        design: design_ref | None = Field(  # type: ignore[valid-type]
+            None,
             description="The request that makes the design (a Problem 1 design: "
-            "/v1/formations, /v1/hierarchical, /v1/assign of a formation, …)."
+            "/v1/formations, /v1/hierarchical, /v1/assign of a formation, …), or give "
+            "`design_id`.",
         )
+        design_id: DesignIdField = None
         k: int = Field(1, ge=1, le=3, description="Largest number of links failing together.")
         sample: int | None = Field(
             None,
@@ -38,6 +42,11 @@ def link_failure_model(design_ref: type[RequestModel]) -> type[RequestModel]:
         )
         seed: int = Field(0, ge=0, description="Seed of the sample.")
         worst: int = Field(10, ge=0, le=100, description="How many worst cases to list.")
+
+        @model_validator(mode="after")
+        def _one_design(self) -> Any:
+            one_design(self)
+            return self
 
     return LinkFailureRequest
 

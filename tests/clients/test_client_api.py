@@ -31,7 +31,9 @@ def _public(cls) -> dict[str, object]:
 def test_both_clients_have_one_method_per_endpoint_with_the_builders_signature():
     sync, asyn = _public(fc.DesignerClient), _public(fc.AsyncDesignerClient)
     builders = fc._client.BUILDERS
-    assert set(sync) - {"close"} == set(asyn) - {"aclose"} == set(builders) | {"run_example"}
+    # run_example and the jobs (submit, job) are written by hand, the same in both
+    by_hand = {"run_example", "submit", "job"}
+    assert set(sync) - {"close"} == set(asyn) - {"aclose"} == set(builders) | by_hand
     for name, builder in builders.items():
         expected = list(inspect.signature(builder).parameters.values())[1:]
         for method in (sync[name], asyn[name]):
