@@ -20,9 +20,18 @@ from dataclasses import dataclass, field
 from typing import IO, Any
 from urllib.parse import quote
 
-from ._endpoints import Call, Options, parse_for, post
+from ._endpoints import Call, Options, post
 
-__all__ = ["Job", "AsyncJob", "JobStatus", "job_request", "submit_call", "status_call"]
+__all__ = [
+    "Job",
+    "AsyncJob",
+    "JobStatus",
+    "job_request",
+    "submit_call",
+    "status_call",
+    "cancel_call",
+    "result_call",
+]
 
 #: seconds between two polls of a waiting job: from the first, growing to the last
 _POLL_FIRST, _POLL_LAST = 0.2, 2.0
@@ -110,11 +119,11 @@ def status_call(job_id: str) -> Call[JobStatus]:
     return Call("GET", f"/v1/jobs/{quote(job_id, safe='')}", None, JobStatus.from_wire)
 
 
-def _cancel_call(job_id: str) -> Call[JobStatus]:
+def cancel_call(job_id: str) -> Call[JobStatus]:
     return Call("DELETE", f"/v1/jobs/{quote(job_id, safe='')}", None, JobStatus.from_wire)
 
 
-def _result_call(job_id: str, parse: Callable[[Any], Any]) -> Call[Any]:
+def result_call(job_id: str, parse: Callable[[Any], Any]) -> Call[Any]:
     return Call("GET", f"/v1/jobs/{quote(job_id, safe='')}/result", None, parse)
 
 
@@ -173,13 +182,13 @@ class Job:
     def cancel(self) -> JobStatus:
         """``DELETE /v1/jobs/{id}``: a queued job is cancelled at once, a running one's worker
         stopped within a second; a finished job stays as it is."""
-        self.last = self._client._send(_cancel_call(self.id))
+        self.last = self._client._send(cancel_call(self.id))
         return self.last
 
     def result(self) -> Any:
         """The answer, as the synchronous method returns it; a failed job raises its error
         (a job still running or cancelled: :class:`~formation_client.ConflictError`)."""
-        return self._client._send(_result_call(self.id, self._parse))
+        return self._client._send(result_call(self.id, self._parse))
 
     def wait(
         self, *, progress: bool = False, timeout: float | None = None, stream: IO[str] | None = None
@@ -227,12 +236,12 @@ class AsyncJob:
 
     async def cancel(self) -> JobStatus:
         """See :meth:`Job.cancel`."""
-        self.last = await self._client._send(_cancel_call(self.id))
+        self.last = await self._client._send(cancel_call(self.id))
         return self.last
 
     async def result(self) -> Any:
         """See :meth:`Job.result`."""
-        return await self._client._send(_result_call(self.id, self._parse))
+        return await self._client._send(result_call(self.id, self._parse))
 
     async def wait(
         self, *, progress: bool = False, timeout: float | None = None, stream: IO[str] | None = None
@@ -254,8 +263,3 @@ class AsyncJob:
         finally:
             line.close()
         return await self.result()
-
-
-def job_parser(endpoint: str) -> Callable[[Any], Any]:
-    """The parser of a job's answer, from its endpoint (a job found by id)."""
-    return parse_for(endpoint)

@@ -8,7 +8,9 @@ Commands (``formation-designer COMMAND --help`` shows each one's options and exa
   server needed; ``--url`` sends it to a running one) and print a summary, or
   write the answer as JSON;
 * ``plot FILE.json -o out.svg|png`` — the same, then draw the communication
-  graph and, when the answer has one, the trajectory.
+  graph and, when the answer has one, the trajectory;
+* ``job submit|status|wait|cancel|result`` — jobs of a running server
+  (:mod:`formation_client.cli_jobs`).
 
 ``FILE.json`` is either an example as ``examples NAME`` prints it (``{"name",
 "endpoint", "body", …}``) or a bare request body, whose endpoint is given with
@@ -37,7 +39,7 @@ import numpy as np
 import orjson
 import scipy.sparse as sp
 
-from . import __version__
+from . import __version__, cli_jobs
 from . import types as t
 from ._affine import PATH as AFFINE_PATH
 from ._affine import summary_lines as affine_summary
@@ -789,7 +791,17 @@ def build_parser() -> argparse.ArgumentParser:
     plot.add_argument(
         "--seed", type=int, default=0, help="seed of the random initial positions (default 0)"
     )
+    cli_jobs.add_parser(sub, _TOOLS)
     return parser
+
+
+_TOOLS = cli_jobs.Tools(
+    load_request=load_request,
+    summarize=summarize,
+    api_key=_api_key,
+    write_json=_write_json,
+    api_key_option=_api_key_option,
+)
 
 
 def main(
@@ -808,6 +820,7 @@ def main(
         "examples": lambda: _cmd_examples(args, out),
         "design": lambda: _cmd_design(args, out, err),
         "plot": lambda: _cmd_plot(args, out, err),
+        "job": lambda: cli_jobs.run(args, out, err, _TOOLS),
     }
     try:
         return commands[args.command]()

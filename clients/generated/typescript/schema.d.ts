@@ -47,6 +47,26 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/v1/designs/{design_id}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * A kept design
+         * @description The kept answer `design_id`, the endpoint that gave it and its request.
+         */
+        get: operations["designs-get_design"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/v1/examples": {
         parameters: {
             query?: never;
@@ -2588,6 +2608,41 @@ export interface components {
             endpoint: string;
         };
         /**
+         * KeptDesign
+         * @description An answer kept with `?keep=true` (or a succeeded job's), with its request.
+         */
+        KeptDesign: {
+            /**
+             * Answer
+             * @description The endpoint's answer, as it was given (the same body).
+             */
+            answer: {
+                [key: string]: unknown;
+            };
+            /**
+             * Created At
+             * @description When it was kept, seconds since the Unix epoch.
+             */
+            created_at: number;
+            /**
+             * Endpoint
+             * @description The endpoint that answered.
+             */
+            endpoint: string;
+            /**
+             * Id
+             * @description The id (`design_id` in /v1/simulate, /v1/repair, studies).
+             */
+            id: string;
+            /**
+             * Request
+             * @description The request body, as it was sent.
+             */
+            request: {
+                [key: string]: unknown;
+            };
+        };
+        /**
          * LinkFailureRequest
          * @description A Problem 1 design (the request that makes it) and which failure sets to study.
          * @example {
@@ -2634,8 +2689,17 @@ export interface components {
          *     }
          */
         LinkFailureRequest: {
-            /** @description The request that makes the design (a Problem 1 design: /v1/formations, /v1/hierarchical, /v1/assign of a formation, …). */
-            design: components["schemas"]["DesignRequestRef"];
+            /**
+             * @description The request that makes the design (a Problem 1 design: /v1/formations, /v1/hierarchical, /v1/assign of a formation, …), or give `design_id`.
+             * @default null
+             */
+            design?: components["schemas"]["DesignRequestRef"] | null;
+            /**
+             * Design Id
+             * @description Id of a kept design (an answer kept with `?keep=true`, or a succeeded job's id) instead of `design`: its request is made again (docs/jobs.md).
+             * @default null
+             */
+            design_id?: string | null;
             /**
              * K
              * @description Largest number of links failing together.
@@ -3108,8 +3172,11 @@ export interface components {
          *     }
          */
         RepairRequest: {
-            /** @description The agents the gain was designed for. */
-            agents: components["schemas"]["AgentsInput"];
+            /**
+             * @description The agents the gain was designed for (not with `design_id`).
+             * @default null
+             */
+            agents?: components["schemas"]["AgentsInput"] | null;
             /**
              * Alpha
              * @description method convex: decay rate to certify.
@@ -3130,15 +3197,23 @@ export interface components {
              */
             certificate?: "auto" | "sparse_gershgorin" | "gershgorin" | "lyapunov";
             /**
+             * Design Id
+             * @description Instead of agents, gain, eigenvalues and eigenvectors: the id of a kept design (an answer kept with `?keep=true`, or a succeeded job's id) whose gain is repaired (its request is made again, docs/jobs.md).
+             * @default null
+             */
+            design_id?: string | null;
+            /**
              * Eigenvalues
              * @description The eigenvalues the gain assigned.
+             * @default null
              */
-            eigenvalues: components["schemas"]["VectorInput"];
+            eigenvalues?: components["schemas"]["VectorInput"] | null;
             /**
              * Eigenvectors
              * @description The eigenvectors the gain assigned (columns).
+             * @default null
              */
-            eigenvectors: components["schemas"]["MatrixInput"];
+            eigenvectors?: components["schemas"]["MatrixInput"] | null;
             /**
              * Encoding
              * @description `json` (default): arrays as JSON numbers, complex ones as {re, im}. `base64`: arrays in the binary form {dtype, shape, base64}.
@@ -3160,8 +3235,9 @@ export interface components {
             /**
              * Gain
              * @description The gain F to repair (m×n).
+             * @default null
              */
-            gain: components["schemas"]["MatrixInput"];
+            gain?: components["schemas"]["MatrixInput"] | null;
             /**
              * Hops
              * @description method convex, sparse_gershgorin: the rows that change are those losing an edge and their neighbourhood of this many hops.
@@ -3561,8 +3637,17 @@ export interface components {
          *     }
          */
         SimulateRequest: {
-            /** @description The request that makes the design. */
-            design: components["schemas"]["DesignRequestRef"];
+            /**
+             * @description The request that makes the design (or give `design_id`).
+             * @default null
+             */
+            design?: components["schemas"]["DesignRequestRef"] | null;
+            /**
+             * Design Id
+             * @description Id of a kept design (an answer kept with `?keep=true`, or a succeeded job's id) instead of `design`: its request is made again (docs/jobs.md).
+             * @default null
+             */
+            design_id?: string | null;
             /**
              * Encoding
              * @description `json` (default): arrays as JSON numbers, complex ones as {re, im}. `base64`: arrays in the binary form {dtype, shape, base64}.
@@ -4108,7 +4193,10 @@ export interface operations {
     };
     "assign-assign": {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description Keep the answer and its request in the job store: the answer carries `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies take `design_id` instead of the request (docs/jobs.md). */
+                keep?: boolean;
+            };
             header?: never;
             path?: never;
             cookie?: never;
@@ -4172,6 +4260,64 @@ export interface operations {
                 content: {
                     "application/json": components["schemas"]["UnprocessableEntity"];
                     "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    "designs-get_design": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                design_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["KeptDesign"];
+                };
+            };
+            /** @description No API key, when the service needs one (unauthorized). */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description An API key that is not one of the service's (forbidden). */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description No such kept design (not_found). */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
                 };
             };
         };
@@ -4274,7 +4420,10 @@ export interface operations {
     };
     "formations-scalable": {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description Keep the answer and its request in the job store: the answer carries `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies take `design_id` instead of the request (docs/jobs.md). */
+                keep?: boolean;
+            };
             header?: never;
             path?: never;
             cookie?: never;
@@ -4344,7 +4493,10 @@ export interface operations {
     };
     "formations-affine": {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description Keep the answer and its request in the job store: the answer carries `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies take `design_id` instead of the request (docs/jobs.md). */
+                keep?: boolean;
+            };
             header?: never;
             path?: never;
             cookie?: never;
@@ -4414,7 +4566,10 @@ export interface operations {
     };
     "formations-circular": {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description Keep the answer and its request in the job store: the answer carries `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies take `design_id` instead of the request (docs/jobs.md). */
+                keep?: boolean;
+            };
             header?: never;
             path?: never;
             cookie?: never;
@@ -4484,7 +4639,10 @@ export interface operations {
     };
     "formations-rigid": {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description Keep the answer and its request in the job store: the answer carries `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies take `design_id` instead of the request (docs/jobs.md). */
+                keep?: boolean;
+            };
             header?: never;
             path?: never;
             cookie?: never;
@@ -4554,7 +4712,10 @@ export interface operations {
     };
     "hierarchical-hierarchical": {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description Keep the answer and its request in the job store: the answer carries `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies take `design_id` instead of the request (docs/jobs.md). */
+                keep?: boolean;
+            };
             header?: never;
             path?: never;
             cookie?: never;
@@ -4944,7 +5105,10 @@ export interface operations {
     };
     "repair-repair": {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description Keep the answer and its request in the job store: the answer carries `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies take `design_id` instead of the request (docs/jobs.md). */
+                keep?: boolean;
+            };
             header?: never;
             path?: never;
             cookie?: never;
@@ -5014,7 +5178,10 @@ export interface operations {
     };
     "simulate-simulate": {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description Keep the answer and its request in the job store: the answer carries `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies take `design_id` instead of the request (docs/jobs.md). */
+                keep?: boolean;
+            };
             header?: never;
             path?: never;
             cookie?: never;
@@ -5084,7 +5251,10 @@ export interface operations {
     };
     "studies-link_failures": {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description Keep the answer and its request in the job store: the answer carries `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies take `design_id` instead of the request (docs/jobs.md). */
+                keep?: boolean;
+            };
             header?: never;
             path?: never;
             cookie?: never;
@@ -5154,7 +5324,10 @@ export interface operations {
     };
     "topology-design_topology": {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description Keep the answer and its request in the job store: the answer carries `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies take `design_id` instead of the request (docs/jobs.md). */
+                keep?: boolean;
+            };
             header?: never;
             path?: never;
             cookie?: never;
@@ -5224,7 +5397,10 @@ export interface operations {
     };
     "topology-choose_eigenvalues": {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description Keep the answer and its request in the job store: the answer carries `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies take `design_id` instead of the request (docs/jobs.md). */
+                keep?: boolean;
+            };
             header?: never;
             path?: never;
             cookie?: never;
@@ -5294,7 +5470,10 @@ export interface operations {
     };
     "topology-predict": {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description Keep the answer and its request in the job store: the answer carries `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies take `design_id` instead of the request (docs/jobs.md). */
+                keep?: boolean;
+            };
             header?: never;
             path?: never;
             cookie?: never;

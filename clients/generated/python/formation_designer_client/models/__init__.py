@@ -68,6 +68,9 @@ from .job_out_status import JobOutStatus
 from .job_progress import JobProgress
 from .job_request import JobRequest
 from .job_request_body import JobRequestBody
+from .kept_design import KeptDesign
+from .kept_design_answer import KeptDesignAnswer
+from .kept_design_request import KeptDesignRequest
 from .link_failure_request import LinkFailureRequest
 from .link_failure_response import LinkFailureResponse
 from .link_failure_response_nominal import LinkFailureResponseNominal
@@ -180,6 +183,9 @@ __all__ = (
     "JobProgress",
     "JobRequest",
     "JobRequestBody",
+    "KeptDesign",
+    "KeptDesignAnswer",
+    "KeptDesignRequest",
     "LinkFailureRequest",
     "LinkFailureResponse",
     "LinkFailureResponseNominal",

@@ -27,7 +27,10 @@ class LinkFailureRequest:
     """ A Problem 1 design (the request that makes it) and which failure sets to study.
 
         Attributes:
-            design (DesignRequestRef): A design request, as it would be posted to its endpoint.
+            design (DesignRequestRef | None | Unset): The request that makes the design (a Problem 1 design: /v1/formations,
+                /v1/hierarchical, /v1/assign of a formation, …), or give `design_id`.
+            design_id (None | str | Unset): Id of a kept design (an answer kept with `?keep=true`, or a succeeded job's id)
+                instead of `design`: its request is made again (docs/jobs.md).
             k (int | Unset): Largest number of links failing together. Default: 1.
             sample (int | None | Unset): Study this many random failure sets (uniform over all sets of up to k links)
                 instead of every one; needed above FORMATION_MAX_STUDY_SETS.
@@ -35,7 +38,8 @@ class LinkFailureRequest:
             worst (int | Unset): How many worst cases to list. Default: 10.
      """
 
-    design: DesignRequestRef
+    design: DesignRequestRef | None | Unset = UNSET
+    design_id: None | str | Unset = UNSET
     k: int | Unset = 1
     sample: int | None | Unset = UNSET
     seed: int | Unset = 0
@@ -47,7 +51,19 @@ class LinkFailureRequest:
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.design_request_ref import DesignRequestRef # noqa: PLC0415
-        design = self.design.to_dict()
+        design: dict[str, Any] | None | Unset
+        if isinstance(self.design, Unset):
+            design = UNSET
+        elif isinstance(self.design, DesignRequestRef):
+            design = self.design.to_dict()
+        else:
+            design = self.design
+
+        design_id: None | str | Unset
+        if isinstance(self.design_id, Unset):
+            design_id = UNSET
+        else:
+            design_id = self.design_id
 
         k = self.k
 
@@ -65,8 +81,11 @@ class LinkFailureRequest:
         field_dict: dict[str, Any] = {}
 
         field_dict.update({
-            "design": design,
         })
+        if design is not UNSET:
+            field_dict["design"] = design
+        if design_id is not UNSET:
+            field_dict["design_id"] = design_id
         if k is not UNSET:
             field_dict["k"] = k
         if sample is not UNSET:
@@ -84,9 +103,34 @@ class LinkFailureRequest:
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.design_request_ref import DesignRequestRef # noqa: PLC0415
         d = dict(src_dict)
-        design = DesignRequestRef.from_dict(d.pop("design"))
+        def _parse_design(data: object) -> DesignRequestRef | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                design_type_0 = DesignRequestRef.from_dict(data)
 
 
+
+                return design_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(DesignRequestRef | None | Unset, data)
+
+        design = _parse_design(d.pop("design", UNSET))
+
+
+        def _parse_design_id(data: object) -> None | str | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(None | str | Unset, data)
+
+        design_id = _parse_design_id(d.pop("design_id", UNSET))
 
 
         k = d.pop("k", UNSET)
@@ -107,6 +151,7 @@ class LinkFailureRequest:
 
         link_failure_request = cls(
             design=design,
+            design_id=design_id,
             k=k,
             sample=sample,
             seed=seed,

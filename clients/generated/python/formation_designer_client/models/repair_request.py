@@ -38,23 +38,26 @@ class RepairRequest:
     """ A gain, the eigenstructure it assigned, and the edges that must disappear.
 
         Attributes:
-            agents (DiagonalAgents | MatrixAgents): The agents: ``{a, b}`` (diagonal) or ``{A, B}`` (full matrices).
-            eigenvalues (BinaryArray | ComplexVector | list[float]): A vector: {re, im}, a plain array of real numbers, or
-                the binary form.
-            eigenvectors (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput): A matrix: {re,
-                im}, {format: dense}, {format: coo}, binary, or a plain nested array.
             forbidden (list[EdgeRef]): Edges source → target that must disappear: F[target, source] becomes 0.
-            gain (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput): A matrix: {re, im},
-                {format: dense}, {format: coo}, binary, or a plain nested array.
+            agents (DiagonalAgents | MatrixAgents | None | Unset): The agents the gain was designed for (not with
+                `design_id`).
             alpha (float | Unset): method convex: decay rate to certify. Default: 0.5.
             block_sizes (list[int] | None | Unset): Jordan block sizes of the assigned structure (default all 1).
             certificate (RepairRequestCertificate | Unset): method convex: the stability certificate (as in
                 /v1/topology/design; sparse_gershgorin needs a nominal design with a root). Default:
                 RepairRequestCertificate.AUTO.
+            design_id (None | str | Unset): Instead of agents, gain, eigenvalues and eigenvectors: the id of a kept design
+                (an answer kept with `?keep=true`, or a succeeded job's id) whose gain is repaired (its request is made again,
+                docs/jobs.md).
+            eigenvalues (BinaryArray | ComplexVector | list[float] | None | Unset): The eigenvalues the gain assigned.
+            eigenvectors (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrixInput | Unset):
+                The eigenvectors the gain assigned (columns).
             encoding (RepairRequestEncoding | Unset): `json` (default): arrays as JSON numbers, complex ones as {re, im}.
                 `base64`: arrays in the binary form {dtype, shape, base64}. Default: RepairRequestEncoding.JSON.
             formation (BinaryArray | ComplexVector | list[float] | None | Unset): Formation f for the Problem 1 check;
                 default the eigenvector of the eigenvalue 0.
+            gain (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrixInput | Unset): The
+                gain F to repair (m×n).
             hops (int | Unset): method convex, sparse_gershgorin: the rows that change are those losing an edge and their
                 neighbourhood of this many hops. Default: 1.
             method (RepairRequestMethod | Unset): `pseudoinverse`: the paper's least-squares repair (may fail; reported).
@@ -68,16 +71,17 @@ class RepairRequest:
             tol (float | Unset): Relative zero tolerance: |M[i,j]| ≤ tol·max(1, max|M|) counts as no edge. Default: 1e-09.
      """
 
-    agents: DiagonalAgents | MatrixAgents
-    eigenvalues: BinaryArray | ComplexVector | list[float]
-    eigenvectors: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput
     forbidden: list[EdgeRef]
-    gain: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput
+    agents: DiagonalAgents | MatrixAgents | None | Unset = UNSET
     alpha: float | Unset = 0.5
     block_sizes: list[int] | None | Unset = UNSET
     certificate: RepairRequestCertificate | Unset = RepairRequestCertificate.AUTO
+    design_id: None | str | Unset = UNSET
+    eigenvalues: BinaryArray | ComplexVector | list[float] | None | Unset = UNSET
+    eigenvectors: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrixInput | Unset = UNSET
     encoding: RepairRequestEncoding | Unset = RepairRequestEncoding.JSON
     formation: BinaryArray | ComplexVector | list[float] | None | Unset = UNSET
+    gain: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrixInput | Unset = UNSET
     hops: int | Unset = 1
     method: RepairRequestMethod | Unset = RepairRequestMethod.PSEUDOINVERSE
     output: RepairRequestOutput | Unset = RepairRequestOutput.AUTO
@@ -97,44 +101,6 @@ class RepairRequest:
         from ..models.edge_ref import EdgeRef # noqa: PLC0415
         from ..models.matrix_agents import MatrixAgents # noqa: PLC0415
         from ..models.sparse_matrix_input import SparseMatrixInput # noqa: PLC0415
-        agents: dict[str, Any]
-        if isinstance(self.agents, DiagonalAgents):
-            agents = self.agents.to_dict()
-        else:
-            agents = self.agents.to_dict()
-
-
-        eigenvalues: dict[str, Any] | list[float]
-        if isinstance(self.eigenvalues, ComplexVector):
-            eigenvalues = self.eigenvalues.to_dict()
-        elif isinstance(self.eigenvalues, BinaryArray):
-            eigenvalues = self.eigenvalues.to_dict()
-        else:
-            eigenvalues = self.eigenvalues
-
-
-
-
-        eigenvectors: dict[str, Any] | list[list[float]]
-        if isinstance(self.eigenvectors, ComplexMatrix):
-            eigenvectors = self.eigenvectors.to_dict()
-        elif isinstance(self.eigenvectors, DenseMatrix):
-            eigenvectors = self.eigenvectors.to_dict()
-        elif isinstance(self.eigenvectors, SparseMatrixInput):
-            eigenvectors = self.eigenvectors.to_dict()
-        elif isinstance(self.eigenvectors, BinaryArray):
-            eigenvectors = self.eigenvectors.to_dict()
-        else:
-            eigenvectors = []
-            for componentsschemas_matrix_input_type_4_item_data in self.eigenvectors:
-                componentsschemas_matrix_input_type_4_item = componentsschemas_matrix_input_type_4_item_data
-
-
-                eigenvectors.append(componentsschemas_matrix_input_type_4_item)
-
-
-
-
         forbidden = []
         for forbidden_item_data in self.forbidden:
             forbidden_item = forbidden_item_data.to_dict()
@@ -142,25 +108,15 @@ class RepairRequest:
 
 
 
-        gain: dict[str, Any] | list[list[float]]
-        if isinstance(self.gain, ComplexMatrix):
-            gain = self.gain.to_dict()
-        elif isinstance(self.gain, DenseMatrix):
-            gain = self.gain.to_dict()
-        elif isinstance(self.gain, SparseMatrixInput):
-            gain = self.gain.to_dict()
-        elif isinstance(self.gain, BinaryArray):
-            gain = self.gain.to_dict()
+        agents: dict[str, Any] | None | Unset
+        if isinstance(self.agents, Unset):
+            agents = UNSET
+        elif isinstance(self.agents, DiagonalAgents):
+            agents = self.agents.to_dict()
+        elif isinstance(self.agents, MatrixAgents):
+            agents = self.agents.to_dict()
         else:
-            gain = []
-            for componentsschemas_matrix_input_type_4_item_data in self.gain:
-                componentsschemas_matrix_input_type_4_item = componentsschemas_matrix_input_type_4_item_data
-
-
-                gain.append(componentsschemas_matrix_input_type_4_item)
-
-
-
+            agents = self.agents
 
         alpha = self.alpha
 
@@ -178,6 +134,49 @@ class RepairRequest:
         if not isinstance(self.certificate, Unset):
             certificate = self.certificate.value
 
+
+        design_id: None | str | Unset
+        if isinstance(self.design_id, Unset):
+            design_id = UNSET
+        else:
+            design_id = self.design_id
+
+        eigenvalues: dict[str, Any] | list[float] | None | Unset
+        if isinstance(self.eigenvalues, Unset):
+            eigenvalues = UNSET
+        elif isinstance(self.eigenvalues, ComplexVector):
+            eigenvalues = self.eigenvalues.to_dict()
+        elif isinstance(self.eigenvalues, BinaryArray):
+            eigenvalues = self.eigenvalues.to_dict()
+        elif isinstance(self.eigenvalues, list):
+            eigenvalues = self.eigenvalues
+
+
+        else:
+            eigenvalues = self.eigenvalues
+
+        eigenvectors: dict[str, Any] | list[list[float]] | None | Unset
+        if isinstance(self.eigenvectors, Unset):
+            eigenvectors = UNSET
+        elif isinstance(self.eigenvectors, ComplexMatrix):
+            eigenvectors = self.eigenvectors.to_dict()
+        elif isinstance(self.eigenvectors, DenseMatrix):
+            eigenvectors = self.eigenvectors.to_dict()
+        elif isinstance(self.eigenvectors, SparseMatrixInput):
+            eigenvectors = self.eigenvectors.to_dict()
+        elif isinstance(self.eigenvectors, BinaryArray):
+            eigenvectors = self.eigenvectors.to_dict()
+        elif isinstance(self.eigenvectors, list):
+            eigenvectors = []
+            for componentsschemas_matrix_input_type_4_item_data in self.eigenvectors:
+                componentsschemas_matrix_input_type_4_item = componentsschemas_matrix_input_type_4_item_data
+
+
+                eigenvectors.append(componentsschemas_matrix_input_type_4_item)
+
+
+        else:
+            eigenvectors = self.eigenvectors
 
         encoding: str | Unset = UNSET
         if not isinstance(self.encoding, Unset):
@@ -197,6 +196,29 @@ class RepairRequest:
 
         else:
             formation = self.formation
+
+        gain: dict[str, Any] | list[list[float]] | None | Unset
+        if isinstance(self.gain, Unset):
+            gain = UNSET
+        elif isinstance(self.gain, ComplexMatrix):
+            gain = self.gain.to_dict()
+        elif isinstance(self.gain, DenseMatrix):
+            gain = self.gain.to_dict()
+        elif isinstance(self.gain, SparseMatrixInput):
+            gain = self.gain.to_dict()
+        elif isinstance(self.gain, BinaryArray):
+            gain = self.gain.to_dict()
+        elif isinstance(self.gain, list):
+            gain = []
+            for componentsschemas_matrix_input_type_4_item_data in self.gain:
+                componentsschemas_matrix_input_type_4_item = componentsschemas_matrix_input_type_4_item_data
+
+
+                gain.append(componentsschemas_matrix_input_type_4_item)
+
+
+        else:
+            gain = self.gain
 
         hops = self.hops
 
@@ -222,22 +244,28 @@ class RepairRequest:
         field_dict: dict[str, Any] = {}
 
         field_dict.update({
-            "agents": agents,
-            "eigenvalues": eigenvalues,
-            "eigenvectors": eigenvectors,
             "forbidden": forbidden,
-            "gain": gain,
         })
+        if agents is not UNSET:
+            field_dict["agents"] = agents
         if alpha is not UNSET:
             field_dict["alpha"] = alpha
         if block_sizes is not UNSET:
             field_dict["block_sizes"] = block_sizes
         if certificate is not UNSET:
             field_dict["certificate"] = certificate
+        if design_id is not UNSET:
+            field_dict["design_id"] = design_id
+        if eigenvalues is not UNSET:
+            field_dict["eigenvalues"] = eigenvalues
+        if eigenvectors is not UNSET:
+            field_dict["eigenvectors"] = eigenvectors
         if encoding is not UNSET:
             field_dict["encoding"] = encoding
         if formation is not UNSET:
             field_dict["formation"] = formation
+        if gain is not UNSET:
+            field_dict["gain"] = gain
         if hops is not UNSET:
             field_dict["hops"] = hops
         if method is not UNSET:
@@ -264,113 +292,6 @@ class RepairRequest:
         from ..models.matrix_agents import MatrixAgents # noqa: PLC0415
         from ..models.sparse_matrix_input import SparseMatrixInput # noqa: PLC0415
         d = dict(src_dict)
-        def _parse_agents(data: object) -> DiagonalAgents | MatrixAgents:
-            try:
-                if not isinstance(data, dict):
-                    raise TypeError()
-                componentsschemas_agents_input_type_0 = DiagonalAgents.from_dict(data)
-
-
-
-                return componentsschemas_agents_input_type_0
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            if not isinstance(data, dict):
-                raise TypeError()
-            componentsschemas_agents_input_type_1 = MatrixAgents.from_dict(data)
-
-
-
-            return componentsschemas_agents_input_type_1
-
-        agents = _parse_agents(d.pop("agents"))
-
-
-        def _parse_eigenvalues(data: object) -> BinaryArray | ComplexVector | list[float]:
-            try:
-                if not isinstance(data, dict):
-                    raise TypeError()
-                componentsschemas_vector_input_type_0 = ComplexVector.from_dict(data)
-
-
-
-                return componentsschemas_vector_input_type_0
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            try:
-                if not isinstance(data, dict):
-                    raise TypeError()
-                componentsschemas_vector_input_type_1 = BinaryArray.from_dict(data)
-
-
-
-                return componentsschemas_vector_input_type_1
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            if not isinstance(data, list):
-                raise TypeError()
-            componentsschemas_vector_input_type_2 = cast(list[float], data)
-
-            return componentsschemas_vector_input_type_2
-
-        eigenvalues = _parse_eigenvalues(d.pop("eigenvalues"))
-
-
-        def _parse_eigenvectors(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput:
-            try:
-                if not isinstance(data, dict):
-                    raise TypeError()
-                componentsschemas_matrix_input_type_0 = ComplexMatrix.from_dict(data)
-
-
-
-                return componentsschemas_matrix_input_type_0
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            try:
-                if not isinstance(data, dict):
-                    raise TypeError()
-                componentsschemas_matrix_input_type_1 = DenseMatrix.from_dict(data)
-
-
-
-                return componentsschemas_matrix_input_type_1
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            try:
-                if not isinstance(data, dict):
-                    raise TypeError()
-                componentsschemas_matrix_input_type_2 = SparseMatrixInput.from_dict(data)
-
-
-
-                return componentsschemas_matrix_input_type_2
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            try:
-                if not isinstance(data, dict):
-                    raise TypeError()
-                componentsschemas_matrix_input_type_3 = BinaryArray.from_dict(data)
-
-
-
-                return componentsschemas_matrix_input_type_3
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            if not isinstance(data, list):
-                raise TypeError()
-            componentsschemas_matrix_input_type_4 = []
-            _componentsschemas_matrix_input_type_4 = data
-            for componentsschemas_matrix_input_type_4_item_data in (_componentsschemas_matrix_input_type_4):
-                componentsschemas_matrix_input_type_4_item = cast(list[float], componentsschemas_matrix_input_type_4_item_data)
-
-                componentsschemas_matrix_input_type_4.append(componentsschemas_matrix_input_type_4_item)
-
-            return componentsschemas_matrix_input_type_4
-
-        eigenvectors = _parse_eigenvectors(d.pop("eigenvectors"))
-
-
         forbidden = []
         _forbidden = d.pop("forbidden")
         for forbidden_item_data in (_forbidden):
@@ -381,59 +302,34 @@ class RepairRequest:
             forbidden.append(forbidden_item)
 
 
-        def _parse_gain(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput:
+        def _parse_agents(data: object) -> DiagonalAgents | MatrixAgents | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_0 = ComplexMatrix.from_dict(data)
+                componentsschemas_agents_input_type_0 = DiagonalAgents.from_dict(data)
 
 
 
-                return componentsschemas_matrix_input_type_0
+                return componentsschemas_agents_input_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_1 = DenseMatrix.from_dict(data)
+                componentsschemas_agents_input_type_1 = MatrixAgents.from_dict(data)
 
 
 
-                return componentsschemas_matrix_input_type_1
+                return componentsschemas_agents_input_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            try:
-                if not isinstance(data, dict):
-                    raise TypeError()
-                componentsschemas_matrix_input_type_2 = SparseMatrixInput.from_dict(data)
+            return cast(DiagonalAgents | MatrixAgents | None | Unset, data)
 
-
-
-                return componentsschemas_matrix_input_type_2
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            try:
-                if not isinstance(data, dict):
-                    raise TypeError()
-                componentsschemas_matrix_input_type_3 = BinaryArray.from_dict(data)
-
-
-
-                return componentsschemas_matrix_input_type_3
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            if not isinstance(data, list):
-                raise TypeError()
-            componentsschemas_matrix_input_type_4 = []
-            _componentsschemas_matrix_input_type_4 = data
-            for componentsschemas_matrix_input_type_4_item_data in (_componentsschemas_matrix_input_type_4):
-                componentsschemas_matrix_input_type_4_item = cast(list[float], componentsschemas_matrix_input_type_4_item_data)
-
-                componentsschemas_matrix_input_type_4.append(componentsschemas_matrix_input_type_4_item)
-
-            return componentsschemas_matrix_input_type_4
-
-        gain = _parse_gain(d.pop("gain"))
+        agents = _parse_agents(d.pop("agents", UNSET))
 
 
         alpha = d.pop("alpha", UNSET)
@@ -464,6 +360,117 @@ class RepairRequest:
             certificate = RepairRequestCertificate(_certificate)
 
 
+
+
+        def _parse_design_id(data: object) -> None | str | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(None | str | Unset, data)
+
+        design_id = _parse_design_id(d.pop("design_id", UNSET))
+
+
+        def _parse_eigenvalues(data: object) -> BinaryArray | ComplexVector | list[float] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_vector_input_type_0 = ComplexVector.from_dict(data)
+
+
+
+                return componentsschemas_vector_input_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_vector_input_type_1 = BinaryArray.from_dict(data)
+
+
+
+                return componentsschemas_vector_input_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                componentsschemas_vector_input_type_2 = cast(list[float], data)
+
+                return componentsschemas_vector_input_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(BinaryArray | ComplexVector | list[float] | None | Unset, data)
+
+        eigenvalues = _parse_eigenvalues(d.pop("eigenvalues", UNSET))
+
+
+        def _parse_eigenvectors(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrixInput | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_matrix_input_type_0 = ComplexMatrix.from_dict(data)
+
+
+
+                return componentsschemas_matrix_input_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_matrix_input_type_1 = DenseMatrix.from_dict(data)
+
+
+
+                return componentsschemas_matrix_input_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_matrix_input_type_2 = SparseMatrixInput.from_dict(data)
+
+
+
+                return componentsschemas_matrix_input_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_matrix_input_type_3 = BinaryArray.from_dict(data)
+
+
+
+                return componentsschemas_matrix_input_type_3
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                componentsschemas_matrix_input_type_4 = []
+                _componentsschemas_matrix_input_type_4 = data
+                for componentsschemas_matrix_input_type_4_item_data in (_componentsschemas_matrix_input_type_4):
+                    componentsschemas_matrix_input_type_4_item = cast(list[float], componentsschemas_matrix_input_type_4_item_data)
+
+                    componentsschemas_matrix_input_type_4.append(componentsschemas_matrix_input_type_4_item)
+
+                return componentsschemas_matrix_input_type_4
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrixInput | Unset, data)
+
+        eigenvectors = _parse_eigenvectors(d.pop("eigenvectors", UNSET))
 
 
         _encoding = d.pop("encoding", UNSET)
@@ -514,6 +521,69 @@ class RepairRequest:
         formation = _parse_formation(d.pop("formation", UNSET))
 
 
+        def _parse_gain(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrixInput | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_matrix_input_type_0 = ComplexMatrix.from_dict(data)
+
+
+
+                return componentsschemas_matrix_input_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_matrix_input_type_1 = DenseMatrix.from_dict(data)
+
+
+
+                return componentsschemas_matrix_input_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_matrix_input_type_2 = SparseMatrixInput.from_dict(data)
+
+
+
+                return componentsschemas_matrix_input_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_matrix_input_type_3 = BinaryArray.from_dict(data)
+
+
+
+                return componentsschemas_matrix_input_type_3
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                componentsschemas_matrix_input_type_4 = []
+                _componentsschemas_matrix_input_type_4 = data
+                for componentsschemas_matrix_input_type_4_item_data in (_componentsschemas_matrix_input_type_4):
+                    componentsschemas_matrix_input_type_4_item = cast(list[float], componentsschemas_matrix_input_type_4_item_data)
+
+                    componentsschemas_matrix_input_type_4.append(componentsschemas_matrix_input_type_4_item)
+
+                return componentsschemas_matrix_input_type_4
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrixInput | Unset, data)
+
+        gain = _parse_gain(d.pop("gain", UNSET))
+
+
         hops = d.pop("hops", UNSET)
 
         _method = d.pop("method", UNSET)
@@ -549,16 +619,17 @@ class RepairRequest:
         tol = d.pop("tol", UNSET)
 
         repair_request = cls(
-            agents=agents,
-            eigenvalues=eigenvalues,
-            eigenvectors=eigenvectors,
             forbidden=forbidden,
-            gain=gain,
+            agents=agents,
             alpha=alpha,
             block_sizes=block_sizes,
             certificate=certificate,
+            design_id=design_id,
+            eigenvalues=eigenvalues,
+            eigenvectors=eigenvectors,
             encoding=encoding,
             formation=formation,
+            gain=gain,
             hops=hops,
             method=method,
             output=output,

@@ -37,10 +37,12 @@ class SimulateRequest:
     trustworthy trajectory of a non-normal closed loop).
 
         Attributes:
-            design (DesignRequestRef): A design request, as it would be posted to its endpoint.
             t_final (float): Final time (the grid starts at 0).
             x0 (BinaryArray | ComplexVector | list[float]): A vector: {re, im}, a plain array of real numbers, or the binary
                 form.
+            design (DesignRequestRef | None | Unset): The request that makes the design (or give `design_id`).
+            design_id (None | str | Unset): Id of a kept design (an answer kept with `?keep=true`, or a succeeded job's id)
+                instead of `design`: its request is made again (docs/jobs.md).
             encoding (SimulateRequestEncoding | Unset): `json` (default): arrays as JSON numbers, complex ones as {re, im}.
                 `base64`: arrays in the binary form {dtype, shape, base64}. Default: SimulateRequestEncoding.JSON.
             method (SimulateRequestMethod | Unset): How to compute the states: `auto` picks the exact closed form or modal
@@ -54,9 +56,10 @@ class SimulateRequest:
                 states no maximum. Default: 201.
      """
 
-    design: DesignRequestRef
     t_final: float
     x0: BinaryArray | ComplexVector | list[float]
+    design: DesignRequestRef | None | Unset = UNSET
+    design_id: None | str | Unset = UNSET
     encoding: SimulateRequestEncoding | Unset = SimulateRequestEncoding.JSON
     method: SimulateRequestMethod | Unset = SimulateRequestMethod.AUTO
     render: Literal['svg'] | None | Unset = UNSET
@@ -70,8 +73,6 @@ class SimulateRequest:
         from ..models.binary_array import BinaryArray # noqa: PLC0415
         from ..models.complex_vector import ComplexVector # noqa: PLC0415
         from ..models.design_request_ref import DesignRequestRef # noqa: PLC0415
-        design = self.design.to_dict()
-
         t_final = self.t_final
 
         x0: dict[str, Any] | list[float]
@@ -84,6 +85,20 @@ class SimulateRequest:
 
 
 
+
+        design: dict[str, Any] | None | Unset
+        if isinstance(self.design, Unset):
+            design = UNSET
+        elif isinstance(self.design, DesignRequestRef):
+            design = self.design.to_dict()
+        else:
+            design = self.design
+
+        design_id: None | str | Unset
+        if isinstance(self.design_id, Unset):
+            design_id = UNSET
+        else:
+            design_id = self.design_id
 
         encoding: str | Unset = UNSET
         if not isinstance(self.encoding, Unset):
@@ -107,10 +122,13 @@ class SimulateRequest:
         field_dict: dict[str, Any] = {}
 
         field_dict.update({
-            "design": design,
             "t_final": t_final,
             "x0": x0,
         })
+        if design is not UNSET:
+            field_dict["design"] = design
+        if design_id is not UNSET:
+            field_dict["design_id"] = design_id
         if encoding is not UNSET:
             field_dict["encoding"] = encoding
         if method is not UNSET:
@@ -130,11 +148,6 @@ class SimulateRequest:
         from ..models.complex_vector import ComplexVector # noqa: PLC0415
         from ..models.design_request_ref import DesignRequestRef # noqa: PLC0415
         d = dict(src_dict)
-        design = DesignRequestRef.from_dict(d.pop("design"))
-
-
-
-
         t_final = d.pop("t_final")
 
         def _parse_x0(data: object) -> BinaryArray | ComplexVector | list[float]:
@@ -165,6 +178,36 @@ class SimulateRequest:
             return componentsschemas_vector_input_type_2
 
         x0 = _parse_x0(d.pop("x0"))
+
+
+        def _parse_design(data: object) -> DesignRequestRef | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                design_type_0 = DesignRequestRef.from_dict(data)
+
+
+
+                return design_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(DesignRequestRef | None | Unset, data)
+
+        design = _parse_design(d.pop("design", UNSET))
+
+
+        def _parse_design_id(data: object) -> None | str | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(None | str | Unset, data)
+
+        design_id = _parse_design_id(d.pop("design_id", UNSET))
 
 
         _encoding = d.pop("encoding", UNSET)
@@ -204,9 +247,10 @@ class SimulateRequest:
         samples = d.pop("samples", UNSET)
 
         simulate_request = cls(
-            design=design,
             t_final=t_final,
             x0=x0,
+            design=design,
+            design_id=design_id,
             encoding=encoding,
             method=method,
             render=render,

@@ -12,6 +12,7 @@ from ...models.affine_request import AffineRequest
 from ...models.affine_response import AffineResponse
 from ...models.http_validation_error import HTTPValidationError
 from ...models.problem import Problem
+from ...types import UNSET, Unset
 from typing import cast
 
 
@@ -19,6 +20,7 @@ from typing import cast
 def _get_kwargs(
     *,
     body: AffineRequest,
+    keep: bool | Unset = False,
 
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
@@ -26,11 +28,18 @@ def _get_kwargs(
 
     
 
-    
+    params: dict[str, Any] = {}
+
+    params["keep"] = keep
+
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
+
 
     _kwargs: dict[str, Any] = {
         "method": "post",
         "url": "/v1/formations/affine",
+        "params": params,
     }
 
     _kwargs["json"] = body.to_dict()
@@ -121,6 +130,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
     body: AffineRequest,
+    keep: bool | Unset = False,
 
 ) -> Response[AffineResponse | HTTPValidationError | Problem | Problem]:
     """ Formations in 2-D and 3-D: barycentric anchors, pinned leaders
@@ -133,6 +143,9 @@ def sync_detailed(
     leave agents without anchors a 422 `infeasible` naming them.
 
     Args:
+        keep (bool | Unset): Keep the answer and its request in the job store: the answer carries
+            `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies
+            take `design_id` instead of the request (docs/jobs.md). Default: False.
         body (AffineRequest): A formation of real points in 2-D or 3-D: d + 1 leaders, barycentric
             anchors.
 
@@ -147,6 +160,7 @@ def sync_detailed(
 
     kwargs = _get_kwargs(
         body=body,
+keep=keep,
 
     )
 
@@ -160,6 +174,7 @@ def sync(
     *,
     client: AuthenticatedClient,
     body: AffineRequest,
+    keep: bool | Unset = False,
 
 ) -> AffineResponse | HTTPValidationError | Problem | Problem | None:
     """ Formations in 2-D and 3-D: barycentric anchors, pinned leaders
@@ -172,6 +187,9 @@ def sync(
     leave agents without anchors a 422 `infeasible` naming them.
 
     Args:
+        keep (bool | Unset): Keep the answer and its request in the job store: the answer carries
+            `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies
+            take `design_id` instead of the request (docs/jobs.md). Default: False.
         body (AffineRequest): A formation of real points in 2-D or 3-D: d + 1 leaders, barycentric
             anchors.
 
@@ -187,6 +205,7 @@ def sync(
     return sync_detailed(
         client=client,
 body=body,
+keep=keep,
 
     ).parsed
 
@@ -194,6 +213,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
     body: AffineRequest,
+    keep: bool | Unset = False,
 
 ) -> Response[AffineResponse | HTTPValidationError | Problem | Problem]:
     """ Formations in 2-D and 3-D: barycentric anchors, pinned leaders
@@ -206,6 +226,9 @@ async def asyncio_detailed(
     leave agents without anchors a 422 `infeasible` naming them.
 
     Args:
+        keep (bool | Unset): Keep the answer and its request in the job store: the answer carries
+            `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies
+            take `design_id` instead of the request (docs/jobs.md). Default: False.
         body (AffineRequest): A formation of real points in 2-D or 3-D: d + 1 leaders, barycentric
             anchors.
 
@@ -220,6 +243,7 @@ async def asyncio_detailed(
 
     kwargs = _get_kwargs(
         body=body,
+keep=keep,
 
     )
 
@@ -233,6 +257,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
     body: AffineRequest,
+    keep: bool | Unset = False,
 
 ) -> AffineResponse | HTTPValidationError | Problem | Problem | None:
     """ Formations in 2-D and 3-D: barycentric anchors, pinned leaders
@@ -245,6 +270,9 @@ async def asyncio(
     leave agents without anchors a 422 `infeasible` naming them.
 
     Args:
+        keep (bool | Unset): Keep the answer and its request in the job store: the answer carries
+            `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies
+            take `design_id` instead of the request (docs/jobs.md). Default: False.
         body (AffineRequest): A formation of real points in 2-D or 3-D: d + 1 leaders, barycentric
             anchors.
 
@@ -260,5 +288,6 @@ async def asyncio(
     return (await asyncio_detailed(
         client=client,
 body=body,
+keep=keep,
 
     )).parsed

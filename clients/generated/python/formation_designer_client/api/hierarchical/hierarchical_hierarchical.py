@@ -12,6 +12,7 @@ from ...models.design_response import DesignResponse
 from ...models.hierarchical_request import HierarchicalRequest
 from ...models.http_validation_error import HTTPValidationError
 from ...models.problem import Problem
+from ...types import UNSET, Unset
 from typing import cast
 
 
@@ -19,6 +20,7 @@ from typing import cast
 def _get_kwargs(
     *,
     body: HierarchicalRequest,
+    keep: bool | Unset = False,
 
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
@@ -26,11 +28,18 @@ def _get_kwargs(
 
     
 
-    
+    params: dict[str, Any] = {}
+
+    params["keep"] = keep
+
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
+
 
     _kwargs: dict[str, Any] = {
         "method": "post",
         "url": "/v1/hierarchical",
+        "params": params,
     }
 
     _kwargs["json"] = body.to_dict()
@@ -121,6 +130,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
     body: HierarchicalRequest,
+    keep: bool | Unset = False,
 
 ) -> Response[DesignResponse | HTTPValidationError | Problem | Problem]:
     """ Hierarchical synthesis (Section V)
@@ -128,6 +138,9 @@ def sync_detailed(
      Groups converge to their local shapes, leaders to theirs; O(n) and sparse.
 
     Args:
+        keep (bool | Unset): Keep the answer and its request in the job store: the answer carries
+            `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies
+            take `design_id` instead of the request (docs/jobs.md). Default: False.
         body (HierarchicalRequest): Groups with leaders: each group converges to its local shape,
             leaders to theirs.
 
@@ -142,6 +155,7 @@ def sync_detailed(
 
     kwargs = _get_kwargs(
         body=body,
+keep=keep,
 
     )
 
@@ -155,6 +169,7 @@ def sync(
     *,
     client: AuthenticatedClient,
     body: HierarchicalRequest,
+    keep: bool | Unset = False,
 
 ) -> DesignResponse | HTTPValidationError | Problem | Problem | None:
     """ Hierarchical synthesis (Section V)
@@ -162,6 +177,9 @@ def sync(
      Groups converge to their local shapes, leaders to theirs; O(n) and sparse.
 
     Args:
+        keep (bool | Unset): Keep the answer and its request in the job store: the answer carries
+            `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies
+            take `design_id` instead of the request (docs/jobs.md). Default: False.
         body (HierarchicalRequest): Groups with leaders: each group converges to its local shape,
             leaders to theirs.
 
@@ -177,6 +195,7 @@ def sync(
     return sync_detailed(
         client=client,
 body=body,
+keep=keep,
 
     ).parsed
 
@@ -184,6 +203,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
     body: HierarchicalRequest,
+    keep: bool | Unset = False,
 
 ) -> Response[DesignResponse | HTTPValidationError | Problem | Problem]:
     """ Hierarchical synthesis (Section V)
@@ -191,6 +211,9 @@ async def asyncio_detailed(
      Groups converge to their local shapes, leaders to theirs; O(n) and sparse.
 
     Args:
+        keep (bool | Unset): Keep the answer and its request in the job store: the answer carries
+            `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies
+            take `design_id` instead of the request (docs/jobs.md). Default: False.
         body (HierarchicalRequest): Groups with leaders: each group converges to its local shape,
             leaders to theirs.
 
@@ -205,6 +228,7 @@ async def asyncio_detailed(
 
     kwargs = _get_kwargs(
         body=body,
+keep=keep,
 
     )
 
@@ -218,6 +242,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
     body: HierarchicalRequest,
+    keep: bool | Unset = False,
 
 ) -> DesignResponse | HTTPValidationError | Problem | Problem | None:
     """ Hierarchical synthesis (Section V)
@@ -225,6 +250,9 @@ async def asyncio(
      Groups converge to their local shapes, leaders to theirs; O(n) and sparse.
 
     Args:
+        keep (bool | Unset): Keep the answer and its request in the job store: the answer carries
+            `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies
+            take `design_id` instead of the request (docs/jobs.md). Default: False.
         body (HierarchicalRequest): Groups with leaders: each group converges to its local shape,
             leaders to theirs.
 
@@ -240,5 +268,6 @@ async def asyncio(
     return (await asyncio_detailed(
         client=client,
 body=body,
+keep=keep,
 
     )).parsed

@@ -12,6 +12,7 @@ from ...models.http_validation_error import HTTPValidationError
 from ...models.problem import Problem
 from ...models.repair_request import RepairRequest
 from ...models.repair_response import RepairResponse
+from ...types import UNSET, Unset
 from typing import cast
 
 
@@ -19,6 +20,7 @@ from typing import cast
 def _get_kwargs(
     *,
     body: RepairRequest,
+    keep: bool | Unset = False,
 
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
@@ -26,11 +28,18 @@ def _get_kwargs(
 
     
 
-    
+    params: dict[str, Any] = {}
+
+    params["keep"] = keep
+
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
+
 
     _kwargs: dict[str, Any] = {
         "method": "post",
         "url": "/v1/repair",
+        "params": params,
     }
 
     _kwargs["json"] = body.to_dict()
@@ -121,6 +130,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
     body: RepairRequest,
+    keep: bool | Unset = False,
 
 ) -> Response[HTTPValidationError | Problem | Problem | RepairResponse]:
     """ Remove forbidden edges from a gain
@@ -132,6 +142,9 @@ def sync_detailed(
     carries no guarantee.
 
     Args:
+        keep (bool | Unset): Keep the answer and its request in the job store: the answer carries
+            `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies
+            take `design_id` instead of the request (docs/jobs.md). Default: False.
         body (RepairRequest): A gain, the eigenstructure it assigned, and the edges that must
             disappear.
 
@@ -146,6 +159,7 @@ def sync_detailed(
 
     kwargs = _get_kwargs(
         body=body,
+keep=keep,
 
     )
 
@@ -159,6 +173,7 @@ def sync(
     *,
     client: AuthenticatedClient,
     body: RepairRequest,
+    keep: bool | Unset = False,
 
 ) -> HTTPValidationError | Problem | Problem | RepairResponse | None:
     """ Remove forbidden edges from a gain
@@ -170,6 +185,9 @@ def sync(
     carries no guarantee.
 
     Args:
+        keep (bool | Unset): Keep the answer and its request in the job store: the answer carries
+            `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies
+            take `design_id` instead of the request (docs/jobs.md). Default: False.
         body (RepairRequest): A gain, the eigenstructure it assigned, and the edges that must
             disappear.
 
@@ -185,6 +203,7 @@ def sync(
     return sync_detailed(
         client=client,
 body=body,
+keep=keep,
 
     ).parsed
 
@@ -192,6 +211,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
     body: RepairRequest,
+    keep: bool | Unset = False,
 
 ) -> Response[HTTPValidationError | Problem | Problem | RepairResponse]:
     """ Remove forbidden edges from a gain
@@ -203,6 +223,9 @@ async def asyncio_detailed(
     carries no guarantee.
 
     Args:
+        keep (bool | Unset): Keep the answer and its request in the job store: the answer carries
+            `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies
+            take `design_id` instead of the request (docs/jobs.md). Default: False.
         body (RepairRequest): A gain, the eigenstructure it assigned, and the edges that must
             disappear.
 
@@ -217,6 +240,7 @@ async def asyncio_detailed(
 
     kwargs = _get_kwargs(
         body=body,
+keep=keep,
 
     )
 
@@ -230,6 +254,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
     body: RepairRequest,
+    keep: bool | Unset = False,
 
 ) -> HTTPValidationError | Problem | Problem | RepairResponse | None:
     """ Remove forbidden edges from a gain
@@ -241,6 +266,9 @@ async def asyncio(
     carries no guarantee.
 
     Args:
+        keep (bool | Unset): Keep the answer and its request in the job store: the answer carries
+            `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies
+            take `design_id` instead of the request (docs/jobs.md). Default: False.
         body (RepairRequest): A gain, the eigenstructure it assigned, and the edges that must
             disappear.
 
@@ -256,5 +284,6 @@ async def asyncio(
     return (await asyncio_detailed(
         client=client,
 body=body,
+keep=keep,
 
     )).parsed

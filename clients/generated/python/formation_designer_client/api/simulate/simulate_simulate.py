@@ -12,6 +12,7 @@ from ...models.http_validation_error import HTTPValidationError
 from ...models.problem import Problem
 from ...models.simulate_request import SimulateRequest
 from ...models.simulate_response import SimulateResponse
+from ...types import UNSET, Unset
 from typing import cast
 
 
@@ -19,6 +20,7 @@ from typing import cast
 def _get_kwargs(
     *,
     body: SimulateRequest,
+    keep: bool | Unset = False,
 
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
@@ -26,11 +28,18 @@ def _get_kwargs(
 
     
 
-    
+    params: dict[str, Any] = {}
+
+    params["keep"] = keep
+
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
+
 
     _kwargs: dict[str, Any] = {
         "method": "post",
         "url": "/v1/simulate",
+        "params": params,
     }
 
     _kwargs["json"] = body.to_dict()
@@ -121,6 +130,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
     body: SimulateRequest,
+    keep: bool | Unset = False,
 
 ) -> Response[HTTPValidationError | Problem | Problem | SimulateResponse]:
     """ Simulate a design
@@ -128,6 +138,9 @@ def sync_detailed(
      Exact trajectories for linear designs, an ODE for the rigid formation (docs/theory.md §9).
 
     Args:
+        keep (bool | Unset): Keep the answer and its request in the job store: the answer carries
+            `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies
+            take `design_id` instead of the request (docs/jobs.md). Default: False.
         body (SimulateRequest): A design (given by the request that makes it), an initial state
             and a time grid.
 
@@ -147,6 +160,7 @@ def sync_detailed(
 
     kwargs = _get_kwargs(
         body=body,
+keep=keep,
 
     )
 
@@ -160,6 +174,7 @@ def sync(
     *,
     client: AuthenticatedClient,
     body: SimulateRequest,
+    keep: bool | Unset = False,
 
 ) -> HTTPValidationError | Problem | Problem | SimulateResponse | None:
     """ Simulate a design
@@ -167,6 +182,9 @@ def sync(
      Exact trajectories for linear designs, an ODE for the rigid formation (docs/theory.md §9).
 
     Args:
+        keep (bool | Unset): Keep the answer and its request in the job store: the answer carries
+            `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies
+            take `design_id` instead of the request (docs/jobs.md). Default: False.
         body (SimulateRequest): A design (given by the request that makes it), an initial state
             and a time grid.
 
@@ -187,6 +205,7 @@ def sync(
     return sync_detailed(
         client=client,
 body=body,
+keep=keep,
 
     ).parsed
 
@@ -194,6 +213,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
     body: SimulateRequest,
+    keep: bool | Unset = False,
 
 ) -> Response[HTTPValidationError | Problem | Problem | SimulateResponse]:
     """ Simulate a design
@@ -201,6 +221,9 @@ async def asyncio_detailed(
      Exact trajectories for linear designs, an ODE for the rigid formation (docs/theory.md §9).
 
     Args:
+        keep (bool | Unset): Keep the answer and its request in the job store: the answer carries
+            `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies
+            take `design_id` instead of the request (docs/jobs.md). Default: False.
         body (SimulateRequest): A design (given by the request that makes it), an initial state
             and a time grid.
 
@@ -220,6 +243,7 @@ async def asyncio_detailed(
 
     kwargs = _get_kwargs(
         body=body,
+keep=keep,
 
     )
 
@@ -233,6 +257,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
     body: SimulateRequest,
+    keep: bool | Unset = False,
 
 ) -> HTTPValidationError | Problem | Problem | SimulateResponse | None:
     """ Simulate a design
@@ -240,6 +265,9 @@ async def asyncio(
      Exact trajectories for linear designs, an ODE for the rigid formation (docs/theory.md §9).
 
     Args:
+        keep (bool | Unset): Keep the answer and its request in the job store: the answer carries
+            `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies
+            take `design_id` instead of the request (docs/jobs.md). Default: False.
         body (SimulateRequest): A design (given by the request that makes it), an initial state
             and a time grid.
 
@@ -260,5 +288,6 @@ async def asyncio(
     return (await asyncio_detailed(
         client=client,
 body=body,
+keep=keep,
 
     )).parsed

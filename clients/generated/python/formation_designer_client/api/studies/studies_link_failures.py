@@ -12,6 +12,7 @@ from ...models.http_validation_error import HTTPValidationError
 from ...models.link_failure_request import LinkFailureRequest
 from ...models.link_failure_response import LinkFailureResponse
 from ...models.problem import Problem
+from ...types import UNSET, Unset
 from typing import cast
 
 
@@ -19,6 +20,7 @@ from typing import cast
 def _get_kwargs(
     *,
     body: LinkFailureRequest,
+    keep: bool | Unset = False,
 
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
@@ -26,11 +28,18 @@ def _get_kwargs(
 
     
 
-    
+    params: dict[str, Any] = {}
+
+    params["keep"] = keep
+
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
+
 
     _kwargs: dict[str, Any] = {
         "method": "post",
         "url": "/v1/studies/link-failures",
+        "params": params,
     }
 
     _kwargs["json"] = body.to_dict()
@@ -121,6 +130,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
     body: LinkFailureRequest,
+    keep: bool | Unset = False,
 
 ) -> Response[HTTPValidationError | Problem | LinkFailureResponse | Problem]:
     """ Link-failure robustness of a design
@@ -131,6 +141,9 @@ def sync_detailed(
     pool, or on the Dask cluster FORMATION_DASK_ADDRESS names.
 
     Args:
+        keep (bool | Unset): Keep the answer and its request in the job store: the answer carries
+            `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies
+            take `design_id` instead of the request (docs/jobs.md). Default: False.
         body (LinkFailureRequest): A Problem 1 design (the request that makes it) and which
             failure sets to study.
 
@@ -145,6 +158,7 @@ def sync_detailed(
 
     kwargs = _get_kwargs(
         body=body,
+keep=keep,
 
     )
 
@@ -158,6 +172,7 @@ def sync(
     *,
     client: AuthenticatedClient,
     body: LinkFailureRequest,
+    keep: bool | Unset = False,
 
 ) -> HTTPValidationError | Problem | LinkFailureResponse | Problem | None:
     """ Link-failure robustness of a design
@@ -168,6 +183,9 @@ def sync(
     pool, or on the Dask cluster FORMATION_DASK_ADDRESS names.
 
     Args:
+        keep (bool | Unset): Keep the answer and its request in the job store: the answer carries
+            `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies
+            take `design_id` instead of the request (docs/jobs.md). Default: False.
         body (LinkFailureRequest): A Problem 1 design (the request that makes it) and which
             failure sets to study.
 
@@ -183,6 +201,7 @@ def sync(
     return sync_detailed(
         client=client,
 body=body,
+keep=keep,
 
     ).parsed
 
@@ -190,6 +209,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
     body: LinkFailureRequest,
+    keep: bool | Unset = False,
 
 ) -> Response[HTTPValidationError | Problem | LinkFailureResponse | Problem]:
     """ Link-failure robustness of a design
@@ -200,6 +220,9 @@ async def asyncio_detailed(
     pool, or on the Dask cluster FORMATION_DASK_ADDRESS names.
 
     Args:
+        keep (bool | Unset): Keep the answer and its request in the job store: the answer carries
+            `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies
+            take `design_id` instead of the request (docs/jobs.md). Default: False.
         body (LinkFailureRequest): A Problem 1 design (the request that makes it) and which
             failure sets to study.
 
@@ -214,6 +237,7 @@ async def asyncio_detailed(
 
     kwargs = _get_kwargs(
         body=body,
+keep=keep,
 
     )
 
@@ -227,6 +251,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
     body: LinkFailureRequest,
+    keep: bool | Unset = False,
 
 ) -> HTTPValidationError | Problem | LinkFailureResponse | Problem | None:
     """ Link-failure robustness of a design
@@ -237,6 +262,9 @@ async def asyncio(
     pool, or on the Dask cluster FORMATION_DASK_ADDRESS names.
 
     Args:
+        keep (bool | Unset): Keep the answer and its request in the job store: the answer carries
+            `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies
+            take `design_id` instead of the request (docs/jobs.md). Default: False.
         body (LinkFailureRequest): A Problem 1 design (the request that makes it) and which
             failure sets to study.
 
@@ -252,5 +280,6 @@ async def asyncio(
     return (await asyncio_detailed(
         client=client,
 body=body,
+keep=keep,
 
     )).parsed

@@ -12,6 +12,7 @@ from ...models.eigenvalues_request import EigenvaluesRequest
 from ...models.eigenvalues_response import EigenvaluesResponse
 from ...models.http_validation_error import HTTPValidationError
 from ...models.problem import Problem
+from ...types import UNSET, Unset
 from typing import cast
 
 
@@ -19,6 +20,7 @@ from typing import cast
 def _get_kwargs(
     *,
     body: EigenvaluesRequest,
+    keep: bool | Unset = False,
 
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
@@ -26,11 +28,18 @@ def _get_kwargs(
 
     
 
-    
+    params: dict[str, Any] = {}
+
+    params["keep"] = keep
+
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
+
 
     _kwargs: dict[str, Any] = {
         "method": "post",
         "url": "/v1/topology/eigenvalues",
+        "params": params,
     }
 
     _kwargs["json"] = body.to_dict()
@@ -121,6 +130,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
     body: EigenvaluesRequest,
+    keep: bool | Unset = False,
 
 ) -> Response[EigenvaluesResponse | HTTPValidationError | Problem | Problem]:
     """ Choose eigenvalues for requested zeros (convex)
@@ -130,6 +140,9 @@ def sync_detailed(
     Infeasible requests are a 422 `infeasible` naming the conflicting constraints.
 
     Args:
+        keep (bool | Unset): Keep the answer and its request in the job store: the answer carries
+            `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies
+            take `design_id` instead of the request (docs/jobs.md). Default: False.
         body (EigenvaluesRequest): Choose eigenvalues for fixed eigenvectors by convex
             optimisation (docs/theory.md §6).
 
@@ -144,6 +157,7 @@ def sync_detailed(
 
     kwargs = _get_kwargs(
         body=body,
+keep=keep,
 
     )
 
@@ -157,6 +171,7 @@ def sync(
     *,
     client: AuthenticatedClient,
     body: EigenvaluesRequest,
+    keep: bool | Unset = False,
 
 ) -> EigenvaluesResponse | HTTPValidationError | Problem | Problem | None:
     """ Choose eigenvalues for requested zeros (convex)
@@ -166,6 +181,9 @@ def sync(
     Infeasible requests are a 422 `infeasible` naming the conflicting constraints.
 
     Args:
+        keep (bool | Unset): Keep the answer and its request in the job store: the answer carries
+            `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies
+            take `design_id` instead of the request (docs/jobs.md). Default: False.
         body (EigenvaluesRequest): Choose eigenvalues for fixed eigenvectors by convex
             optimisation (docs/theory.md §6).
 
@@ -181,6 +199,7 @@ def sync(
     return sync_detailed(
         client=client,
 body=body,
+keep=keep,
 
     ).parsed
 
@@ -188,6 +207,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
     body: EigenvaluesRequest,
+    keep: bool | Unset = False,
 
 ) -> Response[EigenvaluesResponse | HTTPValidationError | Problem | Problem]:
     """ Choose eigenvalues for requested zeros (convex)
@@ -197,6 +217,9 @@ async def asyncio_detailed(
     Infeasible requests are a 422 `infeasible` naming the conflicting constraints.
 
     Args:
+        keep (bool | Unset): Keep the answer and its request in the job store: the answer carries
+            `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies
+            take `design_id` instead of the request (docs/jobs.md). Default: False.
         body (EigenvaluesRequest): Choose eigenvalues for fixed eigenvectors by convex
             optimisation (docs/theory.md §6).
 
@@ -211,6 +234,7 @@ async def asyncio_detailed(
 
     kwargs = _get_kwargs(
         body=body,
+keep=keep,
 
     )
 
@@ -224,6 +248,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
     body: EigenvaluesRequest,
+    keep: bool | Unset = False,
 
 ) -> EigenvaluesResponse | HTTPValidationError | Problem | Problem | None:
     """ Choose eigenvalues for requested zeros (convex)
@@ -233,6 +258,9 @@ async def asyncio(
     Infeasible requests are a 422 `infeasible` naming the conflicting constraints.
 
     Args:
+        keep (bool | Unset): Keep the answer and its request in the job store: the answer carries
+            `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies
+            take `design_id` instead of the request (docs/jobs.md). Default: False.
         body (EigenvaluesRequest): Choose eigenvalues for fixed eigenvectors by convex
             optimisation (docs/theory.md §6).
 
@@ -248,5 +276,6 @@ async def asyncio(
     return (await asyncio_detailed(
         client=client,
 body=body,
+keep=keep,
 
     )).parsed

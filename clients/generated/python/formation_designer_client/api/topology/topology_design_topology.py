@@ -12,6 +12,7 @@ from ...models.design_response import DesignResponse
 from ...models.http_validation_error import HTTPValidationError
 from ...models.problem import Problem
 from ...models.topology_design_request import TopologyDesignRequest
+from ...types import UNSET, Unset
 from typing import cast
 
 
@@ -19,6 +20,7 @@ from typing import cast
 def _get_kwargs(
     *,
     body: TopologyDesignRequest,
+    keep: bool | Unset = False,
 
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
@@ -26,11 +28,18 @@ def _get_kwargs(
 
     
 
-    
+    params: dict[str, Any] = {}
+
+    params["keep"] = keep
+
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
+
 
     _kwargs: dict[str, Any] = {
         "method": "post",
         "url": "/v1/topology/design",
+        "params": params,
     }
 
     _kwargs["json"] = body.to_dict()
@@ -121,6 +130,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
     body: TopologyDesignRequest,
+    keep: bool | Unset = False,
 
 ) -> Response[DesignResponse | HTTPValidationError | Problem | Problem]:
     """ Design a certified gain inside an allowed edge set
@@ -132,6 +142,9 @@ def sync_detailed(
     No spanning tree in the allowed graph is a 422 `infeasible`.
 
     Args:
+        keep (bool | Unset): Keep the answer and its request in the job store: the answer carries
+            `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies
+            take `design_id` instead of the request (docs/jobs.md). Default: False.
         body (TopologyDesignRequest): Design a certified formation gain inside an allowed edge set
             (docs/theory.md §6).
 
@@ -146,6 +159,7 @@ def sync_detailed(
 
     kwargs = _get_kwargs(
         body=body,
+keep=keep,
 
     )
 
@@ -159,6 +173,7 @@ def sync(
     *,
     client: AuthenticatedClient,
     body: TopologyDesignRequest,
+    keep: bool | Unset = False,
 
 ) -> DesignResponse | HTTPValidationError | Problem | Problem | None:
     """ Design a certified gain inside an allowed edge set
@@ -170,6 +185,9 @@ def sync(
     No spanning tree in the allowed graph is a 422 `infeasible`.
 
     Args:
+        keep (bool | Unset): Keep the answer and its request in the job store: the answer carries
+            `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies
+            take `design_id` instead of the request (docs/jobs.md). Default: False.
         body (TopologyDesignRequest): Design a certified formation gain inside an allowed edge set
             (docs/theory.md §6).
 
@@ -185,6 +203,7 @@ def sync(
     return sync_detailed(
         client=client,
 body=body,
+keep=keep,
 
     ).parsed
 
@@ -192,6 +211,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
     body: TopologyDesignRequest,
+    keep: bool | Unset = False,
 
 ) -> Response[DesignResponse | HTTPValidationError | Problem | Problem]:
     """ Design a certified gain inside an allowed edge set
@@ -203,6 +223,9 @@ async def asyncio_detailed(
     No spanning tree in the allowed graph is a 422 `infeasible`.
 
     Args:
+        keep (bool | Unset): Keep the answer and its request in the job store: the answer carries
+            `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies
+            take `design_id` instead of the request (docs/jobs.md). Default: False.
         body (TopologyDesignRequest): Design a certified formation gain inside an allowed edge set
             (docs/theory.md §6).
 
@@ -217,6 +240,7 @@ async def asyncio_detailed(
 
     kwargs = _get_kwargs(
         body=body,
+keep=keep,
 
     )
 
@@ -230,6 +254,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
     body: TopologyDesignRequest,
+    keep: bool | Unset = False,
 
 ) -> DesignResponse | HTTPValidationError | Problem | Problem | None:
     """ Design a certified gain inside an allowed edge set
@@ -241,6 +266,9 @@ async def asyncio(
     No spanning tree in the allowed graph is a 422 `infeasible`.
 
     Args:
+        keep (bool | Unset): Keep the answer and its request in the job store: the answer carries
+            `Design-Id` and `Location: /v1/designs/{id}`, and /v1/simulate, /v1/repair and the studies
+            take `design_id` instead of the request (docs/jobs.md). Default: False.
         body (TopologyDesignRequest): Design a certified formation gain inside an allowed edge set
             (docs/theory.md §6).
 
@@ -256,5 +284,6 @@ async def asyncio(
     return (await asyncio_detailed(
         client=client,
 body=body,
+keep=keep,
 
     )).parsed
