@@ -15,7 +15,7 @@ from fastapi.responses import Response
 from . import designs, wire
 from .body import ParsedBody, json_body, request_body_doc
 from .endpoints import ENDPOINTS, Endpoint
-from .errors import PROBLEM_RESPONSES
+from .errors import PROBLEM_CONTENT, PROBLEM_RESPONSES
 from .openapi import media_examples
 from .responses import json_response
 from .settings import Settings, SettingsDep
@@ -70,6 +70,22 @@ async def kept_response(endpoint: Endpoint, body: ParsedBody[Any], settings: Set
     return Response(answer, media_type="application/json", headers=headers)
 
 
+#: the answer of a request whose design_id names no kept design
+_NO_DESIGN = {
+    404: {
+        "description": "design_id names no kept design (not_found): expired or never kept.",
+        "content": PROBLEM_CONTENT,
+    }
+}
+
+
+def _responses(e: Endpoint) -> dict[int | str, dict[str, Any]]:
+    """The documented error answers of a row (404 when it takes a design_id)."""
+    if "design_id" in e.request.model_fields:
+        return {**PROBLEM_RESPONSES, **_NO_DESIGN}
+    return PROBLEM_RESPONSES
+
+
 def _routers() -> tuple[APIRouter, ...]:
     routers: dict[str, APIRouter] = {}
     for e in ENDPOINTS:
@@ -79,7 +95,7 @@ def _routers() -> tuple[APIRouter, ...]:
             route(e),
             methods=["POST"],
             response_model=e.response,
-            responses=PROBLEM_RESPONSES,
+            responses=_responses(e),
             summary=e.summary,
             description=e.description,
             name=e.name,

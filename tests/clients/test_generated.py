@@ -150,8 +150,9 @@ def _call_every_operation(generated, client) -> None:
     examples = [e.to_dict() for e in listed.examples]
     called: dict[str, int] = {}
     jobs = {op: m for op, m in operations.items() if _route(m)[1].startswith("/v1/jobs")}
+    job_id = None
     if jobs:
-        _call_job_operations(jobs, client, examples)
+        job_id = _call_job_operations(jobs, client, examples)
         called.update(dict.fromkeys(jobs, 1))
     for op_name, module in sorted(operations.items()):
         if op_name in jobs:
@@ -162,6 +163,15 @@ def _call_every_operation(generated, client) -> None:
             assert response.status_code == 200, response.content[:300]
             assert response.parsed.to_dict() == next(e for e in examples if e["name"] == "square")
             missing = module.sync_detailed(client=client, name="no-such-example")
+            assert missing.status_code == 404 and missing.parsed.code == "not_found"
+            called[op_name] = 1
+        elif method == "GET" and "{design_id}" in path:
+            # a succeeded job is a kept design: its request and its answer
+            assert job_id is not None, "kept designs need the jobs flow"
+            response = module.sync_detailed(client=client, design_id=job_id)
+            assert response.status_code == 200, response.content[:300]
+            assert response.parsed.endpoint == "/v1/formations" and response.parsed.id == job_id
+            missing = module.sync_detailed(client=client, design_id="0" * 32)
             assert missing.status_code == 404 and missing.parsed.code == "not_found"
             called[op_name] = 1
         elif method == "GET":
@@ -183,7 +193,7 @@ def _call_every_operation(generated, client) -> None:
     assert set(called) == set(operations)
 
 
-def _call_job_operations(jobs, client, examples) -> None:
+def _call_job_operations(jobs, client, examples) -> str:
     """The jobs flow through the generated operations: submit, status, result, list, cancel."""
     ops = {(_route(m)[0], _route(m)[1]): m for m in jobs.values()}
     square = next(e for e in examples if e["endpoint"] == "/v1/formations")
@@ -206,6 +216,7 @@ def _call_job_operations(jobs, client, examples) -> None:
     assert job_id in [j.id for j in listed.jobs]
     cancelled = ops[("DELETE", "/v1/jobs/{job_id}")].sync(client=client, job_id=job_id)
     assert cancelled.status.value == "succeeded"  # a finished job stays as it is
+    return job_id
 
 
 @pytest.mark.live

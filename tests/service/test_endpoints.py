@@ -36,8 +36,9 @@ def test_each_row_documents_its_models_operation_id_and_examples():
 
 
 def test_simulate_replays_exactly_the_replayable_rows():
-    field = SimulateRequest.model_fields["design"].annotation
-    assert field is not None
+    annotation = SimulateRequest.model_fields["design"].annotation
+    # DesignRequestRef | None: the design, or a design_id instead
+    (field,) = [a for a in typing.get_args(annotation) if a is not type(None)]
     literal = field.model_fields["endpoint"].annotation
     assert typing.get_args(literal) == REPLAYABLE
     enum = _document()["components"]["schemas"]["DesignRequestRef"]["properties"]["endpoint"]

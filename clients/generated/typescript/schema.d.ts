@@ -5146,6 +5146,15 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
+            /** @description design_id names no kept design (not_found): expired or never kept. */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
             /** @description Request body too large (body_too_large). */
             413: {
                 headers: {
@@ -5219,6 +5228,15 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
+            /** @description design_id names no kept design (not_found): expired or never kept. */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
             /** @description Request body too large (body_too_large). */
             413: {
                 headers: {
@@ -5285,6 +5303,15 @@ export interface operations {
             };
             /** @description An API key that is not one of the service's (forbidden). */
             403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description design_id names no kept design (not_found): expired or never kept. */
+            404: {
                 headers: {
                     [name: string]: unknown;
                 };
