@@ -99,8 +99,10 @@ fuzz: $(PROJECT)
 load: $(PROJECT)
 	$(BIN)/python -m scripts.load
 
+# and the server's memory after 20 large requests, synchronous and as jobs (docs/jobs.md)
 fault: $(PROJECT)
 	$(BIN)/python -m scripts.fault
+	$(BIN)/python -m scripts.jobs_memory
 
 clean:
 	rm -rf $(VENV) $(LOCK_VENV) .pytest_cache .mypy_cache .ruff_cache

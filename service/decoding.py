@@ -29,7 +29,7 @@ from typing import Any, BinaryIO
 import numpy as np
 import orjson
 
-__all__ = ["parse", "parse_and_pack", "serve", "main", "JsonBodyError", "HEADER"]
+__all__ = ["parse", "parse_and_pack", "unparse", "serve", "main", "JsonBodyError", "HEADER"]
 
 #: lists at least this long are tried as one numpy array in the decoder process
 _PACK_MIN_LEN = 64
@@ -227,6 +227,31 @@ def parse_and_pack(raw: bytes) -> tuple[str, Any]:
     except JsonBodyError as err:
         return "json_error", (str(err), err.position)
     return "ok", _pack(document)
+
+
+def _unpack(value: Any) -> Any:
+    if isinstance(value, np.ndarray):
+        if value.dtype.kind == "c":  # only a binary form makes a complex array: give it back
+            arr = np.ascontiguousarray(value, dtype="<c16")
+            return {
+                "dtype": "complex128",
+                "shape": list(arr.shape),
+                "base64": binascii.b2a_base64(arr.tobytes(), newline=False).decode("ascii"),
+            }
+        return value.tolist()  # real and integer arrays as the numbers they hold
+    if isinstance(value, np.generic):
+        return value.item()
+    raise TypeError(f"cannot serialise {type(value).__name__}")
+
+
+def unparse(document: Any) -> bytes:
+    """JSON text of a parsed (and packed) request document: a body that validates the same.
+
+    The inverse of :func:`parse_and_pack`: numpy arrays go back as the numbers they hold
+    (real and integer arrays as JSON numbers, exactly; complex ones in the binary form they
+    came in).  Used to keep a request (a job's, or one kept with ``?keep=true``).
+    """
+    return orjson.dumps(document, default=_unpack, option=orjson.OPT_SERIALIZE_NUMPY)
 
 
 def _reply(raw: bytes) -> bytes:

@@ -16,6 +16,7 @@ from typing import Any
 
 import orjson
 
+from .decoding import unparse
 from .errors import ServiceError
 from .jobs.store import JobStore, Kept, open_store
 from .settings import Settings
@@ -43,7 +44,7 @@ def store_for(settings: Settings) -> JobStore:
 
 def keep(settings: Settings, endpoint: str, document: Any, answer: bytes) -> str:
     """Keep ``answer`` of ``endpoint`` and its request ``document``; the id to refer to it."""
-    return store_for(settings).keep(endpoint, orjson.dumps(document), answer)
+    return store_for(settings).keep(endpoint, unparse(document), answer)
 
 
 def kept(settings: Settings, design_id: str) -> Kept:

@@ -16,6 +16,7 @@ from fastapi import APIRouter, Header, Query, Request
 from fastapi.responses import Response
 
 from ..body import ParsedBody, json_body, request_body_doc
+from ..decoding import unparse
 from ..endpoints import ENDPOINTS
 from ..errors import PROBLEM_CONTENT, PROBLEM_MEDIA_TYPE, PROBLEM_RESPONSES, ServiceError
 from ..jobs.manager import jobs_of
@@ -136,7 +137,7 @@ async def submit_job(
         )
     settings = request.app.state.settings
     jobs = jobs_of(request.app)
-    raw = orjson.dumps(parsed.body)
+    raw = await anyio.to_thread.run_sync(unparse, parsed.body)
 
     def submit() -> tuple[Job, bool]:
         return jobs.store.submit(
