@@ -12,8 +12,9 @@ a job running twice or a late writer overwriting a newer state:
   mid-job) and re-queues them while attempts remain, or marks them failed — never left
   ``running``.
 
-Request bodies and answers are stored zlib-compressed (``BLOB``/``BYTEA``), never as JSON
-text columns.  SQLite needs nothing; Postgres needs ``psycopg`` (``pip install
+Request bodies and answers are stored with their large arrays in binary
+(:mod:`service.jobs.packing`), zlib-compressed (``BLOB``/``BYTEA``), never as JSON text
+columns; they read back byte for byte.  SQLite needs nothing; Postgres needs ``psycopg`` (``pip install
 'formation-designer[postgres]'``) and a ``postgresql://`` URL in ``FORMATION_DATABASE_URL``.
 """
 
@@ -29,6 +30,8 @@ from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
+
+from .packing import pack, unpack
 
 __all__ = ["Job", "Kept", "JobStore", "STATES", "FINISHED", "open_store", "body_digest"]
 
@@ -124,6 +127,15 @@ class Job:
     @property
     def done(self) -> bool:
         return self.status in FINISHED
+
+
+def _stored(text: bytes) -> bytes:
+    """What a column holds: the JSON with its large arrays in binary (packing), zlib'd."""
+    return zlib.compress(pack(text), 6)
+
+
+def _read(value: Any) -> bytes:
+    return unpack(zlib.decompress(bytes(value)))
 
 
 def body_digest(endpoint: str, body: bytes) -> str:
@@ -289,7 +301,7 @@ class JobStore:
                 (
                     job_id,
                     endpoint,
-                    zlib.compress(body, 6),
+                    _stored(body),
                     stamp,
                     float(time_limit),
                     int(max_attempts),
@@ -324,7 +336,7 @@ class JobStore:
         row = self._one("SELECT body FROM jobs WHERE id = ?", (job_id,))
         if row is None:
             raise KeyError(job_id)
-        return zlib.decompress(bytes(row[0]))
+        return _read(row[0])
 
     def result(self, job_id: str) -> tuple[int, str, bytes] | None:
         """``(status, media type, body)`` of a finished job's answer."""
@@ -335,7 +347,7 @@ class JobStore:
         )
         if row is None:
             return None
-        return int(row[0]), str(row[1]), zlib.decompress(bytes(row[2]))
+        return int(row[0]), str(row[1]), _read(row[2])
 
     def page(
         self, *, limit: int, before: tuple[float, str] | None = None, status: str | None = None
@@ -414,7 +426,7 @@ class JobStore:
                     "done" if ok else "failed",
                     1.0 if ok else 0.0,
                     stamp,
-                    zlib.compress(answer, 6),
+                    _stored(answer),
                     status,
                     media_type,
                     len(answer),
@@ -556,8 +568,8 @@ class JobStore:
             (
                 kept_id,
                 endpoint,
-                zlib.compress(body, 6),
-                zlib.compress(answer, 6),
+                _stored(body),
+                _stored(answer),
                 media_type,
                 len(answer),
                 stamp,
@@ -582,8 +594,8 @@ class JobStore:
         return Kept(
             id=str(row[0]),
             endpoint=str(row[1]),
-            body=zlib.decompress(bytes(row[2])),
-            answer=zlib.decompress(bytes(row[3])),
+            body=_read(row[2]),
+            answer=_read(row[3]),
             media_type=str(row[4]),
             created=float(row[5]),
         )

@@ -7,7 +7,7 @@ import pytest
 import scipy.sparse as sp
 
 import designer
-from tests.service.helpers import decode
+from tests.service.helpers import as_binary, decode
 from tests.service.test_jobs import SQUARE, _wait
 
 
@@ -133,3 +133,30 @@ def test_design_and_design_id_errors(kept_client):
         json={"design_id": design_id, "gain": [[0.0]], "forbidden": [{"source": 0, "target": 1}]},
     )
     assert mixed.status_code == 422 and "gain" in mixed.text
+
+
+def test_requests_parsed_into_arrays_are_kept_as_they_validate(make_client, tmp_path):
+    """Bodies above FORMATION_PROCESS_DECODE_BYTES arrive as numpy arrays (service.decoding):
+    kept and submitted requests are written back as JSON that validates the same."""
+    n = 300
+    rng = np.random.default_rng(5)
+    f = rng.standard_normal(n) + 1j * rng.standard_normal(n)
+    body = {
+        "agents": {"a": [0.0] * n, "b": as_binary(np.ones(n), "float64")},
+        "formation": as_binary(f),
+        "topology": "star",
+    }
+    packed = make_client(data_dir=str(tmp_path), process_decode_bytes=100)
+    design_id, kept = _keep(packed, "/v1/formations", body)
+    stored = packed.get(f"/v1/designs/{design_id}").json()["request"]
+    np.testing.assert_array_equal(decode(stored["formation"]), f)
+    assert stored["agents"]["a"] == [0.0] * n
+    grid = {"x0": as_binary(f), "t_final": 2.0, "samples": 5}
+    ref = {"endpoint": "/v1/formations", "body": body}
+    by_id = packed.post("/v1/simulate", json={"design_id": design_id, **grid})
+    with_body = packed.post("/v1/simulate", json={"design": ref, **grid})
+    assert by_id.status_code == 200 and by_id.content == with_body.content
+    job = packed.post("/v1/jobs", json={"endpoint": "/v1/formations", "body": body}).json()
+    final, _ = _wait(packed, job["id"])
+    assert final["status"] == "succeeded", final
+    assert packed.get(f"/v1/jobs/{job['id']}/result").content == kept.content
