@@ -15,7 +15,8 @@ a job running twice or a late writer overwriting a newer state:
 Request bodies and answers are stored with their large arrays in binary
 (:mod:`service.jobs.packing`), zlib-compressed (``BLOB``/``BYTEA``), never as JSON text
 columns; they read back byte for byte.  SQLite needs nothing; Postgres needs ``psycopg``
-(``pip install 'formation-designer[postgres]'``) and a ``postgresql://`` URL in ``FORMATION_DATABASE_URL``.
+(``pip install 'formation-designer[postgres]'``) and a ``postgresql://`` URL in
+``FORMATION_DATABASE_URL``.
 """
 
 from __future__ import annotations
