@@ -77,3 +77,39 @@ def test_sigkill_mid_job_then_restart(tmp_path):
             assert final["error"]["code"] == "worker_lost"
         assert httpx.get(f"{base}/v1/jobs/{small['id']}/result", timeout=30).content == kept
         assert _status(base, small["id"])["status"] == "succeeded"
+
+
+def test_the_store_under_several_uvicorn_workers(tmp_path):
+    """Two uvicorn workers share the SQLite store: concurrent submits (half of them retries
+    of the same Idempotency-Key) make one job per key, and every job runs once."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    env = {"FORMATION_DATA_DIR": str(tmp_path)}
+    bodies = [{**SQUARE, "formation": [1, 2, 3, 4 + k]} for k in range(4)]
+    with LiveServer(env=env, workers=2) as server:
+        base = server.base_url
+
+        def submit(i: int) -> str:
+            body = {"endpoint": "/v1/formations", "body": bodies[i % 4]}
+            headers = {"Idempotency-Key": f"key-{i % 4}"}
+            r = httpx.post(f"{base}/v1/jobs", json=body, headers=headers, timeout=60)
+            assert r.status_code == 202, r.text
+            return r.json()["id"]
+
+        with ThreadPoolExecutor(8) as pool:
+            ids = list(pool.map(submit, range(16)))
+        by_key = {i % 4: set() for i in range(16)}
+        for i, job_id in enumerate(ids):
+            by_key[i % 4].add(job_id)
+        assert all(len(v) == 1 for v in by_key.values())  # one job per key
+        finals = [
+            _wait(base, next(iter(v)), lambda s: s["status"] == "succeeded", timeout=240)
+            for v in by_key.values()
+        ]
+        assert all(f["attempts"] == 1 for f in finals)  # each ran once
+        listed = httpx.get(f"{base}/v1/jobs", params={"limit": 50}, timeout=30).json()
+        assert len(listed["jobs"]) == 4
+        for k, v in by_key.items():
+            sync = httpx.post(f"{base}/v1/formations", json=bodies[k], timeout=60).content
+            result = httpx.get(f"{base}/v1/jobs/{next(iter(v))}/result", timeout=30).content
+            assert result == sync
