@@ -14,7 +14,7 @@ from typing import Any
 from . import types as t
 from ._endpoints import Call, Options, _put, design_field
 
-__all__ = ["link_failures", "BUILDERS"]
+__all__ = ["link_failures", "BUILDERS", "summary_lines"]
 
 
 def link_failures(
@@ -45,3 +45,28 @@ def link_failures(
 
 #: the builders of this module, by client method name
 BUILDERS: dict[str, Callable[..., Call[Any]]] = {"link_failures": link_failures}
+
+
+def summary_lines(study: t.LinkFailureStudy, worst: int = 3) -> list[str]:
+    """A few lines on a link-failure study (the command line's summary)."""
+    summary = study.summary
+    counts = ", ".join(f"{k} {v}" for k, v in summary["counts"].items() if v)
+    lines = [
+        f"{study.agents} agents, {study.links} links; {study.sets} failure sets"
+        + (f" (a sample of {study.total_sets})" if study.sampled else ""),
+        f"outcomes: {counts}; converging fraction {summary['converging_fraction']:.3f}",
+    ]
+    distance, margin = summary.get("distance"), summary.get("margin")
+    if distance and margin:
+        lines.append(
+            f"converging sets: distance from f max {distance['max']:.3g}, median "
+            f"{distance['median']:.3g}; margin min {margin['min']:.3g}"
+        )
+    for case in study.worst[:worst]:
+        links = ", ".join(f"{a}→{b}" for a, b in case["links"])
+        what = case["status"]
+        if case.get("distance") is not None:
+            what += f", distance {case['distance']:.3g}"
+        lines.append(f"worst: [{links}] {what}")
+    lines += [f"note: {n}" for n in study.notes]
+    return lines

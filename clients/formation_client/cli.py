@@ -45,6 +45,7 @@ from ._affine import PATH as AFFINE_PATH
 from ._affine import summary_lines as affine_summary
 from ._client import DEFAULT_BASE_URL, DesignerClient
 from ._endpoints import Call, parse_for
+from ._studies import summary_lines as study_summary
 from .errors import APIStatusError, FormationClientError, RequestValidationError
 
 __all__ = ["main", "build_parser", "ENDPOINT_NAMES", "CommandError", "API_KEY_ENV"]
@@ -321,6 +322,8 @@ def summarize(endpoint: str, result: Any) -> str:
     lines = [f"{endpoint}"]
     if endpoint == AFFINE_PATH:
         lines += affine_summary(result if isinstance(result, Mapping) else result.raw)
+    elif isinstance(result, t.LinkFailureStudy):
+        lines += study_summary(result)
     elif isinstance(result, t.Prediction):
         lines += _graph_lines(result.graph)
     elif isinstance(result, t.Trajectory):

@@ -51,3 +51,16 @@ def test_job_commands(live_server, tmp_path):
 def test_job_needs_an_action():
     with pytest.raises(SystemExit):
         main(["job"], stdout=io.StringIO(), stderr=io.StringIO())
+
+
+def test_design_summarizes_a_link_failure_study(tmp_path):
+    example = tmp_path / "study.json"
+    code, text, _ = _run("examples", "pentagon_star_link_failures")
+    example.write_text(text)
+    code, summary, _ = _run("design", str(example), "--no-progress")
+    study = json.loads(_run("design", str(example), "--no-progress", "--json", "-")[1])
+    assert code == 0 and summary.startswith("/v1/studies/link-failures")
+    assert (
+        f"{study['agents']} agents, {study['links']} links; {study['sets']} failure sets" in summary
+    )
+    assert f"converging fraction {study['summary']['converging_fraction']:.3f}" in summary
