@@ -14,7 +14,7 @@ from contextlib import asynccontextmanager
 from fastapi import FastAPI
 
 from .app import build_app, limit_blas_threads, operation_id
-from .jobs.manager import close_jobs, jobs_of, store_exists
+from .jobs.manager import close_jobs, jobs_of, run_as_job, store_exists
 from .routes import designs, examples, health, jobs
 from .routing import ROUTERS as DESIGN_ROUTERS
 from .settings import Settings
@@ -39,7 +39,11 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         close_jobs(app)
         app.state.decoder.close()
 
-    return build_app(settings, ROUTERS, lifespan=lifespan)
+    app = build_app(settings, ROUTERS, lifespan=lifespan)
+    # large synchronous requests go to a job worker (FORMATION_WORKER_AGENTS); a job worker's
+    # own application (service.jobs.worker.job_app) has no such hook
+    app.state.run_as_job = run_as_job
+    return app
 
 
 app = create_app()

@@ -9,11 +9,12 @@ and the paper's examples for its path, and answers through
 from typing import Annotated, Any
 
 import anyio.to_thread
-from fastapi import APIRouter, Query
+from fastapi import APIRouter, Query, Request
 from fastapi.responses import Response
 
 from . import designs, wire
 from .body import ParsedBody, json_body, request_body_doc
+from .decoding import unparse
 from .endpoints import ENDPOINTS, Endpoint
 from .errors import PROBLEM_CONTENT, PROBLEM_RESPONSES
 from .openapi import media_examples
@@ -27,17 +28,26 @@ def route(endpoint: Endpoint) -> Any:
     """The route function of ``endpoint``: ``(body, settings) -> Response``."""
     body_type = Annotated[ParsedBody[endpoint.request], json_body(endpoint.request)]  # type: ignore[name-defined]
 
-    async def serve(body: Any, settings: Settings, keep: bool = False) -> Response:
+    async def serve(
+        request: Request, body: Any, settings: Settings, keep: bool = False
+    ) -> Response:
+        if settings.worker_agents is not None and hasattr(endpoint.request, "closed_loop_size"):
+            hook = getattr(request.app.state, "run_as_job", None)
+            if hook is not None:
+                offloaded = await in_worker(endpoint, body, settings, request.app, hook)
+                if offloaded is not None:
+                    return offloaded
         if keep:
             return await kept_response(endpoint, body, settings)
         small = endpoint.inline_candidate(body.document)
         return await json_response(
             body,
-            lambda request: endpoint.answer(request, settings),
+            lambda model: endpoint.answer(model, settings),
             endpoint.runs_inline if small else None,
         )
 
     serve.__annotations__ = {
+        "request": Request,
         "body": body_type,
         "settings": SettingsDep,
         "keep": KeepQuery,
@@ -84,6 +94,25 @@ def _responses(e: Endpoint) -> dict[int | str, dict[str, Any]]:
     if "design_id" in e.request.model_fields:
         return {**PROBLEM_RESPONSES, **_NO_DESIGN}
     return PROBLEM_RESPONSES
+
+
+async def in_worker(
+    endpoint: Endpoint, body: ParsedBody[Any], settings: Settings, app: Any, hook: Any
+) -> Response | None:
+    """A request designing at least ``FORMATION_WORKER_AGENTS`` agents, answered by a job
+    worker (``hook``: :func:`service.jobs.manager.run_as_job`); None for a smaller one.
+
+    The job's id comes back as ``Formation-Job`` (and, being a kept design's id, as
+    ``Design-Id``): the answer is the endpoint's own, made in a process that then ends.
+    """
+    model = await anyio.to_thread.run_sync(body.validate)
+    assert settings.worker_agents is not None
+    if model.closed_loop_size() < settings.worker_agents:
+        return None
+    text = await anyio.to_thread.run_sync(unparse, body.document)
+    job_id, status, media_type, answer = await hook(app, endpoint.path, text)
+    headers = {"Formation-Job": job_id, "Design-Id": job_id, "Location": f"/v1/designs/{job_id}"}
+    return Response(answer, status_code=status, media_type=media_type, headers=headers)
 
 
 def _routers() -> tuple[APIRouter, ...]:

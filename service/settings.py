@@ -209,6 +209,14 @@ class Settings(BaseSettings):
         description="Attempts of a job whose server died under it before it is failed. "
         "Env FORMATION_JOB_MAX_ATTEMPTS.",
     )
+    worker_agents: int | None = Field(
+        None,
+        ge=1,
+        description="Synchronous requests designing at least this many agents are answered in "
+        "a job worker process (the answer is the same; the server's memory stays where it "
+        "was; the answer carries Formation-Job). Unset: every synchronous request is answered "
+        "in the server. Env FORMATION_WORKER_AGENTS.",
+    )
     dask_address: str | None = Field(
         None,
         description="Address of an existing Dask scheduler (`tcp://host:8786`) on which studies "

@@ -2,15 +2,19 @@
 
 from __future__ import annotations
 
+import asyncio
 import threading
 from pathlib import Path
 from typing import Any
 
+import orjson
+
 from ..settings import Settings
+from .problems import problem_text
 from .runner import JobRunner
 from .store import JobStore, open_store
 
-__all__ = ["Jobs", "jobs_of", "close_jobs", "store_exists"]
+__all__ = ["Jobs", "jobs_of", "close_jobs", "store_exists", "run_as_job"]
 
 _lock = threading.Lock()
 
@@ -47,3 +51,46 @@ def close_jobs(app: Any) -> None:
     if jobs is not None:
         jobs.close()
         app.state.jobs = None
+
+
+async def run_as_job(app: Any, endpoint: str, body: bytes) -> tuple[str, int, str, bytes]:
+    """Answer ``POST endpoint`` with ``body`` in a job worker and wait for it (a large
+    synchronous request, ``FORMATION_WORKER_AGENTS``): ``(job id, status, media type, body)``.
+
+    The job is an ordinary one (listed, kept under its id); a job that ends without an
+    answer of the endpoint (time limit, crash) gives its problem document.
+    """
+    jobs = jobs_of(app)
+    settings = app.state.settings
+    job, _ = await asyncio.to_thread(
+        jobs.store.submit,
+        endpoint,
+        body,
+        time_limit=settings.job_time_limit,
+        max_attempts=settings.job_max_attempts,
+    )
+    jobs.runner.wake.set()
+    delay = 0.02
+    while True:
+        await asyncio.sleep(delay)
+        delay = min(delay * 1.5, 0.25)
+        current = await asyncio.to_thread(jobs.store.get, job.id)
+        if current is None or current.done:
+            break
+    stored = await asyncio.to_thread(jobs.store.result, job.id)
+    if stored is not None:
+        return (job.id, *stored)
+    return (job.id, *_problem(current))
+
+
+def _problem(job: Any) -> tuple[int, str, bytes]:
+    """The problem document of a job that ended without its endpoint's answer."""
+    if job is not None and job.error:
+        try:
+            status = int(orjson.loads(job.error)["status"])
+        except (orjson.JSONDecodeError, KeyError, TypeError, ValueError):
+            status = 500
+        return status, "application/problem+json", job.error.encode()
+    detail = "the job answering this request was cancelled or expired before it finished."
+    text = problem_text(409, "job_cancelled", "Job cancelled", detail)
+    return 409, "application/problem+json", text.encode()

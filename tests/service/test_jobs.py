@@ -150,3 +150,27 @@ def test_time_limit_stops_the_worker(make_client, tmp_path):
     assert not _pid_alive(pid)
     result = client.get(f"/v1/jobs/{job_id}/result")
     assert result.status_code == 504 and result.json()["code"] == "job_time_limit"
+
+
+@pytest.mark.slow
+def test_large_synchronous_requests_are_answered_in_a_worker(make_client, tmp_path):
+    """FORMATION_WORKER_AGENTS: a request designing that many agents is made by a job worker;
+    the answer (and an error) is the one the server would give itself."""
+    plain = make_client(data_dir=str(tmp_path / "plain"))
+    offloading = make_client(data_dir=str(tmp_path / "jobs"), worker_agents=4)
+    here = plain.post("/v1/formations", json=SQUARE)
+    there = offloading.post("/v1/formations", json=SQUARE)
+    assert there.status_code == here.status_code == 200
+    assert there.content == here.content
+    job_id = there.headers["formation-job"]
+    job = offloading.get(f"/v1/jobs/{job_id}").json()
+    assert job["status"] == "succeeded" and job["endpoint"] == "/v1/formations"
+    assert there.headers["design-id"] == job_id  # and it is a kept design
+    small = {"agents": {"a": [0, 0, 0], "b": [1, 1, 1]}, "formation": [1, 2, 3]}
+    answered_here = offloading.post("/v1/formations", json=small)
+    assert answered_here.status_code == 200 and "formation-job" not in answered_here.headers
+    bad = {**SQUARE, "formation": {"re": [0, 0, 0, 0], "im": [0, 0, 0, 0]}}
+    refused_here = plain.post("/v1/formations", json=bad)
+    refused_there = offloading.post("/v1/formations", json=bad)
+    assert refused_there.status_code == refused_here.status_code == 422
+    assert refused_there.content == refused_here.content
