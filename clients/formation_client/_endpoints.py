@@ -13,6 +13,7 @@ the clients.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any, Generic, Literal, TypeVar
@@ -47,8 +48,7 @@ class Call(Generic[T]):
     path: str
     body: dict[str, Any] | None
     parse: Callable[[Any], T]
-    #: headers of this call (a job's Idempotency-Key)
-    headers: Mapping[str, str] | None = None
+    headers: Mapping[str, str] | None = None  # a job's Idempotency-Key
 
     @property
     def idempotent(self) -> bool:
@@ -699,19 +699,18 @@ def design_reference(design: Any) -> dict[str, Any]:
         return {"endpoint": str(design[0]), "body": dict(design[1])}
     raise ValueError(
         "design: give the request that makes it, as (endpoint, body), "
-        "{'endpoint': ..., 'body': ...} or an Example."
+        f"{{'endpoint': ..., 'body': ...}}, an Example or a kept design's id; got {design!r}."
     )
 
 
 def design_field(design: Any, opts: Options) -> dict[str, Any]:
     """``{"design": {"endpoint", "body"}}`` of the request that makes ``design``, or
-    ``{"design_id": design}`` for a ``str``: a kept design's id (``?keep=true``, or a job's)."""
-    if isinstance(design, str):
+    ``{"design_id": design}`` for a kept design's id (32 hex digits: ``?keep=true``, a job's)."""
+    if isinstance(design, str) and re.fullmatch("[0-9a-f]{32}", design):
         return {"design_id": design}
     ref = design_reference(design)
-    return {
-        "design": {"endpoint": ref["endpoint"], "body": value_body(ref["body"], "design", opts)}
-    }
+    body = value_body(ref["body"], "design", opts)
+    return {"design": {"endpoint": ref["endpoint"], "body": body}}
 
 
 def simulate(
