@@ -163,6 +163,9 @@ def as_pairs(name: str, pairs: Any, n: int) -> tuple[tuple[int, int], ...]:
         raise InvalidInputError(
             f"{name} must be a list of (source, target) pairs, got {pairs!r}."
         ) from err
+    fast = _integer_pairs(items)
+    if fast is not None:
+        return _checked_pairs(name, fast, n)
     out: list[tuple[int, int]] = []
     bad: list[Any] = []
     for item in items:
@@ -178,20 +181,43 @@ def as_pairs(name: str, pairs: Any, n: int) -> tuple[tuple[int, int], ...]:
             f"{name} must be (source, target) pairs of integers, got {bad[:5]!r}.",
             edges=[repr(b) for b in bad[:20]],
         )
-    outside = [p for p in out if not (0 <= p[0] < n and 0 <= p[1] < n)]
-    if outside:
+    return _checked_pairs(name, np.asarray(out, dtype=np.int64).reshape(-1, 2), n)
+
+
+def _integer_pairs(items: list[Any]) -> np.ndarray | None:
+    """``items`` as a (k, 2) int64 array when they are plainly integer pairs, else None."""
+    if not items:
+        return None
+    try:
+        arr = np.asarray(items)
+    except (TypeError, ValueError):
+        return None
+    if arr.ndim != 2 or arr.shape[1] != 2 or arr.dtype.kind not in "iu":
+        return None  # booleans, floats, objects: the per-item checks say what is wrong
+    if arr.dtype.kind == "u" and arr.size and int(arr.max()) > np.iinfo(np.int64).max:
+        return None
+    return arr.astype(np.int64, copy=False)
+
+
+def _checked_pairs(name: str, arr: np.ndarray, n: int) -> tuple[tuple[int, int], ...]:
+    """Range and self-loop checks; the distinct pairs sorted by (target, source)."""
+    outside = ~((arr >= 0) & (arr < n)).all(axis=1)
+    if outside.any():
+        first = [(int(s), int(t)) for s, t in arr[outside][:20]]
         raise InvalidInputError(
-            f"{name} {outside[:10]} out of range: agent indices are 0..{n - 1}.",
-            edges=[list(p) for p in outside[:20]],
+            f"{name} {first[:10]} out of range: agent indices are 0..{n - 1}.",
+            edges=[list(p) for p in first],
         )
-    loops = [p for p in out if p[0] == p[1]]
-    if loops:
+    loops = arr[:, 0] == arr[:, 1]
+    if loops.any():
+        first = [(int(s), int(t)) for s, t in arr[loops][:20]]
         raise InvalidInputError(
-            f"{name} {loops[:10]} are self-loops: an edge joins two different agents "
+            f"{name} {first[:10]} are self-loops: an edge joins two different agents "
             "(every agent always uses its own state).",
-            edges=[list(p) for p in loops[:20]],
+            edges=[list(p) for p in first],
         )
-    return tuple(sorted(set(out), key=lambda p: (p[1], p[0])))
+    keys = np.unique(arr[:, 1] * n + arr[:, 0])  # sorted by target, then source
+    return tuple(zip((keys % n).tolist(), (keys // n).tolist(), strict=True))
 
 
 def real_rows(X: np.ndarray | sp.sparray, complex_model: bool) -> Any:

@@ -408,11 +408,18 @@ DENSE_CHECK_AGENTS = 300
 #: the largest n for which the rightmost eigenvalues are checked by shift-invert Arnoldi
 SPARSE_EIGS_AGENTS = 100_000
 
-#: relative slack of the Arnoldi eigen-check: Ritz values of the optimum's clustered,
-#: non-normal G are only accurate to about 1e-5–3e-4 relative (measured at n = 1000:
-#: ARPACK −0.49986 where the dense eig and the certificate give −0.500005), so a found
-#: eigenvalue contradicts the certificate only beyond this
-EIGEN_CHECK_SLACK = 1e-2
+#: relative slack of the Arnoldi eigen-check: the optimum's spectrum is clustered at the
+#: certified rate, and Ritz values at ARPACK's tolerance (``ARNOLDI_TOL``) of the balanced
+#: G are accurate to about 1e-7 relative (measured at n = 10⁴: −0.500005 for the certified
+#: −0.500005; unbalanced, −0.30 and, at n = 1000, −0.49986), so a found eigenvalue
+#: contradicts the certificate only beyond this
+EIGEN_CHECK_SLACK = 1e-3
+#: ARPACK's relative tolerance: 1e-10 took 2000 restarts (12 s) on the clustered spectrum of
+#: the n = 10⁴ optimum, 1e-6 took 0.7 s and agreed to 1e-8
+ARNOLDI_TOL = 1e-6
+#: the largest spread (in powers of two) of an exact balancing: entries of size 1 stay far
+#: from overflow and from the subnormal range
+BALANCE_SPREAD = 900
 
 
 def diagonal_closed_loop(a: np.ndarray, b: np.ndarray, F: sp.csr_array) -> sp.csr_array:
@@ -473,17 +480,46 @@ def certified_disc_rate(
     return rate, upper
 
 
-def rightmost_eigenvalues(M: sp.csr_array, root: int, k: int = 6) -> np.ndarray | None:
+def power_of_two_balance(scale: np.ndarray) -> np.ndarray | None:
+    """``2^round(log₂ d)``: a diagonal similarity ``D⁻¹ G D`` that is exact in floating point.
+
+    None when the spread would leave the exponent range (then no balancing).
+    """
+    d = np.asarray(scale, dtype=np.float64)
+    if d.size == 0 or not np.all(np.isfinite(d)) or not np.all(d > 0):
+        return None
+    e = np.round(np.log2(d))
+    e -= np.round(0.5 * (e.max() + e.min()))
+    if e.max() - e.min() > BALANCE_SPREAD:
+        return None
+    return np.asarray(np.ldexp(1.0, e.astype(np.int64)))
+
+
+def rightmost_eigenvalues(
+    M: sp.csr_array, root: int, k: int = 6, scale: np.ndarray | None = None
+) -> np.ndarray | None:
     """The ``k`` eigenvalues of ``G = M[followers, followers]`` nearest 0 (shift-invert Arnoldi).
 
     For a Hurwitz ``G`` these include the rightmost ones in practice (an
     independent check of the certificate, not a proof); None when ARPACK does
     not converge.  Dense ``eigvals`` below 50 followers.
+
+    With ``scale`` (positive, one per agent) Arnoldi runs on ``D⁻¹ G D``, ``D``
+    the scale rounded to powers of two (:func:`power_of_two_balance`): the
+    same eigenvalues, exactly, since scaling by powers of two rounds nothing.
+    This matters: the designs are non-normal to the scale's spread (κ^depth,
+    10²⁸ at n = 10⁴), so Arnoldi on ``G`` itself returns pseudo-eigenvalues
+    (measured −0.30 for a loop whose eigenvalues the balanced run and the
+    certificate both put at −0.500005), as LAPACK's dense solver would without
+    its own balancing.
     """
     M = sp.csr_array(M)
     n = M.shape[0]
     keep = np.flatnonzero(np.arange(n) != root)
     G = sp.csc_array(M[keep][:, keep]).astype(np.complex128)
+    D = None if scale is None else power_of_two_balance(np.asarray(scale)[keep])
+    if D is not None:
+        G = sp.csc_array(sp.diags_array(1.0 / D) @ G @ sp.diags_array(D))
     if keep.size <= 50:
         lam = np.linalg.eigvals(G.toarray())
         return np.asarray(lam[np.argsort(-lam.real)])
@@ -500,7 +536,7 @@ def rightmost_eigenvalues(M: sp.csr_array, root: int, k: int = 6) -> np.ndarray 
                 sigma=0.0,
                 which="LM",
                 ncv=min(keep.size - 1, 60),
-                tol=1e-10,
+                tol=ARNOLDI_TOL,
                 maxiter=1000,
                 return_eigenvectors=False,
             )
@@ -565,7 +601,7 @@ def sparse_problem1_verification(
     lam: np.ndarray | None = None
     contradicted = False
     if arnoldi and n <= SPARSE_EIGS_AGENTS:
-        lam = rightmost_eigenvalues(M, root)
+        lam = rightmost_eigenvalues(M, root, scale=scale)
         if lam is None:
             messages.append("shift-invert Arnoldi did not converge: no independent eigen-check")
         elif lam.size and rate > 0 and lam.real.max() > -rate * (1 - EIGEN_CHECK_SLACK):

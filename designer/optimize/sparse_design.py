@@ -28,12 +28,12 @@ from ..verification import (
     sparse_problem1_verification,
     sparse_rounding_bound,
 )
+from .sparse_conic import solve_discs
 from .sparse_gershgorin import (
     ScalingState,
     SparseEntries,
     depth_scaling,
     perron_scaling,
-    solve_discs,
 )
 
 __all__ = ["design_sparse", "gain_of_entries"]
@@ -141,7 +141,7 @@ def design_sparse(
         x, stats, _ = solve_discs(
             entries, a, b, scale, alpha,
             objective=objective, reference=None, fixed_norm2=abs(a[root] / b[root]) ** 2,
-            max_gain=budget, link_cost=link_cost, time_limit=time_limit,
+            max_gain=budget, link_cost=link_cost, time_limit=time_limit, max_iter=max_iter,
         )  # fmt: skip
         solves.append(stats)
         if x is None:

@@ -27,7 +27,6 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from ..design import SolverStats
 from ..errors import InfeasibleDesignError
 
 __all__ = [
@@ -36,15 +35,13 @@ __all__ = [
     "depth_scaling",
     "perron_scaling",
     "disc_rates",
-    "solve_discs",
     "KAPPA",
 ]
 
 #: ratio of the scale factors of consecutive breadth-first depths
 KAPPA = 2.0
-#: the model asks for the rate times (1 + this), so that the returned numbers certify
-#: the rate itself despite Clarabel's relative tolerance (about 1e-8)
-BACKOFF = 1e-5
+#: the largest κ^depth of the start scaling, in powers of two (deeper trees get a smaller κ)
+MAX_LOG2_SPREAD = 600.0
 
 
 @dataclass(frozen=True)
@@ -57,11 +54,19 @@ class ScalingState:
 
 
 def depth_scaling(f: np.ndarray, depth: np.ndarray, root: int = -1) -> ScalingState:
-    """``dᵢ = |fᵢ| κ^{depth(i)}`` (``|fᵢ|`` floored at 1e-3 max |f| so that d > 0)."""
+    """``dᵢ = |fᵢ| κ^{depth(i)}`` (``|fᵢ|`` floored at 1e-3 max |f| so that d > 0).
+
+    κ is :data:`KAPPA`, lowered for trees deeper than ``MAX_LOG2_SPREAD`` levels
+    so that ``κ^depth`` stays at most ``2^MAX_LOG2_SPREAD`` (no overflow; the
+    scale's spread is also the design's non-normality).
+    """
     fabs = np.abs(np.asarray(f))
     floor = 1e-3 * float(fabs.max()) if fabs.size else 1.0
-    d = np.maximum(fabs, floor) * KAPPA ** np.asarray(depth, dtype=np.float64)
-    return ScalingState(root=int(root), scale=d, how=f"|f| κ^depth, κ = {KAPPA:g}")
+    depth = np.asarray(depth, dtype=np.float64)
+    deepest = float(depth.max(initial=0.0))
+    kappa = min(KAPPA, 2.0 ** (MAX_LOG2_SPREAD / deepest)) if deepest > 0 else KAPPA
+    d = np.maximum(fabs, floor) * kappa**depth
+    return ScalingState(root=int(root), scale=d, how=f"|f| κ^depth, κ = {kappa:.6g}")
 
 
 def _follower_block(M: sp.csr_array, root: int) -> tuple[np.ndarray, sp.csr_array]:
@@ -250,89 +255,3 @@ class SparseEntries:
         if self.complex_model:
             return np.concatenate([z.real, z.imag])
         return np.asarray(z.real, dtype=np.float64)
-
-
-def solve_discs(
-    entries: SparseEntries,
-    a: np.ndarray,
-    b: np.ndarray,
-    scale: ScalingState,
-    alpha: float,
-    *,
-    objective: str,
-    reference: sp.csr_array | None,
-    fixed_norm2: float,
-    max_gain: float | None,
-    link_cost: np.ndarray | None = None,
-    time_limit: float,
-) -> tuple[np.ndarray | None, SolverStats, float | None]:
-    """Solve the disc model; ``(x, stats, rate)`` — ``x`` None when the solver gave no solution.
-
-    ``objective``: ``"gain"`` (``‖F − reference‖_F``, reference 0 for a design),
-    ``"margin"`` (largest certified rate with ``‖F‖_F ≤ max_gain``) or
-    ``"cost"`` (``Σ cost_e |F_e|`` over the off-diagonal entries, a weighted ℓ1
-    that favours cheap and few links, at rate ``alpha``).  ``fixed_norm2`` is
-    ``‖F − reference‖²`` over the entries outside the model.  Infeasible or
-    stopped models are returned with their status (``x`` None), never raised:
-    the caller reports them.
-    """
-    import cvxpy as cp
-
-    from .._convex import solve_status
-
-    rows, cols = entries.rows, entries.cols
-    ReM, ImM = entries.real_maps()
-    x = cp.Variable(ReM.shape[1])
-    d = scale.scale
-    root = scale.root
-    off = np.flatnonzero((rows != cols) & (cols != root))
-    # Gershgorin rows: Re M_ii + S · |M_off| ≤ −rate, S_ie = d_j / d_i
-    node_rows = np.flatnonzero(entries.diag >= 0)
-    position = np.full(entries.n, -1, dtype=np.int64)
-    position[node_rows] = np.arange(node_rows.size)
-    S = sp.csr_array(
-        (d[cols[off]] / d[rows[off]], (position[rows[off]], np.arange(off.size))),
-        shape=(node_rows.size, off.size),
-    )
-    diag_entries = entries.diag[node_rows]
-    if ImM is None:
-        magnitude = cp.abs(ReM[off] @ x)
-    else:
-        magnitude = cp.norm(cp.vstack([ReM[off] @ x, ImM[off] @ x]), 2, axis=0)
-    rate: Any = alpha * (1 + BACKOFF)
-    constraints: list[Any] = []
-    if objective == "margin":
-        rate = cp.Variable()
-    constraints.append(ReM[diag_entries] @ x + S @ magnitude <= -rate)
-    # F_e = (M_e − a_i δ_ij) / b_i
-    c = 1.0 / b[rows]
-    shift = np.where(rows == cols, a[rows], 0.0)
-    ref = np.zeros(rows.size, dtype=np.complex128)
-    if reference is not None:
-        ref = np.asarray(sp.csr_array(reference)[rows, cols]).ravel().astype(np.complex128)
-    offset = -shift * c - ref  # F_e − ref_e = c M_e + offset
-    cr, ci = np.real(c), np.imag(c)
-    if ImM is None and not np.any(ci) and not np.any(np.imag(offset)):
-        parts = [sp.diags_array(cr) @ ReM @ x + offset.real]
-    else:
-        Im_map = ImM if ImM is not None else sp.csr_array(ReM.shape)
-        parts = [
-            sp.csr_array(sp.diags_array(cr) @ ReM - sp.diags_array(ci) @ Im_map) @ x + offset.real,
-            sp.csr_array(sp.diags_array(ci) @ ReM + sp.diags_array(cr) @ Im_map) @ x + offset.imag,
-        ]
-    size_expr = cp.norm(cp.hstack([*parts, np.array([np.sqrt(max(fixed_norm2, 0.0))])]), 2)
-    if objective == "margin":
-        assert max_gain is not None
-        constraints.append(size_expr <= max_gain)
-        problem = cp.Problem(cp.Maximize(rate), constraints)
-    elif objective == "cost":
-        assert link_cost is not None
-        weights = np.abs(c[off]) * link_cost
-        problem = cp.Problem(cp.Minimize(weights @ magnitude), constraints)
-    else:
-        problem = cp.Problem(cp.Minimize(size_expr), constraints)
-    stats, present = solve_status(problem, time_limit=time_limit, context="sparse Gershgorin")
-    if not present or x.value is None:
-        return None, stats, None
-    found = float(rate.value) if objective == "margin" and rate.value is not None else None
-    return np.asarray(x.value, dtype=np.float64), stats, found

@@ -31,6 +31,7 @@ from ..verification import (
     sparse_problem1_verification,
     sparse_rounding_bound,
 )
+from .sparse_conic import solve_discs
 from .sparse_gershgorin import (
     KAPPA,
     ScalingState,
@@ -38,7 +39,6 @@ from .sparse_gershgorin import (
     depth_scaling,
     disc_rates,
     perron_scaling,
-    solve_discs,
 )
 
 __all__ = ["repair_sparse", "zero_row_root", "neighbourhood"]
@@ -190,7 +190,7 @@ def repair_sparse(
     x, stats, _ = solve_discs(
         entries, a, b, scale, target_rate,
         objective="gain", reference=F, fixed_norm2=0.0, max_gain=None,
-        time_limit=time_limit,
+        time_limit=time_limit, max_iter=max_iter,
     )  # fmt: skip
     if x is None:
         if stats.status in ("infeasible", "infeasible_inaccurate"):

@@ -240,3 +240,49 @@ def test_a_stopped_repair_is_an_error_with_the_status():
     with pytest.raises(SolverError, match="not done") as err:
         repair(a, b, d, _heavy_in_edges(d, 2), method="convex", time_limit=1e-6)
     assert err.value.details["status"] != "optimal"
+
+
+def test_the_eigen_check_balances_a_deep_chain_exactly():
+    """A chain 0 → 1 → … → 299 with ``Mᵢᵢ = −1``: one Jordan-like block, spectrum {0, −1}.
+
+    The certificate (scale 4^depth) proves 0.75.  Arnoldi on the unscaled G
+    returns pseudo-eigenvalues near −0.12 (a rounding-size perturbation of a
+    199-long chain moves eigenvalues by ~(1e-16)^(1/n)); on the exactly similar
+    D⁻¹GD (powers of two) the Ritz values stay in the certified half-plane.
+    """
+    from designer.verification import power_of_two_balance, sparse_problem1_verification
+
+    n = 300
+    i = np.arange(1, n)
+    F = sp.csr_array(
+        (np.r_[-np.ones(n - 1), np.ones(n - 1)], (np.r_[i, i], np.r_[i, i - 1])), shape=(n, n)
+    )
+    scale = 4.0 ** np.arange(n)
+    D = power_of_two_balance(scale)
+    assert D is not None and np.all(np.log2(D) == np.round(np.log2(D)))
+    v, _, rate, lam = sparse_problem1_verification(
+        np.zeros(n), np.ones(n), F, np.ones(n), 0, scale, is_real=True
+    )
+    assert v.converges and rate == pytest.approx(0.75, rel=1e-12)
+    assert lam is not None and lam.real.max() <= -rate
+    assert not any("contradicted" in note for note in v.notes)
+
+
+def test_the_sparse_model_reports_an_iteration_limit():
+    from designer.optimize.sparse_conic import solve_discs
+    from designer.optimize.sparse_gershgorin import SparseEntries, depth_scaling
+
+    a, b, f, allowed = geometric(40, 9)
+    pairs = np.asarray(allowed)
+    depth = sp.csgraph.shortest_path(
+        sp.csr_array((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(40, 40)),
+        indices=0, unweighted=True,
+    ).astype(int)  # fmt: skip
+    entries = SparseEntries.build(40, np.arange(1, 40), pairs[:, 0], pairs[:, 1], f,
+                                  complex_model=True)  # fmt: skip
+    common = {"objective": "gain", "reference": None, "fixed_norm2": 0.0, "max_gain": None}
+    common["time_limit"] = 30.0
+    x, stats, _ = solve_discs(entries, a, b, depth_scaling(f, depth, 0), 0.5, max_iter=2, **common)
+    assert x is None and stats.status == "user_limit" and stats.iterations == 2
+    x, stats, _ = solve_discs(entries, a, b, depth_scaling(f, depth, 0), 0.5, **common)
+    assert x is not None and stats.status == "optimal"
