@@ -197,7 +197,7 @@ def _time_limit(requested: float | None, settings: Settings) -> float:
 
 def topology_design(body: TopologyDesignRequest, settings: Settings) -> Any:
     A, B = agents_arguments(body.agents)
-    check_convex_model(body.certificate, A, body.agents.n, settings)
+    check_convex_model(body.certificate, A, body.agents.n, settings, objective=body.objective)
     check_extras(body, settings)
     return designer.design_topology(
         A,
@@ -211,6 +211,7 @@ def topology_design(body: TopologyDesignRequest, settings: Settings) -> Any:
         max_gain=body.max_gain,
         root=body.root,
         rounds=body.rounds,
+        link_cost=body.link_cost,
         tol=body.tol,
         time_limit=_time_limit(body.time_limit, settings),
     )

@@ -208,18 +208,25 @@ def check_hierarchical_groups(body: HierarchicalRequest, settings: Settings) -> 
         )
 
 
-def _sparse_convex(certificate: str, A: Any, n: int) -> bool:
-    """Whether the convex model is the sparse one (designer.optimize.certificates.choose)."""
-    from designer.optimize.certificates import choose
+def _sparse_convex(certificate: str, A: Any, n: int, objective: str) -> bool:
+    """Whether the convex model is the sparse one (designer.optimize.certificates.choose;
+    objectives links and cost choose it under auto)."""
+    from designer.optimize.certificates import AUTO, choose
+    from designer.optimize.design import SPARSE_OBJECTIVES
 
-    return choose(certificate, n, np.ndim(A) == 1).sparse
+    scalar = np.ndim(A) == 1
+    if objective in SPARSE_OBJECTIVES and certificate == AUTO and scalar:
+        return True
+    return choose(certificate, n, scalar).sparse
 
 
-def check_convex_model(certificate: str, A: Any, n: int, settings: Settings) -> None:
+def check_convex_model(
+    certificate: str, A: Any, n: int, settings: Settings, *, objective: str = "gain"
+) -> None:
     """The limits of a certified convex model: the sparse one is O(edges + n) and has its own
     (FORMATION_MAX_SPARSE_CONVEX_AGENTS); the dense ones keep the dense agent limit and
     FORMATION_MAX_CONVEX_AGENTS."""
-    if not _sparse_convex(certificate, A, n):
+    if not _sparse_convex(certificate, A, n, objective):
         check_agents(n, settings, dense=True)
         check_convex_agents(n, settings)
         return

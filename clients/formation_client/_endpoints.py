@@ -639,11 +639,12 @@ def design_topology(
     allowed_edges: Iterable[Any] | None = None,
     forbidden_edges: Iterable[Any] | None = None,
     alpha: float | None = None,
-    objective: Literal["gain", "margin"] | None = None,
+    objective: Literal["gain", "margin", "links", "cost"] | None = None,
     certificate: DesignCertificate | None = None,
     max_gain: float | None = None,
     root: int | None = None,
     rounds: int | None = None,
+    link_cost: Sequence[float] | None = None,
     tol: float | None = None,
     time_limit: float | None = None,
     output: Output | None = None,
@@ -653,6 +654,10 @@ def design_topology(
 ) -> Call[t.TopologyDesign]:
     """``POST /v1/topology/design``: a Problem 1 design inside ``allowed_edges``
     (or avoiding ``forbidden_edges``), certified by convex optimisation (docs/theory.md §6).
+
+    ``objective`` is ``"gain"``, ``"margin"`` (with ``max_gain``), ``"links"``
+    (fewest links) or ``"cost"`` (cheapest links, ``link_cost`` per allowed
+    edge), as in ``designer.design_topology`` (docs/convex.md).
     """
     body: dict[str, Any] = {
         "agents": agents_body(agents, opts),
@@ -674,6 +679,7 @@ def design_topology(
     _put(body, "max_gain", max_gain)
     _put(body, "root", root)
     _put(body, "rounds", rounds)
+    _put(body, "link_cost", None if link_cost is None else [float(c) for c in link_cost])
     _put(body, "time_limit", time_limit)
     _design_options(
         body,

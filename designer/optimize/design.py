@@ -37,7 +37,7 @@ from ._common import (
     _representable,
     _tolerance,
 )
-from .certificates import DESIGN_CERTIFICATE_NAMES, choose
+from .certificates import CERTIFICATES, DESIGN_CERTIFICATE_NAMES, choose
 from .dense import (
     _Certificate,
     _certificate_rate,
@@ -79,6 +79,44 @@ def _tree_eigenvectors(f: np.ndarray, parent: np.ndarray, root: int, lam: np.nda
     return V
 
 
+#: what design_topology optimises (docs/convex.md)
+OBJECTIVES = ("gain", "margin", "links", "cost")
+#: the objectives only the sparse certificate offers
+SPARSE_OBJECTIVES = ("links", "cost")
+
+
+def _link_costs(
+    link_cost: Any, allowed_edges: Any, edges: list[tuple[int, int]], f: np.ndarray, n: int
+) -> np.ndarray:
+    """One cost per edge of ``edges`` (source, target): given per allowed edge, or distances."""
+    pairs = np.asarray(edges, dtype=np.int64).reshape(-1, 2)
+    if link_cost is None:
+        return np.asarray(np.abs(f[pairs[:, 0]] - f[pairs[:, 1]]), dtype=np.float64)
+    if allowed_edges is None:
+        raise InvalidInputError(
+            "link_cost needs allowed_edges: one cost per allowed edge, in the same order."
+        )
+    given = list(allowed_edges)
+    try:
+        cost = np.asarray(link_cost, dtype=np.float64).reshape(-1)
+    except (TypeError, ValueError) as err:
+        raise InvalidInputError(f"link_cost must be a list of numbers, got {link_cost!r}.") from err
+    if cost.size != len(given):
+        raise InvalidInputError(
+            f"link_cost has {cost.size} value(s) for {len(given)} allowed edge(s): give one "
+            "cost per allowed edge, in the same order."
+        )
+    if not np.all(np.isfinite(cost)) or np.any(cost < 0):
+        raise InvalidInputError("link_cost must be finite and nonnegative (a cost per edge).")
+    # the pairs were validated by as_pairs already
+    raw = np.asarray([(int(s_), int(t_)) for s_, t_ in given], dtype=np.int64).reshape(-1, 2)
+    keys = raw[:, 1] * n + raw[:, 0]
+    unique, inverse = np.unique(keys, return_inverse=True)
+    smallest = np.full(unique.size, np.inf)
+    np.minimum.at(smallest, inverse, cost)
+    return np.asarray(smallest[np.searchsorted(unique, pairs[:, 1] * n + pairs[:, 0])])
+
+
 def design_topology(
     a_or_A: Any,
     b_or_B: Any,
@@ -92,6 +130,7 @@ def design_topology(
     max_gain: float | None = None,
     root: int | None = None,
     rounds: int = 1,
+    link_cost: Any = None,
     tol: float = DEFAULT_TOL,
     time_limit: float = 30.0,
 ) -> FormationDesign:
@@ -123,18 +162,38 @@ def design_topology(
     forbidden_edges : iterable of (source, target), optional
         Removed from the allowed set.
     alpha : float
-        Decay rate to certify (``"gain"``), or the floor of the start's rate.
-    objective : {"gain", "margin"}
+        Decay rate to certify (every objective but ``"margin"``), or the floor
+        of the start's rate.
+    objective : {"gain", "margin", "links", "cost"}
+        What the certified model optimises (docs/convex.md, "Objectives"):
+
+        - ``"gain"``: the smallest ``‖F‖_F`` at decay rate ``alpha``;
+        - ``"margin"``: the largest certified rate with ``‖F‖_F ≤ max_gain``
+          (default: the spanning-tree start's gain);
+        - ``"links"`` (sparse certificate): the fewest links at rate
+          ``alpha`` — reweighted ℓ1 (``REWEIGHT_ROUNDS`` solves with weights
+          ``1 / (|Fₑ| + ε)``), then the smallest gain on the links kept;
+        - ``"cost"`` (sparse certificate): the cheapest links at rate
+          ``alpha``, ``min Σₑ costₑ |Fₑ|`` with ``link_cost``.
+
+        ``"links"`` and ``"cost"`` also take ``max_gain`` as a bound on ``‖F‖_F``.
     certificate : {"auto", "sparse_gershgorin", "gershgorin", "lyapunov", "lyapunov_diagonal"}
-        The certificate (``designer.optimize.certificates``): ``"lyapunov_diagonal"``
-        is a diagonal Lyapunov ``P`` in the sparse coordinates, alternated with the
-        gain for ``rounds`` (O(edges + n), scalar agents; docs/theory.md §5).
+        The stability certificate (``designer.optimize.certificates``):
+        ``"auto"`` is ``"sparse_gershgorin"`` for scalar agents above 30 (and
+        for the objectives ``"links"`` and ``"cost"``), else ``"gershgorin"``;
+        ``"lyapunov_diagonal"`` is a diagonal Lyapunov ``P`` in the sparse
+        coordinates, alternated with the gain for ``rounds`` (O(edges + n),
+        scalar agents; docs/theory.md §5).
     max_gain : float, optional
-        ``"margin"`` only: bound on ``‖F‖_F``.
+        ``"margin"``: bound on ``‖F‖_F``; ``"links"``, ``"cost"``: an optional bound.
     root : int, optional
         Preferred root of the spanning tree.
     rounds : int
         Certificate re-centring rounds (1: none).
+    link_cost : array_like, optional
+        ``"cost"`` only: one nonnegative cost per edge of ``allowed_edges``,
+        in its order (a repeated edge keeps its smallest cost); default the
+        distance ``|f_source − f_target|`` of each allowed edge.
     tol, time_limit : float
 
     Returns
@@ -182,7 +241,7 @@ def design_topology(
 
     tol = _tolerance(tol)
     time_limit = check_time_limit(time_limit)
-    objective = _choice("objective", objective, ("gain", "margin"))
+    objective = _choice("objective", objective, OBJECTIVES)
     certificate = _choice("certificate", certificate, DESIGN_CERTIFICATE_NAMES)
     alpha_ = _positive("alpha", alpha)
     assert alpha_ is not None
@@ -199,6 +258,19 @@ def design_topology(
         )
     diagonal = _diagonal_if_possible(agents)
     kind = choose(certificate, n, diagonal.is_diagonal)
+    if objective in SPARSE_OBJECTIVES and kind.name != "sparse_gershgorin":
+        if certificate != "auto" or not diagonal.is_diagonal:
+            raise InvalidInputError(
+                f"objective {objective!r} needs certificate 'sparse_gershgorin' (agents with "
+                f"their own scalar inputs), got certificate {certificate!r}"
+                + ("" if diagonal.is_diagonal else " and coupled agents")
+                + ". Use objective 'gain' or 'margin' otherwise."
+            )
+        kind = CERTIFICATES["sparse_gershgorin"]
+    if link_cost is not None and objective != "cost":
+        raise InvalidInputError(
+            f"link_cost is used by objective 'cost' only, got objective {objective!r}."
+        )
     if kind.sparse:
         agents = diagonal
     if kind.needs_diagonal_agents and not agents.is_diagonal:
@@ -216,6 +288,9 @@ def design_topology(
         allowed = as_pairs("allowed_edges", allowed_edges, n)
     removed = set(as_pairs("forbidden_edges", forbidden_edges, n))
     edges = [e for e in allowed if e not in removed]
+    costs = None
+    if objective == "cost":
+        costs = _link_costs(link_cost, allowed_edges, edges, formation, n)
 
     parent, tree_root = spanning_tree(n, edges, root=root)
     depth = np.zeros(n, dtype=np.int64)
@@ -250,7 +325,7 @@ def design_topology(
             agents, formation, formation / power_of_two_scale(formation),
             pairs[:, 0], pairs[:, 1], parent, tree_root, depth, lam0, start.closed_loop,
             alpha=alpha_, objective=objective, max_gain=bound, rounds=rounds, tol=tol,
-            time_limit=time_limit,
+            time_limit=time_limit, link_cost=costs,
         )  # fmt: skip
     A, B = (np.asarray(x) for x in agents.dense())
     M0: np.ndarray = _dense(start.closed_loop).astype(np.complex128)

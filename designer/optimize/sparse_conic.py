@@ -97,11 +97,12 @@ def solve_discs(
     ``"margin"`` (largest certified rate with ``‖F‖_F ≤ max_gain``) or
     ``"cost"`` (``Σ cost_e |F_e|`` over the off-diagonal entries, a weighted ℓ1
     that favours cheap and few links, at rate ``alpha``; ``link_cost`` per
-    off-diagonal model entry, in the order of ``entries`` without the
-    diagonal and the root's column).  ``fixed_norm2`` is ``‖F − reference‖²``
-    over the entries outside the model.  Infeasible or stopped models are
-    returned with their status (``x`` None), never raised: the caller reports
-    them.  ``rate`` is the optimal ``r`` of the margin objective (else None).
+    off-diagonal model entry, in the order of ``entries``; with ``max_gain``
+    also ``‖F‖_F ≤ max_gain``).
+    ``fixed_norm2`` is ``‖F − reference‖²`` over the entries outside the model.
+    Infeasible or stopped models are returned with their status (``x`` None),
+    never raised: the caller reports them.  ``rate`` is the optimal ``r`` of the
+    margin objective (else None).
     """
     import clarabel
 
@@ -110,7 +111,10 @@ def solve_discs(
     ReM, ImM = entries.real_maps()
     K = ReM.shape[1]
     d = scale.scale
-    off = np.flatnonzero((rows != cols) & (cols != scale.root))
+    # one magnitude per off-diagonal entry; the root's column (not in G) has no disc term but
+    # is priced by the cost objective
+    off = np.flatnonzero(rows != cols)
+    in_disc = cols[off] != scale.root
     m = off.size
     margin = objective == "margin"
     width = K + m + (1 if margin else 0)
@@ -118,8 +122,12 @@ def solve_discs(
     position = np.full(entries.n, -1, dtype=np.int64)
     position[node_rows] = np.arange(node_rows.size)
     # discs: Re M_ii(x) + S t (+ r) ≤ −rate, S_ie = d_j / d_i
+    disc_off = off[in_disc]
     S = sp.csr_array(
-        (d[cols[off]] / d[rows[off]], (position[rows[off]], K + np.arange(m))),
+        (
+            d[cols[disc_off]] / d[rows[disc_off]],
+            (position[rows[disc_off]], K + np.flatnonzero(in_disc)),
+        ),
         shape=(node_rows.size, width),
     )
     nodes = node_rows.size
@@ -171,17 +179,18 @@ def solve_discs(
         constant = float(o @ o) + max(fixed_norm2, 0.0)
     elif margin:
         assert max_gain is not None
-        room = max_gain**2 - max(fixed_norm2, 0.0)
         q[width - 1] = -1.0
-        # (β, C x + o) ∈ SOC: s = b − A v with A = [0; −C], b = [β; o]
-        blocks.append(sp.csr_array(sp.vstack([sp.csr_array((1, width)), -C_wide])))
-        rhs.append(np.concatenate([[np.sqrt(max(room, 0.0))], o]))
-        cones.append(clarabel.SecondOrderConeT(1 + C.shape[0]))
     elif objective == "cost":
         assert link_cost is not None
         q[K : K + m] = np.abs(c[off]) * np.asarray(link_cost, dtype=np.float64)
     else:
         raise ValueError(f"unknown objective {objective!r}")
+    if objective != "gain" and max_gain is not None:
+        room = max_gain**2 - max(fixed_norm2, 0.0)
+        # ‖F − reference‖ ≤ max_gain: (β, C x + o) ∈ SOC, s = b − A v with A = [0; −C], b = [β; o]
+        blocks.append(sp.csr_array(sp.vstack([sp.csr_array((1, width)), -C_wide])))
+        rhs.append(np.concatenate([[np.sqrt(max(room, 0.0))], o]))
+        cones.append(clarabel.SecondOrderConeT(1 + C.shape[0]))
     A = sp.csc_array(sp.vstack(blocks))
     b_vec = np.concatenate(rhs)
 

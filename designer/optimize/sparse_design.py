@@ -19,6 +19,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from ..design import Agents, FormationDesign, SolverStats
+from ..errors import InfeasibleDesignError
 from ..graph import graph_of
 from ..verification import (
     DENSE_CHECK_AGENTS,
@@ -40,6 +41,12 @@ __all__ = ["design_sparse", "gain_of_entries"]
 
 #: independent entries below this fraction of the largest are set to exact zeros
 DROP = 1e-9
+#: objective "links": reweighted-ℓ1 solves at the start scaling (before any re-centring round)
+REWEIGHT_ROUNDS = 3
+#: reweighting's ε, relative to the largest link: wₑ = 1 / (|Fₑ| + ε)
+REWEIGHT_EPS = 1e-3
+#: objective "links": links below this fraction of the largest are left out of the polish
+LINK_DROP = 1e-6
 
 
 def gain_of_entries(
@@ -78,6 +85,58 @@ def _found_rate(lam: np.ndarray | None, dense: np.ndarray, root: int, n: int) ->
         others = np.delete(dense, int(np.argmin(np.abs(dense))))
         return float(-others.real.max()) if others.size else None
     return None if lam is None or lam.size == 0 else float(-lam.real.max())
+
+
+def _links(F: sp.csr_array) -> int:
+    """Off-diagonal stored nonzeros of a CSR gain (the links the design uses)."""
+    F = sp.csr_array(F)
+    rows = np.repeat(np.arange(F.shape[0]), np.diff(F.indptr))
+    return int(np.count_nonzero((F.indices != rows) & (F.data != 0)))
+
+
+def _edge_lookup(sources: np.ndarray, targets: np.ndarray, n: int):
+    keys = targets.astype(np.int64) * n + sources
+    order = np.argsort(keys, kind="stable")
+    return keys[order], order
+
+
+def _entry_costs(
+    entries: SparseEntries,
+    off_model: np.ndarray,
+    sources: np.ndarray,
+    targets: np.ndarray,
+    link_cost: np.ndarray | None,
+) -> np.ndarray | None:
+    """The cost of each off-diagonal model entry (target row, source column)."""
+    if link_cost is None:
+        return None
+    keys, order = _edge_lookup(sources, targets, entries.n)
+    wanted = entries.rows[off_model] * entries.n + entries.cols[off_model]
+    return np.asarray(link_cost, dtype=np.float64)[order][np.searchsorted(keys, wanted)]
+
+
+def _used_cost(
+    F: sp.csr_array,
+    sources: np.ndarray,
+    targets: np.ndarray,
+    link_cost: np.ndarray | None,
+    *,
+    weighted: bool,
+) -> float:
+    """``Σ costₑ |Fₑ|`` (weighted) or ``Σ costₑ`` over the links ``F`` uses."""
+    if link_cost is None:
+        return 0.0
+    C = sp.coo_array(F)
+    off = (C.row != C.col) & (C.data != 0)
+    n = F.shape[0]
+    keys, order = _edge_lookup(sources, targets, n)
+    where = np.searchsorted(keys, C.row[off].astype(np.int64) * n + C.col[off])
+    where = np.minimum(where, keys.size - 1)
+    found = keys[where] == C.row[off].astype(np.int64) * n + C.col[off]
+    cost = np.asarray(link_cost, dtype=np.float64)[order][where[found]]
+    if weighted:
+        return float(np.sum(cost * np.abs(C.data[off][found])))
+    return float(np.sum(cost))
 
 
 def _fro(F: sp.csr_array) -> float:
@@ -135,41 +194,80 @@ def design_sparse(
     ]
     solves: list[SolverStats] = []
     history: list[dict[str, Any]] = []
-    best: tuple[float, sp.csr_array, ScalingState, float, SolverStats] | None = None
+    best: tuple[tuple[float, float], sp.csr_array, ScalingState, float, SolverStats] | None = None
     stopped: SolverStats | None = None
-    for round_ in range(rounds):
+    off_model = entries.rows != entries.cols
+    entry_cost = _entry_costs(entries, off_model, sources, targets, link_cost)
+    reweight = objective == "links"
+    total = rounds + (REWEIGHT_ROUNDS - 1 if reweight else 0)
+    weights = np.ones(int(off_model.sum())) if reweight else entry_cost
+    model_objective = "cost" if objective in ("links", "cost") else objective
+    bound = budget if objective == "margin" else max_gain
+    fixed = abs(a[root] / b[root]) ** 2
+
+    def evaluate(ents: SparseEntries, x: np.ndarray, sc: ScalingState, stats: SolverStats,
+                 label: dict[str, Any]) -> None:  # fmt: skip
+        nonlocal best
+        F_x = gain_of_entries(ents, x, a, b, root, real)
+        M_x = diagonal_closed_loop(a, b, F_x)
+        rate, _ = certified_disc_rate(M_x, sparse_rounding_bound(b, F_x, M_x), root, sc.scale)
+        gain_norm = _fro(F_x)
+        links = _links(F_x)
+        entry = {**label, "status": stats.status, "scaling": sc.how, "certified_rate": rate,
+                 "gain_norm": gain_norm, "links": links}  # fmt: skip
+        cost = _used_cost(F_x, sources, targets, link_cost, weighted=True)
+        if objective == "cost":
+            entry["weighted_cost"] = cost
+        history.append(entry)
+        ok = rate >= alpha * (1 - 1e-6) if objective != "margin" else rate > 0
+        score = {
+            "gain": (gain_norm, 0.0),
+            "margin": (-rate, gain_norm),
+            "links": (float(links), gain_norm),
+            "cost": (cost, gain_norm),
+        }[objective]
+        if ok and (best is None or score < best[0]):
+            best = (score, F_x, sc, rate, stats)
+
+    for round_ in range(total):
         x, stats, _ = solve_discs(
             entries, a, b, scale, alpha,
-            objective=objective, reference=None, fixed_norm2=abs(a[root] / b[root]) ** 2,
-            max_gain=budget, link_cost=link_cost, time_limit=time_limit, max_iter=max_iter,
+            objective=model_objective, reference=None, fixed_norm2=fixed,
+            max_gain=bound, link_cost=weights, time_limit=time_limit, max_iter=max_iter,
         )  # fmt: skip
         solves.append(stats)
         if x is None:
             stopped = stats
             history.append({"round": round_ + 1, "status": stats.status, "scaling": scale.how})
             break
-        F_x = gain_of_entries(entries, x, a, b, root, real)
-        M_x = diagonal_closed_loop(a, b, F_x)
-        rate, _ = certified_disc_rate(M_x, sparse_rounding_bound(b, F_x, M_x), root, scale.scale)
-        gain_norm = _fro(F_x)
-        history.append(
-            {
-                "round": round_ + 1,
-                "status": stats.status,
-                "scaling": scale.how,
-                "certified_rate": rate,
-                "gain_norm": gain_norm,
-                "links": int(
-                    np.count_nonzero(F_x.indices != np.repeat(np.arange(n), np.diff(F_x.indptr)))
-                ),
-            }
-        )
-        ok = rate >= alpha * (1 - 1e-6) if objective != "margin" else rate > 0
-        score = gain_norm if objective != "margin" else -rate
-        if ok and (best is None or score < best[0]):
-            best = (score, F_x, scale, rate, stats)
-        if round_ + 1 < rounds:
+        evaluate(entries, x, scale, stats, {"round": round_ + 1})
+        if reweight:
+            # reweighted ℓ1 (Candès, Wakin, Boyd 2008): wₑ = 1 / (|Fₑ| + ε)
+            F_off = np.abs(entries.values(x)[off_model] / b[entries.rows[off_model]])
+            weights = 1.0 / (F_off + REWEIGHT_EPS * max(float(F_off.max(initial=0.0)), 1e-300))
+        if round_ + 1 < total and (not reweight or round_ + 1 >= REWEIGHT_ROUNDS):
+            M_x = diagonal_closed_loop(a, b, gain_of_entries(entries, x, a, b, root, real))
             scale = perron_scaling(M_x, root, scale.scale)
+    if reweight and best is not None and stopped is None:
+        # polish: the smallest gain on the links the ℓ1 rounds kept (feasible: their answer is)
+        F_b, sc_b = best[1], best[2]
+        C = sp.coo_array(F_b)
+        keep = (C.row != C.col) & (np.abs(C.data) > LINK_DROP * np.abs(C.data).max(initial=0.0))
+        try:
+            support = SparseEntries.build(n, followers, C.col[keep], C.row[keep], f_model,
+                                          complex_model=not real)  # fmt: skip
+        except InfeasibleDesignError:
+            support = None
+        if support is not None:
+            x, stats, _ = solve_discs(
+                support, a, b, sc_b, alpha, objective="gain", reference=None,
+                fixed_norm2=fixed, max_gain=None, time_limit=time_limit, max_iter=max_iter,
+            )  # fmt: skip
+            solves.append(stats)
+            if x is not None:
+                evaluate(support, x, sc_b, stats, {"round": total + 1, "polish": True})
+            else:
+                history.append({"round": total + 1, "polish": True, "status": stats.status})
 
     improved = False
     verification = None
@@ -236,7 +334,7 @@ def design_sparse(
         "rounds": history,
         "eigen_check": _found_rate(lam, eigenvalues, root, n),
     }
-    links = int(np.count_nonzero(F_hat.indices != np.repeat(np.arange(n), np.diff(F_hat.indptr))))
+    links = _links(F_hat)
     return FormationDesign(
         problem="scalable",
         topology="designed",
@@ -265,6 +363,11 @@ def design_sparse(
             "gain_norm": _fro(F_hat),
             "allowed_edges": int(sources.size),
             "links": links,
+            **(
+                {"link_cost": _used_cost(F_hat, sources, targets, link_cost, weighted=False)}
+                if link_cost is not None
+                else {}
+            ),
             "improved": bool(improved),
             "time_limit": time_limit,
         },

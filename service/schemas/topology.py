@@ -147,8 +147,11 @@ class TopologyDesignRequest(RequestModel):
         None, description="Edges removed from the allowed set."
     )
     alpha: float = Field(0.5, gt=0, le=1e6, description="Decay rate to certify.")
-    objective: Literal["gain", "margin"] = Field(
-        "gain", description="gain: smallest ‖F‖ at rate alpha; margin: fastest with max_gain."
+    objective: Literal["gain", "margin", "links", "cost"] = Field(
+        "gain",
+        description="gain: smallest ‖F‖ at rate alpha; margin: fastest with max_gain; links: "
+        "fewest links at rate alpha (reweighted ℓ1, sparse certificate); cost: cheapest links "
+        "at rate alpha, min Σ link_cost·|F| (sparse certificate). docs/convex.md.",
     )
     certificate: DesignCertificateName = Field(
         "auto",
@@ -160,10 +163,19 @@ class TopologyDesignRequest(RequestModel):
         "rounds (O(edges + n), scalar agents). docs/convex.md.",
     )
     max_gain: float | None = Field(
-        None, gt=0, le=1e12, description="objective margin: bound on ‖F‖_F."
+        None,
+        gt=0,
+        le=1e12,
+        description="objective margin: bound on ‖F‖_F (default the start's); links, cost: "
+        "an optional bound.",
     )
     root: int | None = Field(None, ge=0, description="Preferred root of the start tree.")
     rounds: int = Field(1, ge=1, le=10, description="Certificate re-centring rounds.")
+    link_cost: list[float] | None = Field(
+        None,
+        description="objective cost: one nonnegative cost per allowed edge, in the order of "
+        "allowed_edges (default: the distance between the two agents' formation points).",
+    )
     time_limit: float | None = Field(
         None,
         gt=0,

@@ -85,3 +85,26 @@ def test_a_caller_time_limit_that_stops_the_solver_is_reported(client):
     status = data["extras"]["solver"]["status"]
     assert status != "optimal"
     assert any(status in note for note in data["verification"]["notes"])
+
+
+def test_fewest_and_cheapest_links_on_the_wire(client):
+    body = _geometric_body(40, seed=3)
+    base = client.post("/v1/topology/design", json=body)
+    links = client.post("/v1/topology/design", json={**body, "objective": "links"})
+    assert base.status_code == 200 and links.status_code == 200, links.text
+    d_base, d_links = base.json(), links.json()
+    assert d_links["extras"]["certificate"]["kind"] == "sparse_gershgorin"
+    assert d_links["verification"]["converges"] is True
+    assert d_links["extras"]["links"] <= d_base["extras"]["links"]
+    F = decode(d_links["gain"])
+    assert np.count_nonzero(F - np.diag(np.diag(F))) == d_links["extras"]["links"]
+    cost = np.linspace(1.0, 2.0, len(body["allowed_edges"])).tolist()
+    cheap = client.post(
+        "/v1/topology/design", json={**body, "objective": "cost", "link_cost": cost}
+    )
+    assert cheap.status_code == 200, cheap.text
+    assert cheap.json()["verification"]["converges"] is True
+    wrong = client.post(
+        "/v1/topology/design", json={**body, "objective": "cost", "link_cost": cost[:3]}
+    )
+    assert wrong.status_code == 422 and "one cost per allowed edge" in wrong.text

@@ -3972,18 +3972,24 @@ export interface components {
              */
             formation: components["schemas"]["VectorInput"];
             /**
+             * Link Cost
+             * @description objective cost: one nonnegative cost per allowed edge, in the order of allowed_edges (default: the distance between the two agents' formation points).
+             * @default null
+             */
+            link_cost?: number[] | null;
+            /**
              * Max Gain
-             * @description objective margin: bound on ‖F‖_F.
+             * @description objective margin: bound on ‖F‖_F (default the start's); links, cost: an optional bound.
              * @default null
              */
             max_gain?: number | null;
             /**
              * Objective
-             * @description gain: smallest ‖F‖ at rate alpha; margin: fastest with max_gain.
+             * @description gain: smallest ‖F‖ at rate alpha; margin: fastest with max_gain; links: fewest links at rate alpha (reweighted ℓ1, sparse certificate); cost: cheapest links at rate alpha, min Σ link_cost·|F| (sparse certificate). docs/convex.md.
              * @default gain
              * @enum {string}
              */
-            objective?: "gain" | "margin";
+            objective?: "gain" | "margin" | "links" | "cost";
             /**
              * Output
              * @description Matrix form of the answer: `auto` (dense for dense designs, coo for structured ones), `dense` (refused above the dense agent limit) or `sparse` (coo).

@@ -50,9 +50,13 @@ class TopologyDesignRequest:
             encoding (TopologyDesignRequestEncoding | Unset): `json` (default): arrays as JSON numbers, complex ones as {re,
                 im}. `base64`: arrays in the binary form {dtype, shape, base64}. Default: TopologyDesignRequestEncoding.JSON.
             forbidden_edges (list[EdgeRef] | None | Unset): Edges removed from the allowed set.
-            max_gain (float | None | Unset): objective margin: bound on ‖F‖_F.
+            link_cost (list[float] | None | Unset): objective cost: one nonnegative cost per allowed edge, in the order of
+                allowed_edges (default: the distance between the two agents' formation points).
+            max_gain (float | None | Unset): objective margin: bound on ‖F‖_F (default the start's); links, cost: an
+                optional bound.
             objective (TopologyDesignRequestObjective | Unset): gain: smallest ‖F‖ at rate alpha; margin: fastest with
-                max_gain. Default: TopologyDesignRequestObjective.GAIN.
+                max_gain; links: fewest links at rate alpha (reweighted ℓ1, sparse certificate); cost: cheapest links at rate
+                alpha, min Σ link_cost·|F| (sparse certificate). docs/convex.md. Default: TopologyDesignRequestObjective.GAIN.
             output (TopologyDesignRequestOutput | Unset): Matrix form of the answer: `auto` (dense for dense designs, coo
                 for structured ones), `dense` (refused above the dense agent limit) or `sparse` (coo). Default:
                 TopologyDesignRequestOutput.AUTO.
@@ -74,6 +78,7 @@ class TopologyDesignRequest:
     certificate: TopologyDesignRequestCertificate | Unset = TopologyDesignRequestCertificate.AUTO
     encoding: TopologyDesignRequestEncoding | Unset = TopologyDesignRequestEncoding.JSON
     forbidden_edges: list[EdgeRef] | None | Unset = UNSET
+    link_cost: list[float] | None | Unset = UNSET
     max_gain: float | None | Unset = UNSET
     objective: TopologyDesignRequestObjective | Unset = TopologyDesignRequestObjective.GAIN
     output: TopologyDesignRequestOutput | Unset = TopologyDesignRequestOutput.AUTO
@@ -151,6 +156,16 @@ class TopologyDesignRequest:
         else:
             forbidden_edges = self.forbidden_edges
 
+        link_cost: list[float] | None | Unset
+        if isinstance(self.link_cost, Unset):
+            link_cost = UNSET
+        elif isinstance(self.link_cost, list):
+            link_cost = self.link_cost
+
+
+        else:
+            link_cost = self.link_cost
+
         max_gain: float | None | Unset
         if isinstance(self.max_gain, Unset):
             max_gain = UNSET
@@ -214,6 +229,8 @@ class TopologyDesignRequest:
             field_dict["encoding"] = encoding
         if forbidden_edges is not UNSET:
             field_dict["forbidden_edges"] = forbidden_edges
+        if link_cost is not UNSET:
+            field_dict["link_cost"] = link_cost
         if max_gain is not UNSET:
             field_dict["max_gain"] = max_gain
         if objective is not UNSET:
@@ -370,6 +387,24 @@ class TopologyDesignRequest:
         forbidden_edges = _parse_forbidden_edges(d.pop("forbidden_edges", UNSET))
 
 
+        def _parse_link_cost(data: object) -> list[float] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                link_cost_type_0 = cast(list[float], data)
+
+                return link_cost_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[float] | None | Unset, data)
+
+        link_cost = _parse_link_cost(d.pop("link_cost", UNSET))
+
+
         def _parse_max_gain(data: object) -> float | None | Unset:
             if data is None:
                 return data
@@ -466,6 +501,7 @@ class TopologyDesignRequest:
             certificate=certificate,
             encoding=encoding,
             forbidden_edges=forbidden_edges,
+            link_cost=link_cost,
             max_gain=max_gain,
             objective=objective,
             output=output,

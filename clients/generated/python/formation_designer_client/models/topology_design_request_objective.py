@@ -1,7 +1,9 @@
 from enum import StrEnum
 
 class TopologyDesignRequestObjective(StrEnum):
+    COST = "cost"
     GAIN = "gain"
+    LINKS = "links"
     MARGIN = "margin"
 
     def __str__(self) -> str:
