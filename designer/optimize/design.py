@@ -12,6 +12,7 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.csgraph import breadth_first_order
 
+from .._checks import as_count
 from .._convex import (
     GainPattern,
     Infeasible,
@@ -117,6 +118,58 @@ def _link_costs(
     return np.asarray(smallest[np.searchsorted(unique, pairs[:, 1] * n + pairs[:, 0])])
 
 
+def _grouped(
+    diagonal: Any,
+    formation: np.ndarray,
+    edges: list[tuple[int, int]],
+    parent: np.ndarray,
+    order: np.ndarray,
+    root: int,
+    certificate: str,
+    *,
+    groups: Any,
+    group_size: Any,
+    objective: str,
+    rounds: int,
+    alpha: float,
+    tol: float,
+    time_limit: float,
+    engine: Any,
+) -> FormationDesign:
+    """Checks of the grouped design's options, then :func:`.grouped.design_by_groups`."""
+    from ..agents import Agents
+    from .grouped import design_by_groups
+
+    if groups is not None and group_size is not None:
+        raise InvalidInputError("give groups or group_size, not both.")
+    if not isinstance(diagonal, Agents) or not diagonal.is_diagonal:
+        raise InvalidInputError(
+            "a design by groups needs agents with their own scalar inputs (a, b vectors, or "
+            "diagonal A and B): it uses the sparse certificate."
+        )
+    if certificate != "sparse_gershgorin":
+        raise InvalidInputError(
+            f"a design by groups uses certificate 'sparse_gershgorin' (or 'auto'), got "
+            f"{certificate!r}."
+        )
+    if objective != "gain" or rounds != 1:
+        raise InvalidInputError(
+            f"a design by groups minimises the gain in one round per group (objective 'gain', "
+            f"rounds 1), got objective {objective!r}, rounds {rounds}."
+        )
+    size = None
+    if group_size is not None:
+        size = as_count("group_size", group_size)
+        if size < 2:
+            raise InvalidInputError(f"group_size must be at least 2, got {size}.")
+    pairs = np.asarray(edges, dtype=np.int64).reshape(-1, 2)
+    return design_by_groups(
+        diagonal, formation, formation / power_of_two_scale(formation), pairs[:, 0],
+        pairs[:, 1], parent, order, root, groups=groups, group_size=size, alpha=alpha,
+        tol=tol, time_limit=time_limit, engine=engine,
+    )  # fmt: skip
+
+
 def design_topology(
     a_or_A: Any,
     b_or_B: Any,
@@ -131,6 +184,9 @@ def design_topology(
     root: int | None = None,
     rounds: int = 1,
     link_cost: Any = None,
+    groups: Any = None,
+    group_size: int | None = None,
+    engine: Any = None,
     tol: float = DEFAULT_TOL,
     time_limit: float = 30.0,
 ) -> FormationDesign:
@@ -194,6 +250,20 @@ def design_topology(
         ``"cost"`` only: one nonnegative cost per edge of ``allowed_edges``,
         in its order (a repeated edge keeps its smallest cost); default the
         distance ``|f_source − f_target|`` of each allowed edge.
+    groups : list of lists of int, optional
+        Design by groups (sparse certificate, objective ``"gain"``): a
+        partition of the agents, each group's first agent its leader and
+        ``groups[0][0]`` the global root.  Each group is designed on the
+        allowed edges inside it, its leader listening to an allowed agent of
+        an earlier group; the groups run concurrently on ``engine``, and the
+        whole returned design is verified as one (docs/convex.md, "Groups").
+    group_size : int, optional
+        Instead of ``groups``: the breadth-first spanning tree cut into
+        connected groups of about this many agents.
+    engine : None, "serial", Executor, dask.distributed.Client or str, optional
+        Where the groups run (:func:`designer.parallel.run_tasks`): default a
+        process pool, or the Dask scheduler named by ``FORMATION_DASK_ADDRESS``
+        when it is set.
     tol, time_limit : float
 
     Returns
@@ -258,6 +328,9 @@ def design_topology(
         )
     diagonal = _diagonal_if_possible(agents)
     kind = choose(certificate, n, diagonal.is_diagonal)
+    if (groups is not None or group_size is not None) and certificate == "auto":
+        if diagonal.is_diagonal:
+            kind = CERTIFICATES["sparse_gershgorin"]
     if objective in SPARSE_OBJECTIVES and kind.name != "sparse_gershgorin":
         if certificate != "auto" or not diagonal.is_diagonal:
             raise InvalidInputError(
@@ -306,6 +379,12 @@ def design_topology(
         depth[i] = depth[parent[i]] + 1
     lam0 = (-alpha_ * (1.0 + depth)).astype(np.complex128)
     lam0[tree_root] = 0.0
+    if groups is not None or group_size is not None:
+        return _grouped(
+            diagonal, formation, edges, parent, order, tree_root, kind.name,
+            groups=groups, group_size=group_size, objective=objective, rounds=rounds,
+            alpha=alpha_, tol=tol, time_limit=time_limit, engine=engine,
+        )  # fmt: skip
     start = tree(formation, parent, lam0, root=tree_root)
     if kind.name == "lyapunov_diagonal":
         from .lyapunov_design import design_lyapunov_diagonal

@@ -66,6 +66,9 @@ LIBRARY_ONLY = {"time_limit", "options", "max_samples", "max_work", "rtol", "ato
 LIBRARY_ONLY |= {"ode_method", "ode_max_evaluations"}
 #: the convex endpoints take a caller's time limit (at most the server's)
 CALLER_TIME_LIMIT = {"design_topology", "repair"}
+#: designs by groups fan out to worker processes or a Dask cluster: a library caller's choice
+#: (the service designs one sparse model, up to FORMATION_MAX_SPARSE_CONVEX_AGENTS)
+LIBRARY_ONLY_FOR = {"design_topology": {"groups", "group_size", "engine"}}
 #: repair(**options) passes these to designer.convex_repair (method="convex")
 OPTIONS = {"repair": ["certificate", "alpha", "hops", "time_limit"]}
 # where a study's tasks run is the service's choice (FORMATION_DASK_ADDRESS, a job's pool)
@@ -98,7 +101,8 @@ def test_client_signature_follows_the_library(path):
     client = list(inspect.signature(getattr(DesignerClient, method)).parameters)
     keep = {"time_limit"} if lib in CALLER_TIME_LIMIT else set()
     names = _client_names(lib, library) + OPTIONS.get(lib, [])
-    expected = [p for p in names if p not in LIBRARY_ONLY - keep]
+    only = (LIBRARY_ONLY - keep) | LIBRARY_ONLY_FOR.get(lib, set())
+    expected = [p for p in names if p not in only]
     got = [p for p in client if p not in WIRE_ONLY]
     assert sorted(got) == sorted(expected), (path, got, expected)
     # the positional part (the data) comes in the same order
