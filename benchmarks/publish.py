@@ -24,6 +24,9 @@ PAGE = ROOT / "docs" / "benchmarks.md"
 HEADING = "# Benchmarks"
 #: the README's headline table: between these markers
 HEADLINE = re.compile(r"(<!-- headline: hierarchical -->\n)(.*?)(<!-- /headline -->)", re.S)
+#: topic pages that carry a results file between ``<!-- bench: topic -->`` markers
+TOPIC_PAGES = {"convex_scale": ROOT / "docs" / "convex.md"}
+BENCH_BLOCK = r"(<!-- bench: {topic} -->\n)(.*?)(<!-- /bench -->)"
 #: (column of the first table of hierarchical.md, the README's name for it)
 HEADLINE_COLUMNS = (
     ("agents", "agents"),
@@ -88,6 +91,12 @@ SECTIONS: tuple[tuple[str, str, str], ...] = (
         "`benchmarks/bench_eigenvalues.py`: `choose_eigenvalues` with 3n requested zeros "
         "(docs/theory.md §6), beside one LAPACK solve of the same size measured in the same run.",
     ),
+    (
+        "convex_scale",
+        "Convex design at scale",
+        "`benchmarks/bench_convex_scale.py`: the sparse certificate on random geometric "
+        "graphs from 100 to 10⁵ agents (docs/convex.md):",
+    ),
     ("peers", "Against peers: one LAPACK solve, the paper, `place_poles`, `control.place`", ""),
     ("wire", "The service's boolean check of numeric lists", ""),
 )
@@ -110,6 +119,19 @@ def render() -> str:
             parts += [before, ""]
         parts.append(_body(topic))
     return "\n".join(parts) + "\n"
+
+
+def topic_page(topic: str, text: str) -> str:
+    """``text`` (a topic page) with its ``<!-- bench: topic -->`` block set to the results."""
+    pattern = re.compile(BENCH_BLOCK.format(topic=topic), re.S)
+    if pattern.search(text) is None:
+        raise ValueError(f"no <!-- bench: {topic} --> block")
+    return pattern.sub(lambda m: m.group(1) + _body(topic) + "\n" + m.group(3), text)
+
+
+def _fresh(topic: str, path: Path) -> bool:
+    text = path.read_text(encoding="utf-8")
+    return text == topic_page(topic, text)
 
 
 def _cells(row: str) -> list[str]:
@@ -152,7 +174,9 @@ def main(argv: list[str] | None = None) -> int:
             for name, fresh in (
                 ("docs/benchmarks.md", PAGE.read_text(encoding="utf-8") == page),
                 ("README.md's headline table", readme_headline(readme) == table),
-            )
+                *((str(path.relative_to(ROOT)), _fresh(topic, path))
+                  for topic, path in TOPIC_PAGES.items()),
+            )  # fmt: skip
             if not fresh
         ]
         if stale:
@@ -160,6 +184,8 @@ def main(argv: list[str] | None = None) -> int:
             return 1
         return 0
     PAGE.write_text(page, encoding="utf-8")
+    for topic, path in TOPIC_PAGES.items():
+        path.write_text(topic_page(topic, path.read_text(encoding="utf-8")), encoding="utf-8")
     readme = HEADLINE.sub(lambda m: m.group(1) + table + m.group(3), readme)
     README.write_text(readme, encoding="utf-8")
     print(f"docs/benchmarks.md rebuilt from {len(SECTIONS)} results files; README table updated")

@@ -35,6 +35,7 @@ __all__ = [
     "solve",
     "as_agents",
     "as_pairs",
+    "as_pair_array",
     "GainPattern",
     "coordinate_map",
     "real_rows",
@@ -155,8 +156,14 @@ def check_time_limit(time_limit: float) -> float:
 
 def as_pairs(name: str, pairs: Any, n: int) -> tuple[tuple[int, int], ...]:
     """Validate a list of ``(source, target)`` edges on ``n`` agents (no self-loops)."""
+    arr = as_pair_array(name, pairs, n)
+    return tuple(zip(arr[:, 0].tolist(), arr[:, 1].tolist(), strict=True))
+
+
+def as_pair_array(name: str, pairs: Any, n: int) -> np.ndarray:
+    """:func:`as_pairs` as a (k, 2) int64 array: distinct, sorted by (target, source)."""
     if pairs is None:
-        return ()
+        return np.zeros((0, 2), dtype=np.int64)
     try:
         items = list(pairs)
     except TypeError as err:
@@ -199,7 +206,7 @@ def _integer_pairs(items: list[Any]) -> np.ndarray | None:
     return arr.astype(np.int64, copy=False)
 
 
-def _checked_pairs(name: str, arr: np.ndarray, n: int) -> tuple[tuple[int, int], ...]:
+def _checked_pairs(name: str, arr: np.ndarray, n: int) -> np.ndarray:
     """Range and self-loop checks; the distinct pairs sorted by (target, source)."""
     outside = ~((arr >= 0) & (arr < n)).all(axis=1)
     if outside.any():
@@ -216,8 +223,9 @@ def _checked_pairs(name: str, arr: np.ndarray, n: int) -> tuple[tuple[int, int],
             "(every agent always uses its own state).",
             edges=[list(p) for p in first],
         )
-    keys = np.unique(arr[:, 1] * n + arr[:, 0])  # sorted by target, then source
-    return tuple(zip((keys % n).tolist(), (keys // n).tolist(), strict=True))
+    keys = np.sort(arr[:, 1] * n + arr[:, 0])  # by target, then source
+    keys = keys[np.r_[True, keys[1:] != keys[:-1]]] if keys.size else keys
+    return np.stack([keys % n, keys // n], axis=1)
 
 
 def real_rows(X: np.ndarray | sp.sparray, complex_model: bool) -> Any:

@@ -568,7 +568,9 @@ def spanning_tree(
     """
     n = as_count("n", n)
     try:
-        pairs = np.asarray(list(edges), dtype=np.int64).reshape(-1, 2)
+        pairs = np.asarray(
+            edges if isinstance(edges, np.ndarray) else list(edges), dtype=np.int64
+        ).reshape(-1, 2)
     except (TypeError, ValueError) as err:
         raise InvalidInputError(f"edges must be (source, target) pairs of integers: {err}") from err
     if pairs.size and (pairs.min() < 0 or pairs.max() >= n):

@@ -415,8 +415,9 @@ SPARSE_EIGS_AGENTS = 100_000
 #: contradicts the certificate only beyond this
 EIGEN_CHECK_SLACK = 1e-3
 #: ARPACK's relative tolerance: 1e-10 took 2000 restarts (12 s) on the clustered spectrum of
-#: the n = 10⁴ optimum, 1e-6 took 0.7 s and agreed to 1e-8
-ARNOLDI_TOL = 1e-6
+#: the n = 10⁴ optimum, 1e-5 took 0.4 s and agreed to 1e-8 (1e-4: 1e-5 off, still inside
+#: the slack)
+ARNOLDI_TOL = 1e-5
 #: the largest spread (in powers of two) of an exact balancing: entries of size 1 stay far
 #: from overflow and from the subnormal range
 BALANCE_SPREAD = 900

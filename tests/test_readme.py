@@ -102,6 +102,16 @@ def test_benchmarks_page_quotes_the_committed_benchmark_results():
     )
 
 
+def test_topic_pages_quote_the_committed_benchmark_results():
+    publish = _publish()
+    for topic, path in publish.TOPIC_PAGES.items():
+        text = path.read_text(encoding="utf-8")
+        assert text == publish.topic_page(topic, text), (
+            f"{path.name}'s {topic} table differs from benchmarks/results: run "
+            "`python benchmarks/publish.py`"
+        )
+
+
 def test_readme_headline_table_is_the_measured_one():
     publish = _publish()
     assert publish.readme_headline(README.read_text(encoding="utf-8")) == publish.headline(), (

@@ -17,7 +17,7 @@ from .._convex import (
     GainPattern,
     Infeasible,
     as_agents,
-    as_pairs,
+    as_pair_array,
     check_time_limit,
     inaccurate,
 )
@@ -87,7 +87,7 @@ SPARSE_OBJECTIVES = ("links", "cost")
 
 
 def _link_costs(
-    link_cost: Any, allowed_edges: Any, edges: list[tuple[int, int]], f: np.ndarray, n: int
+    link_cost: Any, allowed_edges: Any, edges: np.ndarray, f: np.ndarray, n: int
 ) -> np.ndarray:
     """One cost per edge of ``edges`` (source, target): given per allowed edge, or distances."""
     pairs = np.asarray(edges, dtype=np.int64).reshape(-1, 2)
@@ -121,7 +121,7 @@ def _link_costs(
 def _grouped(
     diagonal: Any,
     formation: np.ndarray,
-    edges: list[tuple[int, int]],
+    edges: np.ndarray,
     parent: np.ndarray,
     order: np.ndarray,
     root: int,
@@ -356,11 +356,12 @@ def design_topology(
     formation = _formation(f, n)
     if allowed_edges is None:
         ii, jj = np.nonzero(~np.eye(n, dtype=bool))
-        allowed = tuple(zip(jj.tolist(), ii.tolist(), strict=True))
+        allowed = np.stack([jj, ii], axis=1).astype(np.int64)
     else:
-        allowed = as_pairs("allowed_edges", allowed_edges, n)
-    removed = set(as_pairs("forbidden_edges", forbidden_edges, n))
-    edges = [e for e in allowed if e not in removed]
+        allowed = as_pair_array("allowed_edges", allowed_edges, n)
+    removed = as_pair_array("forbidden_edges", forbidden_edges, n)
+    # (k, 2) arrays, not lists of tuples: 6·10⁵ allowed edges at n = 10⁵
+    edges = allowed[~np.isin(allowed[:, 1] * n + allowed[:, 0], removed[:, 1] * n + removed[:, 0])]
     costs = None
     if objective == "cost":
         costs = _link_costs(link_cost, allowed_edges, edges, formation, n)
@@ -423,8 +424,7 @@ def design_topology(
     with np.errstate(over="ignore"):
         rhs = -solve_b(_representable(A @ f_model))
     free = np.eye(n, dtype=bool)
-    for s_, t_ in edges:
-        free[t_, s_] = True
+    free[edges[:, 1], edges[:, 0]] = True
     free |= np.abs(F0) > 0
     pattern = GainPattern.build(free, f_model, rhs, complex_model=not real_model)
     if certificate == "gershgorin":
