@@ -276,7 +276,8 @@ def repair(
     method : {"pseudoinverse", "convex"}
         ``"pseudoinverse"`` is the paper's least-squares repair;
         ``"convex"`` the certified repair of :func:`designer.optimize.convex_repair`
-        (``options`` are passed to it).
+        (``options`` are passed to it; a design made with the sparse certificate
+        is repaired with it unless ``certificate=`` says otherwise).
     eigenvalues, eigenvectors, block_sizes : optional
         The assigned eigenstructure, overriding the one the design carries.
     formation : (n,) array_like, optional
@@ -379,6 +380,11 @@ def repair(
     if method == "convex":
         from .optimize import convex_repair
 
+        # a design made with the sparse certificate is repaired with it (its optimum's
+        # clustered spectrum has nearly dependent eigenvectors: no eigen-coordinates)
+        made_with = (getattr(design_or_gain, "extras", None) or {}).get("certificate") or {}
+        if isinstance(made_with, dict) and made_with.get("kind") == "sparse_gershgorin":
+            options.setdefault("certificate", "sparse_gershgorin")
         # the nominal eigenstructure when one is known (Gershgorin coordinates), else
         # convex_repair's own default (the nominal closed loop's eigenvectors)
         carried = isinstance(design_or_gain, Assignment | FormationDesign) and (

@@ -21,7 +21,7 @@ from .._convex import (
 )
 from .._linalg import safe_norm
 from ..design import RepairResult, SolverStats, Verification
-from ..errors import InfeasibleDesignError, InvalidInputError, SolverError
+from ..errors import IllConditionedError, InfeasibleDesignError, InvalidInputError, SolverError
 from ..graph import DEFAULT_TOL, graph_of, zero_threshold
 from ..verification import problem1_verification, rounding_bound
 from ._common import (
@@ -182,7 +182,38 @@ def convex_repair(
     if sparse_answer is not None:
         return sparse_answer
     if certificate == "auto":
-        certificate = "gershgorin"
+        options: dict[str, Any] = {
+            "alpha": alpha_, "allow_new_edges": allow_new_edges, "eigenvalues": eigenvalues,
+            "eigenvectors": eigenvectors, "discs": discs, "max_recentre": max_recentre,
+            "hops": hops, "tol": tol, "time_limit": time_limit,
+        }  # fmt: skip
+        try:
+            return convex_repair(
+                agents, None, gain, formation, forbidden, certificate="gershgorin", **options
+            )
+        except (IllConditionedError, SolverError) as err:
+            if isinstance(err, SolverError) and err.details.get("status") != "solver_error":
+                raise  # a limit the caller set stopped it: reported as it is
+            if eigenvectors is not None:
+                raise  # the caller's own coordinates: their error to see
+            # a rooted sparse design's clustered spectrum has nearly dependent eigenvectors, on
+            # which the eigen-coordinate model is ill-posed or Clarabel fails: the scaled discs
+            # need no eigenvectors (said in the notes)
+            try:
+                result = convex_repair(
+                    agents, None, gain, formation, forbidden, certificate="sparse_gershgorin",
+                    **options,
+                )  # fmt: skip
+            except InvalidInputError:
+                raise err from None
+            note = (
+                f"certificate auto: the eigen-coordinate model failed ({err}); the "
+                "scaled-Gershgorin model certifies the repair instead (no eigenvectors needed)."
+            )
+            verification = replace(
+                result.verification, notes=(*result.verification.notes, note)
+            )
+            return replace(result, verification=verification)
     A, B = (np.asarray(x) for x in agents.dense())
     n, m = B.shape
     F = as_matrix("gain", _dense(gain), rows=m, cols=n)
