@@ -200,7 +200,8 @@ def main() -> None:
         dense = run(100, 1, "gershgorin")
         dense_row = _row(dense, "gershgorin (dense, previous)")
     except RuntimeError as err:  # the previous model may fail outright: say how
-        last = str(err).strip().splitlines()[-1][:90]
+        last = str(err).strip().splitlines()[-1].removeprefix("designer.errors.")
+        last = last.split(": Solver ")[0].split(". Try")[0][:100].replace("|", "/")
         dense_row = [100, results[100]["edges"], "gershgorin (dense, previous)"]
         dense_row += [float("nan")] * 7 + [f"failed: {last}"]
     rows.insert(1, dense_row)
@@ -229,7 +230,7 @@ def main() -> None:
         name = {
             "margin": "margin (largest rate, ‖F‖ ≤ bound)",
             "links": "links (fewest: reweighted ℓ1, then smallest ‖F‖ on them)",
-            "cost": "cost (cheapest: Σ distance·|F|)",
+            "cost": "cost (cheapest: min Σ distance × abs F)",
         }[o["objective"]]
         bound = "" if o["bound"] is None else o["bound"]
         cost = "" if o["link_cost"] is None else o["link_cost"]

@@ -130,6 +130,7 @@ def _design_group(task: GroupTask) -> GroupAnswer:
         x, stats, _ = solve_discs(
             entries, task.a, task.b, scale, task.alpha, objective="gain", reference=None,
             fixed_norm2=0.0, max_gain=None, time_limit=task.time_limit, max_iter=task.max_iter,
+            threads=1,
         )  # fmt: skip
         if x is not None:
             F = gain_of_entries(entries, x, task.a, task.b, 0, task.real)

@@ -90,6 +90,7 @@ def solve_discs(
     link_cost: np.ndarray | None = None,
     time_limit: float,
     max_iter: int | None = None,
+    threads: int | None = None,
 ) -> tuple[np.ndarray | None, SolverStats, float | None]:
     """Solve the disc model; ``(x, stats, rate)`` — ``x`` None when the solver gave no solution.
 
@@ -102,7 +103,7 @@ def solve_discs(
     ``fixed_norm2`` is ``‖F − reference‖²`` over the entries outside the model.
     Infeasible or stopped models are returned with their status (``x`` None),
     never raised: the caller reports them.  ``rate`` is the optimal ``r`` of the
-    margin objective (else None).
+    margin objective (else None).  ``threads`` caps Clarabel's factorisation threads.
     """
     import clarabel
 
@@ -199,6 +200,8 @@ def solve_discs(
     settings.time_limit = float(time_limit)
     if max_iter is not None:
         settings.max_iter = int(max_iter)
+    if threads is not None:
+        settings.max_threads = int(threads)  # one per process when groups share the cores
     try:
         settings.direct_solve_method = "faer"  # supernodal: faster than qdldl from n ≈ 10³
     except (AttributeError, TypeError, ValueError):  # pragma: no cover - older Clarabel
