@@ -60,12 +60,10 @@ class Call(Generic[T]):
 #: the topologies of ``designer.formation`` (its closed-form registry, then custom) and of
 #: ``designer.hierarchical``; tests/designer/test_closed_forms.py pins them to the designer
 Topology = Literal["star", "cycle", "line", "tree", "custom"]
-#: the convex certificates (designer.optimize.certificates.CERTIFICATE_NAMES)
+#: the certificates of a repair and of a design (designer.optimize.certificates'
+#: CERTIFICATE_NAMES and DESIGN_CERTIFICATE_NAMES)
 Certificate = Literal["auto", "sparse_gershgorin", "gershgorin", "lyapunov"]
-#: the certificates of a design (…DESIGN_CERTIFICATE_NAMES)
-DesignCertificate = Literal[
-    "auto", "sparse_gershgorin", "gershgorin", "lyapunov", "lyapunov_diagonal"
-]
+DesignCertificate = Literal[Certificate, "lyapunov_diagonal"]
 LocalTopology = Literal["star", "line", "tree", "dense"]
 LeaderTopology = Literal["star", "line", "tree", "cycle", "dense"]
 
@@ -653,11 +651,7 @@ def design_topology(
     render: Literal["svg"] | None = None,
 ) -> Call[t.TopologyDesign]:
     """``POST /v1/topology/design``: a Problem 1 design inside ``allowed_edges``
-    (or avoiding ``forbidden_edges``), certified by convex optimisation (docs/theory.md §6).
-
-    ``objective`` is ``"gain"``, ``"margin"`` (with ``max_gain``), ``"links"``
-    (fewest links) or ``"cost"`` (cheapest links, ``link_cost`` per allowed
-    edge), as in ``designer.design_topology`` (docs/convex.md).
+    (or avoiding ``forbidden_edges``), certified by convex optimisation (docs/convex.md).
     """
     body: dict[str, Any] = {
         "agents": agents_body(agents, opts),
