@@ -70,5 +70,5 @@ def test_every_closed_form_converges_and_is_a_tree_when_it_says_so(name):
 
 
 def test_an_unknown_name_is_refused_with_the_choices():
-    with pytest.raises(InvalidInputError, match="star, cycle, line, tree, custom"):
+    with pytest.raises(InvalidInputError, match=", ".join(TOPOLOGIES)):
         closed_form("spiral")
