@@ -64,14 +64,14 @@ __all__ = [
 
 def agents_arguments(agents: Any) -> tuple[np.ndarray, np.ndarray]:
     """``(a, b)`` 1-D for diagonal agents or ``(A, B)`` matrices, as the designer takes them."""
-    inner = agents.root
+    inner = getattr(agents, "root", agents)
     if hasattr(inner, "a"):
         return inner.a, inner.b
     return inner.A, inner.B
 
 
 def _structured(agents: Any) -> bool:
-    return isinstance(agents.root, DiagonalAgents)
+    return isinstance(getattr(agents, "root", agents), DiagonalAgents)
 
 
 def _pairs(edges: Any) -> list[tuple[int, int]] | None:

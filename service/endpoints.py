@@ -285,7 +285,9 @@ _DESIGNS = (
 #: the design endpoints ``/v1/simulate`` replays, in the table's order
 REPLAYABLE: tuple[str, ...] = tuple(e.path for e in _DESIGNS if e.replayable)
 
-DesignRequestRef, SimulateRequest = simulate_models(REPLAYABLE)
+DesignRequestRef, SimulateRequest = simulate_models(
+    {e.path: e.request for e in _DESIGNS if e.replayable}
+)
 LinkFailureRequest = link_failure_model(DesignRequestRef)
 
 

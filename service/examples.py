@@ -30,8 +30,9 @@ def _cplx(values: list[complex]) -> dict[str, list[float]]:
     return {"re": [float(v.real) for v in values], "im": [float(v.imag) for v in values]}
 
 
-def _cmat(rows: list[list[complex]]) -> dict[str, list[list[float]]]:
+def _cmat(rows: list[list[complex]]) -> dict[str, Any]:
     return {
+        "format": "dense",
         "re": [[float(v.real) for v in row] for row in rows],
         "im": [[float(v.imag) for v in row] for row in rows],
     }
@@ -76,7 +77,7 @@ PENTAGON_V = _columns(W5, [-1, 1, -2, -2, -2], [0, 0, -1, 0, 0], [0, 0, 1, -1, -
 
 PAPER_X0 = [1 + 1j, 1 - 0.5j, 1, 1j, -1 + 1j]  # Section VII's initial positions
 ENCIRCLE_X0 = [1 - 0.5j, -2 + 2j, -2 + 1j, -1 + 1j, -1j, 1 + 1j]
-SEC7_AGENTS = {"a": SEC7_A, "b": SEC7_B}
+SEC7_AGENTS = {"kind": "diagonal", "a": SEC7_A, "b": SEC7_B}
 DECAGON = [cmath.exp(2j * cmath.pi * k / 10) for k in range(10)]
 
 
@@ -235,7 +236,7 @@ EXAMPLES: list[Example] = [
         "Section V: ten heterogeneous agents (the Section VII agents twice) in two groups led "
         "by agents 0 and 5, local stars and a star between the leaders (Erratum 1 fixed).",
         {
-            "agents": {"a": SEC7_A * 2, "b": SEC7_B * 2},
+            "agents": {"kind": "diagonal", "a": SEC7_A * 2, "b": SEC7_B * 2},
             "formation": _cplx(DECAGON),
             "groups": [[0, 1, 2, 3, 4], [5, 6, 7, 8, 9]],
             "local": "star",
@@ -249,7 +250,7 @@ EXAMPLES: list[Example] = [
         "pseudo-inverse repair gives F̂₂ = (1.8571, −1.4286, 0.8571, 0, −1.2857) and "
         "eigenvalues 0, −1.4286, −2, −3, −4.",
         {
-            "agents": {"a": [0.0] * 5, "b": [1.0] * 5},
+            "agents": {"kind": "diagonal", "a": [0.0] * 5, "b": [1.0] * 5},
             "gain": [
                 [0.0, 0.0, 0.0, 0.0, 0.0],
                 [2.5, -1.0, 1.5, -1.5, -1.5],
@@ -269,7 +270,7 @@ EXAMPLES: list[Example] = [
         "docs/theory.md §6 on Example 2's eigenvectors: asking for no edge 3 → 1 (paper's "
         "entry (2,4)) forces λ₁ = λ₄; the smallest gain with rate 1.",
         {
-            "agents": {"a": [0.0] * 5, "b": [1.0] * 5},
+            "agents": {"kind": "diagonal", "a": [0.0] * 5, "b": [1.0] * 5},
             "eigenvectors": [[float(v) for v in row] for row in EXAMPLE2_V],
             "zero_edges": [{"source": 3, "target": 1}],
             "objective": "gain",
@@ -282,7 +283,7 @@ EXAMPLES: list[Example] = [
         "Consensus of Example 2's five integrators without the edge 3 → 1, designed from the "
         "allowed graph and certified (Gershgorin) at rate 0.5.",
         {
-            "agents": {"a": [0.0] * 5, "b": [1.0] * 5},
+            "agents": {"kind": "diagonal", "a": [0.0] * 5, "b": [1.0] * 5},
             "formation": [1.0] * 5,
             "forbidden_edges": [{"source": 3, "target": 1}],
             "alpha": 0.5,
@@ -314,7 +315,11 @@ EXAMPLES: list[Example] = [
         "Five double integrators (position and velocity, drag 0.2) brought into the regular "
         "pentagon by a star: each follower uses only the leader's position (docs/teams.md).",
         {
-            "agents": {"models": [{"kind": "double_integrator", "damping": 0.2}], "count": 5},
+            "agents": {
+                "kind": "team",
+                "models": [{"kind": "double_integrator", "damping": 0.2}],
+                "count": 5,
+            },
             "formation": _cplx(W5),
             "topology": "star",
         },
@@ -327,6 +332,7 @@ EXAMPLES: list[Example] = [
         "parent's position only.",
         {
             "agents": {
+                "kind": "team",
                 "models": [
                     {"kind": "first_order", "name": "scalar", "a": 1.6, "b": 0.2},
                     {"kind": "double_integrator", "name": "drone"},
@@ -347,7 +353,11 @@ EXAMPLES: list[Example] = [
         "Nine double integrators in three groups: members follow their group's leader, leaders "
         "the first leader, one tree of trees (docs/teams.md).",
         {
-            "agents": {"models": [{"kind": "double_integrator", "damping": 0.2}], "count": 9},
+            "agents": {
+                "kind": "team",
+                "models": [{"kind": "double_integrator", "damping": 0.2}],
+                "count": 9,
+            },
             "formation": _cplx([cmath.exp(2j * cmath.pi * k / 9) * (1 + k / 9) for k in range(9)]),
             "groups": [[0, 1, 2], [3, 4, 5], [6, 7, 8]],
             "local": "line",

@@ -115,10 +115,11 @@ def _numeric(value: Any, name: str) -> np.ndarray:
     elif isinstance(value, list):
         try:
             arr = np.asarray(value)
-        except (ValueError, TypeError) as err:
+        except (ValueError, TypeError):
+            # numpy's own words ("inhomogeneous shape after 1 dimensions") name no field
             raise WireError(
-                f"{name}: not a rectangular array of numbers (rows of different lengths?): {err}"
-            ) from err
+                f"{name}: not a rectangular array of numbers: {_ragged(value)}"
+            ) from None
         if arr.dtype.kind in "iuf" and _has_boolean(value, arr.ndim):
             # numpy reads true as 1 and false as 0 next to numbers: refused, not converted
             raise WireError(f"{name}: expected numbers, got a boolean entry (true or false).")
@@ -131,6 +132,29 @@ def _numeric(value: Any, name: str) -> np.ndarray:
     arr = arr.astype(np.float64, copy=False)
     _check_finite(arr, name)
     return arr
+
+
+def _ragged(value: list[Any]) -> str:
+    """Where a nested list stops being rectangular, in the request's own terms."""
+    lengths = [len(row) if isinstance(row, list) else None for row in value]
+    kind = {True: "a list", False: "a number"}
+    i = next((k for k, n in enumerate(lengths) if (n is None) != (lengths[0] is None)), None)
+    if i is not None:
+        return (
+            f"entry {i} is {kind[lengths[i] is not None]} but entry 0 is "
+            f"{kind[lengths[0] is not None]}."
+        )
+    i = next((k for k, n in enumerate(lengths) if n != lengths[0]), None)
+    if i is not None:
+        return f"row 0 has {lengths[0]} entries but row {i} has {lengths[i]}; rows must be equal."
+    return "rows must hold numbers, all at the same depth."
+
+
+def _integral(value: Any) -> Any:
+    """A JSON integer written with a fraction part (``2.0``) as the int it is; else as is."""
+    if isinstance(value, float) and value.is_integer() and abs(value) < 2**63:
+        return int(value)
+    return value
 
 
 def _has_boolean(value: list[Any], ndim: int) -> bool:
@@ -182,6 +206,8 @@ def decode_binary(value: dict[str, Any], name: str) -> np.ndarray:
             f"{name}: binary dtype must be one of {sorted(BINARY_DTYPES)}, got {dtype_name!r}."
         )
     shape = value.get("shape")
+    if isinstance(shape, list):
+        shape = [_integral(s) for s in shape]  # JSON Schema's integers include 3.0
     if (
         not isinstance(shape, list | tuple)
         or len(shape) > 2
@@ -219,7 +245,15 @@ def _real_part(value: Any, name: str) -> np.ndarray:
             if arr.dtype.kind == "c":
                 raise WireError(f"{name}: expected real numbers, got complex128 binary data.")
             return arr.astype(np.float64, copy=False)
-        raise WireError(f"{name}: expected a (nested) array of numbers, got an object.")
+        if value.get("format") == "dense" and "re" in value:
+            arr = _complex_pair(value, name)
+            if arr.dtype.kind == "c":
+                raise WireError(f"{name}: expected real numbers, got a nonzero 'im'.")
+            return arr
+        raise WireError(
+            f"{name}: expected a (nested) array of numbers, {{format: dense, re}} or the binary "
+            "form, got an object without either."
+        )
     return _numeric(value, name)
 
 
@@ -244,6 +278,8 @@ def _complex_pair(value: dict[str, Any], name: str) -> np.ndarray:
     if "re" not in value:
         raise WireError(f"{name}: a complex array needs 're' (and 'im').")
     re = _real_part(value["re"], f"{name}.re")
+    if "im" not in value and value.get("format") == "dense":
+        return re  # a real matrix in the tagged form
     if value.get("im") is None:
         raise WireError(
             f"{name}: a complex array needs 'im' as well as 're'; send a real array as a plain "
@@ -323,6 +359,8 @@ def decode_sparse(
     entries than the matrix has cells are refused too.
     """
     shape = value.get("shape")
+    if isinstance(shape, list):
+        shape = [_integral(s) for s in shape]  # JSON Schema's integers include 3.0
     if (
         not isinstance(shape, list | tuple)
         or len(shape) != 2
@@ -629,7 +667,8 @@ def encode_matrix(
         else:
             dense = np.asarray(matrix)
         if encoding == "base64":
-            return encode_binary(dense, "complex128")
+            # tagged like the other matrix forms (the document's discriminator)
+            return {"format": "binary", **encode_binary(dense, "complex128")}
         return {"format": "dense", **encode_complex(dense)}
     shape, rows, cols, data = _coo_parts(matrix)
     re = data.real if np.iscomplexobj(data) else data

@@ -95,23 +95,25 @@ def agents_body(agents: Any, opts: Options) -> dict[str, Any]:
     matrices) full matrices.
     """
     thr = opts.binary_threshold
-    if isinstance(agents, Mapping) and "models" in agents:
+    if isinstance(agents, Mapping) and ("models" in agents or agents.get("kind") == "team"):
         return team_body(agents, opts)
     if isinstance(agents, Mapping):
-        keys = set(agents)
-        if keys == {"a", "b"}:
+        keys = set(agents) - {"kind"}
+        if keys == {"a", "b"} and agents.get("kind", "diagonal") == "diagonal":
             return {
+                "kind": "diagonal",
                 "a": encode_array(agents["a"], "a", threshold=thr),
                 "b": encode_array(agents["b"], "b", threshold=thr),
             }
-        if keys == {"A", "B"}:
+        if keys == {"A", "B"} and agents.get("kind", "matrix") == "matrix":
             return {
+                "kind": "matrix",
                 "A": encode_matrix(agents["A"], "A", threshold=thr),
                 "B": encode_matrix(agents["B"], "B", threshold=thr),
             }
         raise ValueError(
             f"agents: give {{'a': ..., 'b': ...}} (diagonal) or {{'A': ..., 'B': ...}}, "
-            f"got keys {sorted(keys)}."
+            f"got keys {sorted(agents)}."
         )
     if isinstance(agents, Sequence) and len(agents) == 2:
         first, second = agents
@@ -130,11 +132,9 @@ def team_body(agents: Mapping[str, Any], opts: Options) -> dict[str, Any]:
     Each model is a mapping with ``kind`` (``first_order``, ``double_integrator``,
     ``integrator_chain``, ``matrices``) and its parameters (docs/teams.md).
     """
-    keys = set(agents)
-    if not keys <= {"models", "count", "kinds"}:
-        raise ValueError(
-            f"agents (team form): unknown keys {sorted(keys - {'models', 'count', 'kinds'})}."
-        )
+    keys = set(agents) - {"kind", "models", "count", "kinds"}
+    if keys:
+        raise ValueError(f"agents (team form): unknown keys {sorted(keys)}.")
     thr = opts.binary_threshold
     models = []
     for m in agents["models"]:
@@ -145,7 +145,7 @@ def team_body(agents: Mapping[str, Any], opts: Options) -> dict[str, Any]:
         if "C" in model:
             model["C"] = encode_array(model["C"], "C", threshold=thr)
         models.append(model)
-    out: dict[str, Any] = {"models": models}
+    out: dict[str, Any] = {"kind": "team", "models": models}
     if "count" in agents:
         out["count"] = int(agents["count"])
     if "kinds" in agents:
@@ -550,7 +550,7 @@ def hierarchical(
     answer is sparse, O(n).
     """
     agents_wire = agents_body(agents, opts)
-    if set(agents_wire) != {"a", "b"} and "models" not in agents_wire:
+    if agents_wire["kind"] not in ("diagonal", "team"):
         raise ValueError(
             "hierarchical: agents must be diagonal, (a, b) or {'a': ..., 'b': ...}, or the team "
             "form {'models': ..., 'count' | 'kinds': ...}."

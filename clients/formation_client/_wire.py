@@ -46,9 +46,10 @@ _DTYPES = {"float64": "<f8", "complex128": "<c16", "int64": "<i8"}
 # --------------------------------------------------------------------------- encoding
 
 
-def _binary(arr: np.ndarray, dtype: str) -> dict[str, Any]:
+def _binary(arr: np.ndarray, dtype: str, *, matrix: bool = False) -> dict[str, Any]:
     data = np.ascontiguousarray(arr, dtype=_DTYPES[dtype]).tobytes()
     return {
+        **({"format": "binary"} if matrix else {}),
         "dtype": dtype,
         "shape": [int(s) for s in arr.shape],
         "base64": base64.b64encode(data).decode("ascii"),
@@ -81,13 +82,15 @@ def encode_array(
     arr = _numeric(value, name)
     if arr.ndim == 0:
         return encode_scalar(arr.item(), name)
+    # a matrix's object forms carry their `format` (the document's discriminator)
+    tag = {"format": "dense"} if arr.ndim == 2 else {}
     if np.iscomplexobj(arr):
         if arr.size >= threshold:
-            return _binary(arr, "complex128")
-        return {"re": arr.real.tolist(), "im": arr.imag.tolist()}
+            return _binary(arr, "complex128", matrix=arr.ndim == 2)
+        return {**tag, "re": arr.real.tolist(), "im": arr.imag.tolist()}
     arr = arr.astype(np.float64, copy=False)
     if arr.size >= threshold:
-        return _binary(arr, "float64")
+        return _binary(arr, "float64", matrix=arr.ndim == 2)
     return arr.tolist()
 
 

@@ -18,6 +18,7 @@ from .common import (
     IntLists,
     MatrixOut,
     OutputField,
+    RealMatrixInput,
     RealVector,
     RealVectorOut,
     RequestModel,
@@ -26,10 +27,6 @@ from .common import (
 )
 
 __all__ = ["AffineRequest", "AffineResponse", "AffinePose", "AffineSimulate"]
-
-
-class RealMatrixInput(RootModel[list[list[float]] | BinaryArray]):
-    """A real matrix: rows of numbers, or the float64 binary form."""
 
 
 class RealMatrixOut(RootModel[list[list[float]] | BinaryArray]):

@@ -6,9 +6,9 @@ from pydantic import ConfigDict, Field
 
 from ..examples import first_example
 from .common import (
+    BlockSizes,
     EncodingField,
     GraphOut,
-    IntList,
     Matrix,
     MatrixOut,
     OutputField,
@@ -38,7 +38,7 @@ class AssignRequest(RequestModel):
     eigenvectors: Matrix = Field(
         description="n×n matrix whose columns are the desired (generalized) eigenvectors."
     )
-    block_sizes: IntList | None = Field(
+    block_sizes: BlockSizes | None = Field(
         None,
         description="Jordan block sizes summing to n (default all 1); inside a block the "
         "columns form a chain (M − λI) v_j = v_{j−1}.",

@@ -34,12 +34,29 @@ __all__ = [
     "BinaryArray",
     "ComplexNumber",
     "ComplexVector",
-    "ComplexMatrix",
+    "ComplexNumberInput",
+    "ComplexVectorInput",
+    "DenseMatrixInput",
+    "RealDenseMatrix",
+    "BinaryMatrix",
+    "BinaryVector",
+    "IndexArrayInput",
+    "RealBinaryMatrix",
+    "MatrixObject",
+    "RealMatrixObject",
+    "RealMatrixInput",
+    "Number",
+    "Numbers",
+    "Rows",
+    "one_of",
+    "discriminated",
+    "tag_required",
     "DenseMatrix",
     "SparseMatrix",
     "SparseMatrixInput",
     "IndexArray",
     "RealArray",
+    "RealArrayInput",
     "VectorInput",
     "RealVectorInput",
     "MatrixInput",
@@ -51,6 +68,7 @@ __all__ = [
     "Scalar",
     "IntList",
     "IntLists",
+    "BlockSizes",
     "VectorOut",
     "RealVectorOut",
     "MatrixOut",
@@ -64,6 +82,8 @@ __all__ = [
     "DiagonalAgents",
     "MatrixAgents",
     "AgentsInput",
+    "agents_tag",
+    "agents_schema",
     "EdgeRef",
     "EdgePairOut",
     "SolverStatsOut",
@@ -73,6 +93,8 @@ __all__ = [
     "SvgOut",
     "RenderField",
     "SimulateField",
+    "RigidSimulateOptions",
+    "RigidSimulateField",
 ]
 
 
@@ -90,20 +112,119 @@ class ResponseModel(BaseModel):
 
 
 # --------------------------------------------------------------------------- wire forms
+#
+# The documented forms are the ones OpenAPI generators map to working code:
+# a union of a plain JSON array and objects is ``oneOf`` when the array is 1-D
+# (generators test ``Array.isArray``), and ``anyOf`` of the plain rows and one
+# ``oneOf`` of objects told apart by ``format`` when it is 2-D; object unions
+# name their discriminator.  Numbers carry the magnitude cap, arrays
+# ``minItems``.  The server still reads the forms of earlier versions that are
+# not listed (``{re, im}`` for a matrix, agents without ``kind``, binary
+# matrices without ``format``): docs/service.md lists them.
+
+#: a JSON number the server accepts: finite, at most 1e150 in modulus
+Number = Annotated[float, Field(ge=-wire.MAX_MAGNITUDE, le=wire.MAX_MAGNITUDE)]
+#: a non-empty list of numbers
+Numbers = Annotated[list[Number], Field(min_length=1)]
+#: a non-empty list of non-empty rows of numbers
+Rows = Annotated[list[Numbers], Field(min_length=1)]
+
+
+def one_of(schema: dict[str, Any]) -> None:
+    """Say ``oneOf`` for a union whose members exclude each other (pydantic writes ``anyOf``)."""
+    if "anyOf" in schema:
+        schema["oneOf"] = schema.pop("anyOf")
+
+
+def discriminated(field: str, mapping: dict[str, str]) -> Any:
+    """``json_schema_extra`` naming the discriminator ``field`` of a union of models.
+
+    ``mapping`` is ``{tag: model name}``; the server tells the members apart the
+    same way (and, for forms of earlier versions, without the tag).
+    """
+
+    def extra(schema: dict[str, Any]) -> None:
+        one_of(schema)
+        schema["discriminator"] = {
+            "propertyName": field,
+            "mapping": {tag: f"#/components/schemas/{name}" for tag, name in mapping.items()},
+        }
+
+    return extra
+
+
+def tag_required(field: str) -> Any:
+    """``json_schema_extra`` of a union member: its tag ``field`` required, no default.
+
+    The model gives the tag a default so that bodies of earlier versions
+    (without it) still validate; the document asks for it so generators can
+    dispatch on it.
+    """
+
+    def extra(schema: dict[str, Any]) -> None:
+        schema["properties"][field].pop("default", None)
+        required = schema.setdefault("required", [])
+        if field not in required:
+            required.insert(0, field)
+
+    return extra
 
 
 class BinaryArray(BaseModel):
     """An array in binary form: little-endian, C order, standard padded base64."""
 
+    model_config = ConfigDict(extra="forbid")
+
     dtype: Literal["float64", "complex128", "int64"] = Field(
         description="Element type: float64 (8 bytes), complex128 (16 bytes: re, im) or int64."
     )
-    shape: list[int] = Field(description="Array shape, e.g. [n] or [rows, cols].")
+    shape: list[Annotated[int, Field(ge=0)]] = Field(
+        description="Array shape, e.g. [n] or [rows, cols] (at most 2 entries in a request)."
+    )
     base64: str = Field(description="The raw little-endian bytes in C order, base64-encoded.")
+
+
+class BinaryVector(BaseModel):
+    """A vector in binary form (request): ``shape`` is ``[n]``."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    dtype: Literal["float64", "complex128", "int64"] = Field(
+        description="Element type: float64 (8 bytes), complex128 (16 bytes: re, im) or int64."
+    )
+    shape: list[Annotated[int, Field(ge=0)]] = Field(
+        min_length=1, max_length=1, description="[n]: the number of entries."
+    )
+    base64: str = Field(description="The raw little-endian bytes in C order, base64-encoded.")
+
+
+class BinaryMatrix(BaseModel):
+    """A matrix in binary form, tagged ``format: binary`` (see BinaryArray)."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    format: Literal["binary"] = Field(description="Always `binary`.")
+    dtype: Literal["float64", "complex128", "int64"] = Field(
+        description="Element type: float64 (8 bytes), complex128 (16 bytes: re, im) or int64."
+    )
+    shape: list[Annotated[int, Field(ge=1)]] = Field(
+        min_length=2, max_length=2, description="[rows, cols]."
+    )
+    base64: str = Field(description="The raw little-endian bytes in C order, base64-encoded.")
+
+
+class RealBinaryMatrix(BinaryMatrix):
+    """A real matrix in binary form, tagged ``format: binary``."""
+
+    dtype: Literal["float64", "int64"] = Field(  # type: ignore[assignment]
+        description="Element type: float64 (8 bytes) or int64."
+    )
 
 
 class ComplexNumber(BaseModel):
     """A complex number ``re + j·im``."""
+
+    model_config = ConfigDict(extra="forbid")
 
     re: float = Field(description="Real part.")
     im: float = Field(description="Imaginary part.")
@@ -112,35 +233,92 @@ class ComplexNumber(BaseModel):
 class ComplexVector(BaseModel):
     """A complex vector as two real arrays of equal length."""
 
+    model_config = ConfigDict(extra="forbid")
+
     re: list[float] = Field(description="Real parts.")
     im: list[float] = Field(description="Imaginary parts (same length as re).")
 
 
-class ComplexMatrix(BaseModel):
-    """A complex matrix as two real nested arrays of equal shape (rows of columns)."""
+class ComplexNumberInput(BaseModel):
+    """A complex number ``re + j·im`` in a request."""
 
-    re: list[list[float]] = Field(description="Real parts, one list per row.")
-    im: list[list[float]] = Field(description="Imaginary parts, same shape as re.")
+    model_config = ConfigDict(extra="forbid")
+
+    re: Number = Field(description="Real part.")
+    im: Number = Field(description="Imaginary part.")
+
+
+class ComplexVectorInput(BaseModel):
+    """A complex vector in a request: two real arrays of equal length."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    re: Numbers = Field(description="Real parts.")
+    im: Numbers = Field(description="Imaginary parts (same length as re).")
 
 
 class DenseMatrix(BaseModel):
     """A dense complex matrix, tagged with ``format: dense``."""
+
+    model_config = ConfigDict(extra="forbid")
 
     format: Literal["dense"] = Field(description="Always `dense`.")
     re: list[list[float]] = Field(description="Real parts, one list per row.")
     im: list[list[float]] = Field(description="Imaginary parts, same shape as re.")
 
 
+class DenseMatrixInput(BaseModel):
+    """A dense matrix as a request gives it: ``format: dense``, ``re`` and (complex) ``im``."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    format: Literal["dense"] = Field(description="Always `dense`.")
+    re: Rows = Field(description="Real parts, one list per row.")
+    # optional, not nullable: a real matrix leaves it out
+    im: Rows = Field(
+        None,  # type: ignore[assignment]  # a schema-only model: never instantiated
+        description="Imaginary parts, same shape as re; left out for a real matrix.",
+        json_schema_extra=lambda schema: schema.pop("default", None),  # type: ignore[arg-type,misc,return-value]
+    )
+
+
+class RealDenseMatrix(BaseModel):
+    """A real matrix as an object: ``format: dense`` and its rows ``re``."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    format: Literal["dense"] = Field(description="Always `dense`.")
+    re: Rows = Field(description="The rows.")
+
+
 class IndexArray(RootModel[list[int] | BinaryArray]):
     """Non-negative integers: a JSON list or the int64 binary form."""
+
+    model_config = ConfigDict(json_schema_extra=one_of)
+
+
+class IndexArrayInput(RootModel[list[Annotated[int, Field(ge=0)]] | BinaryVector]):
+    """Non-negative integers in a request: a JSON list or the int64 binary form."""
+
+    model_config = ConfigDict(json_schema_extra=one_of)
 
 
 class RealArray(RootModel[list[float] | BinaryArray]):
     """Real numbers: a JSON list or the float64 binary form."""
 
+    model_config = ConfigDict(json_schema_extra=one_of)
+
+
+class RealArrayInput(RootModel[list[Number] | BinaryVector]):
+    """Real numbers in a request: a JSON list or the float64 binary form."""
+
+    model_config = ConfigDict(json_schema_extra=one_of)
+
 
 class SparseMatrix(BaseModel):
     """A sparse complex matrix in coordinate form (duplicates are summed on input)."""
+
+    model_config = ConfigDict(extra="forbid")
 
     format: Literal["coo"] = Field(description="Always `coo`.")
     shape: list[int] = Field(description="[rows, cols].")
@@ -154,35 +332,63 @@ class SparseMatrixInput(BaseModel):
     """A sparse matrix in coordinate form, as a request gives it: ``im`` may be left out
     (a real matrix; duplicates are summed)."""
 
+    model_config = ConfigDict(extra="forbid")
+
     format: Literal["coo"] = Field(description="Always `coo`.")
-    shape: list[int] = Field(description="[rows, cols].")
-    row: IndexArray = Field(description="0-based row of each stored entry.")
-    col: IndexArray = Field(description="0-based column of each stored entry.")
-    re: RealArray = Field(description="Real part of each stored entry.")
+    shape: list[Annotated[int, Field(ge=1)]] = Field(
+        min_length=2, max_length=2, description="[rows, cols]."
+    )
+    row: IndexArrayInput = Field(description="0-based row of each stored entry.")
+    col: IndexArrayInput = Field(description="0-based column of each stored entry.")
+    re: RealArrayInput = Field(description="Real part of each stored entry.")
     # optional, not nullable: the server takes a coo without `im`, not `"im": null`
-    im: RealArray = Field(
+    im: RealArrayInput = Field(
         None,  # type: ignore[assignment]  # a schema-only model: never instantiated
         description="Imaginary part of each stored entry; left out for a real matrix.",
         json_schema_extra=lambda schema: schema.pop("default", None),  # type: ignore[arg-type,misc,return-value]
     )
 
 
-class VectorInput(RootModel[ComplexVector | BinaryArray | list[float]]):
-    """A vector: {re, im}, a plain array of real numbers, or the binary form."""
+class VectorInput(RootModel[Numbers | ComplexVectorInput | BinaryVector]):
+    """A vector: a plain array of real numbers, {re, im}, or the binary form."""
+
+    model_config = ConfigDict(json_schema_extra=one_of)
 
 
-class RealVectorInput(RootModel[list[float] | BinaryArray]):
+class RealVectorInput(RootModel[Numbers | BinaryVector]):
     """A real vector: a plain array of numbers or the float64 binary form."""
 
+    model_config = ConfigDict(json_schema_extra=one_of)
 
-class MatrixInput(
-    RootModel[ComplexMatrix | DenseMatrix | SparseMatrixInput | BinaryArray | list[list[float]]]
+
+class MatrixObject(
+    RootModel[
+        Annotated[
+            DenseMatrixInput | SparseMatrixInput | BinaryMatrix, Field(discriminator="format")
+        ]
+    ]
 ):
-    """A matrix: {re, im}, {format: dense}, {format: coo}, binary, or a plain nested array."""
+    """A matrix as an object: `format` is `dense` ({re, im}), `coo` or `binary`."""
 
 
-class ScalarInput(RootModel[ComplexNumber | float]):
+class MatrixInput(RootModel[Rows | MatrixObject]):
+    """A matrix: rows of real numbers, or an object tagged by `format` (dense, coo, binary)."""
+
+
+class RealMatrixObject(
+    RootModel[Annotated[RealDenseMatrix | RealBinaryMatrix, Field(discriminator="format")]]
+):
+    """A real matrix as an object: `format` is `dense` ({re}) or `binary`."""
+
+
+class RealMatrixInput(RootModel[Rows | RealMatrixObject]):
+    """A real matrix: rows of numbers, or an object tagged by `format` (dense, binary)."""
+
+
+class ScalarInput(RootModel[Number | ComplexNumberInput]):
     """A number: plain (real) or {re, im}."""
+
+    model_config = ConfigDict(json_schema_extra=one_of)
 
 
 # --------------------------------------------------------------------------- validators
@@ -249,6 +455,10 @@ Scalar = Annotated[Any, PlainValidator(_scalar, json_schema_input_type=ScalarInp
 IntList = Annotated[list[int], BeforeValidator(_tolist)]
 #: a list of lists of integers (rectangular ones may arrive as one 2-D array)
 IntLists = Annotated[list[IntList], BeforeValidator(_tolist)]
+#: Jordan block sizes: at least one, each at least 1
+BlockSizes = Annotated[
+    list[Annotated[int, Field(ge=1)]], BeforeValidator(_tolist), Field(min_length=1)
+]
 
 EncodingField = Annotated[
     wire.Encoding,
@@ -274,59 +484,111 @@ TolField = Annotated[
 ]
 
 
+def _examples_and_tag(example: dict[str, Any], field: str = "kind") -> Any:
+    """``json_schema_extra``: an example, and the tag ``field`` required (:func:`tag_required`)."""
+    required = tag_required(field)
+
+    def extra(schema: dict[str, Any]) -> None:
+        required(schema)
+        schema["examples"] = [example]
+
+    return extra
+
+
 class DiagonalAgents(RequestModel):
-    """Uncoupled agents ``ẋᵢ = aᵢ xᵢ + bᵢ uᵢ`` (A and B diagonal)."""
+    """Uncoupled agents ``ẋᵢ = aᵢ xᵢ + bᵢ uᵢ`` (A and B diagonal), ``kind: diagonal``."""
 
     model_config = ConfigDict(
-        json_schema_extra={
-            "examples": [{"a": [1.6, 4.7, 3.0, -0.7, -4.2], "b": [0.2, 1.5, -0.5, -3.3, -3.7]}]
-        }
+        json_schema_extra=_examples_and_tag(
+            {
+                "kind": "diagonal",
+                "a": [1.6, 4.7, 3.0, -0.7, -4.2],
+                "b": [0.2, 1.5, -0.5, -3.3, -3.7],
+            }
+        )
     )
 
+    kind: Literal["diagonal"] = Field(
+        "diagonal", description="Always `diagonal` (may be left out: {a, b} says it)."
+    )
     a: Vector = Field(description="Diagonal of A: each agent's own drift.")
     b: Vector = Field(description="Diagonal of B: each agent's input gain (nonzero).")
 
+    @property
+    def n(self) -> int:
+        """The number of agents."""
+        return int(self.a.size)
+
 
 class MatrixAgents(RequestModel):
-    """Agents with general dynamics ``ẋ = A x + B u``."""
+    """Agents with general dynamics ``ẋ = A x + B u``, ``kind: matrix``."""
 
     model_config = ConfigDict(
-        json_schema_extra={
-            "examples": [
-                {
-                    "A": [[0, 0.5, 0, 0], [0, 0, 0, 0], [-0.5, 0, 0, 0], [0, 0, 2, 0]],
-                    "B": [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]],
-                }
-            ]
-        }
+        json_schema_extra=_examples_and_tag(
+            {
+                "kind": "matrix",
+                "A": [[0, 0.5, 0, 0], [0, 0, 0, 0], [-0.5, 0, 0, 0], [0, 0, 2, 0]],
+                "B": [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]],
+            }
+        )
     )
 
+    kind: Literal["matrix"] = Field(
+        "matrix", description="Always `matrix` (may be left out: {A, B} says it)."
+    )
     A: Matrix = Field(description="State matrix, n×n (physical coupling between agents).")
     B: Matrix = Field(description="Input matrix, n×m with m ≤ n and independent columns.")
 
+    @property
+    def n(self) -> int:
+        """The number of agents."""
+        return int(self.A.shape[0])
 
-def _agents_tag(value: Any) -> str:
-    if isinstance(value, dict) and ("A" in value or "B" in value):
+
+def agents_tag(value: Any) -> str | None:
+    """The member of an agents union a body is: its ``kind``, else read off its keys.
+
+    Bodies of earlier versions have no ``kind``: ``{A, B}`` is ``matrix``,
+    ``{models, …}`` is ``team`` and anything else ``diagonal`` (whose model
+    then names what is missing).
+    """
+    if not isinstance(value, dict):
+        return "diagonal"  # refused there, with the diagonal form's message
+    kind = value.get("kind")
+    if kind is not None:
+        return kind if isinstance(kind, str) else None
+    if "A" in value or "B" in value:
         return "matrix"
+    if "models" in value:
+        return "team"
     return "diagonal"
+
+
+#: the discriminator of the agents unions in the document
+AGENT_MODELS = {"diagonal": "DiagonalAgents", "matrix": "MatrixAgents", "team": "TeamAgents"}
+
+
+def agents_schema(*kinds: str) -> Any:
+    """``json_schema_extra`` of an agents union of ``kinds`` (:data:`AGENT_MODELS`)."""
+    return discriminated("kind", {k: AGENT_MODELS[k] for k in kinds})
 
 
 class AgentsInput(
     RootModel[
         Annotated[
             Annotated[DiagonalAgents, Tag("diagonal")] | Annotated[MatrixAgents, Tag("matrix")],
-            Discriminator(_agents_tag),
+            Discriminator(agents_tag),
         ]
     ]
 ):
-    """The agents: ``{a, b}`` (diagonal) or ``{A, B}`` (full matrices)."""
+    """The agents: ``{kind: diagonal, a, b}`` or ``{kind: matrix, A, B}`` (full matrices)."""
+
+    model_config = ConfigDict(json_schema_extra=agents_schema("diagonal", "matrix"))
 
     @property
     def n(self) -> int:
-        agents = self.root
-        if isinstance(agents, DiagonalAgents):
-            return int(agents.a.size)
-        return int(agents.A.shape[0])
+        """The number of agents."""
+        return self.root.n
 
 
 # --------------------------------------------------------------------------- responses
@@ -335,13 +597,19 @@ class AgentsInput(
 class VectorOut(RootModel[ComplexVector | BinaryArray]):
     """A complex vector: {re, im} (real or not), or complex128 binary when asked."""
 
+    model_config = ConfigDict(json_schema_extra=one_of)
+
 
 class RealVectorOut(RootModel[list[float] | BinaryArray]):
     """A real vector: a JSON list, or float64 binary when asked."""
 
+    model_config = ConfigDict(json_schema_extra=one_of)
 
-class MatrixOut(RootModel[DenseMatrix | SparseMatrix | BinaryArray]):
-    """A complex matrix: {format: dense}, {format: coo}, or complex128 binary (dense, base64)."""
+
+class MatrixOut(RootModel[DenseMatrix | SparseMatrix | BinaryMatrix]):
+    """A complex matrix: {format: dense}, {format: coo} or {format: binary} (complex128)."""
+
+    model_config = ConfigDict(json_schema_extra=one_of)
 
 
 class EdgeOut(ResponseModel):
@@ -474,10 +742,20 @@ class SimulateOptions(RequestModel):
         "`limit_exceeded` before anything is designed. The limits are settings of the "
         "deployment, so the schema states no maximum.",
     )
-    method: Literal["auto", "modal", "star", "cycle", "expm_multiply", "ode"] = Field(
+    method: Literal["auto", "modal", "star", "cycle", "expm_multiply"] = Field(
         "auto",
-        description="How to compute the states: `auto` picks the exact closed form or modal "
-        "solution, expm_multiply for sparse loops, an ODE solver for the rigid formation.",
+        description="How to compute the states: `auto` picks the exact closed form (star, "
+        "cycle) or modal solution, expm_multiply for sparse loops. Whether `star`, `cycle` or "
+        "`modal` applies depends on the design (docs/service.md, cross-field rules); a team "
+        "design takes `auto` or `expm_multiply`.",
+    )
+
+
+class RigidSimulateOptions(SimulateOptions):
+    """Simulate the rigid formation (nonlinear: integrated by an ODE solver)."""
+
+    method: Literal["auto", "ode"] = Field(  # type: ignore[assignment]
+        "auto", description="The rigid formation is integrated by an ODE solver: `auto` or `ode`."
     )
 
 
@@ -524,5 +802,9 @@ RenderField = Annotated[
 ]
 SimulateField = Annotated[
     SimulateOptions | None,
+    Field(description="Also simulate the design and return `trajectory`."),
+]
+RigidSimulateField = Annotated[
+    RigidSimulateOptions | None,
     Field(description="Also simulate the design and return `trajectory`."),
 ]

@@ -11,6 +11,7 @@ from designer.closed_forms import TOPOLOGIES
 from ..examples import first_example
 from .common import (
     AgentsInput,
+    BlockSizes,
     DesignVerificationOut,
     EncodingField,
     GraphOut,
@@ -21,14 +22,16 @@ from .common import (
     RenderField,
     RequestModel,
     ResponseModel,
+    RigidSimulateField,
     SimulateField,
     SvgOut,
     TolField,
     TrajectoryOut,
     Vector,
     VectorOut,
+    agents_schema,
 )
-from .teams import TeamAgents
+from .teams import AnyAgents
 
 __all__ = ["FormationRequest", "RigidRequest", "CircularRequest", "DesignResponse"]
 
@@ -41,10 +44,11 @@ class FormationRequest(RequestModel):
 
     model_config = ConfigDict(json_schema_extra={"examples": [first_example("/v1/formations")]})
 
-    agents: AgentsInput | TeamAgents = Field(
-        description="The agents' dynamics: {a, b}, {A, B}, or the team form {models, count | "
-        "kinds} of agents with their own dynamics (docs/teams.md: star, line, tree, custom; "
-        "followers use only their parent's position)."
+    agents: AnyAgents = Field(
+        description="The agents' dynamics: {kind: diagonal, a, b}, {kind: matrix, A, B}, or "
+        "{kind: team, models, count | kinds} for agents with their own dynamics (docs/teams.md: "
+        "star, line, tree, custom; followers use only their parent's position).",
+        json_schema_extra=agents_schema("diagonal", "matrix", "team"),
     )
     formation: Vector = Field(description="The formation f: one point of the plane per agent.")
     topology: Topology = Field(
@@ -61,7 +65,7 @@ class FormationRequest(RequestModel):
     eigenvectors: Matrix | None = Field(
         None, description="custom only: n×n eigenvectors as columns, f the column of 0."
     )
-    block_sizes: IntList | None = Field(None, description="custom only: Jordan block sizes.")
+    block_sizes: BlockSizes | None = Field(None, description="custom only: Jordan block sizes.")
     margin: float = Field(
         1.0, gt=0, le=1e6, description="Convergence rate of the structured designs."
     )
@@ -97,7 +101,7 @@ class RigidRequest(RequestModel):
     tol: TolField = 1e-9
     encoding: EncodingField = "json"
     output: OutputField = "auto"
-    simulate: SimulateField = None
+    simulate: RigidSimulateField = None
     render: RenderField = None
 
     def closed_loop_size(self) -> int:

@@ -10,7 +10,6 @@ from designer.hierarchical import LEADER_TOPOLOGIES, LOCAL_TOPOLOGIES
 
 from ..examples import first_example
 from .common import (
-    DiagonalAgents,
     EncodingField,
     IntLists,
     OutputField,
@@ -19,8 +18,9 @@ from .common import (
     SimulateField,
     TolField,
     Vector,
+    agents_schema,
 )
-from .teams import TeamAgents
+from .teams import ScalarOrTeamAgents
 
 __all__ = ["HierarchicalRequest"]
 
@@ -34,9 +34,11 @@ class HierarchicalRequest(RequestModel):
 
     model_config = ConfigDict(json_schema_extra={"examples": [first_example("/v1/hierarchical")]})
 
-    agents: DiagonalAgents | TeamAgents = Field(
-        description="Decoupled agents {a, b} (every b nonzero), or the team form {models, "
-        "count | kinds} (docs/teams.md): one tree of trees, local and leaders 'star' or 'line'."
+    agents: ScalarOrTeamAgents = Field(
+        description="Decoupled agents {kind: diagonal, a, b} (every b nonzero), or the team form "
+        "{kind: team, models, count | kinds} (docs/teams.md): one tree of trees, local and "
+        "leaders 'star' or 'line'.",
+        json_schema_extra=agents_schema("diagonal", "team"),
     )
     formation: Vector = Field(description="The formation f; nonzero on every leader.")
     groups: IntLists | None = Field(
@@ -65,9 +67,7 @@ class HierarchicalRequest(RequestModel):
 
     def closed_loop_size(self) -> int:
         """Agents of the closed loop this request designs (for the limits, before designing)."""
-        if isinstance(self.agents, TeamAgents):
-            return self.agents.n
-        return int(self.agents.a.size)
+        return self.agents.n
 
     @model_validator(mode="after")
     def _groups_or_group_size(self) -> HierarchicalRequest:

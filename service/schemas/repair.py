@@ -9,12 +9,12 @@ from pydantic import ConfigDict, Field, model_validator
 from ..examples import first_example
 from .common import (
     AgentsInput,
+    BlockSizes,
     DesignVerificationOut,
     EdgePairOut,
     EdgeRef,
     EncodingField,
     GraphOut,
-    IntList,
     Matrix,
     MatrixOut,
     OutputField,
@@ -50,7 +50,7 @@ class RepairRequest(RequestModel):
         "repaired (its request is made again, docs/jobs.md).",
         pattern="^[0-9a-f]{32}$",
     )
-    block_sizes: IntList | None = Field(
+    block_sizes: BlockSizes | None = Field(
         None, description="Jordan block sizes of the assigned structure (default all 1)."
     )
     formation: Vector | None = Field(

@@ -7,9 +7,9 @@ Which endpoints a simulation can replay is a column of the endpoint table
 
 from __future__ import annotations
 
-from typing import Annotated, Any, Literal
+from typing import Annotated, Any, Literal, Union
 
-from pydantic import ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, create_model, model_validator
 
 from ..examples import first_example
 from .common import (
@@ -46,23 +46,51 @@ def one_design(request: Any) -> None:
 
 
 def simulate_models(
-    replayable: tuple[str, ...],
-) -> tuple[type[RequestModel], type[SimulateOptions]]:
-    """``(DesignRequestRef, SimulateRequest)`` for the design endpoints in ``replayable``."""
-    endpoint_path: Any = Literal.__getitem__(replayable)
+    replayable: dict[str, type[BaseModel]],
+) -> tuple[Any, type[SimulateOptions]]:
+    """``(DesignRequestRef, SimulateRequest)`` for the design endpoints ``{path: request model}``.
 
-    class DesignRequestRef(RequestModel):
-        """A design request, as it would be posted to its endpoint."""
+    ``design`` is one of ``{endpoint: <path>, body: <that endpoint's request>}``,
+    told apart by ``endpoint``: the document states each body's schema, while
+    the body is validated by its endpoint's model when the design is replayed
+    (its errors located under ``body.design.body``).
+    """
+    members = []
+    example = first_example("/v1/simulate").get("design", {})
+    for path, request in replayable.items():
 
-        model_config = ConfigDict(
-            json_schema_extra={"examples": [first_example("/v1/simulate").get("design", {})]}
+        def schema(
+            out: dict[str, Any], *_: Any, ref: str = request.__name__, path: str = path
+        ) -> None:
+            # the body is validated by its endpoint's model on replay; the document names it
+            out["properties"]["body"] = {
+                "$ref": f"#/components/schemas/{ref}",
+                "description": "Its request body (its own simulate and render are ignored).",
+            }
+            if example.get("endpoint") == path:
+                out["examples"] = [example]
+            elif body := first_example(path):
+                plain = {k: v for k, v in body.items() if k not in ("simulate", "render")}
+                out["examples"] = [{"endpoint": path, "body": plain}]
+
+        members.append(
+            create_model(
+                request.__name__.removesuffix("Request") + "Replay",
+                __base__=RequestModel,
+                __doc__=f"A design made by ``POST {path}``, given by its request.",
+                __config__=None,
+                endpoint=(
+                    Literal[path],  # type: ignore[valid-type]
+                    Field(description="The design endpoint the body is for."),
+                ),
+                body=(dict[str, Any], Field(description="Its request body.")),
+            )
         )
-
-        endpoint: endpoint_path = Field(description="The design endpoint the body is for.")
-        body: dict[str, Any] = Field(
-            description="Its request body (validated by that endpoint's schema; its own "
-            "simulate and render are ignored)."
-        )
+        members[-1].model_config["json_schema_extra"] = schema
+    DesignRequestRef: Any = Annotated[
+        Union[tuple(members)],  # noqa: UP007  (a union of made models)
+        Field(discriminator="endpoint"),
+    ]
 
     class SimulateRequest(SimulateOptions):
         """A design (given by the request that makes it), an initial state and a time grid.
@@ -83,6 +111,12 @@ def simulate_models(
             None, description="The request that makes the design (or give `design_id`)."
         )
         design_id: DesignIdField = None
+        method: Literal["auto", "modal", "star", "cycle", "expm_multiply", "ode"] = Field(  # type: ignore[assignment]
+            "auto",
+            description="How to compute the states: `auto` picks the exact closed form or "
+            "modal solution, expm_multiply for sparse loops, an ODE solver for a rigid "
+            "formation (`ode` is for /v1/formations/rigid designs only).",
+        )
         encoding: EncodingField = "json"
         render: RenderField = None
 

@@ -8,13 +8,32 @@ Each model is one of the designer's constructors (docs/theory.md §12).
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Annotated, Literal
 
-from pydantic import ConfigDict, Field, model_validator
+from pydantic import ConfigDict, Discriminator, Field, Tag, model_validator
 
-from .common import IntList, Matrix, RequestModel, Vector
+from .common import (
+    DiagonalAgents,
+    IntList,
+    Matrix,
+    MatrixAgents,
+    RequestModel,
+    Vector,
+    agents_tag,
+    tag_required,
+)
 
-__all__ = ["TeamModel", "TeamAgents", "MODEL_FIELDS"]
+__all__ = [
+    "TeamModel",
+    "TeamAgents",
+    "MODEL_FIELDS",
+    "FirstOrderModel",
+    "DoubleIntegratorModel",
+    "IntegratorChainModel",
+    "MatricesModel",
+    "AnyAgents",
+    "ScalarOrTeamAgents",
+]
 
 #: the fields each kind of model takes (besides ``kind`` and ``name``)
 MODEL_FIELDS: dict[str, frozenset[str]] = {
@@ -24,54 +43,89 @@ MODEL_FIELDS: dict[str, frozenset[str]] = {
     "matrices": frozenset({"A", "B", "C"}),
 }
 
+_NAME = Field(None, max_length=64, description="What the agent is (tables, errors).")
+_DAMPING = Field(None, ge=0, le=1e6, description="Linear drag d ≥ 0.")
 
-class TeamModel(RequestModel):
-    """One agent model: ``ẋ = A x + B u``, position ``y = C x``."""
+
+class FirstOrderModel(RequestModel):
+    """The paper's agent ``ẋ = a x + b u`` (position x)."""
+
+    model_config = ConfigDict(
+        json_schema_extra={"examples": [{"kind": "first_order", "a": 1.6, "b": 0.2}]}
+    )
+
+    kind: Literal["first_order"] = Field(description="Always `first_order`.")
+    name: str | None = _NAME
+    a: float | None = Field(None, description="The drift a (default 0).")
+    b: float | None = Field(None, description="The input gain b ≠ 0 (default 1).")
+
+
+class DoubleIntegratorModel(RequestModel):
+    """Position and velocity: ``ṗ = v``, ``v̇ = −damping·v + gain·u``."""
 
     model_config = ConfigDict(
         json_schema_extra={"examples": [{"kind": "double_integrator", "damping": 0.2}]}
     )
 
-    kind: Literal["first_order", "double_integrator", "integrator_chain", "matrices"] = Field(
-        description="first_order: the paper's ẋ = a x + b u; double_integrator: ṗ = v, "
-        "v̇ = −damping·v + gain·u; integrator_chain: `order` integrators in series, the last "
-        "damped; matrices: any (A, B, C)."
-    )
-    name: str | None = Field(None, max_length=64, description="What the agent is (tables, errors).")
-    a: float | None = Field(None, description="first_order: the drift a.")
-    b: float | None = Field(None, description="first_order: the input gain b ≠ 0.")
-    damping: float | None = Field(None, ge=0, le=1e6, description="Linear drag d ≥ 0.")
-    gain: float | None = Field(None, description="double_integrator: the input gain (1/mass).")
-    order: int | None = Field(None, ge=1, le=8, description="integrator_chain: the order.")
-    A: Matrix | None = Field(None, description="matrices: the state matrix (n×n).")
-    B: Matrix | None = Field(None, description="matrices: the input matrix (n×m).")
-    C: Vector | None = Field(None, description="matrices: the position row (n).")
+    kind: Literal["double_integrator"] = Field(description="Always `double_integrator`.")
+    name: str | None = _NAME
+    damping: float | None = _DAMPING
+    gain: float | None = Field(None, description="The input gain (1/mass, default 1).")
 
-    @model_validator(mode="after")
-    def _fields_of_kind(self) -> TeamModel:
-        given = {k for k in ("a", "b", "damping", "gain", "order", "A", "B", "C")
-                 if getattr(self, k) is not None}  # fmt: skip
-        extra = given - MODEL_FIELDS[self.kind]
-        if extra:
-            raise ValueError(
-                f"a {self.kind} model takes {sorted(MODEL_FIELDS[self.kind])}, not {sorted(extra)}."
-            )
-        if self.kind == "integrator_chain" and self.order is None:
-            raise ValueError("an integrator_chain model needs its order.")
-        if self.kind == "matrices" and len(given) != 3:
-            raise ValueError("a matrices model needs A, B and C.")
-        return self
+
+class IntegratorChainModel(RequestModel):
+    """``order`` integrators in series, the last damped (position: the first state)."""
+
+    model_config = ConfigDict(
+        json_schema_extra={"examples": [{"kind": "integrator_chain", "order": 3, "damping": 0.3}]}
+    )
+
+    kind: Literal["integrator_chain"] = Field(description="Always `integrator_chain`.")
+    name: str | None = _NAME
+    order: int = Field(ge=1, le=8, description="The number of integrators.")
+    damping: float | None = _DAMPING
+
+
+class MatricesModel(RequestModel):
+    """Any agent ``ẋ = A x + B u`` with position ``y = C x``."""
+
+    model_config = ConfigDict(
+        json_schema_extra={
+            "examples": [
+                {"kind": "matrices", "A": [[0, 1], [0, -0.2]], "B": [[0], [1]], "C": [1, 0]}
+            ]
+        }
+    )
+
+    kind: Literal["matrices"] = Field(description="Always `matrices`.")
+    name: str | None = _NAME
+    A: Matrix = Field(description="The state matrix (n×n).")
+    B: Matrix = Field(description="The input matrix (n×m).")
+    C: Vector = Field(description="The position row (n).")
+
+
+#: one agent model, told apart by its ``kind`` (docs/theory.md §12)
+TeamModel = Annotated[
+    FirstOrderModel | DoubleIntegratorModel | IntegratorChainModel | MatricesModel,
+    Field(discriminator="kind"),
+]
+
+
+def _team_schema(schema: dict[str, object]) -> None:
+    tag_required("kind")(schema)
+    schema["examples"] = [
+        {"kind": "team", "models": [{"kind": "double_integrator", "damping": 0.2}], "count": 5}
+    ]
 
 
 class TeamAgents(RequestModel):
     """Agents with their own dynamics: distinct models, and which one each agent is."""
 
-    model_config = ConfigDict(
-        json_schema_extra={
-            "examples": [{"models": [{"kind": "double_integrator", "damping": 0.2}], "count": 5}]
-        }
-    )
+    model_config = ConfigDict(json_schema_extra=_team_schema)  # type: ignore[typeddict-item]
 
+    kind: Literal["team"] = Field(
+        "team", description="Always `team` (may be left out: {models, …} says it)."
+    )
     models: list[TeamModel] = Field(
         min_length=1, max_length=256, description="The distinct agent models."
     )
@@ -79,7 +133,7 @@ class TeamAgents(RequestModel):
         None, ge=1, description="A homogeneous team: this many agents, all of models[0]."
     )
     kinds: IntList | None = Field(
-        None, description="kinds[i]: the index in models of agent i's model."
+        None, min_length=1, description="kinds[i]: the index in models of agent i's model."
     )
 
     @model_validator(mode="after")
@@ -95,11 +149,23 @@ class TeamAgents(RequestModel):
                     f"kinds of agent(s) {bad[:20]} are not indices of models "
                     f"(0..{len(self.models) - 1})."
                 )
-            if not self.kinds:
-                raise ValueError("kinds must name at least one agent.")
         return self
 
     @property
     def n(self) -> int:
         """The number of agents."""
         return int(self.count) if self.count is not None else len(self.kinds or ())
+
+
+#: the agents of /v1/formations: ``kind`` diagonal, matrix or team
+AnyAgents = Annotated[
+    Annotated[DiagonalAgents, Tag("diagonal")]
+    | Annotated[MatrixAgents, Tag("matrix")]
+    | Annotated[TeamAgents, Tag("team")],
+    Discriminator(agents_tag),
+]
+#: the agents of /v1/hierarchical: ``kind`` diagonal or team
+ScalarOrTeamAgents = Annotated[
+    Annotated[DiagonalAgents, Tag("diagonal")] | Annotated[TeamAgents, Tag("team")],
+    Discriminator(agents_tag),
+]

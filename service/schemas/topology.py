@@ -9,12 +9,12 @@ from pydantic import ConfigDict, Field
 from ..examples import first_example
 from .common import (
     AgentsInput,
+    BlockSizes,
     DesignVerificationOut,
     EdgePairOut,
     EdgeRef,
     EncodingField,
     GraphOut,
-    IntList,
     Matrix,
     MatrixOut,
     OutputField,
@@ -56,7 +56,7 @@ class PredictRequest(RequestModel):
 
     eigenvalues: Vector = Field(description="One eigenvalue per eigenvector column (n values).")
     eigenvectors: Matrix = Field(description="n×n matrix of eigenvectors as columns.")
-    block_sizes: IntList | None = Field(
+    block_sizes: BlockSizes | None = Field(
         None, description="Jordan block sizes summing to n (default all 1)."
     )
     tol: TolField = 1e-9

@@ -108,7 +108,7 @@ def _complex(m: dict[str, Any]) -> np.ndarray:
     return np.asarray(m["re"], float) + 1j * np.asarray(m["im"], float)
 
 
-def _check_answer(name: str, answer: dict[str, Any]) -> None:
+def check_answer(name: str, answer: dict[str, Any]) -> None:
     """Paper numbers where the paper prints them; the server's verification otherwise."""
     if "verification" in answer and "kernel_bound_ratio" in answer["verification"]:
         # an affine formation: its kernel within the rounding bound, converging
@@ -188,7 +188,7 @@ def _call_every_operation(generated, client) -> None:
                 response = module.sync_detailed(client=client, body=body)
                 assert response.status_code == 200, (example["name"], response.content[:300])
                 assert type(response.parsed).__name__.endswith("Response"), example["name"]
-                _check_answer(example["name"], response.parsed.to_dict())
+                check_answer(example["name"], response.parsed.to_dict())
             called[op_name] = len(mine)
     assert set(called) == set(operations)
 

@@ -295,8 +295,8 @@ CATALOGUE = [
         "/v1/assign",
         _with(SQUARE, block_sizes=[5, -1]),
         422,
-        "invalid_input",
-        ["at least 1"],
+        "schema",  # the document says it (minimum 1)
+        ["block_sizes", "greater than or equal to 1"],
     ),
     (
         "block-unequal-eigenvalues",

@@ -39,10 +39,17 @@ def test_simulate_replays_exactly_the_replayable_rows():
     annotation = SimulateRequest.model_fields["design"].annotation
     # DesignRequestRef | None: the design, or a design_id instead
     (field,) = [a for a in typing.get_args(annotation) if a is not type(None)]
-    literal = field.model_fields["endpoint"].annotation
-    assert typing.get_args(literal) == REPLAYABLE
-    enum = _document()["components"]["schemas"]["DesignRequestRef"]["properties"]["endpoint"]
-    assert tuple(enum["enum"]) == REPLAYABLE
+    union = typing.get_args(field)[0] if typing.get_origin(field) is typing.Annotated else field
+    members = typing.get_args(union)
+    paths = tuple(typing.get_args(m.model_fields["endpoint"].annotation)[0] for m in members)
+    assert paths == REPLAYABLE
+    schemas = _document()["components"]["schemas"]
+    design = schemas["SimulateRequest"]["properties"]["design"]
+    (ref,) = [d for d in design.get("anyOf", [design]) if "discriminator" in d]
+    assert tuple(ref["discriminator"]["mapping"]) == tuple(sorted(REPLAYABLE))
+    for path, member in ref["discriminator"]["mapping"].items():
+        body = schemas[member.rsplit("/", 1)[1]]["properties"]["body"]["$ref"]
+        assert body.endswith("/" + endpoint(path).request.__name__), path
     for path in REPLAYABLE:
         fields = endpoint(path).request.model_fields
         assert {"simulate", "render", "encoding", "output"} <= set(fields), path

@@ -72,10 +72,16 @@ def test_every_request_object_has_an_example():
     schemas = doc["components"]["schemas"]
     wire_forms = {
         "BinaryArray",
+        "BinaryMatrix",
+        "BinaryVector",
+        "RealBinaryMatrix",
         "ComplexNumber",
+        "ComplexNumberInput",
         "ComplexVector",
-        "ComplexMatrix",
+        "ComplexVectorInput",
         "DenseMatrix",
+        "DenseMatrixInput",
+        "RealDenseMatrix",
         "SparseMatrix",
         "SparseMatrixInput",
     }  # documented by the conventions, not examples

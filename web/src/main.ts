@@ -356,7 +356,7 @@ async function runRepair(): Promise<void> {
       throw new Error("This design has no eigenvector matrix to keep (the star, cycle, line, tree and hierarchical closed forms have none): pick topology “custom” and run the convex design with the forbidden links instead.");
     }
     const body: S["RepairRequest"] = {
-      agents: { a: st.agents.map((x) => x.a), b: st.agents.map((x) => x.b) },
+      agents: { kind: "diagonal", a: st.agents.map((x) => x.a), b: st.agents.map((x) => x.b) },
       gain: d.gain, eigenvalues: d.eigenvalues, eigenvectors: d.eigenvectors,
       block_sizes: d.block_sizes, formation: d.formation,
       forbidden: st.forbidden.map(([source, target]) => ({ source, target })),

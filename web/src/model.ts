@@ -161,7 +161,7 @@ export interface Request {
 }
 
 function agentsBody(st: State): S["DiagonalAgents"] {
-  return { a: st.agents.map((x) => x.a), b: st.agents.map((x) => x.b) };
+  return { kind: "diagonal", a: st.agents.map((x) => x.a), b: st.agents.map((x) => x.b) };
 }
 
 function formationBody(st: State): S["ComplexVector"] {

@@ -880,9 +880,140 @@ export interface components {
         };
         /**
          * AgentsInput
-         * @description The agents: ``{a, b}`` (diagonal) or ``{A, B}`` (full matrices).
+         * @description The agents: ``{kind: diagonal, a, b}`` or ``{kind: matrix, A, B}`` (full matrices).
          */
         AgentsInput: components["schemas"]["DiagonalAgents"] | components["schemas"]["MatrixAgents"];
+        /**
+         * AssignReplay
+         * @description A design made by ``POST /v1/assign``, given by its request.
+         * @example {
+         *       "body": {
+         *         "A": [
+         *           [
+         *             0,
+         *             0,
+         *             0,
+         *             0
+         *           ],
+         *           [
+         *             0,
+         *             0,
+         *             0,
+         *             0
+         *           ],
+         *           [
+         *             0,
+         *             0,
+         *             0,
+         *             0
+         *           ],
+         *           [
+         *             0,
+         *             0,
+         *             0,
+         *             0
+         *           ]
+         *         ],
+         *         "B": [
+         *           [
+         *             1,
+         *             0,
+         *             0,
+         *             0
+         *           ],
+         *           [
+         *             0,
+         *             1,
+         *             0,
+         *             0
+         *           ],
+         *           [
+         *             0,
+         *             0,
+         *             1,
+         *             0
+         *           ],
+         *           [
+         *             0,
+         *             0,
+         *             0,
+         *             1
+         *           ]
+         *         ],
+         *         "eigenvalues": [
+         *           0,
+         *           -1,
+         *           -2,
+         *           -3
+         *         ],
+         *         "eigenvectors": {
+         *           "format": "dense",
+         *           "im": [
+         *             [
+         *               0,
+         *               0,
+         *               0,
+         *               0
+         *             ],
+         *             [
+         *               1,
+         *               0,
+         *               0,
+         *               0
+         *             ],
+         *             [
+         *               0,
+         *               0,
+         *               0,
+         *               0
+         *             ],
+         *             [
+         *               -1,
+         *               0,
+         *               0,
+         *               0
+         *             ]
+         *           ],
+         *           "re": [
+         *             [
+         *               1,
+         *               1,
+         *               0,
+         *               0
+         *             ],
+         *             [
+         *               0,
+         *               1,
+         *               1,
+         *               0
+         *             ],
+         *             [
+         *               -1,
+         *               0,
+         *               1,
+         *               1
+         *             ],
+         *             [
+         *               0,
+         *               0,
+         *               0,
+         *               0
+         *             ]
+         *           ]
+         *         }
+         *       },
+         *       "endpoint": "/v1/assign"
+         *     }
+         */
+        AssignReplay: {
+            /** @description Its request body (its own simulate and render are ignored). */
+            body: components["schemas"]["AssignRequest"];
+            /**
+             * @description The design endpoint the body is for. (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            endpoint: "/v1/assign";
+        };
         /**
          * AssignRequest
          * @description Find F with (A + B F) V = V J for the given eigenvalues, eigenvectors and Jordan blocks.
@@ -946,6 +1077,7 @@ export interface components {
          *         -3
          *       ],
          *       "eigenvectors": {
+         *         "format": "dense",
          *         "im": [
          *           [
          *             0,
@@ -1121,9 +1253,129 @@ export interface components {
             dtype: "float64" | "complex128" | "int64";
             /**
              * Shape
-             * @description Array shape, e.g. [n] or [rows, cols].
+             * @description Array shape, e.g. [n] or [rows, cols] (at most 2 entries in a request).
              */
             shape: number[];
+        };
+        /**
+         * BinaryMatrix
+         * @description A matrix in binary form, tagged ``format: binary`` (see BinaryArray).
+         */
+        BinaryMatrix: {
+            /**
+             * Base64
+             * @description The raw little-endian bytes in C order, base64-encoded.
+             */
+            base64: string;
+            /**
+             * Dtype
+             * @description Element type: float64 (8 bytes), complex128 (16 bytes: re, im) or int64.
+             * @enum {string}
+             */
+            dtype: "float64" | "complex128" | "int64";
+            /**
+             * @description Always `binary`. (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            format: "binary";
+            /**
+             * Shape
+             * @description [rows, cols].
+             */
+            shape: number[];
+        };
+        /**
+         * BinaryVector
+         * @description A vector in binary form (request): ``shape`` is ``[n]``.
+         */
+        BinaryVector: {
+            /**
+             * Base64
+             * @description The raw little-endian bytes in C order, base64-encoded.
+             */
+            base64: string;
+            /**
+             * Dtype
+             * @description Element type: float64 (8 bytes), complex128 (16 bytes: re, im) or int64.
+             * @enum {string}
+             */
+            dtype: "float64" | "complex128" | "int64";
+            /**
+             * Shape
+             * @description [n]: the number of entries.
+             */
+            shape: number[];
+        };
+        /**
+         * CircularReplay
+         * @description A design made by ``POST /v1/formations/circular``, given by its request.
+         * @example {
+         *       "body": {
+         *         "agents": {
+         *           "a": [
+         *             1.6,
+         *             4.7,
+         *             3,
+         *             -0.7,
+         *             -4.2
+         *           ],
+         *           "b": [
+         *             0.2,
+         *             1.5,
+         *             -0.5,
+         *             -3.3,
+         *             -3.7
+         *           ],
+         *           "kind": "diagonal"
+         *         },
+         *         "eigenvalues": {
+         *           "im": [
+         *             0,
+         *             1,
+         *             0,
+         *             0,
+         *             0,
+         *             0
+         *           ],
+         *           "re": [
+         *             0,
+         *             0,
+         *             -1,
+         *             -2,
+         *             -3,
+         *             -4
+         *           ]
+         *         },
+         *         "formation": {
+         *           "im": [
+         *             0.9510565162951535,
+         *             0.5877852522924732,
+         *             -0.587785252292473,
+         *             -0.9510565162951536,
+         *             -2.4492935982947064e-16
+         *           ],
+         *           "re": [
+         *             0.30901699437494745,
+         *             -0.8090169943749473,
+         *             -0.8090169943749476,
+         *             0.30901699437494723,
+         *             1
+         *           ]
+         *         },
+         *         "rate": 1,
+         *         "target": true
+         *       },
+         *       "endpoint": "/v1/formations/circular"
+         *     }
+         */
+        CircularReplay: {
+            /** @description Its request body (its own simulate and render are ignored). */
+            body: components["schemas"]["CircularRequest"];
+            /**
+             * @description The design endpoint the body is for. (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            endpoint: "/v1/formations/circular";
         };
         /**
          * CircularRequest
@@ -1143,7 +1395,8 @@ export interface components {
          *           -0.5,
          *           -3.3,
          *           -3.7
-         *         ]
+         *         ],
+         *         "kind": "diagonal"
          *       },
          *       "eigenvalues": {
          *         "im": [
@@ -1279,22 +1532,6 @@ export interface components {
             target: number;
         };
         /**
-         * ComplexMatrix
-         * @description A complex matrix as two real nested arrays of equal shape (rows of columns).
-         */
-        ComplexMatrix: {
-            /**
-             * Im
-             * @description Imaginary parts, same shape as re.
-             */
-            im: number[][];
-            /**
-             * Re
-             * @description Real parts, one list per row.
-             */
-            re: number[][];
-        };
-        /**
          * ComplexNumber
          * @description A complex number ``re + j·im``.
          */
@@ -1311,10 +1548,42 @@ export interface components {
             re: number;
         };
         /**
+         * ComplexNumberInput
+         * @description A complex number ``re + j·im`` in a request.
+         */
+        ComplexNumberInput: {
+            /**
+             * Im
+             * @description Imaginary part.
+             */
+            im: number;
+            /**
+             * Re
+             * @description Real part.
+             */
+            re: number;
+        };
+        /**
          * ComplexVector
          * @description A complex vector as two real arrays of equal length.
          */
         ComplexVector: {
+            /**
+             * Im
+             * @description Imaginary parts (same length as re).
+             */
+            im: number[];
+            /**
+             * Re
+             * @description Real parts.
+             */
+            re: number[];
+        };
+        /**
+         * ComplexVectorInput
+         * @description A complex vector in a request: two real arrays of equal length.
+         */
+        ComplexVectorInput: {
             /**
              * Im
              * @description Imaginary parts (same length as re).
@@ -1349,144 +1618,25 @@ export interface components {
             re: number[][];
         };
         /**
-         * DesignRequestRef
-         * @description A design request, as it would be posted to its endpoint.
-         * @example {
-         *       "body": {
-         *         "agents": {
-         *           "a": [
-         *             1.6,
-         *             4.7,
-         *             3,
-         *             -0.7,
-         *             -4.2
-         *           ],
-         *           "b": [
-         *             0.2,
-         *             1.5,
-         *             -0.5,
-         *             -3.3,
-         *             -3.7
-         *           ]
-         *         },
-         *         "eigenvalues": [
-         *           0,
-         *           -1,
-         *           -2,
-         *           -3,
-         *           -4
-         *         ],
-         *         "eigenvectors": {
-         *           "im": [
-         *             [
-         *               0.9510565162951535,
-         *               0,
-         *               0,
-         *               0,
-         *               0
-         *             ],
-         *             [
-         *               0.5877852522924732,
-         *               0,
-         *               0,
-         *               0,
-         *               0
-         *             ],
-         *             [
-         *               -0.587785252292473,
-         *               0,
-         *               0,
-         *               0,
-         *               0
-         *             ],
-         *             [
-         *               -0.9510565162951536,
-         *               0,
-         *               0,
-         *               0,
-         *               0
-         *             ],
-         *             [
-         *               -2.4492935982947064e-16,
-         *               0,
-         *               0,
-         *               0,
-         *               0
-         *             ]
-         *           ],
-         *           "re": [
-         *             [
-         *               0.30901699437494745,
-         *               -1,
-         *               0,
-         *               0,
-         *               0
-         *             ],
-         *             [
-         *               -0.8090169943749473,
-         *               1,
-         *               0,
-         *               0,
-         *               0
-         *             ],
-         *             [
-         *               -0.8090169943749476,
-         *               -2,
-         *               -1,
-         *               1,
-         *               0
-         *             ],
-         *             [
-         *               0.30901699437494723,
-         *               -2,
-         *               0,
-         *               -1,
-         *               0
-         *             ],
-         *             [
-         *               1,
-         *               -2,
-         *               0,
-         *               -2,
-         *               1
-         *             ]
-         *           ]
-         *         },
-         *         "formation": {
-         *           "im": [
-         *             0.9510565162951535,
-         *             0.5877852522924732,
-         *             -0.587785252292473,
-         *             -0.9510565162951536,
-         *             -2.4492935982947064e-16
-         *           ],
-         *           "re": [
-         *             0.30901699437494745,
-         *             -0.8090169943749473,
-         *             -0.8090169943749476,
-         *             0.30901699437494723,
-         *             1
-         *           ]
-         *         },
-         *         "topology": "custom"
-         *       },
-         *       "endpoint": "/v1/formations"
-         *     }
+         * DenseMatrixInput
+         * @description A dense matrix as a request gives it: ``format: dense``, ``re`` and (complex) ``im``.
          */
-        DesignRequestRef: {
+        DenseMatrixInput: {
             /**
-             * Body
-             * @description Its request body (validated by that endpoint's schema; its own simulate and render are ignored).
-             */
-            body: {
-                [key: string]: unknown;
-            };
-            /**
-             * Endpoint
-             * @description The design endpoint the body is for.
+             * @description Always `dense`. (enum property replaced by openapi-typescript)
              * @enum {string}
              */
-            endpoint: "/v1/assign" | "/v1/formations" | "/v1/formations/rigid" | "/v1/formations/circular" | "/v1/hierarchical" | "/v1/topology/design";
+            format: "dense";
+            /**
+             * Im
+             * @description Imaginary parts, same shape as re; left out for a real matrix.
+             */
+            im?: number[][];
+            /**
+             * Re
+             * @description Real parts, one list per row.
+             */
+            re: number[][];
         };
         /**
          * DesignResponse
@@ -1597,7 +1747,7 @@ export interface components {
         };
         /**
          * DiagonalAgents
-         * @description Uncoupled agents ``ẋᵢ = aᵢ xᵢ + bᵢ uᵢ`` (A and B diagonal).
+         * @description Uncoupled agents ``ẋᵢ = aᵢ xᵢ + bᵢ uᵢ`` (A and B diagonal), ``kind: diagonal``.
          * @example {
          *       "a": [
          *         1.6,
@@ -1612,7 +1762,8 @@ export interface components {
          *         -0.5,
          *         -3.3,
          *         -3.7
-         *       ]
+         *       ],
+         *       "kind": "diagonal"
          *     }
          */
         DiagonalAgents: {
@@ -1626,6 +1777,44 @@ export interface components {
              * @description Diagonal of B: each agent's input gain (nonzero).
              */
             b: components["schemas"]["VectorInput"];
+            /**
+             * @description Always `diagonal` (may be left out: {a, b} says it). (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "diagonal";
+        };
+        /**
+         * DoubleIntegratorModel
+         * @description Position and velocity: ``ṗ = v``, ``v̇ = −damping·v + gain·u``.
+         * @example {
+         *       "damping": 0.2,
+         *       "kind": "double_integrator"
+         *     }
+         */
+        DoubleIntegratorModel: {
+            /**
+             * Damping
+             * @description Linear drag d ≥ 0.
+             * @default null
+             */
+            damping?: number | null;
+            /**
+             * Gain
+             * @description The input gain (1/mass, default 1).
+             * @default null
+             */
+            gain?: number | null;
+            /**
+             * @description Always `double_integrator`. (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "double_integrator";
+            /**
+             * Name
+             * @description What the agent is (tables, errors).
+             * @default null
+             */
+            name?: string | null;
         };
         /**
          * EdgeOut
@@ -1699,7 +1888,8 @@ export interface components {
          *           1,
          *           1,
          *           1
-         *         ]
+         *         ],
+         *         "kind": "diagonal"
          *       },
          *       "eigenvectors": [
          *         [
@@ -1946,6 +2136,40 @@ export interface components {
             status: string;
         };
         /**
+         * FirstOrderModel
+         * @description The paper's agent ``ẋ = a x + b u`` (position x).
+         * @example {
+         *       "a": 1.6,
+         *       "b": 0.2,
+         *       "kind": "first_order"
+         *     }
+         */
+        FirstOrderModel: {
+            /**
+             * A
+             * @description The drift a (default 0).
+             * @default null
+             */
+            a?: number | null;
+            /**
+             * B
+             * @description The input gain b ≠ 0 (default 1).
+             * @default null
+             */
+            b?: number | null;
+            /**
+             * @description Always `first_order`. (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "first_order";
+            /**
+             * Name
+             * @description What the agent is (tables, errors).
+             * @default null
+             */
+            name?: string | null;
+        };
+        /**
          * FixedEigenvalue
          * @description An eigenvalue kept as given by :func:`choose_eigenvalues`.
          * @example {
@@ -1966,6 +2190,142 @@ export interface components {
             value: components["schemas"]["ScalarInput"];
         };
         /**
+         * FormationReplay
+         * @description A design made by ``POST /v1/formations``, given by its request.
+         * @example {
+         *       "body": {
+         *         "agents": {
+         *           "a": [
+         *             1.6,
+         *             4.7,
+         *             3,
+         *             -0.7,
+         *             -4.2
+         *           ],
+         *           "b": [
+         *             0.2,
+         *             1.5,
+         *             -0.5,
+         *             -3.3,
+         *             -3.7
+         *           ],
+         *           "kind": "diagonal"
+         *         },
+         *         "eigenvalues": [
+         *           0,
+         *           -1,
+         *           -2,
+         *           -3,
+         *           -4
+         *         ],
+         *         "eigenvectors": {
+         *           "format": "dense",
+         *           "im": [
+         *             [
+         *               0.9510565162951535,
+         *               0,
+         *               0,
+         *               0,
+         *               0
+         *             ],
+         *             [
+         *               0.5877852522924732,
+         *               0,
+         *               0,
+         *               0,
+         *               0
+         *             ],
+         *             [
+         *               -0.587785252292473,
+         *               0,
+         *               0,
+         *               0,
+         *               0
+         *             ],
+         *             [
+         *               -0.9510565162951536,
+         *               0,
+         *               0,
+         *               0,
+         *               0
+         *             ],
+         *             [
+         *               -2.4492935982947064e-16,
+         *               0,
+         *               0,
+         *               0,
+         *               0
+         *             ]
+         *           ],
+         *           "re": [
+         *             [
+         *               0.30901699437494745,
+         *               -1,
+         *               0,
+         *               0,
+         *               0
+         *             ],
+         *             [
+         *               -0.8090169943749473,
+         *               1,
+         *               0,
+         *               0,
+         *               0
+         *             ],
+         *             [
+         *               -0.8090169943749476,
+         *               -2,
+         *               -1,
+         *               1,
+         *               0
+         *             ],
+         *             [
+         *               0.30901699437494723,
+         *               -2,
+         *               0,
+         *               -1,
+         *               0
+         *             ],
+         *             [
+         *               1,
+         *               -2,
+         *               0,
+         *               -2,
+         *               1
+         *             ]
+         *           ]
+         *         },
+         *         "formation": {
+         *           "im": [
+         *             0.9510565162951535,
+         *             0.5877852522924732,
+         *             -0.587785252292473,
+         *             -0.9510565162951536,
+         *             -2.4492935982947064e-16
+         *           ],
+         *           "re": [
+         *             0.30901699437494745,
+         *             -0.8090169943749473,
+         *             -0.8090169943749476,
+         *             0.30901699437494723,
+         *             1
+         *           ]
+         *         },
+         *         "topology": "custom"
+         *       },
+         *       "endpoint": "/v1/formations"
+         *     }
+         */
+        FormationReplay: {
+            /** @description Its request body (its own simulate and render are ignored). */
+            body: components["schemas"]["FormationRequest"];
+            /**
+             * @description The design endpoint the body is for. (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            endpoint: "/v1/formations";
+        };
+        /**
          * FormationRequest
          * @description Problem 1: drive the agents to c·f for any initial state (Proposition 1).
          * @example {
@@ -1983,7 +2343,8 @@ export interface components {
          *           -0.5,
          *           -3.3,
          *           -3.7
-         *         ]
+         *         ],
+         *         "kind": "diagonal"
          *       },
          *       "eigenvalues": [
          *         0,
@@ -1993,6 +2354,7 @@ export interface components {
          *         -4
          *       ],
          *       "eigenvectors": {
+         *         "format": "dense",
          *         "im": [
          *           [
          *             0.9510565162951535,
@@ -2110,9 +2472,9 @@ export interface components {
         FormationRequest: {
             /**
              * Agents
-             * @description The agents' dynamics: {a, b}, {A, B}, or the team form {models, count | kinds} of agents with their own dynamics (docs/teams.md: star, line, tree, custom; followers use only their parent's position).
+             * @description The agents' dynamics: {kind: diagonal, a, b}, {kind: matrix, A, B}, or {kind: team, models, count | kinds} for agents with their own dynamics (docs/teams.md: star, line, tree, custom; followers use only their parent's position).
              */
-            agents: components["schemas"]["AgentsInput"] | components["schemas"]["TeamAgents"];
+            agents: components["schemas"]["DiagonalAgents"] | components["schemas"]["MatrixAgents"] | components["schemas"]["TeamAgents"];
             /**
              * Block Sizes
              * @description custom only: Jordan block sizes.
@@ -2267,6 +2629,95 @@ export interface components {
             version: string;
         };
         /**
+         * HierarchicalReplay
+         * @description A design made by ``POST /v1/hierarchical``, given by its request.
+         * @example {
+         *       "body": {
+         *         "agents": {
+         *           "a": [
+         *             1.6,
+         *             4.7,
+         *             3,
+         *             -0.7,
+         *             -4.2,
+         *             1.6,
+         *             4.7,
+         *             3,
+         *             -0.7,
+         *             -4.2
+         *           ],
+         *           "b": [
+         *             0.2,
+         *             1.5,
+         *             -0.5,
+         *             -3.3,
+         *             -3.7,
+         *             0.2,
+         *             1.5,
+         *             -0.5,
+         *             -3.3,
+         *             -3.7
+         *           ],
+         *           "kind": "diagonal"
+         *         },
+         *         "formation": {
+         *           "im": [
+         *             0,
+         *             0.5877852522924731,
+         *             0.9510565162951535,
+         *             0.9510565162951536,
+         *             0.5877852522924732,
+         *             1.2246467991473532e-16,
+         *             -0.587785252292473,
+         *             -0.9510565162951535,
+         *             -0.9510565162951536,
+         *             -0.5877852522924734
+         *           ],
+         *           "re": [
+         *             1,
+         *             0.8090169943749475,
+         *             0.30901699437494745,
+         *             -0.30901699437494734,
+         *             -0.8090169943749473,
+         *             -1,
+         *             -0.8090169943749476,
+         *             -0.30901699437494756,
+         *             0.30901699437494723,
+         *             0.8090169943749473
+         *           ]
+         *         },
+         *         "groups": [
+         *           [
+         *             0,
+         *             1,
+         *             2,
+         *             3,
+         *             4
+         *           ],
+         *           [
+         *             5,
+         *             6,
+         *             7,
+         *             8,
+         *             9
+         *           ]
+         *         ],
+         *         "leaders": "star",
+         *         "local": "star"
+         *       },
+         *       "endpoint": "/v1/hierarchical"
+         *     }
+         */
+        HierarchicalReplay: {
+            /** @description Its request body (its own simulate and render are ignored). */
+            body: components["schemas"]["HierarchicalRequest"];
+            /**
+             * @description The design endpoint the body is for. (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            endpoint: "/v1/hierarchical";
+        };
+        /**
          * HierarchicalRequest
          * @description Groups with leaders: each group converges to its local shape, leaders to theirs.
          * @example {
@@ -2294,7 +2745,8 @@ export interface components {
          *           -0.5,
          *           -3.3,
          *           -3.7
-         *         ]
+         *         ],
+         *         "kind": "diagonal"
          *       },
          *       "formation": {
          *         "im": [
@@ -2345,7 +2797,7 @@ export interface components {
         HierarchicalRequest: {
             /**
              * Agents
-             * @description Decoupled agents {a, b} (every b nonzero), or the team form {models, count | kinds} (docs/teams.md): one tree of trees, local and leaders 'star' or 'line'.
+             * @description Decoupled agents {kind: diagonal, a, b} (every b nonzero), or the team form {kind: team, models, count | kinds} (docs/teams.md): one tree of trees, local and leaders 'star' or 'line'.
              */
             agents: components["schemas"]["DiagonalAgents"] | components["schemas"]["TeamAgents"];
             /**
@@ -2429,10 +2881,48 @@ export interface components {
          */
         IndexArray: number[] | components["schemas"]["BinaryArray"];
         /**
+         * IndexArrayInput
+         * @description Non-negative integers in a request: a JSON list or the int64 binary form.
+         */
+        IndexArrayInput: number[] | components["schemas"]["BinaryVector"];
+        /**
          * IndexMatrixOut
          * @description An integer matrix: rows of integers, or the int64 binary form.
          */
         IndexMatrixOut: number[][] | components["schemas"]["BinaryArray"];
+        /**
+         * IntegratorChainModel
+         * @description ``order`` integrators in series, the last damped (position: the first state).
+         * @example {
+         *       "damping": 0.3,
+         *       "kind": "integrator_chain",
+         *       "order": 3
+         *     }
+         */
+        IntegratorChainModel: {
+            /**
+             * Damping
+             * @description Linear drag d ≥ 0.
+             * @default null
+             */
+            damping?: number | null;
+            /**
+             * @description Always `integrator_chain`. (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "integrator_chain";
+            /**
+             * Name
+             * @description What the agent is (tables, errors).
+             * @default null
+             */
+            name?: string | null;
+            /**
+             * Order
+             * @description The number of integrators.
+             */
+            order: number;
+        };
         /**
          * JobLinks
          * @description Where to go next.
@@ -2568,7 +3058,8 @@ export interface components {
          *             -0.5,
          *             -3.3,
          *             -3.7
-         *           ]
+         *           ],
+         *           "kind": "diagonal"
          *         },
          *         "formation": {
          *           "im": [
@@ -2662,7 +3153,8 @@ export interface components {
          *               -0.5,
          *               -3.3,
          *               -3.7
-         *             ]
+         *             ],
+         *             "kind": "diagonal"
          *           },
          *           "formation": {
          *             "im": [
@@ -2690,10 +3182,11 @@ export interface components {
          */
         LinkFailureRequest: {
             /**
+             * Design
              * @description The request that makes the design (a Problem 1 design: /v1/formations, /v1/hierarchical, /v1/assign of a formation, …), or give `design_id`.
              * @default null
              */
-            design?: components["schemas"]["DesignRequestRef"] | null;
+            design?: (components["schemas"]["AssignReplay"] | components["schemas"]["FormationReplay"] | components["schemas"]["RigidReplay"] | components["schemas"]["CircularReplay"] | components["schemas"]["HierarchicalReplay"] | components["schemas"]["TopologyDesignReplay"]) | null;
             /**
              * Design Id
              * @description Id of a kept design (an answer kept with `?keep=true`, or a succeeded job's id) instead of `design`: its request is made again (docs/jobs.md).
@@ -2781,8 +3274,65 @@ export interface components {
             worst: components["schemas"]["FailureCase"][];
         };
         /**
+         * MatricesModel
+         * @description Any agent ``ẋ = A x + B u`` with position ``y = C x``.
+         * @example {
+         *       "A": [
+         *         [
+         *           0,
+         *           1
+         *         ],
+         *         [
+         *           0,
+         *           -0.2
+         *         ]
+         *       ],
+         *       "B": [
+         *         [
+         *           0
+         *         ],
+         *         [
+         *           1
+         *         ]
+         *       ],
+         *       "C": [
+         *         1,
+         *         0
+         *       ],
+         *       "kind": "matrices"
+         *     }
+         */
+        MatricesModel: {
+            /**
+             * A
+             * @description The state matrix (n×n).
+             */
+            A: components["schemas"]["MatrixInput"];
+            /**
+             * B
+             * @description The input matrix (n×m).
+             */
+            B: components["schemas"]["MatrixInput"];
+            /**
+             * C
+             * @description The position row (n).
+             */
+            C: components["schemas"]["VectorInput"];
+            /**
+             * @description Always `matrices`. (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "matrices";
+            /**
+             * Name
+             * @description What the agent is (tables, errors).
+             * @default null
+             */
+            name?: string | null;
+        };
+        /**
          * MatrixAgents
-         * @description Agents with general dynamics ``ẋ = A x + B u``.
+         * @description Agents with general dynamics ``ẋ = A x + B u``, ``kind: matrix``.
          * @example {
          *       "A": [
          *         [
@@ -2835,7 +3385,8 @@ export interface components {
          *           0,
          *           1
          *         ]
-         *       ]
+         *       ],
+         *       "kind": "matrix"
          *     }
          */
         MatrixAgents: {
@@ -2849,17 +3400,27 @@ export interface components {
              * @description Input matrix, n×m with m ≤ n and independent columns.
              */
             B: components["schemas"]["MatrixInput"];
+            /**
+             * @description Always `matrix` (may be left out: {A, B} says it). (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "matrix";
         };
         /**
          * MatrixInput
-         * @description A matrix: {re, im}, {format: dense}, {format: coo}, binary, or a plain nested array.
+         * @description A matrix: rows of real numbers, or an object tagged by `format` (dense, coo, binary).
          */
-        MatrixInput: components["schemas"]["ComplexMatrix"] | components["schemas"]["DenseMatrix"] | components["schemas"]["SparseMatrixInput"] | components["schemas"]["BinaryArray"] | number[][];
+        MatrixInput: number[][] | components["schemas"]["MatrixObject"];
+        /**
+         * MatrixObject
+         * @description A matrix as an object: `format` is `dense` ({re, im}), `coo` or `binary`.
+         */
+        MatrixObject: components["schemas"]["DenseMatrixInput"] | components["schemas"]["SparseMatrixInput"] | components["schemas"]["BinaryMatrix"];
         /**
          * MatrixOut
-         * @description A complex matrix: {format: dense}, {format: coo}, or complex128 binary (dense, base64).
+         * @description A complex matrix: {format: dense}, {format: coo} or {format: binary} (complex128).
          */
-        MatrixOut: components["schemas"]["DenseMatrix"] | components["schemas"]["SparseMatrix"] | components["schemas"]["BinaryArray"];
+        MatrixOut: components["schemas"]["DenseMatrix"] | components["schemas"]["SparseMatrix"] | components["schemas"]["BinaryMatrix"];
         /**
          * PredictRequest
          * @description Predict the communication graph of M = V J V⁻¹ without computing a gain (Theorem 2).
@@ -2871,6 +3432,7 @@ export interface components {
          *         -3
          *       ],
          *       "eigenvectors": {
+         *         "format": "dense",
          *         "im": [
          *           [
          *             0,
@@ -3037,15 +3599,68 @@ export interface components {
          */
         RealArray: number[] | components["schemas"]["BinaryArray"];
         /**
+         * RealArrayInput
+         * @description Real numbers in a request: a JSON list or the float64 binary form.
+         */
+        RealArrayInput: number[] | components["schemas"]["BinaryVector"];
+        /**
          * RealArrayOut
          * @description A real array of any rank: nested lists of numbers, or the float64 binary form.
          */
         RealArrayOut: unknown[] | components["schemas"]["BinaryArray"];
         /**
-         * RealMatrixInput
-         * @description A real matrix: rows of numbers, or the float64 binary form.
+         * RealBinaryMatrix
+         * @description A real matrix in binary form, tagged ``format: binary``.
          */
-        RealMatrixInput: number[][] | components["schemas"]["BinaryArray"];
+        RealBinaryMatrix: {
+            /**
+             * Base64
+             * @description The raw little-endian bytes in C order, base64-encoded.
+             */
+            base64: string;
+            /**
+             * Dtype
+             * @description Element type: float64 (8 bytes) or int64.
+             * @enum {string}
+             */
+            dtype: "float64" | "int64";
+            /**
+             * @description Always `binary`. (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            format: "binary";
+            /**
+             * Shape
+             * @description [rows, cols].
+             */
+            shape: number[];
+        };
+        /**
+         * RealDenseMatrix
+         * @description A real matrix as an object: ``format: dense`` and its rows ``re``.
+         */
+        RealDenseMatrix: {
+            /**
+             * @description Always `dense`. (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            format: "dense";
+            /**
+             * Re
+             * @description The rows.
+             */
+            re: number[][];
+        };
+        /**
+         * RealMatrixInput
+         * @description A real matrix: rows of numbers, or an object tagged by `format` (dense, binary).
+         */
+        RealMatrixInput: number[][] | components["schemas"]["RealMatrixObject"];
+        /**
+         * RealMatrixObject
+         * @description A real matrix as an object: `format` is `dense` ({re}) or `binary`.
+         */
+        RealMatrixObject: components["schemas"]["RealDenseMatrix"] | components["schemas"]["RealBinaryMatrix"];
         /**
          * RealMatrixOut
          * @description A real matrix: rows of numbers, or the float64 binary form.
@@ -3055,7 +3670,7 @@ export interface components {
          * RealVectorInput
          * @description A real vector: a plain array of numbers or the float64 binary form.
          */
-        RealVectorInput: number[] | components["schemas"]["BinaryArray"];
+        RealVectorInput: number[] | components["schemas"]["BinaryVector"];
         /**
          * RealVectorOut
          * @description A real vector: a JSON list, or float64 binary when asked.
@@ -3079,7 +3694,8 @@ export interface components {
          *           1,
          *           1,
          *           1
-         *         ]
+         *         ],
+         *         "kind": "diagonal"
          *       },
          *       "eigenvalues": [
          *         0,
@@ -3316,6 +3932,65 @@ export interface components {
             verification: components["schemas"]["DesignVerificationOut"];
         };
         /**
+         * RigidReplay
+         * @description A design made by ``POST /v1/formations/rigid``, given by its request.
+         * @example {
+         *       "body": {
+         *         "agents": {
+         *           "a": [
+         *             1.6,
+         *             4.7,
+         *             3,
+         *             -0.7,
+         *             -4.2
+         *           ],
+         *           "b": [
+         *             0.2,
+         *             1.5,
+         *             -0.5,
+         *             -3.3,
+         *             -3.7
+         *           ],
+         *           "kind": "diagonal"
+         *         },
+         *         "eigenvalues": [
+         *           0,
+         *           0,
+         *           -1,
+         *           -2,
+         *           -3
+         *         ],
+         *         "formation": {
+         *           "im": [
+         *             0.9510565162951535,
+         *             0.5877852522924732,
+         *             -0.587785252292473,
+         *             -0.9510565162951536,
+         *             -2.4492935982947064e-16
+         *           ],
+         *           "re": [
+         *             0.30901699437494745,
+         *             -0.8090169943749473,
+         *             -0.8090169943749476,
+         *             0.30901699437494723,
+         *             1
+         *           ]
+         *         },
+         *         "size": 5
+         *       },
+         *       "endpoint": "/v1/formations/rigid"
+         *     }
+         */
+        RigidReplay: {
+            /** @description Its request body (its own simulate and render are ignored). */
+            body: components["schemas"]["RigidRequest"];
+            /**
+             * @description The design endpoint the body is for. (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            endpoint: "/v1/formations/rigid";
+        };
+        /**
          * RigidRequest
          * @description Problem 2: a rigid formation of size d, free in translation and rotation.
          * @example {
@@ -3333,7 +4008,8 @@ export interface components {
          *           -0.5,
          *           -3.3,
          *           -3.7
-         *         ]
+         *         ],
+         *         "kind": "diagonal"
          *       },
          *       "eigenvalues": [
          *         0,
@@ -3419,7 +4095,7 @@ export interface components {
              * @description Also simulate the design and return `trajectory`.
              * @default null
              */
-            simulate?: components["schemas"]["SimulateOptions"] | null;
+            simulate?: components["schemas"]["RigidSimulateOptions"] | null;
             /**
              * Size
              * @description The size d: leaders end at distance d|f₁ − f₀|.
@@ -3433,10 +4109,59 @@ export interface components {
             tol?: number;
         };
         /**
+         * RigidSimulateOptions
+         * @description Simulate the rigid formation (nonlinear: integrated by an ODE solver).
+         * @example {
+         *       "samples": 201,
+         *       "t_final": 10,
+         *       "x0": {
+         *         "im": [
+         *           1,
+         *           -0.5,
+         *           0,
+         *           1,
+         *           1
+         *         ],
+         *         "re": [
+         *           1,
+         *           1,
+         *           1,
+         *           0,
+         *           -1
+         *         ]
+         *       }
+         *     }
+         */
+        RigidSimulateOptions: {
+            /**
+             * Method
+             * @description The rigid formation is integrated by an ODE solver: `auto` or `ode`.
+             * @default auto
+             * @enum {string}
+             */
+            method?: "auto" | "ode";
+            /**
+             * Samples
+             * @description Number of sample times, end points included. At most the server's FORMATION_MAX_SAMPLES (default 10000), and samples × agents at most FORMATION_MAX_TRAJECTORY_VALUES (default 5000000): above either, a 422 `limit_exceeded` before anything is designed. The limits are settings of the deployment, so the schema states no maximum.
+             * @default 201
+             */
+            samples?: number;
+            /**
+             * T Final
+             * @description Final time (the grid starts at 0).
+             */
+            t_final: number;
+            /**
+             * X0
+             * @description Initial positions, one complex number per agent.
+             */
+            x0: components["schemas"]["VectorInput"];
+        };
+        /**
          * ScalarInput
          * @description A number: plain (real) or {re, im}.
          */
-        ScalarInput: components["schemas"]["ComplexNumber"] | number;
+        ScalarInput: number | components["schemas"]["ComplexNumberInput"];
         /**
          * SimulateOptions
          * @description Simulate the design from ``x0`` on the grid ``linspace(0, t_final, samples)``.
@@ -3464,11 +4189,11 @@ export interface components {
         SimulateOptions: {
             /**
              * Method
-             * @description How to compute the states: `auto` picks the exact closed form or modal solution, expm_multiply for sparse loops, an ODE solver for the rigid formation.
+             * @description How to compute the states: `auto` picks the exact closed form (star, cycle) or modal solution, expm_multiply for sparse loops. Whether `star`, `cycle` or `modal` applies depends on the design (docs/service.md, cross-field rules); a team design takes `auto` or `expm_multiply`.
              * @default auto
              * @enum {string}
              */
-            method?: "auto" | "modal" | "star" | "cycle" | "expm_multiply" | "ode";
+            method?: "auto" | "modal" | "star" | "cycle" | "expm_multiply";
             /**
              * Samples
              * @description Number of sample times, end points included. At most the server's FORMATION_MAX_SAMPLES (default 10000), and samples × agents at most FORMATION_MAX_TRAJECTORY_VALUES (default 5000000): above either, a 422 `limit_exceeded` before anything is designed. The limits are settings of the deployment, so the schema states no maximum.
@@ -3511,7 +4236,8 @@ export interface components {
          *               -0.5,
          *               -3.3,
          *               -3.7
-         *             ]
+         *             ],
+         *             "kind": "diagonal"
          *           },
          *           "eigenvalues": [
          *             0,
@@ -3521,6 +4247,7 @@ export interface components {
          *             -4
          *           ],
          *           "eigenvectors": {
+         *             "format": "dense",
          *             "im": [
          *               [
          *                 0.9510565162951535,
@@ -3638,10 +4365,11 @@ export interface components {
          */
         SimulateRequest: {
             /**
+             * Design
              * @description The request that makes the design (or give `design_id`).
              * @default null
              */
-            design?: components["schemas"]["DesignRequestRef"] | null;
+            design?: (components["schemas"]["AssignReplay"] | components["schemas"]["FormationReplay"] | components["schemas"]["RigidReplay"] | components["schemas"]["CircularReplay"] | components["schemas"]["HierarchicalReplay"] | components["schemas"]["TopologyDesignReplay"]) | null;
             /**
              * Design Id
              * @description Id of a kept design (an answer kept with `?keep=true`, or a succeeded job's id) instead of `design`: its request is made again (docs/jobs.md).
@@ -3657,7 +4385,7 @@ export interface components {
             encoding?: "json" | "base64";
             /**
              * Method
-             * @description How to compute the states: `auto` picks the exact closed form or modal solution, expm_multiply for sparse loops, an ODE solver for the rigid formation.
+             * @description How to compute the states: `auto` picks the exact closed form or modal solution, expm_multiply for sparse loops, an ODE solver for a rigid formation (`ode` is for /v1/formations/rigid designs only).
              * @default auto
              * @enum {string}
              */
@@ -3758,19 +4486,18 @@ export interface components {
          */
         SparseMatrixInput: {
             /** @description 0-based column of each stored entry. */
-            col: components["schemas"]["IndexArray"];
+            col: components["schemas"]["IndexArrayInput"];
             /**
-             * Format
-             * @description Always `coo`.
-             * @constant
+             * @description Always `coo`. (enum property replaced by openapi-typescript)
+             * @enum {string}
              */
             format: "coo";
             /** @description Imaginary part of each stored entry; left out for a real matrix. */
-            im?: components["schemas"]["RealArray"];
+            im?: components["schemas"]["RealArrayInput"];
             /** @description Real part of each stored entry. */
-            re: components["schemas"]["RealArray"];
+            re: components["schemas"]["RealArrayInput"];
             /** @description 0-based row of each stored entry. */
-            row: components["schemas"]["IndexArray"];
+            row: components["schemas"]["IndexArrayInput"];
             /**
              * Shape
              * @description [rows, cols].
@@ -3798,6 +4525,7 @@ export interface components {
          * @description Agents with their own dynamics: distinct models, and which one each agent is.
          * @example {
          *       "count": 5,
+         *       "kind": "team",
          *       "models": [
          *         {
          *           "damping": 0.2,
@@ -3814,6 +4542,11 @@ export interface components {
              */
             count?: number | null;
             /**
+             * @description Always `team` (may be left out: {models, …} says it). (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "team";
+            /**
              * Kinds
              * @description kinds[i]: the index in models of agent i's model.
              * @default null
@@ -3823,77 +4556,56 @@ export interface components {
              * Models
              * @description The distinct agent models.
              */
-            models: components["schemas"]["TeamModel"][];
+            models: (components["schemas"]["FirstOrderModel"] | components["schemas"]["DoubleIntegratorModel"] | components["schemas"]["IntegratorChainModel"] | components["schemas"]["MatricesModel"])[];
         };
         /**
-         * TeamModel
-         * @description One agent model: ``ẋ = A x + B u``, position ``y = C x``.
+         * TopologyDesignReplay
+         * @description A design made by ``POST /v1/topology/design``, given by its request.
          * @example {
-         *       "damping": 0.2,
-         *       "kind": "double_integrator"
+         *       "body": {
+         *         "agents": {
+         *           "a": [
+         *             0,
+         *             0,
+         *             0,
+         *             0,
+         *             0
+         *           ],
+         *           "b": [
+         *             1,
+         *             1,
+         *             1,
+         *             1,
+         *             1
+         *           ],
+         *           "kind": "diagonal"
+         *         },
+         *         "alpha": 0.5,
+         *         "forbidden_edges": [
+         *           {
+         *             "source": 3,
+         *             "target": 1
+         *           }
+         *         ],
+         *         "formation": [
+         *           1,
+         *           1,
+         *           1,
+         *           1,
+         *           1
+         *         ]
+         *       },
+         *       "endpoint": "/v1/topology/design"
          *     }
          */
-        TeamModel: {
+        TopologyDesignReplay: {
+            /** @description Its request body (its own simulate and render are ignored). */
+            body: components["schemas"]["TopologyDesignRequest"];
             /**
-             * A
-             * @description matrices: the state matrix (n×n).
-             * @default null
-             */
-            A?: components["schemas"]["MatrixInput"] | null;
-            /**
-             * B
-             * @description matrices: the input matrix (n×m).
-             * @default null
-             */
-            B?: components["schemas"]["MatrixInput"] | null;
-            /**
-             * C
-             * @description matrices: the position row (n).
-             * @default null
-             */
-            C?: components["schemas"]["VectorInput"] | null;
-            /**
-             * A
-             * @description first_order: the drift a.
-             * @default null
-             */
-            a?: number | null;
-            /**
-             * B
-             * @description first_order: the input gain b ≠ 0.
-             * @default null
-             */
-            b?: number | null;
-            /**
-             * Damping
-             * @description Linear drag d ≥ 0.
-             * @default null
-             */
-            damping?: number | null;
-            /**
-             * Gain
-             * @description double_integrator: the input gain (1/mass).
-             * @default null
-             */
-            gain?: number | null;
-            /**
-             * Kind
-             * @description first_order: the paper's ẋ = a x + b u; double_integrator: ṗ = v, v̇ = −damping·v + gain·u; integrator_chain: `order` integrators in series, the last damped; matrices: any (A, B, C).
+             * @description The design endpoint the body is for. (enum property replaced by openapi-typescript)
              * @enum {string}
              */
-            kind: "first_order" | "double_integrator" | "integrator_chain" | "matrices";
-            /**
-             * Name
-             * @description What the agent is (tables, errors).
-             * @default null
-             */
-            name?: string | null;
-            /**
-             * Order
-             * @description integrator_chain: the order.
-             * @default null
-             */
-            order?: number | null;
+            endpoint: "/v1/topology/design";
         };
         /**
          * TopologyDesignRequest
@@ -3913,7 +4625,8 @@ export interface components {
          *           1,
          *           1,
          *           1
-         *         ]
+         *         ],
+         *         "kind": "diagonal"
          *       },
          *       "alpha": 0.5,
          *       "forbidden_edges": [
@@ -4109,9 +4822,9 @@ export interface components {
         };
         /**
          * VectorInput
-         * @description A vector: {re, im}, a plain array of real numbers, or the binary form.
+         * @description A vector: a plain array of real numbers, {re, im}, or the binary form.
          */
-        VectorInput: components["schemas"]["ComplexVector"] | components["schemas"]["BinaryArray"] | number[];
+        VectorInput: number[] | components["schemas"]["ComplexVectorInput"] | components["schemas"]["BinaryVector"];
         /**
          * VectorOut
          * @description A complex vector: {re, im} (real or not), or complex128 binary when asked.

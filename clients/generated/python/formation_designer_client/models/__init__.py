@@ -10,29 +10,35 @@ from .affine_simulate import AffineSimulate
 from .affine_trajectory_out import AffineTrajectoryOut
 from .affine_verification_out import AffineVerificationOut
 from .affine_verification_out_dense_type_0 import AffineVerificationOutDenseType0
+from .assign_replay import AssignReplay
 from .assign_request import AssignRequest
 from .assign_request_encoding import AssignRequestEncoding
 from .assign_request_output import AssignRequestOutput
 from .assign_response import AssignResponse
 from .binary_array import BinaryArray
 from .binary_array_dtype import BinaryArrayDtype
+from .binary_matrix import BinaryMatrix
+from .binary_matrix_dtype import BinaryMatrixDtype
+from .binary_vector import BinaryVector
+from .binary_vector_dtype import BinaryVectorDtype
+from .circular_replay import CircularReplay
 from .circular_request import CircularRequest
 from .circular_request_encoding import CircularRequestEncoding
 from .circular_request_output import CircularRequestOutput
 from .communication_edge import CommunicationEdge
-from .complex_matrix import ComplexMatrix
 from .complex_number import ComplexNumber
+from .complex_number_input import ComplexNumberInput
 from .complex_vector import ComplexVector
+from .complex_vector_input import ComplexVectorInput
 from .dense_matrix import DenseMatrix
-from .design_request_ref import DesignRequestRef
-from .design_request_ref_body import DesignRequestRefBody
-from .design_request_ref_endpoint import DesignRequestRefEndpoint
+from .dense_matrix_input import DenseMatrixInput
 from .design_response import DesignResponse
 from .design_response_extras import DesignResponseExtras
 from .design_response_problem import DesignResponseProblem
 from .design_response_structure import DesignResponseStructure
 from .design_verification_out import DesignVerificationOut
 from .diagonal_agents import DiagonalAgents
+from .double_integrator_model import DoubleIntegratorModel
 from .edge_out import EdgeOut
 from .edge_pair_out import EdgePairOut
 from .edge_ref import EdgeRef
@@ -46,7 +52,9 @@ from .example_list import ExampleList
 from .example_out import ExampleOut
 from .example_out_body import ExampleOutBody
 from .failure_case import FailureCase
+from .first_order_model import FirstOrderModel
 from .fixed_eigenvalue import FixedEigenvalue
+from .formation_replay import FormationReplay
 from .formation_request import FormationRequest
 from .formation_request_encoding import FormationRequestEncoding
 from .formation_request_output import FormationRequestOutput
@@ -54,12 +62,14 @@ from .formation_request_topology import FormationRequestTopology
 from .graph_out import GraphOut
 from .graph_out_kind import GraphOutKind
 from .health_out import HealthOut
+from .hierarchical_replay import HierarchicalReplay
 from .hierarchical_request import HierarchicalRequest
 from .hierarchical_request_encoding import HierarchicalRequestEncoding
 from .hierarchical_request_leaders import HierarchicalRequestLeaders
 from .hierarchical_request_local import HierarchicalRequestLocal
 from .hierarchical_request_output import HierarchicalRequestOutput
 from .http_validation_error import HTTPValidationError
+from .integrator_chain_model import IntegratorChainModel
 from .job_links import JobLinks
 from .job_list import JobList
 from .job_out import JobOut
@@ -75,11 +85,15 @@ from .link_failure_request import LinkFailureRequest
 from .link_failure_response import LinkFailureResponse
 from .link_failure_response_nominal import LinkFailureResponseNominal
 from .link_failure_response_summary import LinkFailureResponseSummary
+from .matrices_model import MatricesModel
 from .matrix_agents import MatrixAgents
 from .predict_request import PredictRequest
 from .predict_response import PredictResponse
 from .problem import Problem
 from .projected_column_out import ProjectedColumnOut
+from .real_binary_matrix import RealBinaryMatrix
+from .real_binary_matrix_dtype import RealBinaryMatrixDtype
+from .real_dense_matrix import RealDenseMatrix
 from .repair_request import RepairRequest
 from .repair_request_certificate import RepairRequestCertificate
 from .repair_request_encoding import RepairRequestEncoding
@@ -87,9 +101,12 @@ from .repair_request_method import RepairRequestMethod
 from .repair_request_output import RepairRequestOutput
 from .repair_response import RepairResponse
 from .repair_response_certificate_type_0 import RepairResponseCertificateType0
+from .rigid_replay import RigidReplay
 from .rigid_request import RigidRequest
 from .rigid_request_encoding import RigidRequestEncoding
 from .rigid_request_output import RigidRequestOutput
+from .rigid_simulate_options import RigidSimulateOptions
+from .rigid_simulate_options_method import RigidSimulateOptionsMethod
 from .simulate_options import SimulateOptions
 from .simulate_options_method import SimulateOptionsMethod
 from .simulate_request import SimulateRequest
@@ -101,8 +118,7 @@ from .sparse_matrix import SparseMatrix
 from .sparse_matrix_input import SparseMatrixInput
 from .svg_out import SvgOut
 from .team_agents import TeamAgents
-from .team_model import TeamModel
-from .team_model_kind import TeamModelKind
+from .topology_design_replay import TopologyDesignReplay
 from .topology_design_request import TopologyDesignRequest
 from .topology_design_request_certificate import TopologyDesignRequestCertificate
 from .topology_design_request_encoding import TopologyDesignRequestEncoding
@@ -125,29 +141,35 @@ __all__ = (
     "AffineTrajectoryOut",
     "AffineVerificationOut",
     "AffineVerificationOutDenseType0",
+    "AssignReplay",
     "AssignRequest",
     "AssignRequestEncoding",
     "AssignRequestOutput",
     "AssignResponse",
     "BinaryArray",
     "BinaryArrayDtype",
+    "BinaryMatrix",
+    "BinaryMatrixDtype",
+    "BinaryVector",
+    "BinaryVectorDtype",
+    "CircularReplay",
     "CircularRequest",
     "CircularRequestEncoding",
     "CircularRequestOutput",
     "CommunicationEdge",
-    "ComplexMatrix",
     "ComplexNumber",
+    "ComplexNumberInput",
     "ComplexVector",
+    "ComplexVectorInput",
     "DenseMatrix",
-    "DesignRequestRef",
-    "DesignRequestRefBody",
-    "DesignRequestRefEndpoint",
+    "DenseMatrixInput",
     "DesignResponse",
     "DesignResponseExtras",
     "DesignResponseProblem",
     "DesignResponseStructure",
     "DesignVerificationOut",
     "DiagonalAgents",
+    "DoubleIntegratorModel",
     "EdgeOut",
     "EdgePairOut",
     "EdgeRef",
@@ -161,7 +183,9 @@ __all__ = (
     "ExampleOut",
     "ExampleOutBody",
     "FailureCase",
+    "FirstOrderModel",
     "FixedEigenvalue",
+    "FormationReplay",
     "FormationRequest",
     "FormationRequestEncoding",
     "FormationRequestOutput",
@@ -169,12 +193,14 @@ __all__ = (
     "GraphOut",
     "GraphOutKind",
     "HealthOut",
+    "HierarchicalReplay",
     "HierarchicalRequest",
     "HierarchicalRequestEncoding",
     "HierarchicalRequestLeaders",
     "HierarchicalRequestLocal",
     "HierarchicalRequestOutput",
     "HTTPValidationError",
+    "IntegratorChainModel",
     "JobLinks",
     "JobList",
     "JobOut",
@@ -190,11 +216,15 @@ __all__ = (
     "LinkFailureResponse",
     "LinkFailureResponseNominal",
     "LinkFailureResponseSummary",
+    "MatricesModel",
     "MatrixAgents",
     "PredictRequest",
     "PredictResponse",
     "Problem",
     "ProjectedColumnOut",
+    "RealBinaryMatrix",
+    "RealBinaryMatrixDtype",
+    "RealDenseMatrix",
     "RepairRequest",
     "RepairRequestCertificate",
     "RepairRequestEncoding",
@@ -202,9 +232,12 @@ __all__ = (
     "RepairRequestOutput",
     "RepairResponse",
     "RepairResponseCertificateType0",
+    "RigidReplay",
     "RigidRequest",
     "RigidRequestEncoding",
     "RigidRequestOutput",
+    "RigidSimulateOptions",
+    "RigidSimulateOptionsMethod",
     "SimulateOptions",
     "SimulateOptionsMethod",
     "SimulateRequest",
@@ -216,8 +249,7 @@ __all__ = (
     "SparseMatrixInput",
     "SvgOut",
     "TeamAgents",
-    "TeamModel",
-    "TeamModelKind",
+    "TopologyDesignReplay",
     "TopologyDesignRequest",
     "TopologyDesignRequestCertificate",
     "TopologyDesignRequestEncoding",

@@ -12,7 +12,8 @@ from ..types import UNSET, Unset
 from typing import cast
 
 if TYPE_CHECKING:
-  from ..models.binary_array import BinaryArray
+  from ..models.real_binary_matrix import RealBinaryMatrix
+  from ..models.real_dense_matrix import RealDenseMatrix
 
 
 
@@ -27,13 +28,13 @@ class AffinePose:
     """ Pin the leaders at a similar copy of their points: ``s · P Rᵀ + τ`` for everyone.
 
         Attributes:
-            rotation (BinaryArray | list[list[float]] | None | Unset): R (d × d, orthogonal: R Rᵀ = I); default the
-                identity.
+            rotation (list[list[float]] | None | RealBinaryMatrix | RealDenseMatrix | Unset): R (d × d, orthogonal: R Rᵀ =
+                I); default the identity.
             scale (float | Unset): s > 0. Default: 1.0.
             translation (list[float] | None | Unset): τ (d numbers); default 0.
      """
 
-    rotation: BinaryArray | list[list[float]] | None | Unset = UNSET
+    rotation: list[list[float]] | None | RealBinaryMatrix | RealDenseMatrix | Unset = UNSET
     scale: float | Unset = 1.0
     translation: list[float] | None | Unset = UNSET
 
@@ -42,7 +43,8 @@ class AffinePose:
 
 
     def to_dict(self) -> dict[str, Any]:
-        from ..models.binary_array import BinaryArray # noqa: PLC0415
+        from ..models.real_binary_matrix import RealBinaryMatrix # noqa: PLC0415
+        from ..models.real_dense_matrix import RealDenseMatrix # noqa: PLC0415
         rotation: dict[str, Any] | list[list[float]] | None | Unset
         if isinstance(self.rotation, Unset):
             rotation = UNSET
@@ -55,7 +57,9 @@ class AffinePose:
                 rotation.append(componentsschemas_real_matrix_input_type_0_item)
 
 
-        elif isinstance(self.rotation, BinaryArray):
+        elif isinstance(self.rotation, RealDenseMatrix):
+            rotation = self.rotation.to_dict()
+        elif isinstance(self.rotation, RealBinaryMatrix):
             rotation = self.rotation.to_dict()
         else:
             rotation = self.rotation
@@ -90,9 +94,10 @@ class AffinePose:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.binary_array import BinaryArray # noqa: PLC0415
+        from ..models.real_binary_matrix import RealBinaryMatrix # noqa: PLC0415
+        from ..models.real_dense_matrix import RealDenseMatrix # noqa: PLC0415
         d = dict(src_dict)
-        def _parse_rotation(data: object) -> BinaryArray | list[list[float]] | None | Unset:
+        def _parse_rotation(data: object) -> list[list[float]] | None | RealBinaryMatrix | RealDenseMatrix | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -113,14 +118,24 @@ class AffinePose:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_real_matrix_input_type_1 = BinaryArray.from_dict(data)
+                componentsschemas_real_matrix_object_type_0 = RealDenseMatrix.from_dict(data)
 
 
 
-                return componentsschemas_real_matrix_input_type_1
+                return componentsschemas_real_matrix_object_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(BinaryArray | list[list[float]] | None | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_real_matrix_object_type_1 = RealBinaryMatrix.from_dict(data)
+
+
+
+                return componentsschemas_real_matrix_object_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[list[float]] | None | RealBinaryMatrix | RealDenseMatrix | Unset, data)
 
         rotation = _parse_rotation(d.pop("rotation", UNSET))
 

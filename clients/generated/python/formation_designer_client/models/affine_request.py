@@ -16,9 +16,11 @@ from typing import cast
 if TYPE_CHECKING:
   from ..models.affine_pose import AffinePose
   from ..models.affine_simulate import AffineSimulate
-  from ..models.binary_array import BinaryArray
+  from ..models.binary_vector import BinaryVector
   from ..models.diagonal_agents import DiagonalAgents
   from ..models.edge_ref import EdgeRef
+  from ..models.real_binary_matrix import RealBinaryMatrix
+  from ..models.real_dense_matrix import RealDenseMatrix
 
 
 
@@ -33,18 +35,19 @@ class AffineRequest:
     """ A formation of real points in 2-D or 3-D: d + 1 leaders, barycentric anchors.
 
         Attributes:
-            positions (BinaryArray | list[list[float]]): A real matrix: rows of numbers, or the float64 binary form.
+            positions (list[list[float]] | RealBinaryMatrix | RealDenseMatrix): A real matrix: rows of numbers, or an object
+                tagged by `format` (dense, binary).
             agents (DiagonalAgents | None | Unset): First-order agents per axis ẋᵢ = aᵢ xᵢ + bᵢ uᵢ (real); default a = 0, b
                 = 1.
             allowed_links (list[EdgeRef] | None | Unset): Anchors only among these links (target may listen to source).
             anchors (list[list[int]] | None | Unset): Given anchors: N rows of d + 1 agents, rows of −1 for the d + 1
                 leaders.
-            eigenvalues (BinaryArray | list[float] | None | Unset): One real eigenvalue per agent (negative at followers;
+            eigenvalues (BinaryVector | list[float] | None | Unset): One real eigenvalue per agent (negative at followers;
                 leaders' ignored).
             encoding (AffineRequestEncoding | Unset): `json` (default): arrays as JSON numbers, complex ones as {re, im}.
                 `base64`: arrays in the binary form {dtype, shape, base64}. Default: AffineRequestEncoding.JSON.
-            initial_positions (BinaryArray | list[list[float]] | None | Unset): X(0) (N × d): predict the limit, and
-                simulate with `simulate`.
+            initial_positions (list[list[float]] | None | RealBinaryMatrix | RealDenseMatrix | Unset): X(0) (N × d): predict
+                the limit, and simulate with `simulate`.
             leader_gain (float | Unset): kₗ of the pinned leaders' ẋₗ = −kₗ (xₗ − Tₗ). Default: 1.0.
             leaders (list[int] | None | Unset): d + 1 affinely independent leaders (0-based); default chosen.
             margin (float | Unset): Default follower eigenvalue −margin. Default: 1.0.
@@ -53,25 +56,25 @@ class AffineRequest:
                 AffineRequestOutput.AUTO.
             pose (AffinePose | None | Unset): Pin the leaders at a similar copy of their points (instead of targets).
             simulate (AffineSimulate | None | Unset): Also return exact trajectories from `initial_positions`.
-            targets (BinaryArray | list[list[float]] | None | Unset): Pin the leaders: (d + 1) × d targets, in the order of
-                `leaders` (or of the chosen leaders in the answer). Omitted with `pose`: free leaders.
+            targets (list[list[float]] | None | RealBinaryMatrix | RealDenseMatrix | Unset): Pin the leaders: (d + 1) × d
+                targets, in the order of `leaders` (or of the chosen leaders in the answer). Omitted with `pose`: free leaders.
             tol (float | Unset): Relative zero tolerance: |M[i,j]| ≤ tol·max(1, max|M|) counts as no edge. Default: 1e-09.
      """
 
-    positions: BinaryArray | list[list[float]]
+    positions: list[list[float]] | RealBinaryMatrix | RealDenseMatrix
     agents: DiagonalAgents | None | Unset = UNSET
     allowed_links: list[EdgeRef] | None | Unset = UNSET
     anchors: list[list[int]] | None | Unset = UNSET
-    eigenvalues: BinaryArray | list[float] | None | Unset = UNSET
+    eigenvalues: BinaryVector | list[float] | None | Unset = UNSET
     encoding: AffineRequestEncoding | Unset = AffineRequestEncoding.JSON
-    initial_positions: BinaryArray | list[list[float]] | None | Unset = UNSET
+    initial_positions: list[list[float]] | None | RealBinaryMatrix | RealDenseMatrix | Unset = UNSET
     leader_gain: float | Unset = 1.0
     leaders: list[int] | None | Unset = UNSET
     margin: float | Unset = 1.0
     output: AffineRequestOutput | Unset = AffineRequestOutput.AUTO
     pose: AffinePose | None | Unset = UNSET
     simulate: AffineSimulate | None | Unset = UNSET
-    targets: BinaryArray | list[list[float]] | None | Unset = UNSET
+    targets: list[list[float]] | None | RealBinaryMatrix | RealDenseMatrix | Unset = UNSET
     tol: float | Unset = 1e-09
 
 
@@ -81,9 +84,11 @@ class AffineRequest:
     def to_dict(self) -> dict[str, Any]:
         from ..models.affine_pose import AffinePose # noqa: PLC0415
         from ..models.affine_simulate import AffineSimulate # noqa: PLC0415
-        from ..models.binary_array import BinaryArray # noqa: PLC0415
+        from ..models.binary_vector import BinaryVector # noqa: PLC0415
         from ..models.diagonal_agents import DiagonalAgents # noqa: PLC0415
         from ..models.edge_ref import EdgeRef # noqa: PLC0415
+        from ..models.real_binary_matrix import RealBinaryMatrix # noqa: PLC0415
+        from ..models.real_dense_matrix import RealDenseMatrix # noqa: PLC0415
         positions: dict[str, Any] | list[list[float]]
         if isinstance(self.positions, list):
             positions = []
@@ -94,6 +99,8 @@ class AffineRequest:
                 positions.append(componentsschemas_real_matrix_input_type_0_item)
 
 
+        elif isinstance(self.positions, RealDenseMatrix):
+            positions = self.positions.to_dict()
         else:
             positions = self.positions.to_dict()
 
@@ -141,7 +148,7 @@ class AffineRequest:
             eigenvalues = self.eigenvalues
 
 
-        elif isinstance(self.eigenvalues, BinaryArray):
+        elif isinstance(self.eigenvalues, BinaryVector):
             eigenvalues = self.eigenvalues.to_dict()
         else:
             eigenvalues = self.eigenvalues
@@ -163,7 +170,9 @@ class AffineRequest:
                 initial_positions.append(componentsschemas_real_matrix_input_type_0_item)
 
 
-        elif isinstance(self.initial_positions, BinaryArray):
+        elif isinstance(self.initial_positions, RealDenseMatrix):
+            initial_positions = self.initial_positions.to_dict()
+        elif isinstance(self.initial_positions, RealBinaryMatrix):
             initial_positions = self.initial_positions.to_dict()
         else:
             initial_positions = self.initial_positions
@@ -215,7 +224,9 @@ class AffineRequest:
                 targets.append(componentsschemas_real_matrix_input_type_0_item)
 
 
-        elif isinstance(self.targets, BinaryArray):
+        elif isinstance(self.targets, RealDenseMatrix):
+            targets = self.targets.to_dict()
+        elif isinstance(self.targets, RealBinaryMatrix):
             targets = self.targets.to_dict()
         else:
             targets = self.targets
@@ -265,11 +276,13 @@ class AffineRequest:
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.affine_pose import AffinePose # noqa: PLC0415
         from ..models.affine_simulate import AffineSimulate # noqa: PLC0415
-        from ..models.binary_array import BinaryArray # noqa: PLC0415
+        from ..models.binary_vector import BinaryVector # noqa: PLC0415
         from ..models.diagonal_agents import DiagonalAgents # noqa: PLC0415
         from ..models.edge_ref import EdgeRef # noqa: PLC0415
+        from ..models.real_binary_matrix import RealBinaryMatrix # noqa: PLC0415
+        from ..models.real_dense_matrix import RealDenseMatrix # noqa: PLC0415
         d = dict(src_dict)
-        def _parse_positions(data: object) -> BinaryArray | list[list[float]]:
+        def _parse_positions(data: object) -> list[list[float]] | RealBinaryMatrix | RealDenseMatrix:
             try:
                 if not isinstance(data, list):
                     raise TypeError()
@@ -283,13 +296,23 @@ class AffineRequest:
                 return componentsschemas_real_matrix_input_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_real_matrix_object_type_0 = RealDenseMatrix.from_dict(data)
+
+
+
+                return componentsschemas_real_matrix_object_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
             if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_real_matrix_input_type_1 = BinaryArray.from_dict(data)
+            componentsschemas_real_matrix_object_type_1 = RealBinaryMatrix.from_dict(data)
 
 
 
-            return componentsschemas_real_matrix_input_type_1
+            return componentsschemas_real_matrix_object_type_1
 
         positions = _parse_positions(d.pop("positions"))
 
@@ -362,7 +385,7 @@ class AffineRequest:
         anchors = _parse_anchors(d.pop("anchors", UNSET))
 
 
-        def _parse_eigenvalues(data: object) -> BinaryArray | list[float] | None | Unset:
+        def _parse_eigenvalues(data: object) -> BinaryVector | list[float] | None | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -378,14 +401,14 @@ class AffineRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_real_vector_input_type_1 = BinaryArray.from_dict(data)
+                componentsschemas_real_vector_input_type_1 = BinaryVector.from_dict(data)
 
 
 
                 return componentsschemas_real_vector_input_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(BinaryArray | list[float] | None | Unset, data)
+            return cast(BinaryVector | list[float] | None | Unset, data)
 
         eigenvalues = _parse_eigenvalues(d.pop("eigenvalues", UNSET))
 
@@ -400,7 +423,7 @@ class AffineRequest:
 
 
 
-        def _parse_initial_positions(data: object) -> BinaryArray | list[list[float]] | None | Unset:
+        def _parse_initial_positions(data: object) -> list[list[float]] | None | RealBinaryMatrix | RealDenseMatrix | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -421,14 +444,24 @@ class AffineRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_real_matrix_input_type_1 = BinaryArray.from_dict(data)
+                componentsschemas_real_matrix_object_type_0 = RealDenseMatrix.from_dict(data)
 
 
 
-                return componentsschemas_real_matrix_input_type_1
+                return componentsschemas_real_matrix_object_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(BinaryArray | list[list[float]] | None | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_real_matrix_object_type_1 = RealBinaryMatrix.from_dict(data)
+
+
+
+                return componentsschemas_real_matrix_object_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[list[float]] | None | RealBinaryMatrix | RealDenseMatrix | Unset, data)
 
         initial_positions = _parse_initial_positions(d.pop("initial_positions", UNSET))
 
@@ -505,7 +538,7 @@ class AffineRequest:
         simulate = _parse_simulate(d.pop("simulate", UNSET))
 
 
-        def _parse_targets(data: object) -> BinaryArray | list[list[float]] | None | Unset:
+        def _parse_targets(data: object) -> list[list[float]] | None | RealBinaryMatrix | RealDenseMatrix | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -526,14 +559,24 @@ class AffineRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_real_matrix_input_type_1 = BinaryArray.from_dict(data)
+                componentsschemas_real_matrix_object_type_0 = RealDenseMatrix.from_dict(data)
 
 
 
-                return componentsschemas_real_matrix_input_type_1
+                return componentsschemas_real_matrix_object_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(BinaryArray | list[list[float]] | None | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_real_matrix_object_type_1 = RealBinaryMatrix.from_dict(data)
+
+
+
+                return componentsschemas_real_matrix_object_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[list[float]] | None | RealBinaryMatrix | RealDenseMatrix | Unset, data)
 
         targets = _parse_targets(d.pop("targets", UNSET))
 

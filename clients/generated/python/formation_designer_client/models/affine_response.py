@@ -15,6 +15,7 @@ if TYPE_CHECKING:
   from ..models.affine_trajectory_out import AffineTrajectoryOut
   from ..models.affine_verification_out import AffineVerificationOut
   from ..models.binary_array import BinaryArray
+  from ..models.binary_matrix import BinaryMatrix
   from ..models.dense_matrix import DenseMatrix
   from ..models.sparse_matrix import SparseMatrix
 
@@ -32,12 +33,12 @@ class AffineResponse:
 
         Attributes:
             anchors (BinaryArray | list[list[int]]): An integer matrix: rows of integers, or the int64 binary form.
-            closed_loop (BinaryArray | DenseMatrix | SparseMatrix): A complex matrix: {format: dense}, {format: coo}, or
-                complex128 binary (dense, base64).
+            closed_loop (BinaryMatrix | DenseMatrix | SparseMatrix): A complex matrix: {format: dense}, {format: coo} or
+                {format: binary} (complex128).
             dimension (int): d (2 or 3).
             eigenvalues (BinaryArray | list[float]): A real vector: a JSON list, or float64 binary when asked.
-            gain (BinaryArray | DenseMatrix | SparseMatrix): A complex matrix: {format: dense}, {format: coo}, or complex128
-                binary (dense, base64).
+            gain (BinaryMatrix | DenseMatrix | SparseMatrix): A complex matrix: {format: dense}, {format: coo} or {format:
+                binary} (complex128).
             leaders (list[int]): The d + 1 leaders (sorted).
             limit (BinaryArray | list[list[float]] | None): X(∞) (N × d), when it can be predicted.
             offset (BinaryArray | list[list[float]]): A real matrix: rows of numbers, or the float64 binary form.
@@ -51,10 +52,10 @@ class AffineResponse:
      """
 
     anchors: BinaryArray | list[list[int]]
-    closed_loop: BinaryArray | DenseMatrix | SparseMatrix
+    closed_loop: BinaryMatrix | DenseMatrix | SparseMatrix
     dimension: int
     eigenvalues: BinaryArray | list[float]
-    gain: BinaryArray | DenseMatrix | SparseMatrix
+    gain: BinaryMatrix | DenseMatrix | SparseMatrix
     leaders: list[int]
     limit: BinaryArray | list[list[float]] | None
     offset: BinaryArray | list[list[float]]
@@ -75,6 +76,7 @@ class AffineResponse:
         from ..models.affine_trajectory_out import AffineTrajectoryOut # noqa: PLC0415
         from ..models.affine_verification_out import AffineVerificationOut # noqa: PLC0415
         from ..models.binary_array import BinaryArray # noqa: PLC0415
+        from ..models.binary_matrix import BinaryMatrix # noqa: PLC0415
         from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
         from ..models.sparse_matrix import SparseMatrix # noqa: PLC0415
         anchors: dict[str, Any] | list[list[int]]
@@ -237,6 +239,7 @@ class AffineResponse:
         from ..models.affine_trajectory_out import AffineTrajectoryOut # noqa: PLC0415
         from ..models.affine_verification_out import AffineVerificationOut # noqa: PLC0415
         from ..models.binary_array import BinaryArray # noqa: PLC0415
+        from ..models.binary_matrix import BinaryMatrix # noqa: PLC0415
         from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
         from ..models.sparse_matrix import SparseMatrix # noqa: PLC0415
         d = dict(src_dict)
@@ -265,7 +268,7 @@ class AffineResponse:
         anchors = _parse_anchors(d.pop("anchors"))
 
 
-        def _parse_closed_loop(data: object) -> BinaryArray | DenseMatrix | SparseMatrix:
+        def _parse_closed_loop(data: object) -> BinaryMatrix | DenseMatrix | SparseMatrix:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
@@ -288,7 +291,7 @@ class AffineResponse:
                 pass
             if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_matrix_out_type_2 = BinaryArray.from_dict(data)
+            componentsschemas_matrix_out_type_2 = BinaryMatrix.from_dict(data)
 
 
 
@@ -319,7 +322,7 @@ class AffineResponse:
         eigenvalues = _parse_eigenvalues(d.pop("eigenvalues"))
 
 
-        def _parse_gain(data: object) -> BinaryArray | DenseMatrix | SparseMatrix:
+        def _parse_gain(data: object) -> BinaryMatrix | DenseMatrix | SparseMatrix:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
@@ -342,7 +345,7 @@ class AffineResponse:
                 pass
             if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_matrix_out_type_2 = BinaryArray.from_dict(data)
+            componentsschemas_matrix_out_type_2 = BinaryMatrix.from_dict(data)
 
 
 

@@ -15,10 +15,10 @@ from typing import cast
 from typing import Literal, cast
 
 if TYPE_CHECKING:
-  from ..models.binary_array import BinaryArray
-  from ..models.complex_matrix import ComplexMatrix
-  from ..models.complex_vector import ComplexVector
-  from ..models.dense_matrix import DenseMatrix
+  from ..models.binary_matrix import BinaryMatrix
+  from ..models.binary_vector import BinaryVector
+  from ..models.complex_vector_input import ComplexVectorInput
+  from ..models.dense_matrix_input import DenseMatrixInput
   from ..models.simulate_options import SimulateOptions
   from ..models.sparse_matrix_input import SparseMatrixInput
 
@@ -35,14 +35,14 @@ class AssignRequest:
     """ Find F with (A + B F) V = V J for the given eigenvalues, eigenvectors and Jordan blocks.
 
         Attributes:
-            a (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput): A matrix: {re, im},
-                {format: dense}, {format: coo}, binary, or a plain nested array.
-            b (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput): A matrix: {re, im},
-                {format: dense}, {format: coo}, binary, or a plain nested array.
-            eigenvalues (BinaryArray | ComplexVector | list[float]): A vector: {re, im}, a plain array of real numbers, or
-                the binary form.
-            eigenvectors (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput): A matrix: {re,
-                im}, {format: dense}, {format: coo}, binary, or a plain nested array.
+            a (BinaryMatrix | DenseMatrixInput | list[list[float]] | SparseMatrixInput): A matrix: rows of real numbers, or
+                an object tagged by `format` (dense, coo, binary).
+            b (BinaryMatrix | DenseMatrixInput | list[list[float]] | SparseMatrixInput): A matrix: rows of real numbers, or
+                an object tagged by `format` (dense, coo, binary).
+            eigenvalues (BinaryVector | ComplexVectorInput | list[float]): A vector: a plain array of real numbers, {re,
+                im}, or the binary form.
+            eigenvectors (BinaryMatrix | DenseMatrixInput | list[list[float]] | SparseMatrixInput): A matrix: rows of real
+                numbers, or an object tagged by `format` (dense, coo, binary).
             block_sizes (list[int] | None | Unset): Jordan block sizes summing to n (default all 1); inside a block the
                 columns form a chain (M − λI) v_j = v_{j−1}.
             encoding (AssignRequestEncoding | Unset): `json` (default): arrays as JSON numbers, complex ones as {re, im}.
@@ -58,10 +58,10 @@ class AssignRequest:
             tol (float | Unset): Relative zero tolerance: |M[i,j]| ≤ tol·max(1, max|M|) counts as no edge. Default: 1e-09.
      """
 
-    a: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput
-    b: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput
-    eigenvalues: BinaryArray | ComplexVector | list[float]
-    eigenvectors: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput
+    a: BinaryMatrix | DenseMatrixInput | list[list[float]] | SparseMatrixInput
+    b: BinaryMatrix | DenseMatrixInput | list[list[float]] | SparseMatrixInput
+    eigenvalues: BinaryVector | ComplexVectorInput | list[float]
+    eigenvectors: BinaryMatrix | DenseMatrixInput | list[list[float]] | SparseMatrixInput
     block_sizes: list[int] | None | Unset = UNSET
     encoding: AssignRequestEncoding | Unset = AssignRequestEncoding.JSON
     output: AssignRequestOutput | Unset = AssignRequestOutput.AUTO
@@ -75,81 +75,75 @@ class AssignRequest:
 
 
     def to_dict(self) -> dict[str, Any]:
-        from ..models.binary_array import BinaryArray # noqa: PLC0415
-        from ..models.complex_matrix import ComplexMatrix # noqa: PLC0415
-        from ..models.complex_vector import ComplexVector # noqa: PLC0415
-        from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
+        from ..models.binary_matrix import BinaryMatrix # noqa: PLC0415
+        from ..models.binary_vector import BinaryVector # noqa: PLC0415
+        from ..models.complex_vector_input import ComplexVectorInput # noqa: PLC0415
+        from ..models.dense_matrix_input import DenseMatrixInput # noqa: PLC0415
         from ..models.simulate_options import SimulateOptions # noqa: PLC0415
         from ..models.sparse_matrix_input import SparseMatrixInput # noqa: PLC0415
         a: dict[str, Any] | list[list[float]]
-        if isinstance(self.a, ComplexMatrix):
-            a = self.a.to_dict()
-        elif isinstance(self.a, DenseMatrix):
+        if isinstance(self.a, list):
+            a = []
+            for componentsschemas_matrix_input_type_0_item_data in self.a:
+                componentsschemas_matrix_input_type_0_item = componentsschemas_matrix_input_type_0_item_data
+
+
+                a.append(componentsschemas_matrix_input_type_0_item)
+
+
+        elif isinstance(self.a, DenseMatrixInput):
             a = self.a.to_dict()
         elif isinstance(self.a, SparseMatrixInput):
             a = self.a.to_dict()
-        elif isinstance(self.a, BinaryArray):
-            a = self.a.to_dict()
         else:
-            a = []
-            for componentsschemas_matrix_input_type_4_item_data in self.a:
-                componentsschemas_matrix_input_type_4_item = componentsschemas_matrix_input_type_4_item_data
-
-
-                a.append(componentsschemas_matrix_input_type_4_item)
-
-
+            a = self.a.to_dict()
 
 
         b: dict[str, Any] | list[list[float]]
-        if isinstance(self.b, ComplexMatrix):
-            b = self.b.to_dict()
-        elif isinstance(self.b, DenseMatrix):
+        if isinstance(self.b, list):
+            b = []
+            for componentsschemas_matrix_input_type_0_item_data in self.b:
+                componentsschemas_matrix_input_type_0_item = componentsschemas_matrix_input_type_0_item_data
+
+
+                b.append(componentsschemas_matrix_input_type_0_item)
+
+
+        elif isinstance(self.b, DenseMatrixInput):
             b = self.b.to_dict()
         elif isinstance(self.b, SparseMatrixInput):
             b = self.b.to_dict()
-        elif isinstance(self.b, BinaryArray):
-            b = self.b.to_dict()
         else:
-            b = []
-            for componentsschemas_matrix_input_type_4_item_data in self.b:
-                componentsschemas_matrix_input_type_4_item = componentsschemas_matrix_input_type_4_item_data
-
-
-                b.append(componentsschemas_matrix_input_type_4_item)
-
-
+            b = self.b.to_dict()
 
 
         eigenvalues: dict[str, Any] | list[float]
-        if isinstance(self.eigenvalues, ComplexVector):
-            eigenvalues = self.eigenvalues.to_dict()
-        elif isinstance(self.eigenvalues, BinaryArray):
-            eigenvalues = self.eigenvalues.to_dict()
-        else:
+        if isinstance(self.eigenvalues, list):
             eigenvalues = self.eigenvalues
 
 
+        elif isinstance(self.eigenvalues, ComplexVectorInput):
+            eigenvalues = self.eigenvalues.to_dict()
+        else:
+            eigenvalues = self.eigenvalues.to_dict()
 
 
         eigenvectors: dict[str, Any] | list[list[float]]
-        if isinstance(self.eigenvectors, ComplexMatrix):
-            eigenvectors = self.eigenvectors.to_dict()
-        elif isinstance(self.eigenvectors, DenseMatrix):
+        if isinstance(self.eigenvectors, list):
+            eigenvectors = []
+            for componentsschemas_matrix_input_type_0_item_data in self.eigenvectors:
+                componentsschemas_matrix_input_type_0_item = componentsschemas_matrix_input_type_0_item_data
+
+
+                eigenvectors.append(componentsschemas_matrix_input_type_0_item)
+
+
+        elif isinstance(self.eigenvectors, DenseMatrixInput):
             eigenvectors = self.eigenvectors.to_dict()
         elif isinstance(self.eigenvectors, SparseMatrixInput):
             eigenvectors = self.eigenvectors.to_dict()
-        elif isinstance(self.eigenvectors, BinaryArray):
-            eigenvectors = self.eigenvectors.to_dict()
         else:
-            eigenvectors = []
-            for componentsschemas_matrix_input_type_4_item_data in self.eigenvectors:
-                componentsschemas_matrix_input_type_4_item = componentsschemas_matrix_input_type_4_item_data
-
-
-                eigenvectors.append(componentsschemas_matrix_input_type_4_item)
-
-
+            eigenvectors = self.eigenvectors.to_dict()
 
 
         block_sizes: list[int] | None | Unset
@@ -220,20 +214,23 @@ class AssignRequest:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.binary_array import BinaryArray # noqa: PLC0415
-        from ..models.complex_matrix import ComplexMatrix # noqa: PLC0415
-        from ..models.complex_vector import ComplexVector # noqa: PLC0415
-        from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
+        from ..models.binary_matrix import BinaryMatrix # noqa: PLC0415
+        from ..models.binary_vector import BinaryVector # noqa: PLC0415
+        from ..models.complex_vector_input import ComplexVectorInput # noqa: PLC0415
+        from ..models.dense_matrix_input import DenseMatrixInput # noqa: PLC0415
         from ..models.simulate_options import SimulateOptions # noqa: PLC0415
         from ..models.sparse_matrix_input import SparseMatrixInput # noqa: PLC0415
         d = dict(src_dict)
-        def _parse_a(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput:
+        def _parse_a(data: object) -> BinaryMatrix | DenseMatrixInput | list[list[float]] | SparseMatrixInput:
             try:
-                if not isinstance(data, dict):
+                if not isinstance(data, list):
                     raise TypeError()
-                componentsschemas_matrix_input_type_0 = ComplexMatrix.from_dict(data)
+                componentsschemas_matrix_input_type_0 = []
+                _componentsschemas_matrix_input_type_0 = data
+                for componentsschemas_matrix_input_type_0_item_data in (_componentsschemas_matrix_input_type_0):
+                    componentsschemas_matrix_input_type_0_item = cast(list[float], componentsschemas_matrix_input_type_0_item_data)
 
-
+                    componentsschemas_matrix_input_type_0.append(componentsschemas_matrix_input_type_0_item)
 
                 return componentsschemas_matrix_input_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
@@ -241,54 +238,44 @@ class AssignRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_1 = DenseMatrix.from_dict(data)
+                componentsschemas_matrix_object_type_0 = DenseMatrixInput.from_dict(data)
 
 
 
-                return componentsschemas_matrix_input_type_1
+                return componentsschemas_matrix_object_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_2 = SparseMatrixInput.from_dict(data)
+                componentsschemas_matrix_object_type_1 = SparseMatrixInput.from_dict(data)
 
 
 
-                return componentsschemas_matrix_input_type_2
+                return componentsschemas_matrix_object_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            try:
-                if not isinstance(data, dict):
-                    raise TypeError()
-                componentsschemas_matrix_input_type_3 = BinaryArray.from_dict(data)
-
-
-
-                return componentsschemas_matrix_input_type_3
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            if not isinstance(data, list):
+            if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_matrix_input_type_4 = []
-            _componentsschemas_matrix_input_type_4 = data
-            for componentsschemas_matrix_input_type_4_item_data in (_componentsschemas_matrix_input_type_4):
-                componentsschemas_matrix_input_type_4_item = cast(list[float], componentsschemas_matrix_input_type_4_item_data)
+            componentsschemas_matrix_object_type_2 = BinaryMatrix.from_dict(data)
 
-                componentsschemas_matrix_input_type_4.append(componentsschemas_matrix_input_type_4_item)
 
-            return componentsschemas_matrix_input_type_4
+
+            return componentsschemas_matrix_object_type_2
 
         a = _parse_a(d.pop("A"))
 
 
-        def _parse_b(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput:
+        def _parse_b(data: object) -> BinaryMatrix | DenseMatrixInput | list[list[float]] | SparseMatrixInput:
             try:
-                if not isinstance(data, dict):
+                if not isinstance(data, list):
                     raise TypeError()
-                componentsschemas_matrix_input_type_0 = ComplexMatrix.from_dict(data)
+                componentsschemas_matrix_input_type_0 = []
+                _componentsschemas_matrix_input_type_0 = data
+                for componentsschemas_matrix_input_type_0_item_data in (_componentsschemas_matrix_input_type_0):
+                    componentsschemas_matrix_input_type_0_item = cast(list[float], componentsschemas_matrix_input_type_0_item_data)
 
-
+                    componentsschemas_matrix_input_type_0.append(componentsschemas_matrix_input_type_0_item)
 
                 return componentsschemas_matrix_input_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
@@ -296,54 +283,39 @@ class AssignRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_1 = DenseMatrix.from_dict(data)
+                componentsschemas_matrix_object_type_0 = DenseMatrixInput.from_dict(data)
 
 
 
-                return componentsschemas_matrix_input_type_1
+                return componentsschemas_matrix_object_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_2 = SparseMatrixInput.from_dict(data)
+                componentsschemas_matrix_object_type_1 = SparseMatrixInput.from_dict(data)
 
 
 
-                return componentsschemas_matrix_input_type_2
+                return componentsschemas_matrix_object_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            try:
-                if not isinstance(data, dict):
-                    raise TypeError()
-                componentsschemas_matrix_input_type_3 = BinaryArray.from_dict(data)
-
-
-
-                return componentsschemas_matrix_input_type_3
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            if not isinstance(data, list):
+            if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_matrix_input_type_4 = []
-            _componentsschemas_matrix_input_type_4 = data
-            for componentsschemas_matrix_input_type_4_item_data in (_componentsschemas_matrix_input_type_4):
-                componentsschemas_matrix_input_type_4_item = cast(list[float], componentsschemas_matrix_input_type_4_item_data)
+            componentsschemas_matrix_object_type_2 = BinaryMatrix.from_dict(data)
 
-                componentsschemas_matrix_input_type_4.append(componentsschemas_matrix_input_type_4_item)
 
-            return componentsschemas_matrix_input_type_4
+
+            return componentsschemas_matrix_object_type_2
 
         b = _parse_b(d.pop("B"))
 
 
-        def _parse_eigenvalues(data: object) -> BinaryArray | ComplexVector | list[float]:
+        def _parse_eigenvalues(data: object) -> BinaryVector | ComplexVectorInput | list[float]:
             try:
-                if not isinstance(data, dict):
+                if not isinstance(data, list):
                     raise TypeError()
-                componentsschemas_vector_input_type_0 = ComplexVector.from_dict(data)
-
-
+                componentsschemas_vector_input_type_0 = cast(list[float], data)
 
                 return componentsschemas_vector_input_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
@@ -351,29 +323,34 @@ class AssignRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_vector_input_type_1 = BinaryArray.from_dict(data)
+                componentsschemas_vector_input_type_1 = ComplexVectorInput.from_dict(data)
 
 
 
                 return componentsschemas_vector_input_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            if not isinstance(data, list):
+            if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_vector_input_type_2 = cast(list[float], data)
+            componentsschemas_vector_input_type_2 = BinaryVector.from_dict(data)
+
+
 
             return componentsschemas_vector_input_type_2
 
         eigenvalues = _parse_eigenvalues(d.pop("eigenvalues"))
 
 
-        def _parse_eigenvectors(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput:
+        def _parse_eigenvectors(data: object) -> BinaryMatrix | DenseMatrixInput | list[list[float]] | SparseMatrixInput:
             try:
-                if not isinstance(data, dict):
+                if not isinstance(data, list):
                     raise TypeError()
-                componentsschemas_matrix_input_type_0 = ComplexMatrix.from_dict(data)
+                componentsschemas_matrix_input_type_0 = []
+                _componentsschemas_matrix_input_type_0 = data
+                for componentsschemas_matrix_input_type_0_item_data in (_componentsschemas_matrix_input_type_0):
+                    componentsschemas_matrix_input_type_0_item = cast(list[float], componentsschemas_matrix_input_type_0_item_data)
 
-
+                    componentsschemas_matrix_input_type_0.append(componentsschemas_matrix_input_type_0_item)
 
                 return componentsschemas_matrix_input_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
@@ -381,43 +358,30 @@ class AssignRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_1 = DenseMatrix.from_dict(data)
+                componentsschemas_matrix_object_type_0 = DenseMatrixInput.from_dict(data)
 
 
 
-                return componentsschemas_matrix_input_type_1
+                return componentsschemas_matrix_object_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_2 = SparseMatrixInput.from_dict(data)
+                componentsschemas_matrix_object_type_1 = SparseMatrixInput.from_dict(data)
 
 
 
-                return componentsschemas_matrix_input_type_2
+                return componentsschemas_matrix_object_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            try:
-                if not isinstance(data, dict):
-                    raise TypeError()
-                componentsschemas_matrix_input_type_3 = BinaryArray.from_dict(data)
-
-
-
-                return componentsschemas_matrix_input_type_3
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            if not isinstance(data, list):
+            if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_matrix_input_type_4 = []
-            _componentsschemas_matrix_input_type_4 = data
-            for componentsschemas_matrix_input_type_4_item_data in (_componentsschemas_matrix_input_type_4):
-                componentsschemas_matrix_input_type_4_item = cast(list[float], componentsschemas_matrix_input_type_4_item_data)
+            componentsschemas_matrix_object_type_2 = BinaryMatrix.from_dict(data)
 
-                componentsschemas_matrix_input_type_4.append(componentsschemas_matrix_input_type_4_item)
 
-            return componentsschemas_matrix_input_type_4
+
+            return componentsschemas_matrix_object_type_2
 
         eigenvectors = _parse_eigenvectors(d.pop("eigenvectors"))
 

@@ -13,6 +13,7 @@ from typing import cast
 
 if TYPE_CHECKING:
   from ..models.binary_array import BinaryArray
+  from ..models.binary_matrix import BinaryMatrix
   from ..models.complex_vector import ComplexVector
   from ..models.dense_matrix import DenseMatrix
   from ..models.graph_out import GraphOut
@@ -36,15 +37,15 @@ class AssignResponse:
 
         Attributes:
             block_sizes (list[int]): Jordan block sizes used.
-            closed_loop (BinaryArray | DenseMatrix | SparseMatrix): A complex matrix: {format: dense}, {format: coo}, or
-                complex128 binary (dense, base64).
+            closed_loop (BinaryMatrix | DenseMatrix | SparseMatrix): A complex matrix: {format: dense}, {format: coo} or
+                {format: binary} (complex128).
             controllable (bool): (A, B) passes the PBH controllability test.
             eigenvalues (BinaryArray | ComplexVector): A complex vector: {re, im} (real or not), or complex128 binary when
                 asked.
-            eigenvectors (BinaryArray | DenseMatrix | SparseMatrix): A complex matrix: {format: dense}, {format: coo}, or
-                complex128 binary (dense, base64).
-            gain (BinaryArray | DenseMatrix | SparseMatrix): A complex matrix: {format: dense}, {format: coo}, or complex128
-                binary (dense, base64).
+            eigenvectors (BinaryMatrix | DenseMatrix | SparseMatrix): A complex matrix: {format: dense}, {format: coo} or
+                {format: binary} (complex128).
+            gain (BinaryMatrix | DenseMatrix | SparseMatrix): A complex matrix: {format: dense}, {format: coo} or {format:
+                binary} (complex128).
             graph (GraphOut): The communication graph read off the closed loop (docs/theory.md §1, §4).
             projected (list[ProjectedColumnOut]): Columns replaced by projection (empty unless project was true).
             verification (VerificationOut): What was checked on the returned numbers.
@@ -53,11 +54,11 @@ class AssignResponse:
      """
 
     block_sizes: list[int]
-    closed_loop: BinaryArray | DenseMatrix | SparseMatrix
+    closed_loop: BinaryMatrix | DenseMatrix | SparseMatrix
     controllable: bool
     eigenvalues: BinaryArray | ComplexVector
-    eigenvectors: BinaryArray | DenseMatrix | SparseMatrix
-    gain: BinaryArray | DenseMatrix | SparseMatrix
+    eigenvectors: BinaryMatrix | DenseMatrix | SparseMatrix
+    gain: BinaryMatrix | DenseMatrix | SparseMatrix
     graph: GraphOut
     projected: list[ProjectedColumnOut]
     verification: VerificationOut
@@ -70,6 +71,7 @@ class AssignResponse:
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.binary_array import BinaryArray # noqa: PLC0415
+        from ..models.binary_matrix import BinaryMatrix # noqa: PLC0415
         from ..models.complex_vector import ComplexVector # noqa: PLC0415
         from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
         from ..models.graph_out import GraphOut # noqa: PLC0415
@@ -171,6 +173,7 @@ class AssignResponse:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.binary_array import BinaryArray # noqa: PLC0415
+        from ..models.binary_matrix import BinaryMatrix # noqa: PLC0415
         from ..models.complex_vector import ComplexVector # noqa: PLC0415
         from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
         from ..models.graph_out import GraphOut # noqa: PLC0415
@@ -183,7 +186,7 @@ class AssignResponse:
         block_sizes = cast(list[int], d.pop("block_sizes"))
 
 
-        def _parse_closed_loop(data: object) -> BinaryArray | DenseMatrix | SparseMatrix:
+        def _parse_closed_loop(data: object) -> BinaryMatrix | DenseMatrix | SparseMatrix:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
@@ -206,7 +209,7 @@ class AssignResponse:
                 pass
             if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_matrix_out_type_2 = BinaryArray.from_dict(data)
+            componentsschemas_matrix_out_type_2 = BinaryMatrix.from_dict(data)
 
 
 
@@ -239,7 +242,7 @@ class AssignResponse:
         eigenvalues = _parse_eigenvalues(d.pop("eigenvalues"))
 
 
-        def _parse_eigenvectors(data: object) -> BinaryArray | DenseMatrix | SparseMatrix:
+        def _parse_eigenvectors(data: object) -> BinaryMatrix | DenseMatrix | SparseMatrix:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
@@ -262,7 +265,7 @@ class AssignResponse:
                 pass
             if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_matrix_out_type_2 = BinaryArray.from_dict(data)
+            componentsschemas_matrix_out_type_2 = BinaryMatrix.from_dict(data)
 
 
 
@@ -271,7 +274,7 @@ class AssignResponse:
         eigenvectors = _parse_eigenvectors(d.pop("eigenvectors"))
 
 
-        def _parse_gain(data: object) -> BinaryArray | DenseMatrix | SparseMatrix:
+        def _parse_gain(data: object) -> BinaryMatrix | DenseMatrix | SparseMatrix:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
@@ -294,7 +297,7 @@ class AssignResponse:
                 pass
             if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_matrix_out_type_2 = BinaryArray.from_dict(data)
+            componentsschemas_matrix_out_type_2 = BinaryMatrix.from_dict(data)
 
 
 

@@ -27,13 +27,12 @@ class BinaryArray:
         Attributes:
             base64 (str): The raw little-endian bytes in C order, base64-encoded.
             dtype (BinaryArrayDtype): Element type: float64 (8 bytes), complex128 (16 bytes: re, im) or int64.
-            shape (list[int]): Array shape, e.g. [n] or [rows, cols].
+            shape (list[int]): Array shape, e.g. [n] or [rows, cols] (at most 2 entries in a request).
      """
 
     base64: str
     dtype: BinaryArrayDtype
     shape: list[int]
-    additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
 
 
@@ -50,7 +49,7 @@ class BinaryArray:
 
 
         field_dict: dict[str, Any] = {}
-        field_dict.update(self.additional_properties)
+
         field_dict.update({
             "base64": base64,
             "dtype": dtype,
@@ -80,22 +79,5 @@ class BinaryArray:
             shape=shape,
         )
 
-
-        binary_array.additional_properties = d
         return binary_array
 
-    @property
-    def additional_keys(self) -> list[str]:
-        return list(self.additional_properties.keys())
-
-    def __getitem__(self, key: str) -> Any:
-        return self.additional_properties[key]
-
-    def __setitem__(self, key: str, value: Any) -> None:
-        self.additional_properties[key] = value
-
-    def __delitem__(self, key: str) -> None:
-        del self.additional_properties[key]
-
-    def __contains__(self, key: str) -> bool:
-        return key in self.additional_properties

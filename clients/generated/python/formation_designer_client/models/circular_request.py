@@ -15,8 +15,8 @@ from typing import cast
 from typing import Literal, cast
 
 if TYPE_CHECKING:
-  from ..models.binary_array import BinaryArray
-  from ..models.complex_vector import ComplexVector
+  from ..models.binary_vector import BinaryVector
+  from ..models.complex_vector_input import ComplexVectorInput
   from ..models.diagonal_agents import DiagonalAgents
   from ..models.matrix_agents import MatrixAgents
   from ..models.simulate_options import SimulateOptions
@@ -34,12 +34,13 @@ class CircularRequest:
     """ Problem 3: circle around a common centre at rate b, keeping the formation.
 
         Attributes:
-            agents (DiagonalAgents | MatrixAgents): The agents: ``{a, b}`` (diagonal) or ``{A, B}`` (full matrices).
-            formation (BinaryArray | ComplexVector | list[float]): A vector: {re, im}, a plain array of real numbers, or the
-                binary form.
+            agents (DiagonalAgents | MatrixAgents): The agents: ``{kind: diagonal, a, b}`` or ``{kind: matrix, A, B}`` (full
+                matrices).
+            formation (BinaryVector | ComplexVectorInput | list[float]): A vector: a plain array of real numbers, {re, im},
+                or the binary form.
             rate (float): Angular rate b ≠ 0: counter-clockwise for b > 0.
-            eigenvalues (BinaryArray | ComplexVector | list[float] | None | Unset): The followers' eigenvalues, or all of
-                them starting 0, j·rate. Default −1.
+            eigenvalues (BinaryVector | ComplexVectorInput | list[float] | None | Unset): The followers' eigenvalues, or all
+                of them starting 0, j·rate. Default −1.
             encoding (CircularRequestEncoding | Unset): `json` (default): arrays as JSON numbers, complex ones as {re, im}.
                 `base64`: arrays in the binary form {dtype, shape, base64}. Default: CircularRequestEncoding.JSON.
             output (CircularRequestOutput | Unset): Matrix form of the answer: `auto` (dense for dense designs, coo for
@@ -54,9 +55,9 @@ class CircularRequest:
      """
 
     agents: DiagonalAgents | MatrixAgents
-    formation: BinaryArray | ComplexVector | list[float]
+    formation: BinaryVector | ComplexVectorInput | list[float]
     rate: float
-    eigenvalues: BinaryArray | ComplexVector | list[float] | None | Unset = UNSET
+    eigenvalues: BinaryVector | ComplexVectorInput | list[float] | None | Unset = UNSET
     encoding: CircularRequestEncoding | Unset = CircularRequestEncoding.JSON
     output: CircularRequestOutput | Unset = CircularRequestOutput.AUTO
     render: Literal['svg'] | None | Unset = UNSET
@@ -69,8 +70,8 @@ class CircularRequest:
 
 
     def to_dict(self) -> dict[str, Any]:
-        from ..models.binary_array import BinaryArray # noqa: PLC0415
-        from ..models.complex_vector import ComplexVector # noqa: PLC0415
+        from ..models.binary_vector import BinaryVector # noqa: PLC0415
+        from ..models.complex_vector_input import ComplexVectorInput # noqa: PLC0415
         from ..models.diagonal_agents import DiagonalAgents # noqa: PLC0415
         from ..models.matrix_agents import MatrixAgents # noqa: PLC0415
         from ..models.simulate_options import SimulateOptions # noqa: PLC0415
@@ -82,14 +83,14 @@ class CircularRequest:
 
 
         formation: dict[str, Any] | list[float]
-        if isinstance(self.formation, ComplexVector):
-            formation = self.formation.to_dict()
-        elif isinstance(self.formation, BinaryArray):
-            formation = self.formation.to_dict()
-        else:
+        if isinstance(self.formation, list):
             formation = self.formation
 
 
+        elif isinstance(self.formation, ComplexVectorInput):
+            formation = self.formation.to_dict()
+        else:
+            formation = self.formation.to_dict()
 
 
         rate = self.rate
@@ -97,14 +98,14 @@ class CircularRequest:
         eigenvalues: dict[str, Any] | list[float] | None | Unset
         if isinstance(self.eigenvalues, Unset):
             eigenvalues = UNSET
-        elif isinstance(self.eigenvalues, ComplexVector):
-            eigenvalues = self.eigenvalues.to_dict()
-        elif isinstance(self.eigenvalues, BinaryArray):
-            eigenvalues = self.eigenvalues.to_dict()
         elif isinstance(self.eigenvalues, list):
             eigenvalues = self.eigenvalues
 
 
+        elif isinstance(self.eigenvalues, ComplexVectorInput):
+            eigenvalues = self.eigenvalues.to_dict()
+        elif isinstance(self.eigenvalues, BinaryVector):
+            eigenvalues = self.eigenvalues.to_dict()
         else:
             eigenvalues = self.eigenvalues
 
@@ -165,8 +166,8 @@ class CircularRequest:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.binary_array import BinaryArray # noqa: PLC0415
-        from ..models.complex_vector import ComplexVector # noqa: PLC0415
+        from ..models.binary_vector import BinaryVector # noqa: PLC0415
+        from ..models.complex_vector_input import ComplexVectorInput # noqa: PLC0415
         from ..models.diagonal_agents import DiagonalAgents # noqa: PLC0415
         from ..models.matrix_agents import MatrixAgents # noqa: PLC0415
         from ..models.simulate_options import SimulateOptions # noqa: PLC0415
@@ -193,13 +194,11 @@ class CircularRequest:
         agents = _parse_agents(d.pop("agents"))
 
 
-        def _parse_formation(data: object) -> BinaryArray | ComplexVector | list[float]:
+        def _parse_formation(data: object) -> BinaryVector | ComplexVectorInput | list[float]:
             try:
-                if not isinstance(data, dict):
+                if not isinstance(data, list):
                     raise TypeError()
-                componentsschemas_vector_input_type_0 = ComplexVector.from_dict(data)
-
-
+                componentsschemas_vector_input_type_0 = cast(list[float], data)
 
                 return componentsschemas_vector_input_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
@@ -207,16 +206,18 @@ class CircularRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_vector_input_type_1 = BinaryArray.from_dict(data)
+                componentsschemas_vector_input_type_1 = ComplexVectorInput.from_dict(data)
 
 
 
                 return componentsschemas_vector_input_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            if not isinstance(data, list):
+            if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_vector_input_type_2 = cast(list[float], data)
+            componentsschemas_vector_input_type_2 = BinaryVector.from_dict(data)
+
+
 
             return componentsschemas_vector_input_type_2
 
@@ -225,17 +226,15 @@ class CircularRequest:
 
         rate = d.pop("rate")
 
-        def _parse_eigenvalues(data: object) -> BinaryArray | ComplexVector | list[float] | None | Unset:
+        def _parse_eigenvalues(data: object) -> BinaryVector | ComplexVectorInput | list[float] | None | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
                 return data
             try:
-                if not isinstance(data, dict):
+                if not isinstance(data, list):
                     raise TypeError()
-                componentsschemas_vector_input_type_0 = ComplexVector.from_dict(data)
-
-
+                componentsschemas_vector_input_type_0 = cast(list[float], data)
 
                 return componentsschemas_vector_input_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
@@ -243,7 +242,7 @@ class CircularRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_vector_input_type_1 = BinaryArray.from_dict(data)
+                componentsschemas_vector_input_type_1 = ComplexVectorInput.from_dict(data)
 
 
 
@@ -251,14 +250,16 @@ class CircularRequest:
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             try:
-                if not isinstance(data, list):
+                if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_vector_input_type_2 = cast(list[float], data)
+                componentsschemas_vector_input_type_2 = BinaryVector.from_dict(data)
+
+
 
                 return componentsschemas_vector_input_type_2
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(BinaryArray | ComplexVector | list[float] | None | Unset, data)
+            return cast(BinaryVector | ComplexVectorInput | list[float] | None | Unset, data)
 
         eigenvalues = _parse_eigenvalues(d.pop("eigenvalues", UNSET))
 

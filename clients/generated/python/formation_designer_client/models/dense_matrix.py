@@ -33,7 +33,6 @@ class DenseMatrix:
     format_: Literal['dense']
     im: list[list[float]]
     re: list[list[float]]
-    additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
 
 
@@ -62,7 +61,7 @@ class DenseMatrix:
 
 
         field_dict: dict[str, Any] = {}
-        field_dict.update(self.additional_properties)
+
         field_dict.update({
             "format": format_,
             "im": im,
@@ -102,22 +101,5 @@ class DenseMatrix:
             re=re,
         )
 
-
-        dense_matrix.additional_properties = d
         return dense_matrix
 
-    @property
-    def additional_keys(self) -> list[str]:
-        return list(self.additional_properties.keys())
-
-    def __getitem__(self, key: str) -> Any:
-        return self.additional_properties[key]
-
-    def __setitem__(self, key: str, value: Any) -> None:
-        self.additional_properties[key] = value
-
-    def __delitem__(self, key: str) -> None:
-        del self.additional_properties[key]
-
-    def __contains__(self, key: str) -> bool:
-        return key in self.additional_properties

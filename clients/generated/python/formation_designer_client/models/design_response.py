@@ -14,6 +14,7 @@ from typing import cast
 
 if TYPE_CHECKING:
   from ..models.binary_array import BinaryArray
+  from ..models.binary_matrix import BinaryMatrix
   from ..models.complex_vector import ComplexVector
   from ..models.dense_matrix import DenseMatrix
   from ..models.design_response_extras import DesignResponseExtras
@@ -38,18 +39,18 @@ class DesignResponse:
 
         Attributes:
             block_sizes (list[int]): Jordan block sizes matching the eigenvalues.
-            closed_loop (BinaryArray | DenseMatrix | SparseMatrix): A complex matrix: {format: dense}, {format: coo}, or
-                complex128 binary (dense, base64).
+            closed_loop (BinaryMatrix | DenseMatrix | SparseMatrix): A complex matrix: {format: dense}, {format: coo} or
+                {format: binary} (complex128).
             eigenvalues (BinaryArray | ComplexVector): A complex vector: {re, im} (real or not), or complex128 binary when
                 asked.
-            eigenvectors (BinaryArray | DenseMatrix | None | SparseMatrix): V, when the design went through a dense
+            eigenvectors (BinaryMatrix | DenseMatrix | None | SparseMatrix): V, when the design went through a dense
                 eigenstructure.
             extras (DesignResponseExtras): Problem-specific data: rigid size, leaders, leader distance; circular rate,
                 target index; convex solver reports.
             formation (BinaryArray | ComplexVector): A complex vector: {re, im} (real or not), or complex128 binary when
                 asked.
-            gain (BinaryArray | DenseMatrix | SparseMatrix): A complex matrix: {format: dense}, {format: coo}, or complex128
-                binary (dense, base64).
+            gain (BinaryMatrix | DenseMatrix | SparseMatrix): A complex matrix: {format: dense}, {format: coo} or {format:
+                binary} (complex128).
             graph (GraphOut): The communication graph read off the closed loop (docs/theory.md §1, §4).
             problem (DesignResponseProblem): Problem 1, 2 or 3 of the paper.
             structure (DesignResponseStructure): Closed-form data of structured designs (kind, parent, root, groups, …).
@@ -60,12 +61,12 @@ class DesignResponse:
      """
 
     block_sizes: list[int]
-    closed_loop: BinaryArray | DenseMatrix | SparseMatrix
+    closed_loop: BinaryMatrix | DenseMatrix | SparseMatrix
     eigenvalues: BinaryArray | ComplexVector
-    eigenvectors: BinaryArray | DenseMatrix | None | SparseMatrix
+    eigenvectors: BinaryMatrix | DenseMatrix | None | SparseMatrix
     extras: DesignResponseExtras
     formation: BinaryArray | ComplexVector
-    gain: BinaryArray | DenseMatrix | SparseMatrix
+    gain: BinaryMatrix | DenseMatrix | SparseMatrix
     graph: GraphOut
     problem: DesignResponseProblem
     structure: DesignResponseStructure
@@ -80,6 +81,7 @@ class DesignResponse:
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.binary_array import BinaryArray # noqa: PLC0415
+        from ..models.binary_matrix import BinaryMatrix # noqa: PLC0415
         from ..models.complex_vector import ComplexVector # noqa: PLC0415
         from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
         from ..models.design_response_extras import DesignResponseExtras # noqa: PLC0415
@@ -114,7 +116,7 @@ class DesignResponse:
             eigenvectors = self.eigenvectors.to_dict()
         elif isinstance(self.eigenvectors, SparseMatrix):
             eigenvectors = self.eigenvectors.to_dict()
-        elif isinstance(self.eigenvectors, BinaryArray):
+        elif isinstance(self.eigenvectors, BinaryMatrix):
             eigenvectors = self.eigenvectors.to_dict()
         else:
             eigenvectors = self.eigenvectors
@@ -192,6 +194,7 @@ class DesignResponse:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.binary_array import BinaryArray # noqa: PLC0415
+        from ..models.binary_matrix import BinaryMatrix # noqa: PLC0415
         from ..models.complex_vector import ComplexVector # noqa: PLC0415
         from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
         from ..models.design_response_extras import DesignResponseExtras # noqa: PLC0415
@@ -205,7 +208,7 @@ class DesignResponse:
         block_sizes = cast(list[int], d.pop("block_sizes"))
 
 
-        def _parse_closed_loop(data: object) -> BinaryArray | DenseMatrix | SparseMatrix:
+        def _parse_closed_loop(data: object) -> BinaryMatrix | DenseMatrix | SparseMatrix:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
@@ -228,7 +231,7 @@ class DesignResponse:
                 pass
             if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_matrix_out_type_2 = BinaryArray.from_dict(data)
+            componentsschemas_matrix_out_type_2 = BinaryMatrix.from_dict(data)
 
 
 
@@ -259,7 +262,7 @@ class DesignResponse:
         eigenvalues = _parse_eigenvalues(d.pop("eigenvalues"))
 
 
-        def _parse_eigenvectors(data: object) -> BinaryArray | DenseMatrix | None | SparseMatrix:
+        def _parse_eigenvectors(data: object) -> BinaryMatrix | DenseMatrix | None | SparseMatrix:
             if data is None:
                 return data
             try:
@@ -285,14 +288,14 @@ class DesignResponse:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_out_type_2 = BinaryArray.from_dict(data)
+                componentsschemas_matrix_out_type_2 = BinaryMatrix.from_dict(data)
 
 
 
                 return componentsschemas_matrix_out_type_2
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(BinaryArray | DenseMatrix | None | SparseMatrix, data)
+            return cast(BinaryMatrix | DenseMatrix | None | SparseMatrix, data)
 
         eigenvectors = _parse_eigenvectors(d.pop("eigenvectors"))
 
@@ -324,7 +327,7 @@ class DesignResponse:
         formation = _parse_formation(d.pop("formation"))
 
 
-        def _parse_gain(data: object) -> BinaryArray | DenseMatrix | SparseMatrix:
+        def _parse_gain(data: object) -> BinaryMatrix | DenseMatrix | SparseMatrix:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
@@ -347,7 +350,7 @@ class DesignResponse:
                 pass
             if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_matrix_out_type_2 = BinaryArray.from_dict(data)
+            componentsschemas_matrix_out_type_2 = BinaryMatrix.from_dict(data)
 
 
 

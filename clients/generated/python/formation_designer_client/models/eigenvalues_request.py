@@ -16,9 +16,8 @@ from ..types import UNSET, Unset
 from typing import cast
 
 if TYPE_CHECKING:
-  from ..models.binary_array import BinaryArray
-  from ..models.complex_matrix import ComplexMatrix
-  from ..models.dense_matrix import DenseMatrix
+  from ..models.binary_matrix import BinaryMatrix
+  from ..models.dense_matrix_input import DenseMatrixInput
   from ..models.diagonal_agents import DiagonalAgents
   from ..models.edge_ref import EdgeRef
   from ..models.fixed_eigenvalue import FixedEigenvalue
@@ -38,9 +37,10 @@ class EigenvaluesRequest:
     """ Choose eigenvalues for fixed eigenvectors by convex optimisation (docs/theory.md §6).
 
         Attributes:
-            agents (DiagonalAgents | MatrixAgents): The agents: ``{a, b}`` (diagonal) or ``{A, B}`` (full matrices).
-            eigenvectors (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput): A matrix: {re,
-                im}, {format: dense}, {format: coo}, binary, or a plain nested array.
+            agents (DiagonalAgents | MatrixAgents): The agents: ``{kind: diagonal, a, b}`` or ``{kind: matrix, A, B}`` (full
+                matrices).
+            eigenvectors (BinaryMatrix | DenseMatrixInput | list[list[float]] | SparseMatrixInput): A matrix: rows of real
+                numbers, or an object tagged by `format` (dense, coo, binary).
             encoding (EigenvaluesRequestEncoding | Unset): `json` (default): arrays as JSON numbers, complex ones as {re,
                 im}. `base64`: arrays in the binary form {dtype, shape, base64}. Default: EigenvaluesRequestEncoding.JSON.
             fixed (list[FixedEigenvalue] | Unset): Eigenvalues to keep as given.
@@ -61,7 +61,7 @@ class EigenvaluesRequest:
      """
 
     agents: DiagonalAgents | MatrixAgents
-    eigenvectors: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput
+    eigenvectors: BinaryMatrix | DenseMatrixInput | list[list[float]] | SparseMatrixInput
     encoding: EigenvaluesRequestEncoding | Unset = EigenvaluesRequestEncoding.JSON
     fixed: list[FixedEigenvalue] | Unset = UNSET
     formation_index: int | Unset = 0
@@ -81,9 +81,8 @@ class EigenvaluesRequest:
 
 
     def to_dict(self) -> dict[str, Any]:
-        from ..models.binary_array import BinaryArray # noqa: PLC0415
-        from ..models.complex_matrix import ComplexMatrix # noqa: PLC0415
-        from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
+        from ..models.binary_matrix import BinaryMatrix # noqa: PLC0415
+        from ..models.dense_matrix_input import DenseMatrixInput # noqa: PLC0415
         from ..models.diagonal_agents import DiagonalAgents # noqa: PLC0415
         from ..models.edge_ref import EdgeRef # noqa: PLC0415
         from ..models.fixed_eigenvalue import FixedEigenvalue # noqa: PLC0415
@@ -97,23 +96,21 @@ class EigenvaluesRequest:
 
 
         eigenvectors: dict[str, Any] | list[list[float]]
-        if isinstance(self.eigenvectors, ComplexMatrix):
-            eigenvectors = self.eigenvectors.to_dict()
-        elif isinstance(self.eigenvectors, DenseMatrix):
+        if isinstance(self.eigenvectors, list):
+            eigenvectors = []
+            for componentsschemas_matrix_input_type_0_item_data in self.eigenvectors:
+                componentsschemas_matrix_input_type_0_item = componentsschemas_matrix_input_type_0_item_data
+
+
+                eigenvectors.append(componentsschemas_matrix_input_type_0_item)
+
+
+        elif isinstance(self.eigenvectors, DenseMatrixInput):
             eigenvectors = self.eigenvectors.to_dict()
         elif isinstance(self.eigenvectors, SparseMatrixInput):
             eigenvectors = self.eigenvectors.to_dict()
-        elif isinstance(self.eigenvectors, BinaryArray):
-            eigenvectors = self.eigenvectors.to_dict()
         else:
-            eigenvectors = []
-            for componentsschemas_matrix_input_type_4_item_data in self.eigenvectors:
-                componentsschemas_matrix_input_type_4_item = componentsschemas_matrix_input_type_4_item_data
-
-
-                eigenvectors.append(componentsschemas_matrix_input_type_4_item)
-
-
+            eigenvectors = self.eigenvectors.to_dict()
 
 
         encoding: str | Unset = UNSET
@@ -224,9 +221,8 @@ class EigenvaluesRequest:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.binary_array import BinaryArray # noqa: PLC0415
-        from ..models.complex_matrix import ComplexMatrix # noqa: PLC0415
-        from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
+        from ..models.binary_matrix import BinaryMatrix # noqa: PLC0415
+        from ..models.dense_matrix_input import DenseMatrixInput # noqa: PLC0415
         from ..models.diagonal_agents import DiagonalAgents # noqa: PLC0415
         from ..models.edge_ref import EdgeRef # noqa: PLC0415
         from ..models.fixed_eigenvalue import FixedEigenvalue # noqa: PLC0415
@@ -255,13 +251,16 @@ class EigenvaluesRequest:
         agents = _parse_agents(d.pop("agents"))
 
 
-        def _parse_eigenvectors(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput:
+        def _parse_eigenvectors(data: object) -> BinaryMatrix | DenseMatrixInput | list[list[float]] | SparseMatrixInput:
             try:
-                if not isinstance(data, dict):
+                if not isinstance(data, list):
                     raise TypeError()
-                componentsschemas_matrix_input_type_0 = ComplexMatrix.from_dict(data)
+                componentsschemas_matrix_input_type_0 = []
+                _componentsschemas_matrix_input_type_0 = data
+                for componentsschemas_matrix_input_type_0_item_data in (_componentsschemas_matrix_input_type_0):
+                    componentsschemas_matrix_input_type_0_item = cast(list[float], componentsschemas_matrix_input_type_0_item_data)
 
-
+                    componentsschemas_matrix_input_type_0.append(componentsschemas_matrix_input_type_0_item)
 
                 return componentsschemas_matrix_input_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
@@ -269,43 +268,30 @@ class EigenvaluesRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_1 = DenseMatrix.from_dict(data)
+                componentsschemas_matrix_object_type_0 = DenseMatrixInput.from_dict(data)
 
 
 
-                return componentsschemas_matrix_input_type_1
+                return componentsschemas_matrix_object_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_2 = SparseMatrixInput.from_dict(data)
+                componentsschemas_matrix_object_type_1 = SparseMatrixInput.from_dict(data)
 
 
 
-                return componentsschemas_matrix_input_type_2
+                return componentsschemas_matrix_object_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            try:
-                if not isinstance(data, dict):
-                    raise TypeError()
-                componentsschemas_matrix_input_type_3 = BinaryArray.from_dict(data)
-
-
-
-                return componentsschemas_matrix_input_type_3
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            if not isinstance(data, list):
+            if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_matrix_input_type_4 = []
-            _componentsschemas_matrix_input_type_4 = data
-            for componentsschemas_matrix_input_type_4_item_data in (_componentsschemas_matrix_input_type_4):
-                componentsschemas_matrix_input_type_4_item = cast(list[float], componentsschemas_matrix_input_type_4_item_data)
+            componentsschemas_matrix_object_type_2 = BinaryMatrix.from_dict(data)
 
-                componentsschemas_matrix_input_type_4.append(componentsschemas_matrix_input_type_4_item)
 
-            return componentsschemas_matrix_input_type_4
+
+            return componentsschemas_matrix_object_type_2
 
         eigenvectors = _parse_eigenvectors(d.pop("eigenvectors"))
 

@@ -12,6 +12,7 @@ from typing import cast
 
 if TYPE_CHECKING:
   from ..models.binary_array import BinaryArray
+  from ..models.binary_matrix import BinaryMatrix
   from ..models.complex_vector import ComplexVector
   from ..models.dense_matrix import DenseMatrix
   from ..models.design_verification_out import DesignVerificationOut
@@ -33,12 +34,12 @@ class EigenvaluesResponse:
     """ The chosen eigenvalues, the gain they give, and the solver's report.
 
         Attributes:
-            closed_loop (BinaryArray | DenseMatrix | SparseMatrix): A complex matrix: {format: dense}, {format: coo}, or
-                complex128 binary (dense, base64).
+            closed_loop (BinaryMatrix | DenseMatrix | SparseMatrix): A complex matrix: {format: dense}, {format: coo} or
+                {format: binary} (complex128).
             eigenvalues (BinaryArray | ComplexVector): A complex vector: {re, im} (real or not), or complex128 binary when
                 asked.
-            gain (BinaryArray | DenseMatrix | SparseMatrix): A complex matrix: {format: dense}, {format: coo}, or complex128
-                binary (dense, base64).
+            gain (BinaryMatrix | DenseMatrix | SparseMatrix): A complex matrix: {format: dense}, {format: coo} or {format:
+                binary} (complex128).
             graph (GraphOut): The communication graph read off the closed loop (docs/theory.md §1, §4).
             objective (str): The objective optimised.
             objective_value (float | None): Recomputed on the returned numbers: the margin, ‖F‖ or the edge count.
@@ -47,9 +48,9 @@ class EigenvaluesResponse:
             zero_edges (list[EdgePairOut]): The requested zeros.
      """
 
-    closed_loop: BinaryArray | DenseMatrix | SparseMatrix
+    closed_loop: BinaryMatrix | DenseMatrix | SparseMatrix
     eigenvalues: BinaryArray | ComplexVector
-    gain: BinaryArray | DenseMatrix | SparseMatrix
+    gain: BinaryMatrix | DenseMatrix | SparseMatrix
     graph: GraphOut
     objective: str
     objective_value: float | None
@@ -63,6 +64,7 @@ class EigenvaluesResponse:
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.binary_array import BinaryArray # noqa: PLC0415
+        from ..models.binary_matrix import BinaryMatrix # noqa: PLC0415
         from ..models.complex_vector import ComplexVector # noqa: PLC0415
         from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
         from ..models.design_verification_out import DesignVerificationOut # noqa: PLC0415
@@ -135,6 +137,7 @@ class EigenvaluesResponse:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.binary_array import BinaryArray # noqa: PLC0415
+        from ..models.binary_matrix import BinaryMatrix # noqa: PLC0415
         from ..models.complex_vector import ComplexVector # noqa: PLC0415
         from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
         from ..models.design_verification_out import DesignVerificationOut # noqa: PLC0415
@@ -143,7 +146,7 @@ class EigenvaluesResponse:
         from ..models.solver_stats_out import SolverStatsOut # noqa: PLC0415
         from ..models.sparse_matrix import SparseMatrix # noqa: PLC0415
         d = dict(src_dict)
-        def _parse_closed_loop(data: object) -> BinaryArray | DenseMatrix | SparseMatrix:
+        def _parse_closed_loop(data: object) -> BinaryMatrix | DenseMatrix | SparseMatrix:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
@@ -166,7 +169,7 @@ class EigenvaluesResponse:
                 pass
             if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_matrix_out_type_2 = BinaryArray.from_dict(data)
+            componentsschemas_matrix_out_type_2 = BinaryMatrix.from_dict(data)
 
 
 
@@ -197,7 +200,7 @@ class EigenvaluesResponse:
         eigenvalues = _parse_eigenvalues(d.pop("eigenvalues"))
 
 
-        def _parse_gain(data: object) -> BinaryArray | DenseMatrix | SparseMatrix:
+        def _parse_gain(data: object) -> BinaryMatrix | DenseMatrix | SparseMatrix:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
@@ -220,7 +223,7 @@ class EigenvaluesResponse:
                 pass
             if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_matrix_out_type_2 = BinaryArray.from_dict(data)
+            componentsschemas_matrix_out_type_2 = BinaryMatrix.from_dict(data)
 
 
 

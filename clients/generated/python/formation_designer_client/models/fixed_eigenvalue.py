@@ -11,7 +11,7 @@ from ..types import UNSET, Unset
 from typing import cast
 
 if TYPE_CHECKING:
-  from ..models.complex_number import ComplexNumber
+  from ..models.complex_number_input import ComplexNumberInput
 
 
 
@@ -27,22 +27,22 @@ class FixedEigenvalue:
 
         Attributes:
             column (int): 0-based eigenvector column.
-            value (ComplexNumber | float): A number: plain (real) or {re, im}.
+            value (ComplexNumberInput | float): A number: plain (real) or {re, im}.
      """
 
     column: int
-    value: ComplexNumber | float
+    value: ComplexNumberInput | float
 
 
 
 
 
     def to_dict(self) -> dict[str, Any]:
-        from ..models.complex_number import ComplexNumber # noqa: PLC0415
+        from ..models.complex_number_input import ComplexNumberInput # noqa: PLC0415
         column = self.column
 
         value: dict[str, Any] | float
-        if isinstance(self.value, ComplexNumber):
+        if isinstance(self.value, ComplexNumberInput):
             value = self.value.to_dict()
         else:
             value = self.value
@@ -61,22 +61,22 @@ class FixedEigenvalue:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.complex_number import ComplexNumber # noqa: PLC0415
+        from ..models.complex_number_input import ComplexNumberInput # noqa: PLC0415
         d = dict(src_dict)
         column = d.pop("column")
 
-        def _parse_value(data: object) -> ComplexNumber | float:
+        def _parse_value(data: object) -> ComplexNumberInput | float:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_scalar_input_type_0 = ComplexNumber.from_dict(data)
+                componentsschemas_scalar_input_type_1 = ComplexNumberInput.from_dict(data)
 
 
 
-                return componentsschemas_scalar_input_type_0
+                return componentsschemas_scalar_input_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(ComplexNumber | float, data)
+            return cast(ComplexNumberInput | float, data)
 
         value = _parse_value(d.pop("value"))
 

@@ -16,10 +16,10 @@ from typing import cast
 from typing import Literal, cast
 
 if TYPE_CHECKING:
-  from ..models.binary_array import BinaryArray
-  from ..models.complex_matrix import ComplexMatrix
-  from ..models.complex_vector import ComplexVector
-  from ..models.dense_matrix import DenseMatrix
+  from ..models.binary_matrix import BinaryMatrix
+  from ..models.binary_vector import BinaryVector
+  from ..models.complex_vector_input import ComplexVectorInput
+  from ..models.dense_matrix_input import DenseMatrixInput
   from ..models.diagonal_agents import DiagonalAgents
   from ..models.matrix_agents import MatrixAgents
   from ..models.simulate_options import SimulateOptions
@@ -39,16 +39,16 @@ class FormationRequest:
     """ Problem 1: drive the agents to c·f for any initial state (Proposition 1).
 
         Attributes:
-            agents (DiagonalAgents | MatrixAgents | TeamAgents): The agents' dynamics: {a, b}, {A, B}, or the team form
-                {models, count | kinds} of agents with their own dynamics (docs/teams.md: star, line, tree, custom; followers
-                use only their parent's position).
-            formation (BinaryArray | ComplexVector | list[float]): A vector: {re, im}, a plain array of real numbers, or the
-                binary form.
+            agents (DiagonalAgents | MatrixAgents | TeamAgents): The agents' dynamics: {kind: diagonal, a, b}, {kind:
+                matrix, A, B}, or {kind: team, models, count | kinds} for agents with their own dynamics (docs/teams.md: star,
+                line, tree, custom; followers use only their parent's position).
+            formation (BinaryVector | ComplexVectorInput | list[float]): A vector: a plain array of real numbers, {re, im},
+                or the binary form.
             block_sizes (list[int] | None | Unset): custom only: Jordan block sizes.
-            eigenvalues (BinaryArray | ComplexVector | list[float] | None | Unset): star/tree: per agent (0 at the root) or
-                for the n − 1 others; custom: one per eigenvector column. Default −margin.
-            eigenvectors (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrixInput | Unset):
-                custom only: n×n eigenvectors as columns, f the column of 0.
+            eigenvalues (BinaryVector | ComplexVectorInput | list[float] | None | Unset): star/tree: per agent (0 at the
+                root) or for the n − 1 others; custom: one per eigenvector column. Default −margin.
+            eigenvectors (BinaryMatrix | DenseMatrixInput | list[list[float]] | None | SparseMatrixInput | Unset): custom
+                only: n×n eigenvectors as columns, f the column of 0.
             encoding (FormationRequestEncoding | Unset): `json` (default): arrays as JSON numbers, complex ones as {re, im}.
                 `base64`: arrays in the binary form {dtype, shape, base64}. Default: FormationRequestEncoding.JSON.
             margin (float | Unset): Convergence rate of the structured designs. Default: 1.0.
@@ -67,10 +67,10 @@ class FormationRequest:
      """
 
     agents: DiagonalAgents | MatrixAgents | TeamAgents
-    formation: BinaryArray | ComplexVector | list[float]
+    formation: BinaryVector | ComplexVectorInput | list[float]
     block_sizes: list[int] | None | Unset = UNSET
-    eigenvalues: BinaryArray | ComplexVector | list[float] | None | Unset = UNSET
-    eigenvectors: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrixInput | Unset = UNSET
+    eigenvalues: BinaryVector | ComplexVectorInput | list[float] | None | Unset = UNSET
+    eigenvectors: BinaryMatrix | DenseMatrixInput | list[list[float]] | None | SparseMatrixInput | Unset = UNSET
     encoding: FormationRequestEncoding | Unset = FormationRequestEncoding.JSON
     margin: float | Unset = 1.0
     output: FormationRequestOutput | Unset = FormationRequestOutput.AUTO
@@ -86,10 +86,10 @@ class FormationRequest:
 
 
     def to_dict(self) -> dict[str, Any]:
-        from ..models.binary_array import BinaryArray # noqa: PLC0415
-        from ..models.complex_matrix import ComplexMatrix # noqa: PLC0415
-        from ..models.complex_vector import ComplexVector # noqa: PLC0415
-        from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
+        from ..models.binary_matrix import BinaryMatrix # noqa: PLC0415
+        from ..models.binary_vector import BinaryVector # noqa: PLC0415
+        from ..models.complex_vector_input import ComplexVectorInput # noqa: PLC0415
+        from ..models.dense_matrix_input import DenseMatrixInput # noqa: PLC0415
         from ..models.diagonal_agents import DiagonalAgents # noqa: PLC0415
         from ..models.matrix_agents import MatrixAgents # noqa: PLC0415
         from ..models.simulate_options import SimulateOptions # noqa: PLC0415
@@ -105,14 +105,14 @@ class FormationRequest:
 
 
         formation: dict[str, Any] | list[float]
-        if isinstance(self.formation, ComplexVector):
-            formation = self.formation.to_dict()
-        elif isinstance(self.formation, BinaryArray):
-            formation = self.formation.to_dict()
-        else:
+        if isinstance(self.formation, list):
             formation = self.formation
 
 
+        elif isinstance(self.formation, ComplexVectorInput):
+            formation = self.formation.to_dict()
+        else:
+            formation = self.formation.to_dict()
 
 
         block_sizes: list[int] | None | Unset
@@ -128,37 +128,35 @@ class FormationRequest:
         eigenvalues: dict[str, Any] | list[float] | None | Unset
         if isinstance(self.eigenvalues, Unset):
             eigenvalues = UNSET
-        elif isinstance(self.eigenvalues, ComplexVector):
-            eigenvalues = self.eigenvalues.to_dict()
-        elif isinstance(self.eigenvalues, BinaryArray):
-            eigenvalues = self.eigenvalues.to_dict()
         elif isinstance(self.eigenvalues, list):
             eigenvalues = self.eigenvalues
 
 
+        elif isinstance(self.eigenvalues, ComplexVectorInput):
+            eigenvalues = self.eigenvalues.to_dict()
+        elif isinstance(self.eigenvalues, BinaryVector):
+            eigenvalues = self.eigenvalues.to_dict()
         else:
             eigenvalues = self.eigenvalues
 
         eigenvectors: dict[str, Any] | list[list[float]] | None | Unset
         if isinstance(self.eigenvectors, Unset):
             eigenvectors = UNSET
-        elif isinstance(self.eigenvectors, ComplexMatrix):
-            eigenvectors = self.eigenvectors.to_dict()
-        elif isinstance(self.eigenvectors, DenseMatrix):
+        elif isinstance(self.eigenvectors, list):
+            eigenvectors = []
+            for componentsschemas_matrix_input_type_0_item_data in self.eigenvectors:
+                componentsschemas_matrix_input_type_0_item = componentsschemas_matrix_input_type_0_item_data
+
+
+                eigenvectors.append(componentsschemas_matrix_input_type_0_item)
+
+
+        elif isinstance(self.eigenvectors, DenseMatrixInput):
             eigenvectors = self.eigenvectors.to_dict()
         elif isinstance(self.eigenvectors, SparseMatrixInput):
             eigenvectors = self.eigenvectors.to_dict()
-        elif isinstance(self.eigenvectors, BinaryArray):
+        elif isinstance(self.eigenvectors, BinaryMatrix):
             eigenvectors = self.eigenvectors.to_dict()
-        elif isinstance(self.eigenvectors, list):
-            eigenvectors = []
-            for componentsschemas_matrix_input_type_4_item_data in self.eigenvectors:
-                componentsschemas_matrix_input_type_4_item = componentsschemas_matrix_input_type_4_item_data
-
-
-                eigenvectors.append(componentsschemas_matrix_input_type_4_item)
-
-
         else:
             eigenvectors = self.eigenvectors
 
@@ -249,10 +247,10 @@ class FormationRequest:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.binary_array import BinaryArray # noqa: PLC0415
-        from ..models.complex_matrix import ComplexMatrix # noqa: PLC0415
-        from ..models.complex_vector import ComplexVector # noqa: PLC0415
-        from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
+        from ..models.binary_matrix import BinaryMatrix # noqa: PLC0415
+        from ..models.binary_vector import BinaryVector # noqa: PLC0415
+        from ..models.complex_vector_input import ComplexVectorInput # noqa: PLC0415
+        from ..models.dense_matrix_input import DenseMatrixInput # noqa: PLC0415
         from ..models.diagonal_agents import DiagonalAgents # noqa: PLC0415
         from ..models.matrix_agents import MatrixAgents # noqa: PLC0415
         from ..models.simulate_options import SimulateOptions # noqa: PLC0415
@@ -263,41 +261,39 @@ class FormationRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_agents_input_type_0 = DiagonalAgents.from_dict(data)
+                agents_type_0 = DiagonalAgents.from_dict(data)
 
 
 
-                return componentsschemas_agents_input_type_0
+                return agents_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_agents_input_type_1 = MatrixAgents.from_dict(data)
+                agents_type_1 = MatrixAgents.from_dict(data)
 
 
 
-                return componentsschemas_agents_input_type_1
+                return agents_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             if not isinstance(data, dict):
                 raise TypeError()
-            agents_type_1 = TeamAgents.from_dict(data)
+            agents_type_2 = TeamAgents.from_dict(data)
 
 
 
-            return agents_type_1
+            return agents_type_2
 
         agents = _parse_agents(d.pop("agents"))
 
 
-        def _parse_formation(data: object) -> BinaryArray | ComplexVector | list[float]:
+        def _parse_formation(data: object) -> BinaryVector | ComplexVectorInput | list[float]:
             try:
-                if not isinstance(data, dict):
+                if not isinstance(data, list):
                     raise TypeError()
-                componentsschemas_vector_input_type_0 = ComplexVector.from_dict(data)
-
-
+                componentsschemas_vector_input_type_0 = cast(list[float], data)
 
                 return componentsschemas_vector_input_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
@@ -305,16 +301,18 @@ class FormationRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_vector_input_type_1 = BinaryArray.from_dict(data)
+                componentsschemas_vector_input_type_1 = ComplexVectorInput.from_dict(data)
 
 
 
                 return componentsschemas_vector_input_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            if not isinstance(data, list):
+            if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_vector_input_type_2 = cast(list[float], data)
+            componentsschemas_vector_input_type_2 = BinaryVector.from_dict(data)
+
+
 
             return componentsschemas_vector_input_type_2
 
@@ -339,17 +337,15 @@ class FormationRequest:
         block_sizes = _parse_block_sizes(d.pop("block_sizes", UNSET))
 
 
-        def _parse_eigenvalues(data: object) -> BinaryArray | ComplexVector | list[float] | None | Unset:
+        def _parse_eigenvalues(data: object) -> BinaryVector | ComplexVectorInput | list[float] | None | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
                 return data
             try:
-                if not isinstance(data, dict):
+                if not isinstance(data, list):
                     raise TypeError()
-                componentsschemas_vector_input_type_0 = ComplexVector.from_dict(data)
-
-
+                componentsschemas_vector_input_type_0 = cast(list[float], data)
 
                 return componentsschemas_vector_input_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
@@ -357,7 +353,7 @@ class FormationRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_vector_input_type_1 = BinaryArray.from_dict(data)
+                componentsschemas_vector_input_type_1 = ComplexVectorInput.from_dict(data)
 
 
 
@@ -365,29 +361,34 @@ class FormationRequest:
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             try:
-                if not isinstance(data, list):
+                if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_vector_input_type_2 = cast(list[float], data)
+                componentsschemas_vector_input_type_2 = BinaryVector.from_dict(data)
+
+
 
                 return componentsschemas_vector_input_type_2
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(BinaryArray | ComplexVector | list[float] | None | Unset, data)
+            return cast(BinaryVector | ComplexVectorInput | list[float] | None | Unset, data)
 
         eigenvalues = _parse_eigenvalues(d.pop("eigenvalues", UNSET))
 
 
-        def _parse_eigenvectors(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrixInput | Unset:
+        def _parse_eigenvectors(data: object) -> BinaryMatrix | DenseMatrixInput | list[list[float]] | None | SparseMatrixInput | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
                 return data
             try:
-                if not isinstance(data, dict):
+                if not isinstance(data, list):
                     raise TypeError()
-                componentsschemas_matrix_input_type_0 = ComplexMatrix.from_dict(data)
+                componentsschemas_matrix_input_type_0 = []
+                _componentsschemas_matrix_input_type_0 = data
+                for componentsschemas_matrix_input_type_0_item_data in (_componentsschemas_matrix_input_type_0):
+                    componentsschemas_matrix_input_type_0_item = cast(list[float], componentsschemas_matrix_input_type_0_item_data)
 
-
+                    componentsschemas_matrix_input_type_0.append(componentsschemas_matrix_input_type_0_item)
 
                 return componentsschemas_matrix_input_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
@@ -395,47 +396,34 @@ class FormationRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_1 = DenseMatrix.from_dict(data)
+                componentsschemas_matrix_object_type_0 = DenseMatrixInput.from_dict(data)
 
 
 
-                return componentsschemas_matrix_input_type_1
+                return componentsschemas_matrix_object_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_2 = SparseMatrixInput.from_dict(data)
+                componentsschemas_matrix_object_type_1 = SparseMatrixInput.from_dict(data)
 
 
 
-                return componentsschemas_matrix_input_type_2
+                return componentsschemas_matrix_object_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_3 = BinaryArray.from_dict(data)
+                componentsschemas_matrix_object_type_2 = BinaryMatrix.from_dict(data)
 
 
 
-                return componentsschemas_matrix_input_type_3
+                return componentsschemas_matrix_object_type_2
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            try:
-                if not isinstance(data, list):
-                    raise TypeError()
-                componentsschemas_matrix_input_type_4 = []
-                _componentsschemas_matrix_input_type_4 = data
-                for componentsschemas_matrix_input_type_4_item_data in (_componentsschemas_matrix_input_type_4):
-                    componentsschemas_matrix_input_type_4_item = cast(list[float], componentsschemas_matrix_input_type_4_item_data)
-
-                    componentsschemas_matrix_input_type_4.append(componentsschemas_matrix_input_type_4_item)
-
-                return componentsschemas_matrix_input_type_4
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            return cast(BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrixInput | Unset, data)
+            return cast(BinaryMatrix | DenseMatrixInput | list[list[float]] | None | SparseMatrixInput | Unset, data)
 
         eigenvectors = _parse_eigenvectors(d.pop("eigenvectors", UNSET))
 

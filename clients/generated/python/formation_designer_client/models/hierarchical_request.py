@@ -17,8 +17,8 @@ from typing import cast
 from typing import Literal, cast
 
 if TYPE_CHECKING:
-  from ..models.binary_array import BinaryArray
-  from ..models.complex_vector import ComplexVector
+  from ..models.binary_vector import BinaryVector
+  from ..models.complex_vector_input import ComplexVectorInput
   from ..models.diagonal_agents import DiagonalAgents
   from ..models.simulate_options import SimulateOptions
   from ..models.team_agents import TeamAgents
@@ -36,10 +36,10 @@ class HierarchicalRequest:
     """ Groups with leaders: each group converges to its local shape, leaders to theirs.
 
         Attributes:
-            agents (DiagonalAgents | TeamAgents): Decoupled agents {a, b} (every b nonzero), or the team form {models, count
-                | kinds} (docs/teams.md): one tree of trees, local and leaders 'star' or 'line'.
-            formation (BinaryArray | ComplexVector | list[float]): A vector: {re, im}, a plain array of real numbers, or the
-                binary form.
+            agents (DiagonalAgents | TeamAgents): Decoupled agents {kind: diagonal, a, b} (every b nonzero), or the team
+                form {kind: team, models, count | kinds} (docs/teams.md): one tree of trees, local and leaders 'star' or 'line'.
+            formation (BinaryVector | ComplexVectorInput | list[float]): A vector: a plain array of real numbers, {re, im},
+                or the binary form.
             encoding (HierarchicalRequestEncoding | Unset): `json` (default): arrays as JSON numbers, complex ones as {re,
                 im}. `base64`: arrays in the binary form {dtype, shape, base64}. Default: HierarchicalRequestEncoding.JSON.
             group_size (int | None | Unset): Instead of groups: consecutive groups of at most this size.
@@ -61,7 +61,7 @@ class HierarchicalRequest:
      """
 
     agents: DiagonalAgents | TeamAgents
-    formation: BinaryArray | ComplexVector | list[float]
+    formation: BinaryVector | ComplexVectorInput | list[float]
     encoding: HierarchicalRequestEncoding | Unset = HierarchicalRequestEncoding.JSON
     group_size: int | None | Unset = UNSET
     groups: list[list[int]] | None | Unset = UNSET
@@ -79,8 +79,8 @@ class HierarchicalRequest:
 
 
     def to_dict(self) -> dict[str, Any]:
-        from ..models.binary_array import BinaryArray # noqa: PLC0415
-        from ..models.complex_vector import ComplexVector # noqa: PLC0415
+        from ..models.binary_vector import BinaryVector # noqa: PLC0415
+        from ..models.complex_vector_input import ComplexVectorInput # noqa: PLC0415
         from ..models.diagonal_agents import DiagonalAgents # noqa: PLC0415
         from ..models.simulate_options import SimulateOptions # noqa: PLC0415
         from ..models.team_agents import TeamAgents # noqa: PLC0415
@@ -92,14 +92,14 @@ class HierarchicalRequest:
 
 
         formation: dict[str, Any] | list[float]
-        if isinstance(self.formation, ComplexVector):
-            formation = self.formation.to_dict()
-        elif isinstance(self.formation, BinaryArray):
-            formation = self.formation.to_dict()
-        else:
+        if isinstance(self.formation, list):
             formation = self.formation
 
 
+        elif isinstance(self.formation, ComplexVectorInput):
+            formation = self.formation.to_dict()
+        else:
+            formation = self.formation.to_dict()
 
 
         encoding: str | Unset = UNSET
@@ -203,8 +203,8 @@ class HierarchicalRequest:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.binary_array import BinaryArray # noqa: PLC0415
-        from ..models.complex_vector import ComplexVector # noqa: PLC0415
+        from ..models.binary_vector import BinaryVector # noqa: PLC0415
+        from ..models.complex_vector_input import ComplexVectorInput # noqa: PLC0415
         from ..models.diagonal_agents import DiagonalAgents # noqa: PLC0415
         from ..models.simulate_options import SimulateOptions # noqa: PLC0415
         from ..models.team_agents import TeamAgents # noqa: PLC0415
@@ -231,13 +231,11 @@ class HierarchicalRequest:
         agents = _parse_agents(d.pop("agents"))
 
 
-        def _parse_formation(data: object) -> BinaryArray | ComplexVector | list[float]:
+        def _parse_formation(data: object) -> BinaryVector | ComplexVectorInput | list[float]:
             try:
-                if not isinstance(data, dict):
+                if not isinstance(data, list):
                     raise TypeError()
-                componentsschemas_vector_input_type_0 = ComplexVector.from_dict(data)
-
-
+                componentsschemas_vector_input_type_0 = cast(list[float], data)
 
                 return componentsschemas_vector_input_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
@@ -245,16 +243,18 @@ class HierarchicalRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_vector_input_type_1 = BinaryArray.from_dict(data)
+                componentsschemas_vector_input_type_1 = ComplexVectorInput.from_dict(data)
 
 
 
                 return componentsschemas_vector_input_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            if not isinstance(data, list):
+            if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_vector_input_type_2 = cast(list[float], data)
+            componentsschemas_vector_input_type_2 = BinaryVector.from_dict(data)
+
+
 
             return componentsschemas_vector_input_type_2
 

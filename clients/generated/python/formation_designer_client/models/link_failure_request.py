@@ -12,7 +12,12 @@ from ..types import UNSET, Unset
 from typing import cast
 
 if TYPE_CHECKING:
-  from ..models.design_request_ref import DesignRequestRef
+  from ..models.assign_replay import AssignReplay
+  from ..models.circular_replay import CircularReplay
+  from ..models.formation_replay import FormationReplay
+  from ..models.hierarchical_replay import HierarchicalReplay
+  from ..models.rigid_replay import RigidReplay
+  from ..models.topology_design_replay import TopologyDesignReplay
 
 
 
@@ -27,7 +32,8 @@ class LinkFailureRequest:
     """ A Problem 1 design (the request that makes it) and which failure sets to study.
 
         Attributes:
-            design (DesignRequestRef | None | Unset): The request that makes the design (a Problem 1 design: /v1/formations,
+            design (AssignReplay | CircularReplay | FormationReplay | HierarchicalReplay | None | RigidReplay |
+                TopologyDesignReplay | Unset): The request that makes the design (a Problem 1 design: /v1/formations,
                 /v1/hierarchical, /v1/assign of a formation, …), or give `design_id`.
             design_id (None | str | Unset): Id of a kept design (an answer kept with `?keep=true`, or a succeeded job's id)
                 instead of `design`: its request is made again (docs/jobs.md).
@@ -38,7 +44,7 @@ class LinkFailureRequest:
             worst (int | Unset): How many worst cases to list. Default: 10.
      """
 
-    design: DesignRequestRef | None | Unset = UNSET
+    design: AssignReplay | CircularReplay | FormationReplay | HierarchicalReplay | None | RigidReplay | TopologyDesignReplay | Unset = UNSET
     design_id: None | str | Unset = UNSET
     k: int | Unset = 1
     sample: int | None | Unset = UNSET
@@ -50,11 +56,26 @@ class LinkFailureRequest:
 
 
     def to_dict(self) -> dict[str, Any]:
-        from ..models.design_request_ref import DesignRequestRef # noqa: PLC0415
+        from ..models.assign_replay import AssignReplay # noqa: PLC0415
+        from ..models.circular_replay import CircularReplay # noqa: PLC0415
+        from ..models.formation_replay import FormationReplay # noqa: PLC0415
+        from ..models.hierarchical_replay import HierarchicalReplay # noqa: PLC0415
+        from ..models.rigid_replay import RigidReplay # noqa: PLC0415
+        from ..models.topology_design_replay import TopologyDesignReplay # noqa: PLC0415
         design: dict[str, Any] | None | Unset
         if isinstance(self.design, Unset):
             design = UNSET
-        elif isinstance(self.design, DesignRequestRef):
+        elif isinstance(self.design, AssignReplay):
+            design = self.design.to_dict()
+        elif isinstance(self.design, FormationReplay):
+            design = self.design.to_dict()
+        elif isinstance(self.design, RigidReplay):
+            design = self.design.to_dict()
+        elif isinstance(self.design, CircularReplay):
+            design = self.design.to_dict()
+        elif isinstance(self.design, HierarchicalReplay):
+            design = self.design.to_dict()
+        elif isinstance(self.design, TopologyDesignReplay):
             design = self.design.to_dict()
         else:
             design = self.design
@@ -101,9 +122,14 @@ class LinkFailureRequest:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.design_request_ref import DesignRequestRef # noqa: PLC0415
+        from ..models.assign_replay import AssignReplay # noqa: PLC0415
+        from ..models.circular_replay import CircularReplay # noqa: PLC0415
+        from ..models.formation_replay import FormationReplay # noqa: PLC0415
+        from ..models.hierarchical_replay import HierarchicalReplay # noqa: PLC0415
+        from ..models.rigid_replay import RigidReplay # noqa: PLC0415
+        from ..models.topology_design_replay import TopologyDesignReplay # noqa: PLC0415
         d = dict(src_dict)
-        def _parse_design(data: object) -> DesignRequestRef | None | Unset:
+        def _parse_design(data: object) -> AssignReplay | CircularReplay | FormationReplay | HierarchicalReplay | None | RigidReplay | TopologyDesignReplay | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -111,14 +137,64 @@ class LinkFailureRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                design_type_0 = DesignRequestRef.from_dict(data)
+                design_type_0_type_0 = AssignReplay.from_dict(data)
 
 
 
-                return design_type_0
+                return design_type_0_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(DesignRequestRef | None | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                design_type_0_type_1 = FormationReplay.from_dict(data)
+
+
+
+                return design_type_0_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                design_type_0_type_2 = RigidReplay.from_dict(data)
+
+
+
+                return design_type_0_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                design_type_0_type_3 = CircularReplay.from_dict(data)
+
+
+
+                return design_type_0_type_3
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                design_type_0_type_4 = HierarchicalReplay.from_dict(data)
+
+
+
+                return design_type_0_type_4
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                design_type_0_type_5 = TopologyDesignReplay.from_dict(data)
+
+
+
+                return design_type_0_type_5
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(AssignReplay | CircularReplay | FormationReplay | HierarchicalReplay | None | RigidReplay | TopologyDesignReplay | Unset, data)
 
         design = _parse_design(d.pop("design", UNSET))
 

@@ -9,11 +9,11 @@ from attrs import field as _attrs_field
 from ..types import UNSET, Unset
 
 from typing import cast
+from typing import Literal, cast
 
 if TYPE_CHECKING:
-  from ..models.binary_array import BinaryArray
-  from ..models.complex_matrix import ComplexMatrix
-  from ..models.dense_matrix import DenseMatrix
+  from ..models.binary_matrix import BinaryMatrix
+  from ..models.dense_matrix_input import DenseMatrixInput
   from ..models.sparse_matrix_input import SparseMatrixInput
 
 
@@ -26,66 +26,65 @@ T = TypeVar("T", bound="MatrixAgents")
 
 @_attrs_define
 class MatrixAgents:
-    """ Agents with general dynamics ``ẋ = A x + B u``.
+    """ Agents with general dynamics ``ẋ = A x + B u``, ``kind: matrix``.
 
         Attributes:
-            a (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput): A matrix: {re, im},
-                {format: dense}, {format: coo}, binary, or a plain nested array.
-            b (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput): A matrix: {re, im},
-                {format: dense}, {format: coo}, binary, or a plain nested array.
+            a (BinaryMatrix | DenseMatrixInput | list[list[float]] | SparseMatrixInput): A matrix: rows of real numbers, or
+                an object tagged by `format` (dense, coo, binary).
+            b (BinaryMatrix | DenseMatrixInput | list[list[float]] | SparseMatrixInput): A matrix: rows of real numbers, or
+                an object tagged by `format` (dense, coo, binary).
+            kind (Literal['matrix']): Always `matrix` (may be left out: {A, B} says it).
      """
 
-    a: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput
-    b: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput
+    a: BinaryMatrix | DenseMatrixInput | list[list[float]] | SparseMatrixInput
+    b: BinaryMatrix | DenseMatrixInput | list[list[float]] | SparseMatrixInput
+    kind: Literal['matrix']
 
 
 
 
 
     def to_dict(self) -> dict[str, Any]:
-        from ..models.binary_array import BinaryArray # noqa: PLC0415
-        from ..models.complex_matrix import ComplexMatrix # noqa: PLC0415
-        from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
+        from ..models.binary_matrix import BinaryMatrix # noqa: PLC0415
+        from ..models.dense_matrix_input import DenseMatrixInput # noqa: PLC0415
         from ..models.sparse_matrix_input import SparseMatrixInput # noqa: PLC0415
         a: dict[str, Any] | list[list[float]]
-        if isinstance(self.a, ComplexMatrix):
-            a = self.a.to_dict()
-        elif isinstance(self.a, DenseMatrix):
+        if isinstance(self.a, list):
+            a = []
+            for componentsschemas_matrix_input_type_0_item_data in self.a:
+                componentsschemas_matrix_input_type_0_item = componentsschemas_matrix_input_type_0_item_data
+
+
+                a.append(componentsschemas_matrix_input_type_0_item)
+
+
+        elif isinstance(self.a, DenseMatrixInput):
             a = self.a.to_dict()
         elif isinstance(self.a, SparseMatrixInput):
             a = self.a.to_dict()
-        elif isinstance(self.a, BinaryArray):
-            a = self.a.to_dict()
         else:
-            a = []
-            for componentsschemas_matrix_input_type_4_item_data in self.a:
-                componentsschemas_matrix_input_type_4_item = componentsschemas_matrix_input_type_4_item_data
-
-
-                a.append(componentsschemas_matrix_input_type_4_item)
-
-
+            a = self.a.to_dict()
 
 
         b: dict[str, Any] | list[list[float]]
-        if isinstance(self.b, ComplexMatrix):
-            b = self.b.to_dict()
-        elif isinstance(self.b, DenseMatrix):
+        if isinstance(self.b, list):
+            b = []
+            for componentsschemas_matrix_input_type_0_item_data in self.b:
+                componentsschemas_matrix_input_type_0_item = componentsschemas_matrix_input_type_0_item_data
+
+
+                b.append(componentsschemas_matrix_input_type_0_item)
+
+
+        elif isinstance(self.b, DenseMatrixInput):
             b = self.b.to_dict()
         elif isinstance(self.b, SparseMatrixInput):
             b = self.b.to_dict()
-        elif isinstance(self.b, BinaryArray):
-            b = self.b.to_dict()
         else:
-            b = []
-            for componentsschemas_matrix_input_type_4_item_data in self.b:
-                componentsschemas_matrix_input_type_4_item = componentsschemas_matrix_input_type_4_item_data
+            b = self.b.to_dict()
 
 
-                b.append(componentsschemas_matrix_input_type_4_item)
-
-
-
+        kind = self.kind
 
 
         field_dict: dict[str, Any] = {}
@@ -93,6 +92,7 @@ class MatrixAgents:
         field_dict.update({
             "A": a,
             "B": b,
+            "kind": kind,
         })
 
         return field_dict
@@ -101,18 +101,20 @@ class MatrixAgents:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.binary_array import BinaryArray # noqa: PLC0415
-        from ..models.complex_matrix import ComplexMatrix # noqa: PLC0415
-        from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
+        from ..models.binary_matrix import BinaryMatrix # noqa: PLC0415
+        from ..models.dense_matrix_input import DenseMatrixInput # noqa: PLC0415
         from ..models.sparse_matrix_input import SparseMatrixInput # noqa: PLC0415
         d = dict(src_dict)
-        def _parse_a(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput:
+        def _parse_a(data: object) -> BinaryMatrix | DenseMatrixInput | list[list[float]] | SparseMatrixInput:
             try:
-                if not isinstance(data, dict):
+                if not isinstance(data, list):
                     raise TypeError()
-                componentsschemas_matrix_input_type_0 = ComplexMatrix.from_dict(data)
+                componentsschemas_matrix_input_type_0 = []
+                _componentsschemas_matrix_input_type_0 = data
+                for componentsschemas_matrix_input_type_0_item_data in (_componentsschemas_matrix_input_type_0):
+                    componentsschemas_matrix_input_type_0_item = cast(list[float], componentsschemas_matrix_input_type_0_item_data)
 
-
+                    componentsschemas_matrix_input_type_0.append(componentsschemas_matrix_input_type_0_item)
 
                 return componentsschemas_matrix_input_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
@@ -120,54 +122,44 @@ class MatrixAgents:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_1 = DenseMatrix.from_dict(data)
+                componentsschemas_matrix_object_type_0 = DenseMatrixInput.from_dict(data)
 
 
 
-                return componentsschemas_matrix_input_type_1
+                return componentsschemas_matrix_object_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_2 = SparseMatrixInput.from_dict(data)
+                componentsschemas_matrix_object_type_1 = SparseMatrixInput.from_dict(data)
 
 
 
-                return componentsschemas_matrix_input_type_2
+                return componentsschemas_matrix_object_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            try:
-                if not isinstance(data, dict):
-                    raise TypeError()
-                componentsschemas_matrix_input_type_3 = BinaryArray.from_dict(data)
-
-
-
-                return componentsschemas_matrix_input_type_3
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            if not isinstance(data, list):
+            if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_matrix_input_type_4 = []
-            _componentsschemas_matrix_input_type_4 = data
-            for componentsschemas_matrix_input_type_4_item_data in (_componentsschemas_matrix_input_type_4):
-                componentsschemas_matrix_input_type_4_item = cast(list[float], componentsschemas_matrix_input_type_4_item_data)
+            componentsschemas_matrix_object_type_2 = BinaryMatrix.from_dict(data)
 
-                componentsschemas_matrix_input_type_4.append(componentsschemas_matrix_input_type_4_item)
 
-            return componentsschemas_matrix_input_type_4
+
+            return componentsschemas_matrix_object_type_2
 
         a = _parse_a(d.pop("A"))
 
 
-        def _parse_b(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | SparseMatrixInput:
+        def _parse_b(data: object) -> BinaryMatrix | DenseMatrixInput | list[list[float]] | SparseMatrixInput:
             try:
-                if not isinstance(data, dict):
+                if not isinstance(data, list):
                     raise TypeError()
-                componentsschemas_matrix_input_type_0 = ComplexMatrix.from_dict(data)
+                componentsschemas_matrix_input_type_0 = []
+                _componentsschemas_matrix_input_type_0 = data
+                for componentsschemas_matrix_input_type_0_item_data in (_componentsschemas_matrix_input_type_0):
+                    componentsschemas_matrix_input_type_0_item = cast(list[float], componentsschemas_matrix_input_type_0_item_data)
 
-
+                    componentsschemas_matrix_input_type_0.append(componentsschemas_matrix_input_type_0_item)
 
                 return componentsschemas_matrix_input_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
@@ -175,50 +167,42 @@ class MatrixAgents:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_1 = DenseMatrix.from_dict(data)
+                componentsschemas_matrix_object_type_0 = DenseMatrixInput.from_dict(data)
 
 
 
-                return componentsschemas_matrix_input_type_1
+                return componentsschemas_matrix_object_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_2 = SparseMatrixInput.from_dict(data)
+                componentsschemas_matrix_object_type_1 = SparseMatrixInput.from_dict(data)
 
 
 
-                return componentsschemas_matrix_input_type_2
+                return componentsschemas_matrix_object_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            try:
-                if not isinstance(data, dict):
-                    raise TypeError()
-                componentsschemas_matrix_input_type_3 = BinaryArray.from_dict(data)
-
-
-
-                return componentsschemas_matrix_input_type_3
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            if not isinstance(data, list):
+            if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_matrix_input_type_4 = []
-            _componentsschemas_matrix_input_type_4 = data
-            for componentsschemas_matrix_input_type_4_item_data in (_componentsschemas_matrix_input_type_4):
-                componentsschemas_matrix_input_type_4_item = cast(list[float], componentsschemas_matrix_input_type_4_item_data)
+            componentsschemas_matrix_object_type_2 = BinaryMatrix.from_dict(data)
 
-                componentsschemas_matrix_input_type_4.append(componentsschemas_matrix_input_type_4_item)
 
-            return componentsschemas_matrix_input_type_4
+
+            return componentsschemas_matrix_object_type_2
 
         b = _parse_b(d.pop("B"))
 
 
+        kind = cast(Literal['matrix'] , d.pop("kind"))
+        if kind != 'matrix':
+            raise ValueError(f"kind must match const 'matrix', got '{kind}'")
+
         matrix_agents = cls(
             a=a,
             b=b,
+            kind=kind,
         )
 
         return matrix_agents

@@ -16,10 +16,10 @@ from ..types import UNSET, Unset
 from typing import cast
 
 if TYPE_CHECKING:
-  from ..models.binary_array import BinaryArray
-  from ..models.complex_matrix import ComplexMatrix
-  from ..models.complex_vector import ComplexVector
-  from ..models.dense_matrix import DenseMatrix
+  from ..models.binary_matrix import BinaryMatrix
+  from ..models.binary_vector import BinaryVector
+  from ..models.complex_vector_input import ComplexVectorInput
+  from ..models.dense_matrix_input import DenseMatrixInput
   from ..models.diagonal_agents import DiagonalAgents
   from ..models.edge_ref import EdgeRef
   from ..models.matrix_agents import MatrixAgents
@@ -49,15 +49,15 @@ class RepairRequest:
             design_id (None | str | Unset): Instead of agents, gain, eigenvalues and eigenvectors: the id of a kept design
                 (an answer kept with `?keep=true`, or a succeeded job's id) whose gain is repaired (its request is made again,
                 docs/jobs.md).
-            eigenvalues (BinaryArray | ComplexVector | list[float] | None | Unset): The eigenvalues the gain assigned.
-            eigenvectors (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrixInput | Unset):
-                The eigenvectors the gain assigned (columns).
+            eigenvalues (BinaryVector | ComplexVectorInput | list[float] | None | Unset): The eigenvalues the gain assigned.
+            eigenvectors (BinaryMatrix | DenseMatrixInput | list[list[float]] | None | SparseMatrixInput | Unset): The
+                eigenvectors the gain assigned (columns).
             encoding (RepairRequestEncoding | Unset): `json` (default): arrays as JSON numbers, complex ones as {re, im}.
                 `base64`: arrays in the binary form {dtype, shape, base64}. Default: RepairRequestEncoding.JSON.
-            formation (BinaryArray | ComplexVector | list[float] | None | Unset): Formation f for the Problem 1 check;
+            formation (BinaryVector | ComplexVectorInput | list[float] | None | Unset): Formation f for the Problem 1 check;
                 default the eigenvector of the eigenvalue 0.
-            gain (BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrixInput | Unset): The
-                gain F to repair (m×n).
+            gain (BinaryMatrix | DenseMatrixInput | list[list[float]] | None | SparseMatrixInput | Unset): The gain F to
+                repair (m×n).
             hops (int | Unset): method convex, sparse_gershgorin: the rows that change are those losing an edge and their
                 neighbourhood of this many hops. Default: 1.
             method (RepairRequestMethod | Unset): `pseudoinverse`: the paper's least-squares repair (may fail; reported).
@@ -77,11 +77,11 @@ class RepairRequest:
     block_sizes: list[int] | None | Unset = UNSET
     certificate: RepairRequestCertificate | Unset = RepairRequestCertificate.AUTO
     design_id: None | str | Unset = UNSET
-    eigenvalues: BinaryArray | ComplexVector | list[float] | None | Unset = UNSET
-    eigenvectors: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrixInput | Unset = UNSET
+    eigenvalues: BinaryVector | ComplexVectorInput | list[float] | None | Unset = UNSET
+    eigenvectors: BinaryMatrix | DenseMatrixInput | list[list[float]] | None | SparseMatrixInput | Unset = UNSET
     encoding: RepairRequestEncoding | Unset = RepairRequestEncoding.JSON
-    formation: BinaryArray | ComplexVector | list[float] | None | Unset = UNSET
-    gain: BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrixInput | Unset = UNSET
+    formation: BinaryVector | ComplexVectorInput | list[float] | None | Unset = UNSET
+    gain: BinaryMatrix | DenseMatrixInput | list[list[float]] | None | SparseMatrixInput | Unset = UNSET
     hops: int | Unset = 1
     method: RepairRequestMethod | Unset = RepairRequestMethod.PSEUDOINVERSE
     output: RepairRequestOutput | Unset = RepairRequestOutput.AUTO
@@ -93,10 +93,10 @@ class RepairRequest:
 
 
     def to_dict(self) -> dict[str, Any]:
-        from ..models.binary_array import BinaryArray # noqa: PLC0415
-        from ..models.complex_matrix import ComplexMatrix # noqa: PLC0415
-        from ..models.complex_vector import ComplexVector # noqa: PLC0415
-        from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
+        from ..models.binary_matrix import BinaryMatrix # noqa: PLC0415
+        from ..models.binary_vector import BinaryVector # noqa: PLC0415
+        from ..models.complex_vector_input import ComplexVectorInput # noqa: PLC0415
+        from ..models.dense_matrix_input import DenseMatrixInput # noqa: PLC0415
         from ..models.diagonal_agents import DiagonalAgents # noqa: PLC0415
         from ..models.edge_ref import EdgeRef # noqa: PLC0415
         from ..models.matrix_agents import MatrixAgents # noqa: PLC0415
@@ -144,37 +144,35 @@ class RepairRequest:
         eigenvalues: dict[str, Any] | list[float] | None | Unset
         if isinstance(self.eigenvalues, Unset):
             eigenvalues = UNSET
-        elif isinstance(self.eigenvalues, ComplexVector):
-            eigenvalues = self.eigenvalues.to_dict()
-        elif isinstance(self.eigenvalues, BinaryArray):
-            eigenvalues = self.eigenvalues.to_dict()
         elif isinstance(self.eigenvalues, list):
             eigenvalues = self.eigenvalues
 
 
+        elif isinstance(self.eigenvalues, ComplexVectorInput):
+            eigenvalues = self.eigenvalues.to_dict()
+        elif isinstance(self.eigenvalues, BinaryVector):
+            eigenvalues = self.eigenvalues.to_dict()
         else:
             eigenvalues = self.eigenvalues
 
         eigenvectors: dict[str, Any] | list[list[float]] | None | Unset
         if isinstance(self.eigenvectors, Unset):
             eigenvectors = UNSET
-        elif isinstance(self.eigenvectors, ComplexMatrix):
-            eigenvectors = self.eigenvectors.to_dict()
-        elif isinstance(self.eigenvectors, DenseMatrix):
+        elif isinstance(self.eigenvectors, list):
+            eigenvectors = []
+            for componentsschemas_matrix_input_type_0_item_data in self.eigenvectors:
+                componentsschemas_matrix_input_type_0_item = componentsschemas_matrix_input_type_0_item_data
+
+
+                eigenvectors.append(componentsschemas_matrix_input_type_0_item)
+
+
+        elif isinstance(self.eigenvectors, DenseMatrixInput):
             eigenvectors = self.eigenvectors.to_dict()
         elif isinstance(self.eigenvectors, SparseMatrixInput):
             eigenvectors = self.eigenvectors.to_dict()
-        elif isinstance(self.eigenvectors, BinaryArray):
+        elif isinstance(self.eigenvectors, BinaryMatrix):
             eigenvectors = self.eigenvectors.to_dict()
-        elif isinstance(self.eigenvectors, list):
-            eigenvectors = []
-            for componentsschemas_matrix_input_type_4_item_data in self.eigenvectors:
-                componentsschemas_matrix_input_type_4_item = componentsschemas_matrix_input_type_4_item_data
-
-
-                eigenvectors.append(componentsschemas_matrix_input_type_4_item)
-
-
         else:
             eigenvectors = self.eigenvectors
 
@@ -186,37 +184,35 @@ class RepairRequest:
         formation: dict[str, Any] | list[float] | None | Unset
         if isinstance(self.formation, Unset):
             formation = UNSET
-        elif isinstance(self.formation, ComplexVector):
-            formation = self.formation.to_dict()
-        elif isinstance(self.formation, BinaryArray):
-            formation = self.formation.to_dict()
         elif isinstance(self.formation, list):
             formation = self.formation
 
 
+        elif isinstance(self.formation, ComplexVectorInput):
+            formation = self.formation.to_dict()
+        elif isinstance(self.formation, BinaryVector):
+            formation = self.formation.to_dict()
         else:
             formation = self.formation
 
         gain: dict[str, Any] | list[list[float]] | None | Unset
         if isinstance(self.gain, Unset):
             gain = UNSET
-        elif isinstance(self.gain, ComplexMatrix):
-            gain = self.gain.to_dict()
-        elif isinstance(self.gain, DenseMatrix):
+        elif isinstance(self.gain, list):
+            gain = []
+            for componentsschemas_matrix_input_type_0_item_data in self.gain:
+                componentsschemas_matrix_input_type_0_item = componentsschemas_matrix_input_type_0_item_data
+
+
+                gain.append(componentsschemas_matrix_input_type_0_item)
+
+
+        elif isinstance(self.gain, DenseMatrixInput):
             gain = self.gain.to_dict()
         elif isinstance(self.gain, SparseMatrixInput):
             gain = self.gain.to_dict()
-        elif isinstance(self.gain, BinaryArray):
+        elif isinstance(self.gain, BinaryMatrix):
             gain = self.gain.to_dict()
-        elif isinstance(self.gain, list):
-            gain = []
-            for componentsschemas_matrix_input_type_4_item_data in self.gain:
-                componentsschemas_matrix_input_type_4_item = componentsschemas_matrix_input_type_4_item_data
-
-
-                gain.append(componentsschemas_matrix_input_type_4_item)
-
-
         else:
             gain = self.gain
 
@@ -283,10 +279,10 @@ class RepairRequest:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.binary_array import BinaryArray # noqa: PLC0415
-        from ..models.complex_matrix import ComplexMatrix # noqa: PLC0415
-        from ..models.complex_vector import ComplexVector # noqa: PLC0415
-        from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
+        from ..models.binary_matrix import BinaryMatrix # noqa: PLC0415
+        from ..models.binary_vector import BinaryVector # noqa: PLC0415
+        from ..models.complex_vector_input import ComplexVectorInput # noqa: PLC0415
+        from ..models.dense_matrix_input import DenseMatrixInput # noqa: PLC0415
         from ..models.diagonal_agents import DiagonalAgents # noqa: PLC0415
         from ..models.edge_ref import EdgeRef # noqa: PLC0415
         from ..models.matrix_agents import MatrixAgents # noqa: PLC0415
@@ -372,17 +368,15 @@ class RepairRequest:
         design_id = _parse_design_id(d.pop("design_id", UNSET))
 
 
-        def _parse_eigenvalues(data: object) -> BinaryArray | ComplexVector | list[float] | None | Unset:
+        def _parse_eigenvalues(data: object) -> BinaryVector | ComplexVectorInput | list[float] | None | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
                 return data
             try:
-                if not isinstance(data, dict):
+                if not isinstance(data, list):
                     raise TypeError()
-                componentsschemas_vector_input_type_0 = ComplexVector.from_dict(data)
-
-
+                componentsschemas_vector_input_type_0 = cast(list[float], data)
 
                 return componentsschemas_vector_input_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
@@ -390,7 +384,7 @@ class RepairRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_vector_input_type_1 = BinaryArray.from_dict(data)
+                componentsschemas_vector_input_type_1 = ComplexVectorInput.from_dict(data)
 
 
 
@@ -398,29 +392,34 @@ class RepairRequest:
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             try:
-                if not isinstance(data, list):
+                if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_vector_input_type_2 = cast(list[float], data)
+                componentsschemas_vector_input_type_2 = BinaryVector.from_dict(data)
+
+
 
                 return componentsschemas_vector_input_type_2
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(BinaryArray | ComplexVector | list[float] | None | Unset, data)
+            return cast(BinaryVector | ComplexVectorInput | list[float] | None | Unset, data)
 
         eigenvalues = _parse_eigenvalues(d.pop("eigenvalues", UNSET))
 
 
-        def _parse_eigenvectors(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrixInput | Unset:
+        def _parse_eigenvectors(data: object) -> BinaryMatrix | DenseMatrixInput | list[list[float]] | None | SparseMatrixInput | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
                 return data
             try:
-                if not isinstance(data, dict):
+                if not isinstance(data, list):
                     raise TypeError()
-                componentsschemas_matrix_input_type_0 = ComplexMatrix.from_dict(data)
+                componentsschemas_matrix_input_type_0 = []
+                _componentsschemas_matrix_input_type_0 = data
+                for componentsschemas_matrix_input_type_0_item_data in (_componentsschemas_matrix_input_type_0):
+                    componentsschemas_matrix_input_type_0_item = cast(list[float], componentsschemas_matrix_input_type_0_item_data)
 
-
+                    componentsschemas_matrix_input_type_0.append(componentsschemas_matrix_input_type_0_item)
 
                 return componentsschemas_matrix_input_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
@@ -428,47 +427,34 @@ class RepairRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_1 = DenseMatrix.from_dict(data)
+                componentsschemas_matrix_object_type_0 = DenseMatrixInput.from_dict(data)
 
 
 
-                return componentsschemas_matrix_input_type_1
+                return componentsschemas_matrix_object_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_2 = SparseMatrixInput.from_dict(data)
+                componentsschemas_matrix_object_type_1 = SparseMatrixInput.from_dict(data)
 
 
 
-                return componentsschemas_matrix_input_type_2
+                return componentsschemas_matrix_object_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_3 = BinaryArray.from_dict(data)
+                componentsschemas_matrix_object_type_2 = BinaryMatrix.from_dict(data)
 
 
 
-                return componentsschemas_matrix_input_type_3
+                return componentsschemas_matrix_object_type_2
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            try:
-                if not isinstance(data, list):
-                    raise TypeError()
-                componentsschemas_matrix_input_type_4 = []
-                _componentsschemas_matrix_input_type_4 = data
-                for componentsschemas_matrix_input_type_4_item_data in (_componentsschemas_matrix_input_type_4):
-                    componentsschemas_matrix_input_type_4_item = cast(list[float], componentsschemas_matrix_input_type_4_item_data)
-
-                    componentsschemas_matrix_input_type_4.append(componentsschemas_matrix_input_type_4_item)
-
-                return componentsschemas_matrix_input_type_4
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            return cast(BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrixInput | Unset, data)
+            return cast(BinaryMatrix | DenseMatrixInput | list[list[float]] | None | SparseMatrixInput | Unset, data)
 
         eigenvectors = _parse_eigenvectors(d.pop("eigenvectors", UNSET))
 
@@ -483,17 +469,15 @@ class RepairRequest:
 
 
 
-        def _parse_formation(data: object) -> BinaryArray | ComplexVector | list[float] | None | Unset:
+        def _parse_formation(data: object) -> BinaryVector | ComplexVectorInput | list[float] | None | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
                 return data
             try:
-                if not isinstance(data, dict):
+                if not isinstance(data, list):
                     raise TypeError()
-                componentsschemas_vector_input_type_0 = ComplexVector.from_dict(data)
-
-
+                componentsschemas_vector_input_type_0 = cast(list[float], data)
 
                 return componentsschemas_vector_input_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
@@ -501,7 +485,7 @@ class RepairRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_vector_input_type_1 = BinaryArray.from_dict(data)
+                componentsschemas_vector_input_type_1 = ComplexVectorInput.from_dict(data)
 
 
 
@@ -509,29 +493,34 @@ class RepairRequest:
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             try:
-                if not isinstance(data, list):
+                if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_vector_input_type_2 = cast(list[float], data)
+                componentsschemas_vector_input_type_2 = BinaryVector.from_dict(data)
+
+
 
                 return componentsschemas_vector_input_type_2
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(BinaryArray | ComplexVector | list[float] | None | Unset, data)
+            return cast(BinaryVector | ComplexVectorInput | list[float] | None | Unset, data)
 
         formation = _parse_formation(d.pop("formation", UNSET))
 
 
-        def _parse_gain(data: object) -> BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrixInput | Unset:
+        def _parse_gain(data: object) -> BinaryMatrix | DenseMatrixInput | list[list[float]] | None | SparseMatrixInput | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
                 return data
             try:
-                if not isinstance(data, dict):
+                if not isinstance(data, list):
                     raise TypeError()
-                componentsschemas_matrix_input_type_0 = ComplexMatrix.from_dict(data)
+                componentsschemas_matrix_input_type_0 = []
+                _componentsschemas_matrix_input_type_0 = data
+                for componentsschemas_matrix_input_type_0_item_data in (_componentsschemas_matrix_input_type_0):
+                    componentsschemas_matrix_input_type_0_item = cast(list[float], componentsschemas_matrix_input_type_0_item_data)
 
-
+                    componentsschemas_matrix_input_type_0.append(componentsschemas_matrix_input_type_0_item)
 
                 return componentsschemas_matrix_input_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
@@ -539,47 +528,34 @@ class RepairRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_1 = DenseMatrix.from_dict(data)
+                componentsschemas_matrix_object_type_0 = DenseMatrixInput.from_dict(data)
 
 
 
-                return componentsschemas_matrix_input_type_1
+                return componentsschemas_matrix_object_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_2 = SparseMatrixInput.from_dict(data)
+                componentsschemas_matrix_object_type_1 = SparseMatrixInput.from_dict(data)
 
 
 
-                return componentsschemas_matrix_input_type_2
+                return componentsschemas_matrix_object_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_input_type_3 = BinaryArray.from_dict(data)
+                componentsschemas_matrix_object_type_2 = BinaryMatrix.from_dict(data)
 
 
 
-                return componentsschemas_matrix_input_type_3
+                return componentsschemas_matrix_object_type_2
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            try:
-                if not isinstance(data, list):
-                    raise TypeError()
-                componentsschemas_matrix_input_type_4 = []
-                _componentsschemas_matrix_input_type_4 = data
-                for componentsschemas_matrix_input_type_4_item_data in (_componentsschemas_matrix_input_type_4):
-                    componentsschemas_matrix_input_type_4_item = cast(list[float], componentsschemas_matrix_input_type_4_item_data)
-
-                    componentsschemas_matrix_input_type_4.append(componentsschemas_matrix_input_type_4_item)
-
-                return componentsschemas_matrix_input_type_4
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            return cast(BinaryArray | ComplexMatrix | DenseMatrix | list[list[float]] | None | SparseMatrixInput | Unset, data)
+            return cast(BinaryMatrix | DenseMatrixInput | list[list[float]] | None | SparseMatrixInput | Unset, data)
 
         gain = _parse_gain(d.pop("gain", UNSET))
 

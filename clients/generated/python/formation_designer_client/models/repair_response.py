@@ -12,6 +12,7 @@ from typing import cast
 
 if TYPE_CHECKING:
   from ..models.binary_array import BinaryArray
+  from ..models.binary_matrix import BinaryMatrix
   from ..models.complex_vector import ComplexVector
   from ..models.dense_matrix import DenseMatrix
   from ..models.design_verification_out import DesignVerificationOut
@@ -37,33 +38,33 @@ class RepairResponse:
             certificate (None | RepairResponseCertificateType0): Convex repair: the stability certificate (arrays in the
                 wire format).
             change (float): ‖F̂ − F‖_F.
-            closed_loop (BinaryArray | DenseMatrix | SparseMatrix): A complex matrix: {format: dense}, {format: coo}, or
-                complex128 binary (dense, base64).
+            closed_loop (BinaryMatrix | DenseMatrix | SparseMatrix): A complex matrix: {format: dense}, {format: coo} or
+                {format: binary} (complex128).
             eigenvalues (BinaryArray | ComplexVector): A complex vector: {re, im} (real or not), or complex128 binary when
                 asked.
-            eigenvectors (BinaryArray | DenseMatrix | None | SparseMatrix): Eigenvectors of the repaired closed loop
+            eigenvectors (BinaryMatrix | DenseMatrix | None | SparseMatrix): Eigenvectors of the repaired closed loop
                 (columns), when computed.
             forbidden (list[EdgePairOut]): The forbidden edges, as applied.
-            gain (BinaryArray | DenseMatrix | SparseMatrix): A complex matrix: {format: dense}, {format: coo}, or complex128
-                binary (dense, base64).
+            gain (BinaryMatrix | DenseMatrix | SparseMatrix): A complex matrix: {format: dense}, {format: coo} or {format:
+                binary} (complex128).
             graph (GraphOut): The communication graph read off the closed loop (docs/theory.md §1, §4).
             method (str): The repair method used.
-            original_gain (BinaryArray | DenseMatrix | SparseMatrix): A complex matrix: {format: dense}, {format: coo}, or
-                complex128 binary (dense, base64).
+            original_gain (BinaryMatrix | DenseMatrix | SparseMatrix): A complex matrix: {format: dense}, {format: coo} or
+                {format: binary} (complex128).
             solver (None | SolverStatsOut): Convex repair: the solver's report.
             verification (DesignVerificationOut): Verification of a formation design, with the predicted limit.
      """
 
     certificate: None | RepairResponseCertificateType0
     change: float
-    closed_loop: BinaryArray | DenseMatrix | SparseMatrix
+    closed_loop: BinaryMatrix | DenseMatrix | SparseMatrix
     eigenvalues: BinaryArray | ComplexVector
-    eigenvectors: BinaryArray | DenseMatrix | None | SparseMatrix
+    eigenvectors: BinaryMatrix | DenseMatrix | None | SparseMatrix
     forbidden: list[EdgePairOut]
-    gain: BinaryArray | DenseMatrix | SparseMatrix
+    gain: BinaryMatrix | DenseMatrix | SparseMatrix
     graph: GraphOut
     method: str
-    original_gain: BinaryArray | DenseMatrix | SparseMatrix
+    original_gain: BinaryMatrix | DenseMatrix | SparseMatrix
     solver: None | SolverStatsOut
     verification: DesignVerificationOut
 
@@ -73,6 +74,7 @@ class RepairResponse:
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.binary_array import BinaryArray # noqa: PLC0415
+        from ..models.binary_matrix import BinaryMatrix # noqa: PLC0415
         from ..models.complex_vector import ComplexVector # noqa: PLC0415
         from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
         from ..models.design_verification_out import DesignVerificationOut # noqa: PLC0415
@@ -110,7 +112,7 @@ class RepairResponse:
             eigenvectors = self.eigenvectors.to_dict()
         elif isinstance(self.eigenvectors, SparseMatrix):
             eigenvectors = self.eigenvectors.to_dict()
-        elif isinstance(self.eigenvectors, BinaryArray):
+        elif isinstance(self.eigenvectors, BinaryMatrix):
             eigenvectors = self.eigenvectors.to_dict()
         else:
             eigenvectors = self.eigenvectors
@@ -177,6 +179,7 @@ class RepairResponse:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.binary_array import BinaryArray # noqa: PLC0415
+        from ..models.binary_matrix import BinaryMatrix # noqa: PLC0415
         from ..models.complex_vector import ComplexVector # noqa: PLC0415
         from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
         from ..models.design_verification_out import DesignVerificationOut # noqa: PLC0415
@@ -206,7 +209,7 @@ class RepairResponse:
 
         change = d.pop("change")
 
-        def _parse_closed_loop(data: object) -> BinaryArray | DenseMatrix | SparseMatrix:
+        def _parse_closed_loop(data: object) -> BinaryMatrix | DenseMatrix | SparseMatrix:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
@@ -229,7 +232,7 @@ class RepairResponse:
                 pass
             if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_matrix_out_type_2 = BinaryArray.from_dict(data)
+            componentsschemas_matrix_out_type_2 = BinaryMatrix.from_dict(data)
 
 
 
@@ -260,7 +263,7 @@ class RepairResponse:
         eigenvalues = _parse_eigenvalues(d.pop("eigenvalues"))
 
 
-        def _parse_eigenvectors(data: object) -> BinaryArray | DenseMatrix | None | SparseMatrix:
+        def _parse_eigenvectors(data: object) -> BinaryMatrix | DenseMatrix | None | SparseMatrix:
             if data is None:
                 return data
             try:
@@ -286,14 +289,14 @@ class RepairResponse:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_matrix_out_type_2 = BinaryArray.from_dict(data)
+                componentsschemas_matrix_out_type_2 = BinaryMatrix.from_dict(data)
 
 
 
                 return componentsschemas_matrix_out_type_2
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(BinaryArray | DenseMatrix | None | SparseMatrix, data)
+            return cast(BinaryMatrix | DenseMatrix | None | SparseMatrix, data)
 
         eigenvectors = _parse_eigenvectors(d.pop("eigenvectors"))
 
@@ -308,7 +311,7 @@ class RepairResponse:
             forbidden.append(forbidden_item)
 
 
-        def _parse_gain(data: object) -> BinaryArray | DenseMatrix | SparseMatrix:
+        def _parse_gain(data: object) -> BinaryMatrix | DenseMatrix | SparseMatrix:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
@@ -331,7 +334,7 @@ class RepairResponse:
                 pass
             if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_matrix_out_type_2 = BinaryArray.from_dict(data)
+            componentsschemas_matrix_out_type_2 = BinaryMatrix.from_dict(data)
 
 
 
@@ -347,7 +350,7 @@ class RepairResponse:
 
         method = d.pop("method")
 
-        def _parse_original_gain(data: object) -> BinaryArray | DenseMatrix | SparseMatrix:
+        def _parse_original_gain(data: object) -> BinaryMatrix | DenseMatrix | SparseMatrix:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
@@ -370,7 +373,7 @@ class RepairResponse:
                 pass
             if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_matrix_out_type_2 = BinaryArray.from_dict(data)
+            componentsschemas_matrix_out_type_2 = BinaryMatrix.from_dict(data)
 
 
 

@@ -15,11 +15,11 @@ from typing import cast
 from typing import Literal, cast
 
 if TYPE_CHECKING:
-  from ..models.binary_array import BinaryArray
-  from ..models.complex_vector import ComplexVector
+  from ..models.binary_vector import BinaryVector
+  from ..models.complex_vector_input import ComplexVectorInput
   from ..models.diagonal_agents import DiagonalAgents
   from ..models.matrix_agents import MatrixAgents
-  from ..models.simulate_options import SimulateOptions
+  from ..models.rigid_simulate_options import RigidSimulateOptions
 
 
 
@@ -34,12 +34,13 @@ class RigidRequest:
     """ Problem 2: a rigid formation of size d, free in translation and rotation.
 
         Attributes:
-            agents (DiagonalAgents | MatrixAgents): The agents: ``{a, b}`` (diagonal) or ``{A, B}`` (full matrices).
-            formation (BinaryArray | ComplexVector | list[float]): A vector: {re, im}, a plain array of real numbers, or the
-                binary form.
+            agents (DiagonalAgents | MatrixAgents): The agents: ``{kind: diagonal, a, b}`` or ``{kind: matrix, A, B}`` (full
+                matrices).
+            formation (BinaryVector | ComplexVectorInput | list[float]): A vector: a plain array of real numbers, {re, im},
+                or the binary form.
             size (float): The size d: leaders end at distance d|f₁ − f₀|.
-            eigenvalues (BinaryArray | ComplexVector | list[float] | None | Unset): The n − 2 followers' eigenvalues (or all
-                n starting 0, 0). Default −1.
+            eigenvalues (BinaryVector | ComplexVectorInput | list[float] | None | Unset): The n − 2 followers' eigenvalues
+                (or all n starting 0, 0). Default −1.
             encoding (RigidRequestEncoding | Unset): `json` (default): arrays as JSON numbers, complex ones as {re, im}.
                 `base64`: arrays in the binary form {dtype, shape, base64}. Default: RigidRequestEncoding.JSON.
             output (RigidRequestOutput | Unset): Matrix form of the answer: `auto` (dense for dense designs, coo for
@@ -47,18 +48,18 @@ class RigidRequest:
                 RigidRequestOutput.AUTO.
             render (Literal['svg'] | None | Unset): `svg` adds `svg.graph` (and `svg.trajectory` with `simulate`) to the
                 answer: pictures drawn by designer.plot.
-            simulate (None | SimulateOptions | Unset): Also simulate the design and return `trajectory`.
+            simulate (None | RigidSimulateOptions | Unset): Also simulate the design and return `trajectory`.
             tol (float | Unset): Relative zero tolerance: |M[i,j]| ≤ tol·max(1, max|M|) counts as no edge. Default: 1e-09.
      """
 
     agents: DiagonalAgents | MatrixAgents
-    formation: BinaryArray | ComplexVector | list[float]
+    formation: BinaryVector | ComplexVectorInput | list[float]
     size: float
-    eigenvalues: BinaryArray | ComplexVector | list[float] | None | Unset = UNSET
+    eigenvalues: BinaryVector | ComplexVectorInput | list[float] | None | Unset = UNSET
     encoding: RigidRequestEncoding | Unset = RigidRequestEncoding.JSON
     output: RigidRequestOutput | Unset = RigidRequestOutput.AUTO
     render: Literal['svg'] | None | Unset = UNSET
-    simulate: None | SimulateOptions | Unset = UNSET
+    simulate: None | RigidSimulateOptions | Unset = UNSET
     tol: float | Unset = 1e-09
 
 
@@ -66,11 +67,11 @@ class RigidRequest:
 
 
     def to_dict(self) -> dict[str, Any]:
-        from ..models.binary_array import BinaryArray # noqa: PLC0415
-        from ..models.complex_vector import ComplexVector # noqa: PLC0415
+        from ..models.binary_vector import BinaryVector # noqa: PLC0415
+        from ..models.complex_vector_input import ComplexVectorInput # noqa: PLC0415
         from ..models.diagonal_agents import DiagonalAgents # noqa: PLC0415
         from ..models.matrix_agents import MatrixAgents # noqa: PLC0415
-        from ..models.simulate_options import SimulateOptions # noqa: PLC0415
+        from ..models.rigid_simulate_options import RigidSimulateOptions # noqa: PLC0415
         agents: dict[str, Any]
         if isinstance(self.agents, DiagonalAgents):
             agents = self.agents.to_dict()
@@ -79,14 +80,14 @@ class RigidRequest:
 
 
         formation: dict[str, Any] | list[float]
-        if isinstance(self.formation, ComplexVector):
-            formation = self.formation.to_dict()
-        elif isinstance(self.formation, BinaryArray):
-            formation = self.formation.to_dict()
-        else:
+        if isinstance(self.formation, list):
             formation = self.formation
 
 
+        elif isinstance(self.formation, ComplexVectorInput):
+            formation = self.formation.to_dict()
+        else:
+            formation = self.formation.to_dict()
 
 
         size = self.size
@@ -94,14 +95,14 @@ class RigidRequest:
         eigenvalues: dict[str, Any] | list[float] | None | Unset
         if isinstance(self.eigenvalues, Unset):
             eigenvalues = UNSET
-        elif isinstance(self.eigenvalues, ComplexVector):
-            eigenvalues = self.eigenvalues.to_dict()
-        elif isinstance(self.eigenvalues, BinaryArray):
-            eigenvalues = self.eigenvalues.to_dict()
         elif isinstance(self.eigenvalues, list):
             eigenvalues = self.eigenvalues
 
 
+        elif isinstance(self.eigenvalues, ComplexVectorInput):
+            eigenvalues = self.eigenvalues.to_dict()
+        elif isinstance(self.eigenvalues, BinaryVector):
+            eigenvalues = self.eigenvalues.to_dict()
         else:
             eigenvalues = self.eigenvalues
 
@@ -124,7 +125,7 @@ class RigidRequest:
         simulate: dict[str, Any] | None | Unset
         if isinstance(self.simulate, Unset):
             simulate = UNSET
-        elif isinstance(self.simulate, SimulateOptions):
+        elif isinstance(self.simulate, RigidSimulateOptions):
             simulate = self.simulate.to_dict()
         else:
             simulate = self.simulate
@@ -158,11 +159,11 @@ class RigidRequest:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.binary_array import BinaryArray # noqa: PLC0415
-        from ..models.complex_vector import ComplexVector # noqa: PLC0415
+        from ..models.binary_vector import BinaryVector # noqa: PLC0415
+        from ..models.complex_vector_input import ComplexVectorInput # noqa: PLC0415
         from ..models.diagonal_agents import DiagonalAgents # noqa: PLC0415
         from ..models.matrix_agents import MatrixAgents # noqa: PLC0415
-        from ..models.simulate_options import SimulateOptions # noqa: PLC0415
+        from ..models.rigid_simulate_options import RigidSimulateOptions # noqa: PLC0415
         d = dict(src_dict)
         def _parse_agents(data: object) -> DiagonalAgents | MatrixAgents:
             try:
@@ -186,13 +187,11 @@ class RigidRequest:
         agents = _parse_agents(d.pop("agents"))
 
 
-        def _parse_formation(data: object) -> BinaryArray | ComplexVector | list[float]:
+        def _parse_formation(data: object) -> BinaryVector | ComplexVectorInput | list[float]:
             try:
-                if not isinstance(data, dict):
+                if not isinstance(data, list):
                     raise TypeError()
-                componentsschemas_vector_input_type_0 = ComplexVector.from_dict(data)
-
-
+                componentsschemas_vector_input_type_0 = cast(list[float], data)
 
                 return componentsschemas_vector_input_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
@@ -200,16 +199,18 @@ class RigidRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_vector_input_type_1 = BinaryArray.from_dict(data)
+                componentsschemas_vector_input_type_1 = ComplexVectorInput.from_dict(data)
 
 
 
                 return componentsschemas_vector_input_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            if not isinstance(data, list):
+            if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_vector_input_type_2 = cast(list[float], data)
+            componentsschemas_vector_input_type_2 = BinaryVector.from_dict(data)
+
+
 
             return componentsschemas_vector_input_type_2
 
@@ -218,17 +219,15 @@ class RigidRequest:
 
         size = d.pop("size")
 
-        def _parse_eigenvalues(data: object) -> BinaryArray | ComplexVector | list[float] | None | Unset:
+        def _parse_eigenvalues(data: object) -> BinaryVector | ComplexVectorInput | list[float] | None | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
                 return data
             try:
-                if not isinstance(data, dict):
+                if not isinstance(data, list):
                     raise TypeError()
-                componentsschemas_vector_input_type_0 = ComplexVector.from_dict(data)
-
-
+                componentsschemas_vector_input_type_0 = cast(list[float], data)
 
                 return componentsschemas_vector_input_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
@@ -236,7 +235,7 @@ class RigidRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_vector_input_type_1 = BinaryArray.from_dict(data)
+                componentsschemas_vector_input_type_1 = ComplexVectorInput.from_dict(data)
 
 
 
@@ -244,14 +243,16 @@ class RigidRequest:
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             try:
-                if not isinstance(data, list):
+                if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_vector_input_type_2 = cast(list[float], data)
+                componentsschemas_vector_input_type_2 = BinaryVector.from_dict(data)
+
+
 
                 return componentsschemas_vector_input_type_2
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(BinaryArray | ComplexVector | list[float] | None | Unset, data)
+            return cast(BinaryVector | ComplexVectorInput | list[float] | None | Unset, data)
 
         eigenvalues = _parse_eigenvalues(d.pop("eigenvalues", UNSET))
 
@@ -290,7 +291,7 @@ class RigidRequest:
         render = _parse_render(d.pop("render", UNSET))
 
 
-        def _parse_simulate(data: object) -> None | SimulateOptions | Unset:
+        def _parse_simulate(data: object) -> None | RigidSimulateOptions | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -298,14 +299,14 @@ class RigidRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                simulate_type_0 = SimulateOptions.from_dict(data)
+                simulate_type_0 = RigidSimulateOptions.from_dict(data)
 
 
 
                 return simulate_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(None | SimulateOptions | Unset, data)
+            return cast(None | RigidSimulateOptions | Unset, data)
 
         simulate = _parse_simulate(d.pop("simulate", UNSET))
 

@@ -13,8 +13,8 @@ from ..types import UNSET, Unset
 from typing import cast
 
 if TYPE_CHECKING:
-  from ..models.binary_array import BinaryArray
-  from ..models.complex_vector import ComplexVector
+  from ..models.binary_vector import BinaryVector
+  from ..models.complex_vector_input import ComplexVectorInput
 
 
 
@@ -30,10 +30,11 @@ class SimulateOptions:
 
         Attributes:
             t_final (float): Final time (the grid starts at 0).
-            x0 (BinaryArray | ComplexVector | list[float]): A vector: {re, im}, a plain array of real numbers, or the binary
-                form.
-            method (SimulateOptionsMethod | Unset): How to compute the states: `auto` picks the exact closed form or modal
-                solution, expm_multiply for sparse loops, an ODE solver for the rigid formation. Default:
+            x0 (BinaryVector | ComplexVectorInput | list[float]): A vector: a plain array of real numbers, {re, im}, or the
+                binary form.
+            method (SimulateOptionsMethod | Unset): How to compute the states: `auto` picks the exact closed form (star,
+                cycle) or modal solution, expm_multiply for sparse loops. Whether `star`, `cycle` or `modal` applies depends on
+                the design (docs/service.md, cross-field rules); a team design takes `auto` or `expm_multiply`. Default:
                 SimulateOptionsMethod.AUTO.
             samples (int | Unset): Number of sample times, end points included. At most the server's FORMATION_MAX_SAMPLES
                 (default 10000), and samples × agents at most FORMATION_MAX_TRAJECTORY_VALUES (default 5000000): above either, a
@@ -42,7 +43,7 @@ class SimulateOptions:
      """
 
     t_final: float
-    x0: BinaryArray | ComplexVector | list[float]
+    x0: BinaryVector | ComplexVectorInput | list[float]
     method: SimulateOptionsMethod | Unset = SimulateOptionsMethod.AUTO
     samples: int | Unset = 201
 
@@ -51,19 +52,19 @@ class SimulateOptions:
 
 
     def to_dict(self) -> dict[str, Any]:
-        from ..models.binary_array import BinaryArray # noqa: PLC0415
-        from ..models.complex_vector import ComplexVector # noqa: PLC0415
+        from ..models.binary_vector import BinaryVector # noqa: PLC0415
+        from ..models.complex_vector_input import ComplexVectorInput # noqa: PLC0415
         t_final = self.t_final
 
         x0: dict[str, Any] | list[float]
-        if isinstance(self.x0, ComplexVector):
-            x0 = self.x0.to_dict()
-        elif isinstance(self.x0, BinaryArray):
-            x0 = self.x0.to_dict()
-        else:
+        if isinstance(self.x0, list):
             x0 = self.x0
 
 
+        elif isinstance(self.x0, ComplexVectorInput):
+            x0 = self.x0.to_dict()
+        else:
+            x0 = self.x0.to_dict()
 
 
         method: str | Unset = UNSET
@@ -91,18 +92,16 @@ class SimulateOptions:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.binary_array import BinaryArray # noqa: PLC0415
-        from ..models.complex_vector import ComplexVector # noqa: PLC0415
+        from ..models.binary_vector import BinaryVector # noqa: PLC0415
+        from ..models.complex_vector_input import ComplexVectorInput # noqa: PLC0415
         d = dict(src_dict)
         t_final = d.pop("t_final")
 
-        def _parse_x0(data: object) -> BinaryArray | ComplexVector | list[float]:
+        def _parse_x0(data: object) -> BinaryVector | ComplexVectorInput | list[float]:
             try:
-                if not isinstance(data, dict):
+                if not isinstance(data, list):
                     raise TypeError()
-                componentsschemas_vector_input_type_0 = ComplexVector.from_dict(data)
-
-
+                componentsschemas_vector_input_type_0 = cast(list[float], data)
 
                 return componentsschemas_vector_input_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
@@ -110,16 +109,18 @@ class SimulateOptions:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_vector_input_type_1 = BinaryArray.from_dict(data)
+                componentsschemas_vector_input_type_1 = ComplexVectorInput.from_dict(data)
 
 
 
                 return componentsschemas_vector_input_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            if not isinstance(data, list):
+            if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_vector_input_type_2 = cast(list[float], data)
+            componentsschemas_vector_input_type_2 = BinaryVector.from_dict(data)
+
+
 
             return componentsschemas_vector_input_type_2
 

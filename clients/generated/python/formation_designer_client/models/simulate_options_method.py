@@ -5,7 +5,6 @@ class SimulateOptionsMethod(StrEnum):
     CYCLE = "cycle"
     EXPM_MULTIPLY = "expm_multiply"
     MODAL = "modal"
-    ODE = "ode"
     STAR = "star"
 
     def __str__(self) -> str:

@@ -15,9 +15,14 @@ from typing import cast
 from typing import Literal, cast
 
 if TYPE_CHECKING:
-  from ..models.binary_array import BinaryArray
-  from ..models.complex_vector import ComplexVector
-  from ..models.design_request_ref import DesignRequestRef
+  from ..models.assign_replay import AssignReplay
+  from ..models.binary_vector import BinaryVector
+  from ..models.circular_replay import CircularReplay
+  from ..models.complex_vector_input import ComplexVectorInput
+  from ..models.formation_replay import FormationReplay
+  from ..models.hierarchical_replay import HierarchicalReplay
+  from ..models.rigid_replay import RigidReplay
+  from ..models.topology_design_replay import TopologyDesignReplay
 
 
 
@@ -38,16 +43,17 @@ class SimulateRequest:
 
         Attributes:
             t_final (float): Final time (the grid starts at 0).
-            x0 (BinaryArray | ComplexVector | list[float]): A vector: {re, im}, a plain array of real numbers, or the binary
-                form.
-            design (DesignRequestRef | None | Unset): The request that makes the design (or give `design_id`).
+            x0 (BinaryVector | ComplexVectorInput | list[float]): A vector: a plain array of real numbers, {re, im}, or the
+                binary form.
+            design (AssignReplay | CircularReplay | FormationReplay | HierarchicalReplay | None | RigidReplay |
+                TopologyDesignReplay | Unset): The request that makes the design (or give `design_id`).
             design_id (None | str | Unset): Id of a kept design (an answer kept with `?keep=true`, or a succeeded job's id)
                 instead of `design`: its request is made again (docs/jobs.md).
             encoding (SimulateRequestEncoding | Unset): `json` (default): arrays as JSON numbers, complex ones as {re, im}.
                 `base64`: arrays in the binary form {dtype, shape, base64}. Default: SimulateRequestEncoding.JSON.
             method (SimulateRequestMethod | Unset): How to compute the states: `auto` picks the exact closed form or modal
-                solution, expm_multiply for sparse loops, an ODE solver for the rigid formation. Default:
-                SimulateRequestMethod.AUTO.
+                solution, expm_multiply for sparse loops, an ODE solver for a rigid formation (`ode` is for /v1/formations/rigid
+                designs only). Default: SimulateRequestMethod.AUTO.
             render (Literal['svg'] | None | Unset): `svg` adds `svg.graph` (and `svg.trajectory` with `simulate`) to the
                 answer: pictures drawn by designer.plot.
             samples (int | Unset): Number of sample times, end points included. At most the server's FORMATION_MAX_SAMPLES
@@ -57,8 +63,8 @@ class SimulateRequest:
      """
 
     t_final: float
-    x0: BinaryArray | ComplexVector | list[float]
-    design: DesignRequestRef | None | Unset = UNSET
+    x0: BinaryVector | ComplexVectorInput | list[float]
+    design: AssignReplay | CircularReplay | FormationReplay | HierarchicalReplay | None | RigidReplay | TopologyDesignReplay | Unset = UNSET
     design_id: None | str | Unset = UNSET
     encoding: SimulateRequestEncoding | Unset = SimulateRequestEncoding.JSON
     method: SimulateRequestMethod | Unset = SimulateRequestMethod.AUTO
@@ -70,26 +76,41 @@ class SimulateRequest:
 
 
     def to_dict(self) -> dict[str, Any]:
-        from ..models.binary_array import BinaryArray # noqa: PLC0415
-        from ..models.complex_vector import ComplexVector # noqa: PLC0415
-        from ..models.design_request_ref import DesignRequestRef # noqa: PLC0415
+        from ..models.assign_replay import AssignReplay # noqa: PLC0415
+        from ..models.binary_vector import BinaryVector # noqa: PLC0415
+        from ..models.circular_replay import CircularReplay # noqa: PLC0415
+        from ..models.complex_vector_input import ComplexVectorInput # noqa: PLC0415
+        from ..models.formation_replay import FormationReplay # noqa: PLC0415
+        from ..models.hierarchical_replay import HierarchicalReplay # noqa: PLC0415
+        from ..models.rigid_replay import RigidReplay # noqa: PLC0415
+        from ..models.topology_design_replay import TopologyDesignReplay # noqa: PLC0415
         t_final = self.t_final
 
         x0: dict[str, Any] | list[float]
-        if isinstance(self.x0, ComplexVector):
-            x0 = self.x0.to_dict()
-        elif isinstance(self.x0, BinaryArray):
-            x0 = self.x0.to_dict()
-        else:
+        if isinstance(self.x0, list):
             x0 = self.x0
 
 
+        elif isinstance(self.x0, ComplexVectorInput):
+            x0 = self.x0.to_dict()
+        else:
+            x0 = self.x0.to_dict()
 
 
         design: dict[str, Any] | None | Unset
         if isinstance(self.design, Unset):
             design = UNSET
-        elif isinstance(self.design, DesignRequestRef):
+        elif isinstance(self.design, AssignReplay):
+            design = self.design.to_dict()
+        elif isinstance(self.design, FormationReplay):
+            design = self.design.to_dict()
+        elif isinstance(self.design, RigidReplay):
+            design = self.design.to_dict()
+        elif isinstance(self.design, CircularReplay):
+            design = self.design.to_dict()
+        elif isinstance(self.design, HierarchicalReplay):
+            design = self.design.to_dict()
+        elif isinstance(self.design, TopologyDesignReplay):
             design = self.design.to_dict()
         else:
             design = self.design
@@ -144,19 +165,22 @@ class SimulateRequest:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.binary_array import BinaryArray # noqa: PLC0415
-        from ..models.complex_vector import ComplexVector # noqa: PLC0415
-        from ..models.design_request_ref import DesignRequestRef # noqa: PLC0415
+        from ..models.assign_replay import AssignReplay # noqa: PLC0415
+        from ..models.binary_vector import BinaryVector # noqa: PLC0415
+        from ..models.circular_replay import CircularReplay # noqa: PLC0415
+        from ..models.complex_vector_input import ComplexVectorInput # noqa: PLC0415
+        from ..models.formation_replay import FormationReplay # noqa: PLC0415
+        from ..models.hierarchical_replay import HierarchicalReplay # noqa: PLC0415
+        from ..models.rigid_replay import RigidReplay # noqa: PLC0415
+        from ..models.topology_design_replay import TopologyDesignReplay # noqa: PLC0415
         d = dict(src_dict)
         t_final = d.pop("t_final")
 
-        def _parse_x0(data: object) -> BinaryArray | ComplexVector | list[float]:
+        def _parse_x0(data: object) -> BinaryVector | ComplexVectorInput | list[float]:
             try:
-                if not isinstance(data, dict):
+                if not isinstance(data, list):
                     raise TypeError()
-                componentsschemas_vector_input_type_0 = ComplexVector.from_dict(data)
-
-
+                componentsschemas_vector_input_type_0 = cast(list[float], data)
 
                 return componentsschemas_vector_input_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
@@ -164,23 +188,25 @@ class SimulateRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_vector_input_type_1 = BinaryArray.from_dict(data)
+                componentsschemas_vector_input_type_1 = ComplexVectorInput.from_dict(data)
 
 
 
                 return componentsschemas_vector_input_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            if not isinstance(data, list):
+            if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_vector_input_type_2 = cast(list[float], data)
+            componentsschemas_vector_input_type_2 = BinaryVector.from_dict(data)
+
+
 
             return componentsschemas_vector_input_type_2
 
         x0 = _parse_x0(d.pop("x0"))
 
 
-        def _parse_design(data: object) -> DesignRequestRef | None | Unset:
+        def _parse_design(data: object) -> AssignReplay | CircularReplay | FormationReplay | HierarchicalReplay | None | RigidReplay | TopologyDesignReplay | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -188,14 +214,64 @@ class SimulateRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                design_type_0 = DesignRequestRef.from_dict(data)
+                design_type_0_type_0 = AssignReplay.from_dict(data)
 
 
 
-                return design_type_0
+                return design_type_0_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(DesignRequestRef | None | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                design_type_0_type_1 = FormationReplay.from_dict(data)
+
+
+
+                return design_type_0_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                design_type_0_type_2 = RigidReplay.from_dict(data)
+
+
+
+                return design_type_0_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                design_type_0_type_3 = CircularReplay.from_dict(data)
+
+
+
+                return design_type_0_type_3
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                design_type_0_type_4 = HierarchicalReplay.from_dict(data)
+
+
+
+                return design_type_0_type_4
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                design_type_0_type_5 = TopologyDesignReplay.from_dict(data)
+
+
+
+                return design_type_0_type_5
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(AssignReplay | CircularReplay | FormationReplay | HierarchicalReplay | None | RigidReplay | TopologyDesignReplay | Unset, data)
 
         design = _parse_design(d.pop("design", UNSET))
 

@@ -41,7 +41,6 @@ class SparseMatrix:
     re: BinaryArray | list[float]
     row: BinaryArray | list[int]
     shape: list[int]
-    additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
 
 
@@ -93,7 +92,7 @@ class SparseMatrix:
 
 
         field_dict: dict[str, Any] = {}
-        field_dict.update(self.additional_properties)
+
         field_dict.update({
             "col": col,
             "format": format_,
@@ -207,22 +206,5 @@ class SparseMatrix:
             shape=shape,
         )
 
-
-        sparse_matrix.additional_properties = d
         return sparse_matrix
 
-    @property
-    def additional_keys(self) -> list[str]:
-        return list(self.additional_properties.keys())
-
-    def __getitem__(self, key: str) -> Any:
-        return self.additional_properties[key]
-
-    def __setitem__(self, key: str, value: Any) -> None:
-        self.additional_properties[key] = value
-
-    def __delitem__(self, key: str) -> None:
-        del self.additional_properties[key]
-
-    def __contains__(self, key: str) -> bool:
-        return key in self.additional_properties

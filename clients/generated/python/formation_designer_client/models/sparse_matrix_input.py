@@ -13,7 +13,7 @@ from typing import cast
 from typing import Literal, cast
 
 if TYPE_CHECKING:
-  from ..models.binary_array import BinaryArray
+  from ..models.binary_vector import BinaryVector
 
 
 
@@ -29,28 +29,27 @@ class SparseMatrixInput:
     (a real matrix; duplicates are summed).
 
         Attributes:
-            col (BinaryArray | list[int]): Non-negative integers: a JSON list or the int64 binary form.
+            col (BinaryVector | list[int]): Non-negative integers in a request: a JSON list or the int64 binary form.
             format_ (Literal['coo']): Always `coo`.
-            re (BinaryArray | list[float]): Real numbers: a JSON list or the float64 binary form.
-            row (BinaryArray | list[int]): Non-negative integers: a JSON list or the int64 binary form.
+            re (BinaryVector | list[float]): Real numbers in a request: a JSON list or the float64 binary form.
+            row (BinaryVector | list[int]): Non-negative integers in a request: a JSON list or the int64 binary form.
             shape (list[int]): [rows, cols].
-            im (BinaryArray | list[float] | Unset): Real numbers: a JSON list or the float64 binary form.
+            im (BinaryVector | list[float] | Unset): Real numbers in a request: a JSON list or the float64 binary form.
      """
 
-    col: BinaryArray | list[int]
+    col: BinaryVector | list[int]
     format_: Literal['coo']
-    re: BinaryArray | list[float]
-    row: BinaryArray | list[int]
+    re: BinaryVector | list[float]
+    row: BinaryVector | list[int]
     shape: list[int]
-    im: BinaryArray | list[float] | Unset = UNSET
-    additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
+    im: BinaryVector | list[float] | Unset = UNSET
 
 
 
 
 
     def to_dict(self) -> dict[str, Any]:
-        from ..models.binary_array import BinaryArray # noqa: PLC0415
+        from ..models.binary_vector import BinaryVector # noqa: PLC0415
         col: dict[str, Any] | list[int]
         if isinstance(self.col, list):
             col = self.col
@@ -97,7 +96,7 @@ class SparseMatrixInput:
 
 
         field_dict: dict[str, Any] = {}
-        field_dict.update(self.additional_properties)
+
         field_dict.update({
             "col": col,
             "format": format_,
@@ -114,24 +113,24 @@ class SparseMatrixInput:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.binary_array import BinaryArray # noqa: PLC0415
+        from ..models.binary_vector import BinaryVector # noqa: PLC0415
         d = dict(src_dict)
-        def _parse_col(data: object) -> BinaryArray | list[int]:
+        def _parse_col(data: object) -> BinaryVector | list[int]:
             try:
                 if not isinstance(data, list):
                     raise TypeError()
-                componentsschemas_index_array_type_0 = cast(list[int], data)
+                componentsschemas_index_array_input_type_0 = cast(list[int], data)
 
-                return componentsschemas_index_array_type_0
+                return componentsschemas_index_array_input_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_index_array_type_1 = BinaryArray.from_dict(data)
+            componentsschemas_index_array_input_type_1 = BinaryVector.from_dict(data)
 
 
 
-            return componentsschemas_index_array_type_1
+            return componentsschemas_index_array_input_type_1
 
         col = _parse_col(d.pop("col"))
 
@@ -140,42 +139,42 @@ class SparseMatrixInput:
         if format_ != 'coo':
             raise ValueError(f"format must match const 'coo', got '{format_}'")
 
-        def _parse_re(data: object) -> BinaryArray | list[float]:
+        def _parse_re(data: object) -> BinaryVector | list[float]:
             try:
                 if not isinstance(data, list):
                     raise TypeError()
-                componentsschemas_real_array_type_0 = cast(list[float], data)
+                componentsschemas_real_array_input_type_0 = cast(list[float], data)
 
-                return componentsschemas_real_array_type_0
+                return componentsschemas_real_array_input_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_real_array_type_1 = BinaryArray.from_dict(data)
+            componentsschemas_real_array_input_type_1 = BinaryVector.from_dict(data)
 
 
 
-            return componentsschemas_real_array_type_1
+            return componentsschemas_real_array_input_type_1
 
         re = _parse_re(d.pop("re"))
 
 
-        def _parse_row(data: object) -> BinaryArray | list[int]:
+        def _parse_row(data: object) -> BinaryVector | list[int]:
             try:
                 if not isinstance(data, list):
                     raise TypeError()
-                componentsschemas_index_array_type_0 = cast(list[int], data)
+                componentsschemas_index_array_input_type_0 = cast(list[int], data)
 
-                return componentsschemas_index_array_type_0
+                return componentsschemas_index_array_input_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_index_array_type_1 = BinaryArray.from_dict(data)
+            componentsschemas_index_array_input_type_1 = BinaryVector.from_dict(data)
 
 
 
-            return componentsschemas_index_array_type_1
+            return componentsschemas_index_array_input_type_1
 
         row = _parse_row(d.pop("row"))
 
@@ -183,24 +182,24 @@ class SparseMatrixInput:
         shape = cast(list[int], d.pop("shape"))
 
 
-        def _parse_im(data: object) -> BinaryArray | list[float] | Unset:
+        def _parse_im(data: object) -> BinaryVector | list[float] | Unset:
             if isinstance(data, Unset):
                 return data
             try:
                 if not isinstance(data, list):
                     raise TypeError()
-                componentsschemas_real_array_type_0 = cast(list[float], data)
+                componentsschemas_real_array_input_type_0 = cast(list[float], data)
 
-                return componentsschemas_real_array_type_0
+                return componentsschemas_real_array_input_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_real_array_type_1 = BinaryArray.from_dict(data)
+            componentsschemas_real_array_input_type_1 = BinaryVector.from_dict(data)
 
 
 
-            return componentsschemas_real_array_type_1
+            return componentsschemas_real_array_input_type_1
 
         im = _parse_im(d.pop("im", UNSET))
 
@@ -214,22 +213,5 @@ class SparseMatrixInput:
             im=im,
         )
 
-
-        sparse_matrix_input.additional_properties = d
         return sparse_matrix_input
 
-    @property
-    def additional_keys(self) -> list[str]:
-        return list(self.additional_properties.keys())
-
-    def __getitem__(self, key: str) -> Any:
-        return self.additional_properties[key]
-
-    def __setitem__(self, key: str, value: Any) -> None:
-        self.additional_properties[key] = value
-
-    def __delitem__(self, key: str) -> None:
-        del self.additional_properties[key]
-
-    def __contains__(self, key: str) -> bool:
-        return key in self.additional_properties

@@ -10,9 +10,13 @@ from ..types import UNSET, Unset
 
 from ..types import UNSET, Unset
 from typing import cast
+from typing import Literal, cast
 
 if TYPE_CHECKING:
-  from ..models.team_model import TeamModel
+  from ..models.double_integrator_model import DoubleIntegratorModel
+  from ..models.first_order_model import FirstOrderModel
+  from ..models.integrator_chain_model import IntegratorChainModel
+  from ..models.matrices_model import MatricesModel
 
 
 
@@ -27,12 +31,15 @@ class TeamAgents:
     """ Agents with their own dynamics: distinct models, and which one each agent is.
 
         Attributes:
-            models (list[TeamModel]): The distinct agent models.
+            kind (Literal['team']): Always `team` (may be left out: {models, …} says it).
+            models (list[DoubleIntegratorModel | FirstOrderModel | IntegratorChainModel | MatricesModel]): The distinct
+                agent models.
             count (int | None | Unset): A homogeneous team: this many agents, all of models[0].
             kinds (list[int] | None | Unset): kinds[i]: the index in models of agent i's model.
      """
 
-    models: list[TeamModel]
+    kind: Literal['team']
+    models: list[DoubleIntegratorModel | FirstOrderModel | IntegratorChainModel | MatricesModel]
     count: int | None | Unset = UNSET
     kinds: list[int] | None | Unset = UNSET
 
@@ -41,10 +48,24 @@ class TeamAgents:
 
 
     def to_dict(self) -> dict[str, Any]:
-        from ..models.team_model import TeamModel # noqa: PLC0415
+        from ..models.double_integrator_model import DoubleIntegratorModel # noqa: PLC0415
+        from ..models.first_order_model import FirstOrderModel # noqa: PLC0415
+        from ..models.integrator_chain_model import IntegratorChainModel # noqa: PLC0415
+        from ..models.matrices_model import MatricesModel # noqa: PLC0415
+        kind = self.kind
+
         models = []
         for models_item_data in self.models:
-            models_item = models_item_data.to_dict()
+            models_item: dict[str, Any]
+            if isinstance(models_item_data, FirstOrderModel):
+                models_item = models_item_data.to_dict()
+            elif isinstance(models_item_data, DoubleIntegratorModel):
+                models_item = models_item_data.to_dict()
+            elif isinstance(models_item_data, IntegratorChainModel):
+                models_item = models_item_data.to_dict()
+            else:
+                models_item = models_item_data.to_dict()
+
             models.append(models_item)
 
 
@@ -69,6 +90,7 @@ class TeamAgents:
         field_dict: dict[str, Any] = {}
 
         field_dict.update({
+            "kind": kind,
             "models": models,
         })
         if count is not UNSET:
@@ -82,14 +104,58 @@ class TeamAgents:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.team_model import TeamModel # noqa: PLC0415
+        from ..models.double_integrator_model import DoubleIntegratorModel # noqa: PLC0415
+        from ..models.first_order_model import FirstOrderModel # noqa: PLC0415
+        from ..models.integrator_chain_model import IntegratorChainModel # noqa: PLC0415
+        from ..models.matrices_model import MatricesModel # noqa: PLC0415
         d = dict(src_dict)
+        kind = cast(Literal['team'] , d.pop("kind"))
+        if kind != 'team':
+            raise ValueError(f"kind must match const 'team', got '{kind}'")
+
         models = []
         _models = d.pop("models")
         for models_item_data in (_models):
-            models_item = TeamModel.from_dict(models_item_data)
+            def _parse_models_item(data: object) -> DoubleIntegratorModel | FirstOrderModel | IntegratorChainModel | MatricesModel:
+                try:
+                    if not isinstance(data, dict):
+                        raise TypeError()
+                    models_item_type_0 = FirstOrderModel.from_dict(data)
 
 
+
+                    return models_item_type_0
+                except (TypeError, ValueError, AttributeError, KeyError):
+                    pass
+                try:
+                    if not isinstance(data, dict):
+                        raise TypeError()
+                    models_item_type_1 = DoubleIntegratorModel.from_dict(data)
+
+
+
+                    return models_item_type_1
+                except (TypeError, ValueError, AttributeError, KeyError):
+                    pass
+                try:
+                    if not isinstance(data, dict):
+                        raise TypeError()
+                    models_item_type_2 = IntegratorChainModel.from_dict(data)
+
+
+
+                    return models_item_type_2
+                except (TypeError, ValueError, AttributeError, KeyError):
+                    pass
+                if not isinstance(data, dict):
+                    raise TypeError()
+                models_item_type_3 = MatricesModel.from_dict(data)
+
+
+
+                return models_item_type_3
+
+            models_item = _parse_models_item(models_item_data)
 
             models.append(models_item)
 
@@ -123,6 +189,7 @@ class TeamAgents:
 
 
         team_agents = cls(
+            kind=kind,
             models=models,
             count=count,
             kinds=kinds,

@@ -17,8 +17,8 @@ from typing import cast
 from typing import Literal, cast
 
 if TYPE_CHECKING:
-  from ..models.binary_array import BinaryArray
-  from ..models.complex_vector import ComplexVector
+  from ..models.binary_vector import BinaryVector
+  from ..models.complex_vector_input import ComplexVectorInput
   from ..models.diagonal_agents import DiagonalAgents
   from ..models.edge_ref import EdgeRef
   from ..models.matrix_agents import MatrixAgents
@@ -37,9 +37,10 @@ class TopologyDesignRequest:
     """ Design a certified formation gain inside an allowed edge set (docs/theory.md §6).
 
         Attributes:
-            agents (DiagonalAgents | MatrixAgents): The agents: ``{a, b}`` (diagonal) or ``{A, B}`` (full matrices).
-            formation (BinaryArray | ComplexVector | list[float]): A vector: {re, im}, a plain array of real numbers, or the
-                binary form.
+            agents (DiagonalAgents | MatrixAgents): The agents: ``{kind: diagonal, a, b}`` or ``{kind: matrix, A, B}`` (full
+                matrices).
+            formation (BinaryVector | ComplexVectorInput | list[float]): A vector: a plain array of real numbers, {re, im},
+                or the binary form.
             allowed_edges (list[EdgeRef] | None | Unset): Edges the design may use (default: every pair).
             alpha (float | Unset): Decay rate to certify. Default: 0.5.
             certificate (TopologyDesignRequestCertificate | Unset): auto: sparse_gershgorin for scalar agents above 30, else
@@ -72,7 +73,7 @@ class TopologyDesignRequest:
      """
 
     agents: DiagonalAgents | MatrixAgents
-    formation: BinaryArray | ComplexVector | list[float]
+    formation: BinaryVector | ComplexVectorInput | list[float]
     allowed_edges: list[EdgeRef] | None | Unset = UNSET
     alpha: float | Unset = 0.5
     certificate: TopologyDesignRequestCertificate | Unset = TopologyDesignRequestCertificate.AUTO
@@ -94,8 +95,8 @@ class TopologyDesignRequest:
 
 
     def to_dict(self) -> dict[str, Any]:
-        from ..models.binary_array import BinaryArray # noqa: PLC0415
-        from ..models.complex_vector import ComplexVector # noqa: PLC0415
+        from ..models.binary_vector import BinaryVector # noqa: PLC0415
+        from ..models.complex_vector_input import ComplexVectorInput # noqa: PLC0415
         from ..models.diagonal_agents import DiagonalAgents # noqa: PLC0415
         from ..models.edge_ref import EdgeRef # noqa: PLC0415
         from ..models.matrix_agents import MatrixAgents # noqa: PLC0415
@@ -108,14 +109,14 @@ class TopologyDesignRequest:
 
 
         formation: dict[str, Any] | list[float]
-        if isinstance(self.formation, ComplexVector):
-            formation = self.formation.to_dict()
-        elif isinstance(self.formation, BinaryArray):
-            formation = self.formation.to_dict()
-        else:
+        if isinstance(self.formation, list):
             formation = self.formation
 
 
+        elif isinstance(self.formation, ComplexVectorInput):
+            formation = self.formation.to_dict()
+        else:
+            formation = self.formation.to_dict()
 
 
         allowed_edges: list[dict[str, Any]] | None | Unset
@@ -256,8 +257,8 @@ class TopologyDesignRequest:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.binary_array import BinaryArray # noqa: PLC0415
-        from ..models.complex_vector import ComplexVector # noqa: PLC0415
+        from ..models.binary_vector import BinaryVector # noqa: PLC0415
+        from ..models.complex_vector_input import ComplexVectorInput # noqa: PLC0415
         from ..models.diagonal_agents import DiagonalAgents # noqa: PLC0415
         from ..models.edge_ref import EdgeRef # noqa: PLC0415
         from ..models.matrix_agents import MatrixAgents # noqa: PLC0415
@@ -285,13 +286,11 @@ class TopologyDesignRequest:
         agents = _parse_agents(d.pop("agents"))
 
 
-        def _parse_formation(data: object) -> BinaryArray | ComplexVector | list[float]:
+        def _parse_formation(data: object) -> BinaryVector | ComplexVectorInput | list[float]:
             try:
-                if not isinstance(data, dict):
+                if not isinstance(data, list):
                     raise TypeError()
-                componentsschemas_vector_input_type_0 = ComplexVector.from_dict(data)
-
-
+                componentsschemas_vector_input_type_0 = cast(list[float], data)
 
                 return componentsschemas_vector_input_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
@@ -299,16 +298,18 @@ class TopologyDesignRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_vector_input_type_1 = BinaryArray.from_dict(data)
+                componentsschemas_vector_input_type_1 = ComplexVectorInput.from_dict(data)
 
 
 
                 return componentsschemas_vector_input_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            if not isinstance(data, list):
+            if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_vector_input_type_2 = cast(list[float], data)
+            componentsschemas_vector_input_type_2 = BinaryVector.from_dict(data)
+
+
 
             return componentsschemas_vector_input_type_2
 

@@ -12,6 +12,7 @@ from typing import cast
 
 if TYPE_CHECKING:
   from ..models.binary_array import BinaryArray
+  from ..models.binary_matrix import BinaryMatrix
   from ..models.complex_vector import ComplexVector
   from ..models.dense_matrix import DenseMatrix
   from ..models.sparse_matrix import SparseMatrix
@@ -39,8 +40,8 @@ class TrajectoryOut:
             metrics (TrajectoryOutMetrics): Problem-specific final-time numbers.
             notes (list[str]): Why a method was chosen, what could not be predicted.
             problem (None | str): scalable, rigid, circular, or null (assign).
-            states (BinaryArray | DenseMatrix | SparseMatrix): A complex matrix: {format: dense}, {format: coo}, or
-                complex128 binary (dense, base64).
+            states (BinaryMatrix | DenseMatrix | SparseMatrix): A complex matrix: {format: dense}, {format: coo} or {format:
+                binary} (complex128).
             target (str): The target set, in words.
             target_distance (float | None): Distance of the final state to the target set, relative to its norm.
             times (BinaryArray | list[float]): A real vector: a JSON list, or float64 binary when asked.
@@ -53,7 +54,7 @@ class TrajectoryOut:
     metrics: TrajectoryOutMetrics
     notes: list[str]
     problem: None | str
-    states: BinaryArray | DenseMatrix | SparseMatrix
+    states: BinaryMatrix | DenseMatrix | SparseMatrix
     target: str
     target_distance: float | None
     times: BinaryArray | list[float]
@@ -64,6 +65,7 @@ class TrajectoryOut:
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.binary_array import BinaryArray # noqa: PLC0415
+        from ..models.binary_matrix import BinaryMatrix # noqa: PLC0415
         from ..models.complex_vector import ComplexVector # noqa: PLC0415
         from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
         from ..models.sparse_matrix import SparseMatrix # noqa: PLC0415
@@ -140,6 +142,7 @@ class TrajectoryOut:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.binary_array import BinaryArray # noqa: PLC0415
+        from ..models.binary_matrix import BinaryMatrix # noqa: PLC0415
         from ..models.complex_vector import ComplexVector # noqa: PLC0415
         from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
         from ..models.sparse_matrix import SparseMatrix # noqa: PLC0415
@@ -207,7 +210,7 @@ class TrajectoryOut:
         problem = _parse_problem(d.pop("problem"))
 
 
-        def _parse_states(data: object) -> BinaryArray | DenseMatrix | SparseMatrix:
+        def _parse_states(data: object) -> BinaryMatrix | DenseMatrix | SparseMatrix:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
@@ -230,7 +233,7 @@ class TrajectoryOut:
                 pass
             if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_matrix_out_type_2 = BinaryArray.from_dict(data)
+            componentsschemas_matrix_out_type_2 = BinaryMatrix.from_dict(data)
 
 
 

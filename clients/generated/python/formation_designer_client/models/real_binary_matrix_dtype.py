@@ -1,0 +1,8 @@
+from enum import StrEnum
+
+class RealBinaryMatrixDtype(StrEnum):
+    FLOAT64 = "float64"
+    INT64 = "int64"
+
+    def __str__(self) -> str:
+        return str(self.value)
