@@ -59,6 +59,7 @@ __all__ = [
     "Raw",
     "RawParts",
     "BINARY_DTYPES",
+    "integral",
 ]
 
 Encoding = Literal["json", "base64"]
@@ -150,9 +151,9 @@ def _ragged(value: list[Any]) -> str:
     return "rows must hold numbers, all at the same depth."
 
 
-def _integral(value: Any) -> Any:
+def integral(value: Any) -> Any:
     """A JSON integer written with a fraction part (``2.0``) as the int it is; else as is."""
-    if isinstance(value, float) and value.is_integer() and abs(value) < 2**63:
+    if isinstance(value, float) and value.is_integer():
         return int(value)
     return value
 
@@ -207,7 +208,7 @@ def decode_binary(value: dict[str, Any], name: str) -> np.ndarray:
         )
     shape = value.get("shape")
     if isinstance(shape, list):
-        shape = [_integral(s) for s in shape]  # JSON Schema's integers include 3.0
+        shape = [integral(s) for s in shape]  # JSON Schema's integers include 3.0
     if (
         not isinstance(shape, list | tuple)
         or len(shape) > 2
@@ -360,7 +361,7 @@ def decode_sparse(
     """
     shape = value.get("shape")
     if isinstance(shape, list):
-        shape = [_integral(s) for s in shape]  # JSON Schema's integers include 3.0
+        shape = [integral(s) for s in shape]  # JSON Schema's integers include 3.0
     if (
         not isinstance(shape, list | tuple)
         or len(shape) != 2

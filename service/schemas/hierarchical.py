@@ -11,7 +11,7 @@ from designer.hierarchical import LEADER_TOPOLOGIES, LOCAL_TOPOLOGIES
 from ..examples import first_example
 from .common import (
     EncodingField,
-    IntLists,
+    Groups,
     OutputField,
     RenderField,
     RequestModel,
@@ -41,7 +41,7 @@ class HierarchicalRequest(RequestModel):
         json_schema_extra=agents_schema("diagonal", "team"),
     )
     formation: Vector = Field(description="The formation f; nonzero on every leader.")
-    groups: IntLists | None = Field(
+    groups: Groups | None = Field(
         None,
         description="The partition into groups (0-based); each group's first member is its "
         "leader. Default: about √n balanced consecutive groups.",

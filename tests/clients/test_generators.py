@@ -29,6 +29,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+import httpx
 import pytest
 
 from tests.clients.test_generated import check_answer
@@ -92,10 +93,11 @@ def _operations() -> list[dict[str, Any]]:
     return out
 
 
-def _examples() -> list[dict[str, Any]]:
-    from service.examples import EXAMPLES  # noqa: PLC0415
-
-    return [{"name": e.name, "endpoint": e.endpoint, "body": e.body} for e in EXAMPLES]
+def _examples(base: str) -> list[dict[str, Any]]:
+    """The examples as the live server lists them (not this process's copies, which other
+    tests may have changed)."""
+    listed = httpx.get(f"{base}/v1/examples", timeout=60).json()["examples"]
+    return [{"name": e["name"], "endpoint": e["endpoint"], "body": e["body"]} for e in listed]
 
 
 def _sends(sent: Any, body: Any) -> bool:
@@ -148,7 +150,7 @@ def test_openapi_generator_python_client_posts_every_example(openapi_generator_p
     config = pkg.Configuration(host=live_server)
     called = set()
     with pkg.ApiClient(config) as api_client:
-        for example in _examples():
+        for example in _examples(live_server):
             op = operations[example["endpoint"]]
             api_cls = getattr(pkg, op["tag"].capitalize() + "Api")
             method = getattr(api_cls(api_client), _snake(op["operation"]) + "_with_http_info")
@@ -233,7 +235,7 @@ def test_typescript_fetch_client_posts_every_example(typescript_fetch, live_serv
     doc = json.loads(DOCUMENT.read_text())
     operations = {op["path"]: op for op in _operations()}
     plan = []
-    for example in _examples():
+    for example in _examples(live_server):
         op = operations[example["endpoint"]]
         ok = doc["paths"][op["path"]]["post"]["responses"]["200"]
         response = ok["content"]["application/json"]["schema"]["$ref"].rsplit("/", 1)[1]
@@ -280,7 +282,7 @@ def test_openapi_typescript_client_posts_every_example(live_server):
     )  # fmt: skip
     assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
     results = json.loads(proc.stdout)
-    assert sorted(r["name"] for r in results) == sorted(e["name"] for e in _examples())
+    assert sorted(r["name"] for r in results) == sorted(e["name"] for e in _examples(live_server))
     for result in results:
         assert result["status"] == 200, (result["name"], result.get("error"))
         check_answer(result["name"], result["answer"])

@@ -198,11 +198,12 @@ def test_odd_bodies_are_answered_the_same_through_the_decoder_process(paths, kin
     assert r.json() == expected.json()
 
 
-def test_a_float_among_integers_is_refused_through_both_paths(paths):
-    """numpy makes one float array of ``[1, …, 1, 1.0]``: refused too, though the decoder path
-    reports every entry (its list arrived as floats) where the thread path names the last."""
+def test_a_fraction_among_integers_is_refused_through_both_paths(paths):
+    """numpy makes one float array of ``[1, …, 1, 1.5]``: refused too, though the decoder path
+    may report every entry (its list arrived as floats) where the thread path names the last.
+    (``1.0`` is an integer in JSON Schema, and accepted.)"""
     endpoint, body = BODIES["int lists and block_sizes"]
-    content = json.dumps({**body, "block_sizes": [1] * (N - 1) + [1.0]}).encode()
+    content = json.dumps({**body, "block_sizes": [1] * (N - 1) + [1.5]}).encode()
     headers = {"content-type": "application/json"}
     for c in paths:
         r = c.post(endpoint, content=content, headers=headers)

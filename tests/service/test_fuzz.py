@@ -135,7 +135,7 @@ def test_finding_complex_array_without_im(raw):
     [
         ("/v1/assign", "project", 0, "Input should be a valid boolean"),
         ("/v1/assign", "project", "true", "Input should be a valid boolean"),
-        ("/v1/assign", "block_sizes", [1.0, 1.0, 1.0, 1.0], "Input should be a valid integer"),
+        ("/v1/assign", "block_sizes", [1.0, 1.5, 1.0, 1.0], "Input should be a valid integer"),
         ("/v1/repair", "forbidden", [{"source": 3, "target": False}], "valid integer"),
         ("/v1/repair", "forbidden", [{"source": "3", "target": 1}], "valid integer"),
         ("/v1/formations", "margin", "2", "Input should be a valid number"),
@@ -150,7 +150,11 @@ def test_finding_complex_array_without_im(raw):
     ],
 )
 def test_finding_lax_types(raw, endpoint, field, value, message):
-    """Pydantic's lax mode took 0 for false, "3" for 3 and 1.0 for an integer; now strict."""
+    """Pydantic's lax mode took 0 for false, "3" for 3 and 1.5 for an integer; now strict.
+
+    (2.0 is an integer in JSON Schema, so the document's integers take it: see
+    test_integers_written_with_a_fraction_part_are_integers.)
+    """
     name = {
         "/v1/assign": "square",
         "/v1/repair": "repair_example2",
@@ -158,6 +162,19 @@ def test_finding_lax_types(raw, endpoint, field, value, message):
     }[endpoint]
     body = {**_example(name), field: value}
     _assert_validation_error(raw.post(endpoint, json=body), field, message)
+
+
+def test_integers_written_with_a_fraction_part_are_integers(raw):
+    """JSON Schema's integers include 2.0: the document allows it, so the server takes it."""
+    body = {**_example("square"), "block_sizes": [1.0, 1, 1, 1]}
+    r = raw.post("/v1/assign", json=body)
+    assert r.status_code == 200, r.text
+    assert r.json()["block_sizes"] == [1, 1, 1, 1]
+    body = {**_example("pentagon_formation")}
+    body["simulate"] = {**body["simulate"], "samples": 11.0}
+    r = raw.post("/v1/formations", json=body)
+    assert r.status_code == 200, r.text
+    assert len(decode(r.json()["trajectory"]["times"])) == 11
 
 
 def test_finding_star_trajectory_at_large_times(raw):

@@ -394,7 +394,8 @@ async function runSimulation(): Promise<void> {
     const n = x0.re.length;
     const samples = Math.max(2, Math.min(301, Math.floor(2_000_000 / n)));
     const T = tFinal();
-    const body: S["SimulateRequest"] = { design: { endpoint: req.endpoint, body: req.body }, x0, t_final: T, samples, encoding: "base64" };
+    const design = { endpoint: req.endpoint, body: req.body } as S["SimulateRequest"]["design"];
+    const body: S["SimulateRequest"] = { design, x0, t_final: T, samples, encoding: "base64" };
     const answer = await api.simulate(body);
     const targets = st.agents.map((a) => ({ x: a.f.re, y: a.f.im }));
     player.load(answer.trajectory, targets);
