@@ -34,6 +34,14 @@ __all__ = [
 JobStatus = Literal["queued", "running", "succeeded", "failed", "cancelled"]
 
 
+def _endpoint_enum(schema: dict[str, Any]) -> None:
+    """The document lists the paths a job takes: the endpoint table's rows."""
+    # the table imports this module: read it when the document is built, not at import
+    from ..endpoints import ENDPOINTS  # noqa: PLC0415
+
+    schema["enum"] = [e.path for e in ENDPOINTS]
+
+
 class JobRequest(RequestModel):
     """A request of any POST endpoint, to be answered in the background."""
 
@@ -43,6 +51,7 @@ class JobRequest(RequestModel):
         description="Path of the endpoint that answers `body`, e.g. `/v1/formations` or "
         "`/v1/simulate` (any POST endpoint under /v1 except /v1/jobs).",
         examples=["/v1/formations"],
+        json_schema_extra=_endpoint_enum,
     )
     body: dict[str, Any] = Field(
         description="The request body exactly as the endpoint takes it synchronously."

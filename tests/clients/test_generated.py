@@ -211,7 +211,7 @@ def _call_job_operations(jobs, client, examples) -> str:
     assert state.progress.fraction == 1.0
     result = ops[("GET", "/v1/jobs/{job_id}/result")].sync_detailed(client=client, job_id=job_id)
     assert result.status_code == 200
-    _check_answer(square["name"], json.loads(result.content))
+    check_answer(square["name"], json.loads(result.content))
     listed = ops[("GET", "/v1/jobs")].sync(client=client)
     assert job_id in [j.id for j in listed.jobs]
     cancelled = ops[("DELETE", "/v1/jobs/{job_id}")].sync(client=client, job_id=job_id)

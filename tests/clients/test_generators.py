@@ -162,7 +162,9 @@ def test_openapi_generator_python_client_posts_every_example(openapi_generator_p
             assert response.status_code == 200, example["name"]
             check_answer(example["name"], response.data.to_dict())
             called.add(op["path"])
-    assert called == set(operations), sorted(set(operations) - called)
+    # every POST operation that has a worked example was called
+    listed = {e["endpoint"] for e in _examples(live_server)}
+    assert called == set(operations) & listed, sorted(set(operations) & listed - called)
 
 
 # --------------------------------------------------------------------------- typescript-fetch

@@ -45,6 +45,7 @@ RULES: list[tuple[str, str]] = [
     ("independent eigenvectors", r"singular or ill-conditioned"),
     ("nonzero where the paper needs it", r"zero vector|is zero;|nonzero angular rate"),
     ("fields that go together", r"needs \w+ \(|only with|only for|needs the"),
+    ("a study's design", r"did not make a Problem 1"),
     (
         "one of two fields",
         r"not both|give count|homogeneous team|are not indices of models",

@@ -3095,8 +3095,9 @@ export interface components {
              * Endpoint
              * @description Path of the endpoint that answers `body`, e.g. `/v1/formations` or `/v1/simulate` (any POST endpoint under /v1 except /v1/jobs).
              * @example /v1/formations
+             * @enum {string}
              */
-            endpoint: string;
+            endpoint: "/v1/assign" | "/v1/formations" | "/v1/formations/rigid" | "/v1/formations/circular" | "/v1/formations/affine" | "/v1/hierarchical" | "/v1/topology/predict" | "/v1/topology/eigenvalues" | "/v1/topology/design" | "/v1/repair" | "/v1/simulate" | "/v1/studies/link-failures";
         };
         /**
          * KeptDesign

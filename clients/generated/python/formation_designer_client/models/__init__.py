@@ -78,6 +78,7 @@ from .job_out_status import JobOutStatus
 from .job_progress import JobProgress
 from .job_request import JobRequest
 from .job_request_body import JobRequestBody
+from .job_request_endpoint import JobRequestEndpoint
 from .kept_design import KeptDesign
 from .kept_design_answer import KeptDesignAnswer
 from .kept_design_request import KeptDesignRequest
@@ -209,6 +210,7 @@ __all__ = (
     "JobProgress",
     "JobRequest",
     "JobRequestBody",
+    "JobRequestEndpoint",
     "KeptDesign",
     "KeptDesignAnswer",
     "KeptDesignRequest",

@@ -8,6 +8,7 @@ from attrs import field as _attrs_field
 
 from ..types import UNSET, Unset
 
+from ..models.job_request_endpoint import JobRequestEndpoint
 from typing import cast
 
 if TYPE_CHECKING:
@@ -27,12 +28,12 @@ class JobRequest:
 
         Attributes:
             body (JobRequestBody): The request body exactly as the endpoint takes it synchronously.
-            endpoint (str): Path of the endpoint that answers `body`, e.g. `/v1/formations` or `/v1/simulate` (any POST
-                endpoint under /v1 except /v1/jobs).
+            endpoint (JobRequestEndpoint): Path of the endpoint that answers `body`, e.g. `/v1/formations` or `/v1/simulate`
+                (any POST endpoint under /v1 except /v1/jobs).
      """
 
     body: JobRequestBody
-    endpoint: str
+    endpoint: JobRequestEndpoint
 
 
 
@@ -42,7 +43,7 @@ class JobRequest:
         from ..models.job_request_body import JobRequestBody # noqa: PLC0415
         body = self.body.to_dict()
 
-        endpoint = self.endpoint
+        endpoint = self.endpoint.value
 
 
         field_dict: dict[str, Any] = {}
@@ -65,7 +66,10 @@ class JobRequest:
 
 
 
-        endpoint = d.pop("endpoint")
+        endpoint = JobRequestEndpoint(d.pop("endpoint"))
+
+
+
 
         job_request = cls(
             body=body,
