@@ -10,6 +10,7 @@ the designer's stable ``code`` and the offending indices, all taken from
 
 from __future__ import annotations
 
+import re
 from typing import Any
 
 from fastapi import FastAPI, Request
@@ -26,6 +27,7 @@ __all__ = [
     "Problem",
     "problem_response",
     "install_handlers",
+    "wire_words",
     "PROBLEM_RESPONSES",
     "PROBLEM_MEDIA_TYPE",
     "PROBLEM_CONTENT",
@@ -121,11 +123,26 @@ def problem_response(status: int, code: str, detail: str, /, **details: Any) -> 
     return Response(dumps(body), status_code=status, media_type=PROBLEM_MEDIA_TYPE)
 
 
-def _design_error(_: Request, exc: Exception) -> Response:
+#: the designer's parameter names the request calls otherwise, per path (None: every path)
+_WIRE_NAMES: dict[str | None, dict[str, str]] = {
+    None: {"f": "formation"},
+    "/v1/formations/affine": {"P": "positions", "X0": "initial_positions"},
+}
+#: a parameter as the subject of a clause: "f must have 5 entries", "(X0 is …"
+_SUBJECT = re.compile(r"(^|[;:.] |\()([A-Za-z]\w*)(?= (?:must|is|has|needs)\b)")
+
+
+def wire_words(message: str, path: str) -> str:
+    """A designer message in the request's words: ``f must …`` → ``formation must …``."""
+    names = {**_WIRE_NAMES[None], **_WIRE_NAMES.get(path, {})}
+    return _SUBJECT.sub(lambda m: m.group(1) + names.get(m.group(2), m.group(2)), message)
+
+
+def _design_error(request: Request, exc: Exception) -> Response:
     assert isinstance(exc, DesignError)
     info = exc.to_dict()
     code = str(info.pop("code"))
-    detail = str(info.pop("detail"))
+    detail = wire_words(str(info.pop("detail")), request.url.path)
     return problem_response(422, code, detail, **info)
 
 

@@ -164,7 +164,7 @@ def _formation(formation: Any, n: int) -> np.ndarray:
         )
     f = as_vector("formation", formation, length=n).astype(np.complex128)
     if not np.any(f):
-        raise InvalidInputError("the formation vector is zero; give a nonzero configuration f.")
+        raise InvalidInputError("f is the zero vector; give a nonzero formation configuration.")
     return f
 
 

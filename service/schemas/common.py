@@ -120,6 +120,7 @@ __all__ = [
     "AgentsInput",
     "agents_tag",
     "agents_schema",
+    "agents_discriminator",
     "EdgeRef",
     "EdgePairOut",
     "SolverStatsOut",
@@ -303,6 +304,14 @@ class DiagonalAgents(RequestModel):
     a: Vector = Field(description="Diagonal of A: each agent's own drift.")
     b: Vector = Field(description="Diagonal of B: each agent's input gain (nonzero).")
 
+    @model_validator(mode="after")
+    def _one_of_each_per_agent(self) -> DiagonalAgents:
+        if self.a.size != self.b.size:
+            raise ValueError(
+                f"a has {self.a.size} entries and b {self.b.size}: give one of each per agent."
+            )
+        return self
+
     @property
     def n(self) -> int:
         """The number of agents."""
@@ -357,6 +366,17 @@ def agents_tag(value: Any) -> str | None:
 AGENT_MODELS = {"diagonal": "DiagonalAgents", "matrix": "MatrixAgents", "team": "TeamAgents"}
 
 
+def agents_discriminator(*kinds: str) -> Discriminator:
+    """The agents union's discriminator: :func:`agents_tag`, refusing other kinds by name."""
+    return Discriminator(
+        agents_tag,
+        custom_error_type="agents_kind",
+        custom_error_message="agents: kind must be "
+        + " or ".join(repr(k) for k in kinds)
+        + " (or left out, when the keys say it)",
+    )
+
+
 def agents_schema(*kinds: str) -> Any:
     """``json_schema_extra`` of an agents union of ``kinds`` (:data:`AGENT_MODELS`)."""
     return discriminated("kind", {k: AGENT_MODELS[k] for k in kinds})
@@ -366,7 +386,7 @@ class AgentsInput(
     RootModel[
         Annotated[
             Annotated[DiagonalAgents, Tag("diagonal")] | Annotated[MatrixAgents, Tag("matrix")],
-            Discriminator(agents_tag),
+            agents_discriminator("diagonal", "matrix"),
         ]
     ]
 ):

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import ConfigDict, Discriminator, Field, Tag, model_validator
+from pydantic import ConfigDict, Field, Tag, model_validator
 
 from .common import (
     DiagonalAgents,
@@ -19,7 +19,7 @@ from .common import (
     MatrixAgents,
     RequestModel,
     Vector,
-    agents_tag,
+    agents_discriminator,
     tag_required,
 )
 
@@ -162,10 +162,10 @@ AnyAgents = Annotated[
     Annotated[DiagonalAgents, Tag("diagonal")]
     | Annotated[MatrixAgents, Tag("matrix")]
     | Annotated[TeamAgents, Tag("team")],
-    Discriminator(agents_tag),
+    agents_discriminator("diagonal", "matrix", "team"),
 ]
 #: the agents of /v1/hierarchical: ``kind`` diagonal or team
 ScalarOrTeamAgents = Annotated[
     Annotated[DiagonalAgents, Tag("diagonal")] | Annotated[TeamAgents, Tag("team")],
-    Discriminator(agents_tag),
+    agents_discriminator("diagonal", "team"),
 ]

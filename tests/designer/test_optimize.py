@@ -604,7 +604,7 @@ def test_time_limit_reaches_clarabel_and_iterates_are_judged_exactly():
         ({"alpha": 0.0}, "alpha must be a positive finite number"),
         ({"max_recentre": -1}, "max_recentre must be a non-negative integer"),
         ({"formation": None}, "the formation vector f is needed"),
-        ({"formation": np.zeros(5)}, "the formation vector is zero"),
+        ({"formation": np.zeros(5)}, "f is the zero vector"),
         ({"forbidden": [(1, 1)]}, "self-loops"),
         ({"eigenvalues": EXAMPLE2_EIG}, "eigenvalues were given without eigenvectors"),
         ({"eigenvectors": np.eye(5)}, "none of the nominal eigenvectors is the formation f"),
