@@ -39,16 +39,19 @@ RULES: list[tuple[str, str]] = [
         "sizes agree",
         r"must have \d+ (entries|rows|columns)|must have \d+ or \d+ columns|must be square"
         r"|must be n×[mn]|one entry per agent|must list|needs at least|must be a list of"
-        r"|got shape|must be \d+ distinct",
+        r"|got shape|must be \d+ distinct|one of each per agent",
     ),
     ("every agent actuated", r"is zero at agent|zero entries at|Ker B"),
     ("independent eigenvectors", r"singular or ill-conditioned"),
     ("nonzero where the paper needs it", r"zero vector|is zero;|nonzero angular rate"),
-    ("fields that go together", r"needs \w+ \(|only with|only for|needs the"),
+    (
+        "fields that go together",
+        r"needs \w+ \(|only with|only for|needs the|does not apply to|applies to",
+    ),
     ("a study's design", r"did not make a Problem 1"),
     (
         "one of two fields",
-        r"not both|give count|homogeneous team|are not indices of models",
+        r"not both|give count|homogeneous team|are not indices of models|or design_id\.",
     ),
 ]
 

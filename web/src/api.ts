@@ -4,7 +4,7 @@ import { createDesignerClient } from "../../clients/generated/typescript/client.
 import type { components } from "../../clients/generated/typescript/schema";
 
 export type S = components["schemas"];
-export type DesignEndpoint = S["SimulateRequest"]["design"]["endpoint"];
+export type DesignEndpoint = NonNullable<S["SimulateRequest"]["design"]>["endpoint"];
 
 const client = createDesignerClient(window.location.origin);
 
