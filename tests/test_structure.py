@@ -22,7 +22,7 @@ WEB_STACK = {"fastapi", "pydantic", "pydantic_settings", "starlette", "uvicorn",
 #: modules allowed over MAX_LINES, and why
 LONG_MODULES = {
     "clients/formation_client/cli.py": "the command line's argparse tree and its four "
-    "commands; 819 lines, within 'about 800'",
+    "commands; 853 lines, within 'about 800'",
 }
 MAX_LINES = 800
 #: cycles that exist and why (each is a lazy import pair; the set may only shrink)

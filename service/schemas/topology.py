@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Any, Literal
 
 from pydantic import ConfigDict, Field
+
+from designer.optimize.certificates import CERTIFICATE_NAMES, DESIGN_CERTIFICATE_NAMES
 
 from ..examples import first_example
 from .common import (
@@ -29,13 +31,11 @@ from .common import (
     VectorOut,
 )
 
-#: the certificates a request may name: designer.optimize.certificates.CERTIFICATE_NAMES
-#: (tests/service check that the two agree)
-CertificateName = Literal["auto", "sparse_gershgorin", "gershgorin", "lyapunov"]
+#: the certificates a request may name, from the registry
+#: (designer.optimize.certificates.CERTIFICATE_NAMES: a new certificate needs no edit here)
+CertificateName: Any = Literal.__getitem__(CERTIFICATE_NAMES)
 #: the certificates of a design (…DESIGN_CERTIFICATE_NAMES: the repair's and the design-only ones)
-DesignCertificateName = Literal[
-    "auto", "sparse_gershgorin", "gershgorin", "lyapunov", "lyapunov_diagonal"
-]
+DesignCertificateName: Any = Literal.__getitem__(DESIGN_CERTIFICATE_NAMES)
 
 __all__ = [
     "PredictRequest",
