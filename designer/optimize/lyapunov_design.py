@@ -38,8 +38,7 @@ from .lyapunov_diagonal import (
     solve_gain_step,
     solve_p_step,
 )
-from .sparse_design import gain_of_entries
-from .sparse_gershgorin import SparseEntries
+from .sparse_design import gain_of_entries, sparse_start
 
 __all__ = ["design_lyapunov_diagonal", "lyapunov_verification", "DENSE_EIGVALS_AGENTS"]
 
@@ -155,24 +154,10 @@ def design_lyapunov_diagonal(
     time_limit: float,
 ) -> FormationDesign:
     """The diagonal-Lyapunov design (see :func:`designer.optimize.design_topology`)."""
-    from ..topologies import gain_from_closed_loop
-
-    assert agents.a is not None and agents.b is not None
     n = formation.size
-    real = not (
-        np.iscomplexobj(agents.a)
-        and np.any(np.imag(agents.a))
-        or np.iscomplexobj(agents.b)
-        and np.any(np.imag(agents.b))
-        or np.any(formation.imag)
-    )
-    a = np.real(agents.a).astype(np.float64) if real else np.asarray(agents.a, np.complex128)
-    b = np.real(agents.b).astype(np.float64) if real else np.asarray(agents.b, np.complex128)
-    f_check = formation.real.astype(np.complex128) if real else formation
-    F0 = sp.csr_array(gain_from_closed_loop(agents, start_loop))
-    F0 = sp.csr_array(F0.real) if real else sp.csr_array(F0.astype(np.complex128))
-    followers = np.flatnonzero(np.arange(n) != root)
-    entries = SparseEntries.build(n, followers, sources, targets, f_model, complex_model=not real)
+    start = sparse_start(agents, formation, f_model, sources, targets, root, start_loop)
+    real, a, b, f_check, F0 = start.real, start.a, start.b, start.f_check, start.F0
+    entries = start.entries
     pairs = pair_structure(entries, root)
     start_norm = _fro(F0)
     budget = max_gain if max_gain is not None else start_norm

@@ -11,7 +11,7 @@ is then the one returned.
 
 from __future__ import annotations
 
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -143,6 +143,51 @@ def _fro(F: sp.csr_array) -> float:
     return float(spla.norm(F)) if F.nnz else 0.0
 
 
+@dataclass(frozen=True)
+class SparseStart:
+    """What both sparse designs start from: the data in real arithmetic when it is real, the
+    spanning-tree start's gain, and the allowed entries of the model."""
+
+    real: bool
+    a: np.ndarray
+    b: np.ndarray
+    f_check: np.ndarray
+    F0: sp.csr_array
+    followers: np.ndarray
+    entries: SparseEntries
+
+
+def sparse_start(
+    agents: Agents,
+    formation: np.ndarray,
+    f_model: np.ndarray,
+    sources: np.ndarray,
+    targets: np.ndarray,
+    root: int,
+    start_loop: Any,
+) -> SparseStart:
+    """The common set-up of :func:`design_sparse` and the diagonal-Lyapunov design."""
+    from ..topologies import gain_from_closed_loop
+
+    assert agents.a is not None and agents.b is not None
+    n = formation.size
+    real = not (
+        np.iscomplexobj(agents.a)
+        and np.any(np.imag(agents.a))
+        or np.iscomplexobj(agents.b)
+        and np.any(np.imag(agents.b))
+        or np.any(formation.imag)
+    )
+    a = np.real(agents.a).astype(np.float64) if real else np.asarray(agents.a, np.complex128)
+    b = np.real(agents.b).astype(np.float64) if real else np.asarray(agents.b, np.complex128)
+    f_check = formation.real.astype(np.complex128) if real else formation
+    F0 = sp.csr_array(gain_from_closed_loop(agents, start_loop))
+    F0 = sp.csr_array(F0.real) if real else sp.csr_array(F0.astype(np.complex128))
+    followers = np.flatnonzero(np.arange(n) != root)
+    entries = SparseEntries.build(n, followers, sources, targets, f_model, complex_model=not real)
+    return SparseStart(real, a, b, f_check, F0, followers, entries)
+
+
 def design_sparse(
     agents: Agents,
     formation: np.ndarray,
@@ -165,24 +210,10 @@ def design_sparse(
     max_iter: int | None = None,
 ) -> FormationDesign:
     """The sparse design (see :func:`designer.optimize.design_topology`)."""
-    from ..topologies import gain_from_closed_loop
-
-    assert agents.a is not None and agents.b is not None
     n = formation.size
-    real = not (
-        np.iscomplexobj(agents.a)
-        and np.any(np.imag(agents.a))
-        or np.iscomplexobj(agents.b)
-        and np.any(np.imag(agents.b))
-        or np.any(formation.imag)
-    )
-    a = np.real(agents.a).astype(np.float64) if real else np.asarray(agents.a, np.complex128)
-    b = np.real(agents.b).astype(np.float64) if real else np.asarray(agents.b, np.complex128)
-    f_check = formation.real.astype(np.complex128) if real else formation
-    F0 = sp.csr_array(gain_from_closed_loop(agents, start_loop))
-    F0 = sp.csr_array(F0.real) if real else sp.csr_array(F0.astype(np.complex128))
-    followers = np.flatnonzero(np.arange(n) != root)
-    entries = SparseEntries.build(n, followers, sources, targets, f_model, complex_model=not real)
+    start = sparse_start(agents, formation, f_model, sources, targets, root, start_loop)
+    real, a, b, f_check, F0 = start.real, start.a, start.b, start.f_check, start.F0
+    followers, entries = start.followers, start.entries
     scale: ScalingState = depth_scaling(f_model, depth, root)
     start_norm = _fro(F0)
     budget = max_gain if max_gain is not None else start_norm
