@@ -31,6 +31,7 @@ __all__ = [
     "sparse_problem1_verification",
     "certified_disc_rate",
     "rightmost_eigenvalues",
+    "arnoldi_contradicts",
     "diagonal_closed_loop",
     "sparse_rounding_bound",
 ]
@@ -546,6 +547,21 @@ def rightmost_eigenvalues(
     return np.asarray(lam[np.argsort(-lam.real)])
 
 
+def arnoldi_contradicts(lam: np.ndarray | None, rate: float, messages: list[str]) -> bool:
+    """Whether the Arnoldi eigen-check ``lam`` (None: it did not converge) contradicts the
+    certified ``rate``; what it found goes into ``messages``."""
+    if lam is None:
+        messages.append("shift-invert Arnoldi did not converge: no independent eigen-check")
+        return False
+    if lam.size and rate > 0 and lam.real.max() > -rate * (1 - EIGEN_CHECK_SLACK):
+        messages.append(
+            f"an eigenvalue {lam[0]:.6g} lies right of the certified −{rate:.6g}: the "
+            "certificate is contradicted, convergence not certified"
+        )
+        return True
+    return False
+
+
 def sparse_problem1_verification(
     a: np.ndarray,
     b: np.ndarray,
@@ -603,14 +619,7 @@ def sparse_problem1_verification(
     contradicted = False
     if arnoldi and n <= SPARSE_EIGS_AGENTS:
         lam = rightmost_eigenvalues(M, root, scale=scale)
-        if lam is None:
-            messages.append("shift-invert Arnoldi did not converge: no independent eigen-check")
-        elif lam.size and rate > 0 and lam.real.max() > -rate * (1 - EIGEN_CHECK_SLACK):
-            messages.append(
-                f"an eigenvalue {lam[0]:.6g} lies right of the certified −{rate:.6g}: the "
-                "certificate is contradicted, convergence not certified"
-            )
-            contradicted = True
+        contradicted = arnoldi_contradicts(lam, rate, messages)
     converges = bool(holds_formation and rate > 0 and not contradicted)
     verification = Verification(
         converges=converges,

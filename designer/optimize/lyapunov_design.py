@@ -24,8 +24,8 @@ from ..design import Agents, FormationDesign, SolverStats, Verification
 from ..graph import graph_of
 from ..verification import (
     DENSE_CHECK_AGENTS,
-    EIGEN_CHECK_SLACK,
     SPARSE_EIGS_AGENTS,
+    arnoldi_contradicts,
     diagonal_closed_loop,
     problem1_verification,
     rightmost_eigenvalues,
@@ -112,14 +112,7 @@ def lyapunov_verification(
         lam = lam[np.argsort(-lam.real)]
     elif DENSE_EIGVALS_AGENTS < n <= SPARSE_EIGS_AGENTS:
         lam = rightmost_eigenvalues(M, state.root)
-        if lam is None:
-            messages.append("shift-invert Arnoldi did not converge: no independent eigen-check")
-        elif lam.size and rate > 0 and lam.real.max() > -rate * (1 - EIGEN_CHECK_SLACK):
-            messages.append(
-                f"an eigenvalue {lam[0]:.6g} lies right of the certified −{rate:.6g}: the "
-                "certificate is contradicted, convergence not certified"
-            )
-            contradicted = True
+        contradicted = arnoldi_contradicts(lam, rate, messages)
     converges = bool(holds_formation and rate > 0 and not contradicted)
     verification = Verification(
         converges=converges,
