@@ -8,22 +8,16 @@ hand-written client, the generated Python client and the TypeScript client.
 from __future__ import annotations
 
 import contextlib
-import os
-import socket
-import subprocess
-import sys
-import tempfile
-import time
 from collections.abc import Iterator
 from pathlib import Path
 
-import httpx
 import pytest
 from fastapi.testclient import TestClient
 
 from formation_client import DesignerClient
 from service.main import create_app
 from service.settings import Settings
+from tests.live_server import uvicorn_on_free_port
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -67,57 +61,9 @@ API_KEYS = ("k-2f9c81", "k-77ab03")
 
 @contextlib.contextmanager
 def _uvicorn(**env_overrides: str) -> Iterator[str]:
-    """Serve ``service.main:app`` with uvicorn on a free loopback port; yields its base URL.
-
-    The server sees none of this process's ``FORMATION_*`` variables, only
-    ``env_overrides``.
-    """
-    sock = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
-    sock.bind(("127.0.0.1", 0))
-    sock.listen(64)
-    port = sock.getsockname()[1]
-    env = {k: v for k, v in os.environ.items() if not k.startswith("FORMATION_")}
-    # jobs kept in a folder of this run, never in the work tree
-    data = tempfile.TemporaryDirectory()
-    env["FORMATION_DATA_DIR"] = data.name
-    env.update(env_overrides)
-    proc = subprocess.Popen(
-        [
-            sys.executable,
-            "-m",
-            "uvicorn",
-            "service.main:app",
-            "--fd",
-            str(sock.fileno()),
-            "--log-level",
-            "warning",
-        ],
-        cwd=ROOT,
-        env=env,
-        pass_fds=[sock.fileno()],
-    )
-    base = f"http://127.0.0.1:{port}"
-    try:
-        deadline = time.monotonic() + 60
-        while True:
-            try:
-                if httpx.get(f"{base}/health", timeout=2).status_code == 200:
-                    break
-            except httpx.TransportError:
-                pass
-            assert proc.poll() is None, "uvicorn exited during start-up"
-            assert time.monotonic() < deadline, "uvicorn did not come up within 60 s"
-            time.sleep(0.1)
+    """Serve ``service.main:app`` with uvicorn on a free loopback port; yields its base URL."""
+    with uvicorn_on_free_port(env_overrides, start_timeout=60) as (base, _pid):
         yield base
-    finally:
-        proc.terminate()
-        try:
-            proc.wait(timeout=15)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait()
-        sock.close()
-        data.cleanup()
 
 
 @pytest.fixture(scope="session")

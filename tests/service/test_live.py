@@ -15,9 +15,6 @@ from __future__ import annotations
 import base64
 import io
 import os
-import socket
-import subprocess
-import sys
 import threading
 import time
 from collections.abc import Iterator
@@ -28,6 +25,8 @@ import numpy as np
 import orjson
 import pytest
 
+from tests.live_server import uvicorn_on_free_port
+
 ROOT = Path(__file__).resolve().parents[2]
 
 pytestmark = [pytest.mark.live, pytest.mark.slow]
@@ -36,47 +35,8 @@ pytestmark = [pytest.mark.live, pytest.mark.slow]
 @pytest.fixture(scope="module")
 def live() -> Iterator[tuple[str, int]]:
     """The base URL and the pid of a uvicorn (one worker: the pid is the serving process)."""
-    sock = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
-    sock.bind(("127.0.0.1", 0))  # the kernel picks a free port; uvicorn serves this socket
-    sock.listen(64)
-    port = sock.getsockname()[1]
-    env = {k: v for k, v in os.environ.items() if not k.startswith("FORMATION_")}
-    proc = subprocess.Popen(
-        [
-            sys.executable,
-            "-m",
-            "uvicorn",
-            "service.main:app",
-            "--fd",
-            str(sock.fileno()),
-            "--log-level",
-            "warning",
-        ],
-        cwd=ROOT,
-        env=env,
-        pass_fds=[sock.fileno()],
-    )
-    base = f"http://127.0.0.1:{port}"
-    try:
-        deadline = time.monotonic() + 60
-        while True:
-            try:
-                if httpx.get(f"{base}/health", timeout=2).status_code == 200:
-                    break
-            except httpx.TransportError:
-                pass
-            assert proc.poll() is None, "uvicorn exited during start-up"
-            assert time.monotonic() < deadline, "uvicorn did not come up"
-            time.sleep(0.1)
-        yield base, proc.pid
-    finally:
-        proc.terminate()
-        try:
-            proc.wait(timeout=15)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait()
-        sock.close()
+    with uvicorn_on_free_port(start_timeout=60) as live:
+        yield live
 
 
 def test_real_server_answers_over_a_socket(server):

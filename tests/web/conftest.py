@@ -9,18 +9,14 @@ Screenshots of each state go to ``tests/web/results/`` (ignored by git).
 
 from __future__ import annotations
 
-import os
 import shutil
-import socket
-import subprocess
-import sys
-import time
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
-import httpx
 import pytest
+
+from tests.live_server import uvicorn_on_free_port
 
 ROOT = Path(__file__).resolve().parents[2]
 RESULTS = Path(__file__).resolve().parent / "results"
@@ -66,37 +62,8 @@ def pytest_report_header(config: pytest.Config) -> str:
 
 def serve(env_extra: dict[str, str]) -> Iterator[str]:
     """A uvicorn on a free loopback port (the kernel picks it); yields its base URL."""
-    sock = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
-    sock.bind(("127.0.0.1", 0))
-    sock.listen(64)
-    port = sock.getsockname()[1]
-    env = {k: v for k, v in os.environ.items() if not k.startswith("FORMATION_")}
-    env.update(env_extra)
-    cmd = [sys.executable, "-m", "uvicorn", "service.main:app", "--fd", str(sock.fileno())]
-    proc = subprocess.Popen(
-        [*cmd, "--log-level", "warning"], cwd=ROOT, env=env, pass_fds=[sock.fileno()]
-    )
-    base = f"http://127.0.0.1:{port}"
-    try:
-        deadline = time.monotonic() + 90
-        while True:
-            try:
-                if httpx.get(f"{base}/health", timeout=2).status_code == 200:
-                    break
-            except httpx.TransportError:
-                pass
-            assert proc.poll() is None, "uvicorn exited during start-up"
-            assert time.monotonic() < deadline, "uvicorn did not come up"
-            time.sleep(0.2)
+    with uvicorn_on_free_port(env_extra) as (base, _pid):
         yield base
-    finally:
-        proc.terminate()
-        try:
-            proc.wait(timeout=15)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait()
-        sock.close()
 
 
 @pytest.fixture(scope="session")
