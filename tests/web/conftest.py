@@ -76,7 +76,10 @@ def keyed_server() -> Iterator[str]:
     yield from serve({"FORMATION_API_KEYS": "page-test-key"})
 
 
-@pytest.fixture(scope="session")
+# package scope: Playwright's sync API runs an event loop in this thread while it is open,
+# and any later test's asyncio.run would fail ("cannot be called from a running event
+# loop"), so the browser closes when the tests of this folder are done
+@pytest.fixture(scope="package")
 def browser() -> Iterator[Any]:
     if SKIP_REASON:
         pytest.skip(f"browser tests skipped: {SKIP_REASON}")
