@@ -10,7 +10,10 @@ import atexit
 import os
 import shutil
 import tempfile
+from collections.abc import Iterator
 
+import orjson
+import pytest
 from hypothesis import HealthCheck, settings
 
 settings.register_profile(
@@ -28,3 +31,19 @@ if "FORMATION_DATA_DIR" not in os.environ:
     _data = tempfile.mkdtemp(prefix="formation-test-data-")
     os.environ["FORMATION_DATA_DIR"] = _data
     atexit.register(shutil.rmtree, _data, ignore_errors=True)
+
+
+@pytest.fixture(autouse=True)
+def _examples_stay_unchanged() -> Iterator[None]:
+    """Fail the test that changes a shared example body in place (copy it first).
+
+    The paper's examples are module-level data that later tests send as they are; a test
+    that edits one changes what every later test sends (and can compare a request with
+    itself).
+    """
+    from service.examples import EXAMPLES
+
+    before = orjson.dumps([(e.name, e.body) for e in EXAMPLES])
+    yield
+    after = orjson.dumps([(e.name, e.body) for e in EXAMPLES])
+    assert after == before, "this test changed a body of service.examples.EXAMPLES in place"

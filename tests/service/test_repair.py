@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import copy
+
 import numpy as np
 
 from service.examples import EXAMPLES
@@ -11,7 +13,7 @@ from .helpers import decode
 
 
 def _example2():
-    return next(e for e in EXAMPLES if e.name == "repair_example2").body
+    return copy.deepcopy(next(e for e in EXAMPLES if e.name == "repair_example2").body)
 
 
 def test_example2_repair_to_four_digits(client):
