@@ -408,7 +408,7 @@ def _affine_map_body(m: Any, encoding: wire.Encoding) -> dict[str, Any] | None:
     if m is None:
         return None
     return {
-        "linear": wire.encode_real(m.linear, encoding),
+        "linear": wire.encode_real_tagged(m.linear, encoding),
         "translation": wire.encode_real(m.translation, encoding),
         "singular_values": wire.encode_real(m.singular_values, encoding),
         "is_similarity": m.is_similarity,
@@ -429,7 +429,7 @@ def affine_body(result: Any, body: Any, settings: Settings) -> dict[str, Any]:
         tr = result.trajectory
         trajectory = {
             "times": wire.encode_real(tr.times, enc),
-            "positions": wire.encode_real(tr.states, enc),
+            "positions": wire.encode_real_tagged(tr.states, enc),
             "final_distance": tr.final_distance,
             "target_distance": tr.target_distance,
             "method": tr.method,
@@ -439,16 +439,16 @@ def affine_body(result: Any, body: Any, settings: Settings) -> dict[str, Any]:
         "dimension": design.dimension,
         "leaders": design.plan.leaders.tolist(),
         "order": design.plan.order.tolist(),
-        "anchors": wire.encode_index(design.plan.anchors, enc),
-        "weights": wire.encode_real(design.plan.weights, enc),
+        "anchors": wire.encode_index(design.plan.anchors),  # rows of integers, always
+        "weights": wire.encode_real_tagged(design.plan.weights, enc),
         "eigenvalues": wire.encode_real(design.eigenvalues, enc),
         "closed_loop": wire.encode_matrix(design.closed_loop, **matrix),
         "gain": wire.encode_matrix(design.gain, **matrix),
-        "offset": wire.encode_real(design.offset, enc),
-        "targets": None if design.targets is None else wire.encode_real(design.targets, enc),
+        "offset": wire.encode_real_tagged(design.offset, enc),
+        "targets": None if design.targets is None else wire.encode_real_tagged(design.targets, enc),
         "target_map": _affine_map_body(design.target_map, enc),
         "predicted_map": _affine_map_body(result.predicted, enc),
-        "limit": None if limit is None else wire.encode_real(limit, enc),
+        "limit": None if limit is None else wire.encode_real_tagged(limit, enc),
         "verification": {
             "converges": v.converges,
             "kernel_residual": v.kernel_residual,

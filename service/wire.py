@@ -608,6 +608,19 @@ def encode_real(arr: Any, encoding: Encoding = "json") -> Any:
     return encode_binary(a, "float64") if encoding == "base64" else _json_numbers(a)
 
 
+def encode_real_tagged(arr: Any, encoding: Encoding = "json") -> dict[str, Any]:
+    """A real array as an object tagged by ``format``: ``{format: dense, re}`` or binary.
+
+    Answers use it for real matrices (and stacks of them): client generators cannot
+    tell a plain nested list from an object in a union (typescript-fetch reads every
+    such answer as the object), but they can read a tag.
+    """
+    a = np.asarray(arr, dtype=np.float64)
+    if encoding == "base64":
+        return {"format": "binary", **encode_binary(a, "float64")}
+    return {"format": "dense", "re": _json_numbers(a)}
+
+
 def encode_index(arr: Any, encoding: Encoding = "json") -> Any:
     """An integer array: a JSON list, or int64 binary."""
     a = np.asarray(arr, dtype=np.int64)

@@ -2,15 +2,14 @@
 
 from __future__ import annotations
 
-from typing import Annotated, Any
+from typing import Annotated, Any, Literal
 
 import numpy as np
-from pydantic import ConfigDict, Field, PlainValidator, RootModel, ValidationInfo
+from pydantic import BaseModel, ConfigDict, Field, PlainValidator, RootModel, ValidationInfo
 
 from .. import wire
 from ..examples import first_example
 from .common import (
-    BinaryArray,
     DiagonalAgents,
     EdgeRef,
     EncodingField,
@@ -25,20 +24,64 @@ from .common import (
     ResponseModel,
     TolField,
 )
+from .forms import discriminated
 
 __all__ = ["AffineRequest", "AffineResponse", "AffinePose", "AffineSimulate"]
 
 
-class RealMatrixOut(RootModel[list[list[float]] | BinaryArray]):
-    """A real matrix: rows of numbers, or the float64 binary form."""
+class RealDenseOut(BaseModel):
+    """A real matrix as an object: ``format: dense`` and its rows ``re``."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    format: Literal["dense"] = Field(description="Always `dense`.")
+    re: list[list[float]] = Field(description="The rows.")
 
 
-class IndexMatrixOut(RootModel[list[list[int]] | BinaryArray]):
-    """An integer matrix: rows of integers, or the int64 binary form."""
+class RealBinaryOut(BaseModel):
+    """A real array in binary form, tagged ``format: binary`` (float64; see BinaryArray)."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    format: Literal["binary"] = Field(description="Always `binary`.")
+    dtype: Literal["float64"] = Field(description="Element type: float64 (8 bytes).")
+    shape: list[int] = Field(description="Array shape.")
+    base64: str = Field(description="The raw little-endian bytes in C order, base64-encoded.")
 
 
-class RealArrayOut(RootModel[list[Any] | BinaryArray]):
-    """A real array of any rank: nested lists of numbers, or the float64 binary form."""
+# The answers' real matrices are objects tagged by ``format`` (as the complex ones are):
+# a union of a plain nested list and an object is what client generators misread
+# (typescript-fetch turned every plain answer into an empty binary object).
+_REAL_TAGS = discriminated("format", {"dense": "RealDenseOut", "binary": "RealBinaryOut"})
+
+
+class RealMatrixOut(
+    RootModel[Annotated[RealDenseOut | RealBinaryOut, Field(discriminator="format")]]
+):
+    """A real matrix: ``{format: dense, re: rows}`` or ``{format: binary}`` (float64)."""
+
+    model_config = ConfigDict(json_schema_extra=_REAL_TAGS)
+
+
+class RealStackDenseOut(BaseModel):
+    """Real matrices one after another: ``format: dense`` and ``re[k]``, the k-th matrix."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    format: Literal["dense"] = Field(description="Always `dense`.")
+    re: list[list[list[float]]] = Field(description="re[k][i]: row i of matrix k.")
+
+
+class RealStackOut(
+    RootModel[Annotated[RealStackDenseOut | RealBinaryOut, Field(discriminator="format")]]
+):
+    """Real matrices one after another (a 3-D array), dense or binary (float64)."""
+
+    model_config = ConfigDict(
+        json_schema_extra=discriminated(
+            "format", {"dense": "RealStackDenseOut", "binary": "RealBinaryOut"}
+        )
+    )
 
 
 def _real_matrix(value: Any, info: ValidationInfo) -> np.ndarray:
@@ -176,7 +219,7 @@ class AffineTrajectoryOut(ResponseModel):
     """Exact positions over time (``X* + e^{Mt}(X(0) − X*)``)."""
 
     times: RealVectorOut = Field(description="Sample times.")
-    positions: RealArrayOut = Field(
+    positions: RealStackOut = Field(
         description="positions[k][i] = agent i at times[k] (T × N × d)."
     )
     final_distance: float = Field(description="max_i ‖Xᵢ(T) − X*ᵢ‖ (absolute).")
@@ -192,7 +235,9 @@ class AffineResponse(ResponseModel):
     dimension: int = Field(description="d (2 or 3).")
     leaders: list[int] = Field(description="The d + 1 leaders (sorted).")
     order: list[int] = Field(description="Leaders first; every follower after its anchors.")
-    anchors: IndexMatrixOut = Field(description="N × (d + 1) anchors, −1 rows for leaders.")
+    anchors: list[list[int]] = Field(
+        description="N × (d + 1) anchors, −1 rows for leaders (rows of integers, always)."
+    )
     weights: RealMatrixOut = Field(description="Barycentric weights αᵢ (rows sum to 1).")
     eigenvalues: RealVectorOut = Field(description="The diagonal of M (its spectrum).")
     closed_loop: MatrixOut = Field(description="M (the same on every axis): Ẋ = M X + C.")

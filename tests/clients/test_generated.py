@@ -114,6 +114,15 @@ def check_answer(name: str, answer: dict[str, Any]) -> None:
         # an affine formation: its kernel within the rounding bound, converging
         assert answer["verification"]["kernel_bound_ratio"] <= 1, name
         assert answer["verification"]["converges"] is True, name
+        # and its real matrices read back as numbers: barycentric weights, one row per
+        # agent, d + 1 per row, each follower's row summing to 1 (a leader's row: −1 anchors)
+        assert answer["weights"]["format"] == "dense", (name, answer["weights"])
+        weights = np.asarray(answer["weights"]["re"], float)
+        anchors = np.asarray(answer["anchors"], int)
+        assert weights.shape == anchors.shape == (len(answer["order"]), answer["dimension"] + 1)
+        followers = np.setdiff1d(np.arange(len(anchors)), answer["leaders"])
+        assert np.all(anchors[answer["leaders"]] == -1) and np.all(anchors[followers] >= 0)
+        np.testing.assert_allclose(weights[followers].sum(axis=1), 1.0, atol=1e-9, err_msg=name)
     elif "verification" in answer:
         assert answer["verification"]["residual"] < 1e-8, name
     if name == "square":

@@ -24,6 +24,8 @@ def decode(value: Any) -> np.ndarray:
         for i, j, re, im in zip(*parts, strict=True):
             out[int(i), int(j)] += re + 1j * im
         return out
+    if isinstance(value, dict) and "im" not in value:  # a real matrix, {format: dense, re}
+        return np.asarray(value["re"], dtype=float)
     if isinstance(value, dict):
         return np.asarray(value["re"], dtype=float) + 1j * np.asarray(value["im"], dtype=float)
     return np.asarray(value, dtype=float)

@@ -714,8 +714,11 @@ export interface components {
          * @description An affine formation design: anchors, closed loop, affine control, verification.
          */
         AffineResponse: {
-            /** @description N × (d + 1) anchors, −1 rows for leaders. */
-            anchors: components["schemas"]["IndexMatrixOut"];
+            /**
+             * Anchors
+             * @description N × (d + 1) anchors, −1 rows for leaders (rows of integers, always).
+             */
+            anchors: number[][];
             /** @description M (the same on every axis): Ẋ = M X + C. */
             closed_loop: components["schemas"]["MatrixOut"];
             /**
@@ -791,7 +794,7 @@ export interface components {
              */
             method: string;
             /** @description positions[k][i] = agent i at times[k] (T × N × d). */
-            positions: components["schemas"]["RealArrayOut"];
+            positions: components["schemas"]["RealStackOut"];
             /**
              * Target Distance
              * @description final_distance / max(1, max_i ‖X*ᵢ‖): relative to the formation's size.
@@ -2886,11 +2889,6 @@ export interface components {
          */
         IndexArrayInput: number[] | components["schemas"]["BinaryVector"];
         /**
-         * IndexMatrixOut
-         * @description An integer matrix: rows of integers, or the int64 binary form.
-         */
-        IndexMatrixOut: number[][] | components["schemas"]["BinaryArray"];
-        /**
          * IntegratorChainModel
          * @description ``order`` integrators in series, the last damped (position: the first state).
          * @example {
@@ -3605,11 +3603,6 @@ export interface components {
          */
         RealArrayInput: number[] | components["schemas"]["BinaryVector"];
         /**
-         * RealArrayOut
-         * @description A real array of any rank: nested lists of numbers, or the float64 binary form.
-         */
-        RealArrayOut: unknown[] | components["schemas"]["BinaryArray"];
-        /**
          * RealBinaryMatrix
          * @description A real matrix in binary form, tagged ``format: binary``.
          */
@@ -3637,10 +3630,53 @@ export interface components {
             shape: number[];
         };
         /**
+         * RealBinaryOut
+         * @description A real array in binary form, tagged ``format: binary`` (float64; see BinaryArray).
+         */
+        RealBinaryOut: {
+            /**
+             * Base64
+             * @description The raw little-endian bytes in C order, base64-encoded.
+             */
+            base64: string;
+            /**
+             * Dtype
+             * @description Element type: float64 (8 bytes).
+             * @constant
+             */
+            dtype: "float64";
+            /**
+             * @description Always `binary`. (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            format: "binary";
+            /**
+             * Shape
+             * @description Array shape.
+             */
+            shape: number[];
+        };
+        /**
          * RealDenseMatrix
          * @description A real matrix as an object: ``format: dense`` and its rows ``re``.
          */
         RealDenseMatrix: {
+            /**
+             * @description Always `dense`. (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            format: "dense";
+            /**
+             * Re
+             * @description The rows.
+             */
+            re: number[][];
+        };
+        /**
+         * RealDenseOut
+         * @description A real matrix as an object: ``format: dense`` and its rows ``re``.
+         */
+        RealDenseOut: {
             /**
              * @description Always `dense`. (enum property replaced by openapi-typescript)
              * @enum {string}
@@ -3664,9 +3700,30 @@ export interface components {
         RealMatrixObject: components["schemas"]["RealDenseMatrix"] | components["schemas"]["RealBinaryMatrix"];
         /**
          * RealMatrixOut
-         * @description A real matrix: rows of numbers, or the float64 binary form.
+         * @description A real matrix: ``{format: dense, re: rows}`` or ``{format: binary}`` (float64).
          */
-        RealMatrixOut: number[][] | components["schemas"]["BinaryArray"];
+        RealMatrixOut: components["schemas"]["RealDenseOut"] | components["schemas"]["RealBinaryOut"];
+        /**
+         * RealStackDenseOut
+         * @description Real matrices one after another: ``format: dense`` and ``re[k]``, the k-th matrix.
+         */
+        RealStackDenseOut: {
+            /**
+             * @description Always `dense`. (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            format: "dense";
+            /**
+             * Re
+             * @description re[k][i]: row i of matrix k.
+             */
+            re: number[][][];
+        };
+        /**
+         * RealStackOut
+         * @description Real matrices one after another (a 3-D array), dense or binary (float64).
+         */
+        RealStackOut: components["schemas"]["RealStackDenseOut"] | components["schemas"]["RealBinaryOut"];
         /**
          * RealVectorInput
          * @description A real vector: a plain array of numbers or the float64 binary form.

@@ -94,7 +94,10 @@ from .problem import Problem
 from .projected_column_out import ProjectedColumnOut
 from .real_binary_matrix import RealBinaryMatrix
 from .real_binary_matrix_dtype import RealBinaryMatrixDtype
+from .real_binary_out import RealBinaryOut
 from .real_dense_matrix import RealDenseMatrix
+from .real_dense_out import RealDenseOut
+from .real_stack_dense_out import RealStackDenseOut
 from .repair_request import RepairRequest
 from .repair_request_certificate import RepairRequestCertificate
 from .repair_request_encoding import RepairRequestEncoding
@@ -226,7 +229,10 @@ __all__ = (
     "ProjectedColumnOut",
     "RealBinaryMatrix",
     "RealBinaryMatrixDtype",
+    "RealBinaryOut",
     "RealDenseMatrix",
+    "RealDenseOut",
+    "RealStackDenseOut",
     "RepairRequest",
     "RepairRequestCertificate",
     "RepairRequestEncoding",

@@ -12,6 +12,8 @@ from typing import cast
 
 if TYPE_CHECKING:
   from ..models.binary_array import BinaryArray
+  from ..models.real_binary_out import RealBinaryOut
+  from ..models.real_dense_out import RealDenseOut
 
 
 
@@ -28,7 +30,8 @@ class AffineMapOut:
         Attributes:
             description (str): What the image is, in words.
             is_similarity (bool): A rotated (or reflected), scaled, translated copy.
-            linear (BinaryArray | list[list[float]]): A real matrix: rows of numbers, or the float64 binary form.
+            linear (RealBinaryOut | RealDenseOut): A real matrix: ``{format: dense, re: rows}`` or ``{format: binary}``
+                (float64).
             reflection (bool): det G < 0.
             scale (float): Mean singular value of G (s for a similarity).
             singular_values (BinaryArray | list[float]): A real vector: a JSON list, or float64 binary when asked.
@@ -37,7 +40,7 @@ class AffineMapOut:
 
     description: str
     is_similarity: bool
-    linear: BinaryArray | list[list[float]]
+    linear: RealBinaryOut | RealDenseOut
     reflection: bool
     scale: float
     singular_values: BinaryArray | list[float]
@@ -49,20 +52,15 @@ class AffineMapOut:
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.binary_array import BinaryArray # noqa: PLC0415
+        from ..models.real_binary_out import RealBinaryOut # noqa: PLC0415
+        from ..models.real_dense_out import RealDenseOut # noqa: PLC0415
         description = self.description
 
         is_similarity = self.is_similarity
 
-        linear: dict[str, Any] | list[list[float]]
-        if isinstance(self.linear, list):
-            linear = []
-            for componentsschemas_real_matrix_out_type_0_item_data in self.linear:
-                componentsschemas_real_matrix_out_type_0_item = componentsschemas_real_matrix_out_type_0_item_data
-
-
-                linear.append(componentsschemas_real_matrix_out_type_0_item)
-
-
+        linear: dict[str, Any]
+        if isinstance(self.linear, RealDenseOut):
+            linear = self.linear.to_dict()
         else:
             linear = self.linear.to_dict()
 
@@ -109,28 +107,27 @@ class AffineMapOut:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.binary_array import BinaryArray # noqa: PLC0415
+        from ..models.real_binary_out import RealBinaryOut # noqa: PLC0415
+        from ..models.real_dense_out import RealDenseOut # noqa: PLC0415
         d = dict(src_dict)
         description = d.pop("description")
 
         is_similarity = d.pop("is_similarity")
 
-        def _parse_linear(data: object) -> BinaryArray | list[list[float]]:
+        def _parse_linear(data: object) -> RealBinaryOut | RealDenseOut:
             try:
-                if not isinstance(data, list):
+                if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_real_matrix_out_type_0 = []
-                _componentsschemas_real_matrix_out_type_0 = data
-                for componentsschemas_real_matrix_out_type_0_item_data in (_componentsschemas_real_matrix_out_type_0):
-                    componentsschemas_real_matrix_out_type_0_item = cast(list[float], componentsschemas_real_matrix_out_type_0_item_data)
+                componentsschemas_real_matrix_out_type_0 = RealDenseOut.from_dict(data)
 
-                    componentsschemas_real_matrix_out_type_0.append(componentsschemas_real_matrix_out_type_0_item)
+
 
                 return componentsschemas_real_matrix_out_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_real_matrix_out_type_1 = BinaryArray.from_dict(data)
+            componentsschemas_real_matrix_out_type_1 = RealBinaryOut.from_dict(data)
 
 
 

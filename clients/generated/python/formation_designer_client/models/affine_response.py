@@ -17,6 +17,8 @@ if TYPE_CHECKING:
   from ..models.binary_array import BinaryArray
   from ..models.binary_matrix import BinaryMatrix
   from ..models.dense_matrix import DenseMatrix
+  from ..models.real_binary_out import RealBinaryOut
+  from ..models.real_dense_out import RealDenseOut
   from ..models.sparse_matrix import SparseMatrix
 
 
@@ -32,7 +34,7 @@ class AffineResponse:
     """ An affine formation design: anchors, closed loop, affine control, verification.
 
         Attributes:
-            anchors (BinaryArray | list[list[int]]): An integer matrix: rows of integers, or the int64 binary form.
+            anchors (list[list[int]]): N × (d + 1) anchors, −1 rows for leaders (rows of integers, always).
             closed_loop (BinaryMatrix | DenseMatrix | SparseMatrix): A complex matrix: {format: dense}, {format: coo} or
                 {format: binary} (complex128).
             dimension (int): d (2 or 3).
@@ -40,32 +42,34 @@ class AffineResponse:
             gain (BinaryMatrix | DenseMatrix | SparseMatrix): A complex matrix: {format: dense}, {format: coo} or {format:
                 binary} (complex128).
             leaders (list[int]): The d + 1 leaders (sorted).
-            limit (BinaryArray | list[list[float]] | None): X(∞) (N × d), when it can be predicted.
-            offset (BinaryArray | list[list[float]]): A real matrix: rows of numbers, or the float64 binary form.
+            limit (None | RealBinaryOut | RealDenseOut): X(∞) (N × d), when it can be predicted.
+            offset (RealBinaryOut | RealDenseOut): A real matrix: ``{format: dense, re: rows}`` or ``{format: binary}``
+                (float64).
             order (list[int]): Leaders first; every follower after its anchors.
             predicted_map (AffineMapOut | None): The limit's map from P for `initial_positions` (pinned: target_map).
             target_map (AffineMapOut | None): Pinned: the limit's map from P.
-            targets (BinaryArray | list[list[float]] | None): Pinned leaders' targets, leaders' order.
+            targets (None | RealBinaryOut | RealDenseOut): Pinned leaders' targets, leaders' order.
             trajectory (AffineTrajectoryOut | None): With `simulate`.
             verification (AffineVerificationOut): What was checked on the returned closed loop (docs/affine.md).
-            weights (BinaryArray | list[list[float]]): A real matrix: rows of numbers, or the float64 binary form.
+            weights (RealBinaryOut | RealDenseOut): A real matrix: ``{format: dense, re: rows}`` or ``{format: binary}``
+                (float64).
      """
 
-    anchors: BinaryArray | list[list[int]]
+    anchors: list[list[int]]
     closed_loop: BinaryMatrix | DenseMatrix | SparseMatrix
     dimension: int
     eigenvalues: BinaryArray | list[float]
     gain: BinaryMatrix | DenseMatrix | SparseMatrix
     leaders: list[int]
-    limit: BinaryArray | list[list[float]] | None
-    offset: BinaryArray | list[list[float]]
+    limit: None | RealBinaryOut | RealDenseOut
+    offset: RealBinaryOut | RealDenseOut
     order: list[int]
     predicted_map: AffineMapOut | None
     target_map: AffineMapOut | None
-    targets: BinaryArray | list[list[float]] | None
+    targets: None | RealBinaryOut | RealDenseOut
     trajectory: AffineTrajectoryOut | None
     verification: AffineVerificationOut
-    weights: BinaryArray | list[list[float]]
+    weights: RealBinaryOut | RealDenseOut
 
 
 
@@ -78,19 +82,16 @@ class AffineResponse:
         from ..models.binary_array import BinaryArray # noqa: PLC0415
         from ..models.binary_matrix import BinaryMatrix # noqa: PLC0415
         from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
+        from ..models.real_binary_out import RealBinaryOut # noqa: PLC0415
+        from ..models.real_dense_out import RealDenseOut # noqa: PLC0415
         from ..models.sparse_matrix import SparseMatrix # noqa: PLC0415
-        anchors: dict[str, Any] | list[list[int]]
-        if isinstance(self.anchors, list):
-            anchors = []
-            for componentsschemas_index_matrix_out_type_0_item_data in self.anchors:
-                componentsschemas_index_matrix_out_type_0_item = componentsschemas_index_matrix_out_type_0_item_data
+        anchors = []
+        for anchors_item_data in self.anchors:
+            anchors_item = anchors_item_data
 
 
-                anchors.append(componentsschemas_index_matrix_out_type_0_item)
+            anchors.append(anchors_item)
 
-
-        else:
-            anchors = self.anchors.to_dict()
 
 
         closed_loop: dict[str, Any]
@@ -126,31 +127,17 @@ class AffineResponse:
 
 
 
-        limit: dict[str, Any] | list[list[float]] | None
-        if isinstance(self.limit, list):
-            limit = []
-            for componentsschemas_real_matrix_out_type_0_item_data in self.limit:
-                componentsschemas_real_matrix_out_type_0_item = componentsschemas_real_matrix_out_type_0_item_data
-
-
-                limit.append(componentsschemas_real_matrix_out_type_0_item)
-
-
-        elif isinstance(self.limit, BinaryArray):
+        limit: dict[str, Any] | None
+        if isinstance(self.limit, RealDenseOut):
+            limit = self.limit.to_dict()
+        elif isinstance(self.limit, RealBinaryOut):
             limit = self.limit.to_dict()
         else:
             limit = self.limit
 
-        offset: dict[str, Any] | list[list[float]]
-        if isinstance(self.offset, list):
-            offset = []
-            for componentsschemas_real_matrix_out_type_0_item_data in self.offset:
-                componentsschemas_real_matrix_out_type_0_item = componentsschemas_real_matrix_out_type_0_item_data
-
-
-                offset.append(componentsschemas_real_matrix_out_type_0_item)
-
-
+        offset: dict[str, Any]
+        if isinstance(self.offset, RealDenseOut):
+            offset = self.offset.to_dict()
         else:
             offset = self.offset.to_dict()
 
@@ -171,17 +158,10 @@ class AffineResponse:
         else:
             target_map = self.target_map
 
-        targets: dict[str, Any] | list[list[float]] | None
-        if isinstance(self.targets, list):
-            targets = []
-            for componentsschemas_real_matrix_out_type_0_item_data in self.targets:
-                componentsschemas_real_matrix_out_type_0_item = componentsschemas_real_matrix_out_type_0_item_data
-
-
-                targets.append(componentsschemas_real_matrix_out_type_0_item)
-
-
-        elif isinstance(self.targets, BinaryArray):
+        targets: dict[str, Any] | None
+        if isinstance(self.targets, RealDenseOut):
+            targets = self.targets.to_dict()
+        elif isinstance(self.targets, RealBinaryOut):
             targets = self.targets.to_dict()
         else:
             targets = self.targets
@@ -194,16 +174,9 @@ class AffineResponse:
 
         verification = self.verification.to_dict()
 
-        weights: dict[str, Any] | list[list[float]]
-        if isinstance(self.weights, list):
-            weights = []
-            for componentsschemas_real_matrix_out_type_0_item_data in self.weights:
-                componentsschemas_real_matrix_out_type_0_item = componentsschemas_real_matrix_out_type_0_item_data
-
-
-                weights.append(componentsschemas_real_matrix_out_type_0_item)
-
-
+        weights: dict[str, Any]
+        if isinstance(self.weights, RealDenseOut):
+            weights = self.weights.to_dict()
         else:
             weights = self.weights.to_dict()
 
@@ -241,31 +214,16 @@ class AffineResponse:
         from ..models.binary_array import BinaryArray # noqa: PLC0415
         from ..models.binary_matrix import BinaryMatrix # noqa: PLC0415
         from ..models.dense_matrix import DenseMatrix # noqa: PLC0415
+        from ..models.real_binary_out import RealBinaryOut # noqa: PLC0415
+        from ..models.real_dense_out import RealDenseOut # noqa: PLC0415
         from ..models.sparse_matrix import SparseMatrix # noqa: PLC0415
         d = dict(src_dict)
-        def _parse_anchors(data: object) -> BinaryArray | list[list[int]]:
-            try:
-                if not isinstance(data, list):
-                    raise TypeError()
-                componentsschemas_index_matrix_out_type_0 = []
-                _componentsschemas_index_matrix_out_type_0 = data
-                for componentsschemas_index_matrix_out_type_0_item_data in (_componentsschemas_index_matrix_out_type_0):
-                    componentsschemas_index_matrix_out_type_0_item = cast(list[int], componentsschemas_index_matrix_out_type_0_item_data)
+        anchors = []
+        _anchors = d.pop("anchors")
+        for anchors_item_data in (_anchors):
+            anchors_item = cast(list[int], anchors_item_data)
 
-                    componentsschemas_index_matrix_out_type_0.append(componentsschemas_index_matrix_out_type_0_item)
-
-                return componentsschemas_index_matrix_out_type_0
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            if not isinstance(data, dict):
-                raise TypeError()
-            componentsschemas_index_matrix_out_type_1 = BinaryArray.from_dict(data)
-
-
-
-            return componentsschemas_index_matrix_out_type_1
-
-        anchors = _parse_anchors(d.pop("anchors"))
+            anchors.append(anchors_item)
 
 
         def _parse_closed_loop(data: object) -> BinaryMatrix | DenseMatrix | SparseMatrix:
@@ -357,18 +315,15 @@ class AffineResponse:
         leaders = cast(list[int], d.pop("leaders"))
 
 
-        def _parse_limit(data: object) -> BinaryArray | list[list[float]] | None:
+        def _parse_limit(data: object) -> None | RealBinaryOut | RealDenseOut:
             if data is None:
                 return data
             try:
-                if not isinstance(data, list):
+                if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_real_matrix_out_type_0 = []
-                _componentsschemas_real_matrix_out_type_0 = data
-                for componentsschemas_real_matrix_out_type_0_item_data in (_componentsschemas_real_matrix_out_type_0):
-                    componentsschemas_real_matrix_out_type_0_item = cast(list[float], componentsschemas_real_matrix_out_type_0_item_data)
+                componentsschemas_real_matrix_out_type_0 = RealDenseOut.from_dict(data)
 
-                    componentsschemas_real_matrix_out_type_0.append(componentsschemas_real_matrix_out_type_0_item)
+
 
                 return componentsschemas_real_matrix_out_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
@@ -376,35 +331,32 @@ class AffineResponse:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_real_matrix_out_type_1 = BinaryArray.from_dict(data)
+                componentsschemas_real_matrix_out_type_1 = RealBinaryOut.from_dict(data)
 
 
 
                 return componentsschemas_real_matrix_out_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(BinaryArray | list[list[float]] | None, data)
+            return cast(None | RealBinaryOut | RealDenseOut, data)
 
         limit = _parse_limit(d.pop("limit"))
 
 
-        def _parse_offset(data: object) -> BinaryArray | list[list[float]]:
+        def _parse_offset(data: object) -> RealBinaryOut | RealDenseOut:
             try:
-                if not isinstance(data, list):
+                if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_real_matrix_out_type_0 = []
-                _componentsschemas_real_matrix_out_type_0 = data
-                for componentsschemas_real_matrix_out_type_0_item_data in (_componentsschemas_real_matrix_out_type_0):
-                    componentsschemas_real_matrix_out_type_0_item = cast(list[float], componentsschemas_real_matrix_out_type_0_item_data)
+                componentsschemas_real_matrix_out_type_0 = RealDenseOut.from_dict(data)
 
-                    componentsschemas_real_matrix_out_type_0.append(componentsschemas_real_matrix_out_type_0_item)
+
 
                 return componentsschemas_real_matrix_out_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_real_matrix_out_type_1 = BinaryArray.from_dict(data)
+            componentsschemas_real_matrix_out_type_1 = RealBinaryOut.from_dict(data)
 
 
 
@@ -452,18 +404,15 @@ class AffineResponse:
         target_map = _parse_target_map(d.pop("target_map"))
 
 
-        def _parse_targets(data: object) -> BinaryArray | list[list[float]] | None:
+        def _parse_targets(data: object) -> None | RealBinaryOut | RealDenseOut:
             if data is None:
                 return data
             try:
-                if not isinstance(data, list):
+                if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_real_matrix_out_type_0 = []
-                _componentsschemas_real_matrix_out_type_0 = data
-                for componentsschemas_real_matrix_out_type_0_item_data in (_componentsschemas_real_matrix_out_type_0):
-                    componentsschemas_real_matrix_out_type_0_item = cast(list[float], componentsschemas_real_matrix_out_type_0_item_data)
+                componentsschemas_real_matrix_out_type_0 = RealDenseOut.from_dict(data)
 
-                    componentsschemas_real_matrix_out_type_0.append(componentsschemas_real_matrix_out_type_0_item)
+
 
                 return componentsschemas_real_matrix_out_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
@@ -471,14 +420,14 @@ class AffineResponse:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_real_matrix_out_type_1 = BinaryArray.from_dict(data)
+                componentsschemas_real_matrix_out_type_1 = RealBinaryOut.from_dict(data)
 
 
 
                 return componentsschemas_real_matrix_out_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(BinaryArray | list[list[float]] | None, data)
+            return cast(None | RealBinaryOut | RealDenseOut, data)
 
         targets = _parse_targets(d.pop("targets"))
 
@@ -506,23 +455,20 @@ class AffineResponse:
 
 
 
-        def _parse_weights(data: object) -> BinaryArray | list[list[float]]:
+        def _parse_weights(data: object) -> RealBinaryOut | RealDenseOut:
             try:
-                if not isinstance(data, list):
+                if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_real_matrix_out_type_0 = []
-                _componentsschemas_real_matrix_out_type_0 = data
-                for componentsschemas_real_matrix_out_type_0_item_data in (_componentsschemas_real_matrix_out_type_0):
-                    componentsschemas_real_matrix_out_type_0_item = cast(list[float], componentsschemas_real_matrix_out_type_0_item_data)
+                componentsschemas_real_matrix_out_type_0 = RealDenseOut.from_dict(data)
 
-                    componentsschemas_real_matrix_out_type_0.append(componentsschemas_real_matrix_out_type_0_item)
+
 
                 return componentsschemas_real_matrix_out_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_real_matrix_out_type_1 = BinaryArray.from_dict(data)
+            componentsschemas_real_matrix_out_type_1 = RealBinaryOut.from_dict(data)
 
 
 

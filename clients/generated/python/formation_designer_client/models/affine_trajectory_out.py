@@ -12,6 +12,8 @@ from typing import cast
 
 if TYPE_CHECKING:
   from ..models.binary_array import BinaryArray
+  from ..models.real_binary_out import RealBinaryOut
+  from ..models.real_stack_dense_out import RealStackDenseOut
 
 
 
@@ -28,15 +30,15 @@ class AffineTrajectoryOut:
         Attributes:
             final_distance (float): max_i ‖Xᵢ(T) − X*ᵢ‖ (absolute).
             method (str): expm_multiply.
-            positions (BinaryArray | list[Any]): A real array of any rank: nested lists of numbers, or the float64 binary
-                form.
+            positions (RealBinaryOut | RealStackDenseOut): Real matrices one after another (a 3-D array), dense or binary
+                (float64).
             target_distance (float): final_distance / max(1, max_i ‖X*ᵢ‖): relative to the formation's size.
             times (BinaryArray | list[float]): A real vector: a JSON list, or float64 binary when asked.
      """
 
     final_distance: float
     method: str
-    positions: BinaryArray | list[Any]
+    positions: RealBinaryOut | RealStackDenseOut
     target_distance: float
     times: BinaryArray | list[float]
 
@@ -46,15 +48,15 @@ class AffineTrajectoryOut:
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.binary_array import BinaryArray # noqa: PLC0415
+        from ..models.real_binary_out import RealBinaryOut # noqa: PLC0415
+        from ..models.real_stack_dense_out import RealStackDenseOut # noqa: PLC0415
         final_distance = self.final_distance
 
         method = self.method
 
-        positions: dict[str, Any] | list[Any]
-        if isinstance(self.positions, list):
-            positions = self.positions
-
-
+        positions: dict[str, Any]
+        if isinstance(self.positions, RealStackDenseOut):
+            positions = self.positions.to_dict()
         else:
             positions = self.positions.to_dict()
 
@@ -88,27 +90,31 @@ class AffineTrajectoryOut:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.binary_array import BinaryArray # noqa: PLC0415
+        from ..models.real_binary_out import RealBinaryOut # noqa: PLC0415
+        from ..models.real_stack_dense_out import RealStackDenseOut # noqa: PLC0415
         d = dict(src_dict)
         final_distance = d.pop("final_distance")
 
         method = d.pop("method")
 
-        def _parse_positions(data: object) -> BinaryArray | list[Any]:
+        def _parse_positions(data: object) -> RealBinaryOut | RealStackDenseOut:
             try:
-                if not isinstance(data, list):
+                if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_real_array_out_type_0 = cast(list[Any], data)
+                componentsschemas_real_stack_out_type_0 = RealStackDenseOut.from_dict(data)
 
-                return componentsschemas_real_array_out_type_0
+
+
+                return componentsschemas_real_stack_out_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_real_array_out_type_1 = BinaryArray.from_dict(data)
+            componentsschemas_real_stack_out_type_1 = RealBinaryOut.from_dict(data)
 
 
 
-            return componentsschemas_real_array_out_type_1
+            return componentsschemas_real_stack_out_type_1
 
         positions = _parse_positions(d.pop("positions"))
 
