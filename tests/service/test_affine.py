@@ -102,3 +102,24 @@ def test_client_method_and_command_line(client, tmp_path) -> None:
     assert main(["design", str(path), "--no-progress"], stdout=out, stderr=err) == 0
     text = out.getvalue()
     assert "affine formation in 3-D: 10 agents" in text and "similar copy" in text
+
+
+def test_binary_answers_read_back_as_the_json_ones(client):
+    """``encoding: base64``: every real matrix (weights, offset, a map's linear part, the
+    trajectory) decodes, in the client and independently, to the JSON answer's numbers."""
+    from formation_client._affine import AffineFormation
+
+    body = _example("octahedron_drones")
+    plain = _post(client, body)
+    binary = _post(client, {**body, "encoding": "base64"})
+    assert plain["weights"]["format"] == "dense" and binary["weights"]["format"] == "binary"
+    for key in ("weights", "offset"):
+        np.testing.assert_array_equal(decode(binary[key]), decode(plain[key]))
+    np.testing.assert_array_equal(
+        decode(binary["trajectory"]["positions"]), decode(plain["trajectory"]["positions"])
+    )
+    a, b = AffineFormation.from_wire(plain), AffineFormation.from_wire(binary)
+    assert a.target_map is not None and b.target_map is not None
+    np.testing.assert_array_equal(a.target_map.linear, b.target_map.linear)
+    np.testing.assert_array_equal(a.weights, b.weights)
+    np.testing.assert_array_equal(a.anchors, b.anchors)
