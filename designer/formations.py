@@ -37,6 +37,7 @@ from .design import FormationDesign, Verification
 from .errors import InvalidInputError
 from .graph import DEFAULT_TOL
 from .jordan import times_jordan
+from .small_closed_forms import small_closed_form
 from .structural_checks import _finite_left, _formation_check, _relative, realize_checked
 
 __all__ = ["formation", "TOPOLOGIES"]
@@ -364,6 +365,9 @@ def formation(
             f"eigenvectors= and block_sizes= apply to topology='custom' only; the {topology} "
             "fixes its own eigenvectors."
         )
+    small = small_closed_form(kind.name, agents, f_vec, eigenvalues, margin, parent, root, tol)
+    if small is not None:  # a clean design of a few diagonal agents, on O(n) vectors
+        return small
     loop = kind.build(f_vec, eigenvalues, margin, parent, root)
     # dense arrays for the checks of a small design, the sparse ones above (the same numbers)
     r = realize_checked(agents, loop.closed_loop)

@@ -59,14 +59,38 @@ def _children_graph(parent: np.ndarray) -> sp.csr_array:
     return sp.csr_array((np.ones(child.size, dtype=np.int8), (parent[child], child)), shape=(n, n))
 
 
+#: up to this many nodes a tree is walked by a plain loop instead of scipy's csgraph, whose
+#: set-up (a sparse adjacency, its validation) costs more than the walk of a small tree
+_SMALL_TREE_N = 64
+
+
+def _small_breadth_first(parent: np.ndarray, root: int) -> np.ndarray:
+    """``breadth_first_order`` from ``root`` along ``parent → child``, children ascending."""
+    children: list[list[int]] = [[] for _ in range(parent.size)]
+    for child, p in enumerate(parent.tolist()):
+        if p >= 0:
+            children[p].append(child)
+    order = [root]
+    seen = {root}
+    for v in order:  # grows while it is walked: a queue
+        for c in children[v]:
+            if c not in seen:
+                seen.add(c)
+                order.append(c)
+    return np.asarray(order, dtype=np.int64)
+
+
 def _topological_order(parent: np.ndarray, root: int) -> np.ndarray:
     """Breadth-first order from the root; every node must be reached (no cycles)."""
     n = parent.size
     if n == 1:
         return np.zeros(1, dtype=np.int64)
-    order = breadth_first_order(
-        _children_graph(parent), root, directed=True, return_predecessors=False
-    )
+    if n <= _SMALL_TREE_N:
+        order = _small_breadth_first(parent, root)
+    else:
+        order = breadth_first_order(
+            _children_graph(parent), root, directed=True, return_predecessors=False
+        )
     if order.size != n:
         reached = np.zeros(n, dtype=bool)
         reached[order] = True
@@ -213,6 +237,8 @@ def _jordan_blocks(
     few repeated values; a plain O(n) loop for many repeated values.
     """
     n = lam.size
+    if n <= _SMALL_TREE_N:
+        return _small_jordan_blocks(parent, order, lam, weights)
     uniq, inverse, counts = _classes(lam, parent)
     if counts.max() == 1:
         return lam.copy(), (1,) * n
@@ -261,6 +287,63 @@ def _jordan_blocks(
     for c, sizes_c in parts.items():
         sizes[start[c] : start[c] + sizes_c.size] = sizes_c
     return block_values.astype(np.complex128), tuple(sizes.tolist())
+
+
+def _small_jordan_blocks(
+    parent: np.ndarray, order: np.ndarray, lam: np.ndarray, weights: np.ndarray
+) -> tuple[np.ndarray, tuple[int, ...]]:
+    """:func:`_jordan_blocks` of a small tree by plain loops: the same rule, the same output.
+
+    The same classes of equal eigenvalues, the same quick exits (node order),
+    the nearest same-valued ancestor along the present edges by walking up
+    (O(n · depth)), heights bottom-up in reverse breadth-first order, blocks
+    grouped by value in order of first appearance from the root.
+    """
+    n = lam.size
+    values = lam.tolist()
+    par = parent.tolist()
+    present = (weights != 0).tolist()
+    classes: dict[complex, int] = {}
+    inverse = [classes.setdefault(x, len(classes)) for x in values]
+    counts = [0] * len(classes)
+    for c in inverse:
+        counts[c] += 1
+    if max(counts) == 1:
+        return lam.copy(), (1,) * n
+    ep = [p if p >= 0 and present[i] else -1 for i, p in enumerate(par)]
+    repeated = [counts[c] > 1 for c in inverse]
+    # the quick exit of _jordan_blocks: every present parent is a root of the effective
+    # forest and of another value (stars, repeated values on siblings)
+    if not any(
+        repeated[i] and p >= 0 and (inverse[p] == inverse[i] or ep[p] >= 0)
+        for i, p in enumerate(ep)
+    ):
+        return lam.copy(), (1,) * n
+    sanc = [-1] * n
+    for i in range(n):
+        if repeated[i]:
+            up = ep[i]
+            while up >= 0 and inverse[up] != inverse[i]:
+                up = ep[up]
+            sanc[i] = up
+    walk = order.tolist()
+    height = [0] * n
+    for v in reversed(walk):  # an ancestor comes before its descendants in the walk
+        up = sanc[v]
+        if up >= 0 and height[v] + 1 > height[up]:
+            height[up] = height[v] + 1
+    first_seen: dict[int, int] = {}
+    for position, v in enumerate(walk):
+        first_seen.setdefault(inverse[v], position)
+    block_values: list[complex] = []
+    sizes: list[int] = []
+    for c in sorted(first_seen, key=first_seen.__getitem__):
+        members = [height[i] for i in range(n) if inverse[i] == c]
+        value = values[inverse.index(c)]
+        part = _partition(np.asarray(members, dtype=np.int64)) if counts[c] > 1 else [1]
+        block_values.extend([value] * len(part))
+        sizes.extend(part)
+    return np.asarray(block_values, dtype=np.complex128), tuple(sizes)
 
 
 def _classes(lam: np.ndarray, parent: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -275,7 +275,12 @@ def test_tree_jordan_blocks_many_repeated_values_and_deep_paths(monkeypatch):
     parent = np.r_[-1, [rng.integers(0, i) for i in range(1, n)]]
     lam = np.r_[0, rng.choice([-1.0, -2.0, -3.0], size=n - 1)]
     f = rng.normal(size=n) + 1j * rng.normal(size=n)
-    fast = tree(f, parent, lam)
+    fast = tree(f, parent, lam)  # the plain loops of a small tree (n ≤ _SMALL_TREE_N)
+    monkeypatch.setattr(T, "_SMALL_TREE_N", 0)
+    vectorised = tree(f, parent, lam)
+    assert fast.block_sizes == vectorised.block_sizes
+    np.testing.assert_array_equal(fast.block_eigenvalues, vectorised.block_eigenvalues)
+    np.testing.assert_array_equal(fast.order, vectorised.order)
     monkeypatch.setattr(T, "_MAX_VECTORISED_VALUES", 0)
     monkeypatch.setattr(T, "_MAX_LEVEL_PASSES", 0)
     slow = tree(f, parent, lam)

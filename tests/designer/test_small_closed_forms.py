@@ -1,0 +1,184 @@
+"""The closed forms of a few diagonal agents on O(n) vectors, against the general path (issue 18).
+
+``designer.small_closed_forms`` answers ``formation`` for star, line, tree and
+cycle with ``n ≤ SMALL_DESIGN_N`` diagonal agents when the design is clean, and
+hands everything else to the general path.  Here: it is taken when it should be,
+it gives the general path's gain, closed loop, verification and graph (with the
+options — root, eigenvalues, agents with ``a = 0``, real formations), it never
+answers a design that does not converge or that carries a note, and the small
+trees' plain-loop walk and Jordan blocks equal the vectorised ones.
+"""
+
+from __future__ import annotations
+
+import importlib
+
+import numpy as np
+import pytest
+import scipy.sparse as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from scipy.sparse.csgraph import breadth_first_order
+
+from designer import formation
+from designer.agents import as_agents
+from designer.small_closed_forms import small_closed_form
+from tests.designer.test_small_paths import general_paths, same_graph
+
+tree_structure = importlib.import_module("designer.tree_structure")
+
+
+def _random_parent(rng: np.random.Generator, n: int) -> np.ndarray:
+    perm = rng.permutation(n)
+    raw = [-1] + [int(rng.integers(0, i)) for i in range(1, n)]
+    parent = np.full(n, -1, dtype=np.int64)
+    for i, p in enumerate(raw):
+        parent[perm[i]] = perm[p] if p >= 0 else -1
+    return parent
+
+
+@st.composite
+def designs(draw):
+    """Diagonal agents, a formation and the options of one closed form."""
+    n = draw(st.integers(2, 16))
+    seed = draw(st.integers(0, 2**32 - 1))
+    rng = np.random.default_rng(seed)
+    a = rng.normal(size=n) * draw(st.sampled_from([0.0, 1.0, 1e3]))
+    b = rng.uniform(0.2, 3.0, size=n) * rng.choice([-1.0, 1.0], size=n)
+    kind = draw(st.sampled_from(["complex", "real", "ones"]))
+    f = {
+        "complex": rng.normal(size=n) + 1j * rng.normal(size=n),
+        "real": rng.normal(size=n),
+        "ones": np.ones(n),
+    }[kind]
+    topology = draw(st.sampled_from(["star", "line", "cycle", "tree"]))
+    options: dict = {"topology": topology}
+    if topology in ("star", "line") and draw(st.booleans()):
+        options["root"] = int(rng.integers(0, n))
+    if topology == "tree":
+        options["parent"] = _random_parent(rng, n)
+    if topology in ("star", "tree") and draw(st.booleans()):
+        lam = -rng.uniform(0.5, 3.0, size=n - 1) + 1j * rng.normal(size=n - 1)
+        options["eigenvalues"] = np.round(lam, 1)  # repeated values now and then
+    if topology != "tree" and draw(st.booleans()):
+        options["margin"] = float(rng.uniform(0.1, 5.0))
+    return a, b, f, options
+
+
+@settings(max_examples=150, deadline=None)
+@given(designs())
+def test_small_closed_forms_equal_the_general_path(data):
+    a, b, f, options = data
+    fast = formation(a, b, f, **options)
+    with general_paths():
+        general = formation(a, b, f, **options)
+    same_graph(fast.graph, general.graph)
+    assert fast.topology == general.topology
+    np.testing.assert_array_equal(fast.eigenvalues, general.eigenvalues)
+    assert fast.block_sizes == general.block_sizes
+    assert fast.structure.keys() == general.structure.keys()
+    for key, value in fast.structure.items():
+        np.testing.assert_array_equal(value, general.structure[key])
+    for x, y in ((fast.gain, general.gain), (fast.closed_loop, general.closed_loop)):
+        assert sp.issparse(x) and x.dtype == y.dtype and x.has_canonical_format
+        np.testing.assert_array_equal(x.indptr, y.indptr)
+        np.testing.assert_array_equal(x.indices, y.indices)
+        np.testing.assert_array_equal(x.data, y.data)
+    v, w = fast.verification, general.verification
+    assert (v.converges, v.method, v.notes, v.margin, v.is_real) == (
+        w.converges,
+        w.method,
+        w.notes,
+        w.margin,
+        w.is_real,
+    )
+    eps = float(np.finfo(float).eps)
+    assert abs(v.formation_residual - w.formation_residual) <= 4 * a.size * eps
+    assert abs(v.residual - w.residual) <= 1e-15 * max(1.0, w.residual)
+    if w.left_eigenvector is None:
+        assert v.left_eigenvector is None
+    else:
+        np.testing.assert_array_equal(v.left_eigenvector, w.left_eigenvector)
+
+
+@settings(max_examples=150, deadline=None)
+@given(designs())
+def test_small_closed_forms_answer_only_clean_designs(data):
+    # an answer from the vectors converges, carries no note and is what the recomputed
+    # closed loop of its own gain says: M f = 0, the graph's edges are M's nonzeros
+    a, b, f, options = data
+    topology = options.pop("topology")
+    agents = as_agents(a, b)
+    small = small_closed_form(
+        topology,
+        agents,
+        f.astype(np.complex128),
+        options.get("eigenvalues"),
+        options.get("margin", 1.0),
+        options.get("parent"),
+        options.get("root"),
+        1e-9,
+    )
+    if small is None:
+        return
+    assert small.verification.converges and small.verification.notes == ()
+    F = small.gain.toarray()
+    M = np.diag(a) + np.diag(b) @ F
+    np.testing.assert_allclose(M, small.closed_loop.toarray(), rtol=0, atol=1e-12 * abs(M).max())
+    assert np.linalg.norm(M @ f) <= 1e-9 * np.linalg.norm(M) * np.linalg.norm(f)
+    off = M - np.diag(np.diag(M))
+    assert set(small.graph.edges) == {
+        (int(j), int(i)) for i, j in zip(*np.nonzero(off), strict=True)
+    }
+
+
+def test_the_vectors_are_taken_for_clean_designs_and_left_otherwise():
+    a = np.array([1.6, 4.7, 3.0, -0.7, -4.2])
+    b = np.array([0.2, 1.5, -0.5, -3.3, -3.7])
+    f = np.exp(2j * np.pi * np.arange(1, 6) / 5)
+    agents = as_agents(a, b)
+    for topology, parent in (
+        ("star", None),
+        ("line", None),
+        ("cycle", None),
+        ("tree", [-1, 0, 0, 1, 1]),
+    ):
+        small = small_closed_form(topology, agents, f, None, 1.0, parent, None, 1e-9)
+        assert small is not None and small.verification.converges
+    # a huge drift cancelled in A + B F: not certified, so the general path answers, with a note
+    drift = as_agents(a * 1e14, b)
+    assert small_closed_form("star", drift, f, None, 1.0, None, None, 1e-9) is None
+    general = formation(a * 1e14, b, f)
+    assert not general.verification.converges and general.verification.notes
+    # f zero at the root, a bad root, one agent: the general path and its errors
+    assert small_closed_form("star", agents, np.r_[0, f[1:]], None, 1.0, None, None, 1e-9) is None
+    assert small_closed_form("star", agents, f, None, 1.0, None, 7, 1e-9) is None
+    one = as_agents([1.0], [1.0])
+    assert small_closed_form("star", one, np.ones(1, complex), None, 1.0, None, None, 1e-9) is None
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.integers(1, 30), st.integers(0, 2**32 - 1), st.booleans())
+def test_small_tree_walk_and_jordan_blocks_equal_the_vectorised_ones(n, seed, broken):
+    rng = np.random.default_rng(seed)
+    parent = _random_parent(rng, n)
+    root = int(np.flatnonzero(parent == -1)[0])
+    if broken and n > 2:  # a cycle hanging off the tree: both walks miss the same nodes
+        i, j = rng.choice(np.flatnonzero(parent >= 0), size=2, replace=False)
+        parent[i], parent[j] = j, i
+    child = np.flatnonzero(parent >= 0)
+    adjacency = sp.csr_array((np.ones(child.size), (parent[child], child)), shape=(n, n))
+    expected = breadth_first_order(adjacency, root, directed=True, return_predecessors=False)
+    np.testing.assert_array_equal(tree_structure._small_breadth_first(parent, root), expected)
+    if expected.size < n:
+        return
+    lam = rng.choice([-1.0, -2.0, -1.0 + 1j, -3.0], size=n).astype(np.complex128)
+    lam[root] = 0.0
+    weights = rng.choice([0.0, 1.0, 2.0], size=n, p=[0.2, 0.4, 0.4]).astype(np.complex128)
+    order = np.asarray(expected, dtype=np.int64)
+    small = tree_structure._small_jordan_blocks(parent, order, lam, weights)
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(tree_structure, "_SMALL_TREE_N", 0)
+        vectorised = tree_structure._jordan_blocks(parent, order, lam, weights)
+    np.testing.assert_array_equal(small[0], vectorised[0])
+    assert small[1] == vectorised[1]
