@@ -3,8 +3,11 @@
 For n = 5, 8 and 16, in the same run and timed interleaved (one call of each in
 turn, medians over many rounds, after a warm-up):
 
-- ``formation`` (Problem 1, closed-form star / cycle / line), ``rigid_formation``
-  and ``circular_motion`` (Problems 2 and 3, two leaders) on diagonal agents
+- ``formation`` (Problem 1: the closed-form star / cycle / line / binary tree, and
+  ``custom`` — ``f`` for the eigenvalue 0 and ``e_1 … e_{n−1}`` for ``−1 … −3``,
+  through :func:`designer.assign`), ``rigid_formation`` and ``circular_motion``
+  (Problems 2 and 3, two leaders) and ``hierarchical`` (Section V, its default
+  balanced star groups under a star of leaders) on diagonal agents
   ``ẋᵢ = aᵢxᵢ + bᵢuᵢ``, against ``place_poles(diag(a), diag(b), poles)`` with
   ``n`` real distinct poles (``place_poles`` places eigenvalues only: the
   formation designs also fix the eigenvectors, verify and build the graph);
@@ -69,20 +72,35 @@ def _cases(n: int) -> list[tuple[str, Callable[[], object], Callable[[], object]
     poles = -np.linspace(1.0, 3.0, n)
     A_diag, B_diag = np.diag(a), np.diag(b)
     cases: list[tuple[str, Callable[[], object], Callable[[], object]]] = []
-    for topology in ("star", "cycle", "line"):
-        design = designer.formation(a, b, f, topology=topology)
+    # a binary tree (agent i listens to (i − 1) // 2), and a custom eigenstructure: f for the
+    # eigenvalue 0, the unit vectors e_1 … e_{n−1} for −1 … −3 (a star's, through assign)
+    parent = np.array([-1] + [(i - 1) // 2 for i in range(1, n)])
+    custom_values = np.concatenate(([0.0], -np.linspace(1.0, 3.0, n - 1)))
+    custom_vectors = np.eye(n, dtype=np.complex128)
+    custom_vectors[:, 0] = f
+    options: dict[str, dict[str, object]] = {
+        "star": {},
+        "cycle": {},
+        "line": {},
+        "tree": {"parent": parent},
+        "custom": {"eigenvalues": custom_values, "eigenvectors": custom_vectors},
+    }
+    for topology, extra in options.items():
+        design = designer.formation(a, b, f, topology=topology, **extra)
         assert design.verification.converges
 
-        def run(topology: str = topology) -> object:
-            return designer.formation(a, b, f, topology=topology)
+        def run(topology: str = topology, extra: dict[str, object] = extra) -> object:
+            return designer.formation(a, b, f, topology=topology, **extra)
 
         cases.append((f"formation {topology}", run, lambda: place_poles(A_diag, B_diag, poles)))
-    for label, two_leaders in (
+    for label, design_call in (
         ("rigid", lambda: designer.rigid_formation(a, b, f, 2.0)),
         ("circular", lambda: designer.circular_motion(a, b, f, 0.5)),
+        # Section V with its default ⌊√n⌉ balanced star groups and a star of leaders
+        ("hierarchical", lambda: designer.hierarchical(a, b, f)),
     ):
-        assert two_leaders().verification.converges
-        cases.append((label, two_leaders, lambda: place_poles(A_diag, B_diag, poles)))
+        assert design_call().verification.converges
+        cases.append((label, design_call, lambda: place_poles(A_diag, B_diag, poles)))
     for label, A, B in (("assign", A_diag, B_diag),):
         placed = place_poles(A, B, poles)
         closed = A - B @ placed.gain_matrix
@@ -109,8 +127,10 @@ def main() -> None:
         "`scipy.signal.place_poles` on the same system (after a warm-up).  formation: diagonal "
         "agents, place_poles with n real distinct poles on diag(a), diag(b); assign: the "
         "poles and the eigenvectors of place_poles's own closed loop.  The designer's calls "
-        "include their verification and the graph; rigid and circular are Problems 2 and 3 (two "
-        "leaders) on the same agents.  Target (issue 18): at most 2."
+        "include their verification and the graph; tree: agent i listens to (i − 1) // 2; custom: f "
+        "for the eigenvalue 0 and e_1 … e_{n−1} for −1 … −3 (through assign); rigid and "
+        "circular are Problems 2 and 3 (two leaders), hierarchical Section V with its default "
+        "balanced star groups, on the same agents.  Target (issue 18): at most 2."
         "\n\n" + table(headers, rows)
     )
     report("small_paths", "The n ≤ 16 paths against place_poles, same system, same run", body)

@@ -36,10 +36,10 @@ from ._linalg import csr_from_parts, divide_exactly, power_of_two_scale, safe_no
 from .agents import Agents
 from .design import FormationDesign, Verification
 from .errors import InvalidInputError
-from .graph import Graph, _kind
+from .graph import Graph, _kind, _source_components
 from .topologies import ZERO_FORMATION, _margin, _node, _node_eigenvalues, tree
 
-__all__ = ["small_closed_form"]
+__all__ = ["small_closed_form", "small_two_leaders", "RIGID_NOTE"]
 
 #: unit roundoff with the margin of :func:`designer.structural_checks._rounding_bound`
 _U = 0.5 * float(np.finfo(float).eps) * 1.01
@@ -216,6 +216,139 @@ def _cycle(agents: Agents, f: np.ndarray, margin: float, tol: float) -> Formatio
 
 
 # ---------------------------------------------------------------------------
+# Problems 2 and 3: two leaders
+
+#: the note every rigid formation carries (designer.two_leaders writes the same)
+RIGID_NOTE = (
+    "the leaders follow r(x₀, x₁): the rigid formation is reached from every x(0) "
+    "with x₀(0) ≠ x₁(0) (Proposition 5)"
+)
+
+
+def small_two_leaders(
+    agents: Agents,
+    f: np.ndarray,
+    leaders: tuple[int, int],
+    mu: complex,
+    lam: np.ndarray,
+    tol: float,
+    problem: str,
+) -> tuple[sp.csr_array, sp.csr_array, Graph, Verification, np.ndarray, np.ndarray] | None:
+    """The two-leader closed loop of :mod:`designer.two_leaders` on vectors, or None.
+
+    Follower ``i`` has ``M[i, i] = λᵢ``, ``α`` at ``(i, l₀)`` and ``β`` at
+    ``(i, l₁)``; the leaders' rows hold the 2×2 block ``K``.  The checks of
+    :func:`designer.two_leaders._verify_two_leaders` on the same numbers:
+    ``K``'s eigenvalues ``0, μ`` in closed form (within the rounding of
+    ``A + B F``, Bauer–Fike with ``κ([[1, f_l₀], [1, f_l₁]])``), the followers'
+    diagonal, ``M 1 = 0`` and ``M f = μ f``, 2-rooted at the leaders for
+    Problem 2.  Returns ``(gain, closed_loop, graph, verification,
+    left_eigenvectors, followers)`` for a clean design of ``3 ≤ N ≤
+    SMALL_DESIGN_N`` diagonal agents, None otherwise (the general path).
+    """
+    N = f.size
+    if not (agents.is_diagonal and 3 <= N <= structural_checks.SMALL_DESIGN_N):
+        return None
+    l0, l1 = leaders
+    is_follower = np.ones(N, dtype=bool)
+    is_follower[[l0, l1]] = False
+    followers = np.flatnonzero(is_follower)
+    f0, f1 = f[l0], f[l1]
+    with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
+        # the closed form of two_leaders._two_leader_loop, the same expressions
+        fi = f[followers]
+        beta = ((mu - lam) * fi + lam * f0) / (f1 - f0)
+        alpha = -lam - beta
+        K = (mu / (f1 - f0)) * np.array([[-f0, f0], [-f1, f1]], dtype=np.complex128)
+        diag = np.empty(N, dtype=np.complex128)
+        diag[followers] = lam
+        diag[l0], diag[l1] = K[0, 0], K[1, 1]
+        # two off-diagonal slots per row in column order: followers (l₀, l₁), leaders the other
+        slot_col = np.full((N, 2), -1, dtype=np.int64)
+        slot_val = np.zeros((N, 2), dtype=np.complex128)
+        first, second = (0, 1) if l0 < l1 else (1, 0)
+        slot_col[followers, first], slot_col[followers, second] = l0, l1
+        slot_val[followers, first], slot_val[followers, second] = alpha, beta
+        slot_col[l0, 0], slot_val[l0, 0] = l1, K[0, 1]
+        slot_col[l1, 0], slot_val[l1, 0] = l0, K[1, 0]
+        keep = (slot_col >= 0) & (slot_val != 0)  # M₀'s zeros are not stored
+        rows = np.repeat(np.arange(N, dtype=np.int64), 2).reshape(N, 2)[keep]
+        cols, off = slot_col[keep], slot_val[keep]
+        layout = _pattern(N, rows, cols)
+        D = np.concatenate((diag, off))
+        parts = _realize(agents, layout, D)
+        if parts is None:
+            return None
+        F, M, E, real = parts
+        thr = tol * max(1.0, float(np.abs(M).max()))
+        if not np.abs(M[N:]).min(initial=np.inf) > thr:
+            return None  # an entry below the zero threshold: another graph
+        at = {(int(r), int(c)): N + k for k, (r, c) in enumerate(zip(rows, cols, strict=True))}
+        k01, k10 = at.get((l0, l1)), at.get((l1, l0))
+        block = np.array(
+            [
+                [M[l0], 0.0 if k01 is None else M[k01]],
+                [0.0 if k10 is None else M[k10], M[l1]],
+            ],
+            dtype=np.complex128,
+        )
+        # K's eigenvalues in closed form on K scaled by a power of two, as the general check
+        k_scale = power_of_two_scale(block)
+        K_unit = divide_exactly(block, k_scale)
+        tr = K_unit[0, 0] + K_unit[1, 1]
+        det = K_unit[0, 0] * K_unit[1, 1] - K_unit[0, 1] * K_unit[1, 0]
+        disc = np.sqrt(tr * tr - 4 * det)
+        eig_K = np.array([(tr + disc) / 2, (tr - disc) / 2]) * k_scale
+        K0 = np.array(
+            [[D[l0], 0.0 if k01 is None else D[k01]], [0.0 if k10 is None else D[k10], D[l1]]]
+        )
+        thr_K = tol * max(1.0, abs(mu), float(np.abs(K0).max()))
+        match = min(max(abs(eig_K[0]), abs(eig_K[1] - mu)), max(abs(eig_K[1]), abs(eig_K[0] - mu)))
+        margin = float(-M[followers].real.max())
+        ones = np.ones(N, dtype=np.complex128)
+        res_ones, spread_ones = _formation(layout, M, E, ones)
+        fs = divide_exactly(f, power_of_two_scale(f))
+        res_f, spread_f = _formation(layout, M, E, fs, mu)
+        spread = float(E[followers].max())
+        e_K = [E[l0]] + [E[k] for k in (k01, k10) if k is not None] + [E[l1]]
+        T_K = np.array([[1.0, f0], [1.0, f1]], dtype=np.complex128)
+        T_K = T_K / np.abs(T_K).max(axis=0)
+        kappa = float(np.linalg.cond(T_K))
+        K_spread = kappa * safe_norm(np.array(e_K)) if np.isfinite(kappa) else float("inf")
+        Y = np.array([[f1, -f0], [-1.0, 1.0]], dtype=np.complex128) / (f1 - f0)
+        mismatch = _mismatch(M, D)
+    formation_residual = max(res_ones, res_f)
+    structure_ok = match <= thr_K
+    notes: tuple[str, ...] = ()
+    if problem == "rigid":
+        structure_ok = structure_ok and layout.components == ((l0,), (l1,)) and layout.count == 2
+        notes = (RIGID_NOTE,)
+    f_spread = max(spread_ones, spread_f)
+    certified = (
+        margin > spread and match + K_spread <= thr_K and formation_residual + f_spread <= tol
+    )
+    converges = structure_ok and margin > 0 and formation_residual <= tol and certified
+    if not (converges and mismatch <= tol and np.isfinite(Y).all()):
+        return None
+    left = np.zeros((2, N), dtype=np.complex128)
+    left[:, [l0, l1]] = Y
+    verification = Verification(
+        converges=True,
+        margin=margin,
+        residual=mismatch,
+        formation_residual=formation_residual,
+        condition=None,
+        is_real=real,
+        tolerance=tol,
+        method="structure",
+        left_eigenvector=None if problem == "rigid" else left[0],
+        notes=notes,
+    )
+    gain, closed_loop, _, graph = _finish(layout, F, M, verification, tol)
+    return gain, closed_loop, graph, verification, left, followers
+
+
+# ---------------------------------------------------------------------------
 # the closed loop on vectors: its diagonal, then one off-diagonal entry per listed row
 
 
@@ -223,13 +356,14 @@ def _cycle(agents: Agents, f: np.ndarray, margin: float, tol: float) -> Formatio
 class _Layout:
     """Where the entries of a closed loop sit: ``n`` diagonal ones, then ``(rows[k], cols[k])``.
 
-    ``rows`` is ascending with no repeats (one off-diagonal entry per row);
-    ``perm`` puts the entries (diagonal first, then the off-diagonal ones) in
+    The off-diagonal entries are in row-major order (rows ascending, columns
+    ascending within a row), as :func:`designer.graph_of` lists edges;
+    ``perm`` puts all entries (diagonal first, then the off-diagonal ones) in
     canonical CSR order, whose column indices and row pointers are
-    ``indices`` and ``indptr``.  ``roots`` are the graph's roots when every
-    off-diagonal entry is an edge — a spanning tree's root, or every node of a
-    cycle, which is then its one source component — and ``kind`` its shape.
-    Cached: read-only arrays, copied into every result.
+    ``indices`` and ``indptr``.  ``components``, ``count``, ``roots`` and
+    ``kind`` are the graph's when every off-diagonal entry is an edge, from
+    :mod:`designer.graph`'s own functions.  Cached per pattern: read-only
+    arrays, copied into every result.
     """
 
     n: int
@@ -241,12 +375,16 @@ class _Layout:
     indices: np.ndarray
     indptr: np.ndarray
     zeros: np.ndarray
+    #: every row holds at most one off-diagonal entry
+    unique_rows: bool
+    components: tuple[tuple[int, ...], ...]
+    count: int
     roots: tuple[int, ...]
     kind: str
 
 
 @lru_cache(maxsize=256)
-def _layout(n: int, rows_bytes: bytes, cols_bytes: bytes, roots: tuple[int, ...]) -> _Layout:
+def _layout(n: int, rows_bytes: bytes, cols_bytes: bytes) -> _Layout:
     rows = np.frombuffer(rows_bytes, dtype=np.int64)
     cols = np.frombuffer(cols_bytes, dtype=np.int64)
     nodes = np.arange(n, dtype=np.int64)
@@ -257,23 +395,24 @@ def _layout(n: int, rows_bytes: bytes, cols_bytes: bytes, roots: tuple[int, ...]
     indptr = np.zeros(n + 1, dtype=np.int32)
     np.cumsum(np.bincount(sorted_rows, minlength=n), out=indptr[1:])
     arrays = (rows, cols, row_of, perm, sorted_rows, col_of[perm].astype(np.int32), indptr)
-    for array in arrays:
-        array.flags.writeable = False
     zeros = np.zeros(rows.size)
-    zeros.flags.writeable = False
+    for array in (*arrays, zeros):
+        array.flags.writeable = False
+    components, count = _source_components(n, cols, rows)
+    roots = components[0] if len(components) == 1 else ()
+    unique_rows = bool(np.unique(rows).size == rows.size)
     kind = _kind(n, cols, rows, roots)
-    return _Layout(n, *arrays, zeros, roots, kind)  # type: ignore[arg-type]
+    return _Layout(n, *arrays, zeros, unique_rows, components, count, roots, kind)  # type: ignore[arg-type]
 
 
-def _tree_layout(n: int, parent: np.ndarray, root: int, nonroot: np.ndarray) -> _Layout:
-    p = parent[nonroot].astype(np.int64)
-    return _layout(n, nonroot.astype(np.int64).tobytes(), p.tobytes(), (int(root),))
+def _pattern(n: int, rows: np.ndarray, cols: np.ndarray) -> _Layout:
+    return _layout(n, rows.astype(np.int64).tobytes(), cols.astype(np.int64).tobytes())
 
 
 @lru_cache(maxsize=64)
 def _cycle_layout(n: int) -> _Layout:
     nodes = np.arange(n, dtype=np.int64)
-    return _layout(n, nodes.tobytes(), ((nodes + 1) % n).tobytes(), tuple(range(n)))
+    return _pattern(n, nodes, (nodes + 1) % n)
 
 
 def _realize(agents: Agents, layout: _Layout, D: np.ndarray) -> tuple[Any, ...] | None:
@@ -306,9 +445,9 @@ def _realize(agents: Agents, layout: _Layout, D: np.ndarray) -> tuple[Any, ...] 
 
 
 def _formation(
-    layout: _Layout, M: np.ndarray, E: np.ndarray, fs: np.ndarray
+    layout: _Layout, M: np.ndarray, E: np.ndarray, fs: np.ndarray, mu: complex = 0.0
 ) -> tuple[float, float]:
-    """``‖M f‖ / (‖M‖ ‖f‖)`` and the rounding's share of it, on the layout's entries.
+    """``‖M f − μ f‖ / (‖M‖ ‖f‖)`` and the rounding's share of it, on the layout's entries.
 
     :func:`~designer.structural_checks._formation_check`: ``fs`` is ``f``
     scaled by a power of two, ``‖M‖`` the Frobenius norm.
@@ -316,9 +455,15 @@ def _formation(
     n, rows, cols = layout.n, layout.rows, layout.cols
     magnitude = np.abs(fs)
     Mf = M[:n] * fs
-    Mf[rows] += M[n:] * fs[cols]
     Ef = E[:n] * magnitude
-    Ef[rows] += E[n:] * magnitude[cols]
+    if layout.unique_rows:
+        Mf[rows] += M[n:] * fs[cols]
+        Ef[rows] += E[n:] * magnitude[cols]
+    else:
+        np.add.at(Mf, rows, M[n:] * fs[cols])
+        np.add.at(Ef, rows, E[n:] * magnitude[cols])
+    if mu != 0:
+        Mf = Mf - mu * fs
     denominator = safe_norm(M) * safe_norm(fs)
     relative = structural_checks._relative
     return relative(safe_norm(Mf), denominator), relative(safe_norm(Ef), denominator)
@@ -347,7 +492,7 @@ def _tree_design(
     ``M f = 0`` to ``tol`` with the rounding's share included.
     """
     n = f.size
-    layout = _tree_layout(n, parent, root, nonroot)
+    layout = _pattern(n, nonroot, parent[nonroot])
     p = layout.cols
     with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
         # ratios of f scaled exactly by a power of two, as topologies._tree_loop
@@ -425,8 +570,8 @@ def _finish(
         targets=layout.rows.copy(),
         weights=M[n:].astype(np.complex128),
         roots=layout.roots,
-        source_components=(layout.roots,),
-        source_count=1,
+        source_components=layout.components,
+        source_count=layout.count,
         kind=layout.kind,  # type: ignore[arg-type]
         tolerance=float(tol),
         communication_sources=layout.cols[talk],

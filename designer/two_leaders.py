@@ -35,6 +35,7 @@ from .design import FormationDesign, Problem, Verification
 from .errors import InvalidInputError
 from .formations import _formation_vector
 from .graph import DEFAULT_TOL, Graph, zero_threshold
+from .small_closed_forms import RIGID_NOTE, small_two_leaders
 from .structural_checks import (
     _diagonal,
     _eigensolve_guard,
@@ -216,10 +217,7 @@ def _verify_two_leaders(
         two_rooted = graph.is_k_rooted([l0, l1])
         if not two_rooted:
             notes.append("the graph is not 2-rooted with roots at the two leaders")
-        notes.append(
-            "the leaders follow r(x₀, x₁): the rigid formation is reached from every x(0) "
-            "with x₀(0) ≠ x₁(0) (Proposition 5)"
-        )
+        notes.append(RIGID_NOTE)
         structure_ok = structure_ok and two_rooted
     # the exact A + B F: followers' eigenvalues within the diagonal rounding, the leaders'
     # 2×2 block within κ(T)·‖E_K‖ (Bauer–Fike, T = [[1, f_l0], [1, f_l1]] its eigenvectors)
@@ -419,12 +417,16 @@ def rigid_formation(
     _require_distinct(f_vec, 0, 1, "the leaders' distance law divides by f₁ − f₀")
     lam = _follower_eigenvalues(eigenvalues, n, 0.0, "rigid formation")
     leaders = (0, 1)
-    M0, followers = _two_leader_loop(f_vec, leaders, 0.0, lam)
-    r = realize_checked(agents, M0)  # dense checks for a small design, as formation()
-    F, M, graph = r.gain, r.closed_loop, r.graph(tol)
-    verification, _ = _verify_two_leaders(
-        r.M, r.M0, graph, f_vec, leaders, 0.0, tol, r.real, "rigid", r.rounding
-    )
+    small = small_two_leaders(agents, f_vec, leaders, 0.0, lam, tol, "rigid")
+    if small is not None:  # a clean design of a few diagonal agents, on vectors
+        F, M, graph, verification, _, followers = small
+    else:
+        M0, followers = _two_leader_loop(f_vec, leaders, 0.0, lam)
+        r = realize_checked(agents, M0)  # dense checks for a small design, as formation()
+        F, M, graph = r.gain, r.closed_loop, r.graph(tol)
+        verification, _ = _verify_two_leaders(
+            r.M, r.M0, graph, f_vec, leaders, 0.0, tol, r.real, "rigid", r.rounding
+        )
     control = RigidControl(
         gain=F, closed_loop=M, agents=agents, formation=f_vec, size=size, leaders=leaders
     )
@@ -583,12 +585,17 @@ def circular_motion(
         target_index = None
     N = f_vec.size
     lam = _follower_eigenvalues(eigenvalues, N, mu, "circular motion")
-    M0, followers = _two_leader_loop(f_vec, leaders, mu, lam)
-    r = realize_checked(agents, M0)
-    F, M, graph = r.gain, r.closed_loop, r.graph(tol)
-    verification, left = _verify_two_leaders(
-        r.M, r.M0, graph, f_vec, leaders, mu, tol, r.real, "circular", r.rounding
-    )
+    small = small_two_leaders(agents, f_vec, leaders, mu, lam, tol, "circular")
+    left: np.ndarray | None
+    if small is not None:  # a clean design of a few diagonal agents, on vectors
+        F, M, graph, verification, left, followers = small
+    else:
+        M0, followers = _two_leader_loop(f_vec, leaders, mu, lam)
+        r = realize_checked(agents, M0)
+        F, M, graph = r.gain, r.closed_loop, r.graph(tol)
+        verification, left = _verify_two_leaders(
+            r.M, r.M0, graph, f_vec, leaders, mu, tol, r.real, "circular", r.rounding
+        )
     eigen = np.concatenate([[0.0, mu], lam]).astype(np.complex128)
     return FormationDesign(
         problem="circular",

@@ -20,9 +20,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.sparse.csgraph import breadth_first_order
 
-from designer import formation
+from designer import circular_motion, formation, rigid_formation
 from designer.agents import as_agents
-from designer.small_closed_forms import small_closed_form
+from designer.small_closed_forms import small_closed_form, small_two_leaders
 from tests.designer.test_small_paths import general_paths, same_graph
 
 tree_structure = importlib.import_module("designer.tree_structure")
@@ -182,3 +182,75 @@ def test_small_tree_walk_and_jordan_blocks_equal_the_vectorised_ones(n, seed, br
         vectorised = tree_structure._jordan_blocks(parent, order, lam, weights)
     np.testing.assert_array_equal(small[0], vectorised[0])
     assert small[1] == vectorised[1]
+
+
+@st.composite
+def two_leader_designs(draw):
+    n = draw(st.integers(3, 16))
+    seed = draw(st.integers(0, 2**32 - 1))
+    rng = np.random.default_rng(seed)
+    a = rng.normal(size=n) * draw(st.sampled_from([0.0, 1.0, 1e3]))
+    b = rng.uniform(0.2, 3.0, size=n) * rng.choice([-1.0, 1.0], size=n)
+    f = rng.normal(size=n) + 1j * rng.normal(size=n) * draw(st.sampled_from([0.0, 1.0]))
+    problem = draw(st.sampled_from(["rigid", "circular", "target"]))
+    m = n + 1 if problem == "target" else n
+    eigenvalues = None
+    if draw(st.booleans()):
+        eigenvalues = -rng.uniform(0.5, 3.0, size=m - 2) + 1j * rng.normal(size=m - 2)
+    return a, b, f, problem, eigenvalues
+
+
+def _two_leader(a, b, f, problem, eigenvalues):
+    if problem == "rigid":
+        return rigid_formation(a, b, f, 1.5, eigenvalues=eigenvalues)
+    return circular_motion(a, b, f, 0.7, target=problem == "target", eigenvalues=eigenvalues)
+
+
+@settings(max_examples=100, deadline=None)
+@given(two_leader_designs())
+def test_small_two_leaders_equal_the_general_path(data):
+    fast = _two_leader(*data)
+    with general_paths():
+        general = _two_leader(*data)
+    same_graph(fast.graph, general.graph)
+    assert fast.graph.rooted_count == general.graph.rooted_count
+    np.testing.assert_array_equal(fast.structure["followers"], general.structure["followers"])
+    for x, y in ((fast.gain, general.gain), (fast.closed_loop, general.closed_loop)):
+        assert sp.issparse(x) and x.dtype == y.dtype and x.has_canonical_format
+        np.testing.assert_array_equal(x.indptr, y.indptr)
+        np.testing.assert_array_equal(x.indices, y.indices)
+        np.testing.assert_array_equal(x.data, y.data)
+    v, w = fast.verification, general.verification
+    assert (v.converges, v.method, v.notes, v.margin, v.is_real) == (
+        w.converges,
+        w.method,
+        w.notes,
+        w.margin,
+        w.is_real,
+    )
+    n = fast.n
+    eps = float(np.finfo(float).eps)
+    assert abs(v.formation_residual - w.formation_residual) <= 4 * n * eps
+    assert abs(v.residual - w.residual) <= 1e-15 * max(1.0, w.residual)
+    if w.left_eigenvector is None:
+        assert v.left_eigenvector is None
+    else:
+        np.testing.assert_array_equal(v.left_eigenvector, w.left_eigenvector)
+    if fast.problem == "circular":
+        np.testing.assert_array_equal(
+            fast.extras["left_eigenvectors"], general.extras["left_eigenvectors"]
+        )
+
+
+def test_small_two_leaders_are_taken_for_clean_designs():
+    a = np.array([1.6, 4.7, 3.0, -0.7, -4.2])
+    b = np.array([0.2, 1.5, -0.5, -3.3, -3.7])
+    f = np.exp(2j * np.pi * np.arange(1, 6) / 5)
+    agents = as_agents(a, b)
+    lam = np.full(3, -1.0, dtype=np.complex128)
+    for mu, problem in ((0.0, "rigid"), (0.7j, "circular")):
+        small = small_two_leaders(agents, f, (0, 1), mu, lam, 1e-9, problem)
+        assert small is not None and small[3].converges
+    drift = as_agents(a * 1e14, b)
+    assert small_two_leaders(drift, f, (0, 1), 0.0, lam, 1e-9, "rigid") is None
+    assert not rigid_formation(a * 1e14, b, f, 1.0).verification.converges
