@@ -127,8 +127,8 @@ def main() -> None:
         "`scipy.signal.place_poles` on the same system (after a warm-up).  formation: diagonal "
         "agents, place_poles with n real distinct poles on diag(a), diag(b); assign: the "
         "poles and the eigenvectors of place_poles's own closed loop.  The designer's calls "
-        "include their verification and the graph; tree: agent i listens to (i − 1) // 2; custom: f "
-        "for the eigenvalue 0 and e_1 … e_{n−1} for −1 … −3 (through assign); rigid and "
+        "include their verification and the graph; tree: agent i listens to (i − 1) // 2; "
+        "custom: f for the eigenvalue 0 and e_1 … e_{n−1} for −1 … −3 (through assign); rigid and "
         "circular are Problems 2 and 3 (two leaders), hierarchical Section V with its default "
         "balanced star groups, on the same agents.  Target (issue 18): at most 2."
         "\n\n" + table(headers, rows)
