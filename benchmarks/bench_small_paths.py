@@ -27,6 +27,7 @@ noisy, the ratios of interleaved timings much less so.
 
 from __future__ import annotations
 
+import os
 import statistics
 import sys
 import time
@@ -116,6 +117,7 @@ def _cases(n: int) -> list[tuple[str, Callable[[], object], Callable[[], object]
 
 
 def main() -> None:
+    load = os.getloadavg()[0]
     rows = []
     for n in SIZES:
         for label, call, baseline in _cases(n):
@@ -130,7 +132,8 @@ def main() -> None:
         "include their verification and the graph; tree: agent i listens to (i − 1) // 2; "
         "custom: f for the eigenvalue 0 and e_1 … e_{n−1} for −1 … −3 (through assign); rigid and "
         "circular are Problems 2 and 3 (two leaders), hierarchical Section V with its default "
-        "balanced star groups, on the same agents.  Target (issue 18): at most 2."
+        "balanced star groups, on the same agents.  Target (issue 18): at most 2.  Load "
+        f"average at the start of the run: {load:.1f} (2 cores)."
         "\n\n" + table(headers, rows)
     )
     report("small_paths", "The n ≤ 16 paths against place_poles, same system, same run", body)

@@ -55,9 +55,14 @@ SECTIONS: tuple[tuple[str, str, str], ...] = (
     (
         "small_paths",
         "The n ≤ 16 paths against `place_poles`",
-        "`benchmarks/bench_small_paths.py`: `formation` (star, cycle, line) and `assign` at "
-        "n = 5, 8 and 16, each timed alternately with `scipy.signal.place_poles` on the same "
-        "system in the same run (issue 18's target: at most 2×).",
+        "`benchmarks/bench_small_paths.py`: every n ≤ 16 design path — `formation` (star, "
+        "cycle, line, tree, custom), `rigid_formation`, `circular_motion`, `hierarchical` and "
+        "`assign` — at n = 5, 8 and 16, each timed alternately with `scipy.signal.place_poles` "
+        "on the same system in the same run (issue 18's target: at most 2×).  Star, line, tree "
+        "and cycle of up to 32 diagonal agents, and the two-leader designs, are computed on "
+        "O(n) vectors (`designer/small_closed_forms.py`): the general path's numbers and "
+        "checks without sparse set-up; a design that is not clean (no convergence, a note) "
+        "goes to the general path.",
     ),
     (
         "hierarchical",
