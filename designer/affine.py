@@ -34,6 +34,8 @@ import numpy as np
 import scipy.sparse as sp
 
 from ._checks import as_matrix, as_positive, as_tolerance, as_vector
+from ._compat import historical
+from .agents import diagonal_arrays
 from .allowed_anchors import anchors_from_allowed
 from .anchors import AnchorPlan, automatic_anchors, given_anchors
 from .errors import IllConditionedError, InvalidInputError
@@ -523,14 +525,14 @@ def _verify(
     )
 
 
+@historical("P, *, a, b, allowed", positions="P", agents="a, b", allowed_links="allowed")
 def affine_formation(
-    P: Any,
+    positions: Any,
     *,
-    a: Any = None,
-    b: Any = None,
+    agents: Any = None,
     leaders: Any = None,
     anchors: Any = None,
-    allowed: Any = None,
+    allowed_links: Any = None,
     eigenvalues: Any = None,
     margin: float = 1.0,
     targets: Any = None,
@@ -542,16 +544,18 @@ def affine_formation(
 
     Parameters
     ----------
-    P : array_like, shape (N, d), d = 2 or 3
-        The formation (real points, one row per agent).
-    a, b : array_like, shape (N,), optional
-        Per-axis first-order agents ``ẋᵢ = aᵢ xᵢ + bᵢ uᵢ`` (default ``a = 0``, ``b = 1``).
+    positions : array_like, shape (N, d), d = 2 or 3
+        The formation ``P`` (real points, one row per agent).  The historical
+        keywords ``P=``, ``a=``, ``b=`` and ``allowed=`` are still accepted.
+    agents : (a, b), mapping or Agents, optional
+        Per-axis first-order agents ``ẋᵢ = aᵢ xᵢ + bᵢ uᵢ``, arrays of shape
+        (N,) (default ``a = 0``, ``b = 1``; either entry of the pair may be ``None``).
     leaders : sequence of int, optional
         ``d + 1`` affinely independent leaders (default: chosen, see
         :func:`designer.anchors.select_leaders`).
     anchors : (N, d + 1) int array or dict, optional
         Given anchors (:func:`designer.anchors.given_anchors`).
-    allowed : (source, target) pairs or N × N boolean matrix, optional
+    allowed_links : (source, target) pairs or N × N boolean matrix, optional
         Anchors only among allowed in-neighbours
         (:func:`designer.anchors.anchors_from_allowed`).
     eigenvalues : array_like, shape (N,), optional
@@ -607,8 +611,9 @@ def affine_formation(
     tol = as_tolerance(tol)
     margin_value = as_positive("margin", margin)
     assert margin_value is not None
-    Parr, plan = checked_plan(P, leaders=leaders, anchors=anchors, allowed=allowed)
+    Parr, plan = checked_plan(positions, leaders=leaders, anchors=anchors, allowed=allowed_links)
     n, d = Parr.shape
+    a, b = diagonal_arrays(agents)
     a_vec = np.zeros(n) if a is None else as_vector("a", a, length=n)
     b_vec = np.ones(n) if b is None else as_vector("b", b, length=n)
     if np.iscomplexobj(a_vec) or np.iscomplexobj(b_vec):

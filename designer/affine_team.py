@@ -29,6 +29,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from ._checks import as_matrix, as_positive, as_tolerance
+from ._compat import historical
 from .affine import DENSE_CHECK_MAX, AffineMap, AffineVerification, checked_plan, similar_copy
 from .anchors import AnchorPlan
 from .errors import InvalidInputError
@@ -245,13 +246,14 @@ def _verify(design_parts: dict[str, Any], tol: float, pinned: bool) -> AffineVer
     )
 
 
+@historical("P, team, *, allowed", positions="P", team="team", allowed_links="allowed")
 def affine_team_formation(
-    P: Any,
+    positions: Any,
     team: Any,
     *,
     leaders: Any = None,
     anchors: Any = None,
-    allowed: Any = None,
+    allowed_links: Any = None,
     targets: Any = None,
     pose: dict[str, Any] | None = None,
     margin: float = 1.0,
@@ -261,10 +263,11 @@ def affine_team_formation(
 
     Parameters
     ----------
-    P : array_like, shape (N, d)
+    positions : array_like, shape (N, d)
+        The formation ``P`` (the historical ``P=`` and ``allowed=`` are still accepted).
     team : Team, AgentModel or list of AgentModel
         Real models (each axis a copy); an :class:`AgentModel` is used for all ``N``.
-    leaders, anchors, allowed, targets, pose
+    leaders, anchors, allowed_links, targets, pose
         As in :func:`designer.affine_formation`.
     margin : float
         Local gains' default eigenvalues ``−margin·(1, 2, …)`` (root: ``0, −margin, …``).
@@ -289,7 +292,7 @@ def affine_team_formation(
     tol = as_tolerance(tol)
     margin_value = as_positive("margin", margin)
     assert margin_value is not None
-    Parr, plan = checked_plan(P, leaders=leaders, anchors=anchors, allowed=allowed)
+    Parr, plan = checked_plan(positions, leaders=leaders, anchors=anchors, allowed=allowed_links)
     n, d = Parr.shape
     tm = as_team(team, size=n) if not isinstance(team, list | tuple) else as_team(team)
     if tm.size != n:

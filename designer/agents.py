@@ -6,6 +6,7 @@ Every public function that takes agents parses them here, once, with
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -14,7 +15,7 @@ import numpy as np
 from ._checks import as_matrix, as_vector
 from .errors import InvalidInputError
 
-__all__ = ["Agents", "as_agents"]
+__all__ = ["Agents", "as_agents", "diagonal_arrays"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -50,15 +51,23 @@ class Agents:
 def as_agents(a_or_A: Any, b_or_B: Any = None) -> Agents:
     """Validate the agents' dynamics ``ẋ = A x + B u``.
 
+    The public functions' ``agents`` argument is parsed here: an
+    :class:`Agents`, a pair ``(a, b)`` or ``(A, B)``, or a mapping
+    ``{"a": …, "b": …}`` / ``{"A": …, "B": …}`` — the forms the Python client
+    and the JSON wire take too (docs/library.md, "One API").  The two arrays
+    may also come as two arguments, ``as_agents(a, b)``.
+
     Parameters
     ----------
-    a_or_A : (n,) or (n, n) array_like, or Agents
-        1-D: the diagonal of ``A`` (heterogeneous first-order agents
-        ``ẋᵢ = aᵢ xᵢ + bᵢ uᵢ``); 2-D: a full state matrix (arbitrary coupling,
-        Section IV.A).  An :class:`Agents` is returned as is.
-    b_or_B : (n,) or (n, m) array_like
-        1-D: the input gains ``bᵢ`` (all nonzero); 2-D: ``B`` with ``m ≤ n``
-        (``m < n`` for non-stabilizable agents, Theorem 4).
+    a_or_A : Agents, pair, mapping, or (n,) / (n, n) array_like
+        The agents (an :class:`Agents` is returned as is; a pair or a mapping
+        is unpacked), or alone the first array: 1-D, the diagonal of ``A``
+        (heterogeneous first-order agents ``ẋᵢ = aᵢ xᵢ + bᵢ uᵢ``); 2-D, a full
+        state matrix (arbitrary coupling, Section IV.A).
+    b_or_B : (n,) or (n, m) array_like, optional
+        With an array ``a_or_A``: 1-D, the input gains ``bᵢ`` (all nonzero);
+        2-D, ``B`` with ``m ≤ n`` (``m < n`` for non-stabilizable agents,
+        Theorem 4).
 
     Returns
     -------
@@ -69,14 +78,21 @@ def as_agents(a_or_A: Any, b_or_B: Any = None) -> Agents:
     ------
     InvalidInputError
         Mixed 1-D/2-D input, wrong shapes, non-finite entries, some ``bᵢ = 0``
-        (named in ``details["nodes"]``).
+        (named in ``details["nodes"]``), a pair or mapping of another shape.
     """
     if isinstance(a_or_A, Agents):
         if b_or_B is not None:
             raise InvalidInputError("pass either an Agents object or a and b, not both.")
         return a_or_A
     if b_or_B is None:
-        raise InvalidInputError("b (or B) is missing: give the agents' input gains.")
+        if isinstance(a_or_A, tuple | list) and len(a_or_A) == 2 and _is_pair(a_or_A):
+            return as_agents(*a_or_A)
+        if isinstance(a_or_A, Mapping):
+            return _from_mapping(a_or_A)
+        raise InvalidInputError(
+            "b (or B) is missing: give the agents as a pair (a, b) of 1-D arrays, a pair "
+            "(A, B) of matrices, a mapping with those keys or an Agents."
+        )
     a_dim = np.ndim(a_or_A)
     b_dim = np.ndim(b_or_B)
     if a_dim == 1 and b_dim == 1:
@@ -106,4 +122,51 @@ def as_agents(a_or_A: Any, b_or_B: Any = None) -> Agents:
     raise InvalidInputError(
         f"give either 1-D a and b (diagonal agents) or 2-D A and B (full matrices); "
         f"got a {a_dim}-D a and a {b_dim}-D b."
+    )
+
+
+def _is_pair(given: tuple[Any, ...] | list[Any]) -> bool:
+    """A pair of arrays ``(a, b)``, not the two numbers of a 1-D ``a`` of two agents."""
+    return not isinstance(given[0], _NUMBERS) and not isinstance(given[1], _NUMBERS)
+
+
+#: scalars: a list of them is one vector, never a pair of arrays
+_NUMBERS = (int, float, complex, np.number, np.bool_)
+
+
+def _from_mapping(agents: Mapping[str, Any]) -> Agents:
+    """``{"a", "b"}`` or ``{"A", "B"}`` (a ``"kind"`` key, as on the wire, is allowed)."""
+    keys = set(agents) - {"kind"}
+    if keys in ({"a", "b"}, {"A", "B"}):
+        first, second = ("a", "b") if "a" in keys else ("A", "B")
+        return as_agents(agents[first], agents[second])
+    raise InvalidInputError(
+        f"agents: give {{'a': ..., 'b': ...}} (diagonal) or {{'A': ..., 'B': ...}} (matrices), "
+        f"got keys {sorted(map(str, agents))}."
+    )
+
+
+def diagonal_arrays(agents: Any) -> tuple[Any, Any]:
+    """``(a, b)`` of diagonal agents, either ``None`` where not given (the caller's default).
+
+    ``agents`` is ``None``, a pair ``(a, b)`` (an entry may be ``None``), a
+    mapping ``{"a": …, "b": …}`` or a diagonal :class:`Agents`; the arrays are
+    returned unchecked, for the caller's own checks (the affine designs, whose
+    agents default to ``a = 0``, ``b = 1``).
+    """
+    if agents is None:
+        return None, None
+    if isinstance(agents, Agents):
+        if not agents.is_diagonal:
+            raise InvalidInputError(
+                "these agents must be diagonal (ẋᵢ = aᵢ xᵢ + bᵢ uᵢ): give 1-D a and b."
+            )
+        return agents.a, agents.b
+    if isinstance(agents, Mapping) and set(agents) - {"kind"} <= {"a", "b"}:
+        return agents.get("a"), agents.get("b")
+    if isinstance(agents, tuple | list) and len(agents) == 2:
+        return agents[0], agents[1]
+    raise InvalidInputError(
+        "agents: give a pair (a, b) of 1-D arrays, a mapping {'a': ..., 'b': ...} or a diagonal "
+        f"Agents, got {type(agents).__name__}."
     )

@@ -22,6 +22,7 @@ from typing import Any
 import numpy as np
 
 from ._checks import as_block_sizes, as_matrix, as_tolerance, as_vector
+from ._compat import historical
 from ._linalg import (
     column_scales,
     divide_exactly,
@@ -263,10 +264,10 @@ def _custom_design(
     )
 
 
+@historical("a_or_A, b_or_B, f", agents="a_or_A, b_or_B", formation="f")
 def formation(
-    a_or_A: Any,
-    b_or_B: Any,
-    f: Any,
+    agents: Any,
+    formation: Any,
     *,
     topology: str = "star",
     eigenvalues: Any = None,
@@ -285,13 +286,16 @@ def formation(
 
     Parameters
     ----------
-    a_or_A, b_or_B : array_like
-        1-D ``a``, ``b`` (diagonal agents) or 2-D ``A``, ``B`` (see :func:`as_agents`).
-        The structured topologies need every agent actuated (``bᵢ ≠ 0``, or
-        ``B`` square and invertible — Theorem 3); ``custom`` accepts ``m < n``
-        (Theorem 4).
-    f : (n,) array_like
-        Formation configuration (complex: points of the plane).
+    agents : Agents, (a, b) or (A, B)
+        The agents: a pair of 1-D ``a``, ``b`` (diagonal agents) or 2-D ``A``,
+        ``B``, a mapping with those keys, or an :class:`Agents` (see
+        :func:`as_agents`).  The structured topologies need every agent
+        actuated (``bᵢ ≠ 0``, or ``B`` square and invertible — Theorem 3);
+        ``custom`` accepts ``m < n`` (Theorem 4).  The historical form
+        ``formation(a, b, f, …)`` (also ``a_or_A=``, ``b_or_B=``, ``f=``) is
+        still accepted.
+    formation : (n,) array_like
+        The formation ``f`` (complex: points of the plane).
     topology : {"star", "cycle", "line", "tree", "custom"}
         Closed forms of docs/theory.md §4 (O(n), sparse gain) or a caller-given
         eigenstructure through :func:`designer.assign`.
@@ -344,15 +348,15 @@ def formation(
     --------
     >>> import numpy as np
     >>> from designer import formation
-    >>> a = np.array([1.6, 4.7, 3.0, -0.7, -4.2]); b = np.array([0.2, 1.5, -0.5, -3.3, -3.7])
-    >>> design = formation(a, b, np.exp(2j * np.pi * np.arange(1, 6) / 5), topology="line")
+    >>> agents = ([1.6, 4.7, 3.0, -0.7, -4.2], [0.2, 1.5, -0.5, -3.3, -3.7])
+    >>> design = formation(agents, np.exp(2j * np.pi * np.arange(1, 6) / 5), topology="line")
     >>> design.verification.converges, design.graph.kind
     (True, 'line')
     """
     kind = None if topology == "custom" else closed_form(topology)
     tol = as_tolerance(tol)
-    agents = as_agents(a_or_A, b_or_B)
-    f_vec = _formation_vector(f, agents.n)
+    agents = as_agents(agents)
+    f_vec = _formation_vector(formation, agents.n)
     if kind is None:
         if parent is not None or root is not None:
             raise InvalidInputError(

@@ -109,6 +109,13 @@ class Graph:
         """Edges as ``(source, target)`` pairs, sorted by target then source."""
         return list(zip(self.sources.tolist(), self.targets.tolist(), strict=True))
 
+    @property
+    def pairs(self) -> list[tuple[int, int]]:
+        """:attr:`edges`: the name the Python client's ``Graph`` gives its ``(source, target)``
+        pairs (its ``edges`` are ``Edge(source, target, weight)`` objects), so that
+        ``graph.pairs`` reads the same on both sides."""
+        return self.edges
+
     @cached_property
     def communication_edges(self) -> list[tuple[int, int]]:
         """The gain's pattern as ``(source, target)`` pairs."""

@@ -34,6 +34,7 @@ import scipy.sparse as sp
 
 from . import topologies
 from ._checks import as_positive, as_tolerance, as_vector
+from ._compat import historical
 from .agents import Agents, as_agents
 from .closed_forms import CLOSED_FORMS, TREES
 from .design import FormationDesign
@@ -64,9 +65,9 @@ EigenstructureSpec = Callable[[np.ndarray], Sequence[Any]]
 # -- agents ---------------------------------------------------------------------------------
 
 
-def _diagonal_agents(a: Any, b: Any) -> Agents:
+def _diagonal_agents(given: Any) -> Agents:
     """Decoupled first-order agents (1-D ``a``, ``b``, or diagonal matrices)."""
-    agents = as_agents(a, b)
+    agents = as_agents(given)
     if agents.is_diagonal:
         return agents
     A, B = agents.dense()
@@ -115,10 +116,10 @@ def _positive(name: str, value: Any) -> float:
     return out
 
 
+@historical("a, b, f", agents="a, b", formation="f")
 def hierarchical(
-    a: Any,
-    b: Any,
-    f: Any,
+    agents: Any,
+    formation: Any,
     *,
     groups: Sequence[Sequence[int]] | None = None,
     group_size: int | None = None,
@@ -132,11 +133,13 @@ def hierarchical(
 
     Parameters
     ----------
-    a, b : (n,) array_like
+    agents : Agents or (a, b)
         Decoupled heterogeneous agents ``ẋᵢ = aᵢxᵢ + bᵢuᵢ`` (``bᵢ ≠ 0``;
-        unstable ``aᵢ > 0`` are fine).  Diagonal matrices are accepted.
-    f : (n,) array_like
-        The formation (complex); nonzero on every leader.
+        unstable ``aᵢ > 0`` are fine): a pair of 1-D ``a``, ``b`` (diagonal
+        matrices are accepted), a mapping or an :class:`Agents`.  The
+        historical form ``hierarchical(a, b, f, …)`` is still accepted.
+    formation : (n,) array_like
+        The formation ``f`` (complex); nonzero on every leader.
     groups : list of lists of int, optional
         The partition, 0-based; each group's first member is its leader.
         Default: ``round(√n)`` consecutive groups of nearly equal size (the
@@ -204,13 +207,13 @@ def hierarchical(
     >>> rng = np.random.default_rng(0)
     >>> a, b = rng.uniform(-1, 2, 12), rng.uniform(0.5, 2, 12)
     >>> f = np.exp(2j * np.pi * np.arange(12) / 12)
-    >>> design = hierarchical(a, b, f, groups=[[0, 1, 2, 3], [4, 5, 6, 7], [8, 9, 10, 11]])
+    >>> design = hierarchical((a, b), f, groups=[[0, 1, 2, 3], [4, 5, 6, 7], [8, 9, 10, 11]])
     >>> design.verification.converges, design.graph.kind
     (True, 'tree')
     """
-    agents = _diagonal_agents(a, b)
+    agents = _diagonal_agents(agents)
     n = agents.n
-    fv = as_vector("f", f, length=n).astype(np.complex128)
+    fv = as_vector("f", formation, length=n).astype(np.complex128)
     if not np.any(fv):
         raise InvalidInputError("f is the zero vector; give a nonzero formation configuration.")
     local_choice = _topology_choice("local", local, LOCAL_TOPOLOGIES)

@@ -24,6 +24,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from ._checks import as_block_sizes, as_matrix, as_vector
+from ._compat import historical
 from ._linalg import (
     column_scales,
     divide_exactly,
@@ -243,10 +244,15 @@ def repair_rows(
 # -- the public function --------------------------------------------------------------------
 
 
+@historical(
+    "A, B, design_or_gain, forbidden",
+    agents="A, B",
+    gain="design_or_gain",
+    forbidden="forbidden",
+)
 def repair(
-    A: Any,
-    B: Any,
-    design_or_gain: Any,
+    agents: Any,
+    gain: Any,
     forbidden: Iterable[Sequence[int]],
     *,
     method: str = "pseudoinverse",
@@ -261,11 +267,13 @@ def repair(
 
     Parameters
     ----------
-    A, B : array_like or None
+    agents : Agents, (a, b), (A, B) or None
         The agents: 1-D ``a``, ``b`` (``ẋᵢ = aᵢxᵢ + bᵢuᵢ``) or matrices
-        ``A`` (n×n), ``B`` (n×m).  Both ``None``: take them from a
-        :class:`FormationDesign`.
-    design_or_gain : FormationDesign, Assignment or (m, n) array_like
+        ``A`` (n×n), ``B`` (n×m), as a pair, a mapping or an :class:`Agents`.
+        ``None``: take them from a :class:`FormationDesign`.  The historical
+        form ``repair(A, B, design_or_gain, forbidden, …)`` (``A = B = None``
+        for a design's own agents) is still accepted.
+    gain : FormationDesign, Assignment or (m, n) array_like
         The gain to repair.  A design or an assignment carries the
         eigenstructure ``V, J`` it assigned; a raw gain needs
         ``eigenvalues=`` and ``eigenvectors=``.  A structured design without
@@ -328,12 +336,15 @@ def repair(
     >>> V = np.array([[1, 0, 0, 0, 0], [1, 1, 0, 0, 1], [1, 0, 1, 1, -1],
     ...               [1, 0, 0, 1, 0], [1, 0, 1, 0, 1]], float)
     >>> design = assign(np.zeros((5, 5)), np.eye(5), [0, -1, -2, -3, -4], V)
-    >>> fixed = repair(np.zeros(5), np.ones(5), design, [(3, 1)])
+    >>> fixed = repair((np.zeros(5), np.ones(5)), design, [(3, 1)])
     >>> np.round(fixed.gain[1], 4).tolist()
     [1.8571, -1.4286, 0.8571, 0.0, -1.2857]
     >>> fixed.verification.converges
     True
     """
+    design_or_gain = gain
+    if isinstance(agents, tuple) and all(x is None for x in agents):
+        agents = None  # repair(None, None, design, forbidden): the design's own agents
     if method not in METHODS:
         raise InvalidInputError(
             f"unknown repair method {method!r}; use one of {', '.join(METHODS)}.",
@@ -352,19 +363,19 @@ def repair(
             "designer.edge_coefficients), and check the new design's verification.",
             problem=str(design_or_gain.problem),
         )
-    if A is None and B is None:
+    if agents is None:
         if not isinstance(design_or_gain, FormationDesign):
             raise InvalidInputError(
-                "A and B are needed unless the gain comes as a FormationDesign (which carries "
-                "its agents)."
+                "A and B are needed (agents=(a, b) or (A, B)) unless the gain comes as a "
+                "FormationDesign (which carries its agents)."
             )
         agents = design_or_gain.agents
     else:
-        agents = as_agents(A, B)
+        agents = as_agents(agents)
     raw = design_or_gain.gain if isinstance(design_or_gain, Assignment | FormationDesign) else None
     if method == "convex" and sp.issparse(raw if raw is not None else design_or_gain):
         # a large sparse design: the convex repair reads it sparse (no dense copy)
-        gain: Any = sp.csr_array(raw if raw is not None else design_or_gain)
+        gain = sp.csr_array(raw if raw is not None else design_or_gain)
     elif raw is not None:
         gain = _dense(raw)
     else:
@@ -413,8 +424,7 @@ def repair(
                 else None
             )
         options.setdefault("tol", tol)
-        agents_or_A, B_arg = (agents, None) if A is None and B is None else (A, B)
-        return convex_repair(agents_or_A, B_arg, gain, f_c, list(pairs), **options)  # type: ignore[no-any-return]
+        return convex_repair(agents, gain, f_c, list(pairs), **options)  # type: ignore[no-any-return]
 
     A_, B_ = _agents_matrices(agents)
     lam, V, sizes = _eigenstructure_of(design_or_gain, eigenvalues, eigenvectors, block_sizes, n)

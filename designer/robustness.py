@@ -53,6 +53,7 @@ from scipy.sparse.csgraph import connected_components
 from threadpoolctl import threadpool_limits
 
 from ._checks import as_tolerance
+from ._compat import historical
 from .design import FormationDesign
 from .errors import InvalidInputError
 from .graph import DEFAULT_TOL
@@ -316,7 +317,10 @@ def _blocks(
     )
 
 
-def _loop(design: FormationDesign | Any, f: Any, A: Any, tol: float) -> _Loop:
+def _loop(given: FormationDesign | Any, tol: float) -> _Loop:
+    design, f, A = given, None, None
+    if isinstance(given, tuple) and 2 <= len(given) <= 3:
+        design, f, A = (*given, None)[:3]
     if isinstance(design, FormationDesign):
         if design.problem != "scalable":
             raise InvalidInputError(
@@ -593,11 +597,10 @@ def failure_sets(
     return np.asarray(rows, dtype=np.int64).reshape(-1, k), total
 
 
+@historical("design, f, *, A", design="design, f, A")
 def link_failures(
     design: FormationDesign | Any,
-    f: Any = None,
     *,
-    A: Any = None,
     k: int = 1,
     sample: int | None = None,
     seed: int = 0,
@@ -611,20 +614,27 @@ def link_failures(
 
     Parameters
     ----------
-    design : FormationDesign or (n, n) array_like / sparse
-        A Problem 1 design, or its closed loop ``M`` (then ``f`` is required and ``A``, the
-        physical coupling links fall back to, is optional).
+    design : FormationDesign, or (M, f) / (M, f, A)
+        A Problem 1 design, or a closed loop ``M`` ((n, n) array_like or sparse) with its
+        formation ``f`` and optionally ``A``, the physical coupling links fall back to.  The
+        historical form ``link_failures(M, f, A=A, …)`` is still accepted.
     k : int
         Largest number of links failing together.
     sample : int, optional
         Study this many random failure sets instead of all of them (needed above
         :data:`MAX_SETS`).
-    engine, workers
+    seed : int
+        Seed of the random choice of ``sample`` failure sets.
+    engine : "serial", None, Executor, dask.distributed.Client or str
         Where the chunks run (:func:`designer.parallel.run_tasks`); default in this process.
+    workers : int, optional
+        Size of the process pool started for ``engine=None`` (default: one per core).
     chunk_size : int, optional
         Failure sets per task (default: about eight tasks per worker, at most 2000 sets).
     progress : callable, optional
         ``progress(done, total)`` in failure sets.
+    tol : float
+        Relative tolerance for the zeros of the closed loop and for the verdicts.
 
     Returns
     -------
@@ -636,7 +646,7 @@ def link_failures(
     lines); a component of size c costs a dense O(c³) eigen-solve.
     """
     tol = as_tolerance(tol)
-    loop = _loop(design, f, A, tol)
+    loop = _loop(design, tol)
     n_links = int(loop.positions.size)
     if n_links == 0:
         raise InvalidInputError("the design has no links: nothing can fail")
@@ -711,7 +721,7 @@ def _sweep_task(
     from .formations import formation
 
     try:
-        design = formation(a, b, f, **parameters)
+        design = formation((a, b), f, **parameters)
     except DesignError as err:
         return SweepRow(parameters, None, [], f"{err.code}: {err.message}")
     study = link_failures(design, k=k, sample=sample, seed=seed, engine="serial")

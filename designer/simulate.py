@@ -36,7 +36,8 @@ from typing import Any
 import numpy as np
 import scipy.linalg as sla
 
-from ._checks import as_count, as_vector
+from ._checks import as_count, as_positive, as_vector
+from ._compat import historical
 from ._linalg import (
     safe_norm,
 )
@@ -176,6 +177,25 @@ class Trajectory:
 # input checks
 
 
+#: sample times of a final time given without ``samples`` (the wire's default)
+DEFAULT_SAMPLES = 201
+
+
+def _time_grid(t_final: Any, samples: int | None) -> Any:
+    """``linspace(0, t_final, samples)`` for a final time; a time grid as it is."""
+    if np.ndim(t_final) != 0:
+        if samples is not None:
+            raise InvalidInputError(
+                "samples= goes with a final time; t_final is a time grid here (its own "
+                "samples): give t_final as a number, or drop samples."
+            )
+        return t_final
+    end = as_positive("t_final", t_final)
+    assert end is not None
+    count = as_count("samples", DEFAULT_SAMPLES if samples is None else samples, minimum=2)
+    return np.linspace(0.0, end, count)
+
+
 def _check_times(t: Any, max_samples: int) -> np.ndarray:
     as_count("max_samples", max_samples)
     times = as_vector("t", t)
@@ -284,11 +304,13 @@ def _choose(
     return "expm_multiply", None, None, None
 
 
+@historical("design, x0, t", design="design", x0="x0", t_final="t")
 def simulate(
     design: Any,
     x0: Any,
-    t: Any,
+    t_final: Any,
     *,
+    samples: int | None = None,
     method: str = "auto",
     max_samples: int = DEFAULT_MAX_SAMPLES,
     rtol: float = 1e-10,
@@ -309,8 +331,14 @@ def simulate(
         is simulated as Problem 1 with its own formation.
     x0 : (n,) array_like
         Initial positions at time 0 (complex: one point of the plane per agent).
-    t : (T,) array_like
-        Strictly increasing sample times, ``t[0] ≥ 0``.
+    t_final : float or (T,) array_like
+        The final time ``> 0``: the samples are ``linspace(0, t_final,
+        samples)``, as on the wire and in the client.  Or the sample times
+        themselves, strictly increasing with ``t[0] ≥ 0`` (any grid; the
+        historical ``simulate(design, x0, t)``, also ``t=``, is this form).
+    samples : int, optional
+        With a final time: the number of sample times, end points included
+        (default 201).  Not accepted with a time grid.
     method : {"auto", "modal", "star", "cycle", "expm_multiply", "ode"}
         ``"auto"`` picks, in this order: ``"ode"`` for a rigid formation, the
         ``"star"`` closed form when the closed loop is a star, the ``"cycle"``
@@ -379,9 +407,9 @@ def simulate(
     >>> f = np.array([1, 1j, -1, -1j])
     >>> V = np.column_stack([f, [1, 1, 0, 0], [0, 1, 1, 0], [0, 0, 1, 0]])
     >>> design = assign(np.zeros((4, 4)), np.eye(4), [0, -1, -2, -3], V)
-    >>> traj = simulate(design, [1, 2, 3, 4j], np.linspace(0, 20, 201))
-    >>> traj.method, traj.converged()
-    ('modal', True)
+    >>> traj = simulate(design, [1, 2, 3, 4j], 20.0, samples=201)
+    >>> traj.method, traj.converged(), len(traj.times), float(traj.times[-1])
+    ('modal', True, 201, 20.0)
     """
     plan = _plan(design)
     n = plan.n
@@ -391,7 +419,7 @@ def simulate(
             f"x0 must have one entry per agent ({n}), got {x.size}.", expected=n, got=int(x.size)
         )
     x0_ = x.astype(np.complex128)
-    times = _check_times(t, max_samples)
+    times = _check_times(_time_grid(t_final, samples), max_samples)
     if max_work is not None:
         try:
             max_work_ = float(max_work)

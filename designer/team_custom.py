@@ -198,10 +198,10 @@ def _first_order_data(team: Team, problem: str) -> tuple[np.ndarray, np.ndarray]
 def team_rigid_formation(team: Any, f: Any, d: float, **options: Any) -> FormationDesign:
     """Problem 2 for a team: :func:`designer.rigid_formation` when the model allows it."""
     a, b = _first_order_data(as_team(team), "Problem 2 (rigid formation)")
-    return rigid_formation(a, b, f, d, **options)
+    return rigid_formation((a, b), f, d, **options)
 
 
 def team_circular_motion(team: Any, f: Any, rate: float, **options: Any) -> FormationDesign:
     """Problem 3 for a team: :func:`designer.circular_motion` when the model allows it."""
     a, b = _first_order_data(as_team(team), "Problem 3 (circular motion)")
-    return circular_motion(a, b, f, rate, **options)
+    return circular_motion((a, b), f, rate, **options)

@@ -25,6 +25,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from ._checks import as_tolerance, as_vector, dense, is_sparse
+from ._compat import historical
 from ._linalg import (
     divide_exactly,
     power_of_two_scale,
@@ -349,11 +350,11 @@ def _square_inputs(agents: Agents, what: str) -> None:
             )
 
 
+@historical("a, b, f, d", agents="a, b", formation="f", size="d")
 def rigid_formation(
-    a: Any,
-    b: Any,
-    f: Any,
-    d: float,
+    agents: Any,
+    formation: Any,
+    size: float,
     *,
     eigenvalues: Any = None,
     tol: float = DEFAULT_TOL,
@@ -371,12 +372,14 @@ def rigid_formation(
 
     Parameters
     ----------
-    a, b : array_like
-        The agents (1-D diagonal or 2-D full with ``B`` square invertible).
-    f : (n,) array_like
-        The formation, ``n ≥ 2``, ``f₀ ≠ f₁``.
-    d : float
-        The size, ``d > 0``.
+    agents : Agents, (a, b) or (A, B)
+        The agents (1-D diagonal or 2-D full with ``B`` square invertible; a
+        pair, a mapping or an :class:`Agents`, see :func:`as_agents`).
+    formation : (n,) array_like
+        The formation ``f``, ``n ≥ 2``, ``f₀ ≠ f₁``.
+    size : float
+        The size ``d > 0``.  The historical form ``rigid_formation(a, b, f, d)``
+        (also ``d=``) is still accepted.
     eigenvalues : array_like, optional
         The ``n − 2`` followers' eigenvalues (or all ``n``, starting 0, 0 as in
         the paper).  Default −1.
@@ -402,7 +405,8 @@ def rigid_formation(
     O(n) time and memory for diagonal agents (sparse gain).
     """
     tol = as_tolerance(tol)
-    agents = as_agents(a, b)
+    agents = as_agents(agents)
+    f, d = formation, size
     _square_inputs(agents, "rigid formation")
     n = agents.n
     f_vec = _formation_vector(f, n)
@@ -480,10 +484,10 @@ def rigid_vector_field(design: FormationDesign) -> Callable[[np.ndarray], np.nda
     return control.vector_field
 
 
+@historical("a, b, f, rate", agents="a, b", formation="f", rate="rate")
 def circular_motion(
-    a: Any,
-    b: Any,
-    f: Any,
+    agents: Any,
+    formation: Any,
     rate: float,
     *,
     target: bool | None = None,
@@ -505,10 +509,12 @@ def circular_motion(
 
     Parameters
     ----------
-    a, b : array_like
-        The agents (1-D diagonal or 2-D full with ``B`` square invertible).
-    f : (n,) array_like
-        The formation (relative to the target when there is one).
+    agents : Agents, (a, b) or (A, B)
+        The agents (1-D diagonal or 2-D full with ``B`` square invertible; a
+        pair, a mapping or an :class:`Agents`, see :func:`as_agents`).
+        The historical form ``circular_motion(a, b, f, rate)`` is still accepted.
+    formation : (n,) array_like
+        The formation ``f`` (relative to the target when there is one).
     rate : float
         ``b``, real and nonzero.
     target : bool, optional
@@ -538,7 +544,8 @@ def circular_motion(
     O(n) time and memory for diagonal agents (sparse gain).
     """
     tol = as_tolerance(tol)
-    agents = as_agents(a, b)
+    agents = as_agents(agents)
+    f = formation
     _square_inputs(agents, "circular motion")
     if isinstance(rate, complex) or np.iscomplexobj(rate):
         raise InvalidInputError(f"rate must be a real angular rate, got {rate!r}.")

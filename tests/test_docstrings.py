@@ -29,7 +29,6 @@ UNDOCUMENTED = frozenset(
         "first_order",
         "integrator_chain",
         "is_controllable",
-        "link_failures",
         "predict_agent_graph",
         "real_form",
         "real_matrix",

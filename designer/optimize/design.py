@@ -13,6 +13,7 @@ import scipy.sparse as sp
 from scipy.sparse.csgraph import breadth_first_order
 
 from .._checks import as_count
+from .._compat import historical
 from .._convex import (
     GainPattern,
     Infeasible,
@@ -170,10 +171,10 @@ def _grouped(
     )  # fmt: skip
 
 
+@historical("a_or_A, b_or_B, f", agents="a_or_A, b_or_B", formation="f")
 def design_topology(
-    a_or_A: Any,
-    b_or_B: Any,
-    f: Any,
+    agents: Any,
+    formation: Any,
     *,
     allowed_edges: Any = None,
     forbidden_edges: Any = None,
@@ -209,10 +210,13 @@ def design_topology(
 
     Parameters
     ----------
-    a_or_A, b_or_B : array_like, or an Agents and None
-        The agents; ``B`` square and invertible (every agent has its own input).
-    f : (n,) array_like
-        The formation.
+    agents : Agents, (a, b) or (A, B)
+        The agents (a pair, a mapping or an :class:`Agents`,
+        :func:`designer.as_agents`); ``B`` square and invertible (every agent
+        has its own input).  The historical form ``design_topology(a, b, f, …)``
+        is still accepted.
+    formation : (n,) array_like
+        The formation ``f``.
     allowed_edges : iterable of (source, target), optional
         Edges the design may use (default: every pair).
     forbidden_edges : iterable of (source, target), optional
@@ -318,7 +322,7 @@ def design_topology(
     bound = _positive("max_gain", max_gain, allow_none=True)
     if isinstance(rounds, bool) or not isinstance(rounds, int) or rounds < 1:
         raise InvalidInputError(f"rounds must be a positive integer, got {rounds!r}.")
-    agents = as_agents(a_or_A, b_or_B)
+    agents = as_agents(agents)
     n = agents.n
     m = agents.n if agents.is_diagonal else agents.B.shape[1]  # type: ignore[union-attr]
     if m != n:
@@ -353,7 +357,7 @@ def design_topology(
             "coupled agents (small n)."
         )
     certificate = kind.name
-    formation = _formation(f, n)
+    formation = _formation(formation, n)
     if allowed_edges is None:
         ii, jj = np.nonzero(~np.eye(n, dtype=bool))
         allowed = np.stack([jj, ii], axis=1).astype(np.int64)

@@ -14,6 +14,7 @@ import cvxpy as cp
 import numpy as np
 
 from .._checks import as_matrix
+from .._compat import historical
 from .._convex import (
     Infeasible,
     as_agents,
@@ -106,9 +107,9 @@ class EigenvalueChoice:
     solves: tuple[SolverStats, ...] = ()
 
 
+@historical("a_or_A, b_or_B, eigenvectors", agents="a_or_A, b_or_B", eigenvectors="eigenvectors")
 def choose_eigenvalues(
-    a_or_A: Any,
-    b_or_B: Any,
+    agents: Any,
     eigenvectors: Any,
     *,
     zero_edges: Any = (),
@@ -135,9 +136,11 @@ def choose_eigenvalues(
 
     Parameters
     ----------
-    a_or_A, b_or_B : array_like or Agents
+    agents : Agents, (a, b) or (A, B)
         1-D ``a``, ``b`` (diagonal agents ``ẋᵢ = aᵢxᵢ + bᵢuᵢ``) or matrices
-        ``A`` (n×n), ``B`` (n×m); or an :class:`~designer.design.Agents` and None.
+        ``A`` (n×n), ``B`` (n×m): a pair, a mapping or an :class:`Agents`
+        (:func:`designer.as_agents`).  The historical form
+        ``choose_eigenvalues(a, b, V, …)`` is still accepted.
     eigenvectors : (n, n) array_like
         ``V``; column ``formation_index`` is the formation ``f``.
     zero_edges : iterable of (source, target)
@@ -229,7 +232,7 @@ def choose_eigenvalues(
     time_limit = check_time_limit(time_limit)
     objective = _choice("objective", objective, OBJECTIVES)
     gain_norm = _choice("gain_norm", gain_norm, ("fro", "max"))
-    agents = as_agents(a_or_A, b_or_B)
+    agents = as_agents(agents)
     A, B = (np.asarray(x) for x in agents.dense())
     for what, X in (("A", A), ("B", B)):
         _moderate(what, X)

@@ -10,6 +10,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from .._checks import as_matrix
+from .._compat import historical
 from .._convex import (
     GainPattern,
     Infeasible,
@@ -48,9 +49,15 @@ from .dense import (
 )
 
 
+@historical(
+    "a_or_A, b_or_B, gain, formation, forbidden",
+    agents="a_or_A, b_or_B",
+    gain="gain",
+    formation="formation",
+    forbidden="forbidden",
+)
 def convex_repair(
-    a_or_A: Any,
-    b_or_B: Any,
+    agents: Any,
     gain: Any,
     formation: Any,
     forbidden: Any,
@@ -86,8 +93,10 @@ def convex_repair(
 
     Parameters
     ----------
-    a_or_A, b_or_B : array_like, or an Agents and None
-        The agents (1-D ``a``, ``b`` or matrices ``A``, ``B``).
+    agents : Agents, (a, b) or (A, B)
+        The agents (1-D ``a``, ``b`` or matrices ``A``, ``B``: a pair, a mapping
+        or an :class:`Agents`).  The historical form ``convex_repair(a, b, gain,
+        f, forbidden)`` is still accepted.
     gain : (m, n) array_like
         The nominal gain ``F``.
     formation : (n,) array_like
@@ -157,8 +166,8 @@ def convex_repair(
     >>> V = np.array([[1, 0, 0, 0, 0], [1, 1, 0, 0, 1], [1, 0, 1, 1, -1],
     ...               [1, 0, 0, 1, 0], [1, 0, 1, 0, 1]], float)
     >>> nominal = assign(np.zeros((5, 5)), np.eye(5), [0, -1, -2, -3, -4], V)
-    >>> fixed = convex_repair(np.zeros(5), np.ones(5), nominal.gain, np.ones(5), [(3, 1)],
-    ...                       certificate="lyapunov")
+    >>> agents = (np.zeros(5), np.ones(5))
+    >>> fixed = convex_repair(agents, nominal.gain, np.ones(5), [(3, 1)], certificate="lyapunov")
     >>> round(fixed.change, 2), float(fixed.gain[1, 3]), fixed.verification.converges
     (1.68, 0.0, True)
     """
@@ -174,7 +183,7 @@ def convex_repair(
         )
     if isinstance(hops, bool) or not isinstance(hops, int) or hops < 0:
         raise InvalidInputError(f"hops must be a non-negative integer, got {hops!r}.")
-    agents = as_agents(a_or_A, b_or_B)
+    agents = as_agents(agents)
     sparse_answer = _sparse_if_chosen(
         certificate, agents, gain, formation, forbidden, alpha_, hops, allow_new_edges, tol,
         time_limit,
@@ -189,7 +198,7 @@ def convex_repair(
         }  # fmt: skip
         try:
             return convex_repair(
-                agents, None, gain, formation, forbidden, certificate="gershgorin", **options
+                agents, gain, formation, forbidden, certificate="gershgorin", **options
             )
         except (IllConditionedError, SolverError) as err:
             if isinstance(err, SolverError) and err.details.get("status") != "solver_error":
@@ -201,7 +210,7 @@ def convex_repair(
             # need no eigenvectors (said in the notes)
             try:
                 result = convex_repair(
-                    agents, None, gain, formation, forbidden, certificate="sparse_gershgorin",
+                    agents, gain, formation, forbidden, certificate="sparse_gershgorin",
                     **options,
                 )  # fmt: skip
             except InvalidInputError:

@@ -2,11 +2,11 @@
 
 For every endpoint of the service's table the client method and the designer
 function it serves take the same parameters, in the same order, except the
-differences listed in ``RENAMED`` (the wire's agents/formation pair for the
-library's two or three positionals, and a time grid given by its end and sample
-count) and the wire-only options (``output``, ``encoding``, ``simulate``,
-``render``) and library-only ones (``time_limit`` is the service's setting, except on the
-convex endpoints, which take a caller's limit; repair's ``**options`` are the convex ones).
+differences listed in ``RENAMED`` (none: the library takes the wire's names, its
+historical call forms are a compatibility path) and the wire-only options (``output``,
+``encoding``, ``simulate``, ``render``) and library-only ones (``time_limit`` is the
+service's setting, except on the convex endpoints, which take a caller's limit; repair's
+``**options`` are the convex ones).
 A new difference fails here until it is listed, with its reason.
 """
 
@@ -35,29 +35,11 @@ SERVED = {
     "/v1/formations/affine": ("affine_formation", "affine_formation"),
     "/v1/studies/link-failures": ("link_failures", "link_failures"),
 }
-#: library parameters → the client's, where they differ (and why)
-AGENTS_AND_F = {("a_or_A", "b_or_B"): ("agents",), ("a", "b"): ("agents",), ("f",): ("formation",)}
-RENAMED = {
-    "formation": AGENTS_AND_F,
-    "rigid_formation": {**AGENTS_AND_F, ("d",): ("size",)},
-    "circular_motion": AGENTS_AND_F,
-    "hierarchical": AGENTS_AND_F,
-    "choose_eigenvalues": AGENTS_AND_F,
-    "design_topology": AGENTS_AND_F,
-    # the client posts a gain; a design object lives in the library only
-    "repair": {("A", "B"): ("agents",), ("design_or_gain",): ("gain",)},
-    # the wire carries linspace(0, t_final, samples), not a time array
-    "simulate": {("t",): ("t_final", "samples")},
-    # the wire names the formation matrix and the links as its other endpoints do
-    "affine_formation": {
-        ("P",): ("positions",),
-        ("a", "b"): ("agents",),
-        ("allowed",): ("allowed_links",),
-    },
-    # the client gives the request that makes the design (its closed loop, f and A come
-    # with it); the study's tolerance is the library's default on the wire
-    "link_failures": {("design", "f", "A"): ("design",), ("tol",): ()},
-}
+#: library parameters → the client's, where they differ (and why): none.  The library takes
+#: the client's and the wire's names (agents, formation, size, gain, t_final and samples,
+#: positions, allowed_links); its historical forms (a, b, f, …) are a compatibility path of
+#: designer/_compat.py, pinned by tests/designer/test_one_api_forms.py
+RENAMED: dict[str, dict[tuple[str, ...], tuple[str, ...]]] = {}
 # initial_positions: the start of the trajectory the affine answer carries with simulate
 WIRE_ONLY = {"self", "output", "encoding", "simulate", "render", "initial_positions"}
 # worst: how many of a study's worst failure sets the answer lists
@@ -69,6 +51,9 @@ CALLER_TIME_LIMIT = {"design_topology", "repair"}
 #: designs by groups fan out to worker processes or a Dask cluster: a library caller's choice
 #: (the service designs one sparse model, up to FORMATION_MAX_SPARSE_CONVEX_AGENTS)
 LIBRARY_ONLY_FOR = {"design_topology": {"groups", "group_size", "engine"}}
+#: a study's tolerance is the library's default on the wire (the design's own tolerance decides
+#: its zeros; a study at another tolerance would judge a different graph than the one answered)
+LIBRARY_ONLY_FOR["link_failures"] = {"tol"}
 #: repair(**options) passes these to designer.convex_repair (method="convex")
 OPTIONS = {"repair": ["certificate", "alpha", "hops", "time_limit"]}
 # where a study's tasks run is the service's choice (FORMATION_DASK_ADDRESS, a job's pool)

@@ -249,8 +249,8 @@ def test_random_repairs_zero_exactly_and_report_the_truth(seed, n, k):
 def test_convex_method_dispatches_to_optimize(monkeypatch):
     calls = []
 
-    def convex_repair(agents_or_A, B, gain, formation, forbidden, **options):
-        calls.append((agents_or_A, B, gain, formation, forbidden, options))
+    def convex_repair(agents, gain, formation, forbidden, **options):
+        calls.append((agents, gain, formation, forbidden, options))
         return "convex result"
 
     fake = types.ModuleType("designer.optimize")
@@ -258,9 +258,10 @@ def test_convex_method_dispatches_to_optimize(monkeypatch):
     monkeypatch.setitem(sys.modules, "designer.optimize", fake)
     out = repair(ZEROS5, ONES5, _example2(), [(3, 1)], method="convex", decay=0.5)
     assert out == "convex result"
-    (agents_or_A, B, gain, formation, forbidden, options) = calls[0]
-    np.testing.assert_array_equal(agents_or_A, ZEROS5)
-    np.testing.assert_array_equal(B, ONES5)
+    (agents, gain, formation, forbidden, options) = calls[0]
+    # the agents are parsed once, in repair (designer.as_agents), and handed on
+    np.testing.assert_array_equal(agents.a, ZEROS5)
+    np.testing.assert_array_equal(agents.b, ONES5)
     np.testing.assert_allclose(gain, EXAMPLE2_F, atol=1e-12)
     np.testing.assert_allclose(formation, ONES5)
     assert forbidden == [(3, 1)]
