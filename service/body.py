@@ -44,6 +44,7 @@ __all__ = [
     "BodyDecoder",
     "ParsedBody",
     "json_body",
+    "read_json_body",
     "request_body_doc",
     "REQUEST_MODELS",
     "read_body",
@@ -298,32 +299,42 @@ class ParsedBody(Generic[ModelT]):
             raise RequestValidationError(clean_errors(err, self.document)) from None
 
 
+async def read_json_body(
+    request: Request, model: type[ModelT], settings: Settings
+) -> ParsedBody[ModelT]:
+    """The :class:`ParsedBody` of ``request`` for ``model``: read with the body limit (413),
+    parsed (422 ``json_invalid``, duplicated keys included; 422 ``missing`` when empty), not
+    validated.  The one body reader of the ``POST`` routes: the endpoint table's routes
+    (:mod:`service.routing`) call it directly, other routes through :func:`json_body`."""
+    raw = await read_body(request, settings.max_body_bytes)
+    if not raw:
+        raise RequestValidationError(
+            [{"type": "missing", "loc": ["body"], "msg": "Field required"}]
+        )
+    decoder: BodyDecoder = request.app.state.decoder
+    try:
+        document = await decoder.parse(raw)
+    except JsonBodyError as err:
+        raise RequestValidationError(
+            [
+                {
+                    "type": "json_invalid",
+                    "loc": ["body", err.position],
+                    "msg": "JSON decode error",
+                    "ctx": {"error": str(err)},
+                }
+            ]
+        ) from None
+    return ParsedBody(model, document, settings, sum(len(c) for c in raw))
+
+
 def json_body(model: type[ModelT]) -> Callable[..., Any]:
-    """A dependency giving the :class:`ParsedBody` of the request (parsed off the loop when
-    large; validated later, in the request's worker thread)."""
+    """A dependency giving the :class:`ParsedBody` of the request (:func:`read_json_body`:
+    parsed off the loop when large; validated later, in the request's worker thread)."""
     REQUEST_MODELS[model.__name__] = model
 
     async def dependency(request: Request, settings: SettingsDep) -> ParsedBody[ModelT]:
-        raw = await read_body(request, settings.max_body_bytes)
-        if not raw:
-            raise RequestValidationError(
-                [{"type": "missing", "loc": ["body"], "msg": "Field required"}]
-            )
-        decoder: BodyDecoder = request.app.state.decoder
-        try:
-            document = await decoder.parse(raw)
-        except JsonBodyError as err:
-            raise RequestValidationError(
-                [
-                    {
-                        "type": "json_invalid",
-                        "loc": ["body", err.position],
-                        "msg": "JSON decode error",
-                        "ctx": {"error": str(err)},
-                    }
-                ]
-            ) from None
-        return ParsedBody(model, document, settings, sum(len(c) for c in raw))
+        return await read_json_body(request, model, settings)
 
     dependency.__name__ = f"{model.__name__}_body"
     return Depends(dependency)  # type: ignore[no-any-return]

@@ -11,6 +11,7 @@ worker thread and wraps the bytes in a response.
 from __future__ import annotations
 
 import dataclasses
+import math
 from collections.abc import Callable, Iterator
 from typing import Any
 
@@ -147,7 +148,7 @@ def _finite_or_none(value: Any) -> float | None:
     if value is None:
         return None
     x = float(value)
-    return x if np.isfinite(x) else None
+    return x if math.isfinite(x) else None
 
 
 def verification_body(v: designer.design.Verification, encoding: wire.Encoding) -> dict[str, Any]:
@@ -172,6 +173,11 @@ def verification_body(v: designer.design.Verification, encoding: wire.Encoding) 
 
 def _plain(value: Any, encoding: wire.Encoding) -> Any:
     """Free-form designer data (certificates): arrays in the wire format, numbers as numbers."""
+    kind = type(value)
+    if kind is str or kind is int or kind is bool or value is None:  # the common leaves first
+        return value
+    if kind is float:
+        return value if math.isfinite(value) else None
     if dataclasses.is_dataclass(value) and not isinstance(value, type):
         return {
             f.name: _plain(getattr(value, f.name), encoding)
@@ -240,10 +246,14 @@ def repair_body(
 
 
 _ENCODABLE = (np.ndarray, np.generic, dict, list, tuple, str, int, float, complex, bool)
+#: exact types that are always encodable (not callable, not dataclasses): checked first
+_PLAIN_TYPES = frozenset({np.ndarray, str, int, float, bool, dict, list, tuple})
 
 
 def _drop_unencodable(value: Any) -> bool:
     """Objects with no JSON meaning (control-law callables, …) are left out of free-form data."""
+    if type(value) in _PLAIN_TYPES:
+        return False
     if value is None or sp.issparse(value):
         return False
     if dataclasses.is_dataclass(value) and not isinstance(value, type):

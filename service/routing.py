@@ -1,27 +1,44 @@
 """The ``POST`` routes, made from the endpoint table (:data:`service.endpoints.ENDPOINTS`).
 
 One ``APIRouter`` per resource (tag), in the table's order; each route reads
-its body raw (:func:`service.body.json_body`), documents its request model
+its body raw (:func:`service.body.read_json_body`), documents its request model
 and the paper's examples for its path, and answers through
-:meth:`service.endpoints.Endpoint.answer` in one worker thread.
+:meth:`service.endpoints.Endpoint.answer` (on the event loop when small, otherwise
+in one worker thread).
+
+Each route is an :class:`EndpointRoute`: FastAPI documents it from its route
+function's signature like any other route (the ``keep`` query, the settings
+and body dependencies), but a request is served by :meth:`EndpointRoute.get_route_handler`'s
+handler, which finds those three arguments itself — the settings of the
+application (or the test override of :func:`service.settings.get_settings`),
+the body through :func:`service.body.read_json_body`, ``keep`` parsed as FastAPI
+parses a ``bool`` query — and calls the same route function.  FastAPI's
+per-request dependency solving cost about as much as validating and encoding
+an n = 5 design together (docs/reliability.md); errors, their order (body
+before query) and their ``loc``s are FastAPI's.
 """
 
+import inspect
+from collections.abc import Callable, Coroutine
 from typing import Annotated, Any
 
 import anyio.to_thread
 from fastapi import APIRouter, Query, Request
+from fastapi.exceptions import RequestValidationError
 from fastapi.responses import Response
+from fastapi.routing import APIRoute
+from pydantic import TypeAdapter, ValidationError
 
 from . import designs, wire
-from .body import ParsedBody, json_body, request_body_doc
+from .body import ParsedBody, json_body, read_json_body, request_body_doc
 from .decoding import unparse
 from .endpoints import ENDPOINTS, Endpoint
 from .errors import PROBLEM_CONTENT, PROBLEM_RESPONSES
 from .openapi import media_examples
 from .responses import json_response
-from .settings import Settings, SettingsDep
+from .settings import Settings, SettingsDep, get_settings
 
-__all__ = ["ROUTERS", "route", "kept_response"]
+__all__ = ["ROUTERS", "route", "kept_response", "EndpointRoute", "keep_query", "app_settings"]
 
 
 def route(endpoint: Endpoint) -> Any:
@@ -55,7 +72,58 @@ def route(endpoint: Endpoint) -> Any:
     }
     serve.__name__ = serve.__qualname__ = endpoint.name
     serve.__doc__ = endpoint.description
+    _ROWS[serve] = endpoint
     return serve
+
+
+#: the row of each route function made by :func:`route`
+_ROWS: dict[Callable[..., Any], Endpoint] = {}
+_BOOL = TypeAdapter(bool)
+
+
+async def app_settings(request: Request) -> Settings:
+    """What ``SettingsDep`` gives a route: the application's settings, or what an override of
+    :func:`service.settings.get_settings` in ``app.dependency_overrides`` returns (called
+    without arguments, awaited when it is a coroutine function)."""
+    override = request.app.dependency_overrides.get(get_settings)
+    if override is None:
+        return request.app.state.settings  # type: ignore[no-any-return]
+    value = override()
+    return await value if inspect.isawaitable(value) else value  # type: ignore[no-any-return]
+
+
+def keep_query(request: Request) -> bool:
+    """The ``keep`` query parameter as FastAPI reads a ``bool`` query: absent is False, the
+    last value counts, pydantic's lax ``bool`` (``true``/``1``/``yes``/``on``, …), else a 422
+    at ``["query", "keep"]``."""
+    if not request.scope.get("query_string"):
+        return False
+    value = request.query_params.get("keep")
+    if value is None:
+        return False
+    try:
+        return _BOOL.validate_python(value)
+    except ValidationError as err:
+        raise RequestValidationError(
+            [{**e, "loc": ("query", "keep", *e["loc"])} for e in err.errors(include_url=False)]
+        ) from None
+
+
+class EndpointRoute(APIRoute):
+    """A route of the endpoint table: documented by FastAPI, served without its dependency
+    solving (see the module's description)."""
+
+    def get_route_handler(self) -> Callable[[Request], Coroutine[Any, Any, Response]]:
+        serve = self.endpoint
+        model = _ROWS[serve].request
+
+        async def handle(request: Request) -> Response:
+            settings = await app_settings(request)
+            body = await read_json_body(request, model, settings)
+            response: Response = await serve(request, body, settings, keep_query(request))
+            return response
+
+        return handle
 
 
 KeepQuery = Annotated[
@@ -129,6 +197,7 @@ def _routers() -> tuple[APIRouter, ...]:
             description=e.description,
             name=e.name,
             openapi_extra=request_body_doc(e.request, media_examples(e.examples)),
+            route_class_override=EndpointRoute,
         )
     return tuple(routers.values())
 

@@ -22,7 +22,10 @@ into FastAPI's 422 validation body when raised inside a validator.  Encoders
 build plain dicts whose large arrays are pre-serialised :class:`Raw` /
 :class:`RawParts` pieces, written a block of rows at a time, and
 :func:`to_chunks` turns a body into a list of byte pieces: no single call
-holds the interpreter lock for long, and no answer is copied whole.
+holds the interpreter lock for long, and no answer is copied whole.  Small
+arrays (at most ``_SMALL_ARRAY`` numbers) and short edge lists stay numpy
+arrays and dicts, written by orjson in the answer's one call with the same
+text: pre-serialising each cost more than a five-agent design's numbers.
 """
 
 from __future__ import annotations
@@ -559,11 +562,19 @@ def _default(obj: Any) -> Any:
     raise TypeError(f"cannot serialise {type(obj).__name__}")
 
 
-def _json_numbers(arr: np.ndarray) -> Raw | RawParts:
-    """A 1-D or 2-D real/int array as JSON text, a block at a time."""
+#: arrays of at most this many numbers are left as (contiguous) arrays: orjson writes them
+#: itself in the one call of :func:`to_chunks`, with the same text as a pre-serialised piece
+#: (one ``orjson.dumps`` and a :class:`Raw` each cost more than the numbers of a small design)
+_SMALL_ARRAY = 256
+
+
+def _json_numbers(arr: np.ndarray) -> Raw | RawParts | np.ndarray:
+    """A 1-D or 2-D real/int array as JSON text, a block at a time (a small one as itself)."""
     arr = np.ascontiguousarray(arr)
     if arr.dtype.kind == "f":
         arr = arr.astype(np.float64, copy=False)
+    if arr.ndim and arr.size <= _SMALL_ARRAY:
+        return arr
     if arr.size <= _JSON_BLOCK or arr.ndim == 0:
         return Raw(orjson.dumps(arr, option=_NUMPY_OPTS))
     if arr.ndim == 1:
@@ -643,7 +654,8 @@ def _coo_parts(
         if not csr.has_canonical_format:
             csr = sp.csr_array(csr, copy=True)
             csr.sum_duplicates()
-        counts = np.diff(csr.indptr)
+        indptr = csr.indptr
+        counts = indptr[1:] - indptr[:-1]  # numpy.diff's checks cost more at n = 5
         rows = np.repeat(np.arange(csr.shape[0], dtype=np.int64), counts)
         return (int(csr.shape[0]), int(csr.shape[1])), rows, csr.indices, np.asarray(csr.data)
     dense = np.asarray(matrix)
@@ -685,8 +697,10 @@ def encode_matrix(
             return {"format": "binary", **encode_binary(dense, "complex128")}
         return {"format": "dense", **encode_complex(dense)}
     shape, rows, cols, data = _coo_parts(matrix)
-    re = data.real if np.iscomplexobj(data) else data
-    im = data.imag if np.iscomplexobj(data) else np.zeros_like(re, dtype=np.float64)
+    if np.iscomplexobj(data):
+        re, im = data.real, data.imag
+    else:
+        re, im = data, np.zeros(data.shape)
     return {
         "format": "coo",
         "shape": [shape[0], shape[1]],
@@ -698,6 +712,8 @@ def encode_matrix(
 
 
 _EDGE_BLOCK = 50_000
+#: edge lists up to this long are plain objects (the same text, fewer calls)
+_SMALL_EDGES = 64
 
 
 def _numbers(arr: np.ndarray) -> list[bytes]:
@@ -708,16 +724,27 @@ def _numbers(arr: np.ndarray) -> list[bytes]:
 
 def _edge_objects(
     sources: np.ndarray, targets: np.ndarray, weights: np.ndarray | None
-) -> Raw | RawParts:
+) -> Raw | RawParts | list[dict[str, Any]]:
     """``[{"source", "target", "weight": {"re", "im"}}, ...]`` without a Python dict per edge.
 
     The numbers are written by orjson a block at a time and interleaved with
     the fixed text by slice assignment, so that millions of edges cost about
-    a second and no single call holds the interpreter lock for long.
+    a second and no single call holds the interpreter lock for long.  Up to
+    ``_SMALL_EDGES`` edges are plain dicts instead (the same text once
+    written: fewer calls for a small design's answer).
     """
     count = int(sources.size)
     if count == 0:
         return Raw(b"[]")
+    if count <= _SMALL_EDGES:  # a few edges: plain objects, written by to_chunks' one call
+        s, t = sources.tolist(), targets.tolist()
+        if weights is None:
+            return [{"source": a, "target": b} for a, b in zip(s, t, strict=True)]
+        re, im = weights.real.tolist(), weights.imag.tolist()
+        return [
+            {"source": a, "target": b, "weight": {"re": x, "im": y}}
+            for a, b, x, y in zip(s, t, re, im, strict=True)
+        ]
     if weights is None:
         fixed = [b'{"source":', b',"target":', b"},"]
         columns = [sources, targets]

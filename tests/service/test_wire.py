@@ -147,6 +147,47 @@ def test_edge_objects_match_a_plain_encoding():
     )
 
 
+def _written_both_ways(encode):
+    """The text of ``encode()`` as written (small arrays and edge lists left to orjson's one
+    call) and with every array and edge list pre-serialised (the path of large answers)."""
+    direct = wire.dumps(encode())
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(wire, "_SMALL_ARRAY", 0)
+        mp.setattr(wire, "_SMALL_EDGES", 0)
+        serialised = wire.dumps(encode())
+    return direct, serialised
+
+
+edge_numbers = st.floats(allow_nan=False, allow_infinity=False) | st.sampled_from(
+    [0.0, -0.0, 5e-324, 1e-7, 1e16, 1e17, 0.1, 2.2250738585072014e-308]
+)
+
+
+@settings(max_examples=40)
+@given(matrices, st.sampled_from(["dense", "sparse"]))
+def test_small_arrays_are_written_as_their_pre_serialised_text(M, output):
+    """Leaving small arrays to orjson changes no byte of an answer."""
+    direct, serialised = _written_both_ways(lambda: wire.encode_matrix(M, output=output))
+    assert direct == serialised
+    real = np.ascontiguousarray(M.real)
+    for encode in (lambda: wire.encode_complex(real), lambda: wire.encode_index(np.arange(7))):
+        direct, serialised = _written_both_ways(encode)
+        assert direct == serialised
+
+
+@settings(max_examples=40)
+@given(st.lists(st.tuples(st.integers(0, 2**40), st.integers(0, 9), edge_numbers, edge_numbers)))
+def test_short_edge_lists_are_written_as_their_pre_serialised_text(edges):
+    sources = np.array([e[0] for e in edges], dtype=np.int64)
+    targets = np.array([e[1] for e in edges], dtype=np.int64)
+    weights = np.array([complex(e[2], e[3]) for e in edges], dtype=np.complex128)
+    for w in (weights, None):
+        direct, serialised = _written_both_ways(
+            lambda w=w: {"e": wire._edge_objects(sources, targets, w)}
+        )
+        assert direct == serialised
+
+
 def test_numbers_equal_to_one_and_zero_are_not_booleans():
     """The boolean check looks at types, not values: 1, 0, 1.0 and 0.0 are numbers."""
     np.testing.assert_array_equal(wire.decode_array([1, 0, 1.0, 0.0], "x"), [1, 0, 1, 0])
