@@ -7,18 +7,33 @@ few threads does not, so the ratio of a small design's throughput to
 ``/health``'s on the same server is the server's.  A POST body is given to
 ``wrk`` by a generated Lua script (``wrk.method``, ``wrk.body``,
 ``wrk.headers``); ``--latency`` prints the percentiles parsed here.
+
+``python -m scripts.wrk`` is the short form of the issue-18 measurement: one
+server (uvicorn, 2 workers), ``/health`` and the paper's 5-agent star (no
+trajectory, no pictures) in alternating rounds of 16 connections, each
+round's ratio and their median, and the load average before and after (the
+machine is shared: a ratio within one round is what counts).  ``--baseline
+DIR`` starts a second server from another checkout of the project
+(uvicorn's ``--app-dir``) and measures it in the same rounds, for a before /
+after comparison under the same load.
+
+    python -m scripts.wrk [--seconds 5] [--rounds 3] [--baseline DIR]
 """
 
 from __future__ import annotations
 
+import argparse
+import os
 import re
 import shutil
+import statistics
 import subprocess
+import sys
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
-__all__ = ["WrkResult", "available", "run"]
+__all__ = ["WrkResult", "available", "run", "main"]
 
 _UNITS = {"us": 1e-3, "ms": 1.0, "s": 1e3, "m": 6e4}
 
@@ -112,3 +127,94 @@ def run(
             capture_output=True, text=True, check=True, timeout=seconds + 60,
         )  # fmt: skip
     return parse(out.stdout)
+
+
+def _star_body() -> bytes:
+    import orjson
+
+    from service.examples import EXAMPLES
+
+    example = next(e for e in EXAMPLES if e.name == "pentagon_star")
+    body = {k: v for k, v in example.body.items() if k not in ("simulate", "render")}
+    return orjson.dumps(body)
+
+
+def _load() -> str:
+    return " ".join(f"{x:.2f}" for x in os.getloadavg())
+
+
+def main(argv: list[str] | None = None) -> int:
+    """/health and the 5-agent star on one server (or two, ``--baseline``), in rounds."""
+    from scripts.server import LiveServer
+
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--seconds", type=float, default=5.0, help="length of each wrk run")
+    parser.add_argument("--rounds", type=int, default=3, help="rounds of /health then the star")
+    parser.add_argument("--connections", type=int, default=16)
+    parser.add_argument(
+        "--baseline", type=Path, help="another checkout of the project, measured alongside"
+    )
+    args = parser.parse_args(argv)
+    if available() is None:
+        print("wrk is not on PATH (apt-get install wrk)", file=sys.stderr)
+        return 1
+    body = _star_body()
+    servers = {"this tree": LiveServer(workers=2)}
+    if args.baseline is not None:
+        app_dir = str(args.baseline.resolve())
+        servers["baseline"] = LiveServer(workers=2, extra_args=("--app-dir", app_dir))
+    rows: list[tuple[str, int, WrkResult, WrkResult]] = []
+    load_before = _load()
+    try:
+        for server in servers.values():
+            server.start()
+            run(server.base_url, "/health", connections=args.connections, seconds=1)  # warm-up
+            run(server.base_url, "/v1/formations", body, connections=args.connections, seconds=1)
+        for k in range(args.rounds):
+            for name, server in servers.items():
+                health = run(
+                    server.base_url, "/health", connections=args.connections, seconds=args.seconds
+                )
+                star = run(
+                    server.base_url,
+                    "/v1/formations",
+                    body,
+                    connections=args.connections,
+                    seconds=args.seconds,
+                )
+                rows.append((name, k + 1, health, star))
+    finally:
+        for server in servers.values():
+            server.stop()
+    print(
+        f"wrk, {args.connections} connections, 2 threads, {args.seconds:g} s per run; uvicorn "
+        f"2 workers; load average before {load_before}, after {_load()}\n"
+    )
+    print(
+        "| server | round | /health (1/s) | star (1/s) | star / health | star p50 (ms) "
+        "| star p99 (ms) |"
+    )
+    print("|---|---|---|---|---|---|---|")
+    failed = 0
+    for name, k, health, star in rows:
+        failed += health.non_2xx + star.non_2xx + health.socket_errors + star.socket_errors
+        print(
+            f"| {name} | {k} | {health.throughput:.0f} | {star.throughput:.0f} | "
+            f"{star.throughput / health.throughput:.2f} | {star.p50:.1f} | {star.p99:.1f} |"
+        )
+    print()
+    for name in servers:
+        ratios = [s.throughput / h.throughput for n, _, h, s in rows if n == name]
+        p99 = [s.p99 for n, _, _, s in rows if n == name]
+        print(
+            f"{name}: median star / health {statistics.median(ratios):.2f}, "
+            f"median star p99 {statistics.median(p99):.1f} ms"
+        )
+    if failed:
+        print(f"{failed} non-2xx answers or socket errors", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
