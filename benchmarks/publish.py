@@ -25,7 +25,10 @@ HEADING = "# Benchmarks"
 #: the README's headline table: between these markers
 HEADLINE = re.compile(r"(<!-- headline: hierarchical -->\n)(.*?)(<!-- /headline -->)", re.S)
 #: topic pages that carry a results file between ``<!-- bench: topic -->`` markers
-TOPIC_PAGES = {"convex_scale": ROOT / "docs" / "convex.md"}
+TOPIC_PAGES = {
+    "convex_scale": ROOT / "docs" / "convex.md",
+    "service": ROOT / "docs" / "reliability.md",
+}
 BENCH_BLOCK = r"(<!-- bench: {topic} -->\n)(.*?)(<!-- /bench -->)"
 #: (column of the first table of hierarchical.md, the README's name for it)
 HEADLINE_COLUMNS = (

@@ -55,7 +55,6 @@ import sys
 import time
 from collections import defaultdict
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any
 
 import httpx
@@ -64,7 +63,15 @@ import orjson
 import scipy.sparse as sp
 
 from scripts import wrk
-from scripts.server import ROOT, LiveServer, binary, decode_array, decode_matrix, write_result
+from scripts.server import (
+    ROOT,
+    LiveServer,
+    binary,
+    cpu_seconds,
+    decode_array,
+    decode_matrix,
+    write_result,
+)
 from service.examples import EXAMPLES
 
 #: the small designs: (label, endpoint, example) — n = 4 to 10, no convex solve
@@ -273,17 +280,6 @@ async def drive(
     return stats
 
 
-def _cpu_seconds(pids: list[int]) -> float:
-    total = 0.0
-    for pid in pids:
-        try:
-            fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
-        except OSError:
-            continue
-        total += (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
-    return total
-
-
 def server_cpu(base_url: str, workers: list[int], repeat: int = 40) -> dict[str, float]:
     """Milliseconds of worker CPU per request of each small kind (sequential, one client)."""
     out: dict[str, float] = {}
@@ -304,10 +300,10 @@ def server_cpu(base_url: str, workers: list[int], repeat: int = 40) -> dict[str,
                 r.raise_for_status()
 
             call()
-            before = _cpu_seconds(workers)
+            before = cpu_seconds(workers)
             for _ in range(repeat):
                 call()
-            out[label] = 1e3 * (_cpu_seconds(workers) - before) / repeat
+            out[label] = 1e3 * (cpu_seconds(workers) - before) / repeat
     return out
 
 

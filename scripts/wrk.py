@@ -11,8 +11,10 @@ few threads does not, so the ratio of a small design's throughput to
 ``python -m scripts.wrk`` is the short form of the issue-18 measurement: one
 server (uvicorn, 2 workers), ``/health`` and the paper's 5-agent star (no
 trajectory, no pictures) in alternating rounds of 16 connections, each
-round's ratio and their median, and the load average before and after (the
-machine is shared: a ratio within one round is what counts).  ``--baseline
+round's ratio and their median, the workers' CPU time per request of each run
+(from ``/proc``: their ratio is the throughput ratio the server itself allows,
+steadier than wrk's on a shared machine) and the load average before and
+after (the machine is shared: a ratio within one round is what counts).  ``--baseline
 DIR`` starts a second server from another checkout of the project
 (uvicorn's ``--app-dir``) and measures it in the same rounds, for a before /
 after comparison under the same load.
@@ -145,7 +147,7 @@ def _load() -> str:
 
 def main(argv: list[str] | None = None) -> int:
     """/health and the 5-agent star on one server (or two, ``--baseline``), in rounds."""
-    from scripts.server import LiveServer
+    from scripts.server import LiveServer, cpu_seconds
 
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--seconds", type=float, default=5.0, help="length of each wrk run")
@@ -163,7 +165,8 @@ def main(argv: list[str] | None = None) -> int:
     if args.baseline is not None:
         app_dir = str(args.baseline.resolve())
         servers["baseline"] = LiveServer(workers=2, extra_args=("--app-dir", app_dir))
-    rows: list[tuple[str, int, WrkResult, WrkResult]] = []
+    #: (server, round, (/health, its worker CPU ms per request), (star, the same))
+    rows: list[tuple[str, int, tuple[WrkResult, float], tuple[WrkResult, float]]] = []
     load_before = _load()
     try:
         for server in servers.values():
@@ -172,17 +175,20 @@ def main(argv: list[str] | None = None) -> int:
             run(server.base_url, "/v1/formations", body, connections=args.connections, seconds=1)
         for k in range(args.rounds):
             for name, server in servers.items():
-                health = run(
-                    server.base_url, "/health", connections=args.connections, seconds=args.seconds
-                )
-                star = run(
-                    server.base_url,
-                    "/v1/formations",
-                    body,
-                    connections=args.connections,
-                    seconds=args.seconds,
-                )
-                rows.append((name, k + 1, health, star))
+                workers = server.worker_pids()
+                measured = []
+                for path, payload in (("/health", None), ("/v1/formations", body)):
+                    before = cpu_seconds(workers)
+                    result = run(
+                        server.base_url,
+                        path,
+                        payload,
+                        connections=args.connections,
+                        seconds=args.seconds,
+                    )
+                    used = cpu_seconds(workers) - before
+                    measured.append((result, 1e3 * used / max(1, result.requests)))
+                rows.append((name, k + 1, *measured))
     finally:
         for server in servers.values():
             server.stop()
@@ -192,23 +198,26 @@ def main(argv: list[str] | None = None) -> int:
     )
     print(
         "| server | round | /health (1/s) | star (1/s) | star / health | star p50 (ms) "
-        "| star p99 (ms) |"
+        "| star p99 (ms) | worker CPU per request: /health, star (ms) | CPU ratio |"
     )
-    print("|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|")
     failed = 0
-    for name, k, health, star in rows:
+    for name, k, (health, health_cpu), (star, star_cpu) in rows:
         failed += health.non_2xx + star.non_2xx + health.socket_errors + star.socket_errors
         print(
             f"| {name} | {k} | {health.throughput:.0f} | {star.throughput:.0f} | "
-            f"{star.throughput / health.throughput:.2f} | {star.p50:.1f} | {star.p99:.1f} |"
+            f"{star.throughput / health.throughput:.2f} | {star.p50:.1f} | {star.p99:.1f} | "
+            f"{health_cpu:.2f}, {star_cpu:.2f} | {health_cpu / star_cpu:.2f} |"
         )
     print()
     for name in servers:
-        ratios = [s.throughput / h.throughput for n, _, h, s in rows if n == name]
-        p99 = [s.p99 for n, _, _, s in rows if n == name]
+        mine = [(h, s) for n, _, h, s in rows if n == name]
+        ratio = statistics.median(s[0].throughput / h[0].throughput for h, s in mine)
+        cpu = statistics.median(h[1] / s[1] for h, s in mine)
+        p99 = statistics.median(s[0].p99 for _, s in mine)
         print(
-            f"{name}: median star / health {statistics.median(ratios):.2f}, "
-            f"median star p99 {statistics.median(p99):.1f} ms"
+            f"{name}: median star / health {ratio:.2f} (worker CPU ratio {cpu:.2f}), "
+            f"median star p99 {p99:.1f} ms"
         )
     if failed:
         print(f"{failed} non-2xx answers or socket errors", file=sys.stderr)

@@ -57,7 +57,8 @@ def _key_count(text: bytes) -> int:
     """How many object keys the JSON ``text`` spells out (duplicates included)."""
     if b'"' not in text:
         return 0
-    return sum(1 for m in _STRING.finditer(text) if m.group(1) is not None)
+    colons = _STRING.findall(text)  # one C-level scan: the colon group of every string
+    return len(colons) - colons.count(b"")
 
 
 def _refuse_duplicate_keys(raw: bytes, document: Any) -> None:

@@ -179,7 +179,9 @@ def _check_finite(arr: np.ndarray, name: str) -> None:
     if not arr.size:
         return
     magnitude = np.abs(arr)
-    bad_mask = ~(magnitude <= MAX_MAGNITUDE)  # NaN compares False
+    if magnitude.max() <= MAX_MAGNITUDE:  # NaN compares False: the common case in two passes
+        return
+    bad_mask = ~(magnitude <= MAX_MAGNITUDE)
     if bad_mask.any():
         bad = [int(i) for i in np.argwhere(bad_mask)[0]]
         value = arr[tuple(bad)]
@@ -656,7 +658,7 @@ def _coo_parts(
             csr.sum_duplicates()
         indptr = csr.indptr
         counts = indptr[1:] - indptr[:-1]  # numpy.diff's checks cost more at n = 5
-        rows = np.repeat(np.arange(csr.shape[0], dtype=np.int64), counts)
+        rows = np.arange(csr.shape[0], dtype=np.int64).repeat(counts)
         return (int(csr.shape[0]), int(csr.shape[1])), rows, csr.indices, np.asarray(csr.data)
     dense = np.asarray(matrix)
     rows, cols = np.nonzero(dense)
