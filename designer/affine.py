@@ -278,7 +278,18 @@ def similar_copy(
 ) -> np.ndarray:
     """``s · points · Rᵀ + 1 τᵀ``: targets for pinned leaders at a chosen pose.
 
-    ``rotation`` is a d × d orthogonal matrix (default identity).  O(N d²).
+    Parameters
+    ----------
+    points : (N, d) array_like
+        The points to move (a formation ``P``, or its leaders' rows).
+    scale : float
+        ``s > 0``.
+    rotation : (d, d) array_like, optional
+        An orthogonal matrix ``R`` (default identity).
+    translation : (d,) array_like, optional
+        ``τ`` (default 0).
+
+    O(N d²).
     """
     pts = as_matrix("points", points)
     d = pts.shape[1]

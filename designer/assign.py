@@ -238,6 +238,16 @@ def _self_conjugate_eigenvalues(lam: np.ndarray) -> bool:
 def is_controllable(A: Any, B: Any, *, tol: float = 1e-10) -> bool:
     """PBH test: ``rank [λI − A, B] = n`` for every eigenvalue ``λ`` of ``A``.
 
+    Parameters
+    ----------
+    A : (n, n) array_like
+        The open-loop dynamics.
+    B : (n, m) array_like
+        The input matrix.
+    tol : float
+        Relative rank tolerance: a smallest singular value of ``[λI − A, B]`` at most
+        ``tol·n·max(1, |A|, |B|)`` (after an exact power-of-two scaling) is rank deficient.
+
     Full-row-rank ``B`` is controllable without any eigen-solve; otherwise
     this costs an eigenvalue decomposition of ``A`` and one SVD per distinct
     eigenvalue, O(n⁴) in the worst case.
@@ -276,6 +286,15 @@ def uncontrollable_modes(
 
 def achievable_basis(A: Any, B: Any, eigenvalue: complex) -> np.ndarray:
     """Orthonormal basis of ``Im N₁(λ)``: the eigenvectors assignable for ``λ``.
+
+    Parameters
+    ----------
+    A : (n, n) array_like
+        The open-loop dynamics.
+    B : (n, m) array_like
+        The input matrix.
+    eigenvalue : complex
+        The closed-loop eigenvalue ``λ`` the vectors are for.
 
     ``N(λ) = [N₁; N₂]`` spans ``Ker [A − λI, B]``; ``v`` is assignable for ``λ``
     iff ``v ∈ Im N₁(λ)`` (Moore 1976, Lemma 1).  O((n + m)³).

@@ -37,7 +37,14 @@ __all__ = ["real_matrix", "RealForm", "real_form", "ControllerTable", "controlle
 
 
 def real_matrix(X: Any) -> sp.csr_array:
-    """``R(X)``: each complex entry ``g`` becomes ``[[g_r, −g_i], [g_i, g_r]]`` (sparse, O(nnz))."""
+    """``R(X)``: each complex entry ``g`` becomes ``[[g_r, −g_i], [g_i, g_r]]`` (sparse, O(nnz)).
+
+    Parameters
+    ----------
+    X : (p, q) array_like or scipy.sparse matrix
+        A complex matrix (a gain, a closed loop); the answer is ``2p × 2q``, x and y
+        interleaved per complex component.
+    """
     coo = sp.coo_array(X) if sp.issparse(X) else sp.coo_array(np.atleast_2d(np.asarray(X)))
     r, c = coo.row.astype(np.int64), coo.col.astype(np.int64)
     v = np.asarray(coo.data, dtype=np.complex128)
@@ -75,7 +82,14 @@ def _planar_matrices(design: FormationDesign) -> tuple[Any, Any]:
 
 
 def real_form(design: Any) -> RealForm:
-    """The real form of a team design or a planar :class:`~designer.FormationDesign`."""
+    """The real form of a team design or a planar :class:`~designer.FormationDesign`.
+
+    Parameters
+    ----------
+    design : TeamDesign or FormationDesign
+        The design whose gain, closed loop, ``A`` and ``B`` are written in real
+        coordinates (see :func:`real_matrix`).
+    """
     if isinstance(design, TeamDesign):
         A, B = design.team.A, design.team.B
     elif isinstance(design, FormationDesign):
@@ -182,6 +196,14 @@ def _team_of(design: Any) -> Team:
 
 def controller_table(design: Any, *, tol: float | None = None) -> ControllerTable:
     """The per-agent controller table of a design (module docstring).
+
+    Parameters
+    ----------
+    design : TeamDesign or FormationDesign
+        The design whose gain is read.
+    tol : float, optional
+        Relative tolerance for "the input uses the neighbour's position only";
+        default the design's verification tolerance.
 
     Own terms list each own state component (by its label).  A neighbour's
     terms are one ``position`` row when the input uses only the neighbour's

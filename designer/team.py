@@ -290,6 +290,13 @@ def _checked(build: Any, *args: Any, **kwargs: Any) -> AgentModel:
 def first_order(a: float = 0.0, b: float = 1.0) -> AgentModel:
     """The paper's agent ``ẋ = a x + b u``, ``y = x`` (needs ``b ≠ 0``).
 
+    Parameters
+    ----------
+    a : float or complex
+        The agent's own dynamics (``a < 0``: it drifts back to 0 alone).
+    b : float or complex
+        Its input gain, nonzero.
+
     Rest state ``ξ = 1``, ``ω = −a/b``.
     """
     if complex(b) == 0:
@@ -327,6 +334,13 @@ def double_integrator(damping: float = 0.0, gain: float = 1.0) -> AgentModel:
 
 def integrator_chain(order: int, damping: float = 0.0) -> AgentModel:
     """``order`` integrators in series (position, velocity, acceleration, …), the last damped.
+
+    Parameters
+    ----------
+    order : int
+        How many integrators, 1 to 8 (the state's size; the output is the first).
+    damping : float
+        Linear drag on the last state: its equation is ``ẋₖ = −damping·xₖ + u``.
 
     ``order = 1`` is :func:`first_order` with ``a = 0`` and ``order = 2`` the
     :func:`double_integrator`; ``order = 3`` a jerk-controlled agent.
@@ -674,7 +688,15 @@ def _offsets(sizes: np.ndarray) -> np.ndarray:
 
 
 def as_team(team: Any, size: int | None = None) -> Team:
-    """A :class:`Team` from a team, one model (with ``size``) or a list of models."""
+    """A :class:`Team` from a team, one model (with ``size``) or a list of models.
+
+    Parameters
+    ----------
+    team : Team, AgentModel or sequence of AgentModel
+        A team (returned as it is), one model for every agent, or one model per agent.
+    size : int, optional
+        How many agents: required with one model, checked against a team or a list.
+    """
     if isinstance(team, Team):
         if size is not None and size != team.size:
             raise InvalidInputError(f"size={size} does not match the team's {team.size} agents.")

@@ -66,6 +66,19 @@ def predict_agent_graph(
 ) -> AgentGraph:
     """Theorem 2 block by block: the agent graph of ``M = V J V⁻¹`` before any gain.
 
+    Parameters
+    ----------
+    team : Team, AgentModel or sequence of AgentModel
+        The agents (see :func:`as_team`).
+    eigenvalues : (n,) array_like
+        The closed loop's eigenvalues, one per state (``n`` = the team's states).
+    eigenvectors : (n, n) array_like
+        Their (generalised) eigenvectors, one column each.
+    block_sizes : sequence of int, optional
+        Jordan block sizes in column order (default: all 1, diagonalisable).
+    tol : float
+        Relative tolerance for an entry of ``V J V⁻¹`` to count as an edge.
+
     Any gain that assigns this eigenstructure has this closed loop, so the
     edges between agents, and whether each uses positions only, are known in
     advance.  O(n³) for ``n = Σ nᵢ`` states.

@@ -18,21 +18,11 @@ import pytest
 import designer
 
 MODULES = sorted(info.name for info in pkgutil.iter_modules(designer.__path__, "designer."))
-#: public functions whose parameters are not all documented yet (owners: assign.py is being
-#: rewritten by issue 18; the teams, affine, realform and robustness modules are new).  The
-#: list may only shrink: a function documented since is a failure here until removed.
+#: public functions whose parameters are not all documented yet (their argument names are
+#: being unified with the client's, issue 13).  The list may only shrink: a function
+#: documented since is a failure here until removed.
 UNDOCUMENTED = frozenset(
     {
-        "achievable_basis",
-        "as_team",
-        "controller_table",
-        "first_order",
-        "integrator_chain",
-        "is_controllable",
-        "predict_agent_graph",
-        "real_form",
-        "real_matrix",
-        "similar_copy",
         "team_circular_motion",
         "team_hierarchical",
         "team_rigid_formation",
