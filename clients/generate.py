@@ -1,5 +1,11 @@
-"""Generate the Python and TypeScript clients from ``openapi/openapi.json`` (``make clients``).
+"""Generate the Python and TypeScript clients from ``openapi/openapi.json`` (``make clients``),
+and the hand-written client's table of endpoints from the service's endpoint table.
 
+* The table: ``clients/formation_client/_table.py`` — for every row of
+  ``service.endpoints.ENDPOINTS``, the builder of the client method named by the row's
+  ``function`` (the function of that name in one of ``formation_client``'s modules), the
+  parser of its answers (the builder's result type), the command line's short name, the
+  replayable designs and the methods of ``DesignerClient`` and ``AsyncDesignerClient``.
 * Python: ``openapi-python-client`` (pinned in the ``dev`` extra) with
   ``--fail-on-warning`` into ``clients/generated/python/formation_designer_client``;
   no post hooks (no formatter), so the output depends only on the document
@@ -22,11 +28,16 @@ from __future__ import annotations
 
 import argparse
 import filecmp
+import importlib
+import inspect
+import pkgutil
 import shutil
 import subprocess
 import sys
 import tempfile
+import types
 from pathlib import Path
+from typing import Any
 
 ROOT = Path(__file__).resolve().parents[1]
 DOCUMENT = ROOT / "openapi" / "openapi.json"
@@ -36,6 +47,10 @@ PY_PACKAGE = "formation_designer_client"
 TS_DIR = ROOT / "clients" / "generated" / "typescript"
 TS_OUTPUT = "schema.d.ts"
 TS_GENERATOR = TS_DIR / "node_modules" / ".bin" / "openapi-typescript"
+TABLE = ROOT / "clients" / "formation_client" / "_table.py"
+#: modules of formation_client that hold no builder (the table's own machinery)
+NOT_BUILDERS = {"_table", "_methods", "_post", "_client", "_jobs", "_local", "cli", "cli_jobs"}
+PACKAGE_DIR = ROOT / "clients" / "formation_client"
 
 
 class GenerationError(RuntimeError):
@@ -103,6 +118,135 @@ def generate_typescript(out: Path, document: Path = DOCUMENT) -> Path:
     return out
 
 
+def _builder_modules() -> list[Any]:
+    """The client's modules that may hold builders.
+
+    Imported without the package's ``__init__`` when it is not imported yet: that imports
+    the table being generated, which may be stale (naming a builder that is gone).
+    """
+    if "formation_client" not in sys.modules:
+        package = types.ModuleType("formation_client")
+        package.__path__ = [str(PACKAGE_DIR)]
+        sys.modules["formation_client"] = package
+    found = pkgutil.iter_modules([str(PACKAGE_DIR)])
+    names = sorted(info.name for info in found if info.name not in NOT_BUILDERS)
+    return [importlib.import_module(f"formation_client.{name}") for name in names]
+
+
+def _builder(function: str, modules: list[Any]) -> Any:
+    """The builder called ``function``: defined (not imported) in one module, returning Call."""
+    found = [
+        getattr(m, function)
+        for m in modules
+        if inspect.isfunction(getattr(m, function, None))
+        and getattr(m, function).__module__ == m.__name__
+        and str(inspect.signature(getattr(m, function)).return_annotation).startswith("Call[")
+    ]
+    if len(found) != 1:
+        raise GenerationError(
+            f"the endpoint table names the client method {function!r}: write one builder "
+            f"`def {function}(opts: Options, ...) -> Call[Result]` in a formation_client "
+            f"module (found {len(found)})."
+        )
+    return found[0]
+
+
+def _parser(builder: Any) -> str:
+    """``module.Result.from_wire`` of the builder's ``Call[Result]``."""
+    returned = str(inspect.signature(builder).return_annotation)[len("Call[") : -1]
+    module = sys.modules[builder.__module__]
+    result = eval(returned, vars(module))  # the annotation's name, resolved where it is written
+    if not callable(getattr(result, "from_wire", None)):
+        raise GenerationError(f"{builder.__name__}: {returned} has no from_wire parser.")
+    return f"{result.__module__.rsplit('.', 1)[1]}.{result.__qualname__}.from_wire"
+
+
+def _lines(items: list[str], indent: str = "    ") -> str:
+    return "".join(f"{indent}{item}\n" for item in items)
+
+
+def table_source() -> str:
+    """The text of ``formation_client/_table.py`` for the service's current endpoint table."""
+    from service.endpoints import ENDPOINTS, REPLAYABLE
+
+    modules = _builder_modules()
+    builders = {e.function: _builder(e.function, modules) for e in ENDPOINTS}
+    refs = {f: f"{b.__module__.rsplit('.', 1)[1]}.{f}" for f, b in builders.items()}
+    imported = sorted({r.split(".")[0] for r in refs.values()} | {"types"})
+    parsers = {e.path: _parser(builders[e.function]) for e in ENDPOINTS}
+    imported = sorted(set(imported) | {p.split(".")[0] for p in parsers.values()})
+    return (
+        TABLE_TEMPLATE.replace("@IMPORTS@", ", ".join(imported))
+        .replace("@BUILDERS@", _lines([f'"{f}": {r},' for f, r in refs.items()]))
+        .replace("@PARSERS@", _lines([f'"{p}": {r},' for p, r in parsers.items()]))
+        .replace("@NAMES@", _lines([f'"{e.cli}": "{e.path}",' for e in ENDPOINTS]))
+        .replace("@REPLAYABLE@", _lines([f'"{p}",' for p in REPLAYABLE]))
+        .replace("@SYNC@", _lines([f"{f} = sync_method({r})" for f, r in refs.items()]))
+        .replace("@ASYNC@", _lines([f"{f} = async_method({r})" for f, r in refs.items()]))
+    )
+
+
+TABLE_TEMPLATE = '''"""The service's POST endpoints as the Python client sees them.
+
+GENERATED by ``make clients`` (clients/generate.py) from the endpoint table,
+service/endpoints.py: do not edit; tests/clients/test_generated.py fails when it is
+stale.  Each row's ``function`` is a client method, made from the builder of that name
+(in formation_client._endpoints, or in a module of its own with its result type).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+from . import @IMPORTS@
+from ._endpoints import Call
+from ._methods import async_method, sync_method
+from ._wire import decode_tree
+
+__all__ = [
+    "BUILDERS",
+    "PARSERS",
+    "ENDPOINT_NAMES",
+    "REPLAYABLE",
+    "parse_for",
+    "SyncEndpoints",
+    "AsyncEndpoints",
+]
+
+#: client method → the builder of its call, in the table's order
+BUILDERS: dict[str, Callable[..., Call[Any]]] = {
+@BUILDERS@}
+
+#: endpoint path → the parser of its answers (the builder's result type)
+PARSERS: dict[str, Callable[[Any], Any]] = {
+@PARSERS@}
+
+#: the command line's short names (``--endpoint NAME``) → paths
+ENDPOINT_NAMES: dict[str, str] = {
+@NAMES@}
+
+#: the designs ``/v1/simulate`` can replay
+REPLAYABLE: tuple[str, ...] = (
+@REPLAYABLE@)
+
+
+def parse_for(path: str) -> Callable[[Any], Any]:
+    """The typed parser of ``path``'s answers (decoded JSON for a path not in the table)."""
+    return PARSERS.get(path, decode_tree)
+
+
+class SyncEndpoints:
+    """``DesignerClient``'s method of every POST endpoint."""
+
+@SYNC@
+
+class AsyncEndpoints:
+    """``AsyncDesignerClient``'s method of every POST endpoint."""
+
+@ASYNC@'''
+
+
 def differences(left: Path, right: Path) -> list[str]:
     """Relative paths that differ between two folders (or two files)."""
     if left.is_file() or right.is_file():
@@ -133,6 +277,12 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     document = args.document.resolve()
     stale: list[str] = []
+    table = table_source()
+    if args.check:
+        if TABLE.read_text(encoding="utf-8") != table:
+            stale.append("../formation_client/_table.py")
+    else:
+        TABLE.write_text(table, encoding="utf-8")
     with tempfile.TemporaryDirectory() as tmp:
         py = generate_python(Path(tmp) / PY_PACKAGE, document)
         ts = None if args.python_only else generate_typescript(Path(tmp) / TS_OUTPUT, document)

@@ -2,14 +2,18 @@
 
 Each ``*_design`` function checks the limits for its request
 (:mod:`service.limits`), makes exactly one designer call and returns the
-designer's result; :func:`run_simulation` and :func:`render_svg` are the
-designer calls behind a design request's ``simulate`` and ``render`` options.
-No numerics here, and no response encoding (:mod:`service.responses`).
+designer's result; :func:`direct` is that function for an endpoint whose request
+fields are its designer function's parameters (the endpoint table's default);
+:func:`run_simulation` and :func:`render_svg` are the designer calls behind a
+design request's ``simulate`` and ``render`` options.  No numerics here, and no
+response encoding (:mod:`service.responses`).
 """
 
 from __future__ import annotations
 
 import dataclasses
+import inspect
+from collections.abc import Callable
 from dataclasses import dataclass
 from io import StringIO
 from typing import Any
@@ -44,6 +48,8 @@ from .schemas.topology import EigenvaluesRequest, PredictRequest, TopologyDesign
 from .settings import Settings
 
 __all__ = [
+    "direct",
+    "ANSWER_OPTIONS",
     "agents_arguments",
     "assign_design",
     "formation_design",
@@ -76,6 +82,60 @@ def _structured(agents: Any) -> bool:
 
 def _pairs(edges: Any) -> list[tuple[int, int]] | None:
     return None if edges is None else [(e.source, e.target) for e in edges]
+
+
+#: request fields that shape the answer, not the design (a direct call does not pass them)
+ANSWER_OPTIONS = frozenset({"encoding", "output", "simulate", "render"})
+
+
+def direct(function: str, request: type[Any]) -> Callable[[Any, Settings], Any]:
+    """The designer call of an endpoint whose request fields are ``designer.<function>``'s
+    parameters: the dense limit on ``request.closed_loop_size()`` (and the trajectory and
+    picture limits), then the function with each field passed by name — ``agents`` as the
+    function's first two parameters (``(A, B)`` or ``(a, b)``), the answer's options
+    (:data:`ANSWER_OPTIONS`) not at all.
+
+    Checked once, when the endpoint table is built: every required parameter is a field,
+    every other field a parameter, and the request has ``closed_loop_size()``; a mismatch
+    is a ``TypeError`` at import, not a failure at the first request.
+    """
+    target = getattr(designer, function, None)
+    if not callable(target):
+        raise TypeError(f"endpoint table: designer.{function} is not a designer function.")
+    params = [
+        p
+        for p in inspect.signature(target).parameters.values()
+        if p.kind not in (p.VAR_POSITIONAL, p.VAR_KEYWORD)
+    ]
+    names = [p.name for p in params]
+    fields = set(request.model_fields) - ANSWER_OPTIONS
+    agents = "agents" in fields and "agents" not in names
+    pair = names[:2] if agents else []
+    passed = [n for n in names if n in fields and n not in pair]
+    missing = [
+        p.name
+        for p in params
+        if p.default is p.empty and p.name not in fields and p.name not in pair
+    ]
+    unused = sorted(fields - set(passed) - ({"agents"} if agents else set()))
+    if missing or unused or not callable(getattr(request, "closed_loop_size", None)):
+        raise TypeError(
+            f"endpoint table: {request.__name__} cannot be passed to designer.{function} "
+            f"directly (parameters without a field {missing}, fields without a parameter "
+            f"{unused}, closed_loop_size() needed for the limits); write its call in "
+            "service/calls.py."
+        )
+
+    def call(body: Any, settings: Settings) -> Any:
+        check_agents(int(body.closed_loop_size()), settings, dense=True)
+        check_extras(body, settings)
+        kwargs = {n: getattr(body, n) for n in passed}
+        if agents:
+            kwargs.update(zip(pair, agents_arguments(body.agents), strict=True))
+        return target(**kwargs)
+
+    call.__name__ = call.__qualname__ = f"direct_{function}"
+    return call
 
 
 def assign_design(body: AssignRequest, settings: Settings) -> designer.Assignment:

@@ -12,13 +12,15 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Callable, Iterator
+import typing
+from collections.abc import Callable, Iterator, Mapping
 from typing import Any
 
 import anyio.to_thread
 import numpy as np
 import scipy.sparse as sp
 from fastapi.responses import Response, StreamingResponse
+from pydantic import BaseModel
 
 import designer
 import designer.design
@@ -40,6 +42,7 @@ __all__ = [
     "verification_body",
     "trajectory_body",
     "affine_body",
+    "model_builder",
 ]
 
 
@@ -495,3 +498,39 @@ def link_failure_body(study: Any, request: Any, settings: Any) -> dict[str, Any]
         "worst": worst,
         "notes": list(study.notes),
     }
+
+
+def model_builder(model: type[BaseModel]) -> Callable[[Any, Any, Settings], dict[str, Any]]:
+    """The response builder of an endpoint without one of its own (the endpoint table's
+    default): ``model``'s fields read off the designer's result (attributes or keys), nested
+    response models the same way, arrays and numbers in the request's ``encoding``."""
+
+    def build(result: Any, body: Any, settings: Settings) -> dict[str, Any]:
+        return _model_body(model, result, getattr(body, "encoding", "json"))
+
+    return build
+
+
+def _model_body(model: type[BaseModel], value: Any, encoding: wire.Encoding) -> dict[str, Any]:
+    out = {}
+    for name, info in model.model_fields.items():
+        item = value[name] if isinstance(value, Mapping) else getattr(value, name)
+        inner = _response_model(info.annotation)
+        if item is None or inner is None:
+            out[name] = _plain(item, encoding)
+        elif isinstance(item, list | tuple):
+            out[name] = [_model_body(inner, v, encoding) for v in item]
+        else:
+            out[name] = _model_body(inner, item, encoding)
+    return out
+
+
+def _response_model(annotation: Any) -> type[BaseModel] | None:
+    """The response model inside ``annotation`` (``X``, ``X | None``, ``list[X]``), if any."""
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        return annotation
+    for arg in typing.get_args(annotation):
+        found = _response_model(arg)
+        if found is not None:
+            return found
+    return None

@@ -20,10 +20,7 @@ PACKAGES = {"designer": ROOT / "designer", "service": ROOT / "service"}
 PACKAGES["formation_client"] = ROOT / "clients" / "formation_client"
 WEB_STACK = {"fastapi", "pydantic", "pydantic_settings", "starlette", "uvicorn", "httpx"}
 #: modules allowed over MAX_LINES, and why
-LONG_MODULES = {
-    "clients/formation_client/cli.py": "the command line's argparse tree and its four "
-    "commands; 853 lines, within 'about 800'",
-}
+LONG_MODULES: dict[str, str] = {}
 MAX_LINES = 800
 #: cycles that exist and why (each is a lazy import pair; the set may only shrink)
 KNOWN_CYCLES = {
@@ -33,9 +30,6 @@ KNOWN_CYCLES = {
     frozenset({"designer.plot", "designer.plot_affine"}): "plot re-exports formation3d from "
     "plot_affine at its end, and plot_affine uses plot's private axes helpers; the helpers in "
     "their own module remove it",
-    frozenset({"formation_client._affine", "formation_client._endpoints"}): "_endpoints "
-    "registers the affine builder from _affine, whose builder imports _endpoints' Call and "
-    "body helpers at call time; those helpers in their own module remove it",
 }
 
 

@@ -2,21 +2,19 @@
 
 The builder has the signature and docstring of the client method
 ``affine_formation`` (``DesignerClient`` and ``AsyncDesignerClient`` make it
-from this function, as for every endpoint in :mod:`formation_client._endpoints`).
+from this function, as for every builder of :mod:`formation_client._table`).
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Literal
+from typing import Any, Literal
 
 import numpy as np
 
+from ._endpoints import Call, Options, agents_body, edges_body
 from ._wire import decode_tree, encode_array
-
-if TYPE_CHECKING:  # _endpoints imports this module for its table of builders
-    from ._endpoints import Call, Options
 
 __all__ = ["AffineFormation", "AffineMap", "affine_formation", "summary_lines"]
 
@@ -131,7 +129,6 @@ def affine_formation(
     "translation"}``; ``initial_positions`` predicts the limit, and
     ``simulate={"t_final", "samples"}`` returns exact trajectories.
     """
-    from ._endpoints import Call, agents_body, edges_body
 
     t = opts.binary_threshold
     body: dict[str, Any] = {"positions": encode_array(positions, "positions", threshold=t)}

@@ -1,11 +1,13 @@
 """``DesignerClient`` and ``AsyncDesignerClient``: one method per endpoint of the service.
 
-Every endpoint is described once, in :mod:`formation_client._endpoints`: a
-builder with the method's signature and docstring that returns a
-:class:`~formation_client._endpoints.Call` (method, path, encoded body, and
-the parser of the answer).  The two classes make their public methods from
-those builders with :func:`_sync` and :func:`_async` and differ only in how a
-call is sent: ``_send`` through an ``httpx.Client`` (``time.sleep`` between
+Every endpoint is described once, in :mod:`formation_client._endpoints` (or a
+module of its own, such as :mod:`formation_client._affine`): a builder with the
+method's signature and docstring that returns a
+:class:`~formation_client._endpoints.Call` (method, path, encoded body, and the
+parser of the answer).  The two classes make their public methods from those
+builders (:mod:`formation_client._methods`; the POST endpoints' are listed in
+:mod:`formation_client._table`, generated from the service's endpoint table) and
+differ only in how a call is sent: ``_send`` through an ``httpx.Client`` (``time.sleep`` between
 retries) or an ``httpx.AsyncClient`` (``await asyncio.sleep``).  Headers,
 URLs, the retry policy and the decoding of answers are shared (:class:`_Base`).
 
@@ -24,20 +26,21 @@ server).  A ``POST`` that may have reached the server is never repeated.
 from __future__ import annotations
 
 import asyncio
-import inspect
 import time
-from collections.abc import Callable, Coroutine
-from typing import Any, Concatenate, Literal, ParamSpec, TypeVar
+from collections.abc import Callable
+from typing import Any, Literal, TypeVar
 
 import httpx
 import orjson
 
-from . import _affine as affine
 from . import _endpoints as ep
 from . import _jobs as jobs
-from . import _studies as studies
+from . import _table as table
 from . import types as t
 from ._local import InProcessTransport, local_app
+from ._methods import async_method as _async
+from ._methods import sync_method as _sync
+from ._post import post as _post
 from ._wire import DEFAULT_BINARY_THRESHOLD
 from .errors import (
     APIConnectionError,
@@ -55,7 +58,6 @@ __all__ = [
 ]
 
 T = TypeVar("T")
-P = ParamSpec("P")
 
 DEFAULT_BASE_URL = "http://127.0.0.1:8000"
 #: generous read time for large designs; a short connect time so retries start soon
@@ -66,63 +68,12 @@ _MAX_BACKOFF = 8.0
 Encoding = Literal["json", "base64"]
 Output = Literal["auto", "dense", "sparse"]
 
-Builder = Callable[Concatenate[ep.Options, P], ep.Call[T]]
-
 #: every builder a client method is made from, by method name
-BUILDERS: dict[str, Callable[..., ep.Call[Any]]] = {**ep.ENDPOINTS, **studies.BUILDERS}
-
-
-# --------------------------------------------------------------------------- methods
-
-
-def _as_method(method: Any, builder: Callable[..., Any], doc: str | None) -> None:
-    """Give ``method`` the public face of ``builder``: name, docstring, signature.
-
-    The signature is the builder's with ``self`` for its ``opts`` and the
-    parsed result type for ``Call[...]`` (what ``help``, ``inspect`` and
-    editors show; the annotations stay strings, as everywhere in the package).
-    """
-    sig = inspect.signature(builder)
-    params = list(sig.parameters.values())
-    returned = str(sig.return_annotation)
-    if not (returned.startswith("Call[") and returned.endswith("]")):
-        raise TypeError(f"{builder.__name__}: a builder returns Call[...], not {returned}.")
-    returned = returned[len("Call[") : -1]
-    self_param = inspect.Parameter("self", inspect.Parameter.POSITIONAL_OR_KEYWORD)
-    method.__name__ = builder.__name__
-    method.__qualname__ = builder.__name__  # completed with the class name by _Base
-    method.__module__ = __name__
-    method.__doc__ = doc
-    method.__signature__ = sig.replace(
-        parameters=[self_param, *params[1:]], return_annotation=returned
-    )
-    method.__annotations__ = {
-        **{k: v for k, v in builder.__annotations__.items() if k not in ("opts", "return")},
-        "return": returned,
-    }
-    method._builder = builder
-
-
-def _sync(builder: Builder[P, T]) -> Callable[Concatenate[DesignerClient, P], T]:
-    """The ``DesignerClient`` method of an endpoint: build the call, send it, parse."""
-
-    def method(self: DesignerClient, /, *args: P.args, **kwargs: P.kwargs) -> T:
-        return self._send(builder(self._opts, *args, **kwargs))
-
-    _as_method(method, builder, builder.__doc__)
-    return method
-
-
-def _async(
-    builder: Builder[P, T],
-) -> Callable[Concatenate[AsyncDesignerClient, P], Coroutine[Any, Any, T]]:
-    """The ``AsyncDesignerClient`` method of an endpoint (the same call, awaited)."""
-
-    async def method(self: AsyncDesignerClient, /, *args: P.args, **kwargs: P.kwargs) -> T:
-        return await self._send(builder(self._opts, *args, **kwargs))
-
-    _as_method(method, builder, f"See :meth:`DesignerClient.{builder.__name__}`.")
-    return method
+BUILDERS: dict[str, Callable[..., ep.Call[Any]]] = {
+    **table.BUILDERS,
+    **ep.GET_BUILDERS,
+    "post": _post,
+}
 
 
 # --------------------------------------------------------------------------- shared
@@ -133,9 +84,11 @@ class _Base:
 
     def __init_subclass__(cls, **kwargs: Any) -> None:
         super().__init_subclass__(**kwargs)
-        for name, value in vars(cls).items():
-            if hasattr(value, "_builder"):
-                value.__qualname__ = f"{cls.__qualname__}.{name}"
+        # the class's own methods and those of its table of endpoints (used by it alone)
+        for owner in cls.__mro__[: cls.__mro__.index(_Base)]:
+            for name, value in vars(owner).items():
+                if hasattr(value, "_builder"):
+                    value.__qualname__ = f"{cls.__qualname__}.{name}"
 
     def __init__(
         self,
@@ -274,7 +227,7 @@ class _Base:
 # --------------------------------------------------------------------------- sync
 
 
-class DesignerClient(_Base):
+class DesignerClient(table.SyncEndpoints, _Base):
     """Synchronous client of the formation-designer service.
 
     Parameters
@@ -378,24 +331,12 @@ class DesignerClient(_Base):
             time.sleep(delay)
             attempt += 1
 
-    # -- endpoints (described in formation_client._endpoints) -----------------
+    # -- endpoints (the POST ones: formation_client._table) --------------------
 
-    assign = _sync(ep.assign)
-    predict_edges = _sync(ep.predict_edges)
-    repair = _sync(ep.repair)
-    formation = _sync(ep.formation)
-    rigid_formation = _sync(ep.rigid_formation)
-    circular_motion = _sync(ep.circular_motion)
-    hierarchical = _sync(ep.hierarchical)
-    affine_formation = _sync(affine.affine_formation)
-    choose_eigenvalues = _sync(ep.choose_eigenvalues)
-    design_topology = _sync(ep.design_topology)
-    simulate = _sync(ep.simulate)
-    link_failures = _sync(studies.link_failures)
     examples = _sync(ep.examples)
     example = _sync(ep.example)
     health = _sync(ep.health)
-    post = _sync(ep.post)
+    post = _sync(_post)
 
     def run_example(self, example: t.Example | str) -> Any:
         """Post a paper example (or the example called ``example``) to its endpoint."""
@@ -425,13 +366,13 @@ class DesignerClient(_Base):
         """The job ``job_id`` (submitted earlier, by any client), its answer parsed by
         endpoint."""
         status = self._send(jobs.status_call(job_id))
-        return jobs.Job(self, status, ep.parse_for(status.endpoint))
+        return jobs.Job(self, status, table.parse_for(status.endpoint))
 
 
 # --------------------------------------------------------------------------- async
 
 
-class AsyncDesignerClient(_Base):
+class AsyncDesignerClient(table.AsyncEndpoints, _Base):
     """Asynchronous twin of :class:`DesignerClient` (same methods, awaited).
 
     ``http_client`` may be an ``httpx.AsyncClient``, e.g.
@@ -516,24 +457,12 @@ class AsyncDesignerClient(_Base):
             await asyncio.sleep(delay)
             attempt += 1
 
-    # -- endpoints (described in formation_client._endpoints) -----------------
+    # -- endpoints (the POST ones: formation_client._table) --------------------
 
-    assign = _async(ep.assign)
-    predict_edges = _async(ep.predict_edges)
-    repair = _async(ep.repair)
-    formation = _async(ep.formation)
-    rigid_formation = _async(ep.rigid_formation)
-    circular_motion = _async(ep.circular_motion)
-    hierarchical = _async(ep.hierarchical)
-    affine_formation = _async(affine.affine_formation)
-    choose_eigenvalues = _async(ep.choose_eigenvalues)
-    design_topology = _async(ep.design_topology)
-    simulate = _async(ep.simulate)
-    link_failures = _async(studies.link_failures)
     examples = _async(ep.examples)
     example = _async(ep.example)
     health = _async(ep.health)
-    post = _async(ep.post)
+    post = _async(_post)
 
     async def run_example(self, example: t.Example | str) -> Any:
         """See :meth:`DesignerClient.run_example`."""
@@ -552,4 +481,4 @@ class AsyncDesignerClient(_Base):
     async def job(self, job_id: str) -> jobs.AsyncJob:
         """See :meth:`DesignerClient.job`."""
         status = await self._send(jobs.status_call(job_id))
-        return jobs.AsyncJob(self, status, ep.parse_for(status.endpoint))
+        return jobs.AsyncJob(self, status, table.parse_for(status.endpoint))

@@ -6,9 +6,12 @@ threshold) and the parser that turns the answer into a typed result.  Each
 builder has the signature and the docstring of the client method of the
 same name, with the client's :class:`Options` first: ``DesignerClient`` and
 ``AsyncDesignerClient`` make their methods from these builders
-(:func:`formation_client._client._sync` / ``_async``), so that the two
-classes differ only in how they send a call.  No endpoint knowledge lives in
-the clients.
+(:mod:`formation_client._methods`), so that the two classes differ only in how
+they send a call.  No endpoint knowledge lives in the clients.  Which builder
+serves which path, and the parser of each path's answers, are listed in
+:mod:`formation_client._table`, generated from the service's endpoint table
+(``make clients``): a new endpoint's builder goes here, or in a module of its own
+with its result type (as :mod:`formation_client._affine`).
 """
 
 from __future__ import annotations
@@ -23,9 +26,9 @@ import numpy as np
 import scipy.sparse as sp
 
 from . import types as t
-from ._wire import decode_tree, encode_array, encode_ints, encode_matrix, encode_scalar
+from ._wire import encode_array, encode_ints, encode_matrix, encode_scalar
 
-__all__ = ["Call", "Options", "ENDPOINTS", "parse_for"]
+__all__ = ["Call", "Options", "GET_BUILDERS"]
 
 T = TypeVar("T")
 
@@ -202,33 +205,6 @@ def _numeric_list(value: list[Any] | tuple[Any, ...]) -> np.ndarray | None:
     except (ValueError, TypeError):
         return None  # ragged
     return arr if arr.dtype.kind in "iufc" else None
-
-
-# --------------------------------------------------------------------------- parsers
-
-
-def _json(data: Any) -> dict[str, Any]:
-    return decode_tree(data)  # type: ignore[no-any-return]
-
-
-def parse_for(endpoint: str) -> Callable[[Any], Any]:
-    """The typed parser of an endpoint's answers (decoded JSON for unknown ones)."""
-    return _PARSERS.get(endpoint, _json)
-
-
-_PARSERS: dict[str, Callable[[Any], Any]] = {
-    "/v1/assign": t.Assignment.from_wire,
-    "/v1/topology/predict": t.Prediction.from_wire,
-    "/v1/repair": t.Repair.from_wire,
-    "/v1/formations": t.FormationDesign.from_wire,
-    "/v1/formations/rigid": t.FormationDesign.from_wire,
-    "/v1/formations/circular": t.FormationDesign.from_wire,
-    "/v1/hierarchical": t.FormationDesign.from_wire,
-    "/v1/topology/eigenvalues": t.EigenvalueChoice.from_wire,
-    "/v1/topology/design": t.TopologyDesign.from_wire,
-    "/v1/simulate": t.Simulation.from_wire,
-    "/v1/studies/link-failures": t.LinkFailureStudy.from_wire,
-}
 
 
 # --------------------------------------------------------------------------- builders
@@ -763,38 +739,10 @@ def health(opts: Options) -> Call[t.Health]:
     return Call("GET", "/health", None, t.Health.from_wire)
 
 
-def post(opts: Options, endpoint: str, body: Mapping[str, Any]) -> Call[Any]:
-    """Send any request ``body`` to the ``POST`` ``endpoint`` (e.g. an example's).
-
-    numpy arrays inside ``body`` are encoded; the answer is parsed into the
-    endpoint's result type (a decoded dict for endpoints the client does not
-    know).
-    """
-    if not endpoint.startswith("/"):
-        raise ValueError(f"endpoint must be a path such as /v1/assign, got {endpoint!r}.")
-    encoded = value_body(dict(body), "body", opts)
-    return Call("POST", endpoint, encoded, parse_for(endpoint))
-
-
-# the affine endpoint's builder and result type live in their own module (it imports this one)
-from . import _affine  # noqa: E402
-
-_PARSERS[_affine.PATH] = _affine.AffineFormation.from_wire
-
-ENDPOINTS: dict[str, Callable[..., Call[Any]]] = {
-    "assign": assign,
-    "formation": formation,
-    "rigid_formation": rigid_formation,
-    "circular_motion": circular_motion,
-    "hierarchical": hierarchical,
-    "affine_formation": _affine.affine_formation,
-    "choose_eigenvalues": choose_eigenvalues,
-    "design_topology": design_topology,
-    "simulate": simulate,
-    "predict_edges": predict_edges,
-    "repair": repair,
+#: the builders of the GET endpoints (the POST endpoints' are listed in the generated
+#: :mod:`formation_client._table`, from the service's endpoint table)
+GET_BUILDERS: dict[str, Callable[..., Call[Any]]] = {
     "examples": examples,
     "example": example,
     "health": health,
-    "post": post,
 }

@@ -20,7 +20,8 @@ from dataclasses import dataclass, field
 from typing import IO, Any
 from urllib.parse import quote
 
-from ._endpoints import Call, Options, post
+from ._endpoints import Call, Options
+from ._post import post
 
 __all__ = [
     "Job",

@@ -1,20 +1,18 @@
 """``POST /v1/studies/…``: studies of a design — request builders.
 
 Each builder has the signature and docstring of the client method of the same name
-(``DesignerClient`` and ``AsyncDesignerClient`` make it, as for every builder of
-:mod:`formation_client._endpoints`, whose helpers this module uses; that module does not
-import this one).
+(``DesignerClient`` and ``AsyncDesignerClient`` make it, as for every builder listed in
+:mod:`formation_client._table`; the body helpers are :mod:`formation_client._endpoints`').
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from typing import Any
 
 from . import types as t
 from ._endpoints import Call, Options, _put, design_field
 
-__all__ = ["link_failures", "BUILDERS", "summary_lines"]
+__all__ = ["link_failures", "summary_lines"]
 
 
 def link_failures(
@@ -41,10 +39,6 @@ def link_failures(
     _put(body, "seed", seed)
     _put(body, "worst", worst)
     return Call("POST", "/v1/studies/link-failures", body, t.LinkFailureStudy.from_wire)
-
-
-#: the builders of this module, by client method name
-BUILDERS: dict[str, Callable[..., Call[Any]]] = {"link_failures": link_failures}
 
 
 def summary_lines(study: t.LinkFailureStudy, worst: int = 3) -> list[str]:

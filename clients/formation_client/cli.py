@@ -42,34 +42,16 @@ import scipy.sparse as sp
 from . import __version__, cli_jobs
 from . import types as t
 from ._affine import PATH as AFFINE_PATH
-from ._affine import summary_lines as affine_summary
 from ._client import DEFAULT_BASE_URL, DesignerClient
-from ._endpoints import Call, parse_for
-from ._studies import summary_lines as study_summary
+from ._endpoints import Call
+from ._table import ENDPOINT_NAMES, REPLAYABLE, parse_for
+from .cli_summary import summarize
 from .errors import APIStatusError, FormationClientError, RequestValidationError
 
 __all__ = ["main", "build_parser", "ENDPOINT_NAMES", "CommandError", "API_KEY_ENV"]
 
 #: environment variable with the API key sent to ``--url`` (``--api-key`` wins)
 API_KEY_ENV = "FORMATION_API_KEY"
-
-#: short names accepted by ``--endpoint``
-ENDPOINT_NAMES = {
-    "assign": "/v1/assign",
-    "formation": "/v1/formations",
-    "rigid": "/v1/formations/rigid",
-    "circular": "/v1/formations/circular",
-    "affine": AFFINE_PATH,
-    "hierarchical": "/v1/hierarchical",
-    "predict": "/v1/topology/predict",
-    "eigenvalues": "/v1/topology/eigenvalues",
-    "topology": "/v1/topology/design",
-    "repair": "/v1/repair",
-    "simulate": "/v1/simulate",
-    "link-failures": "/v1/studies/link-failures",
-}
-
-_FORMATIONS = ("/v1/formations", "/v1/formations/rigid", "/v1/formations/circular")
 
 
 class CommandError(Exception):
@@ -261,115 +243,6 @@ def _raw_call(endpoint: str, body: Mapping[str, Any]) -> Call[Any]:
     return Call("POST", endpoint, dict(body), lambda data: data)
 
 
-# --------------------------------------------------------------------------- summaries
-
-
-def _fmt_complex(z: complex) -> str:
-    z = complex(z)
-    if abs(z.imag) < 5e-5:
-        return f"{z.real:.4f}"
-    sign = "+" if z.imag >= 0 else "-"
-    return f"{z.real:.4f}{sign}{abs(z.imag):.4f}j"
-
-
-def _fmt_values(values: np.ndarray, limit: int = 8) -> str:
-    values = np.asarray(values).ravel()
-    shown = ", ".join(_fmt_complex(v) for v in values[:limit])
-    more = f", … ({values.size} in all)" if values.size > limit else ""
-    return f"[{shown}{more}]"
-
-
-def _fmt_matrix(name: str, m: Any) -> str:
-    if m is None:
-        return f"{name}: —"
-    if sp.issparse(m):
-        return f"{name}: {m.shape[0]}×{m.shape[1]} sparse, {m.nnz} nonzeros"
-    m = np.asarray(m)
-    kind = "complex" if np.iscomplexobj(m) else "real"
-    return f"{name}: {m.shape[0]}×{m.shape[1]} dense {kind}"
-
-
-def _graph_lines(g: t.Graph, limit: int = 12) -> list[str]:
-    pairs = g.pairs
-    shown = ", ".join(f"{s}→{t_}" for s, t_ in pairs[:limit])
-    more = f", … ({len(pairs)} in all)" if len(pairs) > limit else ""
-    roots = list(g.roots[:10]) + (["…"] if len(g.roots) > 10 else [])
-    return [
-        f"graph: {g.n} agents, {len(pairs)} edges, kind {g.kind}, roots {roots}, "
-        f"spanning tree {'yes' if g.has_spanning_tree else 'no'}",
-        f"edges (source→target): {shown}{more}" if pairs else "edges: none",
-    ]
-
-
-def _verification_lines(v: t.Verification | None) -> list[str]:
-    if v is None:
-        return []
-    parts = [f"residual {v.residual:.1e}"]
-    if v.condition_number is not None:
-        parts.append(f"cond(V) {v.condition_number:.3g}")
-    if v.converges is not None:
-        parts.append(f"converges {'yes' if v.converges else 'NO'}")
-    if v.margin is not None:
-        parts.append(f"margin {v.margin:.4g}")
-    parts.append("real gain" if v.is_real else "complex gain")
-    lines = ["verification: " + ", ".join(parts)]
-    lines += [f"note: {n}" for n in v.notes]
-    return lines
-
-
-def summarize(endpoint: str, result: Any) -> str:
-    """A few lines saying what came back."""
-    lines = [f"{endpoint}"]
-    if endpoint == AFFINE_PATH:
-        lines += affine_summary(result if isinstance(result, Mapping) else result.raw)
-    elif isinstance(result, t.LinkFailureStudy):
-        lines += study_summary(result)
-    elif isinstance(result, t.Prediction):
-        lines += _graph_lines(result.graph)
-    elif isinstance(result, t.Trajectory):
-        lines += _trajectory_lines(result)
-    elif hasattr(result, "gain"):
-        lines.append(_fmt_matrix("gain", result.gain))
-        if getattr(result, "eigenvalues", None) is not None:
-            lines.append(f"eigenvalues: {_fmt_values(result.eigenvalues)}")
-        if getattr(result, "graph", None) is not None:
-            lines += _graph_lines(result.graph)
-        lines += _verification_lines(getattr(result, "verification", None))
-        if isinstance(result, t.Repair):
-            lines.append(f"change ‖F̂ − F‖ = {result.change:.4f}")
-        trajectory = getattr(result, "trajectory", None)
-        if trajectory is not None:
-            lines += _trajectory_lines(trajectory)
-    else:
-        lines.append(json.dumps(_jsonable(result), indent=2)[:2000])
-    return "\n".join(lines)
-
-
-def _trajectory_lines(tr: t.Trajectory) -> list[str]:
-    line = f"trajectory: {tr.times.size} samples to t = {float(tr.times[-1]):g}"
-    if tr.method:
-        line += f" ({tr.method})"
-    if tr.target_distance is not None:
-        line += f", final distance to the target set {tr.target_distance:.2e}"
-    return [line]
-
-
-def _jsonable(value: Any) -> Any:
-    if isinstance(value, np.ndarray):
-        if np.iscomplexobj(value):
-            return {"re": value.real.tolist(), "im": value.imag.tolist()}
-        return value.tolist()
-    if sp.issparse(value):
-        return _jsonable(value.toarray())
-    if isinstance(value, complex):
-        return {"re": value.real, "im": value.imag}
-    if isinstance(value, dict):
-        return {k: _jsonable(v) for k, v in value.items()}
-    if isinstance(value, list | tuple):
-        return [_jsonable(v) for v in value]
-    return value
-
-
 # --------------------------------------------------------------------------- plots
 
 
@@ -398,15 +271,6 @@ def _trajectory_of(result: Any) -> t.Trajectory | None:
     return getattr(result, "trajectory", None)
 
 
-#: endpoints whose designs /v1/simulate can simulate
-SIMULATED = (
-    "/v1/assign",
-    "/v1/formations",
-    "/v1/formations/rigid",
-    "/v1/formations/circular",
-    "/v1/hierarchical",
-    "/v1/topology/design",
-)
 #: more agents than this are drawn as a graph only (paths would be a blur)
 MAX_DRAWN_PATHS = 200
 
@@ -607,7 +471,7 @@ def _cmd_plot(args: argparse.Namespace, out: IO[str], err: IO[str]) -> int:
         if (
             trajectory is None
             and args.simulate
-            and endpoint in SIMULATED
+            and endpoint in REPLAYABLE
             and graph is not None
             and graph.n <= MAX_DRAWN_PATHS
         ):

@@ -19,7 +19,8 @@ from typing import IO, Any
 
 from . import _jobs as jobs
 from ._client import DEFAULT_BASE_URL, DesignerClient
-from ._endpoints import Call, parse_for
+from ._endpoints import Call
+from ._table import parse_for
 
 __all__ = ["Tools", "add_parser", "run"]
 

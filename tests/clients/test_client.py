@@ -18,6 +18,7 @@ import scipy.sparse as sp
 import formation_client as fc
 from formation_client import _endpoints as ep
 from formation_client import _wire
+from formation_client._post import post
 from tests import paper_data as paper
 from tests.spectra import assert_same_spectrum
 
@@ -341,7 +342,7 @@ def test_wire_refuses_what_is_not_numbers():
     with pytest.raises(ValueError, match=r"agents: give a pair \(a, b\)"):
         ep.agents_body(3, ep.Options(10))
     with pytest.raises(ValueError, match=r"endpoint must be a path such as /v1/assign"):
-        ep.post(ep.Options(10), endpoint="v1/assign", body={})
+        post(ep.Options(10), endpoint="v1/assign", body={})
 
 
 # --------------------------------------------------------------------------- errors

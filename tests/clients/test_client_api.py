@@ -21,9 +21,11 @@ from tests import paper_data as paper
 
 
 def _public(cls) -> dict[str, object]:
+    """The class's methods, its table of endpoints' (formation_client._table) included."""
     return {
         name: value
-        for name, value in vars(cls).items()
+        for owner in cls.__mro__[: cls.__mro__.index(fc._client._Base)]
+        for name, value in vars(owner).items()
         if not name.startswith("_") and inspect.isfunction(value)
     }
 

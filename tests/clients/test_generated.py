@@ -1,5 +1,8 @@
 """The generated clients: no drift from ``openapi/openapi.json``, and they work on a live server.
 
+* The hand-written client's table (``clients/formation_client/_table.py``): regenerated
+  from the service's endpoint table and compared with the committed copy.
+
 * Python (``clients/generated/python``, openapi-python-client): regenerated into
   a temporary folder and compared file by file with the committed copy; the
   committed package is imported from its folder (nothing installed) and every
@@ -45,6 +48,19 @@ def _load_generator():
 
 
 gen = _load_generator()
+
+
+# --------------------------------------------------------------------------- the table
+
+
+def test_the_client_table_matches_the_endpoint_table():
+    committed = gen.TABLE.read_text(encoding="utf-8")
+    assert committed == gen.table_source(), "formation_client/_table.py is stale: make clients"
+
+
+def test_the_table_generator_names_a_missing_builder():
+    with pytest.raises(gen.GenerationError, match="write one builder"):
+        gen._builder("no_such_method", gen._builder_modules())
 
 
 # --------------------------------------------------------------------------- Python

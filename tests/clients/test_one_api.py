@@ -20,21 +20,8 @@ import designer
 from formation_client import DesignerClient
 from service.endpoints import ENDPOINTS
 
-#: endpoint path → (designer function, client method)
-SERVED = {
-    "/v1/assign": ("assign", "assign"),
-    "/v1/formations": ("formation", "formation"),
-    "/v1/formations/rigid": ("rigid_formation", "rigid_formation"),
-    "/v1/formations/circular": ("circular_motion", "circular_motion"),
-    "/v1/hierarchical": ("hierarchical", "hierarchical"),
-    "/v1/topology/predict": ("predict_edges", "predict_edges"),
-    "/v1/topology/eigenvalues": ("choose_eigenvalues", "choose_eigenvalues"),
-    "/v1/topology/design": ("design_topology", "design_topology"),
-    "/v1/repair": ("repair", "repair"),
-    "/v1/simulate": ("simulate", "simulate"),
-    "/v1/formations/affine": ("affine_formation", "affine_formation"),
-    "/v1/studies/link-failures": ("link_failures", "link_failures"),
-}
+#: endpoint path → (designer function, client method): the row's ``function`` names both
+SERVED = {e.path: (e.function, e.function) for e in ENDPOINTS}
 #: library parameters → the client's, where they differ (and why): none.  The library takes
 #: the client's and the wire's names (agents, formation, size, gain, t_final and samples,
 #: positions, allowed_links); its historical forms (a, b, f, …) are a compatibility path of
@@ -76,7 +63,8 @@ def _client_names(lib: str, names: list[str]) -> list[str]:
 
 
 def test_every_endpoint_is_served_by_a_library_function_and_a_client_method():
-    assert set(SERVED) == {e.path for e in ENDPOINTS}
+    for lib, method in SERVED.values():
+        assert callable(getattr(designer, lib)) and callable(getattr(DesignerClient, method))
 
 
 @pytest.mark.parametrize("path", sorted(SERVED))

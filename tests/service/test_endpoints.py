@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import typing
 
-from formation_client import _endpoints as client_endpoints
+from formation_client import _table as client_table
 from formation_client.cli import ENDPOINT_NAMES
 from service.endpoints import ENDPOINTS, REPLAYABLE, SimulateRequest, endpoint
 from service.main import create_app
@@ -57,6 +57,9 @@ def test_simulate_replays_exactly_the_replayable_rows():
 
 
 def test_the_clients_know_every_endpoint():
-    paths = {e.path for e in ENDPOINTS}
-    assert set(client_endpoints._PARSERS) == paths
-    assert set(ENDPOINT_NAMES.values()) == paths
+    # formation_client._table is generated from the table (make clients; drift-tested)
+    paths = [e.path for e in ENDPOINTS]
+    assert list(client_table.PARSERS) == paths
+    assert list(ENDPOINT_NAMES.values()) == paths
+    assert list(ENDPOINT_NAMES) == [e.cli for e in ENDPOINTS]
+    assert list(client_table.BUILDERS) == [e.function for e in ENDPOINTS]

@@ -4,29 +4,10 @@ from __future__ import annotations
 
 import pytest
 
+from service.endpoints import ENDPOINTS
 from service.examples import EXAMPLES
-from service.schemas.affine import AffineResponse
-from service.schemas.assign import AssignResponse
-from service.schemas.formations import DesignResponse
-from service.schemas.repair import RepairResponse
-from service.schemas.simulate import SimulateResponse
-from service.schemas.studies import LinkFailureResponse
-from service.schemas.topology import EigenvaluesResponse, PredictResponse
 
-RESPONSES = {
-    "/v1/assign": AssignResponse,
-    "/v1/formations": DesignResponse,
-    "/v1/formations/rigid": DesignResponse,
-    "/v1/formations/circular": DesignResponse,
-    "/v1/formations/affine": AffineResponse,
-    "/v1/hierarchical": DesignResponse,
-    "/v1/topology/predict": PredictResponse,
-    "/v1/topology/eigenvalues": EigenvaluesResponse,
-    "/v1/topology/design": DesignResponse,
-    "/v1/repair": RepairResponse,
-    "/v1/simulate": SimulateResponse,
-    "/v1/studies/link-failures": LinkFailureResponse,
-}
+RESPONSES = {e.path: e.response for e in ENDPOINTS}
 
 
 def test_every_post_endpoint_has_an_example(client):
