@@ -92,8 +92,8 @@ def direct(function: str, request: type[Any]) -> Callable[[Any, Settings], Any]:
     """The designer call of an endpoint whose request fields are ``designer.<function>``'s
     parameters: the dense limit on ``request.closed_loop_size()`` (and the trajectory and
     picture limits), then the function with each field passed by name — ``agents`` as the
-    function's first two parameters (``(A, B)`` or ``(a, b)``), the answer's options
-    (:data:`ANSWER_OPTIONS`) not at all.
+    pair ``(a, b)`` or ``(A, B)``, to the function's ``agents`` or else to its first two
+    parameters — and the answer's options (:data:`ANSWER_OPTIONS`) not at all.
 
     Checked once, when the endpoint table is built: every required parameter is a field,
     every other field a parameter, and the request has ``closed_loop_size()``; a mismatch
@@ -109,8 +109,8 @@ def direct(function: str, request: type[Any]) -> Callable[[Any, Settings], Any]:
     ]
     names = [p.name for p in params]
     fields = set(request.model_fields) - ANSWER_OPTIONS
-    agents = "agents" in fields and "agents" not in names
-    pair = names[:2] if agents else []
+    agents = "agents" in fields
+    pair = (["agents"] if "agents" in names else names[:2]) if agents else []
     passed = [n for n in names if n in fields and n not in pair]
     missing = [
         p.name
@@ -131,7 +131,8 @@ def direct(function: str, request: type[Any]) -> Callable[[Any, Settings], Any]:
         check_extras(body, settings)
         kwargs = {n: getattr(body, n) for n in passed}
         if agents:
-            kwargs.update(zip(pair, agents_arguments(body.agents), strict=True))
+            A, B = agents_arguments(body.agents)
+            kwargs.update({"agents": (A, B)} if pair == ["agents"] else {pair[0]: A, pair[1]: B})
         return target(**kwargs)
 
     call.__name__ = call.__qualname__ = f"direct_{function}"

@@ -134,6 +134,31 @@ def test_a_direct_call_passes_the_request_fields_to_its_designer_function():
     assert got == want and got.failing == want.failing and not got.holds
 
 
+class _Formation(RequestModel):
+    """``agents`` and ``formation`` for designer.formation's own."""
+
+    agents: AgentsInput
+    formation: Vector
+    topology: str = "star"
+
+    def closed_loop_size(self) -> int:
+        return self.agents.n
+
+
+def test_a_direct_call_gives_agents_to_the_functions_agents():
+    call = calls.direct("formation", _Formation)
+    a, b, f = [0.0, 0.5, -1.0, 2.0], [1.0, 2.0, -1.0, 0.5], [1, 1j, -1, -1j]
+    body = {
+        "agents": {"kind": "diagonal", "a": a, "b": b},
+        "formation": {"re": [1, 0, -1, 0], "im": [0, 1, 0, -1]},
+    }
+    for topology in ("star", "line"):
+        got = call(_Formation.model_validate({**body, "topology": topology}), Settings())
+        want = designer.formation((np.array(a), np.array(b)), np.array(f), topology=topology)
+        np.testing.assert_array_equal(got.closed_loop.toarray(), want.closed_loop.toarray())
+        assert got.verification.converges
+
+
 def test_a_direct_call_gives_agents_as_the_functions_first_two_parameters():
     call = calls.direct("is_controllable", _Controllable)
     A = np.diag([-1.0, -2.0, -3.0])
