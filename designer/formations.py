@@ -21,6 +21,7 @@ from typing import Any
 
 import numpy as np
 
+from . import _linalg
 from ._checks import as_block_sizes, as_matrix, as_tolerance, as_vector
 from ._compat import historical
 from ._linalg import (
@@ -36,7 +37,7 @@ from .assign import assign
 from .closed_forms import TOPOLOGIES, closed_form
 from .design import FormationDesign, Verification
 from .errors import InvalidInputError
-from .graph import DEFAULT_TOL
+from .graph import DEFAULT_TOL, checked_graph
 from .jordan import times_jordan
 from .small_closed_forms import small_closed_form
 from .structural_checks import _finite_left, _formation_check, _relative, realize_checked
@@ -102,17 +103,28 @@ def parallel_eigenvector(
     starts = np.concatenate(([0], np.cumsum(sizes)[:-1])).astype(np.int64)
     f_unit = divide_exactly(f, power_of_two_scale(f))
     f_unit = f_unit / safe_norm(f_unit)
-    best = -1
-    for k in starts.tolist():
-        v = divide_exactly(V[:, k], power_of_two_scale(V[:, k]))
-        norm = safe_norm(v)
-        if norm == 0:
-            continue
-        v = v / norm
-        gap = safe_norm(v - np.vdot(f_unit, v) * f_unit)
-        if gap <= np.sqrt(tol) and (best < 0 or abs(lam[k]) < abs(lam[best])):
-            best = k
-    return best
+    # every candidate column scaled by its own power of two (power_of_two_scale, column by
+    # column: the largest magnitude brought into [1/2, 1), 2^1023 at most), then unit length;
+    # the norms of columns of that size can neither overflow nor lose their largest entry
+    C = V[:, starts]
+    peaks = np.abs(C).max(axis=0)
+    usable = (peaks > 0) & np.isfinite(peaks)
+    exponents = np.minimum(np.frexp(np.where(usable, peaks, 1.0))[1], 1023)
+    scales = np.where(usable, np.ldexp(1.0, exponents), 1.0)
+    Cs = np.empty(C.shape, dtype=np.complex128)
+    Cs.real = C.real / scales
+    Cs.imag = C.imag / scales
+    norms = np.linalg.norm(Cs, axis=0)
+    keep = norms > 0
+    if not keep.any():
+        return -1
+    Cs, ks = Cs[:, keep] / norms[keep], starts[keep]
+    gaps = np.linalg.norm(Cs - np.outer(f_unit, f_unit.conj() @ Cs), axis=0)
+    parallel = np.flatnonzero(gaps <= np.sqrt(tol))
+    if parallel.size == 0:
+        return -1
+    # the smallest |λ| among them, the first on ties
+    return int(ks[parallel[np.argmin(np.abs(lam[ks[parallel]]))]])
 
 
 def formation_column(
@@ -175,10 +187,14 @@ def _custom_design(
     # the similar D⁻¹ G D, which is not inflated by how the columns happen to be scaled
     d = column_scales(V, sizes)
     Vd = V * d[np.newaxis, :]
-    (lu, piv), _ = factor_eigenvectors(Vd)
+    # assign has factored this very matrix (its columns scaled alike) and refused it when
+    # ill-conditioned; small systems are solved by ?gesv anyway (_linalg.solve)
+    factors = (
+        None if n <= _linalg.SMALL_SOLVE_N and not result.projected else factor_eigenvectors(Vd)[0]
+    )
     with np.errstate(over="ignore", invalid="ignore"):
         R = M @ Vd - times_jordan(Vd, lam, sizes)
-        G = solve(Vd, R, (lu, piv))
+        G = solve(Vd, R, factors)
     shift = _perturbation_bound(safe_norm(G), int(sizes.max()))
     block_of = np.repeat(np.arange(sizes.size), sizes)
     scale = max(1.0, float(np.abs(lam).max()))
@@ -207,7 +223,7 @@ def _custom_design(
     # of unit size, then rescaled: wᵀ f = 1 fixes the scale whatever f's magnitude)
     e = np.zeros(n, dtype=np.complex128)
     e[k0] = 1.0
-    y = solve(Vd, e, (lu, piv), trans=True)
+    y = solve(Vd, e, factors, trans=True)
     with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
         w = (y / (y @ (f * d[k0]))) * d[k0]
     w_checked = _finite_left(w, notes)
@@ -257,7 +273,7 @@ def _custom_design(
         eigenvalues=lam,
         eigenvectors=V,
         block_sizes=result.block_sizes,
-        graph=result.graph,
+        graph=checked_graph(M, F, result.tolerance),  # result.graph without re-validation
         verification=verification,
         structure={"kind": "dense"},
         extras={"formation_column": k0, "eigenvalue_shift_bound": shift},

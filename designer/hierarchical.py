@@ -32,14 +32,14 @@ from typing import Any
 import numpy as np
 import scipy.sparse as sp
 
-from . import topologies
+from . import structural_checks, topologies
 from ._checks import as_positive, as_tolerance, as_vector
 from ._compat import historical
 from .agents import Agents, as_agents
 from .closed_forms import CLOSED_FORMS, TREES
 from .design import FormationDesign
 from .errors import InvalidInputError
-from .graph import DEFAULT_TOL, graph_of
+from .graph import DEFAULT_TOL, checked_graph
 from .groups import _check_configurations, _explicit_groups, _lead_with_nonzero, balanced_groups
 from .hierarchical_checks import structural_verification
 from .hierarchical_levels import (
@@ -91,6 +91,47 @@ def _diagonal_agents(given: Any) -> Agents:
 
 
 # -- the public function --------------------------------------------------------------------
+
+
+def _small_assembly(
+    agents: Agents, rows: np.ndarray, cols: np.ndarray, vals: np.ndarray
+) -> tuple[sp.csr_array, sp.csr_array, np.ndarray, np.ndarray, np.ndarray] | None:
+    """Step (iii) for a few agents on dense arrays, or None (the sparse path).
+
+    The designed loop ``M₀`` (the entries summed), ``F = M₀ · (1/b) + (−a/b)`` on
+    its pattern and the diagonal, real when its imaginary part vanishes, and
+    ``M = F b + a`` — entry by entry the operations of
+    :func:`designer.topologies.gain_from_closed_loop` and
+    :func:`~designer.topologies.scaled_plus_diagonal`, so the returned canonical CSR
+    arrays (their nonzeros) hold the sparse path's numbers.  None above
+    :data:`~designer.structural_checks.SMALL_DESIGN_N` agents, or when ``1/b`` or the
+    gain is not finite (the sparse path names the agents).  Returns ``(gain,
+    closed_loop, designed, F, M)``, the last three dense.
+    """
+    assert agents.a is not None and agents.b is not None
+    a, b = agents.a, agents.b
+    n = a.size
+    if n > structural_checks.SMALL_DESIGN_N:
+        return None
+    designed = np.zeros((n, n), dtype=np.complex128)
+    np.add.at(designed, (rows, cols), vals)  # duplicates summed, as the sparse constructor
+    diagonal = np.diag_indices(n)
+    with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
+        inv_b = 1.0 / b
+        F = designed * inv_b[:, None]
+        F[diagonal] += -a / b
+    if not (np.isfinite(inv_b).all() and np.isfinite(F).all()):
+        return None
+    if not F.imag.any():  # the sparse path's test: no stored imaginary part
+        F = np.ascontiguousarray(F.real)
+    with np.errstate(over="ignore", invalid="ignore"):
+        M = F * b[:, None]
+        M[diagonal] += a
+    if not np.isfinite(M).all():
+        return None
+    gain = structural_checks._csr_of(F, F != 0)
+    closed_loop = structural_checks._csr_of(M, M != 0)
+    return gain, closed_loop, designed, F, M
 
 
 def _topology_choice(name: str, value: Any, allowed: Sequence[str]) -> str | Callable[..., Any]:
@@ -195,7 +236,9 @@ def hierarchical(
     closed form written for all groups at once (line and tree groups: one
     :func:`designer.topologies.tree` call, whose Jordan analysis loops over the
     agents in Python), one closed form for the leaders, ``F = B⁻¹(M − A)``
-    sparse, and a strongly-connected-components pass for the verification.
+    sparse, and a strongly-connected-components pass for the verification
+    (up to ``SMALL_DESIGN_N`` = 32 agents the assembly and the checks run on
+    dense arrays: the same numbers, without the set-up of sparse arrays).
     Dense designs add ``O(Σ n_k³ + l³)`` (the paper's bound).  A million agents
     in star groups: about 1.5–3 s and 0.6 GiB peak on two shared cores
     (``benchmarks/bench_hierarchical.py``).
@@ -302,22 +345,12 @@ def hierarchical(
         )
         M0 = sp.csr_array(M0_dense)
         left0 = None
-    M0c = sp.coo_array(M0)
-
-    # step (iii): assemble; F = B⁻¹(M − A) = F_low + F_high with F₀ for (0, B₀)
-    closed_loop = sp.csr_array(
-        (
-            np.concatenate([follower_entries[2], M0c.data]),
-            (
-                np.concatenate([follower_entries[0], leader_idx[M0c.row]]),
-                np.concatenate([follower_entries[1], leader_idx[M0c.col]]),
-            ),
-        ),
-        shape=(n, n),
-        dtype=np.complex128,
-    )
-    closed_loop.eliminate_zeros()
-    gain = topologies.gain_from_closed_loop(agents, closed_loop)
+    # the leader level's stored entries (a CSR array: rows from its row pointers)
+    M0 = M0 if isinstance(M0, sp.csr_array) else sp.csr_array(M0)
+    M0_rows = np.repeat(np.arange(l, dtype=np.int64), np.diff(M0.indptr))
+    loop_rows = np.concatenate([follower_entries[0], leader_idx[M0_rows]])
+    loop_cols = np.concatenate([follower_entries[1], leader_idx[M0.indices]])
+    loop_vals = np.concatenate([follower_entries[2], M0.data]).astype(np.complex128)
 
     eigenvalues = np.concatenate([np.asarray(lam0, complex), follower_lam])
     # distinct follower values: one per structured level, few for dense ones (no O(n log n) sort)
@@ -342,29 +375,40 @@ def hierarchical(
     if left0 is not None:
         left = np.zeros(n, dtype=np.complex128)
         left[leader_idx] = left0
-    gain = sp.csr_array(gain)
-    gain_data = np.asarray(gain.data)
-    if np.iscomplexobj(gain_data) and not np.any(gain_data.imag):
-        gain = sp.csr_array(gain.real)
+
+    # step (iii): assemble; F = B⁻¹(M − A) = F_low + F_high with F₀ for (0, B₀); then verify
+    # what the gain does: A + B F recomputed from the returned gain, with the designed loop
+    # as the reference (they differ when |aᵢ| ≫ |λ| cancels M in F = (M − a)/b)
+    small = _small_assembly(agents, loop_rows, loop_cols, loop_vals)
+    if small is not None:  # a few agents: dense arrays, the same entries as the sparse ones
+        gain, closed_loop, designed, checked_gain, checked_loop = small
+    else:
+        designed = sp.csr_array(
+            (loop_vals, (loop_rows, loop_cols)), shape=(n, n), dtype=np.complex128
+        )
+        designed.eliminate_zeros()
+        gain = sp.csr_array(topologies.gain_from_closed_loop(agents, designed))
+        gain_data = np.asarray(gain.data)
+        if np.iscomplexobj(gain_data) and not np.any(gain_data.imag):
+            gain = sp.csr_array(gain.real)
+        closed_loop = topologies.scaled_plus_diagonal(gain, b_vec, a_vec)
+        closed_loop.eliminate_zeros()
+        checked_gain, checked_loop = gain, closed_loop
     is_real = not np.iscomplexobj(np.asarray(gain.data))
-    # verify what the gain does: A + B F recomputed from the returned gain, with the designed
-    # loop as the reference (they differ when |aᵢ| ≫ |λ| cancels M in F = (M − a)/b)
-    designed = closed_loop
-    closed_loop = topologies.scaled_plus_diagonal(gain, b_vec, a_vec)
-    closed_loop.eliminate_zeros()
     verification = structural_verification(
-        closed_loop,
+        checked_loop,
         fv,
         reference=designed,
         agents=agents,
-        gain=gain,
+        gain=checked_gain,
         left_eigenvector=left,
         is_real=bool(is_real),
         tol=tol,
         notes=notes,
     )
     # diagonal A and B: F's off-diagonal pattern is M's (docs/theory.md §1), so it is read once
-    graph = graph_of(closed_loop, tol=tol)
+    # (the designer's own finite arrays: no validation needed)
+    graph = checked_graph(checked_loop, None, tol)
     graph = dataclasses.replace(
         graph, communication_sources=graph.sources, communication_targets=graph.targets
     )

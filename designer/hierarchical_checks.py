@@ -9,16 +9,21 @@ the returned matrix.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import TypeAlias
 
 import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components
 
+from ._checks import dense
 from ._linalg import divide_exactly, safe_norm
 from .agents import Agents
 from .design import Verification
-from .graph import DEFAULT_TOL
+from .graph import DEFAULT_TOL, _strong_labels
 from .hierarchical_levels import _cycle_eigenvalues
+
+#: unit roundoff, with a margin (as structural_checks' rounding bound)
+ROUNDING = 0.5 * float(np.finfo(float).eps) * 1.01
 
 #: strongly connected blocks up to this size get a dense eigen-solve in the verification
 MAX_DENSE_BLOCK = 4000
@@ -30,10 +35,55 @@ __all__ = ["structural_verification"]
 EXACT_RESIDUAL_LIMIT = 100_000
 
 
-def _left_product(M: sp.csr_array, w: np.ndarray) -> np.ndarray:
+def _left_product(M: sp.csr_array | np.ndarray, w: np.ndarray) -> np.ndarray:
     """``wᵀ M`` from the rows where ``w`` is nonzero (a leader level's few rows)."""
     support = np.flatnonzero(w)
     return np.asarray(M[support].T @ w[support])
+
+
+#: the closed loop as the verification reads it: canonical CSR, or a dense array
+_Loop: TypeAlias = "sp.csr_array | np.ndarray"
+
+
+def _nonzeros(M: _Loop) -> np.ndarray:
+    """The stored entries of a canonical CSR loop, the nonzeros (row-major) of a dense one."""
+    return M[M != 0] if isinstance(M, np.ndarray) else M.data
+
+
+def _as_loop(matrix: sp.sparray | np.ndarray) -> _Loop:
+    """Canonical CSR without explicit zeros (the caller's matrix never modified), or dense."""
+    if not sp.issparse(matrix):
+        return np.asarray(matrix, dtype=np.complex128)
+    M = sp.csr_array(matrix, dtype=np.complex128)
+    if not M.has_canonical_format or not np.all(M.data):
+        M = sp.csr_array(M, copy=True)
+        M.sum_duplicates()
+        M.eliminate_zeros()
+    return M
+
+
+def _strong_components(M: _Loop) -> tuple[int, np.ndarray]:
+    """``connected_components(pattern of M, directed, strong)``: ``(count, labels)``.
+
+    A dense loop with at most one non-trivial component is labelled from the
+    graph's own dense reachability (:func:`designer.graph._strong_labels`; which
+    label each component gets does not matter then: singletons are read in node
+    order and there is one block); otherwise, and for sparse loops, by csgraph.
+    """
+    n = M.shape[0]
+    if isinstance(M, np.ndarray):
+        rows, cols = np.nonzero(M)
+        off = rows != cols
+        smallest = _strong_labels(n, cols[off], rows[off])  # each node's smallest member
+        roots = np.flatnonzero(smallest == np.arange(n))
+        labels = np.searchsorted(roots, smallest)  # 0, 1, … in the order of those members
+        if np.count_nonzero(np.bincount(labels) > 1) <= 1:
+            return int(roots.size), labels
+        pattern = sp.csr_array(M != 0, dtype=np.int8)
+    else:
+        pattern = sp.csr_array((np.ones(M.nnz, dtype=np.int8), M.indices, M.indptr), shape=(n, n))
+    count, labels = connected_components(pattern, directed=True, connection="strong")
+    return int(count), labels
 
 
 def structural_verification(
@@ -92,15 +142,13 @@ def structural_verification(
     cycles (the leader level of a dense hierarchical design, for instance).
     Norms are scaled, so entries up to the floating-point range are fine.
     """
-    M = sp.csr_array(closed_loop, dtype=np.complex128)
-    if not M.has_canonical_format or not np.all(M.data):
-        M = sp.csr_array(M, copy=True)  # never modify the caller's matrix
-        M.sum_duplicates()
-        M.eliminate_zeros()
+    # a dense loop (a small design) is read as it is: the same nonzeros, in the same
+    # row-major order, as the canonical CSR array of the sparse branch
+    M = _as_loop(closed_loop)
     n = M.shape[0]
     f = np.asarray(formation, dtype=np.complex128)
     messages = list(notes)
-    data_abs = np.abs(M.data)
+    data_abs = np.abs(_nonzeros(M))
     M_max = float(data_abs.max()) if data_abs.size else 0.0
     M_norm = safe_norm(data_abs)  # canonical CSR: no duplicates
     scale = max(1.0, M_max)
@@ -109,10 +157,9 @@ def structural_verification(
     diagonal_agents = agents is not None and gain is not None and agents.is_diagonal
     if diagonal_agents:
         assert agents is not None and agents.a is not None and agents.b is not None
-        F = sp.csr_array(gain)
-        F.sum_duplicates()
-        F_norm = safe_norm(F.data)
-        F_max = float(np.abs(F.data).max()) if F.nnz else 0.0
+        F_data = _nonzeros(_as_loop(gain))
+        F_norm = safe_norm(F_data)
+        F_max = float(np.abs(F_data).max()) if F_data.size else 0.0
         # the magnitude of the operands of fl(A + B F): rounding lives at eps times this
         operands = max(float(np.abs(agents.a).max()), float(np.abs(agents.b).max()) * F_max)
         scale = max(scale, operands)
@@ -124,21 +171,36 @@ def structural_verification(
     if not (safe or M_max == 0):
         # the stored entries divided part by part: scipy's M / M_max multiplies by 1/M_max,
         # which overflows for a subnormal M_max (found by fuzzing with margin = 5e-324)
-        M_unit = sp.csr_array(M, copy=True)
-        M_unit.data = divide_exactly(M_unit.data, M_max)
+        if isinstance(M, np.ndarray):
+            M_unit = divide_exactly(M, M_max)
+        else:
+            M_unit = sp.csr_array(M, copy=True)
+            M_unit.data = divide_exactly(M_unit.data, M_max)
     M_unit_norm = M_norm if safe else (M_norm / M_max if M_max > 0 else 0.0)
     if safe:
-        # relative to the operands of fl(A + B F) too: when their terms cancel (one agent,
-        # M = a + b(−a/b) = 2e−16) ‖M‖ is rounding noise and M f / ‖M‖ would be 1
-        M_unit_norm = max(M_unit_norm, operands)
+        # relative to max(1, ‖M‖) (docs/theory.md §1): when the terms of fl(A + B F) cancel
+        # (one agent, M = a + b(−a/b) = 2e−16) ‖M‖ is rounding noise and M f / ‖M‖ would be 1
+        M_unit_norm = max(M_unit_norm, 1.0)
+    f_spread = 0.0
     if M_max > 0 and f_max > 0:
         formation_residual = safe_norm(M_unit @ f_unit) / (M_unit_norm * safe_norm(f_unit))
+        if diagonal_agents and safe and gain is not None:
+            # the claim is for A + B F of the returned gain, which is within
+            # u (|b| |F| + |M|) of the computed M, entry by entry (Higham §3): M f = 0 must
+            # hold with that uncertainty included (|aᵢ| ≫ |λ| leaves rounding in M's rows)
+            assert agents is not None and agents.b is not None
+            magnitude = np.abs(f_unit)
+            with np.errstate(over="ignore", invalid="ignore"):
+                bound = np.abs(agents.b) * (abs(gain) @ magnitude) + abs(M) @ magnitude
+            f_spread = ROUNDING * safe_norm(bound) / (M_unit_norm * safe_norm(f_unit))
     else:
         formation_residual = 0.0
     residual = 0.0
     if reference is not None:
-        R = sp.csr_array(reference)
-        if n <= EXACT_RESIDUAL_LIMIT:
+        R = reference if isinstance(M, np.ndarray) else sp.csr_array(reference)
+        if isinstance(M, np.ndarray):
+            gap = safe_norm(M - dense(R))
+        elif n <= EXACT_RESIDUAL_LIMIT:
             gap = safe_norm(sp.csr_array(M - R).data)
         else:
             # E‖D x‖² = ‖D‖_F² for x with independent ±1 entries: one probe, two matvecs,
@@ -149,12 +211,11 @@ def structural_verification(
             assert agents is not None and agents.a is not None and agents.b is not None
             denom = safe_norm(agents.a) + safe_norm(agents.b) * F_norm
         else:
-            denom = safe_norm(sp.csr_array(reference).data)
+            denom = safe_norm(_nonzeros(_as_loop(reference)))
         residual = gap / denom if denom > 0 else 0.0
 
     # -- the spectrum block by block; SCCs ignore self-loops, so M's own pattern will do
-    pattern = sp.csr_array((np.ones(M.nnz, dtype=np.int8), M.indices, M.indptr), shape=(n, n))
-    count, labels = connected_components(pattern, directed=True, connection="strong")
+    count, labels = _strong_components(M)
     diag = np.asarray(M.diagonal(), dtype=np.complex128)
     component_size = np.bincount(labels, minlength=count)
     spectrum = [diag[component_size[labels] == 1]]
@@ -174,7 +235,11 @@ def structural_verification(
         bounds = np.concatenate(([0], np.cumsum(component_size)))
         for c in big.tolist():
             nodes = np.sort(order[bounds[c] : bounds[c + 1]])
-            block = M[nodes][:, nodes].toarray()
+            block = (
+                M[np.ix_(nodes, nodes)]
+                if isinstance(M, np.ndarray)
+                else M[nodes][:, nodes].toarray()
+            )
             values = _cycle_eigenvalues(block)
             error = zero_tol
             if values is None:
@@ -209,11 +274,18 @@ def structural_verification(
     uncertain = (others.real >= -other_errors) & (others.real < -zero_tol)
     margin = float(-others.real.max()) if others.size else float("inf")
     simple_zero = zero_found and extra_zeros == 0
-    holds = formation_residual <= tol
+    holds = formation_residual + f_spread <= tol
     converges = bool(
         holds and not unverified and simple_zero and not uncertain.any() and margin > zero_tol
     )
-    if not holds:
+    if formation_residual <= tol < formation_residual + f_spread:
+        messages.append(
+            f"M f = 0 holds for the computed closed loop, but A + B F of the returned gain is "
+            f"only known to ±{f_spread:.2e} (relative) in double precision — some |aᵢ| or "
+            "|bᵢ Fᵢⱼ| is far above the eigenvalues — so convergence is not certified; rescale "
+            "time (divide a, b and the eigenvalues by a common factor) or the states."
+        )
+    elif not holds:
         messages.append(
             f"‖M f‖/(‖M‖‖f‖) = {formation_residual:.3g} > {tol:.0e}: f is not an eigenvector "
             "for eigenvalue 0."
@@ -250,7 +322,11 @@ def structural_verification(
         zero_singletons = singleton_nodes[np.abs(diag[singleton_nodes]) <= zero_tol]
         if zero_singletons.size == 1:
             r = int(zero_singletons[0])
-            row = M.indices[M.indptr[r] : M.indptr[r + 1]]
+            row = (
+                np.flatnonzero(M[r])
+                if isinstance(M, np.ndarray)
+                else M.indices[M.indptr[r] : M.indptr[r + 1]]
+            )
             if np.all(row == r) and f[r] != 0:  # r listens to nobody: the root
                 w = np.zeros(n, dtype=np.complex128)
                 w[r] = 1.0 / f[r]

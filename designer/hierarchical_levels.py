@@ -169,7 +169,7 @@ def _structured_leaders(
     parent = _heap_parent(l) if kind == "tree" else None  # the default tree: a binary heap
     loop = CLOSED_FORMS[kind].build(g0, None, margin, parent, None)
     return (
-        sp.csr_array(loop.closed_loop),
+        loop.closed_loop,  # a fresh canonical csr_array
         np.asarray(loop.eigenvalues),
         tuple(loop.block_sizes),
         np.asarray(loop.left_eigenvector()),

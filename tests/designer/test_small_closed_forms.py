@@ -20,12 +20,16 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.sparse.csgraph import breadth_first_order
 
-from designer import circular_motion, formation, rigid_formation
+from designer import circular_motion, formation, hierarchical, rigid_formation
+from designer._linalg import divide_exactly, power_of_two_scale, safe_norm
 from designer.agents import as_agents
+from designer.errors import DesignError
+from designer.formations import parallel_eigenvector
 from designer.small_closed_forms import small_closed_form, small_two_leaders
 from tests.designer.test_small_paths import general_paths, same_graph
 
 tree_structure = importlib.import_module("designer.tree_structure")
+structural_checks = importlib.import_module("designer.structural_checks")
 
 
 def _random_parent(rng: np.random.Generator, n: int) -> np.ndarray:
@@ -254,3 +258,98 @@ def test_small_two_leaders_are_taken_for_clean_designs():
     drift = as_agents(a * 1e14, b)
     assert small_two_leaders(drift, f, (0, 1), 0.0, lam, 1e-9, "rigid") is None
     assert not rigid_formation(a * 1e14, b, f, 1.0).verification.converges
+
+
+@st.composite
+def hierarchical_designs(draw):
+    n = draw(st.integers(2, 20))
+    seed = draw(st.integers(0, 2**32 - 1))
+    rng = np.random.default_rng(seed)
+    a = rng.normal(size=n) * draw(st.sampled_from([0.0, 1.0, 1e6]))
+    b = rng.uniform(0.2, 3.0, size=n) * rng.choice([-1.0, 1.0], size=n)
+    f = rng.normal(size=n) + 1j * rng.normal(size=n) * draw(st.sampled_from([0.0, 1.0]))
+    options = {
+        "local": draw(st.sampled_from(["star", "line", "tree", "dense"])),
+        "leaders": draw(st.sampled_from(["star", "line", "tree", "cycle", "dense"])),
+        "group_size": draw(st.sampled_from([None, 2, 3, 5])),
+    }
+    if draw(st.booleans()):
+        options["local_margin"] = draw(st.sampled_from([1.0, 2.0, 3.5]))  # 1.0: levels coincide
+    return a, b, f, options
+
+
+@settings(max_examples=120, deadline=None)
+@given(hierarchical_designs())
+def test_small_hierarchical_equals_the_general_path(data):
+    a, b, f, options = data
+    # only the dense assembly switched off: the dense levels' solves stay the same
+    sparse_assembly = pytest.MonkeyPatch.context()
+    try:
+        fast = hierarchical(a, b, f, **options)
+    except DesignError as err:
+        with sparse_assembly as patch, pytest.raises(type(err)):
+            patch.setattr(structural_checks, "SMALL_DESIGN_N", 0)
+            hierarchical(a, b, f, **options)
+        return
+    with sparse_assembly as patch:
+        patch.setattr(structural_checks, "SMALL_DESIGN_N", 0)
+        general = hierarchical(a, b, f, **options)
+    same_graph(fast.graph, general.graph)
+    for x, y in ((fast.gain, general.gain), (fast.closed_loop, general.closed_loop)):
+        assert sp.issparse(x) and x.dtype == y.dtype and x.has_canonical_format
+        np.testing.assert_array_equal(x.indptr, y.indptr)
+        np.testing.assert_array_equal(x.indices, y.indices)
+        np.testing.assert_array_equal(x.data, y.data)
+    np.testing.assert_array_equal(fast.eigenvalues, general.eigenvalues)
+    assert fast.block_sizes == general.block_sizes
+    v, w = fast.verification, general.verification
+    assert (v.converges, v.method, v.notes, v.margin, v.is_real) == (
+        w.converges,
+        w.method,
+        w.notes,
+        w.margin,
+        w.is_real,
+    )
+    # M f and ‖M − M₀‖ summed in another order on the dense arrays: equal to a few roundings
+    eps = float(np.finfo(float).eps)
+    assert abs(v.formation_residual - w.formation_residual) <= 8 * fast.n * eps
+    assert abs(v.residual - w.residual) <= 8 * fast.n * eps * max(1.0, w.residual)
+    if w.left_eigenvector is None:
+        assert v.left_eigenvector is None
+    else:
+        np.testing.assert_array_equal(v.left_eigenvector, w.left_eigenvector)
+
+
+def _parallel_eigenvector_by_columns(lam, V, sizes, f, tol):
+    """The column-by-column definition (before it was vectorised)."""
+    starts = np.concatenate(([0], np.cumsum(sizes)[:-1])).astype(np.int64)
+    f_unit = divide_exactly(f, power_of_two_scale(f))
+    f_unit = f_unit / safe_norm(f_unit)
+    best = -1
+    for k in starts.tolist():
+        v = divide_exactly(V[:, k], power_of_two_scale(V[:, k]))
+        norm = safe_norm(v)
+        if norm == 0:
+            continue
+        v = v / norm
+        gap = safe_norm(v - np.vdot(f_unit, v) * f_unit)
+        if gap <= np.sqrt(tol) and (best < 0 or abs(lam[k]) < abs(lam[best])):
+            best = k
+    return best
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.integers(1, 12), st.integers(0, 2**32 - 1), st.sampled_from([1e-300, 1.0, 1e300]))
+def test_parallel_eigenvector_is_the_column_by_column_search(n, seed, scale):
+    rng = np.random.default_rng(seed)
+    f = rng.normal(size=n) + 1j * rng.normal(size=n)
+    V = rng.normal(size=(n, n)) + 1j * rng.normal(size=(n, n))
+    for k in rng.choice(n, size=int(rng.integers(0, n + 1)), replace=True):
+        V[:, k] = f * complex(rng.normal(), rng.normal()) * scale  # parallel copies, any size
+    V[:, rng.integers(0, n)] *= rng.random() < 0.2  # now and then a zero column
+    lam = rng.choice([0.0, -1.0, -2.0, 1e-12], size=n).astype(np.complex128)
+    sizes = np.ones(n, dtype=np.int64)
+    if n > 2 and rng.random() < 0.3:
+        sizes = np.array([2] + [1] * (n - 2), dtype=np.int64)
+    got = parallel_eigenvector(lam, V.astype(np.complex128), sizes, f, 1e-9)
+    assert got == _parallel_eigenvector_by_columns(lam, V, sizes, f, 1e-9)
