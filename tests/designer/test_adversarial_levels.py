@@ -97,6 +97,25 @@ def _hierarchical_with_a_large_drift():
     return hierarchical(a, np.ones(n), f, groups=[[0, 1, 2], [3, 4]])
 
 
+def test_hierarchical_root_drift_left_by_a_huge_a_is_not_claimed():
+    """Found by test_hierarchical_is_honest (issue 18): a = −1e12 on the root leader leaves
+    fl(a + b·(−a/b)) = 1.2e-4 in its row, so the formation drifts; M f = 0 was measured
+    against max(‖M‖, |a|) = 1e12 and the design claimed convergence.  Now relative to
+    max(1, ‖M‖) with the rounding of A + B F included: not certified, and said so."""
+    a = np.array([-1e12, -0.722830205132591, 4.347552970513281, -1.1754943508222875e-38,
+                  -3.4800662791877457])  # fmt: skip
+    b = np.array([2.348982992158092, 1.01, 2.5, -0.38678634114078925, 2.8217402733077894])
+    f = np.array([1, 0.4216397538014656 + 1.0081199072728628j,
+                  -1.1060990336999412 + 0.6583194825675701j,
+                  -0.9546400533624381 - 0.6935865977051181j,
+                  0.38963791000237724 - 1.0771048428210306j])  # fmt: skip
+    design = hierarchical(a, b, f, groups=[[0, 1, 2, 3, 4]], local="tree", leaders="tree",
+                          margin=1000.0)  # fmt: skip
+    check_design(design)
+    assert not design.verification.converges
+    assert any("not certified" in note for note in design.verification.notes)
+
+
 def test_hierarchical_dense_level_with_a_tiny_formation():
     """Finding H3 (fixed): _dense_level divided by np.linalg.norm(g), whose squares
     underflow to 0 for a configuration below ~1e-154 (ZeroDivisionError)."""
