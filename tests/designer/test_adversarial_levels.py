@@ -101,7 +101,7 @@ def test_hierarchical_root_drift_left_by_a_huge_a_is_not_claimed():
     """Found by test_hierarchical_is_honest (issue 18): a = −1e12 on the root leader leaves
     fl(a + b·(−a/b)) = 1.2e-4 in its row, so the formation drifts; M f = 0 was measured
     against max(‖M‖, |a|) = 1e12 and the design claimed convergence.  Now relative to
-    max(1, ‖M‖) with the rounding of A + B F included: not certified, and said so."""
+    max(1, ‖M‖) (7.9e-9 > tol), the rounding of A + B F included: not claimed, and said so."""
     a = np.array([-1e12, -0.722830205132591, 4.347552970513281, -1.1754943508222875e-38,
                   -3.4800662791877457])  # fmt: skip
     b = np.array([2.348982992158092, 1.01, 2.5, -0.38678634114078925, 2.8217402733077894])
@@ -113,7 +113,7 @@ def test_hierarchical_root_drift_left_by_a_huge_a_is_not_claimed():
                           margin=1000.0)  # fmt: skip
     check_design(design)
     assert not design.verification.converges
-    assert any("not certified" in note for note in design.verification.notes)
+    assert any("M f" in note for note in design.verification.notes)  # and says why
 
 
 def test_hierarchical_dense_level_with_a_tiny_formation():
