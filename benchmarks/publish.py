@@ -65,7 +65,10 @@ SECTIONS: tuple[tuple[str, str, str], ...] = (
         "and cycle of up to 32 diagonal agents, and the two-leader designs, are computed on "
         "O(n) vectors (`designer/small_closed_forms.py`): the general path's numbers and "
         "checks without sparse set-up; a design that is not clean (no convergence, a note) "
-        "goes to the general path.",
+        "goes to the general path.  Hierarchical designs of up to 32 agents assemble and "
+        "verify on dense arrays (the same numbers).  Not yet within 2×: `custom` (an "
+        "`assign`, itself 1.3–1.4×, plus the eigenvalue-shift bound, the left eigenvector "
+        "and the graph) and `hierarchical` at n = 5 and 8.",
     ),
     (
         "hierarchical",
