@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
-from functools import cached_property
+from functools import cached_property, lru_cache
 from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
@@ -245,6 +245,26 @@ def _source_components(
     """
     if n == 1:
         return ((0,),), 1
+    if n <= SMALL_GRAPH_N:  # a pure function of the pattern, which small designs repeat
+        s = np.ascontiguousarray(sources, dtype=np.int64)
+        t = np.ascontiguousarray(targets, dtype=np.int64)
+        return _small_source_components(n, s.tobytes(), t.tobytes())
+    return _source_components_of(n, sources, targets)
+
+
+@lru_cache(maxsize=1024)
+def _small_source_components(
+    n: int, sources: bytes, targets: bytes
+) -> tuple[tuple[tuple[int, ...], ...], int]:
+    """:func:`_source_components` of a small graph, remembered by its edge list."""
+    s = np.frombuffer(sources, dtype=np.int64)
+    t = np.frombuffer(targets, dtype=np.int64)
+    return _source_components_of(n, s, t)
+
+
+def _source_components_of(
+    n: int, sources: np.ndarray, targets: np.ndarray
+) -> tuple[tuple[tuple[int, ...], ...], int]:
     labels = _strong_labels(n, sources, targets)  # labels[i]: smallest member of i's component
     crossing = labels[sources] != labels[targets]
     has_incoming = np.zeros(n, dtype=bool)

@@ -9,6 +9,7 @@ the returned matrix.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from functools import lru_cache
 from typing import TypeAlias
 
 import numpy as np
@@ -62,6 +63,22 @@ def _as_loop(matrix: sp.sparray | np.ndarray) -> _Loop:
     return M
 
 
+@lru_cache(maxsize=1024)
+def _dense_components(n: int, rows: bytes, cols: bytes) -> tuple[int, np.ndarray, int]:
+    """Strong components of a small pattern from dense reachability, remembered by its edges.
+
+    ``(count, labels, non-trivial blocks)``: labels ``0, 1, …`` in the order of each
+    component's smallest member; the labels array is read-only (shared by the callers).
+    """
+    targets = np.frombuffer(rows, dtype=np.intp)
+    sources = np.frombuffer(cols, dtype=np.intp)
+    smallest = _strong_labels(n, sources, targets)  # each node's smallest member
+    roots = np.flatnonzero(smallest == np.arange(n))
+    labels = np.searchsorted(roots, smallest)
+    labels.flags.writeable = False
+    return int(roots.size), labels, int(np.count_nonzero(np.bincount(labels) > 1))
+
+
 def _strong_components(M: _Loop) -> tuple[int, np.ndarray]:
     """``connected_components(pattern of M, directed, strong)``: ``(count, labels)``.
 
@@ -74,11 +91,9 @@ def _strong_components(M: _Loop) -> tuple[int, np.ndarray]:
     if isinstance(M, np.ndarray):
         rows, cols = np.nonzero(M)
         off = rows != cols
-        smallest = _strong_labels(n, cols[off], rows[off])  # each node's smallest member
-        roots = np.flatnonzero(smallest == np.arange(n))
-        labels = np.searchsorted(roots, smallest)  # 0, 1, … in the order of those members
-        if np.count_nonzero(np.bincount(labels) > 1) <= 1:
-            return int(roots.size), labels
+        count, labels, blocks = _dense_components(n, rows[off].tobytes(), cols[off].tobytes())
+        if blocks <= 1:
+            return count, labels
         pattern = sp.csr_array(M != 0, dtype=np.int8)
     else:
         pattern = sp.csr_array((np.ones(M.nnz, dtype=np.int8), M.indices, M.indptr), shape=(n, n))

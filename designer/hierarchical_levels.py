@@ -14,7 +14,7 @@ import scipy.sparse as sp
 
 from . import topologies
 from ._checks import as_block_sizes, as_matrix, as_vector
-from ._linalg import divide_exactly, power_of_two_scale, safe_norm
+from ._linalg import csr_from_parts, divide_exactly, power_of_two_scale, safe_norm
 from .assign import assign
 from .closed_forms import CLOSED_FORMS
 from .errors import DesignError, InvalidInputError
@@ -166,6 +166,10 @@ def _structured_leaders(
             (1,),
             1.0 / g0,
         )
+    if kind == "star":
+        star = _star_leaders(g0, margin)
+        if star is not None:
+            return star
     parent = _heap_parent(l) if kind == "tree" else None  # the default tree: a binary heap
     loop = CLOSED_FORMS[kind].build(g0, None, margin, parent, None)
     return (
@@ -174,6 +178,38 @@ def _structured_leaders(
         tuple(loop.block_sizes),
         np.asarray(loop.left_eigenvector()),
     )
+
+
+def _star_leaders(
+    g0: np.ndarray, margin: float
+) -> tuple[sp.csr_array, np.ndarray, tuple[int, ...], np.ndarray] | None:
+    """:func:`designer.topologies.star` of the leaders (root 0, eigenvalues ``−margin``), direct.
+
+    The same closed form and floating-point operations (``M[i, i] = λ``,
+    ``M[i, 0] = −λ g_i / g_0`` on ``g`` scaled by a power of two), without the
+    general builder's set-up.  None when ``g₀`` vanishes, an entry is zero (then
+    not stored) or ``1/g₀`` overflows: the builder handles (and names) those.
+    """
+    l = g0.size
+    if not abs(g0[0]) > topologies.ZERO_FORMATION * float(np.abs(g0).max()):
+        return None
+    lam = np.full(l, -margin, dtype=np.complex128)
+    lam[0] = 0.0
+    with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
+        fs = divide_exactly(g0, power_of_two_scale(g0))
+        off = -lam[1:] * fs[1:] / fs[0]
+        w0 = 1.0 / g0[0]
+    if not (off.all() and np.isfinite(off).all() and np.isfinite(w0)):
+        return None
+    data = np.empty(2 * (l - 1), dtype=np.complex128)
+    data[0::2], data[1::2] = off, lam[1:]  # row i: (i, 0) then (i, i)
+    indices = np.zeros(2 * (l - 1), dtype=np.int64)
+    indices[1::2] = np.arange(1, l)
+    indptr = np.concatenate(([0], np.arange(0, 2 * l - 1, 2)))
+    left = np.zeros(l, dtype=np.complex128)
+    left[0] = w0
+    M = csr_from_parts(data, indices, indptr, (l, l))
+    return M, lam.copy(), (1,) * l, left
 
 
 Triplets = tuple[np.ndarray, np.ndarray, np.ndarray]

@@ -18,7 +18,7 @@ import pytest
 import scipy.sparse as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from scipy.sparse.csgraph import breadth_first_order
+from scipy.sparse.csgraph import breadth_first_order, connected_components
 
 from designer import circular_motion, formation, hierarchical, rigid_formation
 from designer._linalg import divide_exactly, power_of_two_scale, safe_norm
@@ -353,3 +353,46 @@ def test_parallel_eigenvector_is_the_column_by_column_search(n, seed, scale):
         sizes = np.array([2] + [1] * (n - 2), dtype=np.int64)
     got = parallel_eigenvector(lam, V.astype(np.complex128), sizes, f, 1e-9)
     assert got == _parallel_eigenvector_by_columns(lam, V, sizes, f, 1e-9)
+
+
+def test_star_leaders_are_the_star_builder():
+    # the leader level's direct star: the builder's closed loop, spectrum and left vector
+    hierarchical_levels = importlib.import_module("designer.hierarchical_levels")
+    closed_forms = importlib.import_module("designer.closed_forms")
+    rng = np.random.default_rng(7)
+    for l in range(2, 10):
+        for scale in (1e-300, 1.0, 1e300):
+            g0 = (rng.normal(size=l) + 1j * rng.normal(size=l)) * scale
+            margin = float(rng.uniform(0.1, 5.0))
+            M, lam, blocks, left = hierarchical_levels._star_leaders(g0, margin)
+            loop = closed_forms.CLOSED_FORMS["star"].build(g0, None, margin, None, None)
+            reference = loop.closed_loop
+            np.testing.assert_array_equal(M.indptr, reference.indptr)
+            np.testing.assert_array_equal(M.indices, reference.indices)
+            np.testing.assert_array_equal(M.data, reference.data)
+            np.testing.assert_array_equal(lam, loop.eigenvalues)
+            assert blocks == loop.block_sizes
+            np.testing.assert_array_equal(left, loop.left_eigenvector())
+    # a zero at the root is the builder's to report
+    assert hierarchical_levels._star_leaders(np.array([0.0, 1.0 + 0j]), 1.0) is None
+
+
+@settings(max_examples=100, deadline=None)
+@given(st.integers(2, 12), st.integers(0, 2**32 - 1))
+def test_remembered_small_components_are_recomputed_ones(n, seed):
+    # the small-graph caches answer what a fresh computation gives, for every pattern
+    rng = np.random.default_rng(seed)
+    M = (rng.random((n, n)) < 0.3) * rng.normal(size=(n, n))
+    graph_module = importlib.import_module("designer.graph")
+    rows, cols = np.nonzero(M - np.diag(np.diag(M)))
+    remembered = graph_module._source_components(n, cols, rows)
+    fresh = graph_module._source_components_of(n, cols, rows)
+    assert remembered == fresh
+    checks = importlib.import_module("designer.hierarchical_checks")
+    count, labels = checks._strong_components(M.astype(np.complex128))
+    scipy_count, scipy_labels = connected_components(
+        sp.csr_array(M != 0), directed=True, connection="strong"
+    )
+    assert count == scipy_count
+    # the same partition (labels may be numbered differently)
+    assert len(set(zip(labels.tolist(), scipy_labels.tolist(), strict=True))) == count
