@@ -359,9 +359,12 @@ def hierarchical(
         if isinstance(local_choice, str) and local_choice in TREES
         else np.unique(follower_lam)
     )
-    overlap = bool(follower_lam.size) and bool(
-        np.isin(follower_values, np.asarray(lam0, complex)).any()
-    )
+    leader_values = np.asarray(lam0, complex)
+    if follower_values.size * leader_values.size <= 4096:  # a few against a few: one table
+        shared = (follower_values[:, None] == leader_values[None, :]).any()
+    else:
+        shared = np.isin(follower_values, leader_values).any()
+    overlap = bool(follower_lam.size) and bool(shared)
     block_sizes: tuple[int, ...] = () if overlap else (*blocks0, *follower_blocks)
     notes: list[str] = [
         "leader level designed for zero drift (0, B₀) — docs/theory.md §8, Erratum 1"

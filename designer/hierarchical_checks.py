@@ -172,7 +172,13 @@ def structural_verification(
     diagonal_agents = agents is not None and gain is not None and agents.is_diagonal
     if diagonal_agents:
         assert agents is not None and agents.a is not None and agents.b is not None
-        F_data = _nonzeros(_as_loop(gain))
+        # the gain's own stored values (dense: its nonzeros), real or complex as returned
+        if isinstance(gain, np.ndarray):
+            F_data = _nonzeros(gain)
+        else:
+            F = sp.csr_array(gain)
+            F.sum_duplicates()
+            F_data = F.data
         F_norm = safe_norm(F_data)
         F_max = float(np.abs(F_data).max()) if F_data.size else 0.0
         # the magnitude of the operands of fl(A + B F): rounding lives at eps times this
