@@ -68,7 +68,7 @@ SECTIONS: tuple[tuple[str, str, str], ...] = (
         "goes to the general path.  Hierarchical designs of up to 32 agents assemble and "
         "verify on dense arrays (the same numbers).  Not yet within 2×: `custom` (an "
         "`assign`, itself 1.3–1.4×, plus the eigenvalue-shift bound, the left eigenvector "
-        "and the graph) and `hierarchical` at n = 5 and 8.",
+        "and the graph).",
     ),
     (
         "hierarchical",
