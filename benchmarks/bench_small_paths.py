@@ -72,6 +72,7 @@ def _cases(n: int) -> list[tuple[str, Callable[[], object], Callable[[], object]
     f = np.exp(2j * np.pi * np.arange(n) / n)
     poles = -np.linspace(1.0, 3.0, n)
     A_diag, B_diag = np.diag(a), np.diag(b)
+    agents = (a, b)  # the library's one-API form (docs/library.md)
     cases: list[tuple[str, Callable[[], object], Callable[[], object]]] = []
     # a binary tree (agent i listens to (i − 1) // 2), and a custom eigenstructure: f for the
     # eigenvalue 0, the unit vectors e_1 … e_{n−1} for −1 … −3 (a star's, through assign)
@@ -87,18 +88,18 @@ def _cases(n: int) -> list[tuple[str, Callable[[], object], Callable[[], object]
         "custom": {"eigenvalues": custom_values, "eigenvectors": custom_vectors},
     }
     for topology, extra in options.items():
-        design = designer.formation(a, b, f, topology=topology, **extra)
+        design = designer.formation(agents, f, topology=topology, **extra)
         assert design.verification.converges
 
         def run(topology: str = topology, extra: dict[str, object] = extra) -> object:
-            return designer.formation(a, b, f, topology=topology, **extra)
+            return designer.formation(agents, f, topology=topology, **extra)
 
         cases.append((f"formation {topology}", run, lambda: place_poles(A_diag, B_diag, poles)))
     for label, design_call in (
-        ("rigid", lambda: designer.rigid_formation(a, b, f, 2.0)),
-        ("circular", lambda: designer.circular_motion(a, b, f, 0.5)),
+        ("rigid", lambda: designer.rigid_formation(agents, f, 2.0)),
+        ("circular", lambda: designer.circular_motion(agents, f, 0.5)),
         # Section V with its default ⌊√n⌉ balanced star groups and a star of leaders
-        ("hierarchical", lambda: designer.hierarchical(a, b, f)),
+        ("hierarchical", lambda: designer.hierarchical(agents, f)),
     ):
         assert design_call().verification.converges
         cases.append((label, design_call, lambda: place_poles(A_diag, B_diag, poles)))
