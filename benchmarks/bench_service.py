@@ -26,6 +26,7 @@ import logging
 import os
 import statistics
 import sys
+import tempfile
 import time
 from collections.abc import Awaitable, Callable
 from pathlib import Path
@@ -99,7 +100,8 @@ async def _time(call: Callable[[], Awaitable[None]], n: int) -> tuple[float, flo
 
 
 async def _measure() -> dict[str, tuple[float, float]]:
-    app = create_app(Settings())
+    # a data folder of its own: a job store left in the default one would start its runner
+    app = create_app(Settings(data_dir=tempfile.mkdtemp(prefix="bench-service-")))
     for handler in logging.getLogger("service.requests").handlers:
         if isinstance(handler, logging.StreamHandler):
             handler.setStream(open(os.devnull, "w"))  # noqa: SIM115 (for the process's life)

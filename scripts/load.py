@@ -52,6 +52,7 @@ import asyncio
 import os
 import platform
 import sys
+import tempfile
 import time
 from collections import defaultdict
 from dataclasses import dataclass, field
@@ -486,7 +487,9 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     larges = large_requests()
     phases = None
-    with LiveServer(workers=2) as server:
+    # a data folder of its own: a job store of an earlier run would start its job runner
+    data = tempfile.TemporaryDirectory(prefix="load-")
+    with data, LiveServer(workers=2, env={"FORMATION_DATA_DIR": data.name}) as server:
         cpu = server_cpu(server.base_url, server.worker_pids())
         stats = asyncio.run(
             drive(server.base_url, args.seconds, args.concurrency, args.mixed_concurrency, larges)

@@ -16,8 +16,8 @@ round's ratio and their median, the workers' CPU time per request of each run
 steadier than wrk's on a shared machine) and the load average before and
 after (the machine is shared: a ratio within one round is what counts).  ``--baseline
 DIR`` starts a second server from another checkout of the project
-(uvicorn's ``--app-dir``) and measures it in the same rounds, for a before /
-after comparison under the same load.
+(uvicorn's ``--app-dir``) and measures it in the same rounds (the two servers
+in alternating order), for a before / after comparison under the same load.
 
     python -m scripts.wrk [--seconds 5] [--rounds 3] [--baseline DIR]
 """
@@ -161,10 +161,12 @@ def main(argv: list[str] | None = None) -> int:
         print("wrk is not on PATH (apt-get install wrk)", file=sys.stderr)
         return 1
     body = _star_body()
-    servers = {"this tree": LiveServer(workers=2)}
+    data = tempfile.TemporaryDirectory(prefix="wrk-")  # no job store of an earlier run
+    env = {"FORMATION_DATA_DIR": data.name}
+    servers = {"this tree": LiveServer(workers=2, env=env)}
     if args.baseline is not None:
         app_dir = str(args.baseline.resolve())
-        servers["baseline"] = LiveServer(workers=2, extra_args=("--app-dir", app_dir))
+        servers["baseline"] = LiveServer(workers=2, env=env, extra_args=("--app-dir", app_dir))
     #: (server, round, (/health, its worker CPU ms per request), (star, the same))
     rows: list[tuple[str, int, tuple[WrkResult, float], tuple[WrkResult, float]]] = []
     load_before = _load()
@@ -174,7 +176,8 @@ def main(argv: list[str] | None = None) -> int:
             run(server.base_url, "/health", connections=args.connections, seconds=1)  # warm-up
             run(server.base_url, "/v1/formations", body, connections=args.connections, seconds=1)
         for k in range(args.rounds):
-            for name, server in servers.items():
+            order = list(servers.items())
+            for name, server in order if k % 2 == 0 else order[::-1]:  # ABBA: no order bias
                 workers = server.worker_pids()
                 measured = []
                 for path, payload in (("/health", None), ("/v1/formations", body)):
@@ -192,6 +195,7 @@ def main(argv: list[str] | None = None) -> int:
     finally:
         for server in servers.values():
             server.stop()
+        data.cleanup()
     print(
         f"wrk, {args.connections} connections, 2 threads, {args.seconds:g} s per run; uvicorn "
         f"2 workers; load average before {load_before}, after {_load()}\n"

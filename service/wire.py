@@ -19,13 +19,9 @@ also described in ``docs/service.md`` and in the OpenAPI descriptions:
 
 Decoders raise :class:`WireError` (a ``ValueError``), which pydantic turns
 into FastAPI's 422 validation body when raised inside a validator.  Encoders
-build plain dicts whose large arrays are pre-serialised :class:`Raw` /
-:class:`RawParts` pieces, written a block of rows at a time, and
-:func:`to_chunks` turns a body into a list of byte pieces: no single call
-holds the interpreter lock for long, and no answer is copied whole.  Small
-arrays (at most ``_SMALL_ARRAY`` numbers) and short edge lists stay numpy
-arrays and dicts, written by orjson in the answer's one call with the same
-text: pre-serialising each cost more than a five-agent design's numbers.
+build plain dicts whose large arrays are pre-serialised pieces and whose small
+ones are Python lists; :mod:`service.serialise` writes them (:func:`to_chunks`,
+:func:`dumps`, re-exported here with :class:`Raw` and :class:`RawParts`).
 """
 
 from __future__ import annotations
@@ -42,6 +38,9 @@ import orjson
 import scipy.sparse as sp
 
 from designer import Graph
+
+from . import serialise
+from .serialise import Raw, RawParts, dumps, to_chunks
 
 __all__ = [
     "WireError",
@@ -80,8 +79,6 @@ MAX_MAGNITUDE = 1e150
 #: largest coo shape whatever the agent limits say (2**31 rows: a 16 GiB CSR index)
 MAX_SHAPE = 2**31 - 1
 _B64_CHUNK = 4 * 2**20  # characters per base64 call (a multiple of 4)
-_JSON_BLOCK = 1 << 16  # numbers per orjson call when writing large arrays
-_NUMPY_OPTS = orjson.OPT_SERIALIZE_NUMPY
 
 
 class WireError(ValueError):
@@ -134,8 +131,20 @@ def _numeric(value: Any, name: str) -> np.ndarray:
     if arr.dtype.kind not in "iuf":
         raise WireError(f"{name}: expected numbers, got {_describe_kind(arr.dtype.kind)}.")
     arr = arr.astype(np.float64, copy=False)
-    _check_finite(arr, name)
+    if not (arr.ndim == 1 and arr.size <= _SHORT_LIST and _within_magnitude(value)):
+        _check_finite(arr, name)  # numpy's pass, which also names a bad entry
     return arr
+
+
+#: a flat list up to this long is checked against MAX_MAGNITUDE entry by entry: a few
+#: comparisons cost less than numpy's reductions over a handful of numbers
+_SHORT_LIST = 32
+
+
+def _within_magnitude(value: Any) -> bool:
+    """True for a list of numbers each at most MAX_MAGNITUDE in modulus (NaN and infinities
+    give False, as does anything that is not a list: then numpy checks)."""
+    return type(value) is list and all(-MAX_MAGNITUDE <= x <= MAX_MAGNITUDE for x in value)
 
 
 def _ragged(value: list[Any]) -> str:
@@ -459,139 +468,6 @@ def wire_loc(document: Any, loc: Sequence[str | int]) -> list[str | int]:
 # --------------------------------------------------------------------------- encoding
 
 
-class Raw(bytes):
-    """Pre-serialised JSON text, written into a response as it is."""
-
-
-class RawParts(list[bytes]):
-    """Pre-serialised JSON text in several pieces (never joined into one large copy)."""
-
-
-#: an answer whose pre-serialised pieces total at most this many bytes is written by one
-#: ``orjson.dumps`` (the pieces as :class:`orjson.Fragment`), not piece by piece
-_ONE_CALL_BYTES = 256 * 1024
-
-
-class _TooLarge(Exception):
-    """Raised inside ``orjson.dumps`` when the pieces exceed ``_ONE_CALL_BYTES``."""
-
-
-def _one_call(obj: Any) -> bytes | None:
-    """``obj`` as JSON in one ``orjson.dumps`` call, or None when its pieces are large.
-
-    ``orjson`` hands :class:`Raw` and :class:`RawParts` (and subclasses of
-    ``str``/``int``/``dict``/``list``, with ``OPT_PASSTHROUGH_SUBCLASS``) to
-    ``default``, which returns the pre-serialised text as a fragment: the same
-    bytes as :func:`to_chunks`'s walk, without a Python call per key.
-    """
-    budget = [_ONE_CALL_BYTES]
-
-    def default(value: Any) -> Any:
-        if isinstance(value, Raw | RawParts):
-            text = bytes(value) if isinstance(value, Raw) else b"".join(value)
-            budget[0] -= len(text)
-            if budget[0] < 0:
-                raise _TooLarge
-            return orjson.Fragment(text)
-        if isinstance(value, str):
-            return str(value)
-        if isinstance(value, bool | int):
-            return int(value)
-        if isinstance(value, dict):
-            return {str(k): v for k, v in value.items()}
-        if isinstance(value, list):
-            return list(value)
-        return _default(value)
-
-    try:
-        return orjson.dumps(obj, default=default, option=_ONE_CALL_OPTS)
-    except orjson.JSONEncodeError as err:
-        if isinstance(err.__cause__, _TooLarge):
-            return None
-        raise
-
-
-_ONE_CALL_OPTS = _NUMPY_OPTS | orjson.OPT_PASSTHROUGH_SUBCLASS | orjson.OPT_NON_STR_KEYS
-
-
-def to_chunks(obj: Any) -> list[bytes]:
-    """Serialise a response body into a list of byte pieces (no giant single copy).
-
-    :class:`Raw` leaves (large arrays, edge lists, base64 strings) are passed
-    through; everything else is small and goes through ``orjson``.  An answer
-    whose pieces are small (the common case) is written by one ``orjson`` call.
-    """
-    whole = _one_call(obj)
-    if whole is not None:
-        return [whole]
-    out: list[bytes] = []
-
-    def walk(value: Any) -> None:
-        if isinstance(value, Raw):
-            out.append(value)
-        elif isinstance(value, RawParts):
-            out.extend(value)
-        elif isinstance(value, dict):
-            out.append(b"{")
-            for i, (key, item) in enumerate(value.items()):
-                out.append((b"," if i else b"") + orjson.dumps(str(key)) + b":")
-                walk(item)
-            out.append(b"}")
-        elif isinstance(value, list | tuple):
-            out.append(b"[")
-            for i, item in enumerate(value):
-                if i:
-                    out.append(b",")
-                walk(item)
-            out.append(b"]")
-        else:
-            out.append(orjson.dumps(value, option=_NUMPY_OPTS, default=_default))
-
-    walk(obj)
-    return out
-
-
-def dumps(obj: Any) -> bytes:
-    """Serialise a response body (numpy scalars, arrays and :class:`Raw` pieces allowed)."""
-    return b"".join(to_chunks(obj))
-
-
-def _default(obj: Any) -> Any:
-    if isinstance(obj, np.generic):
-        return obj.item()
-    if isinstance(obj, set | frozenset):
-        return sorted(obj)
-    raise TypeError(f"cannot serialise {type(obj).__name__}")
-
-
-#: arrays of at most this many numbers are left as (contiguous) arrays: orjson writes them
-#: itself in the one call of :func:`to_chunks`, with the same text as a pre-serialised piece
-#: (one ``orjson.dumps`` and a :class:`Raw` each cost more than the numbers of a small design)
-_SMALL_ARRAY = 256
-
-
-def _json_numbers(arr: np.ndarray) -> Raw | RawParts | np.ndarray:
-    """A 1-D or 2-D real/int array as JSON text, a block at a time (a small one as itself)."""
-    arr = np.ascontiguousarray(arr)
-    if arr.dtype.kind == "f":
-        arr = arr.astype(np.float64, copy=False)
-    if arr.ndim and arr.size <= _SMALL_ARRAY:
-        return arr
-    if arr.size <= _JSON_BLOCK or arr.ndim == 0:
-        return Raw(orjson.dumps(arr, option=_NUMPY_OPTS))
-    if arr.ndim == 1:
-        step = _JSON_BLOCK
-    else:
-        step = max(1, _JSON_BLOCK // max(1, arr.shape[1]))
-    parts = RawParts([b"["])
-    for start in range(0, arr.shape[0], step):
-        if start:
-            parts.append(b",")
-        parts.append(orjson.dumps(arr[start : start + step], option=_NUMPY_OPTS)[1:-1])
-    parts.append(b"]")
-    return parts
-
-
 def encode_binary(arr: np.ndarray, dtype: str) -> dict[str, Any]:
     """The binary form of ``arr`` as ``dtype`` (little-endian, C order)."""
     contiguous = np.ascontiguousarray(arr, dtype=BINARY_DTYPES[dtype])
@@ -609,16 +485,20 @@ def encode_complex(arr: Any, encoding: Encoding = "json") -> dict[str, Any]:
     a = np.asarray(arr)
     if encoding == "base64":
         return encode_binary(a, "complex128")
+    if a.ndim == 1 and a.size <= serialise.SMALL_ARRAY:  # a few numbers: lists, fewer numpy calls
+        if a.dtype.kind == "c":
+            return {"re": a.real.tolist(), "im": a.imag.tolist()}
+        return {"re": a.astype(np.float64, copy=False).tolist(), "im": [0.0] * a.size}
     if np.iscomplexobj(a):
-        return {"re": _json_numbers(a.real), "im": _json_numbers(a.imag)}
+        return {"re": serialise.json_numbers(a.real), "im": serialise.json_numbers(a.imag)}
     re = a.astype(np.float64, copy=False)
-    return {"re": _json_numbers(re), "im": _json_numbers(np.zeros_like(re))}
+    return {"re": serialise.json_numbers(re), "im": serialise.json_numbers(np.zeros_like(re))}
 
 
 def encode_real(arr: Any, encoding: Encoding = "json") -> Any:
     """A real array: a JSON (nested) list, or float64 binary."""
     a = np.asarray(arr, dtype=np.float64)
-    return encode_binary(a, "float64") if encoding == "base64" else _json_numbers(a)
+    return encode_binary(a, "float64") if encoding == "base64" else serialise.json_numbers(a)
 
 
 def encode_real_tagged(arr: Any, encoding: Encoding = "json") -> dict[str, Any]:
@@ -631,13 +511,13 @@ def encode_real_tagged(arr: Any, encoding: Encoding = "json") -> dict[str, Any]:
     a = np.asarray(arr, dtype=np.float64)
     if encoding == "base64":
         return {"format": "binary", **encode_binary(a, "float64")}
-    return {"format": "dense", "re": _json_numbers(a)}
+    return {"format": "dense", "re": serialise.json_numbers(a)}
 
 
 def encode_index(arr: Any, encoding: Encoding = "json") -> Any:
     """An integer array: a JSON list, or int64 binary."""
     a = np.asarray(arr, dtype=np.int64)
-    return encode_binary(a, "int64") if encoding == "base64" else _json_numbers(a)
+    return encode_binary(a, "int64") if encoding == "base64" else serialise.json_numbers(a)
 
 
 def _coo_parts(
@@ -698,6 +578,13 @@ def encode_matrix(
             # tagged like the other matrix forms (the document's discriminator)
             return {"format": "binary", **encode_binary(dense, "complex128")}
         return {"format": "dense", **encode_complex(dense)}
+    if (
+        encoding == "json"
+        and isinstance(matrix, sp.csr_array | sp.csr_matrix)
+        and matrix.nnz <= serialise.SMALL_ARRAY
+        and matrix.has_canonical_format
+    ):
+        return _small_coo(matrix)
     shape, rows, cols, data = _coo_parts(matrix)
     if np.iscomplexobj(data):
         re, im = data.real, data.imag
@@ -713,6 +600,28 @@ def encode_matrix(
     }
 
 
+def _small_coo(csr: sp.csr_array | sp.csr_matrix) -> dict[str, Any]:
+    """:func:`encode_matrix`'s coo form of a canonical CSR matrix with few entries, from
+    Python lists (the same text as the general path's, in a tenth of its numpy calls)."""
+    indptr = csr.indptr.tolist()
+    rows = [i for i in range(len(indptr) - 1) for _ in range(indptr[i + 1] - indptr[i])]
+    data = csr.data
+    if data.dtype.kind == "c":
+        re, im = data.real.tolist(), data.imag.tolist()
+    else:
+        re = data.astype(np.float64, copy=False).tolist()
+        im = [0.0] * len(re)
+    shape = [int(csr.shape[0]), int(csr.shape[1])]
+    return {
+        "format": "coo",
+        "shape": shape,
+        "row": rows,
+        "col": csr.indices.tolist(),
+        "re": re,
+        "im": im,
+    }
+
+
 _EDGE_BLOCK = 50_000
 #: edge lists up to this long are plain objects (the same text, fewer calls)
 _SMALL_EDGES = 64
@@ -720,7 +629,7 @@ _SMALL_EDGES = 64
 
 def _numbers(arr: np.ndarray) -> list[bytes]:
     """Each number of a 1-D array as its JSON text (one orjson call, one split)."""
-    text = orjson.dumps(np.ascontiguousarray(arr), option=_NUMPY_OPTS)[1:-1]
+    text = orjson.dumps(np.ascontiguousarray(arr), option=serialise.NUMPY_OPTS)[1:-1]
     return text.split(b",") if text else []
 
 

@@ -10,7 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
-from service import wire
+from service import serialise, wire
 
 from .helpers import as_binary, decode
 
@@ -152,7 +152,7 @@ def _written_both_ways(encode):
     call) and with every array and edge list pre-serialised (the path of large answers)."""
     direct = wire.dumps(encode())
     with pytest.MonkeyPatch.context() as mp:
-        mp.setattr(wire, "_SMALL_ARRAY", 0)
+        mp.setattr(serialise, "SMALL_ARRAY", 0)
         mp.setattr(wire, "_SMALL_EDGES", 0)
         serialised = wire.dumps(encode())
     return direct, serialised
@@ -167,9 +167,14 @@ edge_numbers = st.floats(allow_nan=False, allow_infinity=False) | st.sampled_fro
 @given(matrices, st.sampled_from(["dense", "sparse"]))
 def test_small_arrays_are_written_as_their_pre_serialised_text(M, output):
     """Leaving small arrays to orjson changes no byte of an answer."""
-    direct, serialised = _written_both_ways(lambda: wire.encode_matrix(M, output=output))
-    assert direct == serialised
     real = np.ascontiguousarray(M.real)
+    forms = [M, real, sp.csr_array(M), sp.csr_matrix(real), sp.csr_array(np.round(real))]
+    forms.append(sp.csr_array(np.round(real).astype(np.int64)))
+    for matrix in forms:
+        direct, serialised = _written_both_ways(
+            lambda m=matrix: wire.encode_matrix(m, output=output)
+        )
+        assert direct == serialised
     for encode in (lambda: wire.encode_complex(real), lambda: wire.encode_index(np.arange(7))):
         direct, serialised = _written_both_ways(encode)
         assert direct == serialised
@@ -186,6 +191,31 @@ def test_short_edge_lists_are_written_as_their_pre_serialised_text(edges):
             lambda w=w: {"e": wire._edge_objects(sources, targets, w)}
         )
         assert direct == serialised
+
+
+def _outcome(fn):
+    try:
+        return ("ok", fn().tolist())
+    except wire.WireError as err:
+        return ("error", str(err))
+
+
+magnitudes = st.floats(allow_nan=False, allow_infinity=False) | st.sampled_from(
+    [1e150, -1e150, 1.0000000000000002e150, -1.1e150, 1e308, 0.0, -0.0]
+)
+
+
+@settings(max_examples=60)
+@given(st.lists(magnitudes | st.integers(-(2**62), 2**62), min_size=1, max_size=40))
+def test_the_short_list_magnitude_check_agrees_with_numpy(values):
+    """A flat list up to 32 numbers is checked entry by entry, longer ones by numpy: the same
+    verdict and message either way (the message names the first bad index)."""
+    short = _outcome(lambda: wire.decode_real(values, "x"))
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(wire, "_SHORT_LIST", -1)
+        by_numpy = _outcome(lambda: wire.decode_real(values, "x"))
+    assert short == by_numpy
+    assert (short[0] == "ok") == all(abs(v) <= wire.MAX_MAGNITUDE for v in values)
 
 
 def test_numbers_equal_to_one_and_zero_are_not_booleans():
