@@ -24,6 +24,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from ._checks import as_block_sizes, as_matrix, as_vector
+from ._compat import historical
 from ._linalg import column_scales, factor_eigenvectors, safe_norm, solve
 from .assign import assign
 from .design import FormationDesign, Verification
@@ -208,13 +209,49 @@ def _first_order_data(team: Team, problem: str) -> tuple[np.ndarray, np.ndarray]
     return a, b
 
 
-def team_rigid_formation(team: Any, f: Any, d: float, **options: Any) -> FormationDesign:
-    """Problem 2 for a team: :func:`designer.rigid_formation` when the model allows it."""
+@historical("team, f, d", team="team", formation="f", size="d")
+def team_rigid_formation(team: Any, formation: Any, size: float, **options: Any) -> FormationDesign:
+    """Problem 2 for a team: :func:`designer.rigid_formation` when the model allows it.
+
+    Parameters
+    ----------
+    team : Team, or AgentModel list
+        First-order agents (one state, its position, and its own input).
+    formation : (N,) array_like
+        The formation ``f``, ``f₀ ≠ f₁``.
+    size : float
+        The size ``d > 0`` (the historical ``f=``, ``d=`` are still accepted).
+    **options
+        Passed to :func:`designer.rigid_formation` (``eigenvalues``, ``tol``).
+
+    Returns
+    -------
+    FormationDesign
+        As :func:`designer.rigid_formation`.
+    """
     a, b = _first_order_data(as_team(team), "Problem 2 (rigid formation)")
-    return rigid_formation((a, b), f, d, **options)
+    return rigid_formation((a, b), formation, size, **options)
 
 
-def team_circular_motion(team: Any, f: Any, rate: float, **options: Any) -> FormationDesign:
-    """Problem 3 for a team: :func:`designer.circular_motion` when the model allows it."""
+@historical("team, f, rate", team="team", formation="f", rate="rate")
+def team_circular_motion(team: Any, formation: Any, rate: float, **options: Any) -> FormationDesign:
+    """Problem 3 for a team: :func:`designer.circular_motion` when the model allows it.
+
+    Parameters
+    ----------
+    team : Team, or AgentModel list
+        First-order agents (one state, its position, and its own input).
+    formation : (N,) array_like
+        The formation ``f`` (the historical ``f=`` is still accepted).
+    rate : float
+        The angular rate ``b``, real and nonzero.
+    **options
+        Passed to :func:`designer.circular_motion` (``target``, ``eigenvalues``, ``tol``).
+
+    Returns
+    -------
+    FormationDesign
+        As :func:`designer.circular_motion`.
+    """
     a, b = _first_order_data(as_team(team), "Problem 3 (circular motion)")
-    return circular_motion((a, b), f, rate, **options)
+    return circular_motion((a, b), formation, rate, **options)

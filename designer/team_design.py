@@ -40,6 +40,7 @@ import scipy.sparse as sp
 
 from . import topologies, tree_structure
 from ._checks import as_tolerance, as_vector
+from ._compat import historical
 from ._linalg import divide_exactly, power_of_two_scale, safe_norm
 from .design import Verification
 from .errors import InvalidInputError
@@ -514,9 +515,10 @@ def _tree_design(
     )
 
 
+@historical("team, f", team="team", formation="f")
 def team_formation(
     team: Any,
-    f: Any,
+    formation: Any,
     *,
     topology: str = "star",
     eigenvalues: Any = None,
@@ -533,8 +535,9 @@ def team_formation(
     ----------
     team : Team, or AgentModel list
         The agents (:class:`designer.team.Team`).
-    f : (N,) array_like
-        Formation configuration of the positions (complex: points of the plane).
+    formation : (N,) array_like
+        The formation ``f`` of the positions (complex: points of the plane); the
+        historical keyword ``f=`` is still accepted.
     topology : {"star", "line", "tree", "custom"}
         Tree closed forms (O(N), sparse, followers use their parent's position
         only) or a custom eigenstructure of the stacked system through
@@ -595,7 +598,7 @@ def team_formation(
             f"topology must be one of {', '.join(TEAM_TOPOLOGIES)}, got {topology!r}."
         )
     margin_ = topologies._margin(margin)
-    f_vec = _formation(f, team_.size)
+    f_vec = _formation(formation, team_.size)
     if topology == "custom":
         from .team_custom import custom_team_design
 
@@ -614,9 +617,10 @@ def team_formation(
     return _tree_design(team_, f_vec, p, r, eigenvalues, margin_, tol, topology, {})
 
 
+@historical("team, f, groups", team="team", formation="f", groups="groups")
 def team_hierarchical(
     team: Any,
-    f: Any,
+    formation: Any,
     groups: Sequence[Sequence[int]],
     *,
     group_topology: str = "star",
@@ -634,6 +638,30 @@ def team_hierarchical(
     verified by the tree closed form, so the leader level needs no separate
     design and Erratum 1 (the leaders' drift) cannot arise: every agent's own
     loop ``Aᵢ + Bᵢ Kᵢ`` already holds or cancels its drift.
+
+    Parameters
+    ----------
+    team : Team, or AgentModel list
+        The agents (:class:`designer.team.Team`).
+    formation : (N,) array_like
+        The formation ``f`` of the positions (the historical ``f=`` is still accepted).
+    groups : list of lists of int
+        A partition of the agents, 0-based; each group's first member is its leader.
+    group_topology, leader_topology : {"star", "line"}
+        Inside each group, and among the leaders: everyone follows the leader
+        (``"star"``) or the previous one in the listed order (``"line"``).
+    eigenvalues : optional
+        As in :func:`team_formation` (tree forms).
+    margin : float
+        Scale of the default eigenvalues: every agent converges at least at this rate.
+    tol : float
+        Relative zero tolerance and the residual accepted as exact.
+
+    Returns
+    -------
+    TeamDesign
+        ``topology="hierarchical"``; ``structure`` has the groups, the leaders
+        and the two topologies.
 
     Raises
     ------
@@ -667,7 +695,7 @@ def team_hierarchical(
     else:
         parent[leaders[1:]] = leaders[:-1]
     tol = as_tolerance(tol)
-    f_vec = _formation(f, N)
+    f_vec = _formation(formation, N)
     structure = {
         "groups": [g.tolist() for g in members],
         "leaders": leaders.tolist(),

@@ -18,16 +18,9 @@ import pytest
 import designer
 
 MODULES = sorted(info.name for info in pkgutil.iter_modules(designer.__path__, "designer."))
-#: public functions whose parameters are not all documented yet (their argument names are
-#: being unified with the client's, issue 13).  The list may only shrink: a function
-#: documented since is a failure here until removed.
-UNDOCUMENTED = frozenset(
-    {
-        "team_circular_motion",
-        "team_hierarchical",
-        "team_rigid_formation",
-    }
-)
+#: public functions whose parameters are not all documented yet: none left.  The list may
+#: only shrink: a function documented since is a failure here until removed.
+UNDOCUMENTED: frozenset[str] = frozenset()
 PUBLIC = sorted(name for name in designer.__all__ if inspect.isfunction(getattr(designer, name)))
 
 

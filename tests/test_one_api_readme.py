@@ -80,3 +80,22 @@ def test_library_and_client_give_the_same_design(answers):
     spectrum = np.linalg.eigvals(loop)
     rest = spectrum[np.abs(spectrum) > 1e-9]
     assert -rest.real.max() == pytest.approx(mine.verification.margin, rel=1e-9)
+
+
+def test_the_client_takes_every_form_of_the_agents_the_library_takes():
+    """The same ``agents`` value goes to either side: the client's wire body is the same."""
+    import designer
+    from formation_client._endpoints import Options, agents_body
+
+    opts = Options(binary_threshold=10**9)
+    a, b = [1.6, 4.7, 3.0, -0.7, -4.2], [0.2, 1.5, -0.5, -3.3, -3.7]
+    forms = [(a, b), [a, b], {"a": a, "b": b}, designer.as_agents(a, b)]
+    bodies = [agents_body(form, opts) for form in forms]
+    assert all(body == bodies[0] for body in bodies), bodies
+    assert bodies[0]["kind"] == "diagonal"
+    A, B = np.diag(a), np.eye(5)
+    matrices = ((A, B), {"A": A, "B": B}, designer.as_agents(A, B))
+    full = [agents_body(form, opts) for form in matrices]
+    assert all(body == full[0] for body in full) and full[0]["kind"] == "matrix"
+    for form in forms:  # and the library reads them all as the same agents
+        np.testing.assert_array_equal(designer.as_agents(form).b, b)

@@ -92,12 +92,10 @@ def _put(body: dict[str, Any], key: str, value: Any) -> None:
 
 
 def agents_body(agents: Any, opts: Options) -> dict[str, Any]:
-    """``{"a", "b"}`` (diagonal) or ``{"A", "B"}`` from a mapping or a pair of arrays.
-
-    A pair of 1-D arrays means diagonal agents; a pair of 2-D arrays (or sparse
-    matrices) full matrices.
-    """
+    """``{"a", "b"}`` / ``{"A", "B"}`` of a mapping, a pair (1-D: diagonal) or a designer.Agents."""
     thr = opts.binary_threshold
+    if getattr(agents, "is_diagonal", None) is not None:  # a designer.Agents: as its pair
+        agents = (agents.a, agents.b) if agents.is_diagonal else (agents.A, agents.B)
     if isinstance(agents, Mapping) and ("models" in agents or agents.get("kind") == "team"):
         return team_body(agents, opts)
     if isinstance(agents, Mapping):

@@ -237,3 +237,26 @@ def test_agents_that_are_not_a_pair_are_refused():
     with pytest.raises(InvalidInputError, match="got keys"):
         as_agents({"a": A5})
     assert isinstance(as_agents(Agents(a=A5, b=B5)), Agents)
+
+
+def test_team_forms():
+    team = designer.Team.homogeneous(designer.double_integrator(damping=0.2), 5)
+    new = designer.team_formation(team, F5, topology="line")
+    old = designer.team_formation(team, f=F5, topology="line")
+    np.testing.assert_array_equal(_dense(old.gain), _dense(new.gain))
+    groups = [[0, 1, 2], [3, 4]]
+    np.testing.assert_array_equal(
+        _dense(designer.team_hierarchical(team, f=F5, groups=groups).gain),
+        _dense(designer.team_hierarchical(team, F5, groups).gain),
+    )
+    first = designer.Team.homogeneous(designer.first_order(), 5)
+    _same(designer.team_rigid_formation(first, f=F5, d=2.0),
+          designer.team_rigid_formation(first, F5, size=2.0))  # fmt: skip
+    _same(designer.team_circular_motion(first, f=F5, rate=0.5),
+          designer.team_circular_motion(first, F5, 0.5))  # fmt: skip
+    P = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 1.0]])
+    model = designer.double_integrator(damping=0.3)
+    np.testing.assert_array_equal(
+        _dense(designer.affine_team_formation(P=P, team=model).gain),
+        _dense(designer.affine_team_formation(P, model).gain),
+    )
