@@ -37,6 +37,23 @@ def _names(text: str) -> tuple[str, ...]:
     return tuple(n.strip() for n in text.split(",") if n.strip())
 
 
+def _positional_pack(
+    positional: tuple[str, ...], groups: dict[str, tuple[str, ...]], new_positional: list[str]
+) -> tuple[int | slice, ...]:
+    """Where each new positional comes from in the old positional head, or ``()`` if not so."""
+    pack: list[int | slice] = []
+    at = 0
+    for target in new_positional:
+        if at == len(positional):
+            break
+        sources = groups.get(target)
+        if sources is None or positional[at : at + len(sources)] != sources:
+            return ()
+        pack.append(at if len(sources) == 1 else slice(at, at + len(sources)))
+        at += len(sources)
+    return tuple(pack) if at == len(positional) else ()
+
+
 def historical(old: str, **new: str) -> Callable[[Callable[P, R]], Callable[P, R]]:
     """Accept the old call form ``old`` of the decorated function as well as its own.
 
@@ -69,8 +86,13 @@ def historical(old: str, **new: str) -> Callable[[Callable[P, R]], Callable[P, R
 
     def decorate(function: Callable[P, R]) -> Callable[P, R]:
         params = inspect.signature(function).parameters.values()
-        n_new = sum(p.kind is p.POSITIONAL_OR_KEYWORD for p in params)
+        new_positional = [p.name for p in params if p.kind is p.POSITIONAL_OR_KEYWORD]
+        n_new = len(new_positional)
         name = function.__name__
+        # the commonest old call, the whole old head by position (formation(a, b, f)): its
+        # new positionals are slices of it, ((a, b), f), with no dictionaries built
+        pack = _positional_pack(positional, groups, new_positional)
+        blocked = triggers | set(new_positional)
 
         plan = tuple(groups.items())
 
@@ -108,6 +130,8 @@ def historical(old: str, **new: str) -> Callable[[Callable[P, R]], Callable[P, R
         def call(*args: Any, **kwargs: Any) -> Any:
             if len(args) <= n_new and (not kwargs or triggers.isdisjoint(kwargs)):
                 return run(*args, **kwargs)
+            if pack and len(args) == len(positional) and blocked.isdisjoint(kwargs):
+                return run(*[args[k] for k in pack], **kwargs)
             return run(**translate(args, kwargs))
 
         # the wrapper lives in the function's own module (its __globals__): doctest
