@@ -12,8 +12,10 @@ those calls keep working: :func:`historical` wraps a function written with the
 new signature and rewrites a call made the old way (more positionals than the
 new signature has, or an old keyword) into the new names before the call.
 
-A call made the new way costs one length test and one set test (well under a
-microsecond); :func:`inspect.signature` and the docstring are the new function's.
+A call made the new way costs one length test and one set test (about 0.6 µs with
+the wrapper's call); the whole old head given by position is regrouped by slices
+(about 1 µs), any other old form translated through dictionaries (about 3 µs).
+:func:`inspect.signature` and the docstring are the new function's.
 Grouped old parameters become one tuple: ``(a, b)`` for ``agents``, ``(M, f, A)``
 for ``link_failures``' closed-loop form, which the functions' parsers
 (:func:`designer.agents.as_agents`, …) accept as documented.
