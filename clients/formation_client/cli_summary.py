@@ -97,7 +97,8 @@ def summarize(endpoint: str, result: Any) -> str:
         if trajectory is not None:
             lines += _trajectory_lines(trajectory)
     else:
-        lines.append(json.dumps(_jsonable(result), indent=2)[:2000])
+        # a result the summaries do not know: its decoded JSON (typed results keep it in raw)
+        lines.append(json.dumps(_jsonable(getattr(result, "raw", result)), indent=2)[:2000])
     return "\n".join(lines)
 
 

@@ -228,3 +228,18 @@ def test_console_script_is_installed():
         [str(script), "--version"], capture_output=True, text=True, timeout=60, check=False
     )
     assert proc.returncode == 0 and proc.stdout.strip() == "formation-designer 0.1.0"
+
+
+def test_a_result_the_summaries_do_not_know_is_printed_as_its_json():
+    from dataclasses import dataclass, field
+
+    @dataclass(frozen=True)
+    class Unknown:  # a new endpoint's typed result: its decoded answer in raw
+        holds: bool
+        raw: dict = field(repr=False)
+
+    raw = {"holds": False, "failing": ["ii"], "value": np.array([1.0, 2.0])}
+    text = cli.summarize("/v1/new", Unknown(False, raw))
+    head, body = text.split("\n", 1)
+    assert head == "/v1/new"
+    assert json.loads(body) == {"holds": False, "failing": ["ii"], "value": [1.0, 2.0]}
