@@ -20,15 +20,14 @@ from typing import Any
 
 import numpy as np
 from matplotlib.axes import Axes
-from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Circle, FancyArrowPatch
 
-from ._checks import as_count
 from .assign import Assignment
 from .design import FormationDesign
 from .errors import InvalidInputError
+from .figures import AGENT_COLORS, FORMATS, finish, new_axes, save, subplots
 from .graph import Graph
 from .robustness import STATUSES, LinkFailureStudy
 from .simulate import Trajectory
@@ -43,79 +42,6 @@ __all__ = [
     "FORMATS",
     "PROJECTIONS",
 ]
-
-#: File formats :func:`save` writes (from the file name's suffix).
-FORMATS = ("png", "svg", "pdf")
-
-_AGENT_COLORS = (
-    "#1f77b4",
-    "#d62728",
-    "#2ca02c",
-    "#9467bd",
-    "#ff7f0e",
-    "#17becf",
-    "#8c564b",
-    "#e377c2",
-    "#7f7f7f",
-    "#bcbd22",
-)
-
-
-def subplots(
-    nrows: int = 1, ncols: int = 1, *, figsize: tuple[float, float] | None = None
-) -> tuple[Figure, np.ndarray]:
-    """A new Agg-backed figure and its axes (an array of shape ``(nrows, ncols)``).
-
-    Like ``pyplot.subplots`` but without pyplot: the figure is not registered
-    anywhere and is freed with its last reference.
-    """
-    for name, value in (("nrows", nrows), ("ncols", ncols)):
-        as_count(name, value)
-    if figsize is None:
-        figsize = (4.8 * ncols, 4.6 * nrows)
-    fig = Figure(figsize=figsize, layout="constrained")
-    FigureCanvasAgg(fig)
-    axes = np.asarray(fig.subplots(nrows, ncols, squeeze=False))
-    return fig, axes
-
-
-def save(fig: Figure, path: str | Path, *, dpi: float = 110) -> Path:
-    """Write ``fig`` to ``path``; the format comes from the suffix (png, svg or pdf).
-
-    Metadata that changes from run to run (creation date) is left out, so the
-    same figure gives the same SVG.
-    """
-    target = Path(path)
-    fmt = target.suffix.lower().lstrip(".")
-    if fmt not in FORMATS:
-        raise InvalidInputError(
-            f"cannot write {target.name!r}: the file name must end in "
-            f"{', '.join('.' + f for f in FORMATS)}.",
-            path=str(target),
-        )
-    metadata: dict[str, Any] = {"Date": None} if fmt == "svg" else {}
-    if fmt == "pdf":
-        metadata = {"CreationDate": None}
-    if not isinstance(fig.canvas, FigureCanvasAgg):
-        FigureCanvasAgg(fig)
-    fig.savefig(target, format=fmt, dpi=dpi, metadata=metadata)
-    return target
-
-
-def _new_axes(ax: Axes | None, figsize: tuple[float, float]) -> tuple[Figure, Axes]:
-    if ax is not None:
-        fig = ax.get_figure()
-        assert isinstance(fig, Figure)
-        return fig, ax
-    fig, axes = subplots(figsize=figsize)
-    return fig, axes[0, 0]
-
-
-def _finish(fig: Figure, path: str | Path | None, dpi: float) -> Figure:
-    if path is not None:
-        save(fig, path, dpi=dpi)
-    return fig
-
 
 def _outline_order(
     points: np.ndarray, formation: np.ndarray | None, exclude: set[int]
@@ -210,8 +136,8 @@ def trajectories(
             f"names must name each of the {len(trajs)} trajectories, got {len(names)}."
         )
     agent_labels = list(labels) if labels is not None else [f"agent {i}" for i in range(n)]
-    fig, axes = _new_axes(ax, figsize)
-    colors = [_AGENT_COLORS[i % len(_AGENT_COLORS)] for i in range(n)]
+    fig, axes = new_axes(ax, figsize)
+    colors = [AGENT_COLORS[i % len(AGENT_COLORS)] for i in range(n)]
     for k, tr in enumerate(trajs):
         X = np.vstack([tr.initial_state[None, :], tr.states]) if tr.times[0] > 0 else tr.states
         target = tr.metrics.get("target_index")
@@ -304,7 +230,7 @@ def trajectories(
             frameon=False,
             borderaxespad=0.0,
         )
-    return _finish(fig, path, dpi)
+    return finish(fig, path, dpi)
 
 
 def _graph_and_positions(graph: Any, positions: Any) -> tuple[Graph, np.ndarray | None]:
@@ -420,7 +346,7 @@ def topology(
         pairs = g.communication_edges
         weight_of = {}
     pair_set = set(pairs)
-    fig, axes = _new_axes(ax, figsize)
+    fig, axes = new_axes(ax, figsize)
     roots = set(g.roots)
     circles = []
     for i in range(n):
@@ -488,7 +414,7 @@ def topology(
             fontsize=8,
             frameon=False,
         )
-    return _finish(fig, path, dpi)
+    return finish(fig, path, dpi)
 
 
 def _label_spot(start: complex, end: complex, bend: float, offset: float) -> complex:
@@ -600,7 +526,7 @@ def robustness(
     hist.set_ylabel("failure sets")
     hist.legend(fontsize=8)
     hist.set_title(title or f"{study.n} agents, {study.links.shape[0]} links")
-    return _finish(fig, path, dpi)
+    return finish(fig, path, dpi)
 
 
 def _scalar_mappable(norm: Any, cmap: Any) -> Any:

@@ -21,7 +21,7 @@ from matplotlib.lines import Line2D
 from .affine import AffineDesign
 from .affine_simulate import AffineTrajectory
 from .errors import InvalidInputError
-from .plot import _AGENT_COLORS, _finish, _new_axes
+from .figures import AGENT_COLORS, finish, new_axes
 
 __all__ = ["formation3d", "PROJECTIONS"]
 
@@ -102,7 +102,7 @@ def formation3d(
         FigureCanvasAgg(fig)
         axes = fig.add_subplot(projection=None if planar else "3d")
     else:
-        fig, axes = _new_axes(ax, figsize)
+        fig, axes = new_axes(ax, figsize)
         if not planar and getattr(axes, "name", "") != "3d":
             raise InvalidInputError("ax must be a 3-D axes (projection='3d'), or give projection.")
     leaders = design.plan.leaders.tolist() if design is not None else []
@@ -128,7 +128,7 @@ def formation3d(
         draw(segs, color="0.55", lw=0.6, alpha=0.7, zorder=1)
     shown = _spread_subset(n, max(int(max_paths), 1), leaders)
     for k, i in enumerate(shown.tolist()):
-        color = _AGENT_COLORS[k % len(_AGENT_COLORS)]
+        color = AGENT_COLORS[k % len(AGENT_COLORS)]
         draw(X[:, i], color=color, lw=1.0, alpha=0.85, zorder=2)
         draw(X[:1, i], marker="x", ms=6, mew=1.4, color=color, ls="none", zorder=4)
     small = 3 if n > 200 else 7
@@ -162,4 +162,4 @@ def formation3d(
             handles.append(Line2D([], [], color="0.55", lw=0.8))
             texts.append("final formation (links)")
         axes.legend(handles, texts, loc="upper left", fontsize=8, frameon=False)
-    return _finish(fig, path, dpi)
+    return finish(fig, path, dpi)

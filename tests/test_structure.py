@@ -27,9 +27,6 @@ KNOWN_CYCLES = {
     frozenset({"designer.team_custom", "designer.team_design"}): "TeamDesign is defined in "
     "team_design, which calls team_custom for custom eigenstructures; moving TeamDesign to "
     "its own module removes it",
-    frozenset({"designer.plot", "designer.plot_affine"}): "plot re-exports formation3d from "
-    "plot_affine at its end, and plot_affine uses plot's private axes helpers; the helpers in "
-    "their own module remove it",
 }
 
 
