@@ -359,7 +359,8 @@ def _relative_residual(
     peak = max(_peak(M), _peak(lam))
     s = 1.0 if 1e-100 < peak < 1e100 else power_of_two_scale(np.array([peak]))
     Ms = M if s == 1.0 else divide_exactly(M, s)
-    lam_s = lam if s == 1.0 else lam / s
+    # by parts: numpy's complex division by a subnormal s overflows (through 1/s)
+    lam_s = lam if s == 1.0 else divide_exactly(lam, s)
     with np.errstate(over="ignore", invalid="ignore"):
         if n <= EXACT_RESIDUAL_MAX_N:
             VJ = times_jordan(V, lam_s, sizes)

@@ -30,8 +30,8 @@ import scipy.sparse as sp
 from .design import FormationDesign
 from .errors import InvalidInputError
 from .team import Team
-from .team_design import TeamDesign
 from .team_graph import position_rows
+from .team_result import TeamDesign
 
 __all__ = ["real_matrix", "RealForm", "real_form", "ControllerTable", "controller_table"]
 

@@ -34,6 +34,7 @@ from .graph import DEFAULT_TOL
 from .jordan import times_jordan
 from .team import Team, as_team
 from .team_graph import AgentGraph, agent_graph
+from .team_result import TeamDesign
 from .two_leaders import circular_motion, rigid_formation
 
 __all__ = [
@@ -98,10 +99,8 @@ def predict_agent_graph(
 
 def custom_team_design(
     team: Team, f: np.ndarray, eigenvalues: Any, eigenvectors: Any, tol: float
-) -> Any:
+) -> TeamDesign:
     """Problem 1 for a team with a caller-given eigenstructure (module docstring)."""
-    from .team_design import TeamDesign
-
     if eigenvalues is None or eigenvectors is None:
         raise InvalidInputError(
             "topology='custom' needs eigenvalues= and eigenvectors= of the stacked system "

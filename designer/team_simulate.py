@@ -17,7 +17,7 @@ import numpy as np
 from ._checks import as_vector
 from .errors import InvalidInputError
 from .simulate import DEFAULT_MAX_SAMPLES, Trajectory, _check_times
-from .team_design import TeamDesign
+from .team_result import TeamDesign
 from .trajectory_metrics import _relative, _scale, _span_distance
 from .trajectory_solutions import _expm_states, expm_work
 

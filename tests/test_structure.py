@@ -24,9 +24,6 @@ LONG_MODULES: dict[str, str] = {}
 MAX_LINES = 800
 #: cycles that exist and why (each is a lazy import pair; the set may only shrink)
 KNOWN_CYCLES = {
-    frozenset({"designer.team_custom", "designer.team_design"}): "TeamDesign is defined in "
-    "team_design, which calls team_custom for custom eigenstructures; moving TeamDesign to "
-    "its own module removes it",
 }
 
 

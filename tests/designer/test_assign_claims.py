@@ -130,3 +130,16 @@ def test_compensated_closed_loop_is_the_exact_sum():
             for j in range(n):
                 e = complex(exact[i, j])
                 assert abs(result.closed_loop[i, j] - e) <= 4 * EPS * abs(e) + 1e-300
+
+
+def test_subnormal_eigenvalues_are_verified_without_overflow():
+    """The residual scales M and λ by a power of two near their peak; complex eigenvalues
+    near 1e-310 divided by it with numpy's complex division overflowed (a RuntimeWarning,
+    an error here), found by the random heterogeneous teams of test_team_design."""
+    lam = np.array([-3e-310 + 2e-310j, -3e-310 - 2e-310j])
+    V = np.array([[1, 1], [1j, -1j]])
+    result = assign(np.zeros((2, 2)), np.eye(2), lam, V)
+    M = np.asarray(result.closed_loop)
+    # recomputed here: M V = V Λ, relative to the (subnormal) scale of the data
+    assert np.abs(M @ V - V * lam).max() <= 1e-12 * np.abs(lam).max()
+    assert result.residual < 1e-12
