@@ -22,9 +22,8 @@ WEB_STACK = {"fastapi", "pydantic", "pydantic_settings", "starlette", "uvicorn",
 #: modules allowed over MAX_LINES, and why
 LONG_MODULES: dict[str, str] = {}
 MAX_LINES = 800
-#: cycles that exist and why (each is a lazy import pair; the set may only shrink)
-KNOWN_CYCLES = {
-}
+#: import cycles that exist, and why (none now; the set may only shrink)
+KNOWN_CYCLES: dict[frozenset[str], str] = {}
 
 
 def _modules() -> dict[str, Path]:
