@@ -40,6 +40,7 @@ from _common import report, table  # noqa: E402
 
 from service.endpoints import endpoint  # noqa: E402
 from service.examples import EXAMPLES  # noqa: E402
+from service.jobs.invoke import call_asgi  # noqa: E402
 from service.main import create_app  # noqa: E402
 from service.settings import Settings  # noqa: E402
 
@@ -47,45 +48,10 @@ ROUNDS = 7
 CALLS = {"health": 400, "star": 150, "service": 300, "designer": 300}
 
 
-def _scope(method: str, path: str, body: bytes) -> dict[str, Any]:
-    headers = [(b"host", b"bench"), (b"content-type", b"application/json")]
-    if body:
-        headers.append((b"content-length", str(len(body)).encode()))
-    return {
-        "type": "http",
-        "asgi": {"version": "3.0"},
-        "http_version": "1.1",
-        "method": method,
-        "scheme": "http",
-        "path": path,
-        "raw_path": path.encode(),
-        "query_string": b"",
-        "root_path": "",
-        "headers": headers,
-        "client": ("127.0.0.1", 1),
-        "server": ("127.0.0.1", 80),
-    }
-
-
 def _caller(app: Any, method: str, path: str, body: bytes = b"") -> Callable[[], Awaitable[None]]:
     async def call() -> None:
-        sent = False
-        status: list[int] = []
-
-        async def receive() -> dict[str, Any]:
-            nonlocal sent
-            if not sent:
-                sent = True
-                return {"type": "http.request", "body": body, "more_body": False}
-            await asyncio.sleep(3600)  # never reached: the body was read once
-            return {"type": "http.disconnect"}
-
-        async def send(message: dict[str, Any]) -> None:
-            if message["type"] == "http.response.start":
-                status.append(message["status"])
-
-        await app(_scope(method, path, body), receive, send)
-        if status != [200]:
+        status, _, _ = await call_asgi(app, method, path, body)
+        if status != 200:
             raise RuntimeError(f"{method} {path} answered {status}")
 
     return call

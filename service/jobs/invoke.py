@@ -12,10 +12,16 @@ from __future__ import annotations
 import asyncio
 from typing import Any
 
-__all__ = ["call_app"]
+__all__ = ["call_app", "call_asgi"]
 
 
-async def _call(app: Any, method: str, path: str, body: bytes) -> tuple[int, str, bytes]:
+async def call_asgi(
+    app: Any, method: str, path: str, body: bytes
+) -> tuple[int, str, bytes]:
+    """``(status, media type, body)`` of one HTTP request handed to ``app`` (a coroutine).
+
+    No socket and no server; the benchmarks time the service this way too.
+    """
     scope = {
         "type": "http",
         "asgi": {"version": "3.0", "spec_version": "2.3"},
@@ -71,4 +77,4 @@ async def _call(app: Any, method: str, path: str, body: bytes) -> tuple[int, str
 
 def call_app(app: Any, path: str, body: bytes, method: str = "POST") -> tuple[int, str, bytes]:
     """``(status, media type, body)`` of ``method path`` on ``app``."""
-    return asyncio.run(_call(app, method, path, body))
+    return asyncio.run(call_asgi(app, method, path, body))
