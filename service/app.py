@@ -86,11 +86,14 @@ def build_app(
     *,
     lifespan: Callable[[FastAPI], AbstractAsyncContextManager[Any]] | None = None,
     pages: bool = True,
+    served: dict[str, str] | None = None,
 ) -> FastAPI:
     """The application of ``routers`` with ``settings``.
 
     ``lifespan`` runs around the application's life (FastAPI's); ``pages`` adds the
-    documentation pages and the page at ``/`` (a job worker has no use for them).
+    documentation pages and the page at ``/`` (a job worker has no use for them);
+    ``served`` maps a library function to the path that serves it, for error messages
+    that name one (:func:`service.errors.wire_words`).
     """
     limit_blas_threads(settings.blas_threads)
     app = FastAPI(
@@ -106,6 +109,7 @@ def build_app(
     app.state.settings = settings
     app.state.decoder = BodyDecoder(settings)
     app.state.jobs = None
+    app.state.served = served or {}
     install_handlers(app)
     for router in routers:
         app.include_router(router)

@@ -260,7 +260,11 @@ def clean_errors(err: ValidationError, document: Any = None) -> list[dict[str, A
     with the ``document``, locations name only what is in the body (:func:`wire.wire_loc`)."""
     cleaned = []
     for item in err.errors(include_url=False, include_input=False):
-        loc = item["loc"] if document is None else wire_loc(document, item["loc"])
+        loc = (
+            item["loc"]
+            if document is None
+            else wire_loc(document, item["loc"], missing=item["type"] == "missing")
+        )
         entry: dict[str, Any] = {
             "type": item["type"],
             "loc": ["body", *loc],

@@ -130,19 +130,39 @@ _WIRE_NAMES: dict[str | None, dict[str, str]] = {
 }
 #: a parameter as the subject of a clause: "f must have 5 entries", "(X0 is …"
 _SUBJECT = re.compile(r"(^|[;:.] |\()([A-Za-z]\w*)(?= (?:must|is|has|needs)\b)")
+#: a parameter in the library's keyword spelling: "needs parent=", "pass eigenvalues= and …"
+#: (not an assignment with its value: "topology='tree'")
+_KEYWORD = re.compile(r"\b([A-Za-z_]\w*)=(?=[\s,.;:)]|$)")
+#: a library function named in a message: "designer.spanning_tree builds one"
+_FUNCTION = re.compile(r"\bdesigner\.((?:[a-z_]\w*\.)*)([A-Za-z_]\w*)")
 
 
-def wire_words(message: str, path: str) -> str:
-    """A designer message in the request's words: ``f must …`` → ``formation must …``."""
+def wire_words(message: str, path: str, served: dict[str, str] | None = None) -> str:
+    """A designer message in the request's words.
+
+    ``f must …`` → ``formation must …``; the keyword spelling ``parent=`` →
+    ``parent`` (the request's field); ``designer.formation`` → ``POST
+    /v1/formations`` for a function an endpoint serves (``served``: function
+    name → path), "the Python library's ``designer.spanning_tree``" otherwise.
+    """
     names = {**_WIRE_NAMES[None], **_WIRE_NAMES.get(path, {})}
-    return _SUBJECT.sub(lambda m: m.group(1) + names.get(m.group(2), m.group(2)), message)
+    message = _SUBJECT.sub(lambda m: m.group(1) + names.get(m.group(2), m.group(2)), message)
+    message = _KEYWORD.sub(lambda m: names.get(m.group(1), m.group(1)), message)
+    served = served or {}
+
+    def function(m: re.Match[str]) -> str:
+        if not m.group(1) and m.group(2) in served:
+            return f"POST {served[m.group(2)]}"
+        return f"the Python library's {m.group(0)}"
+
+    return _FUNCTION.sub(function, message)
 
 
 def _design_error(request: Request, exc: Exception) -> Response:
     assert isinstance(exc, DesignError)
     info = exc.to_dict()
     code = str(info.pop("code"))
-    detail = wire_words(str(info.pop("detail")), request.url.path)
+    detail = wire_words(str(info.pop("detail")), request.url.path, request.app.state.served)
     return problem_response(422, code, detail, **info)
 
 

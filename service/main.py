@@ -17,6 +17,7 @@ from .app import build_app, limit_blas_threads, operation_id
 from .jobs.manager import close_jobs, jobs_of, run_as_job, store_exists
 from .routes import designs, examples, health, jobs
 from .routing import ROUTERS as DESIGN_ROUTERS
+from .routing import SERVED
 from .settings import Settings
 
 __all__ = ["create_app", "app", "operation_id", "ROUTERS", "limit_blas_threads"]
@@ -39,7 +40,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         close_jobs(app)
         app.state.decoder.close()
 
-    app = build_app(settings, ROUTERS, lifespan=lifespan)
+    app = build_app(settings, ROUTERS, lifespan=lifespan, served=SERVED)
     # large synchronous requests go to a job worker (FORMATION_WORKER_AGENTS); a job worker's
     # own application (service.jobs.worker.job_app) has no such hook
     app.state.run_as_job = run_as_job

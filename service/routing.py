@@ -38,7 +38,15 @@ from .openapi import media_examples
 from .responses import json_response
 from .settings import Settings, SettingsDep, get_settings
 
-__all__ = ["ROUTERS", "route", "kept_response", "EndpointRoute", "keep_query", "app_settings"]
+__all__ = [
+    "ROUTERS",
+    "SERVED",
+    "route",
+    "kept_response",
+    "EndpointRoute",
+    "keep_query",
+    "app_settings",
+]
 
 
 def route(endpoint: Endpoint) -> Any:
@@ -204,3 +212,5 @@ def _routers() -> tuple[APIRouter, ...]:
 
 #: one router per resource, in the order of the endpoint table
 ROUTERS: tuple[APIRouter, ...] = _routers()
+#: the library function each route serves → its path (named in error messages)
+SERVED: dict[str, str] = {row.function: row.path for row in ENDPOINTS}

@@ -437,14 +437,18 @@ def decode_matrix(
     return decode_array(value, name, ndim=2)
 
 
-def wire_loc(document: Any, loc: Sequence[str | int]) -> list[str | int]:
+def wire_loc(
+    document: Any, loc: Sequence[str | int], *, missing: bool = False
+) -> list[str | int]:
     """An error location as a path through the request body (wire names only).
 
     pydantic's locations name the union member that was tried (``["agents",
     "diagonal", "a"]`` for the body ``{"agents": {"a": ...}}``) and validator
     steps; a client cannot find those in what it sent.  Segments are kept
     while they lead through the document; a segment that is not there is
-    dropped, except the last one (a missing member is named by its key).
+    dropped, except the last one of a ``missing`` error (a missing member is
+    named by its key).  A model validator's error on a union member
+    (``["agents", "diagonal"]``) therefore points at ``["agents"]``.
     """
     out: list[str | int] = []
     current: Any = document
@@ -457,7 +461,7 @@ def wire_loc(document: Any, loc: Sequence[str | int]) -> list[str | int]:
             and 0 <= segment < len(current)
         ):
             current = current[segment]
-        elif i == len(loc) - 1:
+        elif missing and i == len(loc) - 1:
             current = None  # a missing member, named by its key
         else:
             continue  # a union member or validator step: not part of the body

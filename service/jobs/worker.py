@@ -44,9 +44,9 @@ def job_app(settings: Any) -> Any:
     the jobs router and the pages (so this module does not import the server's).
     """
     from ..app import build_app
-    from ..routing import ROUTERS
+    from ..routing import ROUTERS, SERVED
 
-    return build_app(settings, ROUTERS, pages=False)
+    return build_app(settings, ROUTERS, pages=False, served=SERVED)
 
 
 def run_job(

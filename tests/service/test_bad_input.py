@@ -8,10 +8,12 @@ body ``{"detail": [...]}``; well-formed requests that cannot be designed get
 from __future__ import annotations
 
 import copy
+import re
 
 import numpy as np
 import pytest
 
+from service.errors import wire_words
 from service.examples import EXAMPLES
 
 from .helpers import as_binary, as_wire
@@ -522,3 +524,87 @@ def test_absurd_magnitudes_are_refused(client, endpoint, example, change):
     r = client.post(endpoint, json=body)
     assert r.status_code == 422, r.text
     assert "than or equal" in r.text or "rescale" in r.text
+
+
+def _resolves(document, path):
+    """Whether ``path`` leads through ``document`` (keys of objects, indices of lists)."""
+    for segment in path:
+        if isinstance(document, dict) and isinstance(segment, str) and segment in document:
+            document = document[segment]
+        elif isinstance(document, list) and isinstance(segment, int) and segment < len(document):
+            document = document[segment]
+        else:
+            return False
+    return True
+
+
+STAR = next(e for e in EXAMPLES if e.name == "pentagon_star").body
+# errors raised inside a union member (the agents' forms, the matrices' forms):
+# pydantic names the member it tried, which is not in the body
+UNION_MEMBER_ERRORS = [
+    ("/v1/formations", _with(STAR, agents={"a": [1.0, 2.0], "b": [1.0]}, formation=[1, 2])),
+    ("/v1/formations", _with(STAR, agents={"kind": "diagonal", "a": [1.0, 2.0], "b": [1.0]},
+                             formation=[1, 2])),
+    ("/v1/formations", _with(STAR, agents={"a": [1.0, 2.0]}, formation=[1, 2])),
+    ("/v1/assign", _with(SQUARE, eigenvectors={"re": [[1, 0], [0, 1]], "im": [[0, 0]]})),
+    ("/v1/assign", _with(SQUARE, B={"format": "coo", "shape": [4, 4], "row": [0], "col": [0]})),
+]  # fmt: skip
+
+
+@pytest.mark.parametrize(
+    ("endpoint", "body"),
+    [c[1:3] for c in CATALOGUE if c[4] == "schema" and isinstance(c[2], dict)]
+    + UNION_MEMBER_ERRORS,
+)
+def test_error_locations_are_paths_through_the_body(client, endpoint, body):
+    """A ``loc`` names only what the client sent: a missing member by its key, nothing else
+    that is not in the body (issue 18: ``["body", "agents", "diagonal", …]`` named a union
+    member)."""
+    r = client.post(endpoint, json=body)
+    assert r.status_code == 422, r.text
+    for error in r.json()["detail"]:
+        assert error["loc"][0] == "body", error
+        path = error["loc"][1:]
+        if error["type"] == "missing":
+            assert _resolves(body, path[:-1]) and not _resolves(body, path), error
+        else:
+            assert _resolves(body, path), error
+
+
+def test_wire_words_names_the_request_fields_and_endpoints():
+    served = {"formation": "/v1/formations"}
+    say = wire_words(
+        "topology='tree' needs parent= (−1 for the root); designer.spanning_tree builds one; "
+        "f must be nonzero; see designer.formation or designer.team.Team; pass f=.",
+        "/v1/formations",
+        served,
+    )
+    assert say == (
+        "topology='tree' needs parent (−1 for the root); the Python library's "
+        "designer.spanning_tree builds one; formation must be nonzero; see POST /v1/formations "
+        "or the Python library's designer.team.Team; pass formation."
+    )
+
+
+#: a library function named without saying it is the library's
+BARE_FUNCTION = re.compile(r"(?<!library's )designer\.")
+
+
+@pytest.mark.parametrize(
+    ("endpoint", "body", "absent"),
+    [
+        ("/v1/formations", _with(STAR, topology="tree"), ["parent=", BARE_FUNCTION]),
+        ("/v1/formations", _with(STAR, topology="custom"), ["eigenvalues=", "eigenvectors="]),
+        ("/v1/formations", _with(STAR, topology="cycle", eigenvalues=[-1, -2, -3, -4]),
+         ["margin="]),
+    ],
+)  # fmt: skip
+def test_problem_details_use_the_wire_names(client, endpoint, body, absent):
+    """Issue 18: a wire client reads ``parent``, not the library's keyword ``parent=``."""
+    r = client.post(endpoint, json=body)
+    assert r.status_code == 422 and r.headers["content-type"] == "application/problem+json"
+    detail = r.json()["detail"]
+    for word in absent:
+        found = word.search(detail) if isinstance(word, re.Pattern) else word in detail
+        assert not found, detail
+    assert detail.endswith("."), detail
