@@ -133,6 +133,9 @@ _SUBJECT = re.compile(r"(^|[;:.] |\()([A-Za-z]\w*)(?= (?:must|is|has|needs)\b)")
 #: a parameter in the library's keyword spelling: "needs parent=", "pass eigenvalues= and …"
 #: (not an assignment with its value: "topology='tree'")
 _KEYWORD = re.compile(r"\b([A-Za-z_]\w*)=(?=[\s,.;:)]|$)")
+#: a keyword argument with its value, as JSON: "project=True" → '"project": true'
+_ARGUMENT = re.compile(r"\b([A-Za-z_]\w*)=(True|False|None|'[^'\s]*')")
+_JSON_VALUES = {"True": "true", "False": "false", "None": "null"}
 #: a library function named in a message: "designer.spanning_tree builds one"
 _FUNCTION = re.compile(r"\bdesigner\.((?:[a-z_]\w*\.)*)([A-Za-z_]\w*)")
 
@@ -141,13 +144,21 @@ def wire_words(message: str, path: str, served: dict[str, str] | None = None) ->
     """A designer message in the request's words.
 
     ``f must …`` → ``formation must …``; the keyword spelling ``parent=`` →
-    ``parent`` (the request's field); ``designer.formation`` → ``POST
+    ``parent`` (the request's field), ``project=True`` → ``"project": true``
+    and ``topology='tree'`` → ``"topology": "tree"``; ``designer.formation`` → ``POST
     /v1/formations`` for a function an endpoint serves (``served``: function
     name → path), "the Python library's ``designer.spanning_tree``" otherwise.
     """
     names = {**_WIRE_NAMES[None], **_WIRE_NAMES.get(path, {})}
     message = _SUBJECT.sub(lambda m: m.group(1) + names.get(m.group(2), m.group(2)), message)
     message = _KEYWORD.sub(lambda m: names.get(m.group(1), m.group(1)), message)
+
+    def argument(m: re.Match[str]) -> str:
+        value = m.group(2)
+        json = _JSON_VALUES.get(value) or '"' + value[1:-1] + '"'
+        return f'"{names.get(m.group(1), m.group(1))}": {json}'
+
+    message = _ARGUMENT.sub(argument, message)
     served = served or {}
 
     def function(m: re.Match[str]) -> str:

@@ -575,14 +575,16 @@ def test_wire_words_names_the_request_fields_and_endpoints():
     served = {"formation": "/v1/formations"}
     say = wire_words(
         "topology='tree' needs parent= (−1 for the root); designer.spanning_tree builds one; "
-        "f must be nonzero; see designer.formation or designer.team.Team; pass f=.",
+        "f must be nonzero; see designer.formation or designer.team.Team; pass f=, or "
+        "project=True, or f=None.",
         "/v1/formations",
         served,
     )
     assert say == (
-        "topology='tree' needs parent (−1 for the root); the Python library's "
+        '"topology": "tree" needs parent (−1 for the root); the Python library\'s '
         "designer.spanning_tree builds one; formation must be nonzero; see POST /v1/formations "
-        "or the Python library's designer.team.Team; pass formation."
+        'or the Python library\'s designer.team.Team; pass formation, or "project": true, or '
+        '"formation": null.'
     )
 
 
