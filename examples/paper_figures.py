@@ -50,7 +50,7 @@ def _times(T: float, samples: int = 600) -> np.ndarray:
 def pentagon() -> tuple[Figure, Trajectory]:
     """Fig. 2: eigenvalues 0, −1, −2, −3, −4 and the paper's eigenvectors."""
     design = formation(
-        A, B, W5, topology="custom", eigenvalues=[0, -1, -2, -3, -4], eigenvectors=PENTAGON_V
+        (A, B), W5, topology="custom", eigenvalues=[0, -1, -2, -3, -4], eigenvectors=PENTAGON_V
     )
     traj = simulate(design, X0, np.linspace(0, 10, 501))
     fig = plot.trajectories(traj, title="Scalable regular pentagon (Fig. 2)")
@@ -61,7 +61,7 @@ def rigid() -> tuple[Figure, list[Trajectory]]:
     """Fig. 3: eq. (2rooted) with eigenvalues 0, 0, −1, −2, −3 and d = 5, 10, 15."""
     trajs = []
     for d in (5, 10, 15):
-        design = rigid_formation(A, B, W5, d, eigenvalues=[0, 0, -1, -2, -3])
+        design = rigid_formation((A, B), W5, d, eigenvalues=[0, 0, -1, -2, -3])
         trajs.append(simulate(design, X0, _times(10.0)))
     fig = plot.trajectories(
         trajs,
@@ -73,7 +73,7 @@ def rigid() -> tuple[Figure, list[Trajectory]]:
 
 def encircling() -> tuple[Figure, Trajectory]:
     """Fig. 4: the target is agent 5 (a = 0, b = 1, f₅ = 0), eigenvalues 0, j, −1, …, −4."""
-    design = circular_motion(A, B, W5, 1.0, target=True, eigenvalues=[0, 1j, -1, -2, -3, -4])
+    design = circular_motion((A, B), W5, 1.0, target=True, eigenvalues=[0, 1j, -1, -2, -3, -4])
     traj = simulate(design, X0_ENCIRCLE, np.linspace(0, 12, 1201))
     fig = plot.trajectories(traj, title="Target encircling by circular motion (Fig. 4)")
     return fig, traj

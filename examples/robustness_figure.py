@@ -26,7 +26,7 @@ def main(out: Path) -> None:
     f = np.exp(1j * angle) * (1 + 0.25 * np.cos(3 * angle))
     # each agent listens to one of the three agents before it (a random spanning tree)
     parent = np.array([-1] + [max(0, i - 1 - int(rng.integers(0, 3))) for i in range(1, n)])
-    design = designer.formation(np.zeros(n), np.ones(n), f, topology="tree", parent=parent)
+    design = designer.formation((np.zeros(n), np.ones(n)), f, topology="tree", parent=parent)
     study = link_failures(design, k=2, engine=None)
     summary = study.summary()
     print(f"{summary['sets']} failure sets: {summary['counts']}")
