@@ -133,12 +133,13 @@ def power_of_two_scale(x: np.ndarray) -> float:
     forms of docs/theory.md §4, relative residuals — are unchanged, while products and
     squares stay far from overflow and underflow.
     """
-    peak = float(np.max(np.abs(x))) if np.size(x) else 0.0
-    if peak == 0.0 or not np.isfinite(peak):
+    peak = float(np.abs(x).max()) if np.size(x) else 0.0
+    if peak == 0.0 or not math.isfinite(peak):
         return 1.0
     # 2^e ≥ peak with e ≤ 1023: a peak ≥ 2¹⁰²³ would need 2¹⁰²⁴, which overflows; with
     # 2¹⁰²³ the scaled entries are below 2 in magnitude, as good for products and squares
-    return float(np.ldexp(1.0, min(int(np.frexp(peak)[1]), 1023)))
+    # (math's frexp and ldexp on one float: numpy's, without the scalar round trips)
+    return math.ldexp(1.0, min(math.frexp(peak)[1], 1023))
 
 
 def input_qr(B: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
@@ -166,6 +167,11 @@ def condition_estimate(lu: np.ndarray, norm_1: float) -> float:
     return float(1.0 / rcond)
 
 
+#: LAPACK ?getrf for the two dtypes of eigenvector matrices (get_lapack_funcs inspects
+#: the array on every call)
+_GETRF = {"d": sla.lapack.dgetrf, "D": sla.lapack.zgetrf}
+
+
 def factor_eigenvectors(V: np.ndarray) -> tuple[tuple[np.ndarray, np.ndarray], float]:
     """LU-factor the eigenvector matrix and estimate its condition number.
 
@@ -176,9 +182,12 @@ def factor_eigenvectors(V: np.ndarray) -> tuple[tuple[np.ndarray, np.ndarray], f
     """
     # LAPACK ?getrf as scipy.linalg.lu_factor calls it, without its wrapper's checks and
     # warning (a singular V, info > 0, gets its own error below, with advice)
-    (getrf,) = sla.get_lapack_funcs(("getrf",), (V,))
+    getrf = _GETRF.get(V.dtype.char)
+    if getrf is None:
+        (getrf,) = sla.get_lapack_funcs(("getrf",), (V,))
     lu, piv, _ = getrf(V, overwrite_a=False)
-    cond = condition_estimate(lu, float(np.linalg.norm(V, 1)))
+    # ‖V‖₁ as np.linalg.norm(V, 1) computes it (the largest column sum of |V|)
+    cond = condition_estimate(lu, float(np.abs(V).sum(axis=0).max(initial=0.0)))
     if not cond <= MAX_CONDITION:
         shown = "∞ (singular)" if not np.isfinite(cond) else f"{cond:.3g}"
         raise IllConditionedError(
@@ -223,14 +232,14 @@ def column_scales(V: np.ndarray, block_sizes: np.ndarray | None = None) -> np.nd
     block_sizes : (r,) ndarray of int, optional
         Jordan block sizes; one scale per block (its largest column decides).
     """
-    peaks = np.max(np.abs(V), axis=0) if V.size else np.zeros(0)
+    peaks = np.abs(V).max(axis=0) if V.size else np.zeros(0)
     if block_sizes is not None and np.any(np.asarray(block_sizes) > 1):
         sizes = np.asarray(block_sizes, dtype=np.int64)
         starts = np.concatenate(([0], np.cumsum(sizes)[:-1]))
         peaks = np.repeat(np.maximum.reduceat(peaks, starts), sizes)
     exponents = np.frexp(np.where(peaks > 0, peaks, 1.0))[1]
     # 2^±1020 stays a normal number; subnormal columns are only partly rescaled
-    return np.ldexp(1.0, -np.clip(exponents, -1020, 1020).astype(np.int64))
+    return np.ldexp(1.0, -np.minimum(np.maximum(exponents, -1020), 1020).astype(np.int64))
 
 
 def solve(

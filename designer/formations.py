@@ -16,6 +16,7 @@ custom eigenstructures.  No dense eigen-solve is needed for structured designs.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from typing import Any
 
@@ -38,8 +39,10 @@ from .closed_forms import TOPOLOGIES, closed_form
 from .design import FormationDesign, Verification
 from .errors import InvalidInputError
 from .graph import DEFAULT_TOL, checked_graph
+from .jordan import perturbation_bound as _perturbation_bound
 from .jordan import times_jordan
 from .small_closed_forms import small_closed_form
+from .small_custom import small_custom
 from .structural_checks import _finite_left, _formation_check, _relative, realize_checked
 
 __all__ = ["formation", "TOPOLOGIES"]
@@ -83,9 +86,12 @@ def _custom_eigenstructure(
     V = as_matrix("eigenvectors", eigenvectors, rows=n, cols=n).astype(np.complex128)
     sizes = as_block_sizes(block_sizes, n)
     k0 = formation_column(lam, V, sizes, f, tol, "topology='custom'")
-    lam = lam.copy()
-    block = int(np.searchsorted(np.cumsum(sizes), k0, side="right"))
-    lam[k0 : k0 + int(sizes[block])] = 0.0  # the whole block of f: exactly 0
+    # (lam is a private copy: astype copies)
+    if sizes.size == n:
+        lam[k0] = 0.0
+    else:
+        block = int(np.searchsorted(np.cumsum(sizes), k0, side="right"))
+        lam[k0 : k0 + int(sizes[block])] = 0.0  # the whole block of f: exactly 0
     return k0, lam, V, sizes
 
 
@@ -100,13 +106,16 @@ def parallel_eigenvector(
     with the smallest ``|λ|`` is taken.  Columns and ``f`` are compared scaled
     by powers of two, so their size does not matter.  O(n²).
     """
-    starts = np.concatenate(([0], np.cumsum(sizes)[:-1])).astype(np.int64)
+    if sizes.size == V.shape[1]:  # blocks of size 1: every column is a candidate
+        starts, C = np.arange(sizes.size), V
+    else:
+        starts = np.concatenate(([0], np.cumsum(sizes)[:-1])).astype(np.int64)
+        C = V[:, starts]
     f_unit = divide_exactly(f, power_of_two_scale(f))
     f_unit = f_unit / safe_norm(f_unit)
     # every candidate column scaled by its own power of two (power_of_two_scale, column by
     # column: the largest magnitude brought into [1/2, 1), 2^1023 at most), then unit length;
     # the norms of columns of that size can neither overflow nor lose their largest entry
-    C = V[:, starts]
     peaks = np.abs(C).max(axis=0)
     usable = (peaks > 0) & np.isfinite(peaks)
     exponents = np.minimum(np.frexp(np.where(usable, peaks, 1.0))[1], 1023)
@@ -116,13 +125,18 @@ def parallel_eigenvector(
     Cs.imag = C.imag / scales
     norms = np.linalg.norm(Cs, axis=0)
     keep = norms > 0
-    if not keep.any():
+    if keep.all():
+        Cs, ks = Cs / norms, starts
+    elif keep.any():
+        Cs, ks = Cs[:, keep] / norms[keep], starts[keep]
+    else:
         return -1
-    Cs, ks = Cs[:, keep] / norms[keep], starts[keep]
     gaps = np.linalg.norm(Cs - np.outer(f_unit, f_unit.conj() @ Cs), axis=0)
-    parallel = np.flatnonzero(gaps <= np.sqrt(tol))
+    parallel = np.flatnonzero(gaps <= math.sqrt(tol))
     if parallel.size == 0:
         return -1
+    if parallel.size == 1:
+        return int(ks[parallel[0]])
     # the smallest |λ| among them, the first on ties
     return int(ks[parallel[np.argmin(np.abs(lam[ks[parallel]]))]])
 
@@ -153,16 +167,6 @@ def formation_column(
     return int(best)
 
 
-def _perturbation_bound(theta: float, block: int) -> float:
-    """Eigenvalue shift bound for ``J + G`` with ``‖G‖₂ ≤ θ`` and Jordan blocks ≤ ``block``.
-
-    From ``δᵖ / (1 + δ)^{p−1} ≤ θ`` (the Bauer–Fike theorem for Jordan forms).
-    """
-    p = max(1, int(block))
-    lift = 2.0 ** (p - 1) * theta
-    return max(lift ** (1.0 / p), lift)
-
-
 def _custom_design(
     agents: Agents,
     f: np.ndarray,
@@ -174,6 +178,9 @@ def _custom_design(
     k0, lam_in, V_in, sizes_in = _custom_eigenstructure(
         f, eigenvalues, eigenvectors, block_sizes, tol
     )
+    small = small_custom(agents, f, k0, lam_in, V_in, sizes_in, tol)
+    if small is not None:  # a clean design of a few diagonal agents, in one pass
+        return small
     A, B = agents.dense()
     result = assign(A, B, lam_in, V_in, block_sizes=sizes_in.tolist(), tol=tol)
     M, F = result.closed_loop, result.gain

@@ -199,10 +199,15 @@ def _off_diagonal_pattern(
         magnitude = np.abs(dense)
         thr = tol * max(1.0, float(magnitude.max()) if magnitude.size else 0.0)
         mask = magnitude > thr
-        np.fill_diagonal(mask, False)
+        width = mask.shape[1]
+        mask.flat[: width * width : width + 1] = False  # the diagonal, as np.fill_diagonal
         rows, cols = np.nonzero(mask)
         vals = dense[rows, cols]
-    return rows.astype(np.int64), cols.astype(np.int64), np.asarray(vals, dtype=np.complex128)
+    return (
+        rows.astype(np.int64, copy=False),
+        cols.astype(np.int64, copy=False),
+        np.asarray(vals, dtype=np.complex128),
+    )
 
 
 def _strong_labels(n: int, sources: np.ndarray, targets: np.ndarray) -> np.ndarray:
@@ -284,7 +289,9 @@ def _source_components_of(
 def _kind(n: int, sources: np.ndarray, targets: np.ndarray, roots: tuple[int, ...]) -> GraphKind:
     """Classify the exact shape from degree counts (O(n + |E|))."""
     e = sources.size
-    if n < 2 or not roots:
+    # only n − 1 edges with one root (an arborescence) or n edges with every node a root
+    # (a cycle) can have a named shape: the degrees are counted for those only
+    if n < 2 or not roots or (e, len(roots)) not in ((n - 1, 1), (n, n)):
         return "general"
     out_deg = np.bincount(sources, minlength=n)
     in_deg = np.bincount(targets, minlength=n)

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["chain_mask", "times_jordan", "jordan_matrix"]
+__all__ = ["chain_mask", "times_jordan", "jordan_matrix", "perturbation_bound"]
 
 
 def chain_mask(block_sizes: np.ndarray) -> np.ndarray:
@@ -40,3 +40,13 @@ def jordan_matrix(eigenvalues: np.ndarray, block_sizes: np.ndarray) -> np.ndarra
     cols = np.flatnonzero(mask)
     J[cols - 1, cols] = 1.0
     return J
+
+
+def perturbation_bound(theta: float, block: int) -> float:
+    """Eigenvalue shift bound for ``J + G`` with ``‖G‖₂ ≤ θ`` and Jordan blocks ≤ ``block``.
+
+    From ``δᵖ / (1 + δ)^{p−1} ≤ θ`` (the Bauer–Fike theorem for Jordan forms).
+    """
+    p = max(1, int(block))
+    lift = 2.0 ** (p - 1) * theta
+    return max(lift ** (1.0 / p), lift)

@@ -264,7 +264,8 @@ def _formation_check(
     fs = divide_exactly(f, power_of_two_scale(f))
     norm = safe_norm(M) if M_norm is None else M_norm
     with np.errstate(over="ignore", invalid="ignore"):
-        miss = safe_norm(_times(M, fs) - mu * fs)
+        Mf = _times(M, fs)
+        miss = safe_norm(Mf - mu * fs if mu else Mf)  # − 0·f changes signs of zeros only
     residual = _relative(miss, norm * safe_norm(fs))
     if E is None:
         return residual, 0.0

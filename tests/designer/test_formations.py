@@ -302,8 +302,11 @@ def test_custom_with_a_second_zero_or_unstable_eigenvalue():
 def test_perturbation_bound_blocks_uncertified_designs(monkeypatch):
     # a huge residual (forced) makes the eigenvalue bound exceed the margin
     import designer.formations as Fm
+    import designer.small_custom as small
 
     monkeypatch.setattr(Fm, "_perturbation_bound", lambda theta, block: 10.0)
+    # the one-pass path of a few diagonal agents uses the same bound (and then declines)
+    monkeypatch.setattr(small, "perturbation_bound", lambda theta, block: 10.0)
     design = formation(
         A7, B7, P.W5, topology="custom", eigenvalues=P.PENTAGON_EIG, eigenvectors=P.PENTAGON_V
     )
