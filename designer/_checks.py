@@ -24,6 +24,7 @@ __all__ = [
     "as_eigenvalue",
 ]
 
+
 def is_sparse(x: Any) -> bool:
     """``scipy.sparse.issparse(x)``, answered at once for an ndarray.
 

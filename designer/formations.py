@@ -123,7 +123,7 @@ def parallel_eigenvector(
     Cs = np.empty(C.shape, dtype=np.complex128)
     Cs.real = C.real / scales
     Cs.imag = C.imag / scales
-    norms = np.linalg.norm(Cs, axis=0)
+    norms = _column_norms(Cs)
     keep = norms > 0
     if keep.all():
         Cs, ks = Cs / norms, starts
@@ -131,7 +131,7 @@ def parallel_eigenvector(
         Cs, ks = Cs[:, keep] / norms[keep], starts[keep]
     else:
         return -1
-    gaps = np.linalg.norm(Cs - np.outer(f_unit, f_unit.conj() @ Cs), axis=0)
+    gaps = _column_norms(Cs - f_unit[:, None] * (f_unit.conj() @ Cs)[None, :])
     parallel = np.flatnonzero(gaps <= math.sqrt(tol))
     if parallel.size == 0:
         return -1
@@ -139,6 +139,11 @@ def parallel_eigenvector(
         return int(ks[parallel[0]])
     # the smallest |λ| among them, the first on ties
     return int(ks[parallel[np.argmin(np.abs(lam[ks[parallel]]))]])
+
+
+def _column_norms(X: np.ndarray) -> np.ndarray:
+    """``np.linalg.norm(X, axis=0)`` of a complex matrix, by numpy's own formula."""
+    return np.sqrt(np.add.reduce((X.conj() * X).real, axis=0))
 
 
 def formation_column(

@@ -201,7 +201,7 @@ def _off_diagonal_pattern(
         mask = magnitude > thr
         width = mask.shape[1]
         mask.flat[: width * width : width + 1] = False  # the diagonal, as np.fill_diagonal
-        rows, cols = np.nonzero(mask)
+        rows, cols = mask.nonzero()
         vals = dense[rows, cols]
     return (
         rows.astype(np.int64, copy=False),
@@ -368,13 +368,19 @@ def graph_of(
 
 
 def checked_graph(
-    closed_loop: np.ndarray | sp.sparray, gain: np.ndarray | sp.sparray | None, tol: float
+    closed_loop: np.ndarray | sp.sparray,
+    gain: np.ndarray | sp.sparray | None,
+    tol: float,
+    *,
+    loop_pattern_is_gain: bool = False,
 ) -> Graph:
     """:func:`graph_of` of a closed loop and gain the caller has already checked.
 
     For the designer's own results (finite float64/complex128 arrays of
     matching shapes, ``tol`` a valid tolerance): the same graph without
-    validating the arrays again.
+    validating the arrays again.  ``loop_pattern_is_gain``: the communication
+    edges are the closed loop's (diagonal agents whose gain has the loop's
+    off-diagonal pattern), and ``gain`` is not read.
     """
     n = int(closed_loop.shape[0])
     rows, cols, vals = _off_diagonal_pattern(closed_loop, tol)
@@ -383,7 +389,9 @@ def checked_graph(
     roots = components[0] if len(components) == 1 else ()
     kind = _kind(n, sources, targets, roots)
     comm_s = comm_t = np.zeros(0, dtype=np.int64)
-    if gain is not None:
+    if loop_pattern_is_gain:
+        comm_s, comm_t = sources, targets
+    elif gain is not None:
         g_rows, g_cols, _ = _off_diagonal_pattern(gain, tol)
         comm_s, comm_t = g_cols, g_rows
     return Graph(

@@ -72,7 +72,10 @@ def balanced_groups(
     O(n).
     """
     sizes = balanced_group_sizes(n, group_count=group_count, group_size=group_size)
-    return np.split(np.arange(n, dtype=np.int64), np.cumsum(sizes)[:-1])
+    agents = np.arange(n, dtype=np.int64)
+    ends = np.cumsum(sizes).tolist()
+    # np.split's views, without its per-call set-up
+    return [agents[lo:hi] for lo, hi in zip([0, *ends[:-1]], ends, strict=True)]
 
 
 def _explicit_groups(groups: Any, n: int) -> list[np.ndarray]:

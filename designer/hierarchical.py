@@ -25,7 +25,6 @@ components), never by a dense eigen-solve of the whole loop.
 
 from __future__ import annotations
 
-import dataclasses
 from collections.abc import Callable, Sequence
 from typing import Any
 
@@ -411,10 +410,7 @@ def hierarchical(
     )
     # diagonal A and B: F's off-diagonal pattern is M's (docs/theory.md §1), so it is read once
     # (the designer's own finite arrays: no validation needed)
-    graph = checked_graph(checked_loop, None, tol)
-    graph = dataclasses.replace(
-        graph, communication_sources=graph.sources, communication_targets=graph.targets
-    )
+    graph = checked_graph(checked_loop, None, tol, loop_pattern_is_gain=True)
 
     local_name = local_choice if isinstance(local_choice, str) else "custom"
     leader_name = leader_choice if isinstance(leader_choice, str) else "custom"

@@ -26,6 +26,8 @@ from .hierarchical_levels import _cycle_eigenvalues
 #: unit roundoff, with a margin (as structural_checks' rounding bound)
 ROUNDING = 0.5 * float(np.finfo(float).eps) * 1.01
 
+_EPS = float(np.finfo(float).eps)
+
 #: strongly connected blocks up to this size get a dense eigen-solve in the verification
 MAX_DENSE_BLOCK = 4000
 
@@ -204,7 +206,8 @@ def structural_verification(
         M_unit_norm = max(M_unit_norm, 1.0)
     f_spread = 0.0
     if M_max > 0 and f_max > 0:
-        formation_residual = safe_norm(M_unit @ f_unit) / (M_unit_norm * safe_norm(f_unit))
+        f_unit_norm = safe_norm(f_unit)
+        formation_residual = safe_norm(M_unit @ f_unit) / (M_unit_norm * f_unit_norm)
         if diagonal_agents and safe and gain is not None:
             # the claim is for A + B F of the returned gain, which is within
             # u (|b| |F| + |M|) of the computed M, entry by entry (Higham §3): M f = 0 must
@@ -213,7 +216,7 @@ def structural_verification(
             magnitude = np.abs(f_unit)
             with np.errstate(over="ignore", invalid="ignore"):
                 bound = np.abs(agents.b) * (abs(gain) @ magnitude) + abs(M) @ magnitude
-            f_spread = ROUNDING * safe_norm(bound) / (M_unit_norm * safe_norm(f_unit))
+            f_spread = ROUNDING * safe_norm(bound) / (M_unit_norm * f_unit_norm)
     else:
         formation_residual = 0.0
     residual = 0.0
@@ -248,7 +251,7 @@ def structural_verification(
     # block by Bauer–Fike, cond(X)·‖ΔB‖ with ‖ΔB‖ ≤ 16·k·eps·scale for its computed
     # eigenvectors X (infinite for a numerically defective block: nothing certified)
     zero_tol = tol * scale
-    eps = float(np.finfo(float).eps)
+    eps = _EPS
     block_values: list[np.ndarray] = []
     block_errors: list[np.ndarray] = []
     if big.size:
@@ -291,7 +294,7 @@ def structural_verification(
     if zero_found:
         rest[k0] = False
     others, other_errors = lam[rest], errors[rest]
-    extra_zeros = int(np.sum(np.abs(others) <= zero_tol)) if zero_found else 0
+    extra_zeros = int(np.count_nonzero(np.abs(others) <= zero_tol)) if zero_found else 0
     uncertain = (others.real >= -other_errors) & (others.real < -zero_tol)
     margin = float(-others.real.max()) if others.size else float("inf")
     simple_zero = zero_found and extra_zeros == 0

@@ -43,6 +43,7 @@ __all__ = [
     "PROJECTIONS",
 ]
 
+
 def _outline_order(
     points: np.ndarray, formation: np.ndarray | None, exclude: set[int]
 ) -> list[int]:

@@ -75,7 +75,7 @@ def small_custom(
     n = f.size
     if not (agents.is_diagonal and 2 <= n <= structural_checks.SMALL_DESIGN_N):
         return None
-    if int(sizes.max()) > 1:
+    if sizes.size != n:  # a Jordan block longer than 1 (the sizes sum to n)
         return None
     a, b = agents.a, agents.b
     assert a is not None and b is not None
@@ -91,11 +91,10 @@ def small_custom(
         except IllConditionedError:
             return None
         F = solve(Vs, W.T, lu_piv, trans=True).T
-        if not np.isfinite(F).all():
-            return None
-        # M = A + B F and the bound γ (‖A‖ + ‖B‖ ‖F‖) on its rounding (‖diag(a)‖ = ‖a‖)
+        # M = A + B F and the bound γ (‖A‖ + ‖B‖ ‖F‖) on its rounding (‖diag(a)‖ = ‖a‖);
+        # a non-finite F (refused by assign) makes M non-finite: one test for both
         M = b[:, None] * F
-        M[np.diag_indices(n)] += a
+        M.flat[:: n + 1] += a  # the diagonal
         if not np.isfinite(M).all():
             return None
         size = safe_norm(a) + safe_norm(b) * safe_norm(F)
@@ -104,7 +103,9 @@ def small_custom(
         if not rounding <= CANCELLATION_SHARE * _EPS * (safe_norm(M) + lam_peak):
             return None  # the general path recomputes M by compensated arithmetic
         is_real = False
-        if not (np.iscomplexobj(a) or np.iscomplexobj(b)) and _self_conjugate_eigenvalues(lam):
+        real_data = not (np.iscomplexobj(a) or np.iscomplexobj(b))
+        # real eigenvalues are self-conjugate (the test's answer for them, without its set-up)
+        if real_data and (not lam.imag.any() or _self_conjugate_eigenvalues(lam)):
             row_imag = np.abs(F.imag).max(axis=1)
             moved = np.abs(b) * row_imag
             peak = float(np.abs(M).max())

@@ -527,7 +527,6 @@ def team_formation(
     margin_ = topologies._margin(margin)
     f_vec = _formation(formation, team_.size)
     if topology == "custom":
-
         if parent is not None or root is not None or order is not None:
             raise InvalidInputError("parent=, root= and order= apply to the tree topologies.")
         return custom_team_design(team_, f_vec, eigenvalues, eigenvectors, tol)

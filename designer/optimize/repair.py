@@ -219,9 +219,7 @@ def convex_repair(
                 f"certificate auto: the eigen-coordinate model failed ({err}); the "
                 "scaled-Gershgorin model certifies the repair instead (no eigenvectors needed)."
             )
-            verification = replace(
-                result.verification, notes=(*result.verification.notes, note)
-            )
+            verification = replace(result.verification, notes=(*result.verification.notes, note))
             return replace(result, verification=verification)
     A, B = (np.asarray(x) for x in agents.dense())
     n, m = B.shape
