@@ -47,9 +47,12 @@ def table(headers: Sequence[str], rows: Sequence[Sequence[object]]) -> str:
     return "\n".join(lines)
 
 
-def report(topic: str, title: str, body: str) -> None:
-    """Print a result and keep a copy in ``benchmarks/results/<topic>.md``."""
-    text = f"### {title}\n\n{body}\n\n_Machine: {machine()}; medians of repeated runs._\n"
+def report(topic: str, title: str, body: str, runs: str = "medians of repeated runs") -> None:
+    """Print a result and keep a copy in ``benchmarks/results/<topic>.md``.
+
+    ``runs`` says, in the footer, how many runs each time is taken over.
+    """
+    text = f"### {title}\n\n{body}\n\n_Machine: {machine()}; {runs}._\n"
     print(text)
     RESULTS.mkdir(exist_ok=True)
     (RESULTS / f"{topic}.md").write_text(text)

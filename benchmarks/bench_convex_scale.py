@@ -248,7 +248,13 @@ def main() -> None:
         [["sparse_gershgorin, hops = 1", rep["seconds"], rep["variable_rows"], rep["change"],
           rep["certified"], rep["converges"]]],
     )  # fmt: skip
-    report("convex_scale", "Convex design at scale (random geometric graphs, α = 0.5)", body)
+    counts = ", ".join(f"{k} at n = {n}" for n, k in RUNS.items())
+    report(
+        "convex_scale",
+        "Convex design at scale (random geometric graphs, α = 0.5)",
+        body,
+        runs=f"runs per design: {counts} (the median), 1 for the other rows",
+    )
 
 
 if __name__ == "__main__":

@@ -283,7 +283,12 @@ def main() -> None:
         "shared with other test runs, so they are noisy; compile is cvxpy's "
         "`compilation_time`, solve is Clarabel's."
     )
-    report("optimize", "Convex topology design (cvxpy + Clarabel)", body)
+    report(
+        "optimize",
+        "Convex topology design (cvxpy + Clarabel)",
+        body,
+        runs="medians of 3 runs, 1 run for n ≥ 40 repairs and designs",
+    )
 
 
 if __name__ == "__main__":
