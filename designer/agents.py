@@ -48,6 +48,17 @@ class Agents:
         return self.A, self.B
 
 
+def _is_team(x: Any) -> bool:
+    """Whether ``x`` is a :class:`designer.team.Team`, an ``AgentModel`` or a list of them.
+
+    By class name: :mod:`designer.team` imports this module.
+    """
+    names = {"Team", "AgentModel"}
+    if type(x).__name__ in names:
+        return True
+    return isinstance(x, list | tuple) and bool(x) and type(x[0]).__name__ in names
+
+
 def as_agents(a_or_A: Any, b_or_B: Any = None) -> Agents:
     """Validate the agents' dynamics ``ẋ = A x + B u``.
 
@@ -89,6 +100,13 @@ def as_agents(a_or_A: Any, b_or_B: Any = None) -> Agents:
             return as_agents(*a_or_A)
         if isinstance(a_or_A, Mapping):
             return _from_mapping(a_or_A)
+        if _is_team(a_or_A):
+            raise InvalidInputError(
+                "these agents are a team (agents with their own dynamics, docs/theory.md §12): "
+                "design it with designer.team_formation (or team_rigid_formation, "
+                "team_circular_motion, affine_team_formation); this function takes first-order "
+                "agents, a pair (a, b) or (A, B)."
+            )
         raise InvalidInputError(
             "b (or B) is missing: give the agents as a pair (a, b) of 1-D arrays, a pair "
             "(A, B) of matrices, a mapping with those keys or an Agents."

@@ -271,3 +271,19 @@ def test_problems_2_and_3() -> None:
     mixed = Team.of([first_order(), double_integrator(), first_order()])
     with pytest.raises(InvalidInputError, match=r"Agent\(s\) \[1\] are not first order"):
         team_rigid_formation(mixed, [1, 2, 3], 1.0)
+
+
+@pytest.mark.parametrize(
+    "agents",
+    [
+        Team.homogeneous(double_integrator(damping=0.2), 5),
+        double_integrator(),
+        [double_integrator(), first_order(-1.0, 1.0)] * 2 + [double_integrator()],
+    ],
+    ids=["team", "model", "list of models"],
+)
+def test_a_team_given_to_a_first_order_function_names_the_team_function(agents) -> None:
+    """``formation(team, f)`` says which function designs a team, instead of 'b is missing'."""
+    f = np.exp(2j * np.pi * np.arange(5) / 5)
+    with pytest.raises(InvalidInputError, match="team_formation"):
+        formation(agents, f)
