@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from typing import Any
 
@@ -132,6 +133,8 @@ def is_diagonal(matrix: np.ndarray) -> bool:
 
 def _as_float(name: str, value: Any, requirement: str, hint: str = "") -> float:
     """``float(value)`` for a real number (Python or numpy; booleans and strings refused)."""
+    if type(value) is float:  # a plain Python float: nothing to check or convert
+        return value
     message = f"{name} must be {requirement}, got {value!r}{hint}."
     if isinstance(value, bool | np.bool_ | str | bytes) or np.ndim(value) != 0:
         raise InvalidInputError(message)
@@ -149,7 +152,7 @@ def as_tolerance(tol: Any, name: str = "tol") -> float:
     the zero rule and residual tests are relative to it).  O(1).
     """
     value = _as_float(name, tol, "a number in (0, 1)", "; e.g. 1e-9")
-    if not (np.isfinite(value) and 0 < value < 1):
+    if not (math.isfinite(value) and 0 < value < 1):
         raise InvalidInputError(f"{name} must be a number in (0, 1), got {tol!r}; e.g. 1e-9.")
     return value
 
@@ -159,7 +162,7 @@ def as_positive(name: str, value: Any, *, allow_none: bool = False) -> float | N
     if value is None and allow_none:
         return None
     out = _as_float(name, value, "a positive number")
-    if not (np.isfinite(out) and out > 0):
+    if not (math.isfinite(out) and out > 0):
         raise InvalidInputError(f"{name} must be a positive finite number, got {value!r}.")
     return out
 

@@ -206,11 +206,13 @@ def divide_exactly(x: np.ndarray, scale: float) -> np.ndarray:
     parts is exact and never overflows when ``scale`` comes from
     :func:`power_of_two_scale`.
     """
-    if not np.iscomplexobj(x):
+    if type(x) is not np.ndarray:
+        x = np.asarray(x)
+    if x.dtype.kind != "c":
         return np.asarray(x, dtype=np.float64) / scale
-    out = np.empty(np.shape(x), dtype=np.complex128)
-    out.real = np.real(x) / scale
-    out.imag = np.imag(x) / scale
+    out = np.empty(x.shape, dtype=np.complex128)
+    out.real = x.real / scale
+    out.imag = x.imag / scale
     return out
 
 

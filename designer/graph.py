@@ -295,16 +295,16 @@ def _kind(n: int, sources: np.ndarray, targets: np.ndarray, roots: tuple[int, ..
         return "general"
     out_deg = np.bincount(sources, minlength=n)
     in_deg = np.bincount(targets, minlength=n)
-    if e == n - 1 and np.all(in_deg[list(roots)] == 0) and len(roots) == 1:
+    if e == n - 1 and len(roots) == 1 and in_deg[roots[0]] == 0:
         # an arborescence: every non-root has exactly one parent
         root = roots[0]
-        if np.count_nonzero(in_deg == 1) == n - 1 and in_deg[root] == 0:
+        if np.count_nonzero(in_deg == 1) == n - 1:
             if out_deg[root] == n - 1:
                 return "star"
-            if np.all(out_deg <= 1):
+            if (out_deg <= 1).all():
                 return "line"
             return "tree"
-    if e == n and len(roots) == n and np.all(in_deg == 1) and np.all(out_deg == 1):
+    if e == n and len(roots) == n and (in_deg == 1).all() and (out_deg == 1).all():
         return "cycle"
     return "general"
 

@@ -148,11 +148,26 @@ def _zero_mask(f: np.ndarray) -> np.ndarray:
     return np.abs(f) <= ZERO_FORMATION * float(np.abs(f).max())
 
 
-def _check_configurations(groups: list[np.ndarray], f: np.ndarray, explicit: bool) -> None:
-    """No group with a zero configuration; no leader where ``f`` is zero (named)."""
-    zero = _zero_mask(f)
-    sizes = np.array([g.size for g in groups])
-    members = np.concatenate(groups)
+def _check_configurations(
+    groups: list[np.ndarray],
+    f: np.ndarray,
+    explicit: bool,
+    *,
+    zero: np.ndarray | None = None,
+    layout: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None,
+) -> None:
+    """No group with a zero configuration; no leader where ``f`` is zero (named).
+
+    ``zero`` (:func:`_zero_mask` of ``f``) and ``layout`` (the groups' sizes, their
+    concatenation and their leaders) when the caller has them.
+    """
+    if zero is None:
+        zero = _zero_mask(f)
+    if layout is None:
+        sizes, members = np.array([g.size for g in groups]), np.concatenate(groups)
+        leaders = np.array([g[0] for g in groups])
+    else:
+        sizes, members, leaders = layout
     group_ids = np.repeat(np.arange(len(groups)), sizes)
     nonzero_count = np.bincount(group_ids, weights=~zero[members], minlength=len(groups))
     dead = np.flatnonzero(nonzero_count == 0)
@@ -163,7 +178,6 @@ def _check_configurations(groups: list[np.ndarray], f: np.ndarray, explicit: boo
             "groups.",
             groups=dead.tolist(),
         )
-    leaders = np.array([g[0] for g in groups])
     bad = np.flatnonzero(zero[leaders])
     if bad.size:
         hint = (
@@ -179,9 +193,15 @@ def _check_configurations(groups: list[np.ndarray], f: np.ndarray, explicit: boo
         )
 
 
-def _lead_with_nonzero(groups: list[np.ndarray], f: np.ndarray) -> list[np.ndarray]:
-    """Automatic groups: the first member with ``f ≠ 0`` becomes the leader (moved to front)."""
-    zero = _zero_mask(f)
+def _lead_with_nonzero(
+    groups: list[np.ndarray], f: np.ndarray, zero: np.ndarray | None = None
+) -> list[np.ndarray]:
+    """Automatic groups: the first member with ``f ≠ 0`` becomes the leader (moved to front).
+
+    ``zero``: :func:`_zero_mask` of ``f``, when the caller has it.
+    """
+    if zero is None:
+        zero = _zero_mask(f)
     out = []
     for g in groups:
         if zero[g[0]]:

@@ -39,7 +39,13 @@ from .closed_forms import CLOSED_FORMS, TREES
 from .design import FormationDesign
 from .errors import InvalidInputError
 from .graph import DEFAULT_TOL, checked_graph
-from .groups import _check_configurations, _explicit_groups, _lead_with_nonzero, balanced_groups
+from .groups import (
+    _check_configurations,
+    _explicit_groups,
+    _lead_with_nonzero,
+    _zero_mask,
+    balanced_groups,
+)
 from .hierarchical_checks import structural_verification
 from .hierarchical_levels import (
     _dense_level,
@@ -114,18 +120,17 @@ def _small_assembly(
         return None
     designed = np.zeros((n, n), dtype=np.complex128)
     np.add.at(designed, (rows, cols), vals)  # duplicates summed, as the sparse constructor
-    diagonal = np.diag_indices(n)
     with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
         inv_b = 1.0 / b
         F = designed * inv_b[:, None]
-        F[diagonal] += -a / b
+        F.flat[:: n + 1] += -a / b  # the diagonal
     if not (np.isfinite(inv_b).all() and np.isfinite(F).all()):
         return None
     if not F.imag.any():  # the sparse path's test: no stored imaginary part
         F = np.ascontiguousarray(F.real)
     with np.errstate(over="ignore", invalid="ignore"):
         M = F * b[:, None]
-        M[diagonal] += a
+        M.flat[:: n + 1] += a
     if not np.isfinite(M).all():
         return None
     gain = structural_checks._csr_of(F, F != 0)
@@ -256,7 +261,7 @@ def hierarchical(
     agents = _diagonal_agents(agents)
     n = agents.n
     fv = as_vector("f", formation, length=n).astype(np.complex128)
-    if not np.any(fv):
+    if not fv.any():
         raise InvalidInputError("f is the zero vector; give a nonzero formation configuration.")
     local_choice = _topology_choice("local", local, LOCAL_TOPOLOGIES)
     leader_choice = _topology_choice("leaders", leaders, LEADER_TOPOLOGIES)
@@ -267,19 +272,22 @@ def hierarchical(
     tol = as_tolerance(tol)
     if groups is not None and group_size is not None:
         raise InvalidInputError("give groups or group_size, not both.")
+    zero = _zero_mask(fv)
     if groups is not None:
         group_list = _explicit_groups(groups, n)
     else:
-        group_list = _lead_with_nonzero(balanced_groups(n, group_size=group_size), fv)
-    _check_configurations(group_list, fv, explicit=groups is not None)
-
-    assert agents.a is not None and agents.b is not None
-    a_vec, b_vec = agents.a, agents.b
+        group_list = _lead_with_nonzero(balanced_groups(n, group_size=group_size), fv, zero)
     sizes = np.array([g.size for g in group_list], dtype=np.int64)
     starts = np.concatenate(([0], np.cumsum(sizes)))
     members = np.concatenate(group_list)
     leader_idx = members[starts[:-1]]
     l = leader_idx.size
+    _check_configurations(
+        group_list, fv, explicit=groups is not None, zero=zero, layout=(sizes, members, leader_idx)
+    )
+
+    assert agents.a is not None and agents.b is not None
+    a_vec, b_vec = agents.a, agents.b
 
     # step (i): the groups, leader rows zero
     parent: np.ndarray | None = None
@@ -346,7 +354,7 @@ def hierarchical(
         left0 = None
     # the leader level's stored entries (a CSR array: rows from its row pointers)
     M0 = M0 if isinstance(M0, sp.csr_array) else sp.csr_array(M0)
-    M0_rows = np.repeat(np.arange(l, dtype=np.int64), np.diff(M0.indptr))
+    M0_rows = np.repeat(np.arange(l, dtype=np.int64), M0.indptr[1:] - M0.indptr[:-1])
     loop_rows = np.concatenate([follower_entries[0], leader_idx[M0_rows]])
     loop_cols = np.concatenate([follower_entries[1], leader_idx[M0.indices]])
     loop_vals = np.concatenate([follower_entries[2], M0.data]).astype(np.complex128)

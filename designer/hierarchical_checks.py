@@ -351,7 +351,7 @@ def structural_verification(
                 if isinstance(M, np.ndarray)
                 else M.indices[M.indptr[r] : M.indptr[r + 1]]
             )
-            if np.all(row == r) and f[r] != 0:  # r listens to nobody: the root
+            if (row == r).all() and f[r] != 0:  # r listens to nobody: the root
                 w = np.zeros(n, dtype=np.complex128)
                 w[r] = 1.0 / f[r]
     if w is not None:
@@ -367,7 +367,7 @@ def structural_verification(
         if not ok:
             messages.append("the left eigenvector candidate failed its check wᵀM = 0, wᵀf = 1.")
             w = None
-        elif is_real and not np.any(w.imag):
+        elif is_real and not w.imag.any():
             w = w.real.copy()
     return Verification(
         converges=converges,

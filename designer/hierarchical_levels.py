@@ -240,7 +240,7 @@ def _structured_followers(
     array (leaders: −1).  O(n).
     """
     n = members.size
-    sizes = np.diff(starts)
+    sizes = starts[1:] - starts[:-1]
     group_start = np.repeat(starts[:-1], sizes)
     q = np.arange(n, dtype=np.int64) - group_start  # local index of each position
     leaders = members[starts[:-1]]
