@@ -57,7 +57,7 @@ def _as_array(name: str, value: Any) -> np.ndarray:
             f"{name} must be a numeric array (real or complex), got dtype {arr.dtype}; "
             "check for ragged rows or strings."
         )
-    if np.iscomplexobj(arr):
+    if arr.dtype.kind == "c":
         arr = arr.astype(np.complex128, copy=False)
     else:
         arr = arr.astype(np.float64, copy=False)

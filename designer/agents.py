@@ -116,8 +116,8 @@ def as_agents(a_or_A: Any, b_or_B: Any = None) -> Agents:
     if a_dim == 1 and b_dim == 1:
         a = as_vector("a", a_or_A)
         b = as_vector("b", b_or_B, length=a.size)
-        zero = np.flatnonzero(b == 0)
-        if zero.size:
+        if not b.all():  # some bᵢ = 0
+            zero = np.flatnonzero(b == 0)
             raise InvalidInputError(
                 f"b is zero at agent(s) {zero[:20].tolist()}: those agents have no input. "
                 "Give every agent a nonzero b, or pass full matrices A, B with only the "

@@ -8,6 +8,7 @@ the returned matrix.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from functools import lru_cache
 from typing import TypeAlias
@@ -242,8 +243,9 @@ def structural_verification(
     count, labels = _strong_components(M)
     diag = np.asarray(M.diagonal(), dtype=np.complex128)
     component_size = np.bincount(labels, minlength=count)
-    spectrum = [diag[component_size[labels] == 1]]
-    singleton_nodes = np.flatnonzero(component_size[labels] == 1)
+    single = component_size[labels] == 1
+    spectrum = [diag[single]]
+    singleton_nodes = np.flatnonzero(single)
     big = np.flatnonzero(component_size > 1)
     unverified = False
     # how far each computed eigenvalue may be from the exact one of M: a diagonal entry or a
@@ -361,8 +363,8 @@ def structural_verification(
         if ok:
             w_unit = w / w_max
             left_gap = safe_norm(_left_product(M_unit, w_unit))
-            ok = left_gap <= np.sqrt(tol) * M_unit_norm * safe_norm(w_unit) and (
-                abs(complex(w_unit @ f) * w_max - 1.0) <= np.sqrt(tol)
+            ok = left_gap <= math.sqrt(tol) * M_unit_norm * safe_norm(w_unit) and (
+                abs(complex(w_unit @ f) * w_max - 1.0) <= math.sqrt(tol)
             )
         if not ok:
             messages.append("the left eigenvector candidate failed its check wᵀM = 0, wᵀf = 1.")
