@@ -285,18 +285,21 @@ def structural_verification(
             block_values.append(values)
             block_errors.append(np.full(values.size, error))
     singles = spectrum[0]
-    blocks = np.concatenate(block_values) if block_values else np.zeros(0, np.complex128)
-    lam = np.concatenate([singles, blocks])
-    errors = np.concatenate([np.full(singles.size, zero_tol), *block_errors])
+    if block_values:
+        lam = np.concatenate([singles, *block_values])
+        errors = np.concatenate([np.full(singles.size, zero_tol), *block_errors])
+    else:  # singletons only (a tree of groups under a tree of leaders)
+        lam, errors = singles, np.full(singles.size, zero_tol)
     # the formation's zero is the eigenvalue nearest 0; it must be 0 within its bound, and
     # every other one stable beyond its own bound
-    k0 = int(np.argmin(np.abs(lam))) if lam.size else -1
-    zero_found = k0 >= 0 and bool(np.abs(lam[k0]) <= errors[k0])
+    lam_abs = np.abs(lam)
+    k0 = int(np.argmin(lam_abs)) if lam.size else -1
+    zero_found = k0 >= 0 and bool(lam_abs[k0] <= errors[k0])
     rest = np.ones(lam.size, dtype=bool)
     if zero_found:
         rest[k0] = False
     others, other_errors = lam[rest], errors[rest]
-    extra_zeros = int(np.count_nonzero(np.abs(others) <= zero_tol)) if zero_found else 0
+    extra_zeros = int(np.count_nonzero(lam_abs[rest] <= zero_tol)) if zero_found else 0
     uncertain = (others.real >= -other_errors) & (others.real < -zero_tol)
     margin = float(-others.real.max()) if others.size else float("inf")
     simple_zero = zero_found and extra_zeros == 0

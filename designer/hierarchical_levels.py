@@ -245,8 +245,9 @@ def _structured_followers(
     q = np.arange(n, dtype=np.int64) - group_start  # local index of each position
     leaders = members[starts[:-1]]
     if local == "star":
-        followers = members[q > 0]
-        lead = members[group_start[q > 0]]
+        is_follower = q > 0
+        followers = members[is_follower]
+        lead = members[group_start[is_follower]]
         lam = np.full(followers.size, -local_margin, dtype=np.complex128)
         rows = np.concatenate([followers, followers])
         cols = np.concatenate([followers, lead])
