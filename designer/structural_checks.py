@@ -186,7 +186,7 @@ def _csr_of(values: np.ndarray, pattern: np.ndarray) -> sp.csr_array:
     """The canonical CSR array storing ``values`` on ``pattern`` (row-major, zeros kept)."""
     n_rows, n_cols = values.shape
     indptr = np.zeros(n_rows + 1, dtype=np.int32)
-    np.cumsum(pattern.sum(axis=1), out=indptr[1:])  # nonzeros per row (a boolean sum)
+    indptr[1:] = pattern.sum(axis=1).cumsum()  # nonzeros per row (a boolean sum)
     indices = pattern.nonzero()[1].astype(np.int32)  # row-major: sorted, no duplicates
     return csr_from_parts(values[pattern], indices, indptr, (n_rows, n_cols))
 
