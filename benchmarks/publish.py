@@ -66,9 +66,13 @@ SECTIONS: tuple[tuple[str, str, str], ...] = (
         "O(n) vectors (`designer/small_closed_forms.py`): the general path's numbers and "
         "checks without sparse set-up; a design that is not clean (no convergence, a note) "
         "goes to the general path.  Hierarchical designs of up to 32 agents assemble and "
-        "verify on dense arrays (the same numbers).  Not yet within 2×: `custom` (an "
-        "`assign`, itself 1.3–1.4×, plus the eigenvalue-shift bound, the left eigenvector "
-        "and the graph).",
+        "verify on dense arrays (the same numbers).  `custom` of up to 32 diagonal agents "
+        "with simple eigenvalues is computed in one pass (`designer/small_custom.py`): "
+        "`assign`'s gain, closed loop, rounding bound and residual, then the eigenvalue-shift "
+        "bound from the residual's own `M V − V J`, the left eigenvector and `M f`, with one "
+        "LU of `V` — the general path's numbers, array for array (hypothesis tests); a design "
+        "that needs the compensated closed loop, has Jordan blocks or any note goes to the "
+        "general path.",
     ),
     (
         "hierarchical",
