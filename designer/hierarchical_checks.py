@@ -29,6 +29,10 @@ ROUNDING = 0.5 * float(np.finfo(float).eps) * 1.01
 
 _EPS = float(np.finfo(float).eps)
 
+#: ``x.max()`` of a non-empty array without the method's Python-level dispatch (the same
+#: reduction: ndarray.max is np.maximum.reduce)
+_max = np.maximum.reduce
+
 #: strongly connected blocks up to this size get a dense eigen-solve in the verification
 MAX_DENSE_BLOCK = 4000
 
@@ -41,7 +45,7 @@ EXACT_RESIDUAL_LIMIT = 100_000
 
 def _left_product(M: sp.csr_array | np.ndarray, w: np.ndarray) -> np.ndarray:
     """``wᵀ M`` from the rows where ``w`` is nonzero (a leader level's few rows)."""
-    support = np.flatnonzero(w)
+    support = w.nonzero()[0]  # w is 1-D: np.flatnonzero without its ravel
     return np.asarray(M[support].T @ w[support])
 
 
@@ -167,7 +171,7 @@ def structural_verification(
     f = np.asarray(formation, dtype=np.complex128)
     messages = list(notes)
     data_abs = np.abs(_nonzeros(M))
-    M_max = float(data_abs.max()) if data_abs.size else 0.0
+    M_max = float(_max(data_abs)) if data_abs.size else 0.0
     M_norm = safe_norm(data_abs)  # canonical CSR: no duplicates
     scale = max(1.0, M_max)
     F_norm = 0.0
@@ -183,12 +187,12 @@ def structural_verification(
             F.sum_duplicates()
             F_data = F.data
         F_norm = safe_norm(F_data)
-        F_max = float(np.abs(F_data).max()) if F_data.size else 0.0
+        F_max = float(_max(np.abs(F_data))) if F_data.size else 0.0
         # the magnitude of the operands of fl(A + B F): rounding lives at eps times this
-        operands = max(float(np.abs(agents.a).max()), float(np.abs(agents.b).max()) * F_max)
+        operands = max(float(_max(np.abs(agents.a))), float(_max(np.abs(agents.b))) * F_max)
         scale = max(scale, operands)
     # M f with M and f scaled to unit size, so that nothing overflows or underflows
-    f_max = float(np.abs(f).max())
+    f_max = float(_max(np.abs(f)))
     f_unit = f / f_max if f_max > 0 else f
     safe = 1e-100 <= M_max <= 1e100  # products with a unit f can neither overflow nor vanish
     M_unit = M
@@ -245,8 +249,8 @@ def structural_verification(
     component_size = np.bincount(labels, minlength=count)
     single = component_size[labels] == 1
     spectrum = [diag[single]]
-    singleton_nodes = np.flatnonzero(single)
-    big = np.flatnonzero(component_size > 1)
+    singleton_nodes = single.nonzero()[0]  # (1-D: np.flatnonzero's result)
+    big = (component_size > 1).nonzero()[0]
     unverified = False
     # how far each computed eigenvalue may be from the exact one of M: a diagonal entry or a
     # cycle's closed form is exact up to rounding (tol·scale covers it); an eigen-solved
@@ -293,7 +297,7 @@ def structural_verification(
     # the formation's zero is the eigenvalue nearest 0; it must be 0 within its bound, and
     # every other one stable beyond its own bound
     lam_abs = np.abs(lam)
-    k0 = int(np.argmin(lam_abs)) if lam.size else -1
+    k0 = int(lam_abs.argmin()) if lam.size else -1
     zero_found = k0 >= 0 and bool(lam_abs[k0] <= errors[k0])
     rest = np.ones(lam.size, dtype=bool)
     if zero_found:
@@ -301,7 +305,7 @@ def structural_verification(
     others, other_errors = lam[rest], errors[rest]
     extra_zeros = int(np.count_nonzero(lam_abs[rest] <= zero_tol)) if zero_found else 0
     uncertain = (others.real >= -other_errors) & (others.real < -zero_tol)
-    margin = float(-others.real.max()) if others.size else float("inf")
+    margin = float(-_max(others.real)) if others.size else float("inf")
     simple_zero = zero_found and extra_zeros == 0
     holds = formation_residual + f_spread <= tol
     converges = bool(
@@ -361,7 +365,7 @@ def structural_verification(
                 w[r] = 1.0 / f[r]
     if w is not None:
         w = np.asarray(w, dtype=np.complex128)
-        w_max = float(np.abs(w).max()) if w.size else 0.0
+        w_max = float(_max(np.abs(w))) if w.size else 0.0
         ok = w.shape == (n,) and w_max > 0 and np.isfinite(w_max)
         if ok:
             w_unit = w / w_max
