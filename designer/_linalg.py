@@ -24,6 +24,7 @@ __all__ = [
     "SMALL_SOLVE_N",
     "input_qr",
     "csr_from_parts",
+    "matmul",
 ]
 
 #: cond(V) above this is an error (docs/theory.md §2).
@@ -45,11 +46,17 @@ _PLAIN_NORM_RANGE = (1e-140, 1e140)
 def safe_norm(x: Any) -> float:
     """2-norm of a vector (Frobenius of a matrix or of sparse data) without overflow or underflow.
 
-    ``np.linalg.norm`` squares the entries: above about 1e154 that overflows (a
-    ``RuntimeWarning``, an error under ``-W error``) and below about 1e-154 the
-    squares vanish, so a matrix of tiny entries would get the norm 0.  The
-    plain norm is used when its value is safely inside the range; otherwise
-    the data are scaled by their largest magnitude first.  O(size).
+    A plain sum of squares overflows above about 1e154 (a ``RuntimeWarning``, an
+    error under ``-W error``) and below about 1e-154 the squares vanish, so a
+    matrix of tiny entries would get the norm 0.  The plain norm is used when
+    its value is safely inside the range; otherwise the data are scaled by
+    their largest magnitude first.  O(size).
+
+    The sum of squares is ``numpy.einsum``'s loop, not ``numpy.dot`` (what
+    ``numpy.linalg.norm`` calls): ``dot`` hands a long vector to the BLAS
+    thread pool, and waking it costs more than the sum — 8 ms against 1 ms for
+    a million complex entries on a loaded 2-core machine — and leaves numpy's
+    pool spinning beside scipy's during the LU that follows (see :func:`matmul`).
     """
     data = np.asarray(x if type(x) is np.ndarray else x.data if sp.issparse(x) else x)
     data = data.reshape(-1)
@@ -61,7 +68,7 @@ def safe_norm(x: Any) -> float:
         # by a subnormal peak cannot overflow, complex division (through 1/peak) does (found
         # by fuzzing the service with margin = 5e-324)
         data = np.ascontiguousarray(data).view(f"f{data.itemsize // 2}")
-    elif kind != "f":
+    if data.dtype != np.float64:
         data = data.astype(np.float64)
     if data.size <= _HYPOT_MAX:
         # math.hypot scales internally and sums with compensation (correctly rounded in all
@@ -73,8 +80,8 @@ def safe_norm(x: Any) -> float:
             return math.inf
         if math.isfinite(value):
             return value
-    with np.errstate(over="ignore", under="ignore"):
-        plain = math.sqrt(float(np.dot(data, data)))  # what np.linalg.norm computes
+    with np.errstate(over="ignore", under="ignore", invalid="ignore"):
+        plain = math.sqrt(_sum_of_squares(data))
     lo, hi = _PLAIN_NORM_RANGE
     if lo < plain < hi:
         return plain
@@ -82,9 +89,14 @@ def safe_norm(x: Any) -> float:
     if peak == 0.0 or not np.isfinite(peak):
         return peak
     with np.errstate(under="ignore"):
-        scaled = float(np.linalg.norm((data / peak).ravel()))
+        scaled = math.sqrt(_sum_of_squares(data / peak))
     with np.errstate(over="ignore"):
         return peak * scaled
+
+
+def _sum_of_squares(data: np.ndarray) -> float:
+    """``Σ xᵢ²`` of a real 1-D array by ``einsum``'s loop (no BLAS thread; inf or NaN as is)."""
+    return float(np.einsum("i,i->", data, data))
 
 
 def _csr_layout() -> frozenset[str] | None:
@@ -172,8 +184,13 @@ def condition_estimate(lu: np.ndarray, norm_1: float) -> float:
 _GETRF = {"d": sla.lapack.dgetrf, "D": sla.lapack.zgetrf}
 
 
-def factor_eigenvectors(V: np.ndarray) -> tuple[tuple[np.ndarray, np.ndarray], float]:
+def factor_eigenvectors(
+    V: np.ndarray, norm_1: float | None = None
+) -> tuple[tuple[np.ndarray, np.ndarray], float]:
     """LU-factor the eigenvector matrix and estimate its condition number.
+
+    ``norm_1`` is ``‖V‖₁`` when the caller has it (the largest column sum of
+    ``|V|``); otherwise it is computed here.
 
     Raises
     ------
@@ -186,8 +203,9 @@ def factor_eigenvectors(V: np.ndarray) -> tuple[tuple[np.ndarray, np.ndarray], f
     if getrf is None:
         (getrf,) = sla.get_lapack_funcs(("getrf",), (V,))
     lu, piv, _ = getrf(V, overwrite_a=False)
-    # ‖V‖₁ as np.linalg.norm(V, 1) computes it (the largest column sum of |V|)
-    cond = condition_estimate(lu, float(np.abs(V).sum(axis=0).max(initial=0.0)))
+    if norm_1 is None:  # ‖V‖₁ as np.linalg.norm(V, 1) computes it (the largest column sum of |V|)
+        norm_1 = float(np.abs(V).sum(axis=0).max(initial=0.0))
+    cond = condition_estimate(lu, norm_1)
     if not cond <= MAX_CONDITION:
         shown = "∞ (singular)" if not np.isfinite(cond) else f"{cond:.3g}"
         raise IllConditionedError(
@@ -216,7 +234,9 @@ def divide_exactly(x: np.ndarray, scale: float) -> np.ndarray:
     return out
 
 
-def column_scales(V: np.ndarray, block_sizes: np.ndarray | None = None) -> np.ndarray:
+def column_scales(
+    V: np.ndarray, block_sizes: np.ndarray | None = None, *, magnitudes: np.ndarray | None = None
+) -> np.ndarray:
     """Powers of two ``d`` that bring every column of ``V`` to a largest magnitude in [½, 1).
 
     Eigenvectors are defined up to scale, and ``F = W V⁻¹`` does not change when
@@ -233,8 +253,12 @@ def column_scales(V: np.ndarray, block_sizes: np.ndarray | None = None) -> np.nd
     V : (n, n) ndarray
     block_sizes : (r,) ndarray of int, optional
         Jordan block sizes; one scale per block (its largest column decides).
+    magnitudes : (n, n) ndarray, optional
+        ``|V|`` when the caller has it (not computed again).
     """
-    peaks = np.abs(V).max(axis=0) if V.size else np.zeros(0)
+    if magnitudes is None:
+        magnitudes = np.abs(V)
+    peaks = magnitudes.max(axis=0) if V.size else np.zeros(0)
     if block_sizes is not None and np.any(np.asarray(block_sizes) > 1):
         sizes = np.asarray(block_sizes, dtype=np.int64)
         starts = np.concatenate(([0], np.cumsum(sizes)[:-1]))
@@ -250,6 +274,7 @@ def solve(
     factors: tuple[np.ndarray, np.ndarray] | None = None,
     *,
     trans: bool = False,
+    overwrite_rhs: bool = False,
 ) -> np.ndarray:
     """``matrix⁻¹ rhs`` (``matrix⁻ᵀ rhs`` with ``trans``), reusing ``factors`` for large n.
 
@@ -258,7 +283,9 @@ def solve(
     by ``numpy.linalg.solve`` (one ``?gesv``: the same partial-pivoting LU, done
     again) — cheaper than waking OpenBLAS's threads for ``?getrs``; above, by
     ``scipy.linalg.lu_solve`` on the given factors.  The matrix must be
-    non-singular (callers have checked its condition).
+    non-singular (callers have checked its condition).  ``overwrite_rhs`` lets
+    the large-n solve write the solution over ``rhs`` (when it is a
+    Fortran-ordered array of the right type), saving a copy of it.
 
     Notes
     -----
@@ -266,7 +293,48 @@ def solve(
     """
     if factors is None or matrix.shape[0] <= SMALL_SOLVE_N:
         return np.linalg.solve(matrix.T if trans else matrix, rhs)
-    return sla.lu_solve(factors, rhs, trans=1 if trans else 0, check_finite=False)
+    return sla.lu_solve(
+        factors, rhs, trans=1 if trans else 0, overwrite_b=overwrite_rhs, check_finite=False
+    )
+
+
+#: from this many multiply-adds (about a 64³ product) :func:`matmul` calls scipy's BLAS
+_SCIPY_GEMM_MIN = 1 << 18
+
+
+def matmul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``a @ b`` of 2-D arrays, on scipy's BLAS when large, a real ``a`` times a complex ``b`` real.
+
+    numpy and scipy each bundle an OpenBLAS with its own thread pool, and a pool's
+    threads spin for a while after each call: a numpy product next to scipy's LU
+    and triangular solves makes the two pools fight for the cores (on a loaded
+    2-core machine the pair ran about twice as slow as either alone).  Large
+    products go to scipy's BLAS, the pool of :func:`factor_eigenvectors` and
+    :func:`solve`; below about a 64³ product OpenBLAS uses one thread and numpy's
+    lighter call is kept.  For a real ``a`` and a complex ``b`` numpy casts ``a``
+    to complex (a copy and four real products per complex one); here ``b`` is
+    viewed as real (real and imaginary parts interleaved) and multiplied by ``a``
+    in one real product, half the work.  Products that overflow give inf, without
+    a warning.
+    """
+    a_complex, b_complex = np.iscomplexobj(a), np.iscomplexobj(b)
+    if a.shape[0] * a.shape[1] * b.shape[1] < _SCIPY_GEMM_MIN:
+        if a_complex or not b_complex:
+            return a @ b
+        with np.errstate(over="ignore", invalid="ignore"):
+            parts = a @ np.ascontiguousarray(b).view(np.float64)
+        return parts.view(np.complex128)
+    # C-ordered operands are the transposes of Fortran-ordered ones: C = a b as Cᵀ = bᵀ aᵀ,
+    # no copy of either (the result comes back Fortran-ordered, i.e. C-ordered C)
+    if not a_complex and b_complex:
+        bf = np.ascontiguousarray(b, dtype=np.complex128).view(np.float64)
+        out = sla.blas.dgemm(1.0, bf.T, np.ascontiguousarray(a, dtype=np.float64).T).T
+        return np.ascontiguousarray(out).view(np.complex128)
+    complex_ = a_complex or b_complex
+    gemm = sla.blas.zgemm if complex_ else sla.blas.dgemm
+    dtype = np.dtype(np.complex128 if complex_ else np.float64)
+    a_t = np.ascontiguousarray(a, dtype=dtype).T
+    return gemm(1.0, np.ascontiguousarray(b, dtype=dtype).T, a_t).T
 
 
 def solve_triangular(R: np.ndarray, rhs: np.ndarray) -> np.ndarray:

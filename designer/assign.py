@@ -34,6 +34,7 @@ from ._linalg import (
     divide_exactly,
     factor_eigenvectors,
     input_qr,
+    matmul,
     power_of_two_scale,
     safe_norm,
     solve,
@@ -336,7 +337,12 @@ RESIDUAL_PROBES = 8
 
 
 def _relative_residual(
-    M: np.ndarray, V: np.ndarray, lam: np.ndarray, sizes: np.ndarray, rounding: float
+    M: np.ndarray,
+    V: np.ndarray,
+    lam: np.ndarray,
+    sizes: np.ndarray,
+    rounding: float,
+    M_norm: float | None = None,
 ) -> tuple[float, str]:
     """``(‖M V − V J‖_F + ρ ‖V‖_F) / ((‖M‖_F + max|λ|) ‖V‖_F)`` on the returned closed loop.
 
@@ -352,11 +358,17 @@ def _relative_residual(
     complex Gaussian probes ``x`` (``E‖R x‖² = ‖R‖_F²``), O(n²) instead of an
     O(n³) product.  With 8 probes the estimate is below a tenth of the true
     value with probability < 1e-15 (a χ² variable with 16 degrees of freedom).
+    ``M_norm`` is ``‖M‖_F`` when the caller has it.
     """
     n = V.shape[0]
+    if M_norm is None:
+        M_norm = safe_norm(M)
+    lam_peak = _peak(lam)
     # M and V J scaled by one power of two inside the products (restored exactly
-    # afterwards) when they are near the ends of the floating-point range
-    peak = max(_peak(M), _peak(lam))
+    # afterwards) when they are near the ends of the floating-point range; the largest
+    # |Mᵢⱼ| lies in [‖M‖_F / n, ‖M‖_F], so M's entries are read only near those ends
+    inside = 1e-100 < max(M_norm / n, lam_peak) and max(M_norm, lam_peak) < 1e100
+    peak = 1.0 if inside else max(_peak(M), lam_peak)
     s = 1.0 if 1e-100 < peak < 1e100 else power_of_two_scale(np.array([peak]))
     Ms = M if s == 1.0 else divide_exactly(M, s)
     # by parts: numpy's complex division by a subnormal s overflows (through 1/s)
@@ -367,7 +379,7 @@ def _relative_residual(
             if s != 1.0:  # the chain's ones scale too
                 mask = chain_mask(sizes)
                 VJ[:, mask] -= V[:, np.flatnonzero(mask) - 1] * (1.0 - 1.0 / s)
-            norm, method = safe_norm(Ms @ V - VJ) * s, "exact"
+            norm, method = safe_norm(matmul(Ms, V) - VJ) * s, "exact"
         else:
             rng = np.random.default_rng(0x5EED)
             k = RESIDUAL_PROBES
@@ -376,7 +388,8 @@ def _relative_residual(
             JX = lam_s[:, None] * X
             chain = np.flatnonzero(chain_mask(sizes))
             JX[chain - 1] += X[chain] / s
-            norm = safe_norm(Ms @ (V @ X) - V @ JX) * s / float(np.sqrt(k))
+            VX = matmul(V, np.concatenate([X, JX], axis=1))  # V X and V (J X): one pass over V
+            norm = safe_norm(matmul(Ms, VX[:, :k]) - VX[:, k:]) * s / float(np.sqrt(k))
             method = f"probed ({k} random vectors)"
     if not np.isfinite(norm):
         raise InvalidInputError(
@@ -386,7 +399,7 @@ def _relative_residual(
         )
     # Python floats: a product beyond 1e308 becomes inf (residual 0 against it), no warning
     V_norm = safe_norm(V)
-    denom = (safe_norm(M) + _peak(lam)) * V_norm
+    denom = (M_norm + lam_peak) * V_norm
     numerator = norm + rounding * V_norm
     return (numerator / denom if denom > 0 else numerator), method
 
@@ -396,9 +409,17 @@ CANCELLATION_SHARE = 64.0
 
 
 def _closed_loop(
-    A: np.ndarray, B: np.ndarray, F: np.ndarray, diag_A: bool, diag_B: bool, lam: np.ndarray
-) -> tuple[np.ndarray, float]:
-    """``M = A + B F`` and a bound on ``‖(A + B F) − M‖_F`` (exact arithmetic on the left).
+    A: np.ndarray,
+    B: np.ndarray,
+    F: np.ndarray,
+    diag_A: bool,
+    diag_B: bool,
+    lam: np.ndarray,
+    norms: tuple[float, float],
+) -> tuple[np.ndarray, float, float]:
+    """``M = A + B F``, a bound on ``‖(A + B F) − M‖_F`` (exact arithmetic on the left), ``‖M‖_F``.
+
+    ``norms`` are ``(‖A‖_F, ‖B‖_F)``.
 
     ``fl(A + B F)`` is within ``γₘ₊₁ (‖A‖_F + ‖B‖_F ‖F‖_F)`` (Higham §3.5).  When
     that is not negligible next to ``‖M‖_F + max|λ|`` — the gain cancels a large
@@ -411,7 +432,7 @@ def _closed_loop(
             M = np.diag(B)[:, None] * F
             M[np.diag_indices(n)] += np.diag(A)
         else:
-            M = A + (np.diag(B)[:, None] * F if diag_B else B @ F)
+            M = A + (np.diag(B)[:, None] * F if diag_B else matmul(B, F))
     _require_finite(
         M,
         lambda: (
@@ -419,17 +440,19 @@ def _closed_loop(
         ),
     )
     terms = 1 if diag_B else m
-    size = safe_norm(A) + safe_norm(B) * safe_norm(F)  # ≥ ‖ |A| + |B| |F| ‖_F
+    A_norm, B_norm = norms
+    size = A_norm + B_norm * safe_norm(F)  # ≥ ‖ |A| + |B| |F| ‖_F
     # complex entries: each real part is a sum of twice as many products
     g = gamma(2 * terms + 1 if np.iscomplexobj(M) else terms + 1)
     bound = g * size
-    scale = safe_norm(M) + _peak(lam)
-    if bound <= CANCELLATION_SHARE * np.finfo(float).eps * scale:
-        return M, bound
+    M_norm = safe_norm(M)
+    if bound <= CANCELLATION_SHARE * np.finfo(float).eps * (M_norm + _peak(lam)):
+        return M, bound, M_norm
     accurate = accurate_closed_loop(A, B, F, diag_A=diag_A, diag_B=diag_B)
     if accurate is None or not np.isfinite(accurate).all():
-        return M, bound
-    return accurate, ROUNDING_UNIT * safe_norm(accurate) + g * g * size
+        return M, bound, M_norm
+    accurate_norm = safe_norm(accurate)
+    return accurate, ROUNDING_UNIT * accurate_norm + g * g * size, accurate_norm
 
 
 def _missed_note(residual: float, rounding: float, M: np.ndarray, lam: np.ndarray) -> str:
@@ -529,23 +552,29 @@ def assign(
     (3,)
     """
     tol = as_tolerance(tol)
-    A_, B_, lam, V, sizes = _validate_inputs(A, B, eigenvalues, eigenvectors, block_sizes, tol)
+    A_, B_, lam, V_user, sizes = _validate_inputs(A, B, eigenvalues, eigenvectors, block_sizes, tol)
     n, m = B_.shape
-    V = np.array(V, dtype=np.complex128)  # a private copy: projection edits columns
     diag_A = is_diagonal(A_)
     diag_B = m == n and is_diagonal(B_)
+    # the Frobenius norms, once (from the diagonals when A or B is diagonal)
+    A_norm = safe_norm(np.diagonal(A_) if diag_A else A_)
+    B_norm = safe_norm(np.diagonal(B_) if diag_B else B_)
 
     def a_times(X: np.ndarray) -> np.ndarray:
-        return np.diag(A_)[:, None] * X if diag_A else A_ @ X
+        return np.diag(A_)[:, None] * X if diag_A else matmul(A_, X)
 
     # Eigenvectors are defined up to scale: work with each Jordan block's columns scaled
     # by a power of two to unit magnitude (exact), so that cond(V), the achievability
     # test and the residual do not depend on how the caller scaled them (a formation
     # vector of size 1e150 next to unit vectors is not an ill-conditioned V), and the
     # products below stay inside the floating-point range.  F = W V⁻¹ is unchanged.
-    d = column_scales(V, sizes)
-    V_user = V
-    V = V * d[np.newaxis, :]
+    # V is a private complex copy (projection edits its columns); |V| gives the scales
+    # and ‖V‖₁ (for the condition estimate: scaling by powers of two commutes with the sums)
+    magnitudes = np.abs(V_user)
+    d = column_scales(V_user, sizes, magnitudes=magnitudes)
+    column_sums = magnitudes.sum(axis=0)
+    del magnitudes
+    V = np.multiply(V_user, d[np.newaxis, :], dtype=np.complex128)
 
     # target of B W: T = V J − A V
     with np.errstate(over="ignore", invalid="ignore"):
@@ -586,13 +615,12 @@ def assign(
             # columns scaled to unit magnitude first: the norms below cannot overflow
             s = column_scales(X)
             Xs = X * s[np.newaxis, :]
-            coeffs = Q.conj().T @ Xs
-            miss = np.linalg.norm(Xs - Q @ coeffs, axis=0) / s
+            coeffs = matmul(Q.conj().T, Xs)
+            miss = np.linalg.norm(Xs - matmul(Q, coeffs), axis=0) / s
             with np.errstate(over="ignore", invalid="ignore"):
                 W = solve_triangular(R, coeffs / s[np.newaxis, :])
             return W[inv_perm], miss
 
-    A_norm = safe_norm(A_)
     mask = chain_mask(sizes)
 
     def column_scale(j: int) -> float:
@@ -648,20 +676,21 @@ def assign(
         ),
     )
 
-    (lu, piv), condition = factor_eigenvectors(V)
-    # F = W V⁻¹  ⇔  Vᵀ Fᵀ = Wᵀ
+    norm_1 = None if projected else float(np.max(column_sums * d))  # ‖V‖₁ of the scaled V
+    (lu, piv), condition = factor_eigenvectors(V, norm_1)
+    # F = W V⁻¹  ⇔  Vᵀ Fᵀ = Wᵀ (solved over W, a temporary: its peak is recomputed for a message)
     with np.errstate(over="ignore", invalid="ignore"):
-        F = solve(V, W.T, (lu, piv), trans=True).T
+        F = solve(V, W.T, (lu, piv), trans=True, overwrite_rhs=True).T
     _require_finite(
         F,
         lambda: (
             "the gain F = W V⁻¹ overflows double precision (‖W‖_max ≈ "
-            f"{_peak(W):.3g}, cond(V) ≈ {condition:.3g}); rescale the inputs or the states, or "
-            "choose better conditioned eigenvectors."
+            f"{_peak(solve_b(T)[0]):.3g}, cond(V) ≈ {condition:.3g}); rescale the inputs or the "
+            "states, or choose better conditioned eigenvectors."
         ),
     )
 
-    M, rounding = _closed_loop(A_, B_, F, diag_A, diag_B, lam)
+    M, rounding, M_norm = _closed_loop(A_, B_, F, diag_A, diag_B, lam, (A_norm, B_norm))
 
     # a real gain when the data are real, the eigenstructure self-conjugate, and dropping
     # Im F moves the closed loop by rounding only: |B Im F| (bounded row by row, O(nm + n²))
@@ -676,13 +705,16 @@ def assign(
             row_imag = np.abs(F.imag).max(axis=1) if F.size else np.zeros(m)
             with np.errstate(over="ignore", invalid="ignore"):
                 moved = np.abs(np.diag(B_)) * row_imag if diag_B else np.abs(B_) @ row_imag
-            peak = float(np.abs(M).max()) if M.size else 0.0
-            if float(moved.max(initial=0.0)) <= np.sqrt(np.finfo(float).eps) * max(1.0, peak):
+            largest = float(moved.max(initial=0.0))
+            limit = np.sqrt(np.finfo(float).eps)
+            # max |Mᵢⱼ| ≤ ‖M‖_F: when even that bound says no, M's entries are not read
+            if largest <= limit * max(1.0, M_norm) and largest <= limit * max(1.0, _peak(M)):
                 F = np.ascontiguousarray(F.real)
                 M = np.ascontiguousarray(M.real)  # A, B real: the real part is A + B Re F
+                M_norm = safe_norm(M)
                 is_real = True
 
-    residual, residual_method = _relative_residual(M, V, lam, sizes, rounding)
+    residual, residual_method = _relative_residual(M, V, lam, sizes, rounding, M_norm)
     notes = [_missed_note(residual, rounding, M, lam)] if residual > tol else []
 
     # the caller's eigenvectors, with the projected columns replaced (back in their scale)
@@ -696,7 +728,7 @@ def assign(
         closed_loop=M,
         eigenvalues=lam,
         eigenvectors=eigenvectors,
-        block_sizes=tuple(int(s) for s in sizes),
+        block_sizes=tuple(sizes.tolist()),
         residual=residual,
         residual_method=residual_method,
         condition=condition,

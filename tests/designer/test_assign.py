@@ -20,6 +20,7 @@ from designer import (
     is_controllable,
     predict_edges,
 )
+from designer._linalg import column_scales
 from designer.jordan import jordan_matrix
 from tests import paper_data as P
 
@@ -408,6 +409,58 @@ def test_graph_is_built_only_when_asked():
     M = result.closed_loop
     expected = {(j, i) for i in range(3) for j in range(3) if i != j and M[i, j] != 0}
     assert set(graph.edges) == expected
+
+
+def _conjugate_structure(rng, n):
+    """A self-conjugate eigenstructure: pairs λ, λ̄ with v, v̄, and real eigenvalues."""
+    eig, cols = [], []
+    while len(eig) < n:
+        if n - len(eig) >= 2:
+            lam = complex(-rng.random() - 0.1, rng.random() + 0.1)
+            v = rng.normal(size=n) + 1j * rng.normal(size=n)
+            eig += [lam, lam.conjugate()]
+            cols += [v, v.conj()]
+        else:
+            eig.append(-rng.random())
+            cols.append(rng.normal(size=n))
+    return np.array(eig), np.column_stack(cols)
+
+
+@pytest.mark.parametrize("probed", [False, True])
+@pytest.mark.parametrize("kind", ["dense", "diagonal", "complex"])
+def test_large_products_verify_independently(kind, probed, monkeypatch):
+    """n = 96: the products of assign and of its residual are large enough for scipy's BLAS
+    (designer._linalg.matmul), a real closed loop times complex eigenvectors among them;
+    the gain, the closed loop and the residual are recomputed here with numpy."""
+    module = importlib.import_module("designer.assign")
+    if probed:
+        monkeypatch.setattr(module, "EXACT_RESIDUAL_MAX_N", 0)
+    n = 96
+    rng = np.random.default_rng(96)
+    if kind == "dense":
+        A, B = rng.normal(size=(n, n)), rng.normal(size=(n, n))
+    else:
+        A, B = np.diag(rng.normal(size=n)), np.diag(rng.uniform(0.5, 2.0, n))
+    if kind == "complex":
+        eig = -np.linspace(1, 3, n)
+        V = rng.normal(size=(n, n)) + 1j * rng.normal(size=(n, n))
+    else:
+        eig, V = _conjugate_structure(rng, n)
+    result = assign(A, B, eig, V)
+    assert result.is_real == (kind != "complex")
+    assert result.residual_method == ("probed (8 random vectors)" if probed else "exact")
+    M = _check(result, A, B, eig, V)
+    # the claimed residual against numpy's, on the returned closed loop and unit-peak columns
+    Vs = V / np.abs(V).max(axis=0)
+    true = np.linalg.norm(result.closed_loop @ Vs - Vs * eig) / (
+        (np.linalg.norm(result.closed_loop) + np.abs(eig).max()) * np.linalg.norm(Vs)
+    )
+    assert true <= 4 * result.residual + 64 * n * np.finfo(float).eps
+    # cond(V) of the power-of-two column scaling: LAPACK's estimate is a lower bound, close
+    Vd = V * column_scales(V)[None, :]
+    exact_condition = np.linalg.cond(Vd, 1)
+    assert exact_condition / 10 <= result.condition <= exact_condition * (1 + 1e-9)
+    assert np.abs(result.closed_loop - M).max() <= 1e-12 * np.abs(M).max()
 
 
 def test_real_gain_when_a_conjugate_pair_differs_by_rounding_in_its_real_part():
