@@ -578,7 +578,8 @@ def assign(
 
     # target of B W: T = V J − A V
     with np.errstate(over="ignore", invalid="ignore"):
-        T = times_jordan(V, lam, sizes) - a_times(V)
+        T = times_jordan(V, lam, sizes)
+        T -= a_times(V)  # in place: one n × n temporary fewer
     _require_finite(
         T,
         lambda: (
