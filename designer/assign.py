@@ -41,7 +41,7 @@ from ._linalg import (
     solve_triangular,
 )
 from .errors import InvalidInputError, NotAchievableError
-from .graph import DEFAULT_TOL, Graph, graph_of
+from .graph import DEFAULT_TOL, Graph, checked_graph
 from .jordan import chain_mask, jordan_matrix, times_jordan
 
 __all__ = ["Assignment", "ProjectedColumn", "assign", "is_controllable", "achievable_basis"]
@@ -125,10 +125,10 @@ class Assignment:
     def graph(self) -> Graph:
         """Communication graph of the closed loop (and the gain's pattern).
 
-        Built on first use (O(n²) for a dense closed loop: a quarter of a dense
-        assignment's time at n = 1000, for a graph that is not always wanted).
+        Built on first use (O(n²) for a dense closed loop, for a graph that is not
+        always wanted), without checking the arrays again (they are the designer's own).
         """
-        return graph_of(self.closed_loop, self.gain, tol=self.tolerance)
+        return checked_graph(self.closed_loop, self.gain, self.tolerance)
 
     @property
     def n(self) -> int:

@@ -201,8 +201,16 @@ def _off_diagonal_pattern(
         mask = magnitude > thr
         width = mask.shape[1]
         mask.flat[: width * width : width + 1] = False  # the diagonal, as np.fill_diagonal
-        rows, cols = mask.nonzero()
-        vals = dense[rows, cols]
+        n_rows = mask.shape[0]
+        if n_rows == width > SMALL_GRAPH_N and np.count_nonzero(mask) == n_rows * (n_rows - 1):
+            # every off-diagonal entry (a dense closed loop or gain): the pattern by arithmetic,
+            # cheaper than np.nonzero's scan — row i lists the columns 0 … n − 1 except i
+            rows = np.repeat(np.arange(n_rows, dtype=np.int64), n_rows - 1)
+            cols = np.tile(np.arange(n_rows - 1, dtype=np.int64), n_rows)
+            cols += cols >= rows
+        else:
+            rows, cols = mask.nonzero()
+        vals = dense[mask]  # row-major, as nonzero lists them
     return (
         rows.astype(np.int64, copy=False),
         cols.astype(np.int64, copy=False),
@@ -385,7 +393,13 @@ def checked_graph(
     n = int(closed_loop.shape[0])
     rows, cols, vals = _off_diagonal_pattern(closed_loop, tol)
     sources, targets = cols, rows
-    components, count = _source_components(n, sources, targets)
+    if n > SMALL_GRAPH_N and sources.size == n * (n - 1):
+        # every off-diagonal entry is an edge (the pattern has no duplicates): one strongly
+        # connected component, every agent a root — a dense closed loop needs no graph search
+        components: tuple[tuple[int, ...], ...] = (tuple(range(n)),)
+        count = 1
+    else:
+        components, count = _source_components(n, sources, targets)
     roots = components[0] if len(components) == 1 else ()
     kind = _kind(n, sources, targets, roots)
     comm_s = comm_t = np.zeros(0, dtype=np.int64)

@@ -201,3 +201,30 @@ def test_is_k_rooted_beyond_the_listed_components():
     assert not g.is_k_rooted(range(n))  # 1 is entered by an edge
     assert not g.is_k_rooted(others[:-1])  # a source component left out
     assert not g.is_k_rooted([*others[:-1], n])  # no node n
+
+
+@pytest.mark.parametrize("zeros", [0, 1, 5])
+@pytest.mark.parametrize("complex_", [False, True])
+def test_dense_complete_pattern_equals_the_sparse_reading(zeros, complex_):
+    """A dense closed loop with every off-diagonal entry nonzero (its pattern built by
+    arithmetic, its components without a graph search) reads as the same graph as its
+    sparse copy (the COO path and csgraph), and as one with a few entries zeroed."""
+    n = 40  # above SMALL_GRAPH_N: the large-graph paths
+    rng = np.random.default_rng(zeros + 10 * complex_)
+    M = rng.normal(size=(n, n)) + (1j * rng.normal(size=(n, n)) if complex_ else 0)
+    F = rng.normal(size=(n, n))
+    for _ in range(zeros):
+        i, j = rng.integers(0, n, 2)
+        M[i, j] = 0.0 if i != j else M[i, j]
+        F[j, i] = 0.0
+    dense, sparse = graph_of(M, F), graph_of(sp.csr_array(M), sp.csr_array(F))
+    assert np.array_equal(dense.sources, sparse.sources)
+    assert np.array_equal(dense.targets, sparse.targets)
+    assert np.array_equal(dense.weights, sparse.weights)
+    assert dense.sources.dtype == dense.targets.dtype == np.int64
+    assert dense.roots == sparse.roots and dense.kind == sparse.kind == "general"
+    assert dense.source_components == sparse.source_components
+    assert dense.communication_edges == sparse.communication_edges
+    assert set(dense.edges) == {(j, i) for i in range(n) for j in range(n) if i != j and M[i, j]}
+    if zeros == 0:
+        assert dense.roots == tuple(range(n))
