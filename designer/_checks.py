@@ -23,7 +23,31 @@ __all__ = [
     "as_tolerance",
     "as_positive",
     "as_eigenvalue",
+    "all_finite",
 ]
+
+#: from this many entries :func:`all_finite` tries one sum before a boolean array
+_SUM_CHECK_MIN = 4096
+
+
+def all_finite(x: np.ndarray) -> bool:
+    """``np.isfinite(x).all()`` of a float or complex array, cheaper when it is large.
+
+    A sum that contains inf or NaN is inf or NaN (no finite value cancels them),
+    so a finite sum of all entries proves them finite without a boolean copy of
+    the array; a sum that overflows from finite entries only falls back to the
+    entrywise test.  The sum is ``einsum``'s loop (no BLAS, no warning).
+    """
+    if x.size >= _SUM_CHECK_MIN and (x.flags.c_contiguous or x.flags.f_contiguous):
+        flat = x.ravel(order="K")  # a view of a contiguous array
+        if flat.dtype.kind == "c":
+            flat = flat.view(f"f{flat.dtype.itemsize // 2}")
+        if flat.dtype.kind == "f":
+            with np.errstate(over="ignore", invalid="ignore"):
+                total = np.einsum("i->", flat)
+            if np.isfinite(total):
+                return True
+    return bool(np.isfinite(x).all())
 
 
 def is_sparse(x: Any) -> bool:
@@ -61,7 +85,7 @@ def _as_array(name: str, value: Any) -> np.ndarray:
         arr = arr.astype(np.complex128, copy=False)
     else:
         arr = arr.astype(np.float64, copy=False)
-    if arr.size and not np.isfinite(arr).all():
+    if arr.size and not all_finite(arr):
         bad = np.argwhere(~np.isfinite(arr))[0]
         raise InvalidInputError(
             f"{name} contains a non-finite value (NaN or inf) at index "

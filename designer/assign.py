@@ -22,6 +22,7 @@ import scipy.linalg as sla
 
 from ._accurate import ROUNDING_UNIT, accurate_closed_loop, gamma
 from ._checks import (
+    all_finite,
     as_block_sizes,
     as_eigenvalue,
     as_matrix,
@@ -576,10 +577,23 @@ def assign(
     del magnitudes
     V = np.multiply(V_user, d[np.newaxis, :], dtype=np.complex128)
 
-    # target of B W: T = V J − A V
-    with np.errstate(over="ignore", invalid="ignore"):
-        T = times_jordan(V, lam, sizes)
-        T -= a_times(V)  # in place: one n × n temporary fewer
+    mask = chain_mask(sizes)
+
+    def target() -> np.ndarray:
+        """The target of ``B W``: ``T = V J − A V`` (diagonal ``A``: ``(λⱼ − aᵢ) vᵢⱼ``)."""
+        with np.errstate(over="ignore", invalid="ignore"):
+            if diag_A:  # one n × n array, one product per entry
+                T = lam[np.newaxis, :] - np.diag(A_)[:, np.newaxis]
+                T *= V
+                if mask.any():
+                    chain = np.flatnonzero(mask)
+                    T[:, chain] += V[:, chain - 1]
+            else:
+                T = times_jordan(V, lam, sizes)
+                T -= matmul(A_, V)
+        return T
+
+    T = target()
     _require_finite(
         T,
         lambda: (
@@ -622,8 +636,6 @@ def assign(
                 W = solve_triangular(R, coeffs / s[np.newaxis, :])
             return W[inv_perm], miss
 
-    mask = chain_mask(sizes)
-
     def column_scale(j: int) -> float:
         prev = safe_norm(V[:, j - 1]) if mask[j] else 0.0
         return float((A_norm + abs(lam[j])) * safe_norm(V[:, j]) + prev) or 1.0
@@ -634,7 +646,11 @@ def assign(
             [float(miss[k]) / column_scale(j) if miss[k] else 0.0 for k, j in enumerate(columns)]
         )
 
-    W, miss = solve_b(T)
+    if diag_B:  # B is invertible: nothing to project, T is not needed again (W over it)
+        with np.errstate(over="ignore", invalid="ignore"):
+            W, miss = np.divide(T, b[:, None], out=T), np.zeros(n)
+    else:
+        W, miss = solve_b(T)
     rel_miss = relative_miss(miss, range(n)) if np.any(miss) else np.zeros(n)
     failing = np.flatnonzero(rel_miss > tol)
     projected: list[ProjectedColumn] = []
@@ -686,8 +702,8 @@ def assign(
         F,
         lambda: (
             "the gain F = W V⁻¹ overflows double precision (‖W‖_max ≈ "
-            f"{_peak(solve_b(T)[0]):.3g}, cond(V) ≈ {condition:.3g}); rescale the inputs or the "
-            "states, or choose better conditioned eigenvectors."
+            f"{_peak(solve_b(target())[0]):.3g}, cond(V) ≈ {condition:.3g}); rescale the inputs "
+            "or the states, or choose better conditioned eigenvectors."
         ),
     )
 
@@ -755,5 +771,5 @@ def _require_finite(X: np.ndarray, message: Callable[[], str]) -> None:
 
     ``message`` is called only then (it may compute the magnitudes it quotes).
     """
-    if not np.isfinite(X).all():
+    if not all_finite(X):
         raise InvalidInputError(message(), quantity="overflow")

@@ -1,4 +1,4 @@
-"""designer._linalg: the overflow-safe norm and the product helper, at every scale."""
+"""designer._linalg and _checks: the overflow-safe norm, the product, the finiteness test."""
 
 from __future__ import annotations
 
@@ -10,6 +10,7 @@ import scipy.sparse as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from designer._checks import all_finite
 from designer._linalg import matmul, safe_norm
 
 
@@ -117,3 +118,34 @@ def test_matmul_overflow_gives_inf_without_a_warning():
     b = np.full((100, 100), 1e300) * (1 + 1j)
     assert not np.isfinite(matmul(a, b)).any()
     assert not np.isfinite(matmul(a, a)).any()
+
+
+@pytest.mark.parametrize("size", [10, 5000, 200_000])
+@pytest.mark.parametrize("order", ["C", "F", "strided"])
+@pytest.mark.parametrize("kind", ["real", "complex", "complex64"])
+def test_all_finite_is_the_entrywise_test(size, order, kind):
+    """The sum shortcut never says finite for inf or NaN, and never refuses finite data
+    whose sum overflows (1e308 entries)."""
+    rng = np.random.default_rng(size)
+    x = rng.normal(size=(2, size))
+    if kind != "real":
+        x = x + 1j * rng.normal(size=(2, size))
+    if kind == "complex64":
+        x = x.astype(np.complex64)
+    x = np.asfortranarray(x) if order == "F" else x[:, ::2] if order == "strided" else x
+    assert all_finite(x)
+    huge = np.full_like(x, 1e308 if kind != "complex64" else 3e38)
+    assert all_finite(huge)  # the sum overflows, the entries are finite
+    for bad in (np.inf, -np.inf, np.nan, complex(0, np.inf), complex(np.nan, 0)):
+        if kind == "real" and isinstance(bad, complex):
+            continue
+        y = x.copy(order="K")
+        y[1, y.shape[1] // 2] = bad
+        assert not all_finite(y)
+        h = huge.copy(order="K")
+        h[0, 0] = bad  # beside entries whose sum overflows
+        assert not all_finite(h)
+    # +inf and −inf that would cancel in a careless check
+    z = x.copy(order="K")
+    z[0, 0], z[1, -1] = np.inf, -np.inf
+    assert not all_finite(z)
