@@ -311,19 +311,15 @@ def matmul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     2-core machine the pair ran about twice as slow as either alone).  Large
     products go to scipy's BLAS, the pool of :func:`factor_eigenvectors` and
     :func:`solve`; below about a 64³ product OpenBLAS uses one thread and numpy's
-    lighter call is kept.  For a real ``a`` and a complex ``b`` numpy casts ``a``
-    to complex (a copy and four real products per complex one); here ``b`` is
-    viewed as real (real and imaginary parts interleaved) and multiplied by ``a``
-    in one real product, half the work.  Products that overflow give inf, without
-    a warning.
+    lighter ``a @ b`` is kept (the same numbers as before this helper).  Above,
+    for a real ``a`` and a complex ``b`` (numpy would cast ``a`` to complex: a
+    copy and four real products per complex one) ``b`` is viewed as real (real
+    and imaginary parts interleaved) and multiplied by ``a`` in one real product,
+    half the work.  Large products that overflow give inf, without a warning.
     """
-    a_complex, b_complex = np.iscomplexobj(a), np.iscomplexobj(b)
     if a.shape[0] * a.shape[1] * b.shape[1] < _SCIPY_GEMM_MIN:
-        if a_complex or not b_complex:
-            return a @ b
-        with np.errstate(over="ignore", invalid="ignore"):
-            parts = a @ np.ascontiguousarray(b).view(np.float64)
-        return parts.view(np.complex128)
+        return a @ b
+    a_complex, b_complex = np.iscomplexobj(a), np.iscomplexobj(b)
     # C-ordered operands are the transposes of Fortran-ordered ones: C = a b as Cᵀ = bᵀ aᵀ,
     # no copy of either (the result comes back Fortran-ordered, i.e. C-ordered C)
     if not a_complex and b_complex:

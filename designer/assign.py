@@ -580,17 +580,10 @@ def assign(
     mask = chain_mask(sizes)
 
     def target() -> np.ndarray:
-        """The target of ``B W``: ``T = V J − A V`` (diagonal ``A``: ``(λⱼ − aᵢ) vᵢⱼ``)."""
+        """The target of ``B W``: ``T = V J − A V``."""
         with np.errstate(over="ignore", invalid="ignore"):
-            if diag_A:  # one n × n array, one product per entry
-                T = lam[np.newaxis, :] - np.diag(A_)[:, np.newaxis]
-                T *= V
-                if mask.any():
-                    chain = np.flatnonzero(mask)
-                    T[:, chain] += V[:, chain - 1]
-            else:
-                T = times_jordan(V, lam, sizes)
-                T -= matmul(A_, V)
+            T = times_jordan(V, lam, sizes)
+            T -= a_times(V)  # in place: one n × n temporary fewer
         return T
 
     T = target()
