@@ -22,6 +22,7 @@ from .docs import install_docs
 from .errors import install_handlers
 from .media import JsonBodyOnly
 from .openapi import DESCRIPTION, build_openapi
+from .routing import install_lane
 from .security import install_security
 from .settings import Settings
 from .web import install_web
@@ -111,8 +112,10 @@ def build_app(
     app.state.jobs = None
     app.state.served = served or {}
     install_handlers(app)
+    routers = tuple(routers)
     for router in routers:
         app.include_router(router)
+    install_lane(app, routers)  # the endpoint table's POSTs without the router's search
     if pages:
         install_docs(app)
         install_web(app)

@@ -28,6 +28,7 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import Response
 from fastapi.routing import APIRoute
 from pydantic import TypeAdapter, ValidationError
+from starlette.types import ASGIApp, Receive, Scope, Send
 
 from . import designs, wire
 from .body import ParsedBody, json_body, read_json_body, request_body_doc
@@ -44,6 +45,8 @@ __all__ = [
     "route",
     "kept_response",
     "EndpointRoute",
+    "EndpointLane",
+    "install_lane",
     "keep_query",
     "app_settings",
 ]
@@ -132,6 +135,48 @@ class EndpointRoute(APIRoute):
             return response
 
         return handle
+
+
+class EndpointLane:
+    """The router's entry (``Router.middleware_stack``): a ``POST`` to a path of the endpoint
+    table goes straight to its :class:`EndpointRoute`'s handler; everything else to ``app``
+    (the router's matching, as before).
+
+    FastAPI finds a route by trying the included routers in turn, twice (once to match,
+    once to hand over), and wraps the handler in two ``AsyncExitStack`` objects and its own
+    exception wrapper, for dependencies with ``yield`` — which these routes do not have:
+    together about 35 µs of a 5-agent design's CPU, a twentieth of it
+    (docs/reliability.md).  Here the path is one dictionary look-up.  What the router
+    does for such a request is kept: ``scope["route"]``, ``endpoint`` and ``path_params``
+    are set, errors propagate to the application's exception handlers (the same handlers
+    FastAPI's wrapper would call), and any other method, a trailing slash (redirected) or
+    a ``root_path`` (the router strips it) is left to the router.
+    """
+
+    def __init__(self, app: ASGIApp, routes: list[EndpointRoute]) -> None:
+        self.app = app
+        self._routes = {r.path: (r, r.get_route_handler()) for r in routes}
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] == "http" and scope["method"] == "POST" and not scope.get("root_path"):
+            found = self._routes.get(scope["path"])
+            if found is not None:
+                route, handle = found
+                scope["route"] = route
+                scope["endpoint"] = route.endpoint
+                scope["path_params"] = {}
+                response = await handle(Request(scope, receive, send))
+                await response(scope, receive, send)
+                return
+        await self.app(scope, receive, send)
+
+
+def install_lane(app: Any, routers: Any) -> None:
+    """Put an :class:`EndpointLane` in front of ``app``'s router for the endpoint-table routes
+    of ``routers`` (``APIRouter`` objects included in ``app`` as they are, without a prefix)."""
+    routes = [r for router in routers for r in router.routes if isinstance(r, EndpointRoute)]
+    if routes:
+        app.router.middleware_stack = EndpointLane(app.router.middleware_stack, routes)
 
 
 KeepQuery = Annotated[
