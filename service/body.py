@@ -293,6 +293,9 @@ class ParsedBody(Generic[ModelT]):
     settings: Settings
     #: bytes of the raw body (0 when the document did not come from a request body)
     size: int = 0
+    #: the raw body spells no ``shape`` key: neither the word nor a ``\\u`` escape that
+    #: could write it (False when not known)
+    shapeless: bool = False
 
     def validate(self) -> ModelT:
         """The request model, or FastAPI's 422 ``{"detail": [...]}`` (loc starts with "body")."""
@@ -329,7 +332,8 @@ async def read_json_body(
                 }
             ]
         ) from None
-    return ParsedBody(model, document, settings, sum(len(c) for c in raw))
+    shapeless = len(raw) == 1 and b"shape" not in raw[0] and b"\\u" not in raw[0]
+    return ParsedBody(model, document, settings, sum(len(c) for c in raw), shapeless)
 
 
 def json_body(model: type[ModelT]) -> Callable[..., Any]:

@@ -20,6 +20,7 @@ from typing import Any
 
 import matplotlib
 import numpy as np
+from pydantic import RootModel
 
 import designer
 from designer import plot
@@ -68,16 +69,25 @@ __all__ = [
 ]
 
 
+def _inner(agents: Any) -> Any:
+    """The agents model inside a ``RootModel`` wrapper (``AgentsInput``), or ``agents``.
+
+    An ``isinstance`` test, not ``getattr(agents, "root", agents)``: on a model without
+    the attribute, pydantic's ``__getattr__`` raises and catches an error (a few µs).
+    """
+    return agents.root if isinstance(agents, RootModel) else agents
+
+
 def agents_arguments(agents: Any) -> tuple[np.ndarray, np.ndarray]:
     """``(a, b)`` 1-D for diagonal agents or ``(A, B)`` matrices, as the designer takes them."""
-    inner = getattr(agents, "root", agents)
-    if hasattr(inner, "a"):
+    inner = _inner(agents)
+    if isinstance(inner, DiagonalAgents) or hasattr(inner, "a"):
         return inner.a, inner.b
     return inner.A, inner.B
 
 
 def _structured(agents: Any) -> bool:
-    return isinstance(getattr(agents, "root", agents), DiagonalAgents)
+    return isinstance(_inner(agents), DiagonalAgents)
 
 
 def _pairs(edges: Any) -> list[tuple[int, int]] | None:

@@ -121,14 +121,15 @@ class Endpoint:
         """The paper's worked examples posted to this endpoint."""
         return examples_for(self.path)
 
-    def inline_candidate(self, document: Any) -> bool:
+    def inline_candidate(self, document: Any, *, shapeless: bool = False) -> bool:
         """Whether the parsed body may be validated on the event loop (before :meth:`runs_inline`).
 
         Only rows marked ``small_inline``, and only when no array of the body
         declares a ``shape`` beyond :data:`INLINE_AGENTS`: validation densifies
-        coo matrices, and a short body can declare a large one.
+        coo matrices, and a short body can declare a large one.  ``shapeless``:
+        the raw body is known to have no ``shape`` key at all (no walk needed).
         """
-        return self.small_inline and _small_shapes(document)
+        return self.small_inline and (shapeless or _small_shapes(document))
 
     def runs_inline(self, request: Any) -> bool:
         """Whether ``request`` is small enough to answer on the event loop.

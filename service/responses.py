@@ -181,6 +181,10 @@ def _plain(value: Any, encoding: wire.Encoding) -> Any:
         return value
     if kind is float:
         return value if math.isfinite(value) else None
+    if kind is np.ndarray and value.ndim == 1:  # a design's index and node lists
+        if value.dtype.kind in "iu":
+            return wire.encode_index(value, encoding)
+        return wire.encode_complex(value, encoding)
     if dataclasses.is_dataclass(value) and not isinstance(value, type):
         return {
             f.name: _plain(getattr(value, f.name), encoding)

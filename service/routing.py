@@ -67,7 +67,7 @@ def route(endpoint: Endpoint) -> Any:
                     return offloaded
         if keep:
             return await kept_response(endpoint, body, settings)
-        small = endpoint.inline_candidate(body.document)
+        small = endpoint.inline_candidate(body.document, shapeless=body.shapeless)
         return await json_response(
             body,
             lambda model: endpoint.answer(model, settings),

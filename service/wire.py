@@ -107,6 +107,8 @@ def _describe_kind(kind: str) -> str:
 
 def _numeric(value: Any, name: str) -> np.ndarray:
     """A finite float64 array from a number, a nested list or a pre-decoded array."""
+    if _short_floats(value):
+        return np.array(value)  # what the general path makes of it, without its checks
     if isinstance(value, np.ndarray):
         arr = value
     elif isinstance(value, bool):
@@ -139,6 +141,27 @@ def _numeric(value: Any, name: str) -> np.ndarray:
 #: a flat list up to this long is checked against MAX_MAGNITUDE entry by entry: a few
 #: comparisons cost less than numpy's reductions over a handful of numbers
 _SHORT_LIST = 32
+
+
+_FLOAT = {float}
+
+
+def _short_floats(value: Any) -> bool:
+    """A flat list of 1 to ``_SHORT_LIST`` Python floats, each finite and at most
+    MAX_MAGNITUDE in modulus (the vectors of a small design, as orjson reads them).
+
+    A sum of at most 32 such numbers is finite, and any NaN or infinity makes it
+    not (so ``max``/``min``, which NaN confuses, are asked only of finite numbers):
+    a few C-level passes instead of numpy's checks and reductions.
+    """
+    return (
+        type(value) is list
+        and 0 < len(value) <= _SHORT_LIST
+        and set(map(type, value)) == _FLOAT
+        and math.isfinite(sum(value))
+        and -MAX_MAGNITUDE <= min(value)
+        and max(value) <= MAX_MAGNITUDE
+    )
 
 
 def _within_magnitude(value: Any) -> bool:
