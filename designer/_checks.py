@@ -64,7 +64,21 @@ def is_sparse(x: Any) -> bool:
 _NUMERIC_KINDS = frozenset("biufcm")
 
 
+#: dtypes an ndarray already has when the public functions' parsers would give it back as is
+_PARSED_DTYPES = (np.dtype(np.float64), np.dtype(np.complex128))
+
+
 def _as_array(name: str, value: Any) -> np.ndarray:
+    if type(value) is np.ndarray and value.dtype in _PARSED_DTYPES:
+        # already float64 or complex128 (what the conversions below give): only the
+        # finiteness check is left (the service's arrays and the designer's own come so)
+        if value.size and not np.isfinite(value).all():
+            return _checked_array(name, value)  # names the bad entry
+        return value
+    return _checked_array(name, value)
+
+
+def _checked_array(name: str, value: Any) -> np.ndarray:
     if is_sparse(value):
         # np.asarray of a sparse matrix is a 0-d object array; the functions that take
         # array_like work on dense data, so densifying silently could allocate n² memory

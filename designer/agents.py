@@ -111,8 +111,8 @@ def as_agents(a_or_A: Any, b_or_B: Any = None) -> Agents:
             "b (or B) is missing: give the agents as a pair (a, b) of 1-D arrays, a pair "
             "(A, B) of matrices, a mapping with those keys or an Agents."
         )
-    a_dim = np.ndim(a_or_A)
-    b_dim = np.ndim(b_or_B)
+    a_dim = a_or_A.ndim if type(a_or_A) is np.ndarray else np.ndim(a_or_A)
+    b_dim = b_or_B.ndim if type(b_or_B) is np.ndarray else np.ndim(b_or_B)
     if a_dim == 1 and b_dim == 1:
         a = as_vector("a", a_or_A)
         b = as_vector("b", b_or_B, length=a.size)
