@@ -230,7 +230,7 @@ class BodyDecoder:
 async def read_body(request: Request, limit: int) -> list[bytes]:
     """The raw body as received (a list of chunks), refused with 413 as soon as it is known
     to exceed ``limit`` bytes."""
-    declared = request.headers.get("content-length")
+    declared = _content_length(request.scope["headers"])
     if declared is not None and declared.isdigit() and int(declared) > limit:
         raise _too_large(int(declared), limit)
     chunks: list[bytes] = []
@@ -242,6 +242,15 @@ async def read_body(request: Request, limit: int) -> list[bytes]:
         if chunk:
             chunks.append(chunk)
     return chunks
+
+
+def _content_length(raw: list[tuple[bytes, bytes]]) -> str | None:
+    """The first ``Content-Length`` of the ASGI headers (``request.headers.get``, without
+    building a ``Headers`` object)."""
+    for name, value in raw:
+        if name == b"content-length":
+            return value.decode("latin-1")
+    return None
 
 
 def _too_large(size: int, limit: int) -> ServiceError:

@@ -100,6 +100,7 @@ class GuardedHttpToolsProtocol(HttpToolsProtocol):
         self._large = False
         self._refused = False
         self._begun = False  # a byte of the current request has arrived
+        self._body_pending = False  # headers complete, body not (yet) complete
 
     # -- deadlines
     def _arm(self, seconds: float, what: str) -> None:
@@ -143,13 +144,21 @@ class GuardedHttpToolsProtocol(HttpToolsProtocol):
         if not self._refused:
             self._arm(self.header_timeout, "headers")
 
+    def data_received(self, data: bytes) -> None:
+        super().data_received(data)
+        # the body deadline is armed once the data at hand is parsed, and only when the body
+        # is still incomplete: a request whose body came with its headers (the common case)
+        # sets no timer at all, instead of one set and cancelled within this call
+        if self._body_pending and self._deadline is None and not self.transport.is_closing():
+            self._arm(self.body_timeout, "body")
+
     def on_headers_complete(self) -> None:
         self._disarm()
-        if self._refuse_large():
+        length, chunked = self._body_headers()
+        if self._refuse_large(length, chunked):
             return
         super().on_headers_complete()
-        if self._has_body():
-            self._arm(self.body_timeout, "body")
+        self._body_pending = chunked or bool(length)
 
     def on_body(self, body: bytes) -> None:
         if not self._refused:
@@ -157,6 +166,7 @@ class GuardedHttpToolsProtocol(HttpToolsProtocol):
 
     def on_message_complete(self) -> None:
         self._disarm()
+        self._body_pending = False
         if not self._refused:
             super().on_message_complete()
 
@@ -166,21 +176,21 @@ class GuardedHttpToolsProtocol(HttpToolsProtocol):
         super().on_response_complete()
 
     # -- large bodies
-    def _declared_length(self) -> int | None:
+    def _body_headers(self) -> tuple[int | None, bool]:
+        """The declared length (the first numeric ``Content-Length``) and whether a
+        ``Transfer-Encoding`` is given, in one pass over the headers."""
+        length: int | None = None
+        chunked = False
         for name, value in self.headers:
-            if name == b"content-length" and value.isdigit():
-                return int(value)
-        return None
+            if name == b"content-length":
+                if length is None and value.isdigit():
+                    length = int(value)
+            elif name == b"transfer-encoding":
+                chunked = True
+        return length, chunked
 
-    def _has_body(self) -> bool:
-        length = self._declared_length()
-        chunked = any(n == b"transfer-encoding" for n, _ in self.headers)
-        return chunked or bool(length)
-
-    def _refuse_large(self) -> bool:
+    def _refuse_large(self, length: int | None, chunked: bool) -> bool:
         """Answer 503 (and close) when this would be one large body too many in flight."""
-        length = self._declared_length()
-        chunked = any(n == b"transfer-encoding" for n, _ in self.headers)
         if not (chunked or (length is not None and length > self.large_body_bytes)):
             return False
         cls = type(self)

@@ -71,7 +71,7 @@ def _refuse_duplicate_keys(raw: bytes, document: Any) -> None:
     object repeats a key.  Two scans at C speed; only when they differ is the
     body parsed again (``json`` with ``object_pairs_hook``) to name the key.
     """
-    if b'"' not in raw or _key_count(raw) == _document_key_count(document):
+    if b'"' not in raw or _key_count(raw) == _document_key_count(document, len(raw)):
         return
 
     def pairs(items: list[tuple[str, Any]]) -> dict[str, Any]:
@@ -103,21 +103,32 @@ def _refuse_duplicate_keys(raw: bytes, document: Any) -> None:
         return
 
 
-def _document_key_count(document: Any) -> int:
-    """The number of keys of all objects of a parsed document."""
+#: a document parsed from at most this many bytes has its keys counted by a walk (a few
+#: hundred values at most), not by writing it again and scanning the text
+_WALK_BYTES = 512
+
+
+def _document_key_count(document: Any, size: int | None = None) -> int:
+    """The number of keys of all objects of a parsed document (``size``: of its text)."""
+    if size is not None and size <= _WALK_BYTES:
+        return _walk_key_count(document)
     try:
         return _key_count(orjson.dumps(document))
     except orjson.JSONEncodeError:  # deeper than orjson writes (255 levels): walk it
-        count = 0
-        stack = [document]
-        while stack:
-            item = stack.pop()
-            if isinstance(item, dict):
-                count += len(item)
-                stack.extend(item.values())
-            elif isinstance(item, list):
-                stack.extend(item)
-        return count
+        return _walk_key_count(document)
+
+
+def _walk_key_count(document: Any) -> int:
+    count = 0
+    stack = [document]
+    while stack:
+        item = stack.pop()
+        if isinstance(item, dict):
+            count += len(item)
+            stack.extend(item.values())
+        elif isinstance(item, list):
+            stack.extend(item)
+    return count
 
 
 class _Duplicate(Exception):

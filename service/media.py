@@ -19,7 +19,6 @@ as before: 405 on a GET-only path, 422 "body required" on a design)
 
 from __future__ import annotations
 
-from starlette.datastructures import Headers
 from starlette.types import ASGIApp, Receive, Scope, Send
 
 from .errors import problem_response
@@ -55,9 +54,27 @@ def media_problem(content_type: str | None, content_encoding: str | None) -> str
     return None
 
 
-def _declares_body(headers: Headers) -> bool:
-    length = headers.get("content-length")
-    return "transfer-encoding" in headers or (length is not None and length.strip() != "0")
+_WATCHED = (b"content-length", b"transfer-encoding", b"content-type", b"content-encoding")
+
+
+def _body_headers(raw: list[tuple[bytes, bytes]]) -> tuple[bool, str | None, str | None]:
+    """``(declares a body, Content-Type, Content-Encoding)`` read off the ASGI headers in one
+    pass (the first of a repeated header, as ``Headers.get``; names are lower case in ASGI):
+    a body is declared by a ``Transfer-Encoding`` or a ``Content-Length`` other than 0."""
+    found: dict[bytes, bytes] = {}
+    for name, value in raw:
+        if name in _WATCHED and name not in found:
+            found[name] = value
+    length = found.get(b"content-length")
+    declares = b"transfer-encoding" in found or (
+        length is not None and length.decode("latin-1").strip() != "0"
+    )
+    kind, encoding = found.get(b"content-type"), found.get(b"content-encoding")
+    return (
+        declares,
+        None if kind is None else kind.decode("latin-1"),
+        None if encoding is None else encoding.decode("latin-1"),
+    )
 
 
 class JsonBodyOnly:
@@ -68,11 +85,14 @@ class JsonBodyOnly:
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] == "http" and scope["method"] in _BODY_METHODS:
-            headers = Headers(scope=scope)
-            if not _declares_body(headers):  # no body: the route says what is missing
+            declares, content_type, content_encoding = _body_headers(scope["headers"])
+            if not declares:  # no body: the route says what is missing
                 await self.app(scope, receive, send)
                 return
-            detail = media_problem(headers.get("content-type"), headers.get("content-encoding"))
+            if content_type == "application/json" and content_encoding is None:
+                detail = None  # the common case, as media_problem would say
+            else:
+                detail = media_problem(content_type, content_encoding)
             if detail is not None:
                 response = problem_response(415, "unsupported_media_type", detail)
                 await response(scope, receive, send)

@@ -631,7 +631,9 @@ def _small_coo(csr: sp.csr_array | sp.csr_matrix) -> dict[str, Any]:
     """:func:`encode_matrix`'s coo form of a canonical CSR matrix with few entries, from
     Python lists (the same text as the general path's, in a tenth of its numpy calls)."""
     indptr = csr.indptr.tolist()
-    rows = [i for i in range(len(indptr) - 1) for _ in range(indptr[i + 1] - indptr[i])]
+    rows: list[int] = []
+    for i in range(len(indptr) - 1):
+        rows += [i] * (indptr[i + 1] - indptr[i])
     data = csr.data
     if data.dtype.kind == "c":
         re, im = data.real.tolist(), data.imag.tolist()
