@@ -8,9 +8,11 @@ import warnings
 import numpy as np
 import pytest
 import scipy.sparse as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 import designer
-from designer import InvalidInputError
+from designer import InvalidInputError, _checks
 from designer._checks import as_eigenvalue, as_positive, as_tolerance
 from designer._linalg import divide_exactly, power_of_two_scale
 
@@ -207,3 +209,48 @@ def test_optimize_and_assign_agree_on_dependent_inputs():
     X = np.array([[1.0, -2.0], [3.0, 0.5]])
     np.testing.assert_allclose(solve(C @ X), X, rtol=1e-7)
     np.testing.assert_allclose(miss(C @ X), 0, atol=1e-12)
+
+
+def _parsed(fn):
+    try:
+        arr = fn()
+        return ("ok", arr.dtype.str, arr.shape, arr.tobytes())
+    except InvalidInputError as err:
+        return ("error", str(err))
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    st.sampled_from([np.float64, np.complex128, np.float32, np.int64, ">f8"]),
+    st.lists(
+        st.floats(allow_nan=True, allow_infinity=True, width=32) | st.integers(-5, 5),
+        min_size=0,
+        max_size=6,
+    ),
+    st.sampled_from([(-1,), (1, -1)]),
+)
+def test_parsed_arrays_skip_the_conversion_only_when_it_would_change_nothing(dtype, values, shape):
+    """A float64 or complex128 ndarray is taken as it is after its finiteness check
+    (``_checks._as_array``): the same array (the very object) or the same error as the
+    general conversion, for every dtype, shape and non-finite entry."""
+    with np.errstate(invalid="ignore", over="ignore"):
+        arr = np.array(values, dtype=np.float64).astype(dtype).reshape(shape)
+    fast = _parsed(lambda: _checks._as_array("x", arr))
+    assert fast == _parsed(lambda: _checks._checked_array("x", arr))
+    if fast[0] == "ok" and arr.dtype in (np.dtype(np.float64), np.dtype(np.complex128)):
+        assert _checks._as_array("x", arr) is arr
+
+
+def test_agents_with_a_zero_input_gain_are_named_from_arrays_and_lists():
+    for b in ([1.0, 0.0, 2.0, 0.0], np.array([1.0, 0.0, 2.0, 0.0]), np.array([1, 0, 2j, 0])):
+        with pytest.raises(InvalidInputError, match=r"b is zero at agent\(s\) \[1, 3\]") as err:
+            designer.as_agents(np.ones(4), b)
+        assert err.value.details["nodes"] == [1, 3]
+
+
+@pytest.mark.parametrize("tol", [1e-9, np.float64(1e-9), np.float32(1e-3), 0.5])
+def test_tolerances_of_every_real_type_parse_to_the_same_float(tol):
+    assert _checks.as_tolerance(tol) == float(tol)
+    for bad in (0.0, 1.0, float("nan"), float("inf"), -1e-9, True, "1e-9", [1e-9]):
+        with pytest.raises(InvalidInputError, match="tol must be a number in"):
+            _checks.as_tolerance(bad)

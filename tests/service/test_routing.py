@@ -7,6 +7,7 @@ FastAPI's own reading of a ``bool`` query parameter, in an application of its ow
 
 from __future__ import annotations
 
+import orjson
 import pytest
 from fastapi import FastAPI, Query
 from fastapi.testclient import TestClient
@@ -14,7 +15,7 @@ from fastapi.testclient import TestClient
 from service.endpoints import ENDPOINTS
 from service.examples import EXAMPLES
 from service.main import create_app
-from service.routing import ROUTERS, EndpointRoute
+from service.routing import ROUTERS, EndpointLane, EndpointRoute
 from service.settings import Settings
 
 STAR = {
@@ -97,3 +98,61 @@ def test_an_async_settings_override_reaches_the_routes():
     with TestClient(app) as c:
         r = c.post("/v1/assign", json=square)
     assert r.status_code == 422 and r.json()["limit"] == 2
+
+
+def _answers(client: TestClient, requests: list[tuple[str, str, bytes, dict[str, str]]]) -> list:
+    out = []
+    for method, path, body, headers in requests:
+        r = client.request(method, path, content=body, headers=headers, follow_redirects=False)
+        headers_seen = {k: v for k, v in r.headers.items() if k not in ("x-request-id", "date")}
+        out.append((r.status_code, headers_seen, r.content))
+    return out
+
+
+def test_the_lane_answers_exactly_as_the_router(tmp_path):
+    """The endpoint table's POSTs taken by :class:`EndpointLane` give the bytes, status and
+    headers the router gives: the same application with the lane removed is the oracle."""
+    json_type = {"content-type": "application/json"}
+    cheap = [e for e in EXAMPLES if not e.body.get("simulate") and not e.body.get("render")]
+    requests = [("POST", e.endpoint, orjson.dumps(e.body), json_type) for e in cheap[:8]]
+    star = orjson.dumps(STAR)
+    requests += [
+        ("POST", "/v1/formations", star, json_type),
+        ("POST", "/v1/formations?keep=maybe", star, json_type),
+        ("POST", "/v1/formations", b"{", json_type),
+        ("POST", "/v1/formations", b"", json_type),
+        ("POST", "/v1/formations", b'{"agents": 1}', json_type),
+        ("POST", "/v1/formations", star, {"content-type": "text/plain"}),
+        ("POST", "/v1/formations/", star, json_type),  # the router's redirect
+        ("GET", "/v1/formations", b"", {}),  # 405, with Allow
+        ("PUT", "/v1/formations", star, json_type),
+        ("POST", "/v1/assign", b'{"A": [[1]], "B": [[0]], "eigenvalues": [-1]}', json_type),
+    ]
+    with_lane = create_app(Settings(data_dir=str(tmp_path / "a")))
+    assert isinstance(with_lane.router.middleware_stack, EndpointLane)
+    without = create_app(Settings(data_dir=str(tmp_path / "b")))
+    without.router.middleware_stack = without.router.middleware_stack.app  # the router only
+    with TestClient(with_lane) as a, TestClient(without) as b:
+        got, want = _answers(a, requests), _answers(b, requests)
+    assert [g[0] for g in got] == [w[0] for w in want]
+    for request, g, w in zip(requests, got, want, strict=True):
+        assert g == w, request[:2]
+
+
+def test_the_lane_sets_what_the_router_would_in_the_scope():
+    """scope["route"] and ["endpoint"] are the row's route (as the router sets them)."""
+    app = create_app(Settings())
+    seen: dict[str, object] = {}
+    lane = app.router.middleware_stack
+    assert isinstance(lane, EndpointLane)
+    route, handle = lane._routes["/v1/formations"]
+
+    async def spy(request):
+        seen.update(route=request.scope["route"], endpoint=request.scope["endpoint"])
+        return await handle(request)
+
+    lane._routes["/v1/formations"] = (route, spy)
+    with TestClient(app) as c:
+        assert c.post("/v1/formations", json=STAR).status_code == 200
+    assert seen == {"route": route, "endpoint": route.endpoint}
+    assert isinstance(route, EndpointRoute) and route.path == "/v1/formations"

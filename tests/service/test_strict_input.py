@@ -84,10 +84,12 @@ def test_a_repeated_key_is_refused(client):
     ],
 )
 def test_duplicates_are_found_at_any_depth(text):
-    with pytest.raises(JsonBodyError, match="duplicate key"):
-        parse(text)
-    status, _ = parse_and_pack(text)  # the decoder process answers the same
-    assert status == "json_error"
+    # short bodies have their keys counted by a walk of the document, longer ones on its text
+    for body in (text, b'{"pad": "' + b"x" * 600 + b'", "v": ' + text + b"}"):
+        with pytest.raises(JsonBodyError, match="duplicate key"):
+            parse(body)
+        status, _ = parse_and_pack(body)  # the decoder process answers the same
+        assert status == "json_error"
 
 
 @pytest.mark.parametrize(
@@ -101,8 +103,9 @@ def test_duplicates_are_found_at_any_depth(text):
     ],
 )
 def test_distinct_keys_are_accepted(text):
-    assert parse(text) == orjson.loads(text)
-    assert parse_and_pack(text)[0] == "ok"
+    for body in (text, b'{"pad": "' + b"x" * 600 + b'", "v": ' + text + b"}"):
+        assert parse(body) == orjson.loads(body)
+        assert parse_and_pack(body)[0] == "ok"
 
 
 def test_coo_without_im_is_accepted_and_documented_as_optional(client):

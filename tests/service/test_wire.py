@@ -218,6 +218,45 @@ def test_the_short_list_magnitude_check_agrees_with_numpy(values):
     assert (short[0] == "ok") == all(abs(v) <= wire.MAX_MAGNITUDE for v in values)
 
 
+def _decoded(fn):
+    try:
+        arr = fn()
+        return ("ok", arr.dtype.str, arr.shape, arr.tobytes())  # bit for bit: -0.0 stays
+    except wire.WireError as err:
+        return ("error", str(err))
+
+
+entries = (
+    magnitudes
+    | st.sampled_from([float("nan"), float("inf"), -float("inf"), True, False, 1, 0, 10**400])
+    | st.integers(-(2**62), 2**62)
+)
+
+
+@settings(max_examples=80)
+@given(
+    st.lists(entries, min_size=0, max_size=40)
+    | st.lists(st.floats(allow_nan=False, allow_infinity=False), min_size=1, max_size=33),
+    st.sampled_from(["array", "real", "pair"]),
+)
+def test_short_float_lists_decode_as_the_general_path(values, form):
+    """A short list of plain floats skips numpy's checks (:func:`wire._short_floats`): the same
+    array, bit for bit, or the same error as the general path, whatever the list holds."""
+
+    def decode_it():
+        if form == "array":
+            return wire.decode_array(values, "x", ndim=1)
+        if form == "real":
+            return wire.decode_real(values, "x", ndim=1)
+        return wire.decode_array({"re": values, "im": values[::-1]}, "x", ndim=1)
+
+    fast = _decoded(decode_it)
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(wire, "_short_floats", lambda value: False)
+        general = _decoded(decode_it)
+    assert fast == general
+
+
 def test_numbers_equal_to_one_and_zero_are_not_booleans():
     """The boolean check looks at types, not values: 1, 0, 1.0 and 0.0 are numbers."""
     np.testing.assert_array_equal(wire.decode_array([1, 0, 1.0, 0.0], "x"), [1, 0, 1, 0])
