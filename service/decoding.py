@@ -119,15 +119,18 @@ def _document_key_count(document: Any, size: int | None = None) -> int:
 
 
 def _walk_key_count(document: Any) -> int:
+    """The keys of a document as orjson parses it (plain ``dict`` and ``list``, no subclass)."""
     count = 0
     stack = [document]
+    pop, extend = stack.pop, stack.extend
     while stack:
-        item = stack.pop()
-        if isinstance(item, dict):
+        item = pop()
+        kind = type(item)
+        if kind is dict:
             count += len(item)
-            stack.extend(item.values())
-        elif isinstance(item, list):
-            stack.extend(item)
+            extend(item.values())
+        elif kind is list:
+            extend(item)
     return count
 
 

@@ -587,6 +587,14 @@ def encode_matrix(
     The coo form lists the exact nonzeros, sorted by row then column, so
     dense and sparse answers decode to the same matrix.
     """
+    if (
+        encoding == "json"
+        and output != "dense"
+        and type(matrix) in _CSR
+        and matrix.nnz <= serialise.SMALL_ARRAY
+        and matrix.has_canonical_format
+    ):
+        return _small_coo(matrix)  # a small design's sparse answer, checked first
     is_sparse = sp.issparse(matrix)
     want_sparse = is_sparse if output == "auto" else output == "sparse"
     if not want_sparse:
@@ -625,6 +633,9 @@ def encode_matrix(
         "re": encode_real(re, encoding),
         "im": encode_real(im, encoding),
     }
+
+
+_CSR = (sp.csr_array, sp.csr_matrix)
 
 
 def _small_coo(csr: sp.csr_array | sp.csr_matrix) -> dict[str, Any]:

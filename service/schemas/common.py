@@ -147,8 +147,9 @@ class RequestModel(BaseModel):
     def _integral_numbers(cls, data: Any) -> Any:
         if isinstance(data, dict):
             names = _integer_fields(cls)
-            if any(isinstance(data.get(k), float) for k in names):
-                data = {k: wire.integral(v) if k in names else v for k, v in data.items()}
+            for k in names:  # a model has few integer fields (often none)
+                if isinstance(data.get(k), float):
+                    return {k: wire.integral(v) if k in names else v for k, v in data.items()}
         return data
 
 
