@@ -284,6 +284,11 @@ class Trajectory:
     notes: tuple[str, ...] = ()
     raw: dict[str, Any] = field(repr=False, default_factory=dict)
 
+    @property
+    def initial_state(self) -> np.ndarray:
+        """x(0): the first sample (as the library's ``Trajectory.initial_state``)."""
+        return self.states[0]
+
     @classmethod
     def from_wire(cls, data: Mapping[str, Any]) -> Trajectory:
         states = decode_array(data["states"])
@@ -404,11 +409,22 @@ class TopologyDesign(FormationDesign):
 
 @dataclass(frozen=True, eq=False)
 class Simulation:
-    """``POST /v1/simulate``: the trajectory, and its pictures when ``render`` was asked."""
+    """``POST /v1/simulate``: the trajectory, and its pictures when ``render`` was asked.
+
+    The trajectory's attributes read through: ``simulation.states`` is
+    ``simulation.trajectory.states``, as on the library's ``designer.simulate``
+    result.
+    """
 
     trajectory: Trajectory
     svg: dict[str, str | None] | None = None
     raw: dict[str, Any] = field(repr=False, default_factory=dict)
+
+    def __getattr__(self, name: str) -> Any:
+        # only for names the dataclass does not have (times, states, limit, …)
+        if name.startswith("_") or name == "trajectory":  # (while unpickling)
+            raise AttributeError(name)
+        return getattr(self.trajectory, name)
 
     @classmethod
     def from_wire(cls, data: Mapping[str, Any]) -> Simulation:

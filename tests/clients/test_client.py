@@ -796,3 +796,35 @@ def test_design_methods_simulate_and_render_on_request(client):
     assert "<svg" in result.svg["graph"] and "<svg" in result.svg["trajectory"]
     with pytest.raises(ValueError, match=r"simulate: give \{'x0': positions, 't_final': T\}"):
         client.formation(SEC7, paper.W5, simulate={"x0": x0})
+
+
+def test_a_simulation_reads_like_the_librarys_trajectory(client):
+    """One API: what ``designer.simulate`` returns is read the same way on ``client.simulate``'s
+    answer (``simulation.states`` is ``simulation.trajectory.states``), with the same numbers."""
+    import copy
+    import dataclasses
+    import pickle
+
+    import designer
+
+    x0 = np.array([1 + 1j, 1 - 0.5j, 1, 1j, -1 + 1j])
+    request = ("/v1/formations", {"agents": {"a": SEC7[0].tolist(), "b": SEC7[1].tolist()},
+                                  "formation": {"re": paper.W5.real.tolist(),
+                                                "im": paper.W5.imag.tolist()}})  # fmt: skip
+    remote = client.simulate(request, x0, 6.0, samples=31)
+    local = designer.simulate(designer.formation(SEC7, paper.W5), x0, 6.0, samples=31)
+    fields = [f.name for f in dataclasses.fields(local) if f.name not in ("metrics", "formation")]
+    for name in fields:
+        ours, theirs = getattr(remote, name), getattr(local, name)
+        if isinstance(theirs, np.ndarray):
+            np.testing.assert_allclose(ours, theirs, atol=1e-9, err_msg=name)
+        elif isinstance(theirs, float):
+            assert ours == pytest.approx(theirs, rel=1e-6, abs=1e-12), name
+        else:
+            assert ours == theirs, name
+    assert remote.states is remote.trajectory.states
+    with pytest.raises(AttributeError):
+        _ = remote.no_such_field
+    again = pickle.loads(pickle.dumps(remote))
+    np.testing.assert_array_equal(again.states, remote.states)
+    assert copy.copy(remote).trajectory is remote.trajectory
