@@ -72,7 +72,7 @@ def _as_array(name: str, value: Any) -> np.ndarray:
     if type(value) is np.ndarray and value.dtype in _PARSED_DTYPES:
         # already float64 or complex128 (what the conversions below give): only the
         # finiteness check is left (the service's arrays and the designer's own come so)
-        if value.size and not np.isfinite(value).all():
+        if value.size and not all_finite(value):
             return _checked_array(name, value)  # names the bad entry
         return value
     return _checked_array(name, value)

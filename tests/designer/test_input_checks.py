@@ -254,3 +254,17 @@ def test_tolerances_of_every_real_type_parse_to_the_same_float(tol):
     for bad in (0.0, 1.0, float("nan"), float("inf"), -1e-9, True, "1e-9", [1e-9]):
         with pytest.raises(InvalidInputError, match="tol must be a number in"):
             _checks.as_tolerance(bad)
+
+
+@pytest.mark.parametrize("dtype", [np.float64, np.complex128])
+@pytest.mark.parametrize("bad", [None, np.nan, np.inf, 1e308])
+def test_large_parsed_arrays_are_checked_by_one_sum_with_the_same_verdict(dtype, bad):
+    """From _checks' sum threshold on, the finiteness of a float64/complex128 array taken as it
+    is comes from all_finite (a sum; finite entries whose sum overflows are still accepted)."""
+    arr = np.ones((80, 80), dtype=dtype)
+    if bad is not None:
+        arr[-1, -1] = bad
+        arr[-1, -2] = bad
+    fast = _parsed(lambda: _checks.as_matrix("A", arr))
+    assert fast == _parsed(lambda: _checks._checked_array("A", arr))
+    assert (fast[0] == "ok") == bool(np.isfinite(arr).all())
