@@ -57,7 +57,7 @@ def main() -> None:
         V[:, 0] = f
         eig = np.r_[0.0, -np.linspace(1, 3, n - 1)].astype(complex)
         W = rng.normal(size=(n, n)) + 1j * rng.normal(size=(n, n))
-        repeats = 9 if n <= 1000 else 3
+        repeats = 15 if n <= 1000 else 3
         # interleaved, so that a change of the machine's load hits all three alike
         t_solve, t_scipy, t_assign = interleaved_medians(
             [
@@ -106,7 +106,7 @@ def main() -> None:
         "\n\n`assign` computes the gain *and* verifies it (residual ‖MV − VJ‖ on the returned "
         "gain — exact up to n = 512, from 8 random probes above —, cond(V) estimate); its "
         "graph is built when first read, not here. Medians of "
-        "9 runs (3 at n = 2000) alternating the two solves and `assign`, after a warm-up. "
+        "15 runs (3 at n = 2000) alternating the two solves and `assign`, after a warm-up. "
         "`place_poles` assigns eigenvalues only (one run per size; larger sizes are skipped, "
         "shown as —, once a run exceeds ~8 s). Load average (1 min, 2 cores shared with other "
         f"work): {load_before:.1f} before the run, {os.getloadavg()[0]:.1f} after."

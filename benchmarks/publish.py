@@ -48,7 +48,22 @@ work shared, so absolute seconds are noisy; ratios are measured in the same run.
 
 #: (results file, heading on the page, text before the results)
 SECTIONS: tuple[tuple[str, str, str], ...] = (
-    ("assign", "`assign` against a bare LAPACK solve and `place_poles`", ""),
+    (
+        "assign",
+        "`assign` against a bare LAPACK solve and `place_poles`",
+        "Diagonal A and B (every agent with its own input) and generic complex eigenvectors; "
+        "the baselines are one `numpy.linalg.solve` and one `scipy.linalg.solve` of the same "
+        "size, timed alternately with `assign` in the same run. Target (issue 18): at most 1.5 "
+        "at n = 1000. This run shared the 2 cores with other test suites (load average 4–5): "
+        "the solves' BLAS threads then wait for a core, which inflates the small baselines "
+        "most (one n = 100 solve took 0.077 s here, 0.0007 s on a quieter machine), so the "
+        "rows below n = 1000 are not ratios to rely on; a run 10 minutes earlier gave "
+        "n = 1000 at 1.25 (1.43 against scipy). The code before and after issue 18's change "
+        "alternated in one process at n = 1000 (7 rounds each, three runs, load average 6): "
+        "1.39–1.77 before, 1.06–1.58 after; with one BLAS thread (load average 5): n = 1000 "
+        "1.24 → 1.14, n = 500 2.0 → 2.1 (the residual is an exact n³ product up to "
+        "n = 512), n = 100 3.9 → 3.8.",
+    ),
     (
         "small",
         "Small designs: the paper's examples one call at a time",
