@@ -115,7 +115,7 @@ def build_app(
     routers = tuple(routers)
     for router in routers:
         app.include_router(router)
-    install_lane(app, routers)  # the endpoint table's POSTs without the router's search
+    install_lane(app, routers)  # fixed paths without the router's search
     if pages:
         install_docs(app)
         install_web(app)

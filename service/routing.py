@@ -28,6 +28,7 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import Response
 from fastapi.routing import APIRoute
 from pydantic import TypeAdapter, ValidationError
+from starlette.routing import Match
 from starlette.types import ASGIApp, Receive, Scope, Send
 
 from . import designs, wire
@@ -138,28 +139,37 @@ class EndpointRoute(APIRoute):
 
 
 class EndpointLane:
-    """The router's entry (``Router.middleware_stack``): a ``POST`` to a path of the endpoint
-    table goes straight to its :class:`EndpointRoute`'s handler; everything else to ``app``
-    (the router's matching, as before).
+    """The router's entry (``Router.middleware_stack``): a request to a fixed path goes
+    straight to its route; everything else to ``app`` (the router's matching, as before).
 
-    FastAPI finds a route by trying the included routers in turn, twice (once to match,
-    once to hand over), and wraps the handler in two ``AsyncExitStack`` objects and its own
-    exception wrapper, for dependencies with ``yield`` — which these routes do not have:
-    together about 35 µs of a 5-agent design's CPU, a twentieth of it
-    (docs/reliability.md).  Here the path is one dictionary look-up.  What the router
-    does for such a request is kept: ``scope["route"]``, ``endpoint`` and ``path_params``
-    are set, errors propagate to the application's exception handlers (the same handlers
-    FastAPI's wrapper would call), and any other method, a trailing slash (redirected) or
-    a ``root_path`` (the router strips it) is left to the router.
+    FastAPI finds a route by trying the included routers in turn: about 85 µs of CPU for
+    ``GET /health`` in-process, 40 % of that request (docs/reliability.md).  Here the path
+    is one dictionary look-up, for every route of ``routers`` without path parameters:
+
+    - a ``POST`` of the endpoint table goes to its :class:`EndpointRoute`'s handler,
+      without FastAPI's two ``AsyncExitStack`` objects and exception wrapper (for
+      dependencies with ``yield``, which these routes do not have);
+    - any other fixed path (``GET /health``, ``/v1/examples``, ``POST /v1/jobs``, …) is
+      matched by its own route (``route.matches``, the one test the router would end with)
+      and handled by it, as the router hands it over.
+
+    What the router does for such a request is kept: ``scope["route"]``, ``endpoint``
+    and ``path_params`` are set, errors propagate to the application's exception handlers,
+    and a method the route does not take (405), a trailing slash (redirected) or a
+    ``root_path`` (the router strips it) is left to the router.  The lane takes only the
+    routes of ``routers``, included first: a path no earlier route of the application
+    can take.
     """
 
-    def __init__(self, app: ASGIApp, routes: list[EndpointRoute]) -> None:
+    def __init__(self, app: ASGIApp, routes: list[EndpointRoute], others: list[APIRoute]) -> None:
         self.app = app
         self._routes = {r.path: (r, r.get_route_handler()) for r in routes}
+        self._others = {(m, r.path): r for r in others for m in sorted(r.methods or ())}
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
-        if scope["type"] == "http" and scope["method"] == "POST" and not scope.get("root_path"):
-            found = self._routes.get(scope["path"])
+        if scope["type"] == "http" and not scope.get("root_path"):
+            method, path = scope["method"], scope["path"]
+            found = self._routes.get(path) if method == "POST" else None
             if found is not None:
                 route, handle = found
                 scope["route"] = route
@@ -168,15 +178,29 @@ class EndpointLane:
                 response = await handle(Request(scope, receive, send))
                 await response(scope, receive, send)
                 return
+            other = self._others.get((method, path))
+            if other is not None:
+                match, child_scope = other.matches(scope)
+                if match is Match.FULL:
+                    scope.update(child_scope)
+                    await other.handle(scope, receive, send)
+                    return
         await self.app(scope, receive, send)
 
 
 def install_lane(app: Any, routers: Any) -> None:
-    """Put an :class:`EndpointLane` in front of ``app``'s router for the endpoint-table routes
-    of ``routers`` (``APIRouter`` objects included in ``app`` as they are, without a prefix)."""
+    """Put an :class:`EndpointLane` in front of ``app``'s router for the fixed-path routes
+    of ``routers`` (``APIRouter`` objects included in ``app`` as they are, without a prefix,
+    before any other route that could take the same path)."""
     routes = [r for router in routers for r in router.routes if isinstance(r, EndpointRoute)]
-    if routes:
-        app.router.middleware_stack = EndpointLane(app.router.middleware_stack, routes)
+    others = [
+        r
+        for router in routers
+        for r in router.routes
+        if isinstance(r, APIRoute) and not isinstance(r, EndpointRoute) and not r.param_convertors
+    ]
+    if routes or others:
+        app.router.middleware_stack = EndpointLane(app.router.middleware_stack, routes, others)
 
 
 KeepQuery = Annotated[

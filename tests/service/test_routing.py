@@ -127,9 +127,20 @@ def test_the_lane_answers_exactly_as_the_router(tmp_path):
         ("GET", "/v1/formations", b"", {}),  # 405, with Allow
         ("PUT", "/v1/formations", star, json_type),
         ("POST", "/v1/assign", b'{"A": [[1]], "B": [[0]], "eigenvalues": [-1]}', json_type),
+        # the other fixed paths: taken by their own route, the rest left to the router
+        ("GET", "/health", b"", {}),
+        ("GET", "/v1/examples", b"", {}),
+        ("GET", "/v1/jobs", b"", {}),
+        ("GET", "/v1/jobs?status=nonsense", b"", {}),
+        ("HEAD", "/health", b"", {}),  # 405
+        ("POST", "/health", b"", {}),  # 405
+        ("GET", "/health/", b"", {}),  # the router's redirect
+        ("GET", "/v1/examples/square", b"", {}),  # a path parameter: the router
     ]
     with_lane = create_app(Settings(data_dir=str(tmp_path / "a")))
-    assert isinstance(with_lane.router.middleware_stack, EndpointLane)
+    lane = with_lane.router.middleware_stack
+    assert isinstance(lane, EndpointLane)
+    assert {("GET", "/health"), ("GET", "/v1/examples")} <= set(lane._others)
     without = create_app(Settings(data_dir=str(tmp_path / "b")))
     without.router.middleware_stack = without.router.middleware_stack.app  # the router only
     with TestClient(with_lane) as a, TestClient(without) as b:
