@@ -54,15 +54,16 @@ SECTIONS: tuple[tuple[str, str, str], ...] = (
         "Diagonal A and B (every agent with its own input) and generic complex eigenvectors; "
         "the baselines are one `numpy.linalg.solve` and one `scipy.linalg.solve` of the same "
         "size, timed alternately with `assign` in the same run. Target (issue 18): at most 1.5 "
-        "at n = 1000. This run shared the 2 cores with other test suites (load average 4–5): "
-        "the solves' BLAS threads then wait for a core, which inflates the small baselines "
-        "most (one n = 100 solve took 0.077 s here, 0.0007 s on a quieter machine), so the "
-        "rows below n = 1000 are not ratios to rely on; a run 10 minutes earlier gave "
-        "n = 1000 at 1.25 (1.43 against scipy). The code before and after issue 18's change "
-        "alternated in one process at n = 1000 (7 rounds each, three runs, load average 6): "
-        "1.39–1.77 before, 1.06–1.58 after; with one BLAS thread (load average 5): n = 1000 "
-        "1.24 → 1.14, n = 500 2.0 → 2.1 (the residual is an exact n³ product up to "
-        "n = 512), n = 100 3.9 → 3.8.",
+        "at n = 1000. The table is a run with nothing else on the machine (its load average "
+        "is below it); a run on a machine shared with other test suites (load average 4–5) "
+        "gave n = 1000 at 1.18 (1.35 against scipy) — there the solves' BLAS threads wait for "
+        "a core, which inflates the small baselines most. `numpy.linalg.solve` and scipy's "
+        "bundle their own OpenBLAS: `assign` factors and multiplies on scipy's only (a second "
+        "thread pool spinning beside the LU cost more than the products). The code before "
+        "and after issue 18's change alternated in one process at n = 1000 (7 rounds each, "
+        "three runs, load average 6): 1.39–1.77 before, 1.06–1.58 after; with one BLAS "
+        "thread (load average 5): n = 1000 1.24 → 1.14, n = 500 2.0 → 2.1 (the residual is "
+        "an exact n³ product up to n = 512), n = 100 3.9 → 3.8.",
     ),
     (
         "small",
