@@ -253,17 +253,7 @@ def test_self_conjugate_sets_give_real_gains(n, seed):
     rng = np.random.default_rng(seed)
     A = rng.normal(size=(n, n))
     B = rng.normal(size=(n, n))
-    eig, cols = [], []
-    while len(eig) < n:
-        if n - len(eig) >= 2 and rng.random() < 0.6:
-            lam = complex(-rng.random() - 0.1, rng.random() + 0.1)
-            v = rng.normal(size=n) + 1j * rng.normal(size=n)
-            eig += [lam, lam.conjugate()]
-            cols += [v, v.conj()]
-        else:
-            eig.append(-rng.random())
-            cols.append(rng.normal(size=n))
-    V = np.column_stack(cols)
+    eig, V = _conjugate_structure(rng, n, pairs=0.6)
     result = assign(A, B, eig, V)
     assert result.is_real
     assert result.gain.dtype == np.float64
@@ -411,11 +401,12 @@ def test_graph_is_built_only_when_asked():
     assert set(graph.edges) == expected
 
 
-def _conjugate_structure(rng, n):
-    """A self-conjugate eigenstructure: pairs λ, λ̄ with v, v̄, and real eigenvalues."""
+def _conjugate_structure(rng, n, pairs=1.0):
+    """A self-conjugate eigenstructure: pairs λ, λ̄ with v, v̄, and real eigenvalues
+    (a pair wherever two places are left, with probability ``pairs``)."""
     eig, cols = [], []
     while len(eig) < n:
-        if n - len(eig) >= 2:
+        if n - len(eig) >= 2 and (pairs >= 1.0 or rng.random() < pairs):
             lam = complex(-rng.random() - 0.1, rng.random() + 0.1)
             v = rng.normal(size=n) + 1j * rng.normal(size=n)
             eig += [lam, lam.conjugate()]
