@@ -69,25 +69,17 @@ def designs(draw):
     return a, b, f, options
 
 
-@settings(max_examples=150, deadline=None)
-@given(designs())
-def test_small_closed_forms_equal_the_general_path(data):
-    a, b, f, options = data
-    fast = formation(a, b, f, **options)
-    with general_paths():
-        general = formation(a, b, f, **options)
+def _assert_same_design(fast, general, formation_slack: float, residual_slack: float) -> None:
+    """The small path's design is the general path's: graph, canonical sparse gain and closed
+    loop, eigenstructure and verification (the residuals to the given slack)."""
     same_graph(fast.graph, general.graph)
-    assert fast.topology == general.topology
-    np.testing.assert_array_equal(fast.eigenvalues, general.eigenvalues)
-    assert fast.block_sizes == general.block_sizes
-    assert fast.structure.keys() == general.structure.keys()
-    for key, value in fast.structure.items():
-        np.testing.assert_array_equal(value, general.structure[key])
     for x, y in ((fast.gain, general.gain), (fast.closed_loop, general.closed_loop)):
         assert sp.issparse(x) and x.dtype == y.dtype and x.has_canonical_format
         np.testing.assert_array_equal(x.indptr, y.indptr)
         np.testing.assert_array_equal(x.indices, y.indices)
         np.testing.assert_array_equal(x.data, y.data)
+    np.testing.assert_array_equal(fast.eigenvalues, general.eigenvalues)
+    assert fast.block_sizes == general.block_sizes
     v, w = fast.verification, general.verification
     assert (v.converges, v.method, v.notes, v.margin, v.is_real) == (
         w.converges,
@@ -96,13 +88,28 @@ def test_small_closed_forms_equal_the_general_path(data):
         w.margin,
         w.is_real,
     )
-    eps = float(np.finfo(float).eps)
-    assert abs(v.formation_residual - w.formation_residual) <= 4 * a.size * eps
-    assert abs(v.residual - w.residual) <= 1e-15 * max(1.0, w.residual)
+    assert abs(v.formation_residual - w.formation_residual) <= formation_slack
+    assert abs(v.residual - w.residual) <= residual_slack
     if w.left_eigenvector is None:
         assert v.left_eigenvector is None
     else:
         np.testing.assert_array_equal(v.left_eigenvector, w.left_eigenvector)
+
+
+@settings(max_examples=150, deadline=None)
+@given(designs())
+def test_small_closed_forms_equal_the_general_path(data):
+    a, b, f, options = data
+    fast = formation(a, b, f, **options)
+    with general_paths():
+        general = formation(a, b, f, **options)
+    assert fast.topology == general.topology
+    assert fast.structure.keys() == general.structure.keys()
+    for key, value in fast.structure.items():
+        np.testing.assert_array_equal(value, general.structure[key])
+    eps = float(np.finfo(float).eps)
+    w_residual = max(1.0, general.verification.residual)
+    _assert_same_design(fast, general, 4 * a.size * eps, 1e-15 * w_residual)
 
 
 @settings(max_examples=150, deadline=None)
@@ -294,30 +301,10 @@ def test_small_hierarchical_equals_the_general_path(data):
     with sparse_assembly as patch:
         patch.setattr(structural_checks, "SMALL_DESIGN_N", 0)
         general = hierarchical(a, b, f, **options)
-    same_graph(fast.graph, general.graph)
-    for x, y in ((fast.gain, general.gain), (fast.closed_loop, general.closed_loop)):
-        assert sp.issparse(x) and x.dtype == y.dtype and x.has_canonical_format
-        np.testing.assert_array_equal(x.indptr, y.indptr)
-        np.testing.assert_array_equal(x.indices, y.indices)
-        np.testing.assert_array_equal(x.data, y.data)
-    np.testing.assert_array_equal(fast.eigenvalues, general.eigenvalues)
-    assert fast.block_sizes == general.block_sizes
-    v, w = fast.verification, general.verification
-    assert (v.converges, v.method, v.notes, v.margin, v.is_real) == (
-        w.converges,
-        w.method,
-        w.notes,
-        w.margin,
-        w.is_real,
-    )
     # M f and ‖M − M₀‖ summed in another order on the dense arrays: equal to a few roundings
     eps = float(np.finfo(float).eps)
-    assert abs(v.formation_residual - w.formation_residual) <= 8 * fast.n * eps
-    assert abs(v.residual - w.residual) <= 8 * fast.n * eps * max(1.0, w.residual)
-    if w.left_eigenvector is None:
-        assert v.left_eigenvector is None
-    else:
-        np.testing.assert_array_equal(v.left_eigenvector, w.left_eigenvector)
+    w_residual = max(1.0, general.verification.residual)
+    _assert_same_design(fast, general, 8 * fast.n * eps, 8 * fast.n * eps * w_residual)
 
 
 def _parallel_eigenvector_by_columns(lam, V, sizes, f, tol):
